@@ -38,9 +38,9 @@ MIN_DOF_CONVERGED=40
 POV_CONV=${PARITY_POV_CONV_SAMPLES:-160}
 SR_CONV=${PARITY_SR_CONV_SAMPLES:-512}
 TIMEOUT=${PARITY_TIMEOUT:-600}
-# One thread: POV-Ray's focal-blur sampling and its last-occluder cache depend
-# on how pixels are shared between threads, so +WT1 keeps the reference
-# reproducible. -A: no antialiasing. Default (sRGB) file gamma.
+# -A: no antialiasing. Default (sRGB) file gamma. +WT1: one thread, leaving the
+# other core free (1 and 2 threads gave the same bytes on every bundled scene,
+# focal blur included, but the thread count is part of the cache key anyway).
 POV_ARGS=(-D -A "+W$W" "+H$H" +FP +WT1)
 
 here=$(cd "$(dirname "$0")" && pwd)
@@ -129,6 +129,9 @@ povray_render() {
         t1=$(date +%s.%N)
         mv "$tmp" "$cached"
         note "povray  $(basename "$scene"): rendered in $(awk "BEGIN{printf \"%.2f\", $t1-$t0}") s ($key)"
+        # POV-Ray's parse warnings (e.g. a missing assumed_gamma) go to the log
+        grep -iE 'warning|possible parse error' "$cache/$key.log" | grep -v 'Stream to console' |
+            sed 's/^/        povray: /' >> "$log" || true
     fi
     cp "$cached" "$dst"
 }
