@@ -23,6 +23,9 @@
 #   PARITY_POV_CONV_SAMPLES  POV-Ray's blur_samples for the converged check (160)
 #   PARITY_SR_CONV_SAMPLES   scanray's blur_samples for the converged check (512)
 #   PARITY_TIMEOUT           seconds allowed per render (default 600)
+#   RUN_TARGET               command prefix for SCANRAY and PSNR, e.g. "qemu-arm -L
+#                            /usr/arm-linux-gnueabihf" for a cross build (the
+#                            Makefile passes it); empty for native binaries
 #   CI                       when "true", a missing povray is a failure, not a skip
 #
 # Output: one line per check, "parity: NAME psnr=<dB> (min <dB>) PASS|FAIL",
@@ -38,6 +41,7 @@ MIN_DOF_CONVERGED=40
 POV_CONV=${PARITY_POV_CONV_SAMPLES:-160}
 SR_CONV=${PARITY_SR_CONV_SAMPLES:-512}
 TIMEOUT=${PARITY_TIMEOUT:-600}
+read -r -a run_target <<< "${RUN_TARGET:-}"   # word-split on purpose: "qemu-arm -L DIR"
 # -A: no antialiasing. Default (sRGB) file gamma. +WT1: one thread, leaving the
 # other core free (1 and 2 threads gave the same bytes on every bundled scene,
 # focal blur included, but the thread count is part of the cache key anyway).
@@ -141,7 +145,7 @@ scanray_render() {
     local scene=$1 dst=$2 t0 t1 errf=$2.stderr
     rm -f "$dst"
     t0=$(date +%s.%N)
-    if ! timeout "$TIMEOUT" "$scanray" -q -W $W -H $H -o "$dst" "$scene" 2> "$errf"; then
+    if ! timeout "$TIMEOUT" "${run_target[@]}" "$scanray" -q -W $W -H $H -o "$dst" "$scene" 2> "$errf"; then
         echo "parity: scanray failed on $scene:" >&2
         tail -5 "$errf" >&2
         return 1
@@ -156,7 +160,7 @@ check() {
     local pov_ppm=$out/$name.povray.ppm sr_ppm=$out/$name.scanray.ppm
     local result value="error" status=FAIL rc
     if povray_render "$pov_scene" "$pov_ppm" && scanray_render "$sr_scene" "$sr_ppm"; then
-        result=$("$psnr" --min "$min" "$pov_ppm" "$sr_ppm" 2>&1)
+        result=$("${run_target[@]}" "$psnr" --min "$min" "$pov_ppm" "$sr_ppm" 2>&1)
         rc=$?
         note "psnr    $name: $result"
         if (( rc == 0 || rc == 1 )); then
@@ -184,7 +188,7 @@ if (( ${#scenes[@]} == 0 )); then
     echo "parity: no scenes found in $root/scenes" >&2
 fi
 
-note "parity run $(date -u +%Y-%m-%dT%H:%M:%SZ): $pov_version; scanray $scanray"
+note "parity run $(date -u +%Y-%m-%dT%H:%M:%SZ): $pov_version; scanray ${run_target[*]} $scanray"
 for scene in "${scenes[@]}"; do
     name=$(basename "$scene" .pov)
     wanted "$name" || continue
