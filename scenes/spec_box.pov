@@ -36,7 +36,7 @@ box { Cube_Lo, Cube_Hi scale 1.6 translate <-2.6, 0, 0.6>
 box { Cube_Lo, Cube_Hi scale 1.4 translate <-0.6, 0, 0.2>
       texture { Box_Tex } }
 box { <1, 0, -0.4>, <2.2, 1.1, 0.8>
-      pigment { Gold_Col } finish { Brill_Fin } }
+      pigment { color Gold_Col } finish { Brill_Fin } }
 // translate, then scale: the cube ends up centred at <1.4, 0, 3.2>, 2 units wide
 box { Cube_Lo, Cube_Hi translate <0.7, 0, 1.6> scale 2
       pigment { color ForestGreen } finish { Mid_Fin } }
