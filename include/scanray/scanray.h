@@ -1,0 +1,111 @@
+/* scanray.h - the one header a firmware author includes.
+ *
+ * scanray renders a POV-Ray 3.7 scene subset scanline by scanline. The core
+ * is freestanding C99: it takes one memory block at sr_create() and never
+ * allocates again; output leaves through a scanline callback (sr_sink).
+ *
+ *     static unsigned char block[64 * 1024];
+ *     sr_context *ctx;
+ *     sr_error err;
+ *     sr_config cfg = SR_CONFIG_DEFAULT;      // 320x240, sRGB output
+ *     if (sr_create(&ctx, block, sizeof block, &cfg, text, len, "scene.pov", &err) != SR_OK)
+ *         report(err.file, err.line, err.col, err.msg);
+ *     sr_render(ctx, &sink, 0, cfg.height);   // sink.lines() gets RGB888 rows
+ */
+#ifndef SCANRAY_H
+#define SCANRAY_H
+
+#include <stddef.h>
+#include <stdint.h>
+
+#include "sr_config.h"
+#include "sr_status.h"
+
+#define SR_VERSION_STRING "0.1.0"
+
+/* What a render needs to know besides the scene. */
+typedef struct sr_config {
+    int width, height;     /* image size in pixels, 1..SR_MAX_IMAGE_SIZE */
+    unsigned gamma_milli;  /* output gamma x1000: 0 = sRGB, POV-Ray 3.7's default
+                              file gamma; 1000 = linear; 2200 = a 1/2.2 power */
+} sr_config;
+
+#define SR_CONFIG_DEFAULT { 320, 240, 0u }
+
+/* Where an error was found. Filled by sr_create(); caller-owned, so two
+ * contexts never share an error string. line/col are 1-based, 0 if none. */
+typedef struct sr_error {
+    sr_status status;
+    const char *file;      /* the name passed to sr_create() */
+    int line, col;
+    char msg[160];         /* e.g. "unsupported keyword 'torus'" */
+} sr_error;
+
+/* Counters of the work done: the effect plan made visible. */
+typedef struct sr_stats {
+    uint64_t pixels;
+    uint64_t primary_rays;
+    uint64_t shadow_rays;       /* rays traced toward a light (or a light sample) */
+    uint64_t reflection_rays;
+    uint64_t occluder_cache_hits; /* shadow rays answered by the last occluder */
+} sr_stats;
+
+/* Per-thread render state: counters and the last-occluder cache. Zero it
+ * (sr_worker_init) before use; one per thread rendering lines at once.
+ * The cache never changes a pixel, only how fast it is found. */
+typedef struct sr_worker {
+    sr_stats stats;
+    uint32_t last_occluder[SR_MAX_LIGHTS]; /* object index + 1, 0 = none */
+    /* adaptive area lights: which grid points were traced at this shading
+     * point, and their result (each grid point at most once per point) */
+    uint8_t adaptive_done[(SR_MAX_ADAPTIVE_SIZE * SR_MAX_ADAPTIVE_SIZE + 7) / 8];
+    uint8_t adaptive_lit[(SR_MAX_ADAPTIVE_SIZE * SR_MAX_ADAPTIVE_SIZE + 7) / 8];
+} sr_worker;
+
+/* The scanline sink, in the spirit of LVGL's flush callback. Any callback
+ * may be NULL. A non-zero return from begin or lines aborts the render
+ * with SR_ERR_ABORTED (end is still called). */
+typedef struct sr_sink {
+    void *user;
+    int  (*begin)(void *user, int width, int height, int y0, int y1);
+    int  (*lines)(void *user, int y, int count, const uint8_t *rgb); /* count rows of width*3 bytes */
+    void (*end)(void *user, sr_status status);
+    void (*progress)(void *user, int lines_done, int lines_total);
+} sr_sink;
+
+typedef struct sr_context sr_context;   /* opaque; lives inside the memory block */
+
+/* Parse `text` (len bytes, need not be NUL-terminated) into `mem`, build the
+ * effect plan and everything the render needs. After this the context never
+ * allocates. `file` is only used in error reports. On failure *out is NULL
+ * and err (if not NULL) says what and where. */
+sr_status sr_create(sr_context **out, void *mem, size_t mem_size,
+                    const sr_config *cfg, const char *text, size_t len,
+                    const char *file, sr_error *err);
+
+/* Bytes of the block the context actually uses: size your block from it. */
+size_t sr_memory_used(const sr_context *ctx);
+
+const sr_config *sr_context_config(const sr_context *ctx);
+
+/* Render rows y0..y1-1 in order to the sink, with one internal worker.
+ * Fills *stats (if not NULL) with the work done. */
+sr_status sr_render(sr_context *ctx, const sr_sink *sink, int y0, int y1, sr_stats *stats);
+
+/* Render one row into rgb (width*3 bytes). Reentrant: several threads may
+ * render different rows of one context, each with its own worker. The bytes
+ * depend only on the scene, the config and y. */
+void sr_worker_init(sr_worker *w);
+sr_status sr_render_line(const sr_context *ctx, sr_worker *w, int y, uint8_t *rgb);
+
+/* Effects the scene calls for, decided at sr_create (the effect plan). */
+typedef struct sr_plan {
+    int lights, area_lights, shadow_lights;
+    int blur_samples;           /* primary rays per pixel (1 without focal blur) */
+    int reflective_objects;
+    int max_trace_level;
+    int objects;
+} sr_plan;
+void sr_get_plan(const sr_context *ctx, sr_plan *plan);
+
+#endif

@@ -1,0 +1,74 @@
+/* sr_config.h - compile-time switches of the scanray core, with their defaults.
+ *
+ * Override any of them with -D on the compiler line (the Makefile passes
+ * SR_CONFIG_FLAGS) or by including your own header first. Impossible
+ * combinations stop the build with #error.
+ */
+#ifndef SR_CONFIG_H
+#define SR_CONFIG_H
+
+/* Scalar arithmetic of the core: 0 = IEEE single-precision float,
+ * 1 = fixed point (see sr_real.h for the format and its range). */
+#ifndef SR_FIXED
+#define SR_FIXED 0
+#endif
+
+/* Feature switches. A scene that uses a compiled-out feature fails to load
+ * with SR_ERR_UNSUPPORTED, never renders silently without it. */
+#ifndef SR_ENABLE_AREA_LIGHTS
+#define SR_ENABLE_AREA_LIGHTS 1   /* area_light: soft shadows */
+#endif
+#ifndef SR_ENABLE_DOF
+#define SR_ENABLE_DOF 1           /* camera aperture / focal blur */
+#endif
+#ifndef SR_ENABLE_REFLECTION
+#define SR_ENABLE_REFLECTION 1    /* finish { reflection } */
+#endif
+
+/* Limits. Each bounds a loop, a recursion or a table. */
+#ifndef SR_MAX_LIGHTS
+#define SR_MAX_LIGHTS 16          /* light_source statements per scene */
+#endif
+#ifndef SR_MAX_AREA_SIZE
+#define SR_MAX_AREA_SIZE 257      /* n1, n2 of an area_light (2^8 + 1) */
+#endif
+#ifndef SR_MAX_ADAPTIVE_SIZE
+#define SR_MAX_ADAPTIVE_SIZE 129  /* n1, n2 of an adaptive area light: sizes the
+                                     per-worker sample memo, 2 bits a grid point */
+#endif
+#ifndef SR_MAX_TRACE_LEVEL
+#define SR_MAX_TRACE_LEVEL 64     /* cap on max_trace_level (POV-Ray allows 256) */
+#endif
+#ifndef SR_MAX_BLUR_SAMPLES
+#define SR_MAX_BLUR_SAMPLES 65536 /* cap on camera blur_samples */
+#endif
+#ifndef SR_MAX_NESTING
+#define SR_MAX_NESTING 64         /* nesting of braces and parentheses in a scene */
+#endif
+#ifndef SR_MAX_IMAGE_SIZE
+#define SR_MAX_IMAGE_SIZE 16384   /* width and height, each */
+#endif
+#ifndef SR_MAX_IDENT
+#define SR_MAX_IDENT 40           /* characters of an identifier (POV-Ray: 40) */
+#endif
+
+#if SR_FIXED != 0 && SR_FIXED != 1
+#error "SR_FIXED must be 0 (float) or 1 (fixed point)"
+#endif
+#if SR_MAX_LIGHTS < 1 || SR_MAX_LIGHTS > 255
+#error "SR_MAX_LIGHTS must be in 1..255"
+#endif
+#if SR_MAX_AREA_SIZE < 2 || SR_MAX_AREA_SIZE > 1025
+#error "SR_MAX_AREA_SIZE must be in 2..1025 (the adaptive weights use 32 bits)"
+#endif
+#if SR_MAX_ADAPTIVE_SIZE < 2 || SR_MAX_ADAPTIVE_SIZE > SR_MAX_AREA_SIZE
+#error "SR_MAX_ADAPTIVE_SIZE must be in 2..SR_MAX_AREA_SIZE"
+#endif
+#if SR_MAX_TRACE_LEVEL < 1 || SR_MAX_TRACE_LEVEL > 256
+#error "SR_MAX_TRACE_LEVEL must be in 1..256"
+#endif
+#if SR_MAX_NESTING < 4 || SR_MAX_NESTING > 1024
+#error "SR_MAX_NESTING must be in 4..1024 (it bounds the parser's recursion)"
+#endif
+
+#endif

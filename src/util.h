@@ -1,0 +1,31 @@
+/* util.h - small freestanding helpers shared by the core. */
+#ifndef SR_UTIL_H
+#define SR_UTIL_H
+
+#include <stddef.h>
+#include <stdint.h>
+
+/* The compiler turns these into inline code or calls to memset/memcpy, the
+ * only library symbols the core may need (src/mem.c has them for bare metal). */
+#define sr_memzero(p, n) __builtin_memset((p), 0, (n))
+#define sr_memcopy(d, s, n) __builtin_memcpy((d), (s), (n))
+
+/* A bounded string builder into a fixed buffer: always terminated,
+ * silently truncated. Replaces printf in the freestanding core. */
+typedef struct sr_strbuf {
+    char *buf;
+    size_t cap, len;
+} sr_strbuf;
+
+void sr_sb_init(sr_strbuf *sb, char *buf, size_t cap);
+void sr_sb_puts(sr_strbuf *sb, const char *s);
+void sr_sb_putn(sr_strbuf *sb, const char *s, size_t n);
+void sr_sb_putint(sr_strbuf *sb, long v);
+
+int sr_streq_n(const char *a, size_t alen, const char *b); /* a[0..alen) == NUL-terminated b */
+
+
+size_t sr_strlen(const char *s);
+/* strcmp of a[0..alen) against NUL-terminated b */
+int sr_strcmp_n(const char *a, size_t alen, const char *b);
+#endif

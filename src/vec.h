@@ -1,0 +1,70 @@
+/* vec.h - 3-vectors and RGB colours over sr_real. */
+#ifndef SR_VEC_H
+#define SR_VEC_H
+
+#include "scanray/sr_real.h"
+
+typedef struct sr_vec3 { sr_real x, y, z; } sr_vec3;
+typedef struct sr_rgb { sr_real r, g, b; } sr_rgb;
+
+static inline sr_vec3 sr_v3(sr_real x, sr_real y, sr_real z)
+{
+    sr_vec3 v;
+    v.x = x; v.y = y; v.z = z;
+    return v;
+}
+static inline sr_vec3 sr_v3_add(sr_vec3 a, sr_vec3 b) { return sr_v3(a.x + b.x, a.y + b.y, a.z + b.z); }
+static inline sr_vec3 sr_v3_sub(sr_vec3 a, sr_vec3 b) { return sr_v3(a.x - b.x, a.y - b.y, a.z - b.z); }
+static inline sr_vec3 sr_v3_neg(sr_vec3 a) { return sr_v3(-a.x, -a.y, -a.z); }
+static inline sr_vec3 sr_v3_scale(sr_vec3 a, sr_real s)
+{
+    return sr_v3(sr_mul(a.x, s), sr_mul(a.y, s), sr_mul(a.z, s));
+}
+/* a + b*s, the ray-point form */
+static inline sr_vec3 sr_v3_madd(sr_vec3 a, sr_vec3 b, sr_real s)
+{
+    return sr_v3(a.x + sr_mul(b.x, s), a.y + sr_mul(b.y, s), a.z + sr_mul(b.z, s));
+}
+static inline sr_real sr_v3_dot(sr_vec3 a, sr_vec3 b)
+{
+    return sr_mul(a.x, b.x) + sr_mul(a.y, b.y) + sr_mul(a.z, b.z);
+}
+static inline sr_vec3 sr_v3_cross(sr_vec3 a, sr_vec3 b)
+{
+    return sr_v3(sr_mul(a.y, b.z) - sr_mul(a.z, b.y),
+                 sr_mul(a.z, b.x) - sr_mul(a.x, b.z),
+                 sr_mul(a.x, b.y) - sr_mul(a.y, b.x));
+}
+static inline sr_real sr_v3_len(sr_vec3 a) { return sr_sqrt(sr_v3_dot(a, a)); }
+
+/* Unit vector along a; a zero vector stays zero (callers that cannot
+ * accept that check the length first: see sr_v3_norm_checked). */
+static inline sr_vec3 sr_v3_norm(sr_vec3 a)
+{
+    sr_real l = sr_v3_len(a);
+    return l > 0 ? sr_v3_scale(a, sr_div(SR_R(1), l)) : a;
+}
+
+static inline sr_rgb sr_rgb3(sr_real r, sr_real g, sr_real b)
+{
+    sr_rgb c;
+    c.r = r; c.g = g; c.b = b;
+    return c;
+}
+static inline sr_rgb sr_rgb_add(sr_rgb a, sr_rgb b) { return sr_rgb3(a.r + b.r, a.g + b.g, a.b + b.b); }
+static inline sr_rgb sr_rgb_mul(sr_rgb a, sr_rgb b)
+{
+    return sr_rgb3(sr_mul(a.r, b.r), sr_mul(a.g, b.g), sr_mul(a.b, b.b));
+}
+static inline sr_rgb sr_rgb_scale(sr_rgb a, sr_real s)
+{
+    return sr_rgb3(sr_mul(a.r, s), sr_mul(a.g, s), sr_mul(a.b, s));
+}
+/* acc + a*b*s, the shading accumulate */
+static inline sr_rgb sr_rgb_madd(sr_rgb acc, sr_rgb a, sr_rgb b, sr_real s)
+{
+    return sr_rgb_add(acc, sr_rgb_scale(sr_rgb_mul(a, b), s));
+}
+static inline sr_real sr_rgb_maxc(sr_rgb a) { return sr_max(a.r, sr_max(a.g, a.b)); }
+
+#endif
