@@ -1,0 +1,106 @@
+/* parse.h - the parser's state and its helpers, shared by the parse_*.c files. */
+#ifndef SR_PARSE_H
+#define SR_PARSE_H
+
+#include "lex.h"
+#include "scene.h"
+
+/* The value of an expression or a #declare. */
+typedef enum sr_value_kind {
+    SR_V_FLOAT,
+    SR_V_VECTOR,     /* 3 components */
+    SR_V_COLOUR,     /* 5 components: r g b filter transmit */
+    SR_V_PIGMENT,
+    SR_V_FINISH,
+    SR_V_TEXTURE
+} sr_value_kind;
+
+typedef struct sr_value {
+    sr_value_kind kind;
+    sr_real v[5];            /* FLOAT: v[0]; VECTOR: v[0..2]; COLOUR, PIGMENT: v[0..4] */
+    sr_finish finish;        /* FINISH, TEXTURE */
+} sr_value;
+
+typedef struct sr_decl {
+    struct sr_decl *next;
+    char name[SR_MAX_IDENT + 1];
+    sr_value value;
+} sr_decl;
+
+#define SR_DECL_BUCKETS 64
+
+/* Objects and materials are collected in lists while parsing, then copied
+ * into arrays (their count is not known until the end of the file). */
+typedef struct sr_obj_node {
+    struct sr_obj_node *next;
+    sr_object obj;
+    sr_material mat;
+} sr_obj_node;
+
+/* Camera items are applied in POV-Ray's fixed order at the end. */
+typedef struct sr_camera_items {
+    int has_location, has_look_at, has_right, has_up, has_sky, has_direction, has_angle;
+    int has_focal_point;
+    sr_vec3 location, look_at, right, up, sky, direction, focal_point;
+    sr_real angle, aperture, confidence, variance;
+    int blur_samples;
+    int line, col;
+} sr_camera_items;
+
+typedef struct sr_parser {
+    sr_context *ctx;
+    sr_lexer lx;
+    sr_token tok;            /* the current token */
+    sr_error *err;
+    const char *file;
+    int depth;               /* nesting of braces and parentheses */
+    int failed;
+    sr_status status;        /* of the first error */
+    int colors_included;
+    int have_camera;
+    sr_camera_items cam;
+    sr_decl *decls[SR_DECL_BUCKETS];
+    sr_obj_node *obj_head, *obj_tail;
+    int nobjects;
+} sr_parser;
+
+/* Error reporting: the first error wins; every parse function returns -1
+ * after one, and callers pass it up with SR_TRY. */
+int sr_fail_at(sr_parser *p, sr_status st, int line, int col, const char *a, const char *b, const char *c);
+int sr_fail(sr_parser *p, sr_status st, const char *a, const char *b, const char *c);
+int sr_fail_token(sr_parser *p, const char *what);   /* "expected X, found 'tok'" */
+#define SR_TRY(expr) do { if ((expr) < 0) return -1; } while (0)
+
+void sr_next(sr_parser *p);
+int sr_is_punct(const sr_parser *p, char c);
+int sr_is_word(const sr_parser *p, const char *w);
+int sr_expect_punct(sr_parser *p, char c);
+int sr_accept_punct(sr_parser *p, char c);
+int sr_enter(sr_parser *p);     /* nesting guard */
+void sr_leave(sr_parser *p);
+
+/* parse_expr.c */
+int sr_parse_expression(sr_parser *p, sr_value *out);
+int sr_parse_float(sr_parser *p, sr_real *out);
+int sr_parse_int(sr_parser *p, int lo, int hi, const char *what, int *out);
+int sr_parse_vector(sr_parser *p, sr_vec3 *out);
+int sr_parse_colour(sr_parser *p, sr_value *out);        /* after 'color' or in its place */
+int sr_parse_bool_opt(sr_parser *p, int *out);           /* optional on/off/true/false/number */
+const sr_decl *sr_lookup(const sr_parser *p, const char *name, size_t len);
+int sr_lookup_builtin_colour(const sr_parser *p, const char *name, size_t len, sr_value *out);
+int sr_is_known_keyword(const char *name, size_t len);
+int sr_is_unsupported_keyword(const char *name, size_t len);
+
+/* parse_material.c */
+void sr_default_finish(sr_finish *f);
+int sr_parse_pigment_block(sr_parser *p, sr_real pigment[5]);
+int sr_parse_finish_block(sr_parser *p, sr_finish *f);
+int sr_parse_texture_block(sr_parser *p, sr_real pigment[5], sr_finish *f);
+
+/* parse_scene.c (statements) uses all of the above */
+
+/* number conversion, in real_float.c / real_fixed.c: mant * 10^exp10,
+ * correctly rounded where the representation allows; -1 if out of range. */
+int sr_real_from_decimal(uint64_t mant, int32_t exp10, sr_real *out);
+
+#endif

@@ -1,0 +1,474 @@
+/* parse_expr.c - numeric, vector and colour expressions.
+ *
+ *   expr    := term  (('+' | '-') term)*
+ *   term    := unary (('*' | '/') unary)*
+ *   unary   := ('-' | '+') unary | primary
+ *   primary := number | '(' expr ')' | '<' expr (',' expr){1,4} '>'
+ *            | x | y | z | pi | image_width | image_height | true | false | on | off
+ *            | sqrt '(' expr ')' | abs | sin | cos | radians | pow '(' expr ',' expr ')'
+ *            | min/max '(' expr ',' expr ')'
+ *            | rgb expr | rgbf expr | rgbt expr | rgbft expr | color colour-body
+ *            | identifier
+ *
+ * A float combined with a vector or colour is promoted to all components,
+ * as POV-Ray does. Recursion is bounded by the nesting guard.
+ */
+#include "parse.h"
+#include "colors_inc.h"
+#include "util.h"
+
+static int sr_parse_unary(sr_parser *p, sr_value *out);
+
+static int sr_ncomp(sr_value_kind k)
+{
+    return k == SR_V_FLOAT ? 1 : (k == SR_V_VECTOR ? 3 : 5);
+}
+
+static void sr_value_float(sr_value *v, sr_real x)
+{
+    sr_memzero(v, sizeof *v);
+    v->kind = SR_V_FLOAT;
+    v->v[0] = x;
+}
+
+/* Promote a to the kind of b (float -> vector -> colour). */
+static void sr_promote(sr_value *a, sr_value_kind to)
+{
+    int i;
+    if (a->kind == to || sr_ncomp(a->kind) >= sr_ncomp(to))
+        return;
+    if (a->kind == SR_V_FLOAT) {
+        for (i = 1; i < 5; i++)
+            a->v[i] = (to == SR_V_COLOUR && i >= 3) ? a->v[0] : (i < 3 ? a->v[0] : 0);
+    } else {           /* vector to colour: filter and transmit 0 */
+        a->v[3] = 0;
+        a->v[4] = 0;
+    }
+    a->kind = to;
+}
+
+static int sr_check_numeric(sr_parser *p, const sr_value *v, int line, int col)
+{
+    if (v->kind == SR_V_PIGMENT || v->kind == SR_V_FINISH || v->kind == SR_V_TEXTURE)
+        return sr_fail_at(p, SR_ERR_SYNTAX, line, col,
+                          "a pigment, finish or texture cannot be used in arithmetic", "", "");
+    return 0;
+}
+
+/* Limit of |value| the scene may hold: beyond it squares and sums overflow. */
+#define SR_PARSE_VALUE_MAX SR_R(1.0e15)
+
+static int sr_check_range(sr_parser *p, const sr_value *v, int line, int col)
+{
+    int i, n = sr_ncomp(v->kind);
+    for (i = 0; i < n; i++)
+        if (!(v->v[i] <= SR_PARSE_VALUE_MAX && v->v[i] >= -SR_PARSE_VALUE_MAX))
+            return sr_fail_at(p, SR_ERR_RANGE, line, col, "number out of range", "", "");
+    return 0;
+}
+
+static int sr_binary(sr_parser *p, sr_value *a, sr_value *b, char op, int line, int col)
+{
+    int i, n;
+    SR_TRY(sr_check_numeric(p, a, line, col));
+    SR_TRY(sr_check_numeric(p, b, line, col));
+    if (sr_ncomp(a->kind) < sr_ncomp(b->kind))
+        sr_promote(a, b->kind);
+    else
+        sr_promote(b, a->kind);
+    n = sr_ncomp(a->kind);
+    for (i = 0; i < n; i++) {
+        switch (op) {
+        case '+': a->v[i] = a->v[i] + b->v[i]; break;
+        case '-': a->v[i] = a->v[i] - b->v[i]; break;
+        case '*': a->v[i] = sr_mul(a->v[i], b->v[i]); break;
+        default:
+            if (b->v[i] == 0) {
+                /* POV-Ray leaves a 0/0 filter or transmit component alone */
+                if (a->v[i] == 0 && i >= 3)
+                    break;
+                return sr_fail_at(p, SR_ERR_RANGE, line, col, "division by zero", "", "");
+            }
+            a->v[i] = sr_div(a->v[i], b->v[i]);
+            break;
+        }
+    }
+    return sr_check_range(p, a, line, col);
+}
+
+static int sr_parse_term(sr_parser *p, sr_value *out)
+{
+    SR_TRY(sr_parse_unary(p, out));
+    while (sr_is_punct(p, '*') || sr_is_punct(p, '/')) {
+        sr_value rhs;
+        char op = p->tok.text[0];
+        int line = p->tok.line, col = p->tok.col;
+        sr_next(p);
+        SR_TRY(sr_parse_unary(p, &rhs));
+        SR_TRY(sr_binary(p, out, &rhs, op, line, col));
+    }
+    return 0;
+}
+
+int sr_parse_expression(sr_parser *p, sr_value *out)
+{
+    SR_TRY(sr_enter(p));
+    SR_TRY(sr_parse_term(p, out));
+    while (sr_is_punct(p, '+') || sr_is_punct(p, '-')) {
+        sr_value rhs;
+        char op = p->tok.text[0];
+        int line = p->tok.line, col = p->tok.col;
+        sr_next(p);
+        SR_TRY(sr_parse_term(p, &rhs));
+        SR_TRY(sr_binary(p, out, &rhs, op, line, col));
+    }
+    sr_leave(p);
+    return 0;
+}
+
+/* '(' expr ')' as a function argument list of n floats */
+static int sr_parse_args(sr_parser *p, sr_real *args, int n)
+{
+    int i;
+    SR_TRY(sr_expect_punct(p, '('));
+    for (i = 0; i < n; i++) {
+        if (i)
+            SR_TRY(sr_expect_punct(p, ','));
+        SR_TRY(sr_parse_float(p, &args[i]));
+    }
+    return sr_expect_punct(p, ')');
+}
+
+static int sr_parse_vector_literal(sr_parser *p, sr_value *out)
+{
+    int n = 0;
+    int line = p->tok.line, col = p->tok.col;
+    sr_next(p);   /* '<' */
+    sr_memzero(out, sizeof *out);
+    for (;;) {
+        sr_value c;
+        SR_TRY(sr_parse_expression(p, &c));
+        if (c.kind != SR_V_FLOAT)
+            return sr_fail_at(p, SR_ERR_SYNTAX, line, col, "vector components must be numbers", "", "");
+        if (n == 5)
+            return sr_fail_at(p, SR_ERR_SYNTAX, line, col, "a vector has at most 5 components", "", "");
+        out->v[n++] = c.v[0];
+        if (sr_accept_punct(p, ','))
+            continue;
+        break;
+    }
+    SR_TRY(sr_expect_punct(p, '>'));
+    if (n == 2)
+        return sr_fail_at(p, SR_ERR_UNSUPPORTED, line, col, "2-component vectors are not supported", "", "");
+    out->kind = n == 1 ? SR_V_FLOAT : (n == 3 ? SR_V_VECTOR : SR_V_COLOUR);
+    return 0;
+}
+
+/* rgb / rgbf / rgbt / rgbft: an expression spread over the named channels. */
+static int sr_parse_rgb_form(sr_parser *p, sr_value *out, int filter, int transmit)
+{
+    sr_value e;
+    int line = p->tok.line, col = p->tok.col;
+    int want = 3 + filter + transmit;
+    sr_next(p);
+    SR_TRY(sr_parse_unary(p, &e));
+    /* rgb binds like a unary operator over a following * or / chain */
+    while (sr_is_punct(p, '*') || sr_is_punct(p, '/')) {
+        sr_value rhs;
+        char op = p->tok.text[0];
+        int l2 = p->tok.line, c2 = p->tok.col;
+        sr_next(p);
+        SR_TRY(sr_parse_unary(p, &rhs));
+        SR_TRY(sr_binary(p, &e, &rhs, op, l2, c2));
+    }
+    SR_TRY(sr_check_numeric(p, &e, line, col));
+    sr_memzero(out, sizeof *out);
+    out->kind = SR_V_COLOUR;
+    if (e.kind == SR_V_FLOAT) {
+        int i;
+        for (i = 0; i < want; i++)
+            out->v[i] = e.v[0];
+    } else {
+        int have = e.kind == SR_V_VECTOR ? 3 : 5;
+        int i;
+        for (i = 0; i < 3; i++)
+            out->v[i] = e.v[i];
+        if (want > 3 && have <= 3)
+            return sr_fail_at(p, SR_ERR_SYNTAX, line, col, "this colour form needs more components", "", "");
+        if (filter)
+            out->v[3] = e.v[3];
+        if (transmit)
+            out->v[4] = filter ? e.v[4] : e.v[3];
+    }
+    return 0;
+}
+
+/* The body after 'color': a colour expression and/or channel keywords. */
+int sr_parse_colour(sr_parser *p, sr_value *out)
+{
+    int started = 0;
+    sr_memzero(out, sizeof *out);
+    out->kind = SR_V_COLOUR;
+    for (;;) {
+        int ch = -1;
+        if (sr_is_word(p, "red")) ch = 0;
+        else if (sr_is_word(p, "green")) ch = 1;
+        else if (sr_is_word(p, "blue")) ch = 2;
+        else if (sr_is_word(p, "filter")) ch = 3;
+        else if (sr_is_word(p, "transmit")) ch = 4;
+        else if (sr_is_word(p, "gray") || sr_is_word(p, "grey")) ch = 5;
+        if (ch >= 0) {
+            sr_real x;
+            sr_next(p);
+            SR_TRY(sr_parse_float(p, &x));
+            if (ch == 5)
+                out->v[0] = out->v[1] = out->v[2] = x;
+            else
+                out->v[ch] = x;
+            started = 1;
+            continue;
+        }
+        if (started)
+            return 0;
+        {
+            sr_value e;
+            int line = p->tok.line, col = p->tok.col;
+            SR_TRY(sr_parse_expression(p, &e));
+            SR_TRY(sr_check_numeric(p, &e, line, col));
+            sr_promote(&e, SR_V_COLOUR);
+            *out = e;
+            started = 1;
+        }
+    }
+}
+
+const sr_decl *sr_lookup(const sr_parser *p, const char *name, size_t len)
+{
+    uint32_t h = 2166136261u;
+    size_t i;
+    const sr_decl *d;
+    for (i = 0; i < len; i++)
+        h = (h ^ (unsigned char)name[i]) * 16777619u;
+    for (d = p->decls[h % SR_DECL_BUCKETS]; d; d = d->next)
+        if (sr_streq_n(name, len, d->name))
+            return d;
+    return 0;
+}
+
+int sr_lookup_builtin_colour(const sr_parser *p, const char *name, size_t len, sr_value *out)
+{
+    int lo = 0, hi = sr_colors_inc_count - 1;
+    if (!p->colors_included)
+        return 0;
+    while (lo <= hi) {
+        int mid = (lo + hi) / 2;
+        int cmp = sr_strcmp_n(name, len, sr_colors_inc[mid].name);
+        if (cmp == 0) {
+            sr_memzero(out, sizeof *out);
+            out->kind = SR_V_COLOUR;
+            out->v[0] = sr_colors_inc[mid].rgb[0];
+            out->v[1] = sr_colors_inc[mid].rgb[1];
+            out->v[2] = sr_colors_inc[mid].rgb[2];
+            out->v[3] = sr_from_int(sr_colors_inc[mid].filter);
+            return 1;
+        }
+        if (cmp < 0)
+            hi = mid - 1;
+        else
+            lo = mid + 1;
+    }
+    return 0;
+}
+
+static int sr_parse_identifier(sr_parser *p, sr_value *out)
+{
+    const sr_decl *d = sr_lookup(p, p->tok.text, p->tok.len);
+    char name[SR_MAX_IDENT + 1];
+    sr_strbuf sb;
+    if (d) {
+        *out = d->value;
+        sr_next(p);
+        return 0;
+    }
+    if (sr_lookup_builtin_colour(p, p->tok.text, p->tok.len, out)) {
+        sr_next(p);
+        return 0;
+    }
+    sr_sb_init(&sb, name, sizeof name);
+    sr_sb_putn(&sb, p->tok.text, p->tok.len);
+    if (sr_is_unsupported_keyword(p->tok.text, p->tok.len))
+        return sr_fail(p, SR_ERR_UNSUPPORTED, "unsupported keyword '", name, "'");
+    if (sr_is_known_keyword(p->tok.text, p->tok.len))
+        return sr_fail(p, SR_ERR_SYNTAX, "keyword '", name, "' cannot start an expression");
+    return sr_fail(p, SR_ERR_SYNTAX, "undeclared identifier '", name, "'");
+}
+
+static int sr_parse_primary(sr_parser *p, sr_value *out)
+{
+    sr_token *t = &p->tok;
+    if (t->kind == SR_TOK_NUMBER) {
+        sr_real x;
+        if (t->overflow || sr_real_from_decimal(t->mant, t->exp10, &x) < 0)
+            return sr_fail(p, SR_ERR_RANGE, "number out of range", "", "");
+        sr_value_float(out, x);
+        sr_next(p);
+        return 0;
+    }
+    if (sr_is_punct(p, '(')) {
+        sr_next(p);
+        SR_TRY(sr_parse_expression(p, out));
+        return sr_expect_punct(p, ')');
+    }
+    if (sr_is_punct(p, '<'))
+        return sr_parse_vector_literal(p, out);
+    if (t->kind == SR_TOK_ERROR)
+        return sr_fail(p, SR_ERR_SYNTAX, p->lx.error, "", "");
+    if (t->kind != SR_TOK_WORD)
+        return sr_fail_token(p, "a number, vector or colour");
+
+    if (sr_is_word(p, "x") || sr_is_word(p, "y") || sr_is_word(p, "z")) {
+        int axis = t->text[0] - 'x';
+        sr_memzero(out, sizeof *out);
+        out->kind = SR_V_VECTOR;
+        out->v[axis] = SR_R(1);
+        sr_next(p);
+        return 0;
+    }
+    if (sr_is_word(p, "pi")) {
+        sr_value_float(out, SR_PI);
+        sr_next(p);
+        return 0;
+    }
+    if (sr_is_word(p, "image_width") || sr_is_word(p, "image_height")) {
+        int w = t->text[6] == 'w';
+        sr_value_float(out, sr_from_int(w ? p->ctx->cfg.width : p->ctx->cfg.height));
+        sr_next(p);
+        return 0;
+    }
+    if (sr_is_word(p, "true") || sr_is_word(p, "on") || sr_is_word(p, "yes")) {
+        sr_value_float(out, SR_R(1));
+        sr_next(p);
+        return 0;
+    }
+    if (sr_is_word(p, "false") || sr_is_word(p, "off") || sr_is_word(p, "no")) {
+        sr_value_float(out, SR_R(0));
+        sr_next(p);
+        return 0;
+    }
+    if (sr_is_word(p, "sqrt") || sr_is_word(p, "abs") || sr_is_word(p, "sin") ||
+        sr_is_word(p, "cos") || sr_is_word(p, "radians")) {
+        char f = t->text[0] == 'r' ? 'r' : (t->text[1] == 'q' ? 'q' : t->text[0]);
+        sr_real a;
+        int line = t->line, col = t->col;
+        sr_next(p);
+        SR_TRY(sr_parse_args(p, &a, 1));
+        if (f == 'q' && a < 0)
+            return sr_fail_at(p, SR_ERR_RANGE, line, col, "sqrt of a negative number", "", "");
+        if (f == 'r' && sr_abs(a) > SR_R(1.0e6))
+            return sr_fail_at(p, SR_ERR_RANGE, line, col, "angle out of range", "", "");
+        if ((f == 's' || f == 'c') && sr_abs(a) > SR_R(1.0e6))
+            return sr_fail_at(p, SR_ERR_RANGE, line, col, "angle out of range", "", "");
+        sr_value_float(out, f == 'q' ? sr_sqrt(a) : f == 'a' ? sr_abs(a) :
+                            f == 's' ? sr_sin(a) : f == 'c' ? sr_cos(a) : sr_div(sr_mul(a, SR_PI), SR_R(180)));
+        return 0;
+    }
+    if (sr_is_word(p, "pow") || sr_is_word(p, "min") || sr_is_word(p, "max")) {
+        char f = t->text[1];
+        sr_real a[2];
+        int line = t->line, col = t->col;
+        sr_next(p);
+        SR_TRY(sr_parse_args(p, a, 2));
+        if (f == 'o') {
+            if (a[0] < 0)
+                return sr_fail_at(p, SR_ERR_UNSUPPORTED, line, col, "pow of a negative base", "", "");
+            sr_value_float(out, sr_pow(a[0], a[1]));
+            return sr_check_range(p, out, line, col);
+        }
+        sr_value_float(out, f == 'i' ? sr_min(a[0], a[1]) : sr_max(a[0], a[1]));
+        return 0;
+    }
+    if (sr_is_word(p, "rgb"))
+        return sr_parse_rgb_form(p, out, 0, 0);
+    if (sr_is_word(p, "rgbf"))
+        return sr_parse_rgb_form(p, out, 1, 0);
+    if (sr_is_word(p, "rgbt"))
+        return sr_parse_rgb_form(p, out, 0, 1);
+    if (sr_is_word(p, "rgbft"))
+        return sr_parse_rgb_form(p, out, 1, 1);
+    if (sr_is_word(p, "color") || sr_is_word(p, "colour")) {
+        sr_next(p);
+        return sr_parse_colour(p, out);
+    }
+    return sr_parse_identifier(p, out);
+}
+
+static int sr_parse_unary(sr_parser *p, sr_value *out)
+{
+    if (sr_is_punct(p, '-') || sr_is_punct(p, '+')) {
+        int neg = p->tok.text[0] == '-';
+        int line = p->tok.line, col = p->tok.col;
+        int i, rc;
+        sr_next(p);
+        SR_TRY(sr_enter(p));
+        rc = sr_parse_unary(p, out);
+        sr_leave(p);
+        SR_TRY(rc);
+        SR_TRY(sr_check_numeric(p, out, line, col));
+        if (neg)
+            for (i = 0; i < 5; i++)
+                out->v[i] = -out->v[i];
+        return 0;
+    }
+    return sr_parse_primary(p, out);
+}
+
+int sr_parse_float(sr_parser *p, sr_real *out)
+{
+    sr_value v;
+    int line = p->tok.line, col = p->tok.col;
+    SR_TRY(sr_parse_expression(p, &v));
+    if (v.kind != SR_V_FLOAT)
+        return sr_fail_at(p, SR_ERR_SYNTAX, line, col, "expected a number, found a vector or colour", "", "");
+    *out = v.v[0];
+    return 0;
+}
+
+int sr_parse_int(sr_parser *p, int lo, int hi, const char *what, int *out)
+{
+    sr_real x;
+    int line = p->tok.line, col = p->tok.col;
+    int32_t i;
+    SR_TRY(sr_parse_float(p, &x));
+    if (!(x >= sr_from_int(lo) && x <= sr_from_int(hi)))
+        return sr_fail_at(p, SR_ERR_RANGE, line, col, what, " out of range", "");
+    i = sr_floor_int(x + SR_R(0.5)); /* POV-Ray rounds integer arguments */
+    *out = (int)i;
+    return 0;
+}
+
+int sr_parse_vector(sr_parser *p, sr_vec3 *out)
+{
+    sr_value v;
+    int line = p->tok.line, col = p->tok.col;
+    SR_TRY(sr_parse_expression(p, &v));
+    SR_TRY(sr_check_numeric(p, &v, line, col));
+    sr_promote(&v, SR_V_VECTOR);
+    *out = sr_v3(v.v[0], v.v[1], v.v[2]);
+    return 0;
+}
+
+/* After a flag keyword, POV-Ray accepts an optional boolean. */
+int sr_parse_bool_opt(sr_parser *p, int *out)
+{
+    sr_token *t = &p->tok;
+    if (t->kind == SR_TOK_NUMBER || sr_is_word(p, "on") || sr_is_word(p, "off") ||
+        sr_is_word(p, "true") || sr_is_word(p, "false") || sr_is_word(p, "yes") ||
+        sr_is_word(p, "no")) {
+        sr_real x;
+        SR_TRY(sr_parse_float(p, &x));
+        *out = x != 0;
+        return 0;
+    }
+    *out = 1;
+    return 0;
+}

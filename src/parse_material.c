@@ -1,0 +1,172 @@
+/* parse_material.c - pigment { }, finish { }, texture { } blocks. */
+#include "parse.h"
+#include "util.h"
+
+void sr_default_finish(sr_finish *f)
+{
+    f->ambient = sr_rgb3(SR_R(0.1), SR_R(0.1), SR_R(0.1));
+    f->diffuse = SR_R(0.6);
+    f->brilliance = SR_R(1);
+    f->phong = 0;
+    f->phong_size = SR_R(40);
+    f->specular = 0;
+    f->roughness = SR_R(0.05);
+    f->reflection = sr_rgb3(0, 0, 0);
+}
+
+/* An identifier of the wanted kind at the start of a block, e.g.
+ * finish { F_Shiny phong 0.5 }: returns 1 and the value if so. */
+static int sr_block_base(sr_parser *p, sr_value_kind kind, sr_value *out)
+{
+    const sr_decl *d;
+    if (p->tok.kind != SR_TOK_WORD)
+        return 0;
+    d = sr_lookup(p, p->tok.text, p->tok.len);
+    if (!d || d->value.kind != kind)
+        return 0;
+    *out = d->value;
+    sr_next(p);
+    return 1;
+}
+
+static int sr_unsupported_here(sr_parser *p, const char *block)
+{
+    char name[SR_MAX_IDENT + 1];
+    sr_strbuf sb;
+    if (p->tok.kind != SR_TOK_WORD)
+        return sr_fail_token(p, "a keyword or '}'");
+    sr_sb_init(&sb, name, sizeof name);
+    sr_sb_putn(&sb, p->tok.text, p->tok.len);
+    if (sr_is_unsupported_keyword(p->tok.text, p->tok.len) || !sr_is_known_keyword(p->tok.text, p->tok.len))
+        return sr_fail(p, SR_ERR_UNSUPPORTED, "unsupported keyword '", name, block);
+    return sr_fail(p, SR_ERR_SYNTAX, "keyword '", name, block);
+}
+
+int sr_parse_pigment_block(sr_parser *p, sr_real pigment[5])
+{
+    sr_value base;
+    int i;
+    SR_TRY(sr_expect_punct(p, '{'));
+    SR_TRY(sr_enter(p));
+    if (sr_block_base(p, SR_V_PIGMENT, &base))
+        for (i = 0; i < 5; i++)
+            pigment[i] = base.v[i];
+    while (!sr_is_punct(p, '}')) {
+        sr_value c;
+        if (p->tok.kind == SR_TOK_WORD && !sr_is_word(p, "color") && !sr_is_word(p, "colour") &&
+            !sr_is_word(p, "rgb") && !sr_is_word(p, "rgbf") && !sr_is_word(p, "rgbt") &&
+            !sr_is_word(p, "rgbft") && !sr_is_word(p, "red") && !sr_is_word(p, "green") &&
+            !sr_is_word(p, "blue") && !sr_is_word(p, "filter") && !sr_is_word(p, "transmit") &&
+            (sr_is_unsupported_keyword(p->tok.text, p->tok.len) ||
+             sr_is_known_keyword(p->tok.text, p->tok.len)))
+            return sr_unsupported_here(p, "' in a pigment (only plain colours are supported)");
+        if (sr_is_word(p, "color") || sr_is_word(p, "colour"))
+            sr_next(p);
+        SR_TRY(sr_parse_colour(p, &c));
+        for (i = 0; i < 5; i++)
+            pigment[i] = c.v[i];
+    }
+    sr_next(p);
+    sr_leave(p);
+    return 0;
+}
+
+/* ambient and reflection take a number or a colour */
+static int sr_parse_rgb_or_float(sr_parser *p, sr_rgb *out)
+{
+    sr_value v;
+    SR_TRY(sr_parse_colour(p, &v));
+    *out = sr_rgb3(v.v[0], v.v[1], v.v[2]);
+    return 0;
+}
+
+static int sr_parse_reflection(sr_parser *p, sr_rgb *out)
+{
+    if (!sr_is_punct(p, '{'))
+        return sr_parse_rgb_or_float(p, out);
+    /* reflection { value } — the 3.5+ block form, without its options */
+    sr_next(p);
+    SR_TRY(sr_enter(p));
+    SR_TRY(sr_parse_rgb_or_float(p, out));
+    if (!sr_is_punct(p, '}'))
+        return sr_unsupported_here(p, "' in reflection { } (only a value is supported)");
+    sr_next(p);
+    sr_leave(p);
+    return 0;
+}
+
+int sr_parse_finish_block(sr_parser *p, sr_finish *f)
+{
+    sr_value base;
+    SR_TRY(sr_expect_punct(p, '{'));
+    SR_TRY(sr_enter(p));
+    if (sr_block_base(p, SR_V_FINISH, &base))
+        *f = base.finish;
+    while (!sr_is_punct(p, '}')) {
+        int line = p->tok.line, col = p->tok.col;
+        if (sr_is_word(p, "ambient")) {
+            sr_next(p);
+            SR_TRY(sr_parse_rgb_or_float(p, &f->ambient));
+        } else if (sr_is_word(p, "diffuse")) {
+            sr_next(p);
+            SR_TRY(sr_parse_float(p, &f->diffuse));
+        } else if (sr_is_word(p, "brilliance")) {
+            sr_next(p);
+            SR_TRY(sr_parse_float(p, &f->brilliance));
+            if (f->brilliance < 0)
+                return sr_fail_at(p, SR_ERR_RANGE, line, col, "brilliance must not be negative", "", "");
+        } else if (sr_is_word(p, "phong")) {
+            sr_next(p);
+            SR_TRY(sr_parse_float(p, &f->phong));
+        } else if (sr_is_word(p, "phong_size")) {
+            sr_next(p);
+            SR_TRY(sr_parse_float(p, &f->phong_size));
+            if (f->phong_size < 0)
+                return sr_fail_at(p, SR_ERR_RANGE, line, col, "phong_size must not be negative", "", "");
+        } else if (sr_is_word(p, "specular")) {
+            sr_next(p);
+            SR_TRY(sr_parse_float(p, &f->specular));
+        } else if (sr_is_word(p, "roughness")) {
+            sr_next(p);
+            SR_TRY(sr_parse_float(p, &f->roughness));
+            if (!(f->roughness > SR_R(0.0005)))
+                return sr_fail_at(p, SR_ERR_RANGE, line, col,
+                                  "roughness must be above 0.0005 (its inverse is the exponent)", "", "");
+        } else if (sr_is_word(p, "reflection")) {
+            sr_next(p);
+            SR_TRY(sr_parse_reflection(p, &f->reflection));
+        } else {
+            return sr_unsupported_here(p, "' in a finish");
+        }
+    }
+    sr_next(p);
+    sr_leave(p);
+    return 0;
+}
+
+int sr_parse_texture_block(sr_parser *p, sr_real pigment[5], sr_finish *f)
+{
+    sr_value base;
+    int i;
+    SR_TRY(sr_expect_punct(p, '{'));
+    SR_TRY(sr_enter(p));
+    if (sr_block_base(p, SR_V_TEXTURE, &base)) {
+        for (i = 0; i < 5; i++)
+            pigment[i] = base.v[i];
+        *f = base.finish;
+    }
+    while (!sr_is_punct(p, '}')) {
+        if (sr_is_word(p, "pigment")) {
+            sr_next(p);
+            SR_TRY(sr_parse_pigment_block(p, pigment));
+        } else if (sr_is_word(p, "finish")) {
+            sr_next(p);
+            SR_TRY(sr_parse_finish_block(p, f));
+        } else {
+            return sr_unsupported_here(p, "' in a texture");
+        }
+    }
+    sr_next(p);
+    sr_leave(p);
+    return 0;
+}

@@ -1,0 +1,669 @@
+/* parse_scene.c - statements: directives, camera, lights, objects, settings. */
+#include "parse.h"
+#include "util.h"
+
+static int sr_copy_name(sr_parser *p, char *dst)
+{
+    sr_strbuf sb;
+    if (p->tok.len > SR_MAX_IDENT)
+        return sr_fail(p, SR_ERR_LIMIT, "identifier longer than 40 characters", "", "");
+    sr_sb_init(&sb, dst, SR_MAX_IDENT + 1);
+    sr_sb_putn(&sb, p->tok.text, p->tok.len);
+    return 0;
+}
+
+static int sr_unsupported_word(sr_parser *p, const char *where)
+{
+    char name[SR_MAX_IDENT + 1];
+    sr_strbuf sb;
+    if (p->tok.kind == SR_TOK_ERROR)
+        return sr_fail(p, SR_ERR_SYNTAX, p->lx.error, "", "");
+    if (p->tok.kind != SR_TOK_WORD)
+        return sr_fail_token(p, where);
+    sr_sb_init(&sb, name, sizeof name);
+    sr_sb_putn(&sb, p->tok.text, p->tok.len);
+    if (sr_is_unsupported_keyword(p->tok.text, p->tok.len))
+        return sr_fail(p, SR_ERR_UNSUPPORTED, "unsupported keyword '", name, "'");
+    if (sr_is_known_keyword(p->tok.text, p->tok.len))
+        return sr_fail(p, SR_ERR_SYNTAX, "keyword '", name, "' is not allowed here");
+    return sr_fail(p, SR_ERR_SYNTAX, "unknown keyword '", name, "'");
+}
+
+/* ---- #declare ---------------------------------------------------------- */
+
+static uint32_t sr_name_hash(const char *s, size_t n)
+{
+    uint32_t h = 2166136261u;
+    size_t i;
+    for (i = 0; i < n; i++)
+        h = (h ^ (unsigned char)s[i]) * 16777619u;
+    return h;
+}
+
+static int sr_parse_declare(sr_parser *p)
+{
+    char name[SR_MAX_IDENT + 1];
+    sr_value v;
+    sr_decl *d;
+    const char *ntext;
+    size_t nlen;
+    int line, col;
+    sr_next(p);                  /* #declare / #local */
+    if (p->tok.kind != SR_TOK_WORD)
+        return sr_fail_token(p, "an identifier after #declare");
+    if (sr_is_known_keyword(p->tok.text, p->tok.len) || sr_is_unsupported_keyword(p->tok.text, p->tok.len)) {
+        SR_TRY(sr_copy_name(p, name));
+        return sr_fail(p, SR_ERR_SYNTAX, "cannot #declare the keyword '", name, "'");
+    }
+    SR_TRY(sr_copy_name(p, name));
+    ntext = p->tok.text;
+    nlen = p->tok.len;
+    line = p->tok.line;
+    col = p->tok.col;
+    sr_next(p);
+    SR_TRY(sr_expect_punct(p, '='));
+    sr_memzero(&v, sizeof v);
+    if (sr_is_word(p, "pigment")) {
+        sr_next(p);
+        v.kind = SR_V_PIGMENT;
+        v.v[0] = v.v[1] = v.v[2] = 0;
+        SR_TRY(sr_parse_pigment_block(p, v.v));
+    } else if (sr_is_word(p, "finish")) {
+        sr_next(p);
+        v.kind = SR_V_FINISH;
+        sr_default_finish(&v.finish);
+        SR_TRY(sr_parse_finish_block(p, &v.finish));
+    } else if (sr_is_word(p, "texture")) {
+        sr_next(p);
+        v.kind = SR_V_TEXTURE;
+        sr_default_finish(&v.finish);
+        SR_TRY(sr_parse_texture_block(p, v.v, &v.finish));
+    } else if (p->tok.kind == SR_TOK_WORD && sr_is_unsupported_keyword(p->tok.text, p->tok.len)) {
+        return sr_unsupported_word(p, "a value");
+    } else if (sr_is_word(p, "sphere") || sr_is_word(p, "plane") || sr_is_word(p, "box") ||
+               sr_is_word(p, "camera") || sr_is_word(p, "light_source")) {
+        return sr_fail(p, SR_ERR_UNSUPPORTED, "declaring objects is not supported (write the object out)", "", "");
+    } else {
+        SR_TRY(sr_parse_expression(p, &v));
+    }
+    sr_accept_punct(p, ';');
+    d = (sr_decl *)sr_lookup(p, ntext, nlen);
+    if (!d) {
+        uint32_t h = sr_name_hash(ntext, nlen) % SR_DECL_BUCKETS;
+        d = (sr_decl *)sr_arena_alloc(&p->ctx->arena, sizeof *d);
+        if (!d)
+            return sr_fail_at(p, SR_ERR_NOMEM, line, col, "memory block too small for the scene", "", "");
+        sr_memcopy(d->name, name, sizeof d->name);
+        d->next = p->decls[h];
+        p->decls[h] = d;
+    }
+    d->value = v;
+    return 0;
+}
+
+static int sr_parse_directive(sr_parser *p)
+{
+    char name[SR_MAX_IDENT + 1];
+    sr_strbuf sb;
+    if (sr_streq_n(p->tok.text, p->tok.len, "declare") || sr_streq_n(p->tok.text, p->tok.len, "local"))
+        return sr_parse_declare(p);
+    if (sr_streq_n(p->tok.text, p->tok.len, "version")) {
+        sr_real v;
+        sr_next(p);
+        SR_TRY(sr_parse_float(p, &v));
+        sr_accept_punct(p, ';');
+        return 0;
+    }
+    if (sr_streq_n(p->tok.text, p->tok.len, "include")) {
+        sr_next(p);
+        if (p->tok.kind != SR_TOK_STRING)
+            return sr_fail_token(p, "a file name in quotes after #include");
+        if (!sr_streq_n(p->tok.text, p->tok.len, "colors.inc")) {
+            char file[64];
+            sr_sb_init(&sb, file, sizeof file);
+            sr_sb_putn(&sb, p->tok.text, p->tok.len);
+            return sr_fail(p, SR_ERR_UNSUPPORTED, "cannot include \"", file,
+                           "\": only \"colors.inc\" is built in");
+        }
+        p->colors_included = 1;
+        sr_next(p);
+        return 0;
+    }
+    sr_sb_init(&sb, name, sizeof name);
+    sr_sb_putn(&sb, p->tok.text, p->tok.len > SR_MAX_IDENT ? SR_MAX_IDENT : p->tok.len);
+    return sr_fail(p, SR_ERR_UNSUPPORTED, "unsupported directive '#", name, "'");
+}
+
+/* ---- global_settings, background -------------------------------------- */
+
+static int sr_parse_global_settings(sr_parser *p)
+{
+    sr_context *ctx = p->ctx;
+    sr_next(p);
+    SR_TRY(sr_expect_punct(p, '{'));
+    SR_TRY(sr_enter(p));
+    while (!sr_is_punct(p, '}')) {
+        int line = p->tok.line, col = p->tok.col;
+        if (sr_is_word(p, "assumed_gamma")) {
+            sr_real g;
+            sr_next(p);
+            SR_TRY(sr_parse_float(p, &g));
+            if (g != SR_R(1))
+                return sr_fail_at(p, SR_ERR_UNSUPPORTED, line, col,
+                                  "assumed_gamma other than 1.0 is not supported", "", "");
+        } else if (sr_is_word(p, "ambient_light")) {
+            sr_value c;
+            sr_next(p);
+            SR_TRY(sr_parse_colour(p, &c));
+            ctx->ambient_light = sr_rgb3(c.v[0], c.v[1], c.v[2]);
+        } else if (sr_is_word(p, "max_trace_level")) {
+            sr_next(p);
+            SR_TRY(sr_parse_int(p, 1, 256, "max_trace_level", &ctx->max_trace_level));
+            if (ctx->max_trace_level > SR_MAX_TRACE_LEVEL)
+                return sr_fail_at(p, SR_ERR_LIMIT, line, col,
+                                  "max_trace_level above SR_MAX_TRACE_LEVEL", "", "");
+        } else if (sr_is_word(p, "adc_bailout")) {
+            sr_next(p);
+            SR_TRY(sr_parse_float(p, &ctx->adc_bailout));
+            if (ctx->adc_bailout < 0)
+                return sr_fail_at(p, SR_ERR_RANGE, line, col, "adc_bailout must not be negative", "", "");
+        } else {
+            return sr_unsupported_word(p, "a global setting or '}'");
+        }
+    }
+    sr_next(p);
+    sr_leave(p);
+    return 0;
+}
+
+static int sr_parse_background(sr_parser *p)
+{
+    sr_value c;
+    sr_next(p);
+    SR_TRY(sr_expect_punct(p, '{'));
+    SR_TRY(sr_enter(p));
+    if (sr_is_word(p, "color") || sr_is_word(p, "colour"))
+        sr_next(p);
+    SR_TRY(sr_parse_colour(p, &c));
+    p->ctx->background = sr_rgb3(c.v[0], c.v[1], c.v[2]);
+    SR_TRY(sr_expect_punct(p, '}'));
+    sr_leave(p);
+    return 0;
+}
+
+/* ---- camera ------------------------------------------------------------ */
+
+static int sr_parse_camera(sr_parser *p)
+{
+    sr_camera_items *c = &p->cam;
+    if (p->have_camera)
+        return sr_fail(p, SR_ERR_UNSUPPORTED, "more than one camera", "", "");
+    p->have_camera = 1;
+    c->line = p->tok.line;
+    c->col = p->tok.col;
+    sr_next(p);
+    SR_TRY(sr_expect_punct(p, '{'));
+    SR_TRY(sr_enter(p));
+    while (!sr_is_punct(p, '}')) {
+        int line = p->tok.line, col = p->tok.col;
+        if (sr_is_word(p, "perspective")) {
+            sr_next(p);
+        } else if (sr_is_word(p, "location")) {
+            sr_next(p);
+            SR_TRY(sr_parse_vector(p, &c->location));
+            c->has_location = 1;
+        } else if (sr_is_word(p, "look_at")) {
+            sr_next(p);
+            SR_TRY(sr_parse_vector(p, &c->look_at));
+            c->has_look_at = 1;
+        } else if (sr_is_word(p, "right")) {
+            sr_next(p);
+            SR_TRY(sr_parse_vector(p, &c->right));
+            c->has_right = 1;
+        } else if (sr_is_word(p, "up")) {
+            sr_next(p);
+            SR_TRY(sr_parse_vector(p, &c->up));
+            c->has_up = 1;
+        } else if (sr_is_word(p, "sky")) {
+            sr_next(p);
+            SR_TRY(sr_parse_vector(p, &c->sky));
+            c->has_sky = 1;
+        } else if (sr_is_word(p, "direction")) {
+            sr_next(p);
+            SR_TRY(sr_parse_vector(p, &c->direction));
+            c->has_direction = 1;
+        } else if (sr_is_word(p, "angle")) {
+            sr_next(p);
+            SR_TRY(sr_parse_float(p, &c->angle));
+            if (!(c->angle > 0 && c->angle < SR_R(180)))
+                return sr_fail_at(p, SR_ERR_RANGE, line, col, "camera angle must be between 0 and 180", "", "");
+            c->has_angle = 1;
+        } else if (sr_is_word(p, "aperture")) {
+            sr_next(p);
+            SR_TRY(sr_parse_float(p, &c->aperture));
+            if (c->aperture < 0)
+                return sr_fail_at(p, SR_ERR_RANGE, line, col, "aperture must not be negative", "", "");
+        } else if (sr_is_word(p, "focal_point")) {
+            sr_next(p);
+            SR_TRY(sr_parse_vector(p, &c->focal_point));
+            c->has_focal_point = 1;
+        } else if (sr_is_word(p, "blur_samples")) {
+            int n;
+            sr_next(p);
+            SR_TRY(sr_parse_int(p, 0, SR_MAX_BLUR_SAMPLES, "blur_samples", &n));
+            if (sr_accept_punct(p, ','))   /* blur_samples min, max: scanray takes max */
+                SR_TRY(sr_parse_int(p, 0, SR_MAX_BLUR_SAMPLES, "blur_samples", &n));
+            c->blur_samples = n;
+        } else if (sr_is_word(p, "confidence")) {
+            sr_next(p);
+            SR_TRY(sr_parse_float(p, &c->confidence));
+        } else if (sr_is_word(p, "variance")) {
+            sr_next(p);
+            SR_TRY(sr_parse_float(p, &c->variance));
+        } else {
+            return sr_unsupported_word(p, "a camera item or '}'");
+        }
+    }
+    sr_next(p);
+    sr_leave(p);
+    return 0;
+}
+
+static sr_real sr_sign(sr_real a) { return a < 0 ? SR_R(-1) : SR_R(1); }
+
+/* POV-Ray applies camera items in a fixed order, whatever the file's:
+ * right, direction, angle, up, sky, location, look_at. */
+static int sr_build_camera(sr_parser *p)
+{
+    sr_camera_items *c = &p->cam;
+    sr_camera *cam = &p->ctx->cam;
+    sr_vec3 right = c->has_right ? c->right : sr_v3(SR_R(1.33), 0, 0);
+    sr_vec3 dir = c->has_direction ? c->direction : sr_v3(0, 0, SR_R(1));
+    sr_vec3 up = c->has_up ? c->up : sr_v3(0, SR_R(1), 0);
+    sr_vec3 sky = c->has_sky ? c->sky : sr_v3(0, SR_R(1), 0);
+    sr_vec3 loc = c->has_location ? c->location : sr_v3(0, 0, 0);
+    sr_real lr = sr_v3_len(right), ld = sr_v3_len(dir), lu = sr_v3_len(up);
+    if (!(lr > 0) || !(ld > 0) || !(lu > 0))
+        return sr_fail_at(p, SR_ERR_RANGE, c->line, c->col,
+                          "camera right, up and direction must not be zero", "", "");
+    if (c->has_angle) {
+        /* |direction| = |right| / tan(angle/2) / 2 */
+        sr_real half = sr_div(sr_mul(c->angle, SR_PI), SR_R(360));
+        sr_real t = sr_div(sr_sin(half), sr_cos(half));
+        dir = sr_v3_scale(sr_v3_norm(dir), sr_div(sr_div(lr, t), SR_R(2)));
+        ld = sr_v3_len(dir);
+    }
+    if (c->has_look_at) {
+        sr_vec3 dh, rh, uh, v;
+        sr_real h = sr_sign(sr_v3_dot(sr_v3_cross(up, dir), right));
+        v = sr_v3_sub(c->look_at, loc);
+        if (!(sr_v3_len(v) > 0))
+            return sr_fail_at(p, SR_ERR_RANGE, c->line, c->col, "camera look_at equals its location", "", "");
+        dh = sr_v3_norm(v);
+        rh = sr_v3_cross(sky, dh);
+        if (!(sr_v3_len(rh) > SR_R(1e-6)))
+            return sr_fail_at(p, SR_ERR_RANGE, c->line, c->col,
+                              "camera sky is parallel to the view direction (set sky or up)", "", "");
+        rh = sr_v3_norm(rh);
+        uh = sr_v3_cross(dh, rh);
+        dir = sr_v3_scale(dh, ld);
+        right = sr_v3_scale(rh, sr_mul(h, lr));
+        up = sr_v3_scale(uh, lu);
+    }
+    cam->location = loc;
+    cam->direction = dir;
+    cam->right = right;
+    cam->up = up;
+    cam->dir_unit = sr_v3_norm(dir);
+    cam->right_unit = sr_v3_norm(right);
+    cam->up_unit = sr_v3_norm(up);
+    cam->aperture = c->aperture;
+    cam->lens_radius = sr_div(c->aperture, SR_R(4));
+    cam->blur_samples = c->blur_samples;
+    cam->focal_distance = c->has_focal_point ? sr_v3_len(sr_v3_sub(c->focal_point, loc)) : ld;
+    if (cam->aperture > 0 && cam->blur_samples > 1) {
+#if !SR_ENABLE_DOF
+        return sr_fail_at(p, SR_ERR_UNSUPPORTED, c->line, c->col,
+                          "focal blur was compiled out (SR_ENABLE_DOF=0)", "", "");
+#endif
+        if (!(cam->focal_distance > SR_R(1e-4)))
+            return sr_fail_at(p, SR_ERR_RANGE, c->line, c->col,
+                              "camera focal_point is at the camera location", "", "");
+    }
+    return 0;
+}
+
+/* ---- transforms shared by objects and lights -------------------------- */
+
+static int sr_parse_uniform_scale(sr_parser *p, sr_real *s)
+{
+    sr_value v;
+    int line = p->tok.line, col = p->tok.col;
+    SR_TRY(sr_parse_expression(p, &v));
+    if (v.kind == SR_V_FLOAT) {
+        *s = v.v[0];
+    } else if (v.kind == SR_V_VECTOR && v.v[0] == v.v[1] && v.v[1] == v.v[2]) {
+        *s = v.v[0];
+    } else {
+        return sr_fail_at(p, SR_ERR_UNSUPPORTED, line, col, "non-uniform scale is not supported", "", "");
+    }
+    if (*s == 0)
+        return sr_fail_at(p, SR_ERR_RANGE, line, col, "scale by zero", "", "");
+    return 0;
+}
+
+/* ---- light_source ------------------------------------------------------ */
+
+static int sr_parse_light(sr_parser *p)
+{
+    sr_context *ctx = p->ctx;
+    sr_light *l;
+    sr_value c;
+    int line = p->tok.line, col = p->tok.col;
+    if (ctx->nlights >= SR_MAX_LIGHTS)
+        return sr_fail(p, SR_ERR_LIMIT, "more light sources than SR_MAX_LIGHTS", "", "");
+    l = &ctx->lights[ctx->nlights++];
+    sr_memzero(l, sizeof *l);
+    l->n1 = l->n2 = 1;
+    l->adaptive = -1;
+    sr_next(p);
+    SR_TRY(sr_expect_punct(p, '{'));
+    SR_TRY(sr_enter(p));
+    SR_TRY(sr_parse_vector(p, &l->pos));
+    sr_accept_punct(p, ',');
+    if (sr_is_word(p, "color") || sr_is_word(p, "colour"))
+        sr_next(p);
+    SR_TRY(sr_parse_colour(p, &c));
+    l->colour = sr_rgb3(c.v[0], c.v[1], c.v[2]);
+    while (!sr_is_punct(p, '}')) {
+        int ln = p->tok.line, cl = p->tok.col;
+        if (sr_is_word(p, "area_light")) {
+            sr_next(p);
+#if !SR_ENABLE_AREA_LIGHTS
+            return sr_fail_at(p, SR_ERR_UNSUPPORTED, ln, cl,
+                              "area lights were compiled out (SR_ENABLE_AREA_LIGHTS=0)", "", "");
+#endif
+            SR_TRY(sr_parse_vector(p, &l->axis1));
+            SR_TRY(sr_expect_punct(p, ','));
+            SR_TRY(sr_parse_vector(p, &l->axis2));
+            SR_TRY(sr_expect_punct(p, ','));
+            SR_TRY(sr_parse_int(p, 1, SR_MAX_AREA_SIZE, "area_light size", &l->n1));
+            SR_TRY(sr_expect_punct(p, ','));
+            SR_TRY(sr_parse_int(p, 1, SR_MAX_AREA_SIZE, "area_light size", &l->n2));
+            l->area = 1;
+        } else if (sr_is_word(p, "adaptive")) {
+            sr_next(p);
+            SR_TRY(sr_parse_int(p, 0, 16, "adaptive level", &l->adaptive));
+        } else if (sr_is_word(p, "jitter")) {
+            sr_next(p);
+            SR_TRY(sr_parse_bool_opt(p, &l->jitter));
+        } else if (sr_is_word(p, "circular")) {
+            sr_next(p);
+            SR_TRY(sr_parse_bool_opt(p, &l->circular));
+        } else if (sr_is_word(p, "orient")) {
+            sr_next(p);
+            SR_TRY(sr_parse_bool_opt(p, &l->orient));
+        } else if (sr_is_word(p, "area_illumination")) {
+            sr_next(p);
+            SR_TRY(sr_parse_bool_opt(p, &l->area_illumination));
+        } else if (sr_is_word(p, "shadowless")) {
+            sr_next(p);
+            l->shadowless = 1;
+        } else if (sr_is_word(p, "fade_distance")) {
+            sr_next(p);
+            SR_TRY(sr_parse_float(p, &l->fade_distance));
+            if (l->fade_distance < 0)
+                return sr_fail_at(p, SR_ERR_RANGE, ln, cl, "fade_distance must not be negative", "", "");
+        } else if (sr_is_word(p, "fade_power")) {
+            sr_next(p);
+            SR_TRY(sr_parse_float(p, &l->fade_power));
+            if (l->fade_power < 0 || l->fade_power > SR_R(64))
+                return sr_fail_at(p, SR_ERR_RANGE, ln, cl, "fade_power must be in 0..64", "", "");
+        } else if (sr_is_word(p, "translate")) {
+            sr_vec3 t;
+            sr_next(p);
+            SR_TRY(sr_parse_vector(p, &t));
+            l->pos = sr_v3_add(l->pos, t);
+        } else {
+            return sr_unsupported_word(p, "a light_source item or '}'");
+        }
+    }
+    sr_next(p);
+    sr_leave(p);
+    (void)line;
+    (void)col;
+    return 0;
+}
+
+/* ---- objects ----------------------------------------------------------- */
+
+static void sr_sort2(sr_real *a, sr_real *b)
+{
+    if (*a > *b) {
+        sr_real t = *a;
+        *a = *b;
+        *b = t;
+    }
+}
+
+static void sr_apply_translate(sr_object *o, sr_vec3 t)
+{
+    switch (o->type) {
+    case SR_OBJ_SPHERE:
+        o->g.sphere.centre = sr_v3_add(o->g.sphere.centre, t);
+        break;
+    case SR_OBJ_PLANE:
+        o->g.plane.dist = o->g.plane.dist + sr_v3_dot(o->g.plane.normal, t);
+        break;
+    default:
+        o->g.box.lo = sr_v3_add(o->g.box.lo, t);
+        o->g.box.hi = sr_v3_add(o->g.box.hi, t);
+        break;
+    }
+}
+
+static void sr_apply_scale(sr_object *o, sr_real s)
+{
+    switch (o->type) {
+    case SR_OBJ_SPHERE:
+        o->g.sphere.centre = sr_v3_scale(o->g.sphere.centre, s);
+        o->g.sphere.radius = sr_mul(o->g.sphere.radius, sr_abs(s));
+        break;
+    case SR_OBJ_PLANE:
+        /* n.p = d and p' = s p give n.p' = s d, for either sign of s */
+        o->g.plane.dist = sr_mul(o->g.plane.dist, s);
+        break;
+    default:
+        o->g.box.lo = sr_v3_scale(o->g.box.lo, s);
+        o->g.box.hi = sr_v3_scale(o->g.box.hi, s);
+        sr_sort2(&o->g.box.lo.x, &o->g.box.hi.x);
+        sr_sort2(&o->g.box.lo.y, &o->g.box.hi.y);
+        sr_sort2(&o->g.box.lo.z, &o->g.box.hi.z);
+        break;
+    }
+}
+
+static int sr_parse_object_modifiers(sr_parser *p, sr_obj_node *n)
+{
+    while (!sr_is_punct(p, '}')) {
+        if (sr_is_word(p, "pigment")) {
+            sr_real pig[5];
+            pig[0] = n->mat.pigment.r;
+            pig[1] = n->mat.pigment.g;
+            pig[2] = n->mat.pigment.b;
+            pig[3] = pig[4] = 0;
+            sr_next(p);
+            SR_TRY(sr_parse_pigment_block(p, pig));
+            n->mat.pigment = sr_rgb3(pig[0], pig[1], pig[2]);
+            if (pig[3] != 0 || pig[4] != 0)
+                return sr_fail(p, SR_ERR_UNSUPPORTED, "transparent pigments (filter, transmit) are not supported", "", "");
+        } else if (sr_is_word(p, "finish")) {
+            sr_next(p);
+            SR_TRY(sr_parse_finish_block(p, &n->mat.finish));
+        } else if (sr_is_word(p, "texture")) {
+            sr_real pig[5];
+            pig[0] = n->mat.pigment.r;
+            pig[1] = n->mat.pigment.g;
+            pig[2] = n->mat.pigment.b;
+            pig[3] = pig[4] = 0;
+            sr_next(p);
+            SR_TRY(sr_parse_texture_block(p, pig, &n->mat.finish));
+            n->mat.pigment = sr_rgb3(pig[0], pig[1], pig[2]);
+            if (pig[3] != 0 || pig[4] != 0)
+                return sr_fail(p, SR_ERR_UNSUPPORTED, "transparent pigments (filter, transmit) are not supported", "", "");
+        } else if (sr_is_word(p, "translate")) {
+            sr_vec3 t;
+            sr_next(p);
+            SR_TRY(sr_parse_vector(p, &t));
+            sr_apply_translate(&n->obj, t);
+        } else if (sr_is_word(p, "scale")) {
+            sr_real s = SR_R(1);
+            sr_next(p);
+            SR_TRY(sr_parse_uniform_scale(p, &s));
+            sr_apply_scale(&n->obj, s);
+        } else if (sr_is_word(p, "no_shadow")) {
+            sr_next(p);
+            n->obj.no_shadow = 1;
+        } else {
+            return sr_unsupported_word(p, "an object modifier or '}'");
+        }
+    }
+    return 0;
+}
+
+static int sr_parse_object(sr_parser *p, sr_obj_type type)
+{
+    sr_obj_node *n;
+    int line = p->tok.line, col = p->tok.col;
+    n = (sr_obj_node *)sr_arena_alloc(&p->ctx->arena, sizeof *n);
+    if (!n)
+        return sr_fail(p, SR_ERR_NOMEM, "memory block too small for the scene", "", "");
+    if (p->nobjects >= 65535)
+        return sr_fail(p, SR_ERR_LIMIT, "more than 65535 objects", "", "");
+    n->obj.type = (uint8_t)type;
+    n->obj.line = line;
+    n->mat.pigment = sr_rgb3(0, 0, 0);   /* POV-Ray's default pigment is black */
+    sr_default_finish(&n->mat.finish);
+    sr_next(p);
+    SR_TRY(sr_expect_punct(p, '{'));
+    SR_TRY(sr_enter(p));
+    if (type == SR_OBJ_SPHERE) {
+        SR_TRY(sr_parse_vector(p, &n->obj.g.sphere.centre));
+        SR_TRY(sr_expect_punct(p, ','));
+        SR_TRY(sr_parse_float(p, &n->obj.g.sphere.radius));
+        if (!(n->obj.g.sphere.radius > 0))
+            return sr_fail_at(p, SR_ERR_RANGE, line, col, "sphere radius must be positive", "", "");
+    } else if (type == SR_OBJ_PLANE) {
+        sr_vec3 nv;
+        sr_real d, len;
+        SR_TRY(sr_parse_vector(p, &nv));
+        SR_TRY(sr_expect_punct(p, ','));
+        SR_TRY(sr_parse_float(p, &d));
+        len = sr_v3_len(nv);
+        if (!(len > 0))
+            return sr_fail_at(p, SR_ERR_RANGE, line, col, "plane normal must not be zero", "", "");
+        /* POV-Ray normalises the normal and keeps the distance as given:
+         * plane { <0,2,0>, 1 } is the plane y = 1 (measured) */
+        n->obj.g.plane.normal = sr_v3_scale(nv, sr_div(SR_R(1), len));
+        n->obj.g.plane.dist = d;
+    } else {
+        sr_vec3 a, b;
+        SR_TRY(sr_parse_vector(p, &a));
+        SR_TRY(sr_expect_punct(p, ','));
+        SR_TRY(sr_parse_vector(p, &b));
+        sr_sort2(&a.x, &b.x);
+        sr_sort2(&a.y, &b.y);
+        sr_sort2(&a.z, &b.z);
+        n->obj.g.box.lo = a;
+        n->obj.g.box.hi = b;
+    }
+    SR_TRY(sr_parse_object_modifiers(p, n));
+    sr_next(p);
+    sr_leave(p);
+    if (p->obj_tail)
+        p->obj_tail->next = n;
+    else
+        p->obj_head = n;
+    p->obj_tail = n;
+    p->nobjects++;
+    return 0;
+}
+
+/* ---- the file ---------------------------------------------------------- */
+
+static int sr_parse_statement(sr_parser *p)
+{
+    if (p->tok.kind == SR_TOK_DIRECTIVE)
+        return sr_parse_directive(p);
+    if (sr_is_word(p, "camera"))
+        return sr_parse_camera(p);
+    if (sr_is_word(p, "light_source"))
+        return sr_parse_light(p);
+    if (sr_is_word(p, "sphere"))
+        return sr_parse_object(p, SR_OBJ_SPHERE);
+    if (sr_is_word(p, "plane"))
+        return sr_parse_object(p, SR_OBJ_PLANE);
+    if (sr_is_word(p, "box"))
+        return sr_parse_object(p, SR_OBJ_BOX);
+    if (sr_is_word(p, "global_settings"))
+        return sr_parse_global_settings(p);
+    if (sr_is_word(p, "background"))
+        return sr_parse_background(p);
+    return sr_unsupported_word(p, "a statement");
+}
+
+static int sr_collect_objects(sr_parser *p)
+{
+    sr_context *ctx = p->ctx;
+    sr_obj_node *n;
+    int i = 0;
+    ctx->nobjects = p->nobjects;
+    ctx->nmaterials = p->nobjects;
+    if (!p->nobjects)
+        return 0;
+    ctx->objects = (sr_object *)sr_arena_alloc(&ctx->arena, sizeof(sr_object) * (size_t)p->nobjects);
+    ctx->materials = (sr_material *)sr_arena_alloc(&ctx->arena, sizeof(sr_material) * (size_t)p->nobjects);
+    if (!ctx->objects || !ctx->materials)
+        return sr_fail_at(p, SR_ERR_NOMEM, 0, 0, "memory block too small for the scene", "", "");
+    for (n = p->obj_head; n; n = n->next, i++) {
+        ctx->objects[i] = n->obj;
+        ctx->objects[i].material = (uint16_t)i;
+        ctx->materials[i] = n->mat;
+    }
+    return 0;
+}
+
+sr_status sr_parse_scene(sr_context *ctx, const char *text, size_t len, const char *file, sr_error *err)
+{
+    /* the parser's state is large (declaration table): keep it off the stack */
+    sr_parser *p = (sr_parser *)sr_arena_alloc(&ctx->arena, sizeof *p);
+    if (!p) {
+        if (err) {
+            sr_strbuf sb;
+            err->status = SR_ERR_NOMEM;
+            err->file = file;
+            err->line = err->col = 0;
+            sr_sb_init(&sb, err->msg, sizeof err->msg);
+            sr_sb_puts(&sb, "memory block too small for the parser");
+        }
+        return SR_ERR_NOMEM;
+    }
+    p->ctx = ctx;
+    p->err = err;
+    p->file = file;
+    sr_lex_init(&p->lx, text, len);
+    sr_next(p);
+    while (p->tok.kind != SR_TOK_EOF) {
+        if (sr_parse_statement(p) < 0)
+            break;
+        if (p->depth != 0) {   /* a statement left a block open: cannot happen */
+            sr_fail(p, SR_ERR_SYNTAX, "internal: unbalanced nesting", "", "");
+            break;
+        }
+    }
+    if (!p->failed)
+        sr_build_camera(p);
+    if (!p->failed)
+        sr_collect_objects(p);
+    return p->failed ? p->status : SR_OK;
+}
