@@ -1,0 +1,205 @@
+/* context.c - sr_create: the memory block, the parse, the precomputation
+ * and the effect plan. Nothing is allocated after it returns. */
+#include "bvh.h"
+#include "light.h"
+#include "parse.h"
+#include "util.h"
+
+static sr_status sr_set_error(sr_error *err, sr_status st, const char *file, const char *a, const char *b)
+{
+    if (err) {
+        sr_strbuf sb;
+        err->status = st;
+        err->file = file;
+        err->line = err->col = 0;
+        sr_sb_init(&sb, err->msg, sizeof err->msg);
+        sr_sb_puts(&sb, a);
+        if (b)
+            sr_sb_puts(&sb, b);
+    }
+    return st;
+}
+
+/* The linear value where output byte b begins, for b = 1..255: the inverse
+ * of the output curve at (b - 1/2)/255. */
+static void sr_build_encoding(sr_context *ctx)
+{
+    int b;
+    ctx->encode_threshold[0] = -SR_REAL_MAX;
+    for (b = 1; b < 256; b++) {
+        sr_real v = sr_div(sr_from_int(2 * b - 1), SR_R(510));
+        sr_real lin;
+        if (ctx->cfg.gamma_milli == 0) {
+            /* sRGB: v = 12.92 x below x = 0.0031308, else 1.055 x^(1/2.4) - 0.055 */
+            lin = v <= SR_R(0.04045) ? sr_div(v, SR_R(12.92))
+                                     : sr_pow(sr_div(v + SR_R(0.055), SR_R(1.055)), SR_R(2.4));
+        } else if (ctx->cfg.gamma_milli == 1000) {
+            lin = v;
+        } else {
+            lin = sr_pow(v, sr_div(sr_from_int((int32_t)ctx->cfg.gamma_milli), SR_R(1000)));
+        }
+        ctx->encode_threshold[b] = lin;
+    }
+}
+
+static sr_status sr_prepare_lights(sr_context *ctx, sr_error *err, const char *file)
+{
+    int i;
+    for (i = 0; i < ctx->nlights; i++) {
+        sr_light *l = &ctx->lights[i];
+        sr_real csum = l->colour.r + l->colour.g + l->colour.b;
+        if (l->area && (l->n1 * l->n2 <= 1 ||
+                        (sr_v3_len(l->axis1) == 0 && sr_v3_len(l->axis2) == 0)))
+            l->area = 0;        /* 1x1 or zero-size: exactly a point light */
+        if (l->area && l->area_illumination)
+            return sr_set_error(err, SR_ERR_UNSUPPORTED, file,
+                                "area_illumination is not supported yet", 0);
+        if (l->area && l->adaptive >= 0 &&
+            (l->n1 > SR_MAX_ADAPTIVE_SIZE || l->n2 > SR_MAX_ADAPTIVE_SIZE))
+            return sr_set_error(err, SR_ERR_LIMIT, file,
+                                "adaptive area_light larger than SR_MAX_ADAPTIVE_SIZE", 0);
+        if (l->area && sr_light_prepare(ctx, l) < 0)
+            return SR_ERR_NOMEM;
+        l->colour_decides = csum > SR_R(0.1) || csum < SR_R(-0.1);
+        l->fades = l->fade_distance > 0 && l->fade_power > 0;
+        if (l->area)
+            ctx->plan.area_lights++;
+        if (!l->shadowless)
+            ctx->plan.shadow_lights++;
+    }
+    ctx->plan.lights = ctx->nlights;
+    return SR_OK;
+}
+
+static sr_status sr_prepare_objects(sr_context *ctx)
+{
+    int i, np = 0, nb = 0;
+    for (i = 0; i < ctx->nobjects; i++) {
+        sr_object *o = &ctx->objects[i];
+        if (o->type == SR_OBJ_SPHERE) {
+            o->g.sphere.radius2 = sr_mul(o->g.sphere.radius, o->g.sphere.radius);
+            o->g.sphere.inv_radius = sr_div(SR_R(1), o->g.sphere.radius);
+        }
+        if (o->type == SR_OBJ_PLANE)
+            np++;
+        else
+            nb++;
+    }
+    for (i = 0; i < ctx->nmaterials; i++) {
+        sr_material *m = &ctx->materials[i];
+        m->specular_exp = sr_div(SR_R(1), m->finish.roughness);
+        m->reflective = sr_rgb_maxc(m->finish.reflection) > 0;
+        if (m->reflective)
+            ctx->plan.reflective_objects++;
+    }
+#if !SR_ENABLE_REFLECTION
+    if (ctx->plan.reflective_objects)
+        return SR_ERR_UNSUPPORTED;
+#endif
+    ctx->planes = (uint32_t *)sr_arena_alloc(&ctx->arena, sizeof(uint32_t) * (size_t)(np + 1));
+    ctx->bounded = (uint32_t *)sr_arena_alloc(&ctx->arena, sizeof(uint32_t) * (size_t)(nb + 1));
+    if (!ctx->planes || !ctx->bounded)
+        return SR_ERR_NOMEM;
+    for (i = 0; i < ctx->nobjects; i++) {
+        if (ctx->objects[i].type == SR_OBJ_PLANE)
+            ctx->planes[ctx->nplanes++] = (uint32_t)i;
+        else
+            ctx->bounded[ctx->nbounded++] = (uint32_t)i;
+    }
+    if (ctx->nbounded >= SR_BVH_MIN_OBJECTS && sr_bvh_build(ctx, ctx->bounded, ctx->nbounded) < 0)
+        return SR_ERR_NOMEM;
+    ctx->plan.objects = ctx->nobjects;
+    return SR_OK;
+}
+
+sr_status sr_scene_prepare(sr_context *ctx, sr_error *err)
+{
+    sr_status st = sr_prepare_objects(ctx);
+    if (st == SR_ERR_UNSUPPORTED)
+        return sr_set_error(err, st, err ? err->file : 0,
+                            "reflection was compiled out (SR_ENABLE_REFLECTION=0)", 0);
+    if (st == SR_OK)
+        st = sr_prepare_lights(ctx, err, err ? err->file : 0);
+    if (st != SR_OK)
+        return st;
+    ctx->plan.blur_samples = (ctx->cam.aperture > 0 && ctx->cam.blur_samples > 1) ? ctx->cam.blur_samples : 1;
+    ctx->plan.max_trace_level = ctx->max_trace_level;
+    sr_build_encoding(ctx);
+    return SR_OK;
+}
+
+sr_status sr_create(sr_context **out, void *mem, size_t mem_size, const sr_config *cfg,
+                    const char *text, size_t len, const char *file, sr_error *err)
+{
+    sr_arena arena;
+    sr_context *ctx;
+    sr_status st;
+    if (err) {
+        err->status = SR_OK;
+        err->file = file;
+        err->line = err->col = 0;
+        err->msg[0] = '\0';
+    }
+    if (!out)
+        return sr_set_error(err, SR_ERR_ARG, file, "no place for the context (out is NULL)", 0);
+    *out = 0;
+    if (!mem || !cfg || (!text && len))
+        return sr_set_error(err, SR_ERR_ARG, file, "NULL memory block, config or text", 0);
+    if (cfg->width < 1 || cfg->height < 1 || cfg->width > SR_MAX_IMAGE_SIZE || cfg->height > SR_MAX_IMAGE_SIZE)
+        return sr_set_error(err, SR_ERR_ARG, file, "image size out of range (1..SR_MAX_IMAGE_SIZE)", 0);
+    if (cfg->gamma_milli > 10000u)
+        return sr_set_error(err, SR_ERR_ARG, file, "gamma out of range (0..10)", 0);
+    sr_arena_init(&arena, mem, mem_size);
+    ctx = (sr_context *)sr_arena_alloc(&arena, sizeof *ctx);
+    if (!ctx)
+        return sr_set_error(err, SR_ERR_NOMEM, file, "memory block too small for the context", 0);
+    ctx->arena = arena;
+    ctx->cfg = *cfg;
+    ctx->ambient_light = sr_rgb3(SR_R(1), SR_R(1), SR_R(1));
+    ctx->max_trace_level = 5;
+    ctx->adc_bailout = SR_R(0.0039215686);   /* 1/255 */
+    st = sr_parse_scene(ctx, text ? text : "", len, file, err);
+    if (st == SR_OK)
+        st = sr_scene_prepare(ctx, err);
+    if (st == SR_OK) {
+        ctx->line_buf = (uint8_t *)sr_arena_alloc(&ctx->arena, (size_t)cfg->width * 3u);
+        if (!ctx->line_buf)
+            st = SR_ERR_NOMEM;
+    }
+    if (st == SR_ERR_NOMEM) {
+        if (err) {
+            sr_strbuf sb;
+            int line = err->line, col = err->col;
+            sr_set_error(err, SR_ERR_NOMEM, file, "memory block too small for this scene: ", 0);
+            err->line = line;
+            err->col = col;
+            sr_sb_init(&sb, err->msg + sr_strlen(err->msg), sizeof err->msg - sr_strlen(err->msg));
+            sr_sb_putint(&sb, (long)mem_size);
+            sr_sb_puts(&sb, " bytes given, the next allocation needed ");
+            sr_sb_putint(&sb, (long)ctx->arena.failed_request);
+            sr_sb_puts(&sb, " more after ");
+            sr_sb_putint(&sb, (long)ctx->arena.used);
+        }
+        return SR_ERR_NOMEM;
+    }
+    if (st != SR_OK)
+        return st;
+    ctx->arena.sealed = 1;
+    *out = ctx;
+    return SR_OK;
+}
+
+size_t sr_memory_used(const sr_context *ctx)
+{
+    return ctx ? ctx->arena.used : 0;
+}
+
+const sr_config *sr_context_config(const sr_context *ctx)
+{
+    return &ctx->cfg;
+}
+
+void sr_get_plan(const sr_context *ctx, sr_plan *plan)
+{
+    *plan = ctx->plan;
+}

@@ -1,0 +1,155 @@
+/* geom.c - ray against sphere, plane and box. */
+#include "geom.h"
+
+void sr_ray_init(sr_ray *r, sr_vec3 o, sr_vec3 d)
+{
+    /* 1/d with |d| < 1e-20 replaced by 1e20: keeps slab arithmetic finite
+     * (inf * 0 would be NaN); true parallels are caught by SR_PARALLEL_EPS. */
+    const sr_real big = SR_R(1e20), tiny = SR_R(1e-20);
+    r->o = o;
+    r->d = d;
+    r->inv_d.x = sr_abs(d.x) > tiny ? sr_div(SR_R(1), d.x) : (d.x < 0 ? -big : big);
+    r->inv_d.y = sr_abs(d.y) > tiny ? sr_div(SR_R(1), d.y) : (d.y < 0 ? -big : big);
+    r->inv_d.z = sr_abs(d.z) > tiny ? sr_div(SR_R(1), d.z) : (d.z < 0 ? -big : big);
+}
+
+/* Sphere, in the numerically stable form of Ray Tracing Gems ch. 7:
+ * with f = o - c and unit d, the roots of t^2 + 2(f.d)t + (f.f - r^2) = 0.
+ * The discriminant is taken as r^2 - |f - (f.d)d|^2 (no cancellation of
+ * two large squares when the sphere is small and far), and the smaller
+ * root as c/q with q = -b - sign(b) sqrt(disc) (no cancellation of -b + h). */
+static int sr_sphere_intersect(const sr_object *o, const sr_ray *r, sr_real tmin, sr_real tmax, sr_hit *hit)
+{
+    sr_vec3 f = sr_v3_sub(r->o, o->g.sphere.centre);
+    sr_real b = sr_v3_dot(f, r->d);
+    sr_vec3 perp = sr_v3_sub(f, sr_v3_scale(r->d, b));
+    sr_real disc = o->g.sphere.radius2 - sr_v3_dot(perp, perp);
+    sr_real c, h, q, t0, t1;
+    if (disc < 0)
+        return 0;
+    c = sr_v3_dot(f, f) - o->g.sphere.radius2;
+    h = sr_sqrt(disc);
+    q = b > 0 ? -(b + h) : h - b;
+    if (q == 0)
+        return 0;                     /* grazing the origin itself */
+    t0 = q;
+    t1 = sr_div(c, q);
+    if (t0 > t1) {
+        sr_real tmp = t0;
+        t0 = t1;
+        t1 = tmp;
+    }
+    if (t0 >= tmin && t0 < tmax) {
+        hit->t = t0;
+    } else if (t1 >= tmin && t1 < tmax) {
+        hit->t = t1;
+    } else {
+        return 0;
+    }
+    hit->face = 0;
+    return 1;
+}
+
+static int sr_plane_intersect(const sr_object *o, const sr_ray *r, sr_real tmin, sr_real tmax, sr_hit *hit)
+{
+    sr_real denom = sr_v3_dot(o->g.plane.normal, r->d);
+    sr_real t;
+    if (sr_abs(denom) < SR_PARALLEL_EPS)
+        return 0;
+    t = sr_div(o->g.plane.dist - sr_v3_dot(o->g.plane.normal, r->o), denom);
+    if (!(t >= tmin && t < tmax))
+        return 0;
+    hit->t = t;
+    hit->face = 0;
+    return 1;
+}
+
+/* Slab test. An axis with |d| < 1e-10 is parallel: a miss if the origin is
+ * outside that slab, no constraint otherwise. */
+static int sr_box_intersect(const sr_object *o, const sr_ray *r, sr_real tmin, sr_real tmax, sr_hit *hit)
+{
+    const sr_real *lo = &o->g.box.lo.x, *hi = &o->g.box.hi.x;
+    const sr_real *ro = &r->o.x, *rd = &r->d.x, *inv = &r->inv_d.x;
+    sr_real tnear = -SR_REAL_MAX, tfar = SR_REAL_MAX;
+    int near_face = -1, far_face = -1;
+    int i;
+    for (i = 0; i < 3; i++) {
+        sr_real t1, t2;
+        int f1 = i * 2, f2 = i * 2 + 1;
+        if (sr_abs(rd[i]) < SR_PARALLEL_EPS) {
+            if (ro[i] < lo[i] || ro[i] > hi[i])
+                return 0;
+            continue;
+        }
+        t1 = sr_mul(lo[i] - ro[i], inv[i]);
+        t2 = sr_mul(hi[i] - ro[i], inv[i]);
+        if (t1 > t2) {
+            sr_real t = t1;
+            t1 = t2;
+            t2 = t;
+            f1 = i * 2 + 1;
+            f2 = i * 2;
+        }
+        if (t1 > tnear) {
+            tnear = t1;
+            near_face = f1;
+        }
+        if (t2 < tfar) {
+            tfar = t2;
+            far_face = f2;
+        }
+        if (tnear > tfar)
+            return 0;
+    }
+    if (near_face >= 0 && tnear >= tmin && tnear < tmax) {
+        hit->t = tnear;
+        hit->face = near_face;
+        return 1;
+    }
+    if (far_face >= 0 && tfar >= tmin && tfar < tmax) {
+        hit->t = tfar;
+        hit->face = far_face;
+        return 1;
+    }
+    return 0;
+}
+
+int sr_object_intersect(const sr_object *o, const sr_ray *r, sr_real tmin, sr_real tmax, sr_hit *hit)
+{
+    switch (o->type) {
+    case SR_OBJ_SPHERE: return sr_sphere_intersect(o, r, tmin, tmax, hit);
+    case SR_OBJ_PLANE: return sr_plane_intersect(o, r, tmin, tmax, hit);
+    default: return sr_box_intersect(o, r, tmin, tmax, hit);
+    }
+}
+
+sr_vec3 sr_object_normal(const sr_object *o, const sr_hit *hit, sr_vec3 p)
+{
+    switch (o->type) {
+    case SR_OBJ_SPHERE:
+        return sr_v3_scale(sr_v3_sub(p, o->g.sphere.centre), o->g.sphere.inv_radius);
+    case SR_OBJ_PLANE:
+        return o->g.plane.normal;
+    default: {
+        sr_vec3 n = sr_v3(0, 0, 0);
+        sr_real s = (hit->face & 1) ? SR_R(1) : SR_R(-1);
+        if (hit->face < 2) n.x = s;
+        else if (hit->face < 4) n.y = s;
+        else n.z = s;
+        return n;
+    }
+    }
+}
+
+void sr_object_bounds(const sr_object *o, sr_vec3 *lo, sr_vec3 *hi)
+{
+    if (o->type == SR_OBJ_SPHERE) {
+        sr_real r = o->g.sphere.radius;
+        sr_vec3 rr = sr_v3(r, r, r);
+        *lo = sr_v3_sub(o->g.sphere.centre, rr);
+        *hi = sr_v3_add(o->g.sphere.centre, rr);
+    } else {
+        *lo = o->g.box.lo;
+        *hi = o->g.box.hi;
+    }
+}

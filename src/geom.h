@@ -1,0 +1,43 @@
+/* geom.h - rays and ray-object intersection. */
+#ifndef SR_GEOM_H
+#define SR_GEOM_H
+
+#include "scene.h"
+
+typedef struct sr_ray {
+    sr_vec3 o, d;        /* d is a unit vector */
+    sr_vec3 inv_d;       /* 1/d per axis, a large finite value for d ~ 0 */
+} sr_ray;
+
+typedef struct sr_hit {
+    sr_real t;
+    int obj;             /* index into ctx->objects, -1 for none */
+    int face;            /* box: 0..5 = axis*2 + (hit the high side) */
+} sr_hit;
+
+/* Camera and reflected rays: the nearest hit with t >= 1e-4 (POV-Ray's
+ * depth tolerance). Shadow rays: an occluder counts when
+ * 1e-3 < t < distance - 1e-3. */
+#define SR_RAY_TMIN SR_R(1e-4)
+#define SR_SHADOW_TMIN SR_R(1e-3)
+
+/* |d| below this, an axis is parallel to a box slab or a plane */
+#define SR_PARALLEL_EPS SR_R(1e-10)
+
+void sr_ray_init(sr_ray *r, sr_vec3 o, sr_vec3 d);
+
+/* Nearest hit of one object with tmin <= t < tmax; 1 if found. */
+int sr_object_intersect(const sr_object *o, const sr_ray *r, sr_real tmin, sr_real tmax, sr_hit *hit);
+
+/* Outward surface normal at p (before turning it toward the viewer). */
+sr_vec3 sr_object_normal(const sr_object *o, const sr_hit *hit, sr_vec3 p);
+
+/* Axis-aligned bounds of a bounded object (sphere, box). */
+void sr_object_bounds(const sr_object *o, sr_vec3 *lo, sr_vec3 *hi);
+
+/* The scene: nearest hit (skip = an object known not to be hit, or -1),
+ * and the any-hit shadow query. */
+int sr_scene_nearest(const sr_context *ctx, const sr_ray *r, int skip, sr_hit *hit);
+int sr_scene_occluded(const sr_context *ctx, const sr_ray *r, sr_real tmax, int skip, uint32_t *last_occluder);
+
+#endif

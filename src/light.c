@@ -1,0 +1,195 @@
+/* light.c - shadow rays toward point lights and area-light grids.
+ *
+ * An n1 x n2 area light samples the rectangle's grid, edges included:
+ *   s(u, v) = centre + axis1 (u/(n1-1) - 1/2) + axis2 (v/(n2-1) - 1/2).
+ * Shading is computed once from the centre; the grid only gives the
+ * fraction of the light that is not blocked. That fraction is POV-Ray's:
+ * a recursive average over quadrants. Splitting [u1, u2] at floor/ceil of
+ * its midpoint shares the middle line when the length is even, so for
+ * n = 3 the weights are [1 2 1]/4 per axis, not uniform. The 2-D weight of a
+ * grid point is the product of its two 1-D weights (the u and v splits are
+ * independent and an interval of length <= 1 splits into its endpoints,
+ * which leaves their weights unchanged), so a full grid is a flat loop over
+ * precomputed weights. `adaptive N` follows POV-Ray's recursion itself.
+ */
+#include "light.h"
+#include "rng.h"
+#include "sample.h"
+#include "util.h"
+
+/* 1-D weights of the quadrant recursion over [a, b] with total `weight`
+ * (in 2^-15 units); depth is bounded by log2(n) + 2. */
+static void sr_weights_1d(uint16_t *w, int a, int b, uint32_t weight)
+{
+    if (b - a <= 1) {
+        w[a] = (uint16_t)(w[a] + weight / 2u);
+        w[b] = (uint16_t)(w[b] + weight / 2u);
+        return;
+    }
+    sr_weights_1d(w, a, (a + b) / 2, weight / 2u);
+    sr_weights_1d(w, (a + b + 1) / 2, b, weight / 2u);
+}
+
+int sr_light_prepare(sr_context *ctx, sr_light *l)
+{
+    uint16_t *wu, *wv;
+    wu = (uint16_t *)sr_arena_alloc(&ctx->arena, sizeof(uint16_t) * (size_t)l->n1);
+    wv = (uint16_t *)sr_arena_alloc(&ctx->arena, sizeof(uint16_t) * (size_t)l->n2);
+    if (!wu || !wv)
+        return -1;
+    sr_weights_1d(wu, 0, l->n1 - 1, 32768u);
+    sr_weights_1d(wv, 0, l->n2 - 1, 32768u);
+    l->wu = wu;
+    l->wv = wv;
+    return 0;
+}
+
+/* Offset of grid coordinate i of n from the centre, in axis units. */
+static sr_real sr_grid_offset(int i, int n)
+{
+    return n > 1 ? sr_div(sr_from_int(i), sr_from_int(n - 1)) - SR_R(0.5) : 0;
+}
+
+typedef struct sr_area_ctx {
+    const sr_context *ctx;
+    sr_worker *w;
+    const sr_light *l;
+    int li;
+    sr_vec3 p, a1, a2;       /* a1, a2: the axes, turned by `orient` */
+    int skip;
+    const sr_sample_key *key;
+} sr_area_ctx;
+
+/* One shadow ray toward grid point (u, v): 1 if it reaches the light. */
+static int sr_trace_sample(const sr_area_ctx *ac, int u, int v)
+{
+    const sr_light *l = ac->l;
+    sr_real su = sr_grid_offset(u, l->n1), sv = sr_grid_offset(v, l->n2);
+    sr_vec3 s, d;
+    sr_real dist;
+    sr_ray r;
+    int hit;
+    if (l->jitter) {
+        /* up to half a spacing either way, keyed by pixel, sample and bounce
+         * (which fix the shading point) and by light and grid point */
+        uint32_t smp = ac->key->sample ^ (ac->key->level << 20);
+        uint32_t tag = ((uint32_t)ac->li << 24) ^ ((uint32_t)u << 12) ^ (uint32_t)v;
+        if (l->n1 > 1)
+            su = su + sr_div(sr_rng_unit(ac->key->x, ac->key->y, smp, tag) - SR_R(0.5),
+                             sr_from_int(l->n1 - 1));
+        if (l->n2 > 1)
+            sv = sv + sr_div(sr_rng_unit(ac->key->x, ac->key->y, smp ^ 0x80000000u, tag) - SR_R(0.5),
+                             sr_from_int(l->n2 - 1));
+    }
+    if (l->circular)
+        sr_square_to_disc(&su, &sv);
+    s = sr_v3_add(l->pos, sr_v3_add(sr_v3_scale(ac->a1, su), sr_v3_scale(ac->a2, sv)));
+    d = sr_v3_sub(s, ac->p);
+    dist = sr_v3_len(d);
+    ac->w->stats.shadow_rays++;
+    if (!(dist > SR_SHADOW_TMIN * 2))
+        return 1;                       /* the point is on the light sample */
+    sr_ray_init(&r, ac->p, sr_v3_scale(d, sr_div(SR_R(1), dist)));
+    hit = sr_scene_occluded(ac->ctx, &r, dist, ac->skip, &ac->w->last_occluder[ac->li]);
+    if (hit == 2)
+        ac->w->stats.occluder_cache_hits++;
+    return !hit;
+}
+
+/* Adaptive: the grid point's result, traced at most once per point. */
+static int sr_sample_memo(const sr_area_ctx *ac, int u, int v)
+{
+    int bit = u * ac->l->n2 + v;
+    uint8_t m = (uint8_t)(1u << (bit & 7));
+    if (!(ac->w->adaptive_done[bit >> 3] & m)) {
+        ac->w->adaptive_done[bit >> 3] |= m;
+        if (sr_trace_sample(ac, u, v))
+            ac->w->adaptive_lit[bit >> 3] |= m;
+    }
+    return (ac->w->adaptive_lit[bit >> 3] & m) != 0;
+}
+
+/* POV-Ray's block_area_light: trace the region's four corners; split into
+ * quadrants while below the adaptive level, or where adjacent corners
+ * differ (and the light is bright enough for it to matter: a colour
+ * distance |dR|+|dG|+|dB| above 0.1). Returns the region's value in units
+ * of 4^(14 - level), so the whole grid sums to 2^30 when fully lit. */
+static uint32_t sr_block(const sr_area_ctx *ac, int u1, int v1, int u2, int v2, int level)
+{
+    int c0 = sr_sample_memo(ac, u1, v1);
+    int c1 = sr_sample_memo(ac, u2, v1);
+    int c2 = sr_sample_memo(ac, u1, v2);
+    int c3 = sr_sample_memo(ac, u2, v2);
+    uint32_t unit = 1u << (2 * (14 - level));
+    if ((u2 - u1 > 1 || v2 - v1 > 1) && level < 14 &&
+        (level < ac->l->adaptive ||
+         (ac->l->colour_decides && (c0 != c1 || c1 != c3 || c3 != c2 || c2 != c0)))) {
+        int um = (u1 + u2) / 2, um2 = (u1 + u2 + 1) / 2;
+        int vm = (v1 + v2) / 2, vm2 = (v1 + v2 + 1) / 2;
+        return sr_block(ac, u1, v1, um, vm, level + 1) +
+               sr_block(ac, um2, v1, u2, vm, level + 1) +
+               sr_block(ac, u1, vm2, um, v2, level + 1) +
+               sr_block(ac, um2, vm2, u2, v2, level + 1);
+    }
+    return (uint32_t)(c0 + c1 + c2 + c3) * unit;   /* the mean of 4 corners */
+}
+
+/* `orient`: turn the rectangle to face p, keeping the axes' lengths. */
+static void sr_orient_axes(const sr_light *l, sr_vec3 p, sr_vec3 *a1, sr_vec3 *a2)
+{
+    sr_vec3 to = sr_v3_norm(sr_v3_sub(l->pos, p));
+    sr_vec3 b1 = sr_v3_sub(l->axis1, sr_v3_scale(to, sr_v3_dot(l->axis1, to)));
+    sr_real len1 = sr_v3_len(l->axis1), len2 = sr_v3_len(l->axis2);
+    sr_vec3 b2;
+    if (!(sr_v3_len(b1) > sr_mul(len1, SR_R(1e-3)))) {
+        /* axis1 points at p: build the frame from axis2 instead */
+        b2 = sr_v3_sub(l->axis2, sr_v3_scale(to, sr_v3_dot(l->axis2, to)));
+        b2 = sr_v3_norm(b2);
+        b1 = sr_v3_cross(b2, to);
+    } else {
+        b1 = sr_v3_norm(b1);
+        b2 = sr_v3_cross(to, b1);
+        if (sr_v3_dot(b2, l->axis2) < 0)
+            b2 = sr_v3_neg(b2);
+    }
+    *a1 = sr_v3_scale(b1, len1);
+    *a2 = sr_v3_scale(b2, len2);
+}
+
+sr_real sr_light_visibility(const sr_context *ctx, sr_worker *w, int li, sr_vec3 p,
+                            int skip, const sr_sample_key *key)
+{
+    const sr_light *l = &ctx->lights[li];
+    sr_area_ctx ac;
+    ac.ctx = ctx;
+    ac.w = w;
+    ac.l = l;
+    ac.li = li;
+    ac.p = p;
+    ac.skip = skip;
+    ac.key = key;
+    ac.a1 = l->axis1;
+    ac.a2 = l->axis2;
+    if (!l->area)
+        return sr_trace_sample(&ac, 0, 0) ? SR_R(1) : SR_R(0);
+    if (l->orient)
+        sr_orient_axes(l, p, &ac.a1, &ac.a2);
+    if (l->adaptive >= 0) {
+        size_t bytes = ((size_t)l->n1 * (size_t)l->n2 + 7u) / 8u;
+        sr_memzero(w->adaptive_done, bytes);
+        sr_memzero(w->adaptive_lit, bytes);
+        return sr_from_q30(sr_block(&ac, 0, 0, l->n1 - 1, l->n2 - 1, 0));
+    }
+    {
+        uint32_t sum = 0;
+        int u, v;
+        for (u = 0; u < l->n1; u++) {
+            uint32_t row = 0;
+            for (v = 0; v < l->n2; v++)
+                if (sr_trace_sample(&ac, u, v))
+                    row += l->wv[v];
+            sum += row * l->wu[u];
+        }
+        return sr_from_q30(sum);
+    }
+}

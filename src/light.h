@@ -1,0 +1,20 @@
+/* light.h - how much of a light reaches a point: shadow rays, area grids. */
+#ifndef SR_LIGHT_H
+#define SR_LIGHT_H
+
+#include "geom.h"
+
+/* What identifies a shading point to the random streams (jitter). */
+typedef struct sr_sample_key {
+    uint32_t x, y, sample, level;
+} sr_sample_key;
+
+/* Fraction of light li that reaches p (0..1), casting shadow rays.
+ * skip: an object that cannot shadow p (its own convex surface), or -1. */
+sr_real sr_light_visibility(const sr_context *ctx, sr_worker *w, int li, sr_vec3 p,
+                            int skip, const sr_sample_key *key);
+
+/* Init-time: the full grid's per-axis weights into the arena. */
+int sr_light_prepare(sr_context *ctx, sr_light *l);
+
+#endif

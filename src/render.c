@@ -1,0 +1,104 @@
+/* render.c - a scanline: pixels -> samples -> trace -> encode. */
+#include "camera.h"
+#include "rng.h"
+#include "sample.h"
+#include "shade.h"
+#include "util.h"
+
+/* Output encoding: the byte is how many thresholds the clamped linear value
+ * reaches (thresholds are the linear values where each byte begins, built at
+ * init from the gamma curve), i.e. floor(255 * encode(clamp(c)) + 1/2). */
+static uint8_t sr_encode(const sr_context *ctx, sr_real c)
+{
+    int lo = 0, hi = 255;
+    while (lo < hi) {            /* largest b with threshold[b] <= c */
+        int mid = (lo + hi + 1) / 2;
+        if (ctx->encode_threshold[mid] <= c)
+            lo = mid;
+        else
+            hi = mid - 1;
+    }
+    return (uint8_t)lo;
+}
+
+static sr_rgb sr_pixel(const sr_context *ctx, sr_worker *w, int x, int y)
+{
+    const sr_config *cfg = &ctx->cfg;
+    sr_sample_key key;
+    sr_ray r;
+    key.x = (uint32_t)x;
+    key.y = (uint32_t)y;
+    key.sample = 0;
+    key.level = 0;
+    w->stats.pixels++;
+#if SR_ENABLE_DOF
+    if (ctx->plan.blur_samples > 1) {
+        int n = ctx->plan.blur_samples, k;
+        sr_rgb sum = sr_rgb3(0, 0, 0);
+        /* Per-pixel Cranley-Patterson shifts of two low-discrepancy point
+         * sets: Hammersley on the lens, (base 2, base 3) in the pixel. */
+        uint32_t lens_u = sr_hash4(key.x, key.y, 0, SR_RNG_LENS);
+        uint32_t lens_v = sr_hash4(key.x, key.y, 1, SR_RNG_LENS);
+        uint32_t sub_u = sr_hash4(key.x, key.y, 0, SR_RNG_SUBPIXEL);
+        uint32_t sub_v = sr_hash4(key.x, key.y, 1, SR_RNG_SUBPIXEL);
+        for (k = 0; k < n; k++) {
+            uint32_t uk = (uint32_t)(((uint64_t)(2u * (uint32_t)k + 1u) << 31) / (uint32_t)n);
+            sr_real lu = sr_from_u32_unit(uk + lens_u) - SR_R(0.5);
+            sr_real lv = sr_from_u32_unit(sr_radical_inverse2((uint32_t)k) + lens_v) - SR_R(0.5);
+            sr_real px = sr_from_int(x) + sr_from_u32_unit(sr_radical_inverse2((uint32_t)k + 1u) + sub_u);
+            sr_real py = sr_from_int(y) + sr_from_u32_unit(sr_radical_inverse3((uint32_t)k + 1u) + sub_v);
+            key.sample = (uint32_t)k;
+            sr_camera_lens_ray(&ctx->cam, cfg, px, py, lu, lv, &r);
+            sum = sr_rgb_add(sum, sr_trace(ctx, w, &r, &key));
+        }
+        w->stats.primary_rays += (uint64_t)n;
+        return sr_rgb_scale(sum, sr_div(SR_R(1), sr_from_int(n)));
+    }
+#endif
+    sr_camera_ray(&ctx->cam, cfg, sr_from_int(x) + SR_R(0.5), sr_from_int(y) + SR_R(0.5), &r);
+    w->stats.primary_rays++;
+    return sr_trace(ctx, w, &r, &key);
+}
+
+void sr_worker_init(sr_worker *w)
+{
+    sr_memzero(w, sizeof *w);
+}
+
+sr_status sr_render_line(const sr_context *ctx, sr_worker *w, int y, uint8_t *rgb)
+{
+    int x;
+    if (!ctx || !w || !rgb || y < 0 || y >= ctx->cfg.height)
+        return SR_ERR_ARG;
+    for (x = 0; x < ctx->cfg.width; x++) {
+        sr_rgb c = sr_pixel(ctx, w, x, y);
+        rgb[3 * x + 0] = sr_encode(ctx, c.r);
+        rgb[3 * x + 1] = sr_encode(ctx, c.g);
+        rgb[3 * x + 2] = sr_encode(ctx, c.b);
+    }
+    return SR_OK;
+}
+
+sr_status sr_render(sr_context *ctx, const sr_sink *sink, int y0, int y1, sr_stats *stats)
+{
+    sr_worker w;   /* on the caller's stack: see sizeof(sr_worker) in the README */
+    sr_status st = SR_OK;
+    int y;
+    if (!ctx || !sink || y0 < 0 || y1 > ctx->cfg.height || y0 > y1)
+        return SR_ERR_ARG;
+    sr_worker_init(&w);
+    if (sink->begin && sink->begin(sink->user, ctx->cfg.width, ctx->cfg.height, y0, y1))
+        st = SR_ERR_ABORTED;
+    for (y = y0; y < y1 && st == SR_OK; y++) {
+        st = sr_render_line(ctx, &w, y, ctx->line_buf);
+        if (st == SR_OK && sink->lines && sink->lines(sink->user, y, 1, ctx->line_buf))
+            st = SR_ERR_ABORTED;
+        if (st == SR_OK && sink->progress)
+            sink->progress(sink->user, y - y0 + 1, y1 - y0);
+    }
+    if (sink->end)
+        sink->end(sink->user, st);
+    if (stats)
+        *stats = w.stats;
+    return st;
+}

@@ -1,0 +1,115 @@
+/* scene.h - the scene model the renderer reads: immutable after sr_create. */
+#ifndef SR_SCENE_H
+#define SR_SCENE_H
+
+#include "scanray/scanray.h"
+#include "arena.h"
+#include "vec.h"
+
+typedef struct sr_finish {
+    sr_rgb ambient;          /* ambient (0.1): times pigment and ambient_light */
+    sr_real diffuse;         /* diffuse (0.6) */
+    sr_real brilliance;      /* brilliance (1): exponent on N.L */
+    sr_real phong;           /* phong (0) */
+    sr_real phong_size;      /* phong_size (40) */
+    sr_real specular;        /* specular (0) */
+    sr_real roughness;       /* roughness (0.05); Blinn exponent 1/roughness */
+    sr_rgb reflection;       /* reflection (0) */
+} sr_finish;
+
+typedef struct sr_material {
+    sr_rgb pigment;
+    sr_finish finish;
+    /* precomputed at init */
+    sr_real specular_exp;    /* 1/roughness */
+    int reflective;          /* max(reflection) > 0 */
+} sr_material;
+
+typedef enum sr_obj_type { SR_OBJ_SPHERE, SR_OBJ_PLANE, SR_OBJ_BOX } sr_obj_type;
+
+typedef struct sr_object {
+    uint8_t type;            /* sr_obj_type */
+    uint8_t no_shadow;
+    uint16_t material;       /* index into materials */
+    union {
+        struct { sr_vec3 centre; sr_real radius, radius2, inv_radius; } sphere;
+        struct { sr_vec3 normal; sr_real dist; } plane;    /* normal . p = dist */
+        struct { sr_vec3 lo, hi; } box;                    /* corners sorted per axis */
+    } g;
+    int line;                /* where it was declared, for range errors */
+} sr_object;
+
+typedef struct sr_light {
+    sr_vec3 pos;             /* the centre of an area light */
+    sr_rgb colour;
+    int shadowless;
+    /* area light */
+    int area;                /* n1 * n2 > 1 */
+    int n1, n2;
+    sr_vec3 axis1, axis2;
+    int adaptive;            /* -1: full grid; else POV-Ray's adaptive level */
+    int jitter, circular, orient, area_illumination;
+    const uint16_t *wu, *wv; /* full grid: POV-Ray's quadrant-average weight of
+                                each column/row, in 2^-15 (see light.c) */
+    int colour_decides;      /* |R|+|G|+|B| > 0.1: corners that differ matter */
+    sr_real fade_distance, fade_power;
+    int fades;
+} sr_light;
+
+typedef struct sr_camera {
+    sr_vec3 location, direction, right, up;
+    sr_vec3 right_unit, up_unit, dir_unit;
+    sr_real aperture, focal_distance;
+    int blur_samples;
+    sr_real lens_radius;     /* aperture / 4: POV-Ray's lens diameter is aperture/2 */
+} sr_camera;
+
+/* Bounding volume hierarchy over the bounded objects (spheres, boxes);
+ * planes are tested separately. Nodes live in the memory block. */
+typedef struct sr_bvh_node {
+    sr_vec3 lo, hi;
+    uint32_t first;          /* leaf: first index into bvh_index; inner: right child */
+    uint16_t count;          /* leaf: objects; 0 = inner (left child follows) */
+    uint16_t axis;
+} sr_bvh_node;
+
+#define SR_BVH_MIN_OBJECTS 8    /* fewer bounded objects: a flat loop is faster */
+#define SR_BVH_LEAF_SIZE 4
+#define SR_BVH_MAX_DEPTH 48     /* median splits halve: depth ~ log2(n) + 1 */
+
+struct sr_context {
+    sr_arena arena;
+    sr_config cfg;
+    sr_camera cam;
+    sr_rgb background;
+    sr_rgb ambient_light;
+    int max_trace_level;
+    sr_real adc_bailout;
+
+    sr_object *objects;
+    int nobjects;
+    sr_material *materials;
+    int nmaterials;
+    uint32_t *planes;        /* indices of unbounded objects */
+    int nplanes;
+    uint32_t *bounded;       /* indices of bounded objects, or NULL with a BVH */
+    int nbounded;
+    sr_bvh_node *bvh;
+    uint32_t *bvh_index;
+    int bvh_nodes;
+
+    sr_light lights[SR_MAX_LIGHTS];
+    int nlights;
+
+    sr_plan plan;
+    sr_real encode_threshold[256];   /* linear value where byte b begins */
+    uint8_t *line_buf;               /* one row for sr_render */
+};
+
+/* Built by the parser: everything but the precomputed parts. */
+sr_status sr_parse_scene(sr_context *ctx, const char *text, size_t len,
+                         const char *file, sr_error *err);
+/* Precompute per-object constants, the BVH and the effect plan. */
+sr_status sr_scene_prepare(sr_context *ctx, sr_error *err);
+
+#endif

@@ -1,0 +1,148 @@
+/* shade.c - Phong shading (ambient, diffuse, phong, Blinn specular) and the
+ * reflection chain, following POV-Ray 3.7's classic finish model:
+ *
+ *   colour = ambient * pigment * ambient_light
+ *          + sum over lights of  light * visibility * (
+ *                diffuse * pigment * (N.L)^brilliance
+ *              + phong * (R.L)^phong_size          (R: the view ray mirrored)
+ *              + specular * (N.H / |H|)^(1/roughness) )   (H = (V + L) / 2)
+ *          + reflection * colour of the mirrored ray
+ *
+ * Diffuse and highlights are computed once from a light's centre; an area
+ * light's grid only scales them by the unoccluded fraction. Shadowless
+ * lights give no highlights (as in POV-Ray). A light adds nothing where
+ * N.L < 1e-10 at its centre, and casts no shadow rays there.
+ */
+#include "shade.h"
+
+#define SR_NDOTL_MIN SR_R(1e-10)
+
+/* The light's contribution at a point, before visibility. */
+static sr_rgb sr_light_terms(const sr_material *m, const sr_light *l, sr_vec3 n, sr_vec3 view_d,
+                             sr_vec3 refl_d, sr_vec3 ldir, sr_real ndotl)
+{
+    const sr_finish *f = &m->finish;
+    sr_rgb c = sr_rgb3(0, 0, 0);
+    if (f->diffuse != 0) {
+        sr_real k = f->brilliance == SR_R(1) ? ndotl : sr_pow(ndotl, f->brilliance);
+        c = sr_rgb_scale(m->pigment, sr_mul(f->diffuse, k));
+    }
+    if (l->shadowless)
+        return c;
+    if (f->phong > 0) {
+        sr_real cr = sr_v3_dot(refl_d, ldir);
+        if (cr > 0) {
+            sr_real k = sr_mul(f->phong, sr_pow(cr, f->phong_size));
+            c.r = c.r + k;
+            c.g = c.g + k;
+            c.b = c.b + k;
+        }
+    }
+    if (f->specular > 0) {
+        sr_vec3 h = sr_v3_scale(sr_v3_sub(ldir, view_d), SR_R(0.5));
+        sr_real hl = sr_v3_len(h);
+        if (hl > 0) {
+            sr_real cs = sr_div(sr_v3_dot(h, n), hl);
+            if (cs > 0) {
+                sr_real k = sr_mul(f->specular, sr_pow(cs, m->specular_exp));
+                c.r = c.r + k;
+                c.g = c.g + k;
+                c.b = c.b + k;
+            }
+        }
+    }
+    return c;
+}
+
+/* POV-Ray's fade: 2 / (1 + (d / fade_distance)^fade_power). */
+static sr_real sr_fade(const sr_light *l, sr_real dist)
+{
+    return sr_div(SR_R(2), SR_R(1) + sr_pow(sr_div(dist, l->fade_distance), l->fade_power));
+}
+
+static sr_rgb sr_shade_point(const sr_context *ctx, sr_worker *w, const sr_ray *r, const sr_hit *hit,
+                             sr_vec3 p, sr_vec3 n, int skip, const sr_sample_key *key)
+{
+    const sr_material *m = &ctx->materials[ctx->objects[hit->obj].material];
+    sr_rgb c = sr_rgb_mul(sr_rgb_mul(m->finish.ambient, m->pigment), ctx->ambient_light);
+    /* the view ray mirrored about n, for phong */
+    sr_vec3 refl_d = sr_v3_madd(r->d, n, -2 * sr_v3_dot(r->d, n));
+    int li;
+    for (li = 0; li < ctx->nlights; li++) {
+        const sr_light *l = &ctx->lights[li];
+        sr_vec3 to = sr_v3_sub(l->pos, p);
+        sr_real dist = sr_v3_len(to);
+        sr_vec3 ldir;
+        sr_real ndotl, vis;
+        sr_rgb lc;
+        if (!(dist > 0))
+            continue;
+        ldir = sr_v3_scale(to, sr_div(SR_R(1), dist));
+        ndotl = sr_v3_dot(n, ldir);
+        if (ndotl < SR_NDOTL_MIN)
+            continue;
+        vis = l->shadowless ? SR_R(1) : sr_light_visibility(ctx, w, li, p, skip, key);
+        if (vis == 0)
+            continue;
+        lc = sr_rgb_scale(l->colour, vis);
+        if (l->fades)
+            lc = sr_rgb_scale(lc, sr_fade(l, dist));
+        c = sr_rgb_add(c, sr_rgb_mul(lc, sr_light_terms(m, l, n, r->d, refl_d, ldir, ndotl)));
+    }
+    return c;
+}
+
+sr_rgb sr_trace(const sr_context *ctx, sr_worker *w, const sr_ray *primary, const sr_sample_key *key)
+{
+    sr_rgb total = sr_rgb3(0, 0, 0);
+    sr_rgb weight = sr_rgb3(SR_R(1), SR_R(1), SR_R(1));
+    sr_real ray_weight = SR_R(1);
+    sr_ray r = *primary;
+    sr_sample_key k = *key;
+    int skip = -1;
+    int level;
+    /* Reflection without refraction is a chain, not a tree: walk it with a
+     * running weight instead of recursing. The primary ray is level 1; a
+     * ray whose parent is at max_trace_level is not traced (black). */
+    for (level = 1; level <= ctx->max_trace_level; level++) {
+        sr_hit hit;
+        sr_vec3 p, n;
+        const sr_object *o;
+        const sr_material *m;
+        int outside;
+        if (!sr_scene_nearest(ctx, &r, skip, &hit)) {
+            total = sr_rgb_add(total, sr_rgb_mul(weight, ctx->background));
+            break;
+        }
+        o = &ctx->objects[hit.obj];
+        m = &ctx->materials[o->material];
+        p = sr_v3_madd(r.o, r.d, hit.t);
+        n = sr_object_normal(o, &hit, p);
+        outside = sr_v3_dot(n, r.d) <= 0;
+        if (!outside)
+            n = sr_v3_neg(n);          /* shade the side the ray sees */
+        k.level = (uint32_t)level;
+        /* A convex surface seen from outside cannot shadow or reflect onto
+         * itself; a plane never can. Skipping it removes shadow acne at
+         * grazing angles without an epsilon offset. */
+        skip = (outside || o->type == SR_OBJ_PLANE) ? hit.obj : -1;
+        total = sr_rgb_add(total, sr_rgb_mul(weight, sr_shade_point(ctx, w, &r, &hit, p, n, skip, &k)));
+#if SR_ENABLE_REFLECTION
+        if (!m->reflective || level == ctx->max_trace_level)
+            break;
+        ray_weight = sr_mul(ray_weight, sr_rgb_maxc(m->finish.reflection));
+        if (ray_weight < ctx->adc_bailout)
+            break;
+        weight = sr_rgb_mul(weight, m->finish.reflection);
+        {
+            sr_vec3 d = sr_v3_madd(r.d, n, -2 * sr_v3_dot(r.d, n));
+            sr_ray_init(&r, p, sr_v3_norm(d));
+        }
+        w->stats.reflection_rays++;
+#else
+        (void)m;
+        break;
+#endif
+    }
+    return total;
+}
