@@ -1,0 +1,165 @@
+# scanray - top-level Makefile (GNU make).
+#
+#   make                       core archive + host CLI in $(O)/host/
+#   make check                 build and run every test
+#   make run SCENE=scenes/soft_2x2.pov   render a scene to $(O)/SCENE.png
+#   make CROSS_COMPILE=aarch64-linux-gnu- O=build-arm64   cross build
+#   make SANITIZE=1 check      ASan + UBSan build and tests
+#   V=1 verbose, O=dir build directory, PORT=host|cortex-m
+#
+# CC= and CFLAGS= from the command line (Buildroot style) are honoured: the
+# flags the project needs live in SR_* variables and are always added.
+
+O ?= build
+PORT ?= host
+CROSS_COMPILE ?=
+V ?= 0
+SANITIZE ?= 0
+WERROR ?= 0
+
+ifeq ($(origin CC),default)
+CC = $(CROSS_COMPILE)gcc
+endif
+ifeq ($(origin AR),default)
+AR = $(CROSS_COMPILE)ar
+endif
+NM ?= $(CROSS_COMPILE)nm
+OBJCOPY ?= $(CROSS_COMPILE)objcopy
+CFLAGS ?= -O2 -g
+PKG_CONFIG ?= $(if $(CROSS_COMPILE),$(CROSS_COMPILE)pkg-config,pkg-config)
+
+ifeq ($(V),1)
+Q :=
+else
+Q := @
+endif
+
+# Where the build runs its own binaries: natively, or under qemu-user for a
+# cross build (binfmt is not relied on).
+TARGET_MACHINE := $(shell $(CC) -dumpmachine 2>/dev/null)
+ifneq ($(CROSS_COMPILE),)
+QEMU_ARCH := $(firstword $(subst -, ,$(TARGET_MACHINE)))
+QEMU_ARCH := $(patsubst arm%,arm,$(QEMU_ARCH))
+RUN_TARGET ?= qemu-$(QEMU_ARCH) -L /usr/$(patsubst %-,%,$(CROSS_COMPILE))
+else
+RUN_TARGET ?=
+endif
+
+SR_WARN := -Wall -Wextra -Wpedantic -Wshadow -Wstrict-prototypes -Wmissing-prototypes
+ifeq ($(WERROR),1)
+SR_WARN += -Werror
+endif
+# No -ffast-math anywhere; contraction off so float pixels match across
+# architectures (an FMA rounds once where x86-64 rounds twice).
+SR_FPFLAGS := -fno-math-errno -ffp-contract=off
+SR_SANFLAGS :=
+ifeq ($(SANITIZE),1)
+SR_SANFLAGS := -fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer
+endif
+
+# The core: freestanding C99, no libc headers, no heap.
+SR_CORE_CFLAGS := -std=c99 -ffreestanding $(SR_FPFLAGS) $(SR_WARN) -Wdouble-promotion \
+                  -Iinclude -Isrc $(SR_SANFLAGS)
+# Ports and tests: hosted C99 with POSIX.
+SR_HOST_CFLAGS := -std=c99 -D_POSIX_C_SOURCE=200809L $(SR_FPFLAGS) $(SR_WARN) \
+                  -Iinclude $(SR_SANFLAGS)
+
+CORE_SRCS := $(filter-out src/mem.c src/real_fixed.c,$(wildcard src/*.c))
+
+BUILD := $(O)/$(PORT)
+
+ifeq ($(PORT),cortex-m)
+include port/cortex-m/port.mk
+else
+
+# ---- host -------------------------------------------------------------------
+HOST_PORT_SRCS :=
+HOST_PORT_CFLAGS :=
+HOST_PORT_LIBS :=
+HOST_PORT_DEFS :=
+-include port/linux-fb/module.mk
+-include port/gpiod/module.mk
+
+CORE_OBJS := $(patsubst src/%.c,$(BUILD)/core/obj/%.o,$(CORE_SRCS))
+LIB := $(BUILD)/libscanray.a
+CLI_SRCS := $(wildcard port/host/*.c) $(HOST_PORT_SRCS)
+CLI_OBJS := $(patsubst %.c,$(BUILD)/%.o,$(CLI_SRCS))
+CLI := $(BUILD)/scanray
+PSNR := $(BUILD)/sr_psnr
+
+.PHONY: all check check-unit check-cli check-parity check-core-rules clean run help
+all: $(LIB) $(CLI)
+
+$(BUILD)/core/obj/%.o: src/%.c $(wildcard include/scanray/*.h src/*.h) Makefile
+	@mkdir -p $(dir $@)
+	@$(if $(Q),echo "  CC      $<")
+	$(Q)$(CC) $(CFLAGS) $(SR_CORE_CFLAGS) -c -o $@ $<
+
+# The archive holds one relocatable object linked from all core objects, so
+# `nm -u` on it lists exactly what the core needs from outside (mem* only).
+$(BUILD)/core/scanray.o: $(CORE_OBJS)
+	$(Q)$(CC) $(SR_SANFLAGS) -r -nostdlib -o $@ $^
+
+$(LIB): $(BUILD)/core/scanray.o
+	@$(if $(Q),echo "  AR      $@")
+	$(Q)rm -f $@ && $(AR) rcs $@ $^
+
+$(BUILD)/%.o: %.c $(wildcard include/scanray/*.h port/*/*.h) Makefile
+	@mkdir -p $(dir $@)
+	@$(if $(Q),echo "  CC      $<")
+	$(Q)$(CC) $(CFLAGS) $(SR_HOST_CFLAGS) $(HOST_PORT_DEFS) $(HOST_PORT_CFLAGS) -Iport/host -c -o $@ $<
+
+$(CLI): $(CLI_OBJS) $(LIB)
+	@$(if $(Q),echo "  LD      $@")
+	$(Q)$(CC) $(CFLAGS) $(SR_SANFLAGS) $(LDFLAGS) -o $@ $(CLI_OBJS) $(LIB) $(HOST_PORT_LIBS) -lpthread
+
+$(PSNR): tests/tools/sr_psnr.c
+	@mkdir -p $(dir $@)
+	$(Q)$(CC) $(CFLAGS) $(SR_HOST_CFLAGS) -o $@ $< -lm
+
+# ---- tests ------------------------------------------------------------------
+UNIT_SRCS := $(wildcard tests/unit/test_*.c)
+UNIT_BINS := $(patsubst tests/unit/%.c,$(BUILD)/tests/%,$(UNIT_SRCS))
+UNIT_LIBS := $(shell $(PKG_CONFIG) --libs cmocka 2>/dev/null || echo -lcmocka)
+
+# a unit test links the core archive and, if it tests a port, that port's
+# sources (named in the test file's "// links:" line)
+$(BUILD)/tests/%: tests/unit/%.c $(LIB) $(wildcard tests/unit/*.h)
+	@mkdir -p $(dir $@)
+	@$(if $(Q),echo "  TEST    $@")
+	$(Q)$(CC) $(CFLAGS) $(SR_HOST_CFLAGS) $(HOST_PORT_DEFS) -Isrc -Iport/host -Iport/linux-fb -Iport/gpiod -o $@ $< \
+	    $(shell sed -n 's|^// links: ||p' $<) $(LIB) $(UNIT_LIBS) -lm
+
+check-core-rules: $(LIB)
+	$(Q)tests/core_rules.sh $(LIB) $(NM)
+
+check-unit: $(UNIT_BINS)
+	$(Q)tests/run_unit.sh "$(RUN_TARGET)" $(UNIT_BINS)
+
+check-cli: $(CLI) $(PSNR)
+	$(Q)RUN_TARGET="$(RUN_TARGET)" tests/cli/run.sh $(CLI) $(BUILD)/cli-tests
+
+check-parity: $(CLI) $(PSNR)
+	$(Q)RUN_TARGET="$(RUN_TARGET)" tests/parity/run.sh $(CLI) $(PSNR) $(BUILD)/parity
+
+check: all check-core-rules check-unit check-cli check-parity
+
+# render a scene (the README's main command)
+SCENE ?= scenes/soft_2x2.pov
+W ?= 320
+H ?= 240
+run: $(CLI)
+	@mkdir -p $(O)
+	$(CLI) -W $(W) -H $(H) -o $(O)/$(basename $(notdir $(SCENE))).ppm $(SCENE)
+	@if command -v pnmtopng >/dev/null; then \
+	    pnmtopng $(O)/$(basename $(notdir $(SCENE))).ppm > $(O)/$(basename $(notdir $(SCENE))).png && \
+	    echo "wrote $(O)/$(basename $(notdir $(SCENE))).png"; \
+	else echo "wrote $(O)/$(basename $(notdir $(SCENE))).ppm"; fi
+
+endif
+
+clean:
+	rm -rf $(O)
+
+help:
+	@sed -n '2,12p' Makefile

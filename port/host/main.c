@@ -1,0 +1,307 @@
+/* main.c - scanray, the host command-line renderer.
+ *
+ * Reads a scene, hands the core one memory block, renders rows on N threads
+ * and streams them (PPM or a raw display format) to a file or stdout as
+ * they finish; optionally to a framebuffer and with status LEDs.
+ */
+#include <errno.h>
+#include <signal.h>
+#include <stdlib.h>
+#include <string.h>
+#include <unistd.h>
+
+#include "sr_cli.h"
+#include "sr_core_select.h"
+#include "sr_pixfmt.h"
+#ifdef SR_HAVE_FB
+#include "sr_fb.h"
+#endif
+#ifdef SR_HAVE_LEDS
+#include "sr_leds.h"
+#endif
+
+#define SR_MAX_SCENE_BYTES (64u << 20)   /* a scene file larger than this is refused */
+
+typedef struct sr_run {
+    sr_options opt;
+    sr_output out;
+    int streaming;            /* an output stream is open */
+    uint8_t *conv;            /* a row converted to the output format */
+    sr_progress progress;
+#ifdef SR_HAVE_FB
+    sr_fb *fb;
+#endif
+#ifdef SR_HAVE_LEDS
+    sr_leds *leds;
+#endif
+    int rows_done;
+} sr_run;
+
+static char *sr_read_file(const char *path, size_t *len)
+{
+    FILE *f = strcmp(path, "-") ? fopen(path, "rb") : stdin;
+    char *buf = NULL;
+    size_t cap = 0, n = 0;
+    if (!f) {
+        fprintf(stderr, "scanray: %s: %s\n", path, strerror(errno));
+        return NULL;
+    }
+    for (;;) {
+        size_t got;
+        if (n == cap) {
+            char *nb;
+            if (cap >= SR_MAX_SCENE_BYTES) {
+                fprintf(stderr, "scanray: %s: scene file larger than %u MiB\n", path, SR_MAX_SCENE_BYTES >> 20);
+                free(buf);
+                buf = NULL;
+                break;
+            }
+            cap = cap ? cap * 2 : 65536;
+            nb = realloc(buf, cap + 1);
+            if (!nb) {
+                fprintf(stderr, "scanray: %s: out of memory\n", path);
+                free(buf);
+                buf = NULL;
+                break;
+            }
+            buf = nb;
+        }
+        got = fread(buf + n, 1, cap - n, f);
+        n += got;
+        if (got == 0) {
+            if (ferror(f)) {
+                fprintf(stderr, "scanray: %s: %s\n", path, strerror(errno));
+                free(buf);
+                buf = NULL;
+            }
+            break;
+        }
+    }
+    if (f != stdin)
+        fclose(f);
+    if (buf) {
+        buf[n] = '\0';
+        *len = n;
+    }
+    return buf;
+}
+
+static size_t sr_row_bytes(const sr_options *o)
+{
+    switch (o->format) {
+    case SR_FMT_RGB565:
+    case SR_FMT_RGB565LE: return (size_t)o->width * 2u;
+    case SR_FMT_GRAY8: return (size_t)o->width;
+    default: return (size_t)o->width * 3u;
+    }
+}
+
+/* One finished row, in order: convert, stream, show, blink. */
+static int sr_emit_row(void *user, int y, const uint8_t *rgb, uint64_t rays)
+{
+    sr_run *run = user;
+    const sr_options *o = &run->opt;
+    sr_dither d = o->dither ? SR_DITHER_BAYER4 : SR_DITHER_NONE;
+    if (run->streaming) {
+        const void *row = rgb;
+        if (o->format == SR_FMT_RGB565) {
+            sr_pixfmt_rgb565be(rgb, o->width, y, d, run->conv);
+            row = run->conv;
+        } else if (o->format == SR_FMT_RGB565LE) {
+            sr_pixfmt_rgb565le(rgb, o->width, y, d, run->conv);
+            row = run->conv;
+        } else if (o->format == SR_FMT_GRAY8) {
+            sr_pixfmt_gray8(rgb, o->width, y, d, run->conv);
+            row = run->conv;
+        }
+        if (sr_output_write(&run->out, row, sr_row_bytes(o)) != 0)
+            return -1;
+    }
+#ifdef SR_HAVE_FB
+    if (run->fb)
+        sr_fb_write_lines(run->fb, y, 1, rgb);
+#endif
+    run->rows_done++;
+#ifdef SR_HAVE_LEDS
+    sr_leds_line(run->leds, run->rows_done);
+#endif
+    sr_progress_update(&run->progress, run->rows_done, rays);
+    return 0;
+}
+
+static int sr_open_leds(sr_run *run)
+{
+    if (!run->opt.leds_spec)
+        return 0;
+#ifdef SR_HAVE_LEDS
+    {
+        char err[256];
+        int rc = sr_leds_open(&run->leds, run->opt.leds_spec, err, sizeof err);
+        if (rc == SR_LEDS_BADSPEC) {
+            fprintf(stderr, "scanray: --leds: %s\n", err);
+            return SR_EXIT_USAGE;
+        }
+        if (rc == SR_LEDS_WARN)
+            fprintf(stderr, "scanray: warning: --leds: %s (rendering without LEDs)\n", err);
+    }
+    return 0;
+#else
+    fprintf(stderr, "scanray: --leds: LED support was not built into this scanray\n");
+    return SR_EXIT_USAGE;
+#endif
+}
+
+static void sr_print_stats(const sr_context *ctx, const sr_stats *st, const sr_core *core,
+                           double seconds, int threads)
+{
+    sr_plan plan;
+    core->get_plan(ctx, &plan);
+    fprintf(stderr,
+            "pixels=%llu\nprimary_rays=%llu\nshadow_rays=%llu\nreflection_rays=%llu\n"
+            "occluder_cache_hits=%llu\nlights=%d\narea_lights=%d\nshadow_lights=%d\n"
+            "blur_samples=%d\nreflective_objects=%d\nobjects=%d\nmemory_used=%zu\n"
+            "math=%s\nthreads=%d\nseconds=%.3f\n",
+            (unsigned long long)st->pixels, (unsigned long long)st->primary_rays,
+            (unsigned long long)st->shadow_rays, (unsigned long long)st->reflection_rays,
+            (unsigned long long)st->occluder_cache_hits, plan.lights, plan.area_lights,
+            plan.shadow_lights, plan.blur_samples, plan.reflective_objects, plan.objects,
+            core->memory_used(ctx), core->name, threads, seconds);
+}
+
+static int sr_finish(sr_run *run, int code)
+{
+#ifdef SR_HAVE_LEDS
+    sr_leds_end(run->leds, code == SR_EXIT_OK);
+    sr_leds_close(run->leds);
+#endif
+#ifdef SR_HAVE_FB
+    sr_fb_close(run->fb);
+#endif
+    free(run->conv);
+    return code;
+}
+
+int main(int argc, char **argv)
+{
+    sr_run run;
+    sr_config cfg;
+    sr_error err;
+    sr_stats stats;
+    const sr_core *core;
+    sr_context *ctx = NULL;
+    void *block;
+    char *text;
+    size_t len = 0, block_size;
+    char msg[512];
+    int rc, threads;
+    double t0;
+    sr_status st;
+
+    memset(&run, 0, sizeof run);
+    signal(SIGPIPE, SIG_IGN);          /* a closed pipe shows up as EPIPE */
+    rc = sr_cli_parse_args(argc, argv, &run.opt);
+    if (rc)
+        return rc == 1 ? SR_EXIT_OK : rc;
+    core = sr_core_select(run.opt.fixed);
+    if (!core) {
+        fprintf(stderr, "scanray: --math fixed: this scanray was built without the fixed-point core\n");
+        return SR_EXIT_USAGE;
+    }
+    if ((rc = sr_open_leds(&run)) != 0)
+        return rc;
+#ifdef SR_HAVE_LEDS
+    sr_leds_begin(run.leds);
+#endif
+    text = sr_read_file(run.opt.scene, &len);
+    if (!text)
+        return sr_finish(&run, SR_EXIT_RENDER);
+
+    cfg.width = run.opt.width;
+    cfg.height = run.opt.height;
+    cfg.gamma_milli = run.opt.gamma_milli;
+    block_size = run.opt.mem_bytes ? run.opt.mem_bytes : (16u << 20) + len * 64u;
+    block = malloc(block_size);
+    if (!block) {
+        fprintf(stderr, "scanray: cannot allocate a %zu-byte memory block\n", block_size);
+        free(text);
+        return sr_finish(&run, SR_EXIT_RENDER);
+    }
+    st = core->create(&ctx, block, block_size, &cfg, text, len, run.opt.scene, &err);
+    free(text);
+    if (st != SR_OK) {
+        if (err.line > 0)
+            fprintf(stderr, "scanray: %s:%d:%d: %s\n", run.opt.scene, err.line, err.col, err.msg);
+        else
+            fprintf(stderr, "scanray: %s: %s\n", run.opt.scene, err.msg[0] ? err.msg : sr_strerror(st));
+        free(block);
+        return sr_finish(&run, st == SR_ERR_NOMEM ? SR_EXIT_RENDER : SR_EXIT_USAGE);
+    }
+
+#ifdef SR_HAVE_FB
+    if (run.opt.fb_dev && sr_fb_open(&run.fb, run.opt.fb_dev, cfg.width, cfg.height, msg, sizeof msg) != 0) {
+        fprintf(stderr, "scanray: %s\n", msg);
+        free(block);
+        return sr_finish(&run, SR_EXIT_RENDER);
+    }
+    if (run.fb)
+        sr_fb_set_dither(run.fb, run.opt.dither ? SR_DITHER_BAYER4 : SR_DITHER_NONE);
+#else
+    if (run.opt.fb_dev) {
+        fprintf(stderr, "scanray: --fb: framebuffer support was not built into this scanray\n");
+        free(block);
+        return sr_finish(&run, SR_EXIT_USAGE);
+    }
+#endif
+    /* with --fb and no -o, the framebuffer is the only output */
+    run.streaming = !(run.opt.fb_dev && !run.opt.output);
+    if (run.streaming) {
+        if (sr_output_open(&run.out, run.opt.output, msg, sizeof msg) != 0) {
+            fprintf(stderr, "scanray: %s\n", msg);
+            free(block);
+            return sr_finish(&run, run.opt.output ? SR_EXIT_RENDER : SR_EXIT_USAGE);
+        }
+        run.conv = malloc(sr_row_bytes(&run.opt));
+        if (run.opt.format == SR_FMT_PPM && run.opt.y0 == 0) {
+            /* the header goes out before the first row is rendered */
+            char hdr[64];
+            int n = snprintf(hdr, sizeof hdr, "P6\n%d %d\n255\n", cfg.width, cfg.height);
+            sr_output_write(&run.out, hdr, (size_t)n);
+        }
+    }
+
+    threads = run.opt.threads;
+    if (threads <= 0) {
+        long n = sysconf(_SC_NPROCESSORS_ONLN);
+        threads = n > 0 ? (int)(n > 256 ? 256 : n) : 1;
+    }
+    if (threads > run.opt.y1 - run.opt.y0)
+        threads = run.opt.y1 - run.opt.y0;
+    sr_progress_init(&run.progress, !run.opt.quiet && isatty(STDERR_FILENO), run.opt.y1 - run.opt.y0);
+    t0 = sr_now();
+    st = sr_render_threads(core, ctx, cfg.width, threads, run.opt.y0, run.opt.y1, sr_emit_row, &run, &stats);
+    sr_progress_finish(&run.progress);
+    if (run.opt.stats)
+        sr_print_stats(ctx, &stats, core, sr_now() - t0, threads);
+    free(block);
+
+    if (run.streaming) {
+        int broken = run.out.broken_pipe;
+        int ok = st == SR_OK;
+        if (sr_output_close(&run.out, ok, msg, sizeof msg) != 0 && !broken) {
+            fprintf(stderr, "scanray: %s\n", msg);
+            return sr_finish(&run, SR_EXIT_RENDER);
+        }
+        if (broken)                       /* the reader went away: end quietly */
+            return sr_finish(&run, SR_EXIT_OK);
+        if (!ok && st == SR_ERR_ABORTED) {
+            fprintf(stderr, "scanray: %s: write failed: %s\n",
+                    run.opt.output ? run.opt.output : "standard output", strerror(errno));
+            return sr_finish(&run, SR_EXIT_RENDER);
+        }
+    }
+    if (st != SR_OK) {
+        fprintf(stderr, "scanray: render failed: %s\n", sr_strerror(st));
+        return sr_finish(&run, SR_EXIT_RENDER);
+    }
+    return sr_finish(&run, SR_EXIT_OK);
+}

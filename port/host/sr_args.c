@@ -1,0 +1,200 @@
+/* sr_args.c - command-line options of the host CLI. */
+#include <errno.h>
+#include <limits.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "sr_cli.h"
+
+static void sr_usage(FILE *f)
+{
+    fputs("usage: scanray [options] SCENE.pov\n"
+          "Render a POV-Ray 3.7 scene (scanray's subset) scanline by scanline.\n"
+          "\n"
+          "  -W N, -H N          image size (default 320x240)\n"
+          "  -o FILE             output file; '-' or none: stdout (never a terminal)\n"
+          "  --format F          ppm (default), rgb565 (big-endian, SPI panels),\n"
+          "                      rgb565le, gray8: raw row streams after the first\n"
+          "  --no-dither         round instead of ordered dithering (565, gray8, fb)\n"
+          "  --gamma G           output gamma; default: sRGB as POV-Ray 3.7 writes;\n"
+          "                      1.0 = linear\n"
+          "  -j N                threads (default: all cores); same bytes for any N\n"
+          "  --lines Y0:Y1       render rows Y0..Y1-1 only; bands concatenate to\n"
+          "                      the full image (the first band carries the header)\n"
+          "  --math fixed|float  the core's arithmetic (default float)\n"
+          "  --fb DEV            also show the image on a Linux framebuffer\n"
+          "  --leds SPEC         status LEDs: CHIP:busy=N,done=N,error=N or sim[:FILE]\n"
+          "  --mem BYTES         memory block for the core (default: automatic)\n"
+          "  --stats             print the effect counters (name=value) on stderr\n"
+          "  -q                  no progress display\n"
+          "  --help, --version\n", f);
+}
+
+static int sr_bad(const char *msg, const char *arg)
+{
+    fprintf(stderr, "scanray: %s%s%s%s\n", msg, arg ? " '" : "", arg ? arg : "", arg ? "'" : "");
+    fputs("Try 'scanray --help'.\n", stderr);
+    return SR_EXIT_USAGE;
+}
+
+/* A whole decimal number in [lo, hi]; no sign tricks, no trailing junk. */
+static int sr_parse_long(const char *s, long lo, long hi, long *out)
+{
+    char *end;
+    long v;
+    if (!s || !*s)
+        return -1;
+    errno = 0;
+    v = strtol(s, &end, 10);
+    if (errno || *end || v < lo || v > hi)
+        return -1;
+    *out = v;
+    return 0;
+}
+
+/* G as a decimal with up to 3 fraction digits -> G * 1000. */
+static int sr_parse_gamma(const char *s, unsigned *out)
+{
+    unsigned long whole = 0, frac = 0;
+    int digits = 0, n = 0;
+    const char *p = s;
+    while (*p >= '0' && *p <= '9' && n < 3) {
+        whole = whole * 10u + (unsigned long)(*p++ - '0');
+        n++;
+    }
+    if (n == 0 && *p != '.')
+        return -1;
+    if (*p == '.') {
+        p++;
+        while (*p >= '0' && *p <= '9') {
+            if (digits < 3) {
+                frac = frac * 10u + (unsigned long)(*p - '0');
+                digits++;
+            }
+            p++;
+        }
+    }
+    if (*p)
+        return -1;
+    while (digits < 3) {
+        frac *= 10u;
+        digits++;
+    }
+    if (whole * 1000u + frac < 100u || whole * 1000u + frac > 10000u)
+        return -1;
+    *out = (unsigned)(whole * 1000u + frac);
+    return 0;
+}
+
+static const char *sr_need(int argc, char **argv, int *i)
+{
+    if (*i + 1 >= argc)
+        return NULL;
+    return argv[++*i];
+}
+
+int sr_cli_parse_args(int argc, char **argv, sr_options *opt)
+{
+    int i;
+    memset(opt, 0, sizeof *opt);
+    opt->width = 320;
+    opt->height = 240;
+    opt->y1 = -1;
+    opt->dither = 1;
+    for (i = 1; i < argc; i++) {
+        const char *a = argv[i];
+        const char *v;
+        long n;
+        if (!strcmp(a, "--help") || !strcmp(a, "-h")) {
+            sr_usage(stdout);
+            return 1;
+        } else if (!strcmp(a, "--version")) {
+            printf("scanray %s (%s core)\n", SR_VERSION_STRING, "float and fixed");
+            return 1;
+        } else if (!strcmp(a, "-W") || !strcmp(a, "-H")) {
+            if (!(v = sr_need(argc, argv, &i)))
+                return sr_bad("missing number after", a);
+            if (sr_parse_long(v, 1, SR_MAX_IMAGE_SIZE, &n))
+                return sr_bad(a[1] == 'W' ? "width must be a whole number in 1..16384, not"
+                                          : "height must be a whole number in 1..16384, not", v);
+            if (a[1] == 'W')
+                opt->width = (int)n;
+            else
+                opt->height = (int)n;
+        } else if (!strcmp(a, "-o")) {
+            if (!(v = sr_need(argc, argv, &i)))
+                return sr_bad("missing file name after", a);
+            opt->output = v;
+        } else if (!strcmp(a, "--format")) {
+            if (!(v = sr_need(argc, argv, &i)))
+                return sr_bad("missing format after", a);
+            if (!strcmp(v, "ppm")) opt->format = SR_FMT_PPM;
+            else if (!strcmp(v, "rgb565")) opt->format = SR_FMT_RGB565;
+            else if (!strcmp(v, "rgb565le")) opt->format = SR_FMT_RGB565LE;
+            else if (!strcmp(v, "gray8")) opt->format = SR_FMT_GRAY8;
+            else return sr_bad("unknown format (ppm, rgb565, rgb565le, gray8):", v);
+        } else if (!strcmp(a, "--no-dither")) {
+            opt->dither = 0;
+        } else if (!strcmp(a, "--gamma")) {
+            if (!(v = sr_need(argc, argv, &i)))
+                return sr_bad("missing value after", a);
+            if (sr_parse_gamma(v, &opt->gamma_milli))
+                return sr_bad("gamma must be a number from 0.1 to 10, not", v);
+        } else if (!strcmp(a, "-j")) {
+            if (!(v = sr_need(argc, argv, &i)))
+                return sr_bad("missing thread count after", a);
+            if (sr_parse_long(v, 1, 256, &n))
+                return sr_bad("thread count must be in 1..256, not", v);
+            opt->threads = (int)n;
+        } else if (!strcmp(a, "--lines")) {
+            char buf[64];
+            char *colon;
+            long y0, y1;
+            if (!(v = sr_need(argc, argv, &i)))
+                return sr_bad("missing Y0:Y1 after", a);
+            if (strlen(v) >= sizeof buf || !(colon = strchr(strcpy(buf, v), ':')))
+                return sr_bad("--lines takes Y0:Y1, not", v);
+            *colon = '\0';
+            if (sr_parse_long(buf, 0, SR_MAX_IMAGE_SIZE, &y0) ||
+                sr_parse_long(colon + 1, 0, SR_MAX_IMAGE_SIZE, &y1) || y1 <= y0)
+                return sr_bad("--lines takes Y0:Y1 with 0 <= Y0 < Y1, not", v);
+            opt->y0 = (int)y0;
+            opt->y1 = (int)y1;
+        } else if (!strcmp(a, "--math")) {
+            if (!(v = sr_need(argc, argv, &i)))
+                return sr_bad("missing fixed|float after", a);
+            if (!strcmp(v, "fixed")) opt->fixed = 1;
+            else if (!strcmp(v, "float")) opt->fixed = 0;
+            else return sr_bad("--math takes fixed or float, not", v);
+        } else if (!strcmp(a, "--fb")) {
+            if (!(opt->fb_dev = sr_need(argc, argv, &i)))
+                return sr_bad("missing device after", a);
+        } else if (!strcmp(a, "--leds")) {
+            if (!(opt->leds_spec = sr_need(argc, argv, &i)))
+                return sr_bad("missing LED spec after", a);
+        } else if (!strcmp(a, "--mem")) {
+            if (!(v = sr_need(argc, argv, &i)))
+                return sr_bad("missing byte count after", a);
+            if (sr_parse_long(v, 1024, LONG_MAX, &n))
+                return sr_bad("--mem takes a byte count of at least 1024, not", v);
+            opt->mem_bytes = (size_t)n;
+        } else if (!strcmp(a, "--stats")) {
+            opt->stats = 1;
+        } else if (!strcmp(a, "-q") || !strcmp(a, "--quiet")) {
+            opt->quiet = 1;
+        } else if (a[0] == '-' && a[1] != '\0') {
+            return sr_bad("unknown option", a);
+        } else if (opt->scene) {
+            return sr_bad("more than one scene given:", a);
+        } else {
+            opt->scene = a;
+        }
+    }
+    if (!opt->scene)
+        return sr_bad("no scene file given", NULL);
+    if (opt->y1 > opt->height)
+        return sr_bad("--lines goes past the image height", NULL);
+    if (opt->y1 < 0)
+        opt->y1 = opt->height;
+    return 0;
+}
