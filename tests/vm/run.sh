@@ -165,7 +165,7 @@ rm -f "$VM/console.log" "$VM/ttyS1.tar"
 t=$(now)
 say "booting $KVER under qemu-system-x86_64 (TCG)..."
 timeout "${SR_VM_TIMEOUT:-600}" qemu-system-x86_64 -accel tcg -m 512 -nographic -no-reboot \
-    -monitor none -serial stdio -serial "file:$VM/ttyS1.tar" \
+    -monitor none -nic none -serial stdio -serial "file:$VM/ttyS1.tar" \
     -kernel "/boot/vmlinuz-$KVER" -initrd "$VM/initramfs.cpio.gz" \
     -append "console=ttyS0 quiet panic=-1" < /dev/null > "$VM/console.log" 2>&1
 qrc=$?
