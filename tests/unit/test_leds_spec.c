@@ -2,6 +2,7 @@
  * render (through the sim backend) and the no-libgpiod stub.
  * Link: port/gpiod/sr_leds.c port/gpiod/sr_leds_spec.c port/gpiod/sr_leds_sim.c
  *       port/gpiod/sr_leds_nogpiod.c  (-Iport/gpiod -lcmocka) */
+// links: port/gpiod/sr_leds.c port/gpiod/sr_leds_spec.c port/gpiod/sr_leds_sim.c port/gpiod/sr_leds_nogpiod.c
 #define _DEFAULT_SOURCE 1   /* mkstemp */
 
 #include <setjmp.h>

@@ -1,5 +1,6 @@
 /* test_pixfmt.c - port/linux-fb/sr_pixfmt.c: 565, gray, fb layouts, dithering.
  * Link: port/linux-fb/sr_pixfmt.c  (-Iport/linux-fb -lcmocka) */
+// links: port/linux-fb/sr_pixfmt.c
 #include <setjmp.h>
 #include <stdarg.h>
 #include <stddef.h>
