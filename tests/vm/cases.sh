@@ -172,7 +172,8 @@ live_case() {
     $prog --leds "$CHIP:$NAMES,every=1000" -W 8 -H 25 --delay-ms 40 --hold-ms 3000 -q 2> /tmp/err.txt &
     pid=$!
     during= after= i=0
-    while [ $i -lt 400 ] && kill -0 $pid 2>/dev/null; do
+    # until the program ends (about 1 s of rows and 3 s of hold), at most ~60 s
+    while [ $i -lt 6000 ] && kill -0 $pid 2>/dev/null; do
         s="$(value 0)$(value 1)$(value 2)"
         [ -z "$during" ] && [ "$s" = 100 ] && during=yes
         [ -n "$during" ] && [ "$s" = 010 ] && { after=yes; break; }

@@ -108,7 +108,7 @@ rm -rf "$BIN"
 mkdir -p "$BIN"
 FB="$ROOT/port/linux-fb"
 LEDS="$ROOT/port/gpiod"
-FLAGS="-std=c99 -O2 -Wall -Wextra -Wpedantic -static -I$ROOT/include -I$FB -I$LEDS"
+FLAGS="-std=c99 -O2 -Wall -Wextra -Wpedantic -Wshadow -Wstrict-prototypes -Wmissing-prototypes -static -I$ROOT/include -I$FB -I$LEDS"
 LEDSRC="$LEDS/sr_leds.c $LEDS/sr_leds_spec.c $LEDS/sr_leds_sim.c"
 build() {
     out=$1
