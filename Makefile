@@ -16,6 +16,7 @@ CROSS_COMPILE ?=
 V ?= 0
 SANITIZE ?= 0
 WERROR ?= 0
+FIXED_TRAP ?= 0
 
 ifeq ($(origin CC),default)
 CC = $(CROSS_COMPILE)gcc
@@ -65,6 +66,11 @@ SR_HOST_CFLAGS := -std=c99 -D_POSIX_C_SOURCE=200809L $(SR_FPFLAGS) $(SR_WARN) \
                   -Iinclude $(SR_SANFLAGS)
 
 CORE_SRCS := $(filter-out src/mem.c src/real_fixed.c,$(wildcard src/*.c))
+# The fixed-point core: the same sources with SR_FIXED=1. -Wfloat-conversion
+# catches a double constant that slipped past SR_R(). FIXED_TRAP=1 makes
+# every checked fixed-point operation trap on overflow (the debug build).
+SR_FIXED_CFLAGS := -DSR_FIXED=1 -DSR_FIXED_TRAP=$(FIXED_TRAP) -Wfloat-conversion
+FX_CORE_SRCS := $(CORE_SRCS) src/real_fixed.c
 
 BUILD := $(O)/$(PORT)
 
@@ -82,13 +88,16 @@ HOST_PORT_DEFS :=
 
 CORE_OBJS := $(patsubst src/%.c,$(BUILD)/core/obj/%.o,$(CORE_SRCS))
 LIB := $(BUILD)/libscanray.a
+FX_CORE_OBJS := $(patsubst src/%.c,$(BUILD)/core-fx/obj/%.o,$(FX_CORE_SRCS))
+FX_LIB := $(BUILD)/libscanray_fixed.a
+HOST_PORT_DEFS += -DSR_HAVE_FIXED_CORE=1
 CLI_SRCS := $(wildcard port/host/*.c) $(HOST_PORT_SRCS)
 CLI_OBJS := $(patsubst %.c,$(BUILD)/%.o,$(CLI_SRCS))
 CLI := $(BUILD)/scanray
 PSNR := $(BUILD)/sr_psnr
 
 .PHONY: all check check-unit check-cli check-parity check-core-rules clean run help
-all: $(LIB) $(CLI)
+all: $(LIB) $(FX_LIB) $(CLI)
 
 $(BUILD)/core/obj/%.o: src/%.c $(wildcard include/scanray/*.h src/*.h) Makefile
 	@mkdir -p $(dir $@)
@@ -104,14 +113,30 @@ $(LIB): $(BUILD)/core/scanray.o
 	@$(if $(Q),echo "  AR      $@")
 	$(Q)rm -f $@ && $(AR) rcs $@ $^
 
+$(BUILD)/core-fx/obj/%.o: src/%.c $(wildcard include/scanray/*.h src/*.h) Makefile
+	@mkdir -p $(dir $@)
+	@$(if $(Q),echo "  CC [fx] $<")
+	$(Q)$(CC) $(CFLAGS) $(SR_CORE_CFLAGS) $(SR_FIXED_CFLAGS) -c -o $@ $<
+
+# Both cores link into one CLI: every global symbol sr_X of the fixed core
+# is renamed sr_fx_X (port/host/sr_fixed_api.h declares the public ones).
+$(BUILD)/core-fx/scanray_fx.o: $(FX_CORE_OBJS)
+	$(Q)$(CC) $(SR_SANFLAGS) -r -nostdlib -o $@.raw $^
+	$(Q)$(NM) -g --defined-only $@.raw | awk '$$3 ~ /^sr_/ {print $$3, "sr_fx_" substr($$3, 4)}' > $@.syms
+	$(Q)$(OBJCOPY) --redefine-syms=$@.syms $@.raw $@
+
+$(FX_LIB): $(BUILD)/core-fx/scanray_fx.o
+	@$(if $(Q),echo "  AR      $@")
+	$(Q)rm -f $@ && $(AR) rcs $@ $^
+
 $(BUILD)/%.o: %.c $(wildcard include/scanray/*.h port/*/*.h) Makefile
 	@mkdir -p $(dir $@)
 	@$(if $(Q),echo "  CC      $<")
 	$(Q)$(CC) $(CFLAGS) $(SR_HOST_CFLAGS) $(HOST_PORT_DEFS) $(HOST_PORT_CFLAGS) -Iport/host -c -o $@ $<
 
-$(CLI): $(CLI_OBJS) $(LIB)
+$(CLI): $(CLI_OBJS) $(LIB) $(FX_LIB)
 	@$(if $(Q),echo "  LD      $@")
-	$(Q)$(CC) $(CFLAGS) $(SR_SANFLAGS) $(LDFLAGS) -o $@ $(CLI_OBJS) $(LIB) $(HOST_PORT_LIBS) -lpthread
+	$(Q)$(CC) $(CFLAGS) $(SR_SANFLAGS) $(LDFLAGS) -o $@ $(CLI_OBJS) $(LIB) $(FX_LIB) $(HOST_PORT_LIBS) -lpthread
 
 $(PSNR): tests/tools/sr_psnr.c
 	@mkdir -p $(dir $@)
@@ -130,8 +155,9 @@ $(BUILD)/tests/%: tests/unit/%.c $(LIB) $(wildcard tests/unit/*.h)
 	$(Q)$(CC) $(CFLAGS) $(SR_HOST_CFLAGS) $(HOST_PORT_DEFS) -Isrc -Iport/host -Iport/linux-fb -Iport/gpiod -o $@ $< \
 	    $(shell sed -n 's|^// links: ||p' $<) $(LIB) $(UNIT_LIBS) -lm
 
-check-core-rules: $(LIB)
+check-core-rules: $(LIB) $(FX_LIB)
 	$(Q)tests/core_rules.sh $(LIB) $(NM)
+	$(Q)tests/core_rules.sh $(FX_LIB) $(NM)
 
 check-unit: $(UNIT_BINS)
 	$(Q)tests/run_unit.sh "$(RUN_TARGET)" $(UNIT_BINS)

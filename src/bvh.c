@@ -102,16 +102,16 @@ int sr_bvh_build(sr_context *ctx, uint32_t *bounded, int n)
 /* Slab test of a node's box against the ray over [tmin, tmax]. */
 static int sr_node_hit(const sr_bvh_node *n, const sr_ray *r, sr_real tmin, sr_real tmax)
 {
-    sr_real t1 = sr_mul(n->lo.x - r->o.x, r->inv_d.x), t2 = sr_mul(n->hi.x - r->o.x, r->inv_d.x);
+    sr_real t1 = sr_smul(n->lo.x - r->o.x, r->inv_d.x), t2 = sr_smul(n->hi.x - r->o.x, r->inv_d.x);
     sr_real a = sr_min(t1, t2), b = sr_max(t1, t2);
     tmin = sr_max(tmin, a);
     tmax = sr_min(tmax, b);
-    t1 = sr_mul(n->lo.y - r->o.y, r->inv_d.y);
-    t2 = sr_mul(n->hi.y - r->o.y, r->inv_d.y);
+    t1 = sr_smul(n->lo.y - r->o.y, r->inv_d.y);
+    t2 = sr_smul(n->hi.y - r->o.y, r->inv_d.y);
     tmin = sr_max(tmin, sr_min(t1, t2));
     tmax = sr_min(tmax, sr_max(t1, t2));
-    t1 = sr_mul(n->lo.z - r->o.z, r->inv_d.z);
-    t2 = sr_mul(n->hi.z - r->o.z, r->inv_d.z);
+    t1 = sr_smul(n->lo.z - r->o.z, r->inv_d.z);
+    t2 = sr_smul(n->hi.z - r->o.z, r->inv_d.z);
     tmin = sr_max(tmin, sr_min(t1, t2));
     tmax = sr_min(tmax, sr_max(t1, t2));
     return tmin <= tmax;
@@ -121,7 +121,7 @@ static int sr_node_hit(const sr_bvh_node *n, const sr_ray *r, sr_real tmin, sr_r
 
 int sr_scene_nearest(const sr_context *ctx, const sr_ray *r, int skip, sr_hit *hit)
 {
-    sr_real best = SR_REAL_MAX;
+    sr_real best = SR_T_FAR;
     sr_hit h;
     int i;
     hit->obj = -1;

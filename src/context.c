@@ -2,6 +2,7 @@
  * and the effect plan. Nothing is allocated after it returns. */
 #include "bvh.h"
 #include "light.h"
+#include "normalize.h"
 #include "parse.h"
 #include "util.h"
 
@@ -77,7 +78,6 @@ static sr_status sr_prepare_objects(sr_context *ctx)
     for (i = 0; i < ctx->nobjects; i++) {
         sr_object *o = &ctx->objects[i];
         if (o->type == SR_OBJ_SPHERE) {
-            o->g.sphere.radius2 = sr_mul(o->g.sphere.radius, o->g.sphere.radius);
             o->g.sphere.inv_radius = sr_div(SR_R(1), o->g.sphere.radius);
         }
         if (o->type == SR_OBJ_PLANE)
@@ -114,7 +114,11 @@ static sr_status sr_prepare_objects(sr_context *ctx)
 
 sr_status sr_scene_prepare(sr_context *ctx, sr_error *err)
 {
-    sr_status st = sr_prepare_objects(ctx);
+    sr_status st;
+    if (sr_scene_normalize(ctx) < 0)
+        return sr_set_error(err, SR_ERR_RANGE, err ? err->file : 0,
+                            "a sphere is too small to represent next to the rest of the scene", 0);
+    st = sr_prepare_objects(ctx);
     if (st == SR_ERR_UNSUPPORTED)
         return sr_set_error(err, st, err ? err->file : 0,
                             "reflection was compiled out (SR_ENABLE_REFLECTION=0)", 0);

@@ -8,9 +8,9 @@ void sr_ray_init(sr_ray *r, sr_vec3 o, sr_vec3 d)
     const sr_real big = SR_R(1e20), tiny = SR_R(1e-20);
     r->o = o;
     r->d = d;
-    r->inv_d.x = sr_abs(d.x) > tiny ? sr_div(SR_R(1), d.x) : (d.x < 0 ? -big : big);
-    r->inv_d.y = sr_abs(d.y) > tiny ? sr_div(SR_R(1), d.y) : (d.y < 0 ? -big : big);
-    r->inv_d.z = sr_abs(d.z) > tiny ? sr_div(SR_R(1), d.z) : (d.z < 0 ? -big : big);
+    r->inv_d.x = sr_abs(d.x) > tiny ? sr_sdiv(SR_R(1), d.x) : (d.x < 0 ? -big : big);
+    r->inv_d.y = sr_abs(d.y) > tiny ? sr_sdiv(SR_R(1), d.y) : (d.y < 0 ? -big : big);
+    r->inv_d.z = sr_abs(d.z) > tiny ? sr_sdiv(SR_R(1), d.z) : (d.z < 0 ? -big : big);
 }
 
 /* Sphere, in the numerically stable form of Ray Tracing Gems ch. 7:
@@ -23,17 +23,17 @@ static int sr_sphere_intersect(const sr_object *o, const sr_ray *r, sr_real tmin
     sr_vec3 f = sr_v3_sub(r->o, o->g.sphere.centre);
     sr_real b = sr_v3_dot(f, r->d);
     sr_vec3 perp = sr_v3_sub(f, sr_v3_scale(r->d, b));
-    sr_real disc = o->g.sphere.radius2 - sr_v3_dot(perp, perp);
-    sr_real c, h, q, t0, t1;
+    sr_wide r2 = sr_wmul(o->g.sphere.radius, o->g.sphere.radius);
+    sr_wide disc = r2 - sr_v3_dotw(perp, perp);
+    sr_real h, q, t0, t1;
     if (disc < 0)
         return 0;
-    c = sr_v3_dot(f, f) - o->g.sphere.radius2;
-    h = sr_sqrt(disc);
+    h = sr_wsqrt(disc);
     q = b > 0 ? -(b + h) : h - b;
     if (q == 0)
         return 0;                     /* grazing the origin itself */
     t0 = q;
-    t1 = sr_div(c, q);
+    t1 = sr_wdiv(sr_v3_dotw(f, f) - r2, q);
     if (t0 > t1) {
         sr_real tmp = t0;
         t0 = t1;
@@ -56,7 +56,7 @@ static int sr_plane_intersect(const sr_object *o, const sr_ray *r, sr_real tmin,
     sr_real t;
     if (sr_abs(denom) < SR_PARALLEL_EPS)
         return 0;
-    t = sr_div(o->g.plane.dist - sr_v3_dot(o->g.plane.normal, r->o), denom);
+    t = sr_sdiv(o->g.plane.dist - sr_v3_dot(o->g.plane.normal, r->o), denom);
     if (!(t >= tmin && t < tmax))
         return 0;
     hit->t = t;
@@ -81,8 +81,8 @@ static int sr_box_intersect(const sr_object *o, const sr_ray *r, sr_real tmin, s
                 return 0;
             continue;
         }
-        t1 = sr_mul(lo[i] - ro[i], inv[i]);
-        t2 = sr_mul(hi[i] - ro[i], inv[i]);
+        t1 = sr_smul(lo[i] - ro[i], inv[i]);   /* saturates for a near-parallel axis */
+        t2 = sr_smul(hi[i] - ro[i], inv[i]);
         if (t1 > t2) {
             sr_real t = t1;
             t1 = t2;

@@ -21,8 +21,15 @@ typedef struct sr_hit {
 #define SR_RAY_TMIN SR_R(1e-4)
 #define SR_SHADOW_TMIN SR_R(1e-3)
 
-/* |d| below this, an axis is parallel to a box slab or a plane */
+/* |d| below this, an axis is parallel to a box slab or a plane (in fixed
+ * point: the smallest step; a zero d is then caught by saturation). */
+#if SR_FIXED
+#define SR_PARALLEL_EPS SR_REAL_EPS
+#define SR_T_FAR SR_R(8192)    /* 512 scene extents (see normalize.c): beyond, a miss */
+#else
 #define SR_PARALLEL_EPS SR_R(1e-10)
+#define SR_T_FAR SR_REAL_MAX
+#endif
 
 void sr_ray_init(sr_ray *r, sr_vec3 o, sr_vec3 d);
 

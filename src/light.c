@@ -89,7 +89,7 @@ static int sr_trace_sample(const sr_area_ctx *ac, int u, int v)
     ac->w->stats.shadow_rays++;
     if (!(dist > SR_SHADOW_TMIN * 2))
         return 1;                       /* the point is on the light sample */
-    sr_ray_init(&r, ac->p, sr_v3_scale(d, sr_div(SR_R(1), dist)));
+    sr_ray_init(&r, ac->p, sr_v3_div(d, dist));
     hit = sr_scene_occluded(ac->ctx, &r, dist, ac->skip, &ac->w->last_occluder[ac->li]);
     if (hit == 2)
         ac->w->stats.occluder_cache_hits++;

@@ -5,6 +5,18 @@
 #include "lex.h"
 #include "scene.h"
 
+/* Largest |value| a scene may hold. Float: beyond it squares and sums of
+ * coordinates lose all meaning. Fixed point: half the Q16.16 range, so a
+ * sum or difference of two values never overflows; the scene is then
+ * scaled to about 16 units before rendering (normalize.c). */
+#if SR_FIXED
+#define SR_PARSE_VALUE_MAX SR_R(16383)
+#define SR_PARSE_RANGE_TEXT " (fixed point holds |x| <= 16383)"
+#else
+#define SR_PARSE_VALUE_MAX SR_R(1.0e15)
+#define SR_PARSE_RANGE_TEXT ""
+#endif
+
 /* The value of an expression or a #declare. */
 typedef enum sr_value_kind {
     SR_V_FLOAT,
@@ -84,6 +96,8 @@ int sr_parse_expression(sr_parser *p, sr_value *out);
 int sr_parse_float(sr_parser *p, sr_real *out);
 int sr_parse_int(sr_parser *p, int lo, int hi, const char *what, int *out);
 int sr_parse_vector(sr_parser *p, sr_vec3 *out);
+/* a op b ('+', '-', '*', '/'), -1 if it leaves the parse range */
+int sr_parse_arith(char op, sr_real a, sr_real b, sr_real *out);
 int sr_parse_colour(sr_parser *p, sr_value *out);        /* after 'color' or in its place */
 int sr_parse_bool_opt(sr_parser *p, int *out);           /* optional on/off/true/false/number */
 const sr_decl *sr_lookup(const sr_parser *p, const char *name, size_t len);

@@ -55,15 +55,42 @@ static int sr_check_numeric(sr_parser *p, const sr_value *v, int line, int col)
     return 0;
 }
 
-/* Limit of |value| the scene may hold: beyond it squares and sums overflow. */
-#define SR_PARSE_VALUE_MAX SR_R(1.0e15)
-
 static int sr_check_range(sr_parser *p, const sr_value *v, int line, int col)
 {
     int i, n = sr_ncomp(v->kind);
     for (i = 0; i < n; i++)
         if (!(v->v[i] <= SR_PARSE_VALUE_MAX && v->v[i] >= -SR_PARSE_VALUE_MAX))
-            return sr_fail_at(p, SR_ERR_RANGE, line, col, "number out of range", "", "");
+            return sr_fail_at(p, SR_ERR_RANGE, line, col, "value out of range", SR_PARSE_RANGE_TEXT, "");
+    return 0;
+}
+
+/* a op b, or -1 if the result leaves the representable range (checked in
+ * 64 bits in fixed point, so an overflow is an error, never a wrap). */
+int sr_parse_arith(char op, sr_real a, sr_real b, sr_real *out)
+{
+#if SR_FIXED
+    int64_t r;
+    switch (op) {
+    case '+': r = (int64_t)a + b; break;
+    case '-': r = (int64_t)a - b; break;
+    case '*': r = sr_fx_round16((int64_t)a * b); break;
+    default: r = sr_fx_div64((int64_t)a * SR_FX_ONE, b); break;
+    }
+    if (r > SR_PARSE_VALUE_MAX || r < -SR_PARSE_VALUE_MAX)
+        return -1;
+    *out = (sr_real)r;
+#else
+    sr_real r;
+    switch (op) {
+    case '+': r = a + b; break;
+    case '-': r = a - b; break;
+    case '*': r = a * b; break;
+    default: r = a / b; break;
+    }
+    if (!(r <= SR_PARSE_VALUE_MAX && r >= -SR_PARSE_VALUE_MAX))
+        return -1;
+    *out = r;
+#endif
     return 0;
 }
 
@@ -78,22 +105,16 @@ static int sr_binary(sr_parser *p, sr_value *a, sr_value *b, char op, int line, 
         sr_promote(b, a->kind);
     n = sr_ncomp(a->kind);
     for (i = 0; i < n; i++) {
-        switch (op) {
-        case '+': a->v[i] = a->v[i] + b->v[i]; break;
-        case '-': a->v[i] = a->v[i] - b->v[i]; break;
-        case '*': a->v[i] = sr_mul(a->v[i], b->v[i]); break;
-        default:
-            if (b->v[i] == 0) {
-                /* POV-Ray leaves a 0/0 filter or transmit component alone */
-                if (a->v[i] == 0 && i >= 3)
-                    break;
-                return sr_fail_at(p, SR_ERR_RANGE, line, col, "division by zero", "", "");
-            }
-            a->v[i] = sr_div(a->v[i], b->v[i]);
-            break;
+        if (op == '/' && b->v[i] == 0) {
+            /* POV-Ray leaves a 0/0 filter or transmit component alone */
+            if (a->v[i] == 0 && i >= 3)
+                continue;
+            return sr_fail_at(p, SR_ERR_RANGE, line, col, "division by zero", "", "");
         }
+        if (sr_parse_arith(op, a->v[i], b->v[i], &a->v[i]) < 0)
+            return sr_fail_at(p, SR_ERR_RANGE, line, col, "value out of range", SR_PARSE_RANGE_TEXT, "");
     }
-    return sr_check_range(p, a, line, col);
+    return 0;
 }
 
 static int sr_parse_term(sr_parser *p, sr_value *out)
@@ -308,8 +329,14 @@ static int sr_parse_primary(sr_parser *p, sr_value *out)
     sr_token *t = &p->tok;
     if (t->kind == SR_TOK_NUMBER) {
         sr_real x;
-        if (t->overflow || sr_real_from_decimal(t->mant, t->exp10, &x) < 0)
-            return sr_fail(p, SR_ERR_RANGE, "number out of range", "", "");
+        if (t->overflow || sr_real_from_decimal(t->mant, t->exp10, &x) < 0 ||
+            !(x <= SR_PARSE_VALUE_MAX)) {
+            char num[40];
+            sr_strbuf sb;
+            sr_sb_init(&sb, num, sizeof num);
+            sr_sb_putn(&sb, t->text, t->len > 32 ? 32 : t->len);
+            return sr_fail(p, SR_ERR_RANGE, "number ", num, " out of range" SR_PARSE_RANGE_TEXT);
+        }
         sr_value_float(out, x);
         sr_next(p);
         return 0;
@@ -369,7 +396,7 @@ static int sr_parse_primary(sr_parser *p, sr_value *out)
         if ((f == 's' || f == 'c') && sr_abs(a) > SR_R(1.0e6))
             return sr_fail_at(p, SR_ERR_RANGE, line, col, "angle out of range", "", "");
         sr_value_float(out, f == 'q' ? sr_sqrt(a) : f == 'a' ? sr_abs(a) :
-                            f == 's' ? sr_sin(a) : f == 'c' ? sr_cos(a) : sr_div(sr_mul(a, SR_PI), SR_R(180)));
+                            f == 's' ? sr_sin(a) : f == 'c' ? sr_cos(a) : sr_mul(sr_div(a, SR_R(180)), SR_PI));
         return 0;
     }
     if (sr_is_word(p, "pow") || sr_is_word(p, "min") || sr_is_word(p, "max")) {
@@ -439,9 +466,13 @@ int sr_parse_int(sr_parser *p, int lo, int hi, const char *what, int *out)
     int line = p->tok.line, col = p->tok.col;
     int32_t i;
     SR_TRY(sr_parse_float(p, &x));
-    if (!(x >= sr_from_int(lo) && x <= sr_from_int(hi)))
+    /* POV-Ray rounds integer arguments; |x| is within the parse range,
+     * so floor and the difference cannot overflow */
+    i = sr_floor_int(x);
+    if (x - sr_from_int(i) >= SR_R(0.5))
+        i++;
+    if (i < lo || i > hi)
         return sr_fail_at(p, SR_ERR_RANGE, line, col, what, " out of range", "");
-    i = sr_floor_int(x + SR_R(0.5)); /* POV-Ray rounds integer arguments */
     *out = (int)i;
     return 0;
 }

@@ -290,7 +290,7 @@ static int sr_build_camera(sr_parser *p)
         /* |direction| = |right| / tan(angle/2) / 2 */
         sr_real half = sr_div(sr_mul(c->angle, SR_PI), SR_R(360));
         sr_real t = sr_div(sr_sin(half), sr_cos(half));
-        dir = sr_v3_scale(sr_v3_norm(dir), sr_div(sr_div(lr, t), SR_R(2)));
+        dir = sr_v3_scale(sr_v3_norm(dir), sr_sdiv(lr, t) / 2);
         ld = sr_v3_len(dir);
     }
     if (c->has_look_at) {
@@ -350,6 +350,21 @@ static int sr_parse_uniform_scale(sr_parser *p, sr_real *s)
     if (*s == 0)
         return sr_fail_at(p, SR_ERR_RANGE, line, col, "scale by zero", "", "");
     return 0;
+}
+
+/* x = x op y within the parse range, or an error at the object's line */
+static int sr_xop(sr_parser *p, sr_real *x, char op, sr_real y)
+{
+    if (sr_parse_arith(op, *x, y, x) < 0)
+        return sr_fail(p, SR_ERR_RANGE, "transformed object out of range", SR_PARSE_RANGE_TEXT, "");
+    return 0;
+}
+
+static int sr_v3_op(sr_parser *p, sr_vec3 *v, char op, sr_vec3 t)
+{
+    SR_TRY(sr_xop(p, &v->x, op, t.x));
+    SR_TRY(sr_xop(p, &v->y, op, t.y));
+    return sr_xop(p, &v->z, op, t.z);
 }
 
 /* ---- light_source ------------------------------------------------------ */
@@ -423,7 +438,7 @@ static int sr_parse_light(sr_parser *p)
             sr_vec3 t;
             sr_next(p);
             SR_TRY(sr_parse_vector(p, &t));
-            l->pos = sr_v3_add(l->pos, t);
+            SR_TRY(sr_v3_op(p, &l->pos, '+', t));
         } else {
             return sr_unsupported_word(p, "a light_source item or '}'");
         }
@@ -446,40 +461,46 @@ static void sr_sort2(sr_real *a, sr_real *b)
     }
 }
 
-static void sr_apply_translate(sr_object *o, sr_vec3 t)
+static int sr_apply_translate(sr_parser *p, sr_object *o, sr_vec3 t)
 {
     switch (o->type) {
     case SR_OBJ_SPHERE:
-        o->g.sphere.centre = sr_v3_add(o->g.sphere.centre, t);
-        break;
-    case SR_OBJ_PLANE:
-        o->g.plane.dist = o->g.plane.dist + sr_v3_dot(o->g.plane.normal, t);
-        break;
+        return sr_v3_op(p, &o->g.sphere.centre, '+', t);
+    case SR_OBJ_PLANE: {
+        sr_vec3 n = o->g.plane.normal;
+        sr_real d;
+        SR_TRY(sr_v3_op(p, &n, '*', t));
+        d = n.x;
+        SR_TRY(sr_xop(p, &d, '+', n.y));
+        SR_TRY(sr_xop(p, &d, '+', n.z));
+        return sr_xop(p, &o->g.plane.dist, '+', d);
+    }
     default:
-        o->g.box.lo = sr_v3_add(o->g.box.lo, t);
-        o->g.box.hi = sr_v3_add(o->g.box.hi, t);
-        break;
+        SR_TRY(sr_v3_op(p, &o->g.box.lo, '+', t));
+        return sr_v3_op(p, &o->g.box.hi, '+', t);
     }
 }
 
-static void sr_apply_scale(sr_object *o, sr_real s)
+static int sr_apply_scale(sr_parser *p, sr_object *o, sr_real s)
 {
+    sr_vec3 sv = sr_v3(s, s, s);
     switch (o->type) {
     case SR_OBJ_SPHERE:
-        o->g.sphere.centre = sr_v3_scale(o->g.sphere.centre, s);
-        o->g.sphere.radius = sr_mul(o->g.sphere.radius, sr_abs(s));
-        break;
+        SR_TRY(sr_v3_op(p, &o->g.sphere.centre, '*', sv));
+        SR_TRY(sr_xop(p, &o->g.sphere.radius, '*', sr_abs(s)));
+        if (!(o->g.sphere.radius > 0))
+            return sr_fail(p, SR_ERR_RANGE, "scaled sphere radius is too small", SR_PARSE_RANGE_TEXT, "");
+        return 0;
     case SR_OBJ_PLANE:
         /* n.p = d and p' = s p give n.p' = s d, for either sign of s */
-        o->g.plane.dist = sr_mul(o->g.plane.dist, s);
-        break;
+        return sr_xop(p, &o->g.plane.dist, '*', s);
     default:
-        o->g.box.lo = sr_v3_scale(o->g.box.lo, s);
-        o->g.box.hi = sr_v3_scale(o->g.box.hi, s);
+        SR_TRY(sr_v3_op(p, &o->g.box.lo, '*', sv));
+        SR_TRY(sr_v3_op(p, &o->g.box.hi, '*', sv));
         sr_sort2(&o->g.box.lo.x, &o->g.box.hi.x);
         sr_sort2(&o->g.box.lo.y, &o->g.box.hi.y);
         sr_sort2(&o->g.box.lo.z, &o->g.box.hi.z);
-        break;
+        return 0;
     }
 }
 
@@ -515,12 +536,12 @@ static int sr_parse_object_modifiers(sr_parser *p, sr_obj_node *n)
             sr_vec3 t;
             sr_next(p);
             SR_TRY(sr_parse_vector(p, &t));
-            sr_apply_translate(&n->obj, t);
+            SR_TRY(sr_apply_translate(p, &n->obj, t));
         } else if (sr_is_word(p, "scale")) {
             sr_real s = SR_R(1);
             sr_next(p);
             SR_TRY(sr_parse_uniform_scale(p, &s));
-            sr_apply_scale(&n->obj, s);
+            SR_TRY(sr_apply_scale(p, &n->obj, s));
         } else if (sr_is_word(p, "no_shadow")) {
             sr_next(p);
             n->obj.no_shadow = 1;
@@ -564,7 +585,7 @@ static int sr_parse_object(sr_parser *p, sr_obj_type type)
             return sr_fail_at(p, SR_ERR_RANGE, line, col, "plane normal must not be zero", "", "");
         /* POV-Ray normalises the normal and keeps the distance as given:
          * plane { <0,2,0>, 1 } is the plane y = 1 (measured) */
-        n->obj.g.plane.normal = sr_v3_scale(nv, sr_div(SR_R(1), len));
+        n->obj.g.plane.normal = sr_v3_norm(nv);
         n->obj.g.plane.dist = d;
     } else {
         sr_vec3 a, b;

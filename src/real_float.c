@@ -37,6 +37,11 @@ sr_real sr_sqrt(sr_real a)
 #endif
 }
 
+sr_real sr_wsqrt(sr_wide w)
+{
+    return sr_sqrt(w);
+}
+
 /* log2(x) for x > 0: split off the exponent, then a series of
  * atanh in s = (m-1)/(m+1), m in [sqrt(1/2), sqrt(2)). */
 static float sr_log2f(float x)

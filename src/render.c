@@ -52,7 +52,7 @@ static sr_rgb sr_pixel(const sr_context *ctx, sr_worker *w, int x, int y)
             sum = sr_rgb_add(sum, sr_trace(ctx, w, &r, &key));
         }
         w->stats.primary_rays += (uint64_t)n;
-        return sr_rgb_scale(sum, sr_div(SR_R(1), sr_from_int(n)));
+        return sr_rgb3(sum.r / n, sum.g / n, sum.b / n);
     }
 #endif
     sr_camera_ray(&ctx->cam, cfg, sr_from_int(x) + SR_R(0.5), sr_from_int(y) + SR_R(0.5), &r);

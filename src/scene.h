@@ -32,7 +32,7 @@ typedef struct sr_object {
     uint8_t no_shadow;
     uint16_t material;       /* index into materials */
     union {
-        struct { sr_vec3 centre; sr_real radius, radius2, inv_radius; } sphere;
+        struct { sr_vec3 centre; sr_real radius, inv_radius; } sphere;
         struct { sr_vec3 normal; sr_real dist; } plane;    /* normal . p = dist */
         struct { sr_vec3 lo, hi; } box;                    /* corners sorted per axis */
     } g;
@@ -101,6 +101,7 @@ struct sr_context {
     sr_light lights[SR_MAX_LIGHTS];
     int nlights;
 
+    int scale_log2;                  /* fixed point: the scene was scaled by 2^k */
     sr_plan plan;
     sr_real encode_threshold[256];   /* linear value where byte b begins */
     uint8_t *line_buf;               /* one row for sr_render */

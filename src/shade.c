@@ -77,7 +77,7 @@ static sr_rgb sr_shade_point(const sr_context *ctx, sr_worker *w, const sr_ray *
         sr_rgb lc;
         if (!(dist > 0))
             continue;
-        ldir = sr_v3_scale(to, sr_div(SR_R(1), dist));
+        ldir = sr_v3_div(to, dist);
         ndotl = sr_v3_dot(n, ldir);
         if (ndotl < SR_NDOTL_MIN)
             continue;

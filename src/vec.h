@@ -25,24 +25,38 @@ static inline sr_vec3 sr_v3_madd(sr_vec3 a, sr_vec3 b, sr_real s)
 {
     return sr_v3(a.x + sr_mul(b.x, s), a.y + sr_mul(b.y, s), a.z + sr_mul(b.z, s));
 }
-static inline sr_real sr_v3_dot(sr_vec3 a, sr_vec3 b)
+/* The dot product kept wide (Q32.32 in fixed point): for squared lengths
+ * and discriminants, where Q16.16 would overflow past 181. */
+static inline sr_wide sr_v3_dotw(sr_vec3 a, sr_vec3 b)
 {
-    return sr_mul(a.x, b.x) + sr_mul(a.y, b.y) + sr_mul(a.z, b.z);
+    return sr_wmul(a.x, b.x) + sr_wmul(a.y, b.y) + sr_wmul(a.z, b.z);
 }
+static inline sr_real sr_v3_dot(sr_vec3 a, sr_vec3 b) { return sr_wto(sr_v3_dotw(a, b)); }
 static inline sr_vec3 sr_v3_cross(sr_vec3 a, sr_vec3 b)
 {
     return sr_v3(sr_mul(a.y, b.z) - sr_mul(a.z, b.y),
                  sr_mul(a.z, b.x) - sr_mul(a.x, b.z),
                  sr_mul(a.x, b.y) - sr_mul(a.y, b.x));
 }
-static inline sr_real sr_v3_len(sr_vec3 a) { return sr_sqrt(sr_v3_dot(a, a)); }
+static inline sr_real sr_v3_len(sr_vec3 a) { return sr_wsqrt(sr_v3_dotw(a, a)); }
+
+/* a / s for s > 0. Float multiplies by the reciprocal; fixed point divides
+ * each component (1/s of a long vector would keep too few bits). */
+static inline sr_vec3 sr_v3_div(sr_vec3 a, sr_real s)
+{
+#if SR_FIXED
+    return sr_v3(sr_div(a.x, s), sr_div(a.y, s), sr_div(a.z, s));
+#else
+    return sr_v3_scale(a, sr_div(SR_R(1), s));
+#endif
+}
 
 /* Unit vector along a; a zero vector stays zero (callers that cannot
- * accept that check the length first: see sr_v3_norm_checked). */
+ * accept that check the length first). */
 static inline sr_vec3 sr_v3_norm(sr_vec3 a)
 {
     sr_real l = sr_v3_len(a);
-    return l > 0 ? sr_v3_scale(a, sr_div(SR_R(1), l)) : a;
+    return l > 0 ? sr_v3_div(a, l) : a;
 }
 
 static inline sr_rgb sr_rgb3(sr_real r, sr_real g, sr_real b)

@@ -23,6 +23,7 @@ typedef float sr_real;
 #define SR_R(x)          ((sr_real)(x))
 #define SR_REAL_MAX      SR_R(3.0e38)
 #define SR_REAL_EPS      SR_R(1.1920929e-7)   /* FLT_EPSILON */
+#define SR_REAL_NAME     "float"
 
 static inline sr_real sr_mul(sr_real a, sr_real b) { return a * b; }
 static inline sr_real sr_div(sr_real a, sr_real b) { return a / b; }
@@ -39,6 +40,20 @@ static inline sr_real sr_from_u32_unit(uint32_t h)
     return (sr_real)(h >> 8) * SR_R(5.9604645e-8); /* 2^-24 */
 }
 static inline sr_real sr_abs(sr_real a) { return a < 0 ? -a : a; }
+/* Saturating forms: the same as the plain ones in float (IEEE saturates to
+ * infinity by itself); in fixed point they clamp instead of trapping. */
+static inline sr_real sr_smul(sr_real a, sr_real b) { return a * b; }
+static inline sr_real sr_sdiv(sr_real a, sr_real b) { return a / b; }
+
+/* Wide intermediates: a product of two scalars kept at full precision
+ * (squared lengths, discriminants). float here; Q32.32 in fixed point. */
+typedef float sr_wide;
+static inline sr_wide sr_wmul(sr_real a, sr_real b) { return a * b; }
+static inline sr_wide sr_wfrom(sr_real a) { return a; }
+static inline sr_real sr_wto(sr_wide w) { return w; }
+static inline sr_real sr_wdiv(sr_wide num, sr_real den) { return num / den; }
+sr_real sr_wsqrt(sr_wide w);               /* w >= 0 */
+
 /* A fraction q / 2^30, q <= 2^30 (area-light weights). */
 static inline sr_real sr_from_q30(uint32_t q)
 {

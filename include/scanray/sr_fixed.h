@@ -1,0 +1,104 @@
+/* sr_fixed.h - the fixed-point scalar of the core (SR_FIXED=1), in the
+ * style of libfixmath: Q16.16 in an int32_t, 64-bit intermediates.
+ *
+ * Range and precision: -32768 .. 32767.99998 in steps of 1/65536
+ * (1.5e-5). A product of two Q16.16 values is formed in 64 bits and
+ * rounded back; squared lengths, discriminants and dot products used for
+ * lengths are kept in Q32.32 (sr_wide), so a length up to ~2^29 / 65536
+ * never overflows on its way to the square root. The renderer scales each
+ * scene at load so that its finite geometry spans about 16 units (see
+ * src/normalize.c): coordinates of 800 or of 0.01 are then equally well
+ * represented, and squares of positions stay far below the Q16.16 limit
+ * (181^2 = 32761).
+ *
+ * sr_mul, sr_div and sr_wto are checked: with SR_FIXED_TRAP=1 (the debug
+ * build the tests run once) an overflow traps; otherwise it saturates.
+ * sr_smul and sr_sdiv saturate on purpose and never trap: they mark the few
+ * places where a huge value is expected (1/d of an axis-parallel ray).
+ */
+#ifndef SR_FIXED_H
+#define SR_FIXED_H
+
+#include <stdint.h>
+
+typedef int32_t sr_real;
+typedef int64_t sr_wide;            /* Q32.32 */
+
+#define SR_FX_ONE 65536
+#define SR_REAL_MAX ((sr_real)2147483647)
+#define SR_REAL_EPS ((sr_real)1)
+#define SR_REAL_NAME "fixed"
+
+/* A Q16.16 constant from a decimal literal, rounded to nearest, saturated
+ * (a constant expression: no floating point reaches the object code). */
+#define SR_R(x) ((sr_real)((x) >= 32767.99998 ? 2147483647.0 \
+                         : (x) <= -32768.0 ? -2147483648.0 \
+                         : (x) * 65536.0 + ((x) >= 0 ? 0.5 : -0.5)))
+
+#ifndef SR_FIXED_TRAP
+#define SR_FIXED_TRAP 0
+#endif
+
+static inline sr_real sr_fx_saturate(int64_t v)
+{
+    return v > INT32_MAX ? INT32_MAX : v < INT32_MIN ? INT32_MIN : (sr_real)v;
+}
+
+static inline sr_real sr_fx_checked(int64_t v)
+{
+#if SR_FIXED_TRAP
+    if (v > INT32_MAX || v < INT32_MIN)
+        __builtin_trap();
+#endif
+    return sr_fx_saturate(v);
+}
+
+/* round-to-nearest (ties up) shift of a Q32.32 product back to Q16.16;
+ * GCC and Clang shift signed values arithmetically on every target */
+static inline int64_t sr_fx_round16(int64_t p) { return (p + 0x8000) >> 16; }
+
+static inline sr_real sr_mul(sr_real a, sr_real b) { return sr_fx_checked(sr_fx_round16((int64_t)a * b)); }
+static inline sr_real sr_smul(sr_real a, sr_real b) { return sr_fx_saturate(sr_fx_round16((int64_t)a * b)); }
+
+/* a / b rounded to nearest; b = 0 saturates by the sign of a */
+static inline int64_t sr_fx_div64(int64_t num, int64_t den)
+{
+    int64_t q, r;
+    if (den == 0)
+        return num > 0 ? INT64_MAX / 4 : num < 0 ? -INT64_MAX / 4 : 0;
+    q = num / den;
+    r = num % den;
+    if (r < 0)
+        r = -r;
+    if (2 * r >= (den < 0 ? -den : den))
+        q += ((num < 0) != (den < 0)) ? -1 : 1;
+    return q;
+}
+static inline sr_real sr_div(sr_real a, sr_real b)
+{
+#if SR_FIXED_TRAP
+    if (b == 0)
+        __builtin_trap();
+#endif
+    return sr_fx_checked(sr_fx_div64((int64_t)a * SR_FX_ONE, b));
+}
+static inline sr_real sr_sdiv(sr_real a, sr_real b) { return sr_fx_saturate(sr_fx_div64((int64_t)a * SR_FX_ONE, b)); }
+
+static inline sr_real sr_from_int(int32_t i) { return sr_fx_checked((int64_t)i * SR_FX_ONE); }
+static inline int32_t sr_floor_int(sr_real a) { return a >> 16; }
+static inline sr_real sr_from_u32_unit(uint32_t h) { return (sr_real)(h >> 16); }
+static inline sr_real sr_abs(sr_real a) { return a < 0 ? (a == INT32_MIN ? INT32_MAX : -a) : a; }
+static inline sr_real sr_from_q30(uint32_t q) { return (sr_real)((q + 0x2000u) >> 14); }
+
+static inline sr_wide sr_wmul(sr_real a, sr_real b) { return (int64_t)a * b; }
+static inline sr_wide sr_wfrom(sr_real a) { return (int64_t)a * SR_FX_ONE; }
+static inline sr_real sr_wto(sr_wide w) { return sr_fx_checked(sr_fx_round16(w)); }
+static inline sr_real sr_wdiv(sr_wide num, sr_real den) { return sr_fx_saturate(sr_fx_div64(num, den)); }
+
+sr_real sr_wsqrt(sr_wide w);               /* w >= 0, Q32.32 -> Q16.16 */
+sr_real sr_sqrt(sr_real a);
+sr_real sr_pow(sr_real base, sr_real e);
+sr_real sr_sin(sr_real a);
+sr_real sr_cos(sr_real a);
+
+#endif

@@ -1,0 +1,230 @@
+/* real_fixed.c - sqrt, pow, sin, cos and decimal conversion in Q16.16,
+ * integer arithmetic only: the same bits on every architecture. */
+#include "scanray/sr_real.h"
+
+#if SR_FIXED
+#include "parse.h"
+
+/* floor(sqrt(v)) of a 64-bit value, bit by bit (no division). */
+static uint64_t sr_isqrt64(uint64_t v)
+{
+    uint64_t res = 0, bit;
+    if (v == 0)
+        return 0;
+    /* start at the highest even bit at or below v's top bit */
+    bit = (uint64_t)1 << ((63 - __builtin_clzll(v)) & ~1);
+    while (bit) {
+        if (v >= res + bit) {
+            v -= res + bit;
+            res = (res >> 1) + bit;
+        } else {
+            res >>= 1;
+        }
+        bit >>= 2;
+    }
+    /* round to nearest: v is now the remainder */
+    if (v > res)
+        res++;
+    return res;
+}
+
+sr_real sr_wsqrt(sr_wide w)
+{
+    uint64_t r;
+    if (w <= 0)
+        return 0;
+    r = sr_isqrt64((uint64_t)w);         /* sqrt of Q32.32 is Q16.16 */
+    return r > (uint64_t)INT32_MAX ? INT32_MAX : (sr_real)r;
+}
+
+sr_real sr_sqrt(sr_real a)
+{
+    return a <= 0 ? 0 : sr_wsqrt((int64_t)a * SR_FX_ONE);
+}
+
+/* log2(x) in Q16.16 for x > 0: the exponent from the top bit, then 16
+ * fraction bits by repeated squaring of the mantissa in Q2.30. */
+static int32_t sr_fx_log2(sr_real x)
+{
+    int m = 30, i;
+    int32_t result;
+    uint64_t y;
+    while (!((uint32_t)x >> m))
+        m--;
+    result = (int32_t)(m - 16) * SR_FX_ONE;
+    /* y = x / 2^m in [1, 2) as Q2.30 */
+    y = m >= 30 ? (uint64_t)(uint32_t)x : (uint64_t)(uint32_t)x << (30 - m);
+    for (i = 15; i >= 0; i--) {
+        y = (y * y) >> 30;
+        if (y >= ((uint64_t)2 << 30)) {
+            y >>= 1;
+            result += (int32_t)1 << i;
+        }
+    }
+    return result;
+}
+
+/* 2^(2^-k) for k = 1..16 in Q2.30 */
+static const uint32_t sr_exp2_frac[16] = {
+    1518500250u, 1276901417u, 1170923762u, 1121280436u, 1097253708u, 1085434106u,
+    1079572136u, 1076653033u, 1075196443u, 1074468888u, 1074105294u, 1073923544u,
+    1073832680u, 1073787251u, 1073764537u, 1073753181u
+};
+
+/* 2^z for z in Q16.16: the integer part shifts, each fraction bit k
+ * multiplies by 2^(2^-k). */
+static sr_real sr_fx_exp2(int32_t z)
+{
+    int32_t n = z >> 16;               /* floor */
+    uint32_t f = (uint32_t)z & 0xffffu;
+    uint64_t r = (uint64_t)1 << 30;    /* Q2.30 */
+    int k;
+    if (n >= 15)
+        return INT32_MAX;
+    if (n < -17)
+        return 0;
+    for (k = 0; k < 16; k++)
+        if (f & (0x8000u >> k))
+            r = (r * sr_exp2_frac[k]) >> 30;
+    /* r in [1, 2) Q2.30 -> Q16.16, times 2^n */
+    if (n + 16 - 30 >= 0)
+        r <<= (n + 16 - 30);
+    else
+        r = (r + ((uint64_t)1 << (30 - 16 - n - 1))) >> (30 - 16 - n);
+    return r > (uint64_t)INT32_MAX ? INT32_MAX : (sr_real)r;
+}
+
+sr_real sr_pow(sr_real base, sr_real e)
+{
+    int64_t z;
+    int32_t n;
+    if (e == 0)
+        return SR_FX_ONE;
+    if (base <= 0)
+        return 0;
+    if (base == SR_FX_ONE)
+        return SR_FX_ONE;
+    /* small integer exponents by repeated squaring (phong_size 40 ...) */
+    n = e >> 16;
+    if ((e & 0xffff) == 0 && n > 0 && n <= 1024) {
+        int64_t r = SR_FX_ONE, p = base;
+        while (n) {
+            if (n & 1)
+                r = sr_fx_saturate(sr_fx_round16(r * p));
+            n >>= 1;
+            if (n)
+                p = sr_fx_saturate(sr_fx_round16(p * p));
+        }
+        return (sr_real)r;
+    }
+    z = sr_fx_round16((int64_t)sr_fx_log2(base) * e);
+    if (z > 32 * SR_FX_ONE)
+        return INT32_MAX;
+    if (z < -32 * SR_FX_ONE)
+        return 0;
+    return sr_fx_exp2((int32_t)z);
+}
+
+/* sin on [-pi/4, pi/4] by its Taylor series to x^9 in Q16.16 */
+static sr_real sr_fx_sin_kernel(sr_real x)
+{
+    sr_real x2 = sr_mul(x, x);
+    sr_real t = SR_FX_ONE - sr_mul(x2, SR_R(1.0 / 72));
+    t = SR_FX_ONE - sr_mul(sr_mul(x2, SR_R(1.0 / 42)), t);
+    t = SR_FX_ONE - sr_mul(sr_mul(x2, SR_R(1.0 / 20)), t);
+    t = SR_FX_ONE - sr_mul(sr_mul(x2, SR_R(1.0 / 6)), t);
+    return sr_mul(x, t);
+}
+static sr_real sr_fx_cos_kernel(sr_real x)
+{
+    sr_real x2 = sr_mul(x, x);
+    sr_real t = SR_FX_ONE - sr_mul(x2, SR_R(1.0 / 56));
+    t = SR_FX_ONE - sr_mul(sr_mul(x2, SR_R(1.0 / 30)), t);
+    t = SR_FX_ONE - sr_mul(sr_mul(x2, SR_R(1.0 / 12)), t);
+    return SR_FX_ONE - sr_mul(x2 / 2, t);
+}
+
+sr_real sr_sin(sr_real a)
+{
+    /* k = round(a / (pi/2)); r = a - k pi/2 with pi/2 in Q32.32 */
+    const int64_t half_pi_q32 = 6746518852ll;       /* pi/2 * 2^32 */
+    int64_t k = sr_fx_div64(a, 102944);   /* pi/2 in Q16.16 = 102944 */
+    int64_t r = ((int64_t)a * 65536 - k * half_pi_q32) / 65536;
+    sr_real x = (sr_real)r;
+    switch ((int)(k & 3)) {
+    case 0: return sr_fx_sin_kernel(x);
+    case 1: return sr_fx_cos_kernel(x);
+    case 2: return -sr_fx_sin_kernel(x);
+    default: return -sr_fx_cos_kernel(x);
+    }
+}
+
+sr_real sr_cos(sr_real a)
+{
+    return sr_sin(sr_fx_saturate((int64_t)a + 102944));
+}
+
+/* mant * 10^exp10 to Q16.16, rounded to nearest, in integers only: exact
+ * and the same on every architecture. -1 when |value| >= 32768. */
+int sr_real_from_decimal(uint64_t mant, int32_t exp10, sr_real *out)
+{
+    static const uint64_t pow10[19] = {
+        1ull, 10ull, 100ull, 1000ull, 10000ull, 100000ull, 1000000ull, 10000000ull,
+        100000000ull, 1000000000ull, 10000000000ull, 100000000000ull,
+        1000000000000ull, 10000000000000ull, 100000000000000ull,
+        1000000000000000ull, 10000000000000000ull, 100000000000000000ull,
+        1000000000000000000ull
+    };
+    uint64_t q, r, p, frac = 0;
+    int i, k;
+    if (mant == 0) {
+        *out = 0;
+        return 0;
+    }
+    if (exp10 >= 0) {
+        if (exp10 > 4)
+            return -1;
+        q = mant;
+        for (i = 0; i < exp10; i++) {
+            if (q > 32767u)
+                return -1;
+            q *= 10u;
+        }
+        if (q > 32767u)
+            return -1;
+        *out = (sr_real)(q << 16);
+        return 0;
+    }
+    k = -exp10;
+    /* more than 18 fraction digits: they cannot move a value across the
+     * rounding point of 16 fraction bits unless it sits exactly on it */
+    while (k > 18) {
+        mant /= 10u;
+        k--;
+    }
+    p = pow10[k];
+    q = mant / p;
+    r = mant % p;
+    if (q > 32767u)
+        return -1;
+    /* 16 fraction bits by long division of r / p (r < p < 2^60) */
+    for (i = 0; i < 16; i++) {
+        r <<= 1;
+        frac <<= 1;
+        if (r >= p) {
+            r -= p;
+            frac |= 1u;
+        }
+    }
+    /* round half up on the 17th bit */
+    r <<= 1;
+    if (r >= p)
+        frac++;
+    q = (q << 16) + frac;
+    if (q > (uint64_t)INT32_MAX)
+        return -1;
+    *out = (sr_real)q;
+    return 0;
+}
+
+#endif
