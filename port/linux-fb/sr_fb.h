@@ -13,6 +13,11 @@
  * line_length, the panning offsets xoffset/yoffset and the red/green/blue
  * (and transp) bit offsets and lengths. 16 and 32 bpp truecolor only;
  * palettes, planar and FOURCC modes are refused with an error.
+ *
+ * If the kernel's framebuffer console (fbcon) is bound to the device, it
+ * keeps drawing (its blinking cursor, kernel messages) over the image: a
+ * kiosk unbinds it (echo 0 > /sys/class/vtconsole/vtconN/bind) or puts the
+ * VT in KD_GRAPHICS mode. sr_fb leaves that policy to its caller.
  */
 #ifndef SR_FB_H
 #define SR_FB_H

@@ -41,6 +41,16 @@ while read -r mod args; do
         setup_failed "insmod $mod $args: $(cat /tmp/insmod.err)"
 done < /lib/modules/load.list
 
+# fbcon takes over vfb as the console of tty1 and blinks its cursor into the
+# framebuffer (8x16 pixels at the top left): unbind it, as a kiosk would, so
+# that the screen holds only what scanray writes
+for v in /sys/class/vtconsole/vtcon*; do
+    if grep -qi "frame buffer" "$v/name" 2>/dev/null; then
+        echo 0 > "$v/bind" || setup_failed "cannot unbind fbcon ($v)"
+        echo "VMTEST INFO unbound $(cat "$v/name") from the framebuffer"
+    fi
+done
+
 mount -t configfs none /sys/kernel/config || setup_failed "mount configfs"
 mount -t tracefs nodev /sys/kernel/tracing || setup_failed "mount tracefs"
 

@@ -13,7 +13,7 @@
 # names the package. Cached in BUILD_DIR/vm: gpio-sim.ko, libgpiod 2.x.
 #
 # Environment: SR_VM_KVER (kernel to boot, default: newest installed with
-# headers), SR_VM_TIMEOUT (seconds for QEMU, default 600), CC.
+# headers), SR_VM_TIMEOUT (seconds for QEMU, default 300), CC.
 set -u
 
 BUILD=${1:?usage: tests/vm/run.sh BUILD_DIR}
@@ -164,7 +164,7 @@ say "$(tail -n 1 "$VM/initramfs.log")"
 rm -f "$VM/console.log" "$VM/ttyS1.tar"
 t=$(now)
 say "booting $KVER under qemu-system-x86_64 (TCG)..."
-timeout "${SR_VM_TIMEOUT:-600}" qemu-system-x86_64 -accel tcg -m 512 -nographic -no-reboot \
+timeout "${SR_VM_TIMEOUT:-300}" qemu-system-x86_64 -accel tcg -m 512 -nographic -no-reboot \
     -monitor none -nic none -serial stdio -serial "file:$VM/ttyS1.tar" \
     -kernel "/boot/vmlinuz-$KVER" -initrd "$VM/initramfs.cpio.gz" \
     -append "console=ttyS0 quiet panic=-1" < /dev/null > "$VM/console.log" 2>&1
