@@ -15,6 +15,8 @@
 #include "scanray/scanray.h"
 #include "scene.h"
 
+#define SR_TEST_PI 3.14159265358979323846
+
 /* One memory block for contexts: 8-aligned (a union with uint64_t and
  * double), large enough for every scene the tests build. */
 #define SR_TEST_BLOCK_SIZE (1u << 20)
