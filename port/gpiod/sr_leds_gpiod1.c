@@ -43,6 +43,7 @@ static int sr_gpiod1_take(sr_gpiod1 *g, const sr_leds_spec *spec, int r,
     const sr_leds_pin *want = &spec->line[r];
     const char *role = sr_leds_role_name(r);
     struct gpiod_line *line;
+    int q;
 
     if (want->offset >= 0) {
         line = gpiod_chip_get_line(g->chip, (unsigned)want->offset);
@@ -60,6 +61,12 @@ static int sr_gpiod1_take(sr_gpiod1 *g, const sr_leds_spec *spec, int r,
             return SR_LEDS_WARN;
         }
     }
+    for (q = 0; q < r; q++)       /* a name and an offset can meet on one line */
+        if (g->line[q] == line) {
+            sr_leds_errf(err, errlen, "LEDs off: %s and %s LEDs are both line %u of %s",
+                         sr_leds_role_name(q), role, gpiod_line_offset(line), spec->path);
+            return SR_LEDS_WARN;
+        }
     if (gpiod_line_is_used(line)) {
         const char *who = gpiod_line_consumer(line);
         sr_leds_errf(err, errlen, "LEDs off: %s LED: line %s of %s is in use by '%s'",

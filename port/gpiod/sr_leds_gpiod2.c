@@ -69,6 +69,22 @@ static int sr_gpiod2_find(struct gpiod_chip *chip, size_t nlines, const sr_leds_
     return 0;
 }
 
+/* A name and an offset (or two names) that meet on one line: libgpiod 2
+ * would silently request it once, so say so. 1 with err if role r repeats. */
+static int sr_gpiod2_duplicate(const sr_leds_spec *spec, const unsigned *offset, int r,
+                               char *err, size_t errlen)
+{
+    int q;
+
+    for (q = 0; q < r; q++)
+        if (spec->line[q].used && offset[q] == offset[r]) {
+            sr_leds_errf(err, errlen, "LEDs off: %s and %s LEDs are both line %u of %s",
+                         sr_leds_role_name(q), sr_leds_role_name(r), offset[r], spec->path);
+            return 1;
+        }
+    return 0;
+}
+
 /* Request the n offsets as outputs driven low. NULL with errno on failure. */
 static struct gpiod_line_request *sr_gpiod2_request(struct gpiod_chip *chip,
                                                     const unsigned *offsets, size_t n)
@@ -127,6 +143,8 @@ int sr_leds_gpio_open(const sr_leds_spec *spec, const sr_leds_backend **be,
         if (!spec->line[r].used)
             continue;
         if (sr_gpiod2_find(chip, nlines, spec, r, &g->offset[r], err, errlen) != 0)
+            goto fail;
+        if (sr_gpiod2_duplicate(spec, g->offset, r, err, errlen))
             goto fail;
         offsets[n++] = g->offset[r];
     }

@@ -204,6 +204,7 @@ led_cases() {
     warn_case "leds_${v}_line_hogged" "$p" "$CHIP:busy=7" "in use by 'kernel-hog'"
     warn_case "leds_${v}_no_such_name" "$p" "$CHIP:busy=nosuch,done=led-done" "no line named 'nosuch'"
     warn_case "leds_${v}_no_such_offset" "$p" "$CHIP:busy=42" "has no line 42"
+    warn_case "leds_${v}_same_line_twice" "$p" "$CHIP:busy=led-busy,done=0" "busy and done LEDs are both line 0"
     warn_case "leds_${v}_no_such_chip" "$p" "gpiochip9:busy=0" "cannot open GPIO chip /dev/gpiochip9"
 }
 
