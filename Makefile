@@ -96,7 +96,7 @@ CLI_OBJS := $(patsubst %.c,$(BUILD)/%.o,$(CLI_SRCS))
 CLI := $(BUILD)/scanray
 PSNR := $(BUILD)/sr_psnr
 
-.PHONY: all check check-unit check-cli check-parity check-core-rules clean run help
+.PHONY: all check check-unit check-cli check-parity check-core-rules check-vm clean run help
 all: $(LIB) $(FX_LIB) $(CLI)
 
 $(BUILD)/core/obj/%.o: src/%.c $(wildcard include/scanray/*.h src/*.h) Makefile
@@ -155,6 +155,14 @@ $(BUILD)/tests/%: tests/unit/%.c $(LIB) $(wildcard tests/unit/*.h)
 	$(Q)$(CC) $(CFLAGS) $(SR_HOST_CFLAGS) $(HOST_PORT_DEFS) -Isrc -Iport/host -Iport/linux-fb -Iport/gpiod -o $@ $< \
 	    $(shell sed -n 's|^// links: ||p' $<) $(LIB) $(UNIT_LIBS) -lm
 
+# the property test once more against the fixed core (its unrenamed object)
+UNIT_BINS += $(BUILD)/tests/test_property_fx
+$(BUILD)/tests/test_property_fx: tests/unit/test_property.c $(BUILD)/core-fx/scanray_fx.o
+	@mkdir -p $(dir $@)
+	@$(if $(Q),echo "  TEST    $@")
+	$(Q)$(CC) $(CFLAGS) $(SR_HOST_CFLAGS) -DSR_FIXED=1 -DSR_FIXED_TRAP=$(FIXED_TRAP) -Isrc -o $@ $< \
+	    $(BUILD)/core-fx/scanray_fx.o.raw $(UNIT_LIBS) -lm
+
 check-core-rules: $(LIB) $(FX_LIB)
 	$(Q)tests/core_rules.sh $(LIB) $(NM)
 	$(Q)tests/core_rules.sh $(FX_LIB) $(NM)
@@ -169,6 +177,12 @@ check-parity: $(CLI) $(PSNR)
 	$(Q)RUN_TARGET="$(RUN_TARGET)" tests/parity/run.sh $(CLI) $(PSNR) $(BUILD)/parity
 
 check: all check-core-rules check-unit check-cli check-parity
+
+# the real-kernel test: a static CLI in QEMU with vfb and gpio-sim
+# (tests/vm/deps.sh installs the kernel, headers and source it needs)
+check-vm:
+	$(Q)$(MAKE) --no-print-directory O=$(O)/static LDFLAGS=-static $(O)/static/host/scanray
+	$(Q)tests/vm/run.sh $(O)/static
 
 # render a scene (the README's main command)
 SCENE ?= scenes/soft_2x2.pov
