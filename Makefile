@@ -96,7 +96,7 @@ CLI_OBJS := $(patsubst %.c,$(BUILD)/%.o,$(CLI_SRCS))
 CLI := $(BUILD)/scanray
 PSNR := $(BUILD)/sr_psnr
 
-.PHONY: all check check-unit check-cli check-parity check-core-rules check-vm clean run help
+.PHONY: all check check-unit check-cli check-parity check-core-rules check-fixed check-vm clean run help
 all: $(LIB) $(FX_LIB) $(CLI)
 
 $(BUILD)/core/obj/%.o: src/%.c $(wildcard include/scanray/*.h src/*.h) Makefile
@@ -122,7 +122,8 @@ $(BUILD)/core-fx/obj/%.o: src/%.c $(wildcard include/scanray/*.h src/*.h) Makefi
 # is renamed sr_fx_X (port/host/sr_fixed_api.h declares the public ones).
 $(BUILD)/core-fx/scanray_fx.o: $(FX_CORE_OBJS)
 	$(Q)$(CC) $(SR_SANFLAGS) -r -nostdlib -o $@.raw $^
-	$(Q)$(NM) -g --defined-only $@.raw | awk '$$3 ~ /^sr_/ {print $$3, "sr_fx_" substr($$3, 4)}' > $@.syms
+	$(Q)$(NM) -g --defined-only $@.raw | awk '$$3 ~ /^sr_/ {print $$3, "sr_fx_" substr($$3, 4)} \
+	    $$3 ~ /^__odr_asan\.sr_/ {print $$3, "__odr_asan.sr_fx_" substr($$3, 15)}' > $@.syms
 	$(Q)$(OBJCOPY) --redefine-syms=$@.syms $@.raw $@
 
 $(FX_LIB): $(BUILD)/core-fx/scanray_fx.o
@@ -143,7 +144,7 @@ $(PSNR): tests/tools/sr_psnr.c
 	$(Q)$(CC) $(CFLAGS) $(SR_HOST_CFLAGS) -o $@ $< -lm
 
 # ---- tests ------------------------------------------------------------------
-UNIT_SRCS := $(wildcard tests/unit/test_*.c)
+UNIT_SRCS := $(filter-out tests/unit/test_fixed_ops.c,$(wildcard tests/unit/test_*.c))
 UNIT_BINS := $(patsubst tests/unit/%.c,$(BUILD)/tests/%,$(UNIT_SRCS))
 UNIT_LIBS := $(shell $(PKG_CONFIG) --libs cmocka 2>/dev/null || echo -lcmocka)
 
@@ -163,9 +164,23 @@ $(BUILD)/tests/test_property_fx: tests/unit/test_property.c $(BUILD)/core-fx/sca
 	$(Q)$(CC) $(CFLAGS) $(SR_HOST_CFLAGS) -DSR_FIXED=1 -DSR_FIXED_TRAP=$(FIXED_TRAP) -Isrc -o $@ $< \
 	    $(BUILD)/core-fx/scanray_fx.o.raw $(UNIT_LIBS) -lm
 
+# sanitizer runtimes add their own symbols and data: the rules are checked
+# on the plain build
+# the fixed-point operations, always in their trapping form
+UNIT_BINS += $(BUILD)/tests/test_fixed_ops_fx
+$(BUILD)/tests/test_fixed_ops_fx: tests/unit/test_fixed_ops.c $(BUILD)/core-fx/scanray_fx.o
+	@mkdir -p $(dir $@)
+	@$(if $(Q),echo "  TEST    $@")
+	$(Q)$(CC) $(CFLAGS) $(SR_HOST_CFLAGS) -DSR_FIXED=1 -DSR_FIXED_TRAP=1 -Isrc -o $@ $< \
+	    $(BUILD)/core-fx/scanray_fx.o.raw $(UNIT_LIBS) -lm
+
 check-core-rules: $(LIB) $(FX_LIB)
+ifeq ($(SANITIZE),1)
+	@echo "core-rules: not checked in a SANITIZE=1 build (run plain 'make check')"
+else
 	$(Q)tests/core_rules.sh $(LIB) $(NM)
 	$(Q)tests/core_rules.sh $(FX_LIB) $(NM)
+endif
 
 check-unit: $(UNIT_BINS)
 	$(Q)tests/run_unit.sh "$(RUN_TARGET)" $(UNIT_BINS)
@@ -176,7 +191,10 @@ check-cli: $(CLI) $(PSNR)
 check-parity: $(CLI) $(PSNR)
 	$(Q)RUN_TARGET="$(RUN_TARGET)" tests/parity/run.sh $(CLI) $(PSNR) $(BUILD)/parity
 
-check: all check-core-rules check-unit check-cli check-parity
+check-fixed: $(CLI) $(PSNR)
+	$(Q)RUN_TARGET="$(RUN_TARGET)" tests/fixed/run.sh $(CLI) $(PSNR) $(BUILD)/fixed-tests
+
+check: all check-core-rules check-unit check-cli check-fixed check-parity
 
 # the real-kernel test: a static CLI in QEMU with vfb and gpio-sim
 # (tests/vm/deps.sh installs the kernel, headers and source it needs)

@@ -115,9 +115,16 @@ static sr_status sr_prepare_objects(sr_context *ctx)
 sr_status sr_scene_prepare(sr_context *ctx, sr_error *err)
 {
     sr_status st;
-    if (sr_scene_normalize(ctx) < 0)
-        return sr_set_error(err, SR_ERR_RANGE, err ? err->file : 0,
-                            "a sphere is too small to represent next to the rest of the scene", 0);
+    int bad_line = sr_scene_normalize(ctx);
+    if (bad_line) {
+        sr_set_error(err, SR_ERR_RANGE, err ? err->file : 0,
+                     "sphere radius too small to represent at this scene's size (fixed point)", 0);
+        if (err) {
+            err->line = bad_line;
+            err->col = 1;
+        }
+        return SR_ERR_RANGE;
+    }
     st = sr_prepare_objects(ctx);
     if (st == SR_ERR_UNSUPPORTED)
         return sr_set_error(err, st, err ? err->file : 0,

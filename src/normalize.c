@@ -37,7 +37,9 @@ static sr_real sr_scene_extent(const sr_context *ctx)
     }
     for (i = 0; i < ctx->nlights; i++) {
         const sr_light *l = &ctx->lights[i];
-        e = sr_max(e, sr_absmax3(l->pos) + sr_absmax3(l->axis1) + sr_absmax3(l->axis2));
+        /* an axis with one sample is not sampled: it does not count */
+        e = sr_max(e, sr_absmax3(l->pos) + (l->n1 > 1 ? sr_absmax3(l->axis1) : 0) +
+                          (l->n2 > 1 ? sr_absmax3(l->axis2) : 0));
     }
     return e;
 }
@@ -83,7 +85,7 @@ int sr_scene_normalize(sr_context *ctx)
             o->g.sphere.centre = sr_shift3(o->g.sphere.centre, k);
             o->g.sphere.radius = sr_shift(o->g.sphere.radius, k);
             if (o->g.sphere.radius <= 0)
-                return -1;
+                return o->line;
         } else if (o->type == SR_OBJ_PLANE) {
             o->g.plane.dist = sr_shift(o->g.plane.dist, k);
         } else {

@@ -5,8 +5,8 @@
 #include "scene.h"
 
 /* Fixed point: multiply every position and length by 2^k so the scene spans
- * [8, 16) units; ctx->scale_log2 = k. Float: nothing (k = 0). -1 if an
- * object shrinks to nothing (a radius below one step). */
+ * [8, 16) units; ctx->scale_log2 = k. Float: nothing (k = 0). Returns 0,
+ * or the line of a sphere that shrinks to nothing (a radius below one step). */
 int sr_scene_normalize(sr_context *ctx);
 
 #endif

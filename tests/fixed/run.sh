@@ -1,0 +1,170 @@
+#!/usr/bin/env bash
+# tests/fixed/run.sh SCANRAY PSNR OUTDIR - the numerical hard cases, in float
+# and in fixed point:
+#   - fixed vs float on every bundled scene (>= 40 dB, >= 38 dB with focal blur)
+#   - range: the balls scene scaled x100 and x0.01 (fixed within 35 dB of float)
+#   - a scene fixed point cannot represent fails at load, naming value and line
+#   - shadow acne at grazing light on a sphere, a plane and a box, both maths
+#   - degenerate input: defined behaviour or a clear error, both maths
+# Prints one line per case and "N passed, M failed" last; exit 1 on failure.
+set -u
+sr=$1
+psnr=$2
+out=$3
+here=$(cd "$(dirname "$0")" && pwd)
+top=$(cd "$here/../.." && pwd)
+run=${RUN_TARGET:-}
+mkdir -p "$out"
+pass=0
+fail=0
+ok() { pass=$((pass + 1)); echo "fixed: $1 PASS${2:+ ($2)}"; }
+bad() { fail=$((fail + 1)); echo "fixed: $1 FAIL${2:+ ($2)}"; }
+
+# render NAME MATH SCENE [args...] -> $out/NAME.ppm; returns scanray's status
+render() {
+    local name=$1 math=$2 scene=$3
+    shift 3
+    # shellcheck disable=SC2086
+    $run "$sr" -q --math "$math" -o "$out/$name.ppm" "$@" "$scene" 2>"$out/$name.err"
+}
+
+# psnr_at_least NAME A B MIN
+psnr_at_least() {
+    local name=$1 a=$2 b=$3 min=$4 line
+    # shellcheck disable=SC2086
+    line=$($run "$psnr" "$a" "$b" 2>&1)
+    if $run "$psnr" --min "$min" "$a" "$b" >/dev/null 2>&1; then
+        ok "$name" "$line, min $min"
+    else
+        bad "$name" "$line, min $min"
+    fi
+}
+
+# ---- fixed vs float on every bundled scene --------------------------------
+for scene in "$top"/scenes/*.pov; do
+    name=$(basename "$scene" .pov)
+    min=40
+    grep -qE '^\s*aperture' "$scene" && min=38
+    if render "$name.float" float "$scene" && render "$name.fixed" fixed "$scene"; then
+        psnr_at_least "scene-$name" "$out/$name.fixed.ppm" "$out/$name.float.ppm" $min
+    else
+        bad "scene-$name" "render failed: $(cat "$out/$name.fixed.err" "$out/$name.float.err")"
+    fi
+done
+
+# ---- range: the same picture at x1, x100, x0.01 ----------------------------
+for s in 1 100 0.01; do
+    sed "s/^#declare S = 1;/#declare S = $s;/" "$here/scenes/balls_scaled.pov" > "$out/balls_x$s.pov"
+    if render "balls_x$s.float" float "$out/balls_x$s.pov" && render "balls_x$s.fixed" fixed "$out/balls_x$s.pov"; then
+        psnr_at_least "range-x$s" "$out/balls_x$s.fixed.ppm" "$out/balls_x$s.float.ppm" 35
+    else
+        bad "range-x$s" "render failed: $(cat "$out/balls_x$s.fixed.err")"
+    fi
+done
+# the scaled scenes are the same picture (float against float)
+psnr_at_least "range-same-picture-x100" "$out/balls_x100.float.ppm" "$out/balls_x1.float.ppm" 35
+psnr_at_least "range-same-picture-x0.01" "$out/balls_x0.01.float.ppm" "$out/balls_x1.float.ppm" 35
+
+# ---- unrepresentable: a clear error, never a garbage picture --------------
+printf '#version 3.7;\ncamera { location <0, 2, -5> look_at 0 }\nlight_source { <0, 20000, 0> color rgb 1 }\nsphere { 0, 1 }\n' \
+    > "$out/huge.pov"
+if render huge.fixed fixed "$out/huge.pov"; then
+    bad "unrepresentable-value" "fixed point rendered a light at y = 20000"
+elif grep -q "huge.pov:3:20: number 20000 out of range (fixed point holds |x| <= 16383)" "$out/huge.fixed.err"; then
+    ok "unrepresentable-value" "$(cat "$out/huge.fixed.err")"
+else
+    bad "unrepresentable-value" "message: $(cat "$out/huge.fixed.err")"
+fi
+render huge.float float "$out/huge.pov" && ok "unrepresentable-value-float-renders" \
+    || bad "unrepresentable-value-float-renders" "$(cat "$out/huge.float.err")"
+printf '#version 3.7;\ncamera { location <0, 2, -5000> look_at 0 }\nsphere { 0, 1000 }\nsphere { <0, 1200, 0>, 0.0001 }\n' \
+    > "$out/tiny.pov"
+if render tiny.fixed fixed "$out/tiny.pov"; then
+    bad "unrepresentable-tiny" "fixed point rendered a 0.0001 sphere beside a 1000 one"
+elif grep -qE "tiny.pov:4:1: .*too small" "$out/tiny.fixed.err"; then
+    ok "unrepresentable-tiny" "$(cat "$out/tiny.fixed.err")"
+else
+    bad "unrepresentable-tiny" "message: $(cat "$out/tiny.fixed.err")"
+fi
+
+# ---- shadow acne at grazing light: the image equals its shadowless twin ----
+acne() {
+    local kind=$1 ly=$2 obj=$3 math
+    for math in float fixed; do
+        sed -e "s|OBJECT|$obj|" -e "s|LIGHT_Y|$ly|" -e "s|SHADOWLESS||" "$here/scenes/grazing.pov" > "$out/acne_$kind.pov"
+        sed -e "s|OBJECT|$obj|" -e "s|LIGHT_Y|$ly|" -e "s|SHADOWLESS|shadowless|" "$here/scenes/grazing.pov" > "$out/acne_${kind}_twin.pov"
+        if render "acne_$kind.$math" $math "$out/acne_$kind.pov" && render "acne_${kind}_twin.$math" $math "$out/acne_${kind}_twin.pov" &&
+            cmp -s "$out/acne_$kind.$math.ppm" "$out/acne_${kind}_twin.$math.ppm"; then
+            ok "acne-$kind-$math" "identical to the shadowless twin"
+        else
+            bad "acne-$kind-$math" "$($run "$psnr" "$out/acne_$kind.$math.ppm" "$out/acne_${kind}_twin.$math.ppm" 2>&1)"
+        fi
+    done
+}
+acne sphere 0 'sphere { 0, 1 pigment { rgb 1 } }'
+acne plane 1 'plane { y, 0 pigment { rgb 1 } }'
+acne box 1.5 'box { <-1, -0.5, -1>, <1, 0.5, 1> pigment { rgb 1 } }'
+
+# ---- degenerate input -----------------------------------------------------
+# expect_error NAME SCENE-TEXT PATTERN: both maths fail with exit 2 and the message
+expect_error() {
+    local name=$1 text=$2 pat=$3 math rc
+    printf '%s\n' "$text" > "$out/$name.pov"
+    for math in float fixed; do
+        render "$name.$math" $math "$out/$name.pov"
+        rc=$?
+        if [ $rc -eq 2 ] && grep -qE "$pat" "$out/$name.$math.err"; then
+            ok "$name-$math" "$(head -c 120 "$out/$name.$math.err")"
+        else
+            bad "$name-$math" "exit $rc: $(cat "$out/$name.$math.err")"
+        fi
+    done
+}
+expect_error look-at-location 'camera { location <1, 2, 3> look_at <1, 2, 3> }' 'look_at equals its location'
+expect_error sky-parallel 'camera { location <0, 5, 0> look_at <0, 0, 0> }' 'sky is parallel'
+expect_error zero-normal 'plane { <0, 0, 0>, 1 }' 'plane normal must not be zero'
+expect_error focal-at-camera 'camera { location <0, 1, -5> look_at 0 aperture 1 blur_samples 4 focal_point <0, 1, -5> } sphere { 0, 1 }' 'focal_point is at the camera'
+expect_error zero-right 'camera { right 0 }' 'must not be zero'
+
+# expect_same NAME A-TEXT B-TEXT: both maths render A and B to the same bytes
+expect_same() {
+    local name=$1 a=$2 b=$3 math
+    printf '%s\n' "$a" > "$out/$name.a.pov"
+    printf '%s\n' "$b" > "$out/$name.b.pov"
+    for math in float fixed; do
+        if render "$name.a.$math" $math "$out/$name.a.pov" -W 80 -H 60 --stats &&
+            render "$name.b.$math" $math "$out/$name.b.pov" -W 80 -H 60 --stats &&
+            cmp -s "$out/$name.a.$math.ppm" "$out/$name.b.$math.ppm" &&
+            [ "$(grep shadow_rays= "$out/$name.a.$math.err")" = "$(grep shadow_rays= "$out/$name.b.$math.err")" ]; then
+            ok "$name-$math" "same bytes, $(grep shadow_rays= "$out/$name.a.$math.err")"
+        else
+            bad "$name-$math" "$(grep shadow_rays= "$out/$name.a.$math.err" "$out/$name.b.$math.err" | tr '\n' ' ')"
+        fi
+    done
+}
+base='camera { location <0, 2, -6> look_at <0, 1, 0> } plane { y, 0 pigment { rgb 1 } } sphere { <0, 1, 0>, 1 pigment { rgb <1, 0.5, 0.2> } }'
+expect_same zero-size-area "$base light_source { <-3, 6, -3> color rgb 1 area_light <0, 0, 0>, <0, 0, 0>, 8, 8 }" \
+    "$base light_source { <-3, 6, -3> color rgb 1 }"
+expect_same one-by-one-area "$base light_source { <-3, 6, -3> color rgb 1 area_light <2, 0, 0>, <0, 0, 2>, 1, 1 }" \
+    "$base light_source { <-3, 6, -3> color rgb 1 }"
+expect_same aperture-zero "camera { location <0, 2, -6> look_at <0, 1, 0> aperture 0 blur_samples 16 } plane { y, 0 pigment { rgb 1 } } light_source { <-3, 6, -3> color rgb 1 }" \
+    "camera { location <0, 2, -6> look_at <0, 1, 0> } plane { y, 0 pigment { rgb 1 } } light_source { <-3, 6, -3> color rgb 1 }"
+# the camera inside a sphere sees its inside, lit by a light inside it
+printf '%s\n' 'camera { location 0 look_at z } light_source { <0, 0.5, 0> color rgb 1 } sphere { 0, 2 pigment { rgb 1 } }' > "$out/inside.pov"
+for math in float fixed; do
+    if render "inside.$math" $math "$out/inside.pov" -W 40 -H 30; then
+        # an inside wall lit from inside: no pixel is black
+        if python3 - "$out/inside.$math.ppm" <<'EOF'
+import sys
+d = open(sys.argv[1], 'rb').read()
+px = d[d.index(b'255\n') + 4:]
+sys.exit(0 if min(px) > 0 else 1)
+EOF
+        then ok "camera-inside-sphere-$math"; else bad "camera-inside-sphere-$math" "black pixels"; fi
+    else
+        bad "camera-inside-sphere-$math" "$(cat "$out/inside.$math.err")"
+    fi
+done
+
+echo "$pass passed, $fail failed"
+[ "$fail" -eq 0 ]

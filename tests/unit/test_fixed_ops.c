@@ -1,0 +1,99 @@
+/* test_fixed_ops.c - the Q16.16 operations of sr_fixed.h, built with
+ * SR_FIXED=1 SR_FIXED_TRAP=1 (the Makefile builds it so): exact rounding,
+ * saturation where asked for, and a trap - not a wrapped value - when a
+ * checked operation overflows. The trap is observed in a forked child. */
+#include <setjmp.h>
+#include <stdarg.h>
+#include <stddef.h>
+#include <cmocka.h>
+#include <signal.h>
+#include <stdint.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include "scanray/sr_real.h"
+
+#if !SR_FIXED || !SR_FIXED_TRAP
+#error "build with -DSR_FIXED=1 -DSR_FIXED_TRAP=1"
+#endif
+
+/* volatile: keep the compiler from folding the operations at build time */
+static volatile sr_real sr_big = 30000 * 65536, sr_small = 3, sr_zero = 0;
+
+static int sr_dies(void (*fn)(void))
+{
+    int status;
+    pid_t pid = fork();
+    if (pid == 0) {
+        /* cmocka catches SIGILL to report a crash: the child must die of it */
+        signal(SIGILL, SIG_DFL);
+        signal(SIGTRAP, SIG_DFL);
+        fn();
+        _exit(0);
+    }
+    waitpid(pid, &status, 0);
+    return WIFSIGNALED(status) && (WTERMSIG(status) == SIGILL || WTERMSIG(status) == SIGTRAP);
+}
+
+static void sr_do_mul_overflow(void) { (void)sr_mul(sr_big, sr_big); }
+static void sr_do_div_overflow(void) { (void)sr_div(sr_big, sr_small); }
+static void sr_do_div_zero(void) { (void)sr_div(sr_big, sr_zero); }
+static void sr_do_wto_overflow(void) { (void)sr_wto(sr_wmul(sr_big, sr_big)); }
+static void sr_do_int_overflow(void) { (void)sr_from_int(40000); }
+static void sr_do_saturating(void)
+{
+    if (sr_smul(sr_big, sr_big) != INT32_MAX || sr_sdiv(sr_big, sr_small) != INT32_MAX ||
+        sr_sdiv(-sr_big, sr_zero) != INT32_MIN)
+        _exit(3);
+}
+
+static void test_checked_ops_trap(void **state)
+{
+    (void)state;
+    assert_true(sr_dies(sr_do_mul_overflow));
+    assert_true(sr_dies(sr_do_div_overflow));
+    assert_true(sr_dies(sr_do_div_zero));
+    assert_true(sr_dies(sr_do_wto_overflow));
+    assert_true(sr_dies(sr_do_int_overflow));
+}
+
+static void test_saturating_ops_do_not_trap(void **state)
+{
+    int status;
+    pid_t pid;
+    (void)state;
+    pid = fork();
+    if (pid == 0) {
+        sr_do_saturating();
+        _exit(0);
+    }
+    waitpid(pid, &status, 0);
+    assert_true(WIFEXITED(status));
+    assert_int_equal(WEXITSTATUS(status), 0);
+}
+
+static void test_rounding(void **state)
+{
+    (void)state;
+    assert_int_equal(SR_R(1.5), 98304);
+    assert_int_equal(SR_R(-0.5), -32768);
+    assert_int_equal(sr_mul(SR_R(1.5), SR_R(2)), SR_R(3));
+    assert_int_equal(sr_mul(1, 1), 0);            /* 2^-32 rounds to 0 */
+    assert_int_equal(sr_mul(1, 32768), 1);        /* exactly half a step rounds up */
+    assert_int_equal(sr_div(SR_R(1), SR_R(3)), 21845);   /* 0.333328 (21845.33 -> 21845) */
+    assert_int_equal(sr_div(SR_R(2), SR_R(3)), 43691);   /* 43690.67 -> 43691 */
+    assert_int_equal(sr_div(SR_R(-2), SR_R(3)), -43691);
+    assert_int_equal(sr_floor_int(SR_R(-0.25)), -1);
+    assert_int_equal(sr_sqrt(SR_R(2)), 92682);     /* 1.414215 */
+    assert_int_equal(sr_wsqrt(sr_wmul(SR_R(300), SR_R(300))), SR_R(300)); /* past 181^2 */
+}
+
+int main(void)
+{
+    const struct CMUnitTest tests[] = {
+        cmocka_unit_test(test_checked_ops_trap),
+        cmocka_unit_test(test_saturating_ops_do_not_trap),
+        cmocka_unit_test(test_rounding),
+    };
+    return cmocka_run_group_tests_name("fixed-point operations", tests, NULL, NULL);
+}
