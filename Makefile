@@ -96,7 +96,7 @@ CLI_OBJS := $(patsubst %.c,$(BUILD)/%.o,$(CLI_SRCS))
 CLI := $(BUILD)/scanray
 PSNR := $(BUILD)/sr_psnr
 
-.PHONY: all check check-unit check-cli check-parity check-core-rules check-fixed check-vm clean run help
+.PHONY: all check check-unit check-cli check-parity check-core-rules check-fixed check-vm check-fuzz-regressions fuzz clean run help
 all: $(LIB) $(FX_LIB) $(CLI)
 
 $(BUILD)/core/obj/%.o: src/%.c $(wildcard include/scanray/*.h src/*.h) Makefile
@@ -201,6 +201,22 @@ check: all check-core-rules check-unit check-cli check-fixed check-parity
 check-vm:
 	$(Q)$(MAKE) --no-print-directory O=$(O)/static LDFLAGS=-static $(O)/static/host/scanray
 	$(Q)tests/vm/run.sh $(O)/static
+
+# ---- fuzzing: libFuzzer over the scene parser (clang) ----------------------
+FUZZ_CC ?= clang
+FUZZ_SECONDS ?= 60
+FUZZ_BIN := $(O)/fuzz/fuzz_parse
+$(FUZZ_BIN): tests/fuzz/fuzz_parse.c $(CORE_SRCS) $(wildcard include/scanray/*.h src/*.h)
+	@mkdir -p $(dir $@)
+	$(Q)$(FUZZ_CC) -std=c99 -g -O1 -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=all \
+	    -Iinclude -Isrc -o $@ tests/fuzz/fuzz_parse.c $(CORE_SRCS)
+
+# every input the fuzzer ever crashed on stays as a regression test
+check-fuzz-regressions: $(FUZZ_BIN)
+	$(Q)tests/fuzz/replay.sh $(FUZZ_BIN) tests/fuzz/regressions
+
+fuzz: $(FUZZ_BIN)
+	$(Q)tests/fuzz/run.sh $(FUZZ_BIN) $(O)/fuzz $(FUZZ_SECONDS)
 
 # render a scene (the README's main command)
 SCENE ?= scenes/soft_2x2.pov
