@@ -1,0 +1,966 @@
+/* test_parse.c - the POV-Ray 3.7 subset parser (src/parse_*.c,
+ * src/keywords.c) through sr_create: every keyword of the subset, #declare
+ * and reuse of each kind of value, colors.inc, expressions, and every error
+ * path with its status, line:col and message.
+ *
+ * Values are checked in the context the parser builds (src/scene.h);
+ * defaults are POV-Ray's (POVRAY-NOTES.md, "Finish" and "Camera").
+ */
+#include <setjmp.h>
+#include <stdarg.h>
+#include <stddef.h>
+#include <stdlib.h>
+#include <sys/types.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cmocka.h>
+
+#include "sr_test.h"
+#include "parse.h"
+
+#define W 64
+#define H 48
+
+static sr_test_block blk;
+static sr_error err;
+static sr_context *ctx;
+static char text[1 << 20];
+
+static sr_status run_len(const char *src, size_t len)
+{
+    sr_config cfg = SR_CONFIG_DEFAULT;
+    sr_status st;
+    cfg.width = W;
+    cfg.height = H;
+    cfg.gamma_milli = 1000u;
+    memset(&err, 0x55, sizeof err);
+    ctx = (sr_context *)&err;             /* must be overwritten */
+    st = sr_create(&ctx, blk.bytes, sizeof blk.bytes, &cfg, src, len, "test.pov", &err);
+    assert_int_equal(err.status, st);
+    assert_true(memchr(err.msg, '\0', sizeof err.msg) != NULL);   /* terminated */
+    if (st == SR_OK) {
+        assert_non_null(ctx);
+    } else {
+        assert_null(ctx);
+        assert_true(err.msg[0] != '\0');
+        assert_string_equal(err.file, "test.pov");
+    }
+    return st;
+}
+
+static sr_status run(const char *src)
+{
+    return run_len(src, strlen(src));
+}
+
+static sr_context *ok(const char *src)
+{
+    sr_status st = run(src);
+    if (st != SR_OK) {
+        print_error("unexpected %s at %d:%d: %s\nscene: %s\n", sr_strerror(st), err.line, err.col, err.msg, src);
+        fail();
+    }
+    return ctx;
+}
+
+/* The scene fails with status st at line:col (0 = do not check) and a
+ * message containing msg. */
+static void expect_err(const char *src, sr_status st, int line, int col, const char *msg)
+{
+    sr_status got = run(src);
+    if (got != st || (line && err.line != line) || (col && err.col != col) || !strstr(err.msg, msg)) {
+        print_error("scene: %s\n  got %s at %d:%d: \"%s\"\n  expected %s at %d:%d: \"...%s...\"\n", src,
+                    sr_strerror(got), err.line, err.col, got == SR_OK ? "" : err.msg, sr_strerror(st), line, col, msg);
+        fail();
+    }
+}
+
+/* As expect_err, at the first occurrence of `at` in src ("" = the end). */
+static void expect_at(const char *src, sr_status st, const char *at, const char *msg)
+{
+    const char *pos = *at ? strstr(src, at) : src + strlen(src), *q;
+    int line = 1, col = 1;
+    assert_non_null(pos);
+    for (q = src; q < pos; q++) {
+        if (*q == '\n') {
+            line++;
+            col = 1;
+        } else {
+            col++;
+        }
+    }
+    expect_err(src, st, line, col, msg);
+}
+
+static double float_of(const char *expr)
+{
+    snprintf(text, sizeof text, "sphere { <%s, 0, 0>, 1 }", expr);
+    return ok(text)->objects[0].g.sphere.centre.x;
+}
+
+static sr_vec3 vector_of(const char *expr)
+{
+    snprintf(text, sizeof text, "sphere { %s, 1 }", expr);
+    return ok(text)->objects[0].g.sphere.centre;
+}
+
+static sr_rgb colour_of(const char *prefix, const char *expr)
+{
+    snprintf(text, sizeof text, "%s\nbackground { %s }", prefix, expr);
+    return ok(text)->background;
+}
+
+#define ASSERT_V3(v, X, Y, Z, tol)           \
+    do {                                     \
+        sr_vec3 v_ = (v);                    \
+        SR_ASSERT_NEAR(v_.x, (X), (tol));    \
+        SR_ASSERT_NEAR(v_.y, (Y), (tol));    \
+        SR_ASSERT_NEAR(v_.z, (Z), (tol));    \
+    } while (0)
+#define ASSERT_RGB(c, R, G, B, tol)          \
+    do {                                     \
+        sr_rgb c_ = (c);                     \
+        SR_ASSERT_NEAR(c_.r, (R), (tol));    \
+        SR_ASSERT_NEAR(c_.g, (G), (tol));    \
+        SR_ASSERT_NEAR(c_.b, (B), (tol));    \
+    } while (0)
+
+/* ---- empty files and the defaults -------------------------------------- */
+
+static void test_empty_file_is_ok(void **state)
+{
+    static const char *empties[] = { "", "   \n\t\n", "// just a comment\n", "/* a /* nested */ one */",
+                                     "#version 3.7;", "global_settings { assumed_gamma 1.0 }" };
+    size_t i;
+    sr_config cfg = { W, H, 0u };
+    (void)state;
+    for (i = 0; i < sizeof empties / sizeof empties[0]; i++) {
+        ok(empties[i]);
+        assert_int_equal(ctx->nobjects, 0);
+        assert_int_equal(ctx->nlights, 0);
+        /* the default camera */
+        assert_true(ctx->cam.right.x == SR_R(1.33) && ctx->cam.up.y == 1 && ctx->cam.direction.z == 1);
+        assert_int_equal(ctx->max_trace_level, 5);
+        ASSERT_RGB(ctx->background, 0, 0, 0, 0);
+        ASSERT_RGB(ctx->ambient_light, 1, 1, 1, 0);
+        assert_int_equal(err.status, SR_OK);
+        assert_string_equal(err.msg, "");
+    }
+    /* no text at all */
+    ctx = NULL;
+    assert_int_equal(sr_create(&ctx, blk.bytes, sizeof blk.bytes, &cfg, NULL, 0, "none.pov", &err), SR_OK);
+    assert_non_null(ctx);
+}
+
+static void test_default_material(void **state)
+{
+    const sr_material *m;
+    (void)state;
+    ok("sphere { 0, 1 }");
+    m = &ctx->materials[ctx->objects[0].material];
+    ASSERT_RGB(m->pigment, 0, 0, 0, 0);                  /* POV-Ray's default pigment is black */
+    ASSERT_RGB(m->finish.ambient, 0.1, 0.1, 0.1, 1e-7);
+    SR_ASSERT_NEAR(m->finish.diffuse, 0.6, 1e-7);
+    SR_ASSERT_NEAR(m->finish.brilliance, 1, 0);
+    SR_ASSERT_NEAR(m->finish.phong, 0, 0);
+    SR_ASSERT_NEAR(m->finish.phong_size, 40, 0);
+    SR_ASSERT_NEAR(m->finish.specular, 0, 0);
+    SR_ASSERT_NEAR(m->finish.roughness, 0.05, 1e-7);
+    ASSERT_RGB(m->finish.reflection, 0, 0, 0, 0);
+    assert_int_equal(ctx->objects[0].no_shadow, 0);
+}
+
+/* ---- expressions ------------------------------------------------------- */
+
+static void test_arithmetic_and_precedence(void **state)
+{
+    (void)state;
+    SR_ASSERT_NEAR(float_of("1+2*3"), 7, 0);
+    SR_ASSERT_NEAR(float_of("(1+2)*3"), 9, 0);
+    SR_ASSERT_NEAR(float_of("2*3+4*5"), 26, 0);
+    SR_ASSERT_NEAR(float_of("10/4/5"), 0.5, 0);          /* left to right */
+    SR_ASSERT_NEAR(float_of("8-2-1"), 5, 0);
+    SR_ASSERT_NEAR(float_of("2*6/4"), 3, 0);
+    SR_ASSERT_NEAR(float_of("-2*3"), -6, 0);
+    SR_ASSERT_NEAR(float_of("2*-3"), -6, 0);
+    SR_ASSERT_NEAR(float_of("2--3"), 5, 0);
+    SR_ASSERT_NEAR(float_of("- -2"), 2, 0);
+    SR_ASSERT_NEAR(float_of("-(2+3)"), -5, 0);
+    SR_ASSERT_NEAR(float_of("+4"), 4, 0);
+    SR_ASSERT_NEAR(float_of("-2-3"), -5, 0);
+    SR_ASSERT_NEAR(float_of("((((7))))"), 7, 0);
+    SR_ASSERT_NEAR(float_of("1.5e1"), 15, 0);
+    SR_ASSERT_NEAR(float_of("1."), 1, 0);
+    SR_ASSERT_NEAR(float_of(".25"), 0.25, 0);
+}
+
+static void test_functions_and_constants(void **state)
+{
+    (void)state;
+    SR_ASSERT_NEAR(float_of("pi"), 3.14159265358979, 2e-7);
+    SR_ASSERT_NEAR(float_of("sqrt(16)"), 4, 0);
+    SR_ASSERT_NEAR(float_of("abs(-3.5)"), 3.5, 0);
+    SR_ASSERT_NEAR(float_of("sin(pi/2)"), 1, 1e-6);
+    SR_ASSERT_NEAR(float_of("cos(0)"), 1, 1e-6);
+    SR_ASSERT_NEAR(float_of("sin(radians(30))"), 0.5, 1e-6);
+    SR_ASSERT_NEAR(float_of("radians(180)"), 3.14159265358979, 1e-6);
+    SR_ASSERT_NEAR(float_of("pow(2,10)"), 1024, 0);
+    SR_ASSERT_NEAR(float_of("pow(9,0.5)"), 3, 1e-5);
+    SR_ASSERT_NEAR(float_of("min(3,1)"), 1, 0);
+    SR_ASSERT_NEAR(float_of("max(3,-1)"), 3, 0);
+    SR_ASSERT_NEAR(float_of("image_width"), W, 0);
+    SR_ASSERT_NEAR(float_of("image_height"), H, 0);
+    SR_ASSERT_NEAR(float_of("image_width/image_height"), 4.0 / 3.0, 1e-7);
+    SR_ASSERT_NEAR(float_of("true"), 1, 0);
+    SR_ASSERT_NEAR(float_of("yes"), 1, 0);
+    SR_ASSERT_NEAR(float_of("on"), 1, 0);
+    SR_ASSERT_NEAR(float_of("false"), 0, 0);
+    SR_ASSERT_NEAR(float_of("no"), 0, 0);
+    SR_ASSERT_NEAR(float_of("off"), 0, 0);
+    SR_ASSERT_NEAR(float_of("2*sqrt(abs(-9))+max(1,min(4,2))"), 8, 0);
+}
+
+static void test_vectors(void **state)
+{
+    (void)state;
+    ASSERT_V3(vector_of("<1,2,3>"), 1, 2, 3, 0);
+    ASSERT_V3(vector_of("2*<1,2,3>"), 2, 4, 6, 0);        /* scalar * vector */
+    ASSERT_V3(vector_of("<1,2,3>*2"), 2, 4, 6, 0);
+    ASSERT_V3(vector_of("<2,4,6>/2"), 1, 2, 3, 0);
+    ASSERT_V3(vector_of("<1,2,3>+1"), 2, 3, 4, 0);        /* a float is promoted to every component */
+    ASSERT_V3(vector_of("<1,2,3>*<2,0.5,-1>"), 2, 1, -3, 0);  /* component by component */
+    ASSERT_V3(vector_of("<1,2,3>-<1,1,1>"), 0, 1, 2, 0);
+    ASSERT_V3(vector_of("x*3"), 3, 0, 0, 0);
+    ASSERT_V3(vector_of("y"), 0, 1, 0, 0);
+    ASSERT_V3(vector_of("-z"), 0, 0, -1, 0);
+    ASSERT_V3(vector_of("x+y+z"), 1, 1, 1, 0);
+    ASSERT_V3(vector_of("3"), 3, 3, 3, 0);
+    ASSERT_V3(vector_of("<1+1, 2*3, -(4)>"), 2, 6, -4, 0);
+    ASSERT_V3(vector_of("<1., .5, 2e1>"), 1, 0.5, 20, 0);
+    ASSERT_V3(vector_of("-<1,-2,3>"), -1, 2, -3, 0);
+}
+
+static void test_expression_errors(void **state)
+{
+    (void)state;
+    /* division by zero: at the '/' */
+    expect_err("sphere { <1/0, 0, 0>, 1 }", SR_ERR_RANGE, 1, 12, "division by zero");
+    expect_err("sphere { <0/0, 0, 0>, 1 }", SR_ERR_RANGE, 1, 12, "division by zero");
+    expect_err("sphere { <1,2,3>/<1,0,1>, 1 }", SR_ERR_RANGE, 1, 17, "division by zero");
+    expect_err("#declare Z = 0;\nsphere { 0, 1/Z }", SR_ERR_RANGE, 2, 14, "division by zero");
+    /* out of range: a literal, and an overflowing product */
+    expect_err("sphere { <1e999, 0, 0>, 1 }", SR_ERR_RANGE, 1, 11, "out of range");
+    expect_err("sphere { 0,\n  1e999 }", SR_ERR_RANGE, 2, 3, "1e999");
+    expect_err("sphere { <1e10*1e10, 0, 0>, 1 }", SR_ERR_RANGE, 1, 15, "out of range");
+    expect_err("sphere { 0, 1e20 }", SR_ERR_RANGE, 1, 13, "out of range");
+    /* functions */
+    expect_err("sphere { <sqrt(-1), 0, 0>, 1 }", SR_ERR_RANGE, 1, 11, "sqrt");
+    expect_err("sphere { <pow(-2, 2), 0, 0>, 1 }", SR_ERR_UNSUPPORTED, 1, 11, "pow");
+    expect_err("sphere { <sin(1e7), 0, 0>, 1 }", SR_ERR_RANGE, 1, 11, "angle out of range");
+    /* shapes of values */
+    expect_err("sphere { <1,2>, 1 }", SR_ERR_UNSUPPORTED, 1, 10, "2-component");
+    expect_err("sphere { <1,2,3,4,5,6>, 1 }", SR_ERR_SYNTAX, 1, 10, "at most 5");
+    expect_err("sphere { <1,<1,2,3>,3>, 1 }", SR_ERR_SYNTAX, 1, 10, "must be numbers");
+    expect_err("sphere { 0, <1,2,3> }", SR_ERR_SYNTAX, 1, 13, "expected a number");
+    expect_err("#declare P = pigment { color rgb 1 }\nsphere { 0, P*2 }", SR_ERR_SYNTAX, 2, 0,
+               "cannot be used in arithmetic");
+    expect_err("#declare F = finish { phong 1 }\nsphere { -F, 1 }", SR_ERR_SYNTAX, 2, 10, "cannot be used in arithmetic");
+    /* missing operands and parentheses */
+    expect_err("sphere { <(1+2, 0, 0>, 1 }", SR_ERR_SYNTAX, 1, 15, "expected ')'");
+    expect_err("sphere { <1+, 0, 0>, 1 }", SR_ERR_SYNTAX, 1, 13, "expected a number, vector or colour, found ','");
+    expect_err("sphere { <1, 2, 3, 1 }", SR_ERR_SYNTAX, 1, 22, "expected '>'");
+    expect_err("sphere { <max(1), 0, 0>, 1 }", SR_ERR_SYNTAX, 1, 16, "expected ','");
+    expect_err("sphere { <look_at, 0, 0>, 1 }", SR_ERR_SYNTAX, 1, 11, "keyword 'look_at' cannot start an expression");
+}
+
+/* ---- colours ------------------------------------------------------------ */
+
+static void test_colours(void **state)
+{
+    (void)state;
+    ASSERT_RGB(colour_of("", "color rgb <1,0.5,0>"), 1, 0.5, 0, 0);
+    ASSERT_RGB(colour_of("", "colour rgb <0.25,0.5,0.75>"), 0.25, 0.5, 0.75, 0);
+    ASSERT_RGB(colour_of("", "rgb 0.5"), 0.5, 0.5, 0.5, 0);
+    ASSERT_RGB(colour_of("", "color red 1 green 0.5"), 1, 0.5, 0, 0);
+    ASSERT_RGB(colour_of("", "color blue 0.25"), 0, 0, 0.25, 0);
+    ASSERT_RGB(colour_of("", "color gray 0.3"), 0.3, 0.3, 0.3, 1e-7);
+    ASSERT_RGB(colour_of("", "color grey 0.7"), 0.7, 0.7, 0.7, 1e-7);
+    ASSERT_RGB(colour_of("", "color <0.1,0.2,0.3>"), 0.1, 0.2, 0.3, 1e-7);
+    ASSERT_RGB(colour_of("", "rgb <1,0.5,0>*0.5"), 0.5, 0.25, 0, 0);   /* rgb binds over * */
+    ASSERT_RGB(colour_of("", "rgb x"), 1, 0, 0, 0);
+    ASSERT_RGB(colour_of("", "rgbf <0.2,0.4,0.6,0>"), 0.2, 0.4, 0.6, 1e-7);
+    ASSERT_RGB(colour_of("", "rgbt <0.2,0.4,0.6,0>"), 0.2, 0.4, 0.6, 1e-7);
+    ASSERT_RGB(colour_of("", "rgbft <0.2,0.4,0.6,0,0>"), 0.2, 0.4, 0.6, 1e-7);
+    ASSERT_RGB(colour_of("", "color rgb <1,1,1> red 0.5"), 0.5, 1, 1, 0);
+    ASSERT_RGB(colour_of("#declare C = rgb <0.1,0.2,0.3>;", "C"), 0.1, 0.2, 0.3, 1e-7);
+    ASSERT_RGB(colour_of("#declare C = rgb <0.1,0.2,0.3>;", "color C*2"), 0.2, 0.4, 0.6, 1e-7);
+    expect_err("background { rgbf <1,0,0> }", SR_ERR_SYNTAX, 1, 14, "needs more components");
+}
+
+static void test_colors_inc(void **state)
+{
+    const char *inc = "#include \"colors.inc\"";
+    (void)state;
+    /* the values of POV-Ray 3.7's colors.inc */
+    ASSERT_RGB(colour_of(inc, "color Red"), 1, 0, 0, 0);
+    ASSERT_RGB(colour_of(inc, "color Green"), 0, 1, 0, 0);
+    ASSERT_RGB(colour_of(inc, "color Blue"), 0, 0, 1, 0);
+    ASSERT_RGB(colour_of(inc, "color White"), 1, 1, 1, 0);
+    ASSERT_RGB(colour_of(inc, "color Black"), 0, 0, 0, 0);
+    ASSERT_RGB(colour_of(inc, "color Yellow"), 1, 1, 0, 0);
+    ASSERT_RGB(colour_of(inc, "color Cyan"), 0, 1, 1, 0);
+    ASSERT_RGB(colour_of(inc, "color Magenta"), 1, 0, 1, 0);
+    ASSERT_RGB(colour_of(inc, "color Gray50"), 0.5, 0.5, 0.5, 0);
+    ASSERT_RGB(colour_of(inc, "color Orange"), 1, 0.5, 0, 0);
+    ASSERT_RGB(colour_of(inc, "color Gold"), 0.8, 0.498039, 0.196078, 1e-7);
+    ASSERT_RGB(colour_of(inc, "color Aquamarine"), 0.439216, 0.858824, 0.576471, 1e-7);
+    ASSERT_RGB(colour_of(inc, "Red*0.5 + Blue"), 0.5, 0, 1, 0);
+    /* a #declare shadows a built-in name */
+    ASSERT_RGB(colour_of("#include \"colors.inc\"\n#declare Red = rgb <0,0.25,0>;", "Red"), 0, 0.25, 0, 0);
+    /* without the #include the names are not defined */
+    expect_err("background { color Red }", SR_ERR_SYNTAX, 1, 20, "undeclared identifier 'Red'");
+    /* Clear is rgbf 1: transparent, outside the subset in a pigment */
+    expect_err("#include \"colors.inc\"\nsphere { 0, 1 pigment { color Clear } }", SR_ERR_UNSUPPORTED, 0, 0,
+               "transparent");
+}
+
+/* ---- #declare ----------------------------------------------------------- */
+
+static void test_declare_and_reuse(void **state)
+{
+    const sr_material *m;
+    (void)state;
+    ok("#declare R = 2;\nsphere { 0, R }");
+    SR_ASSERT_NEAR(ctx->objects[0].g.sphere.radius, 2, 0);
+    ok("#declare P = <1,2,3>;\n#local Q = P*2;\nsphere { Q, 1 }");
+    ASSERT_V3(ctx->objects[0].g.sphere.centre, 2, 4, 6, 0);
+    ok("#declare A = 2;\n#declare B = A*3+1;\nsphere { <B,0,0>, A }");
+    SR_ASSERT_NEAR(ctx->objects[0].g.sphere.centre.x, 7, 0);
+    SR_ASSERT_NEAR(ctx->objects[0].g.sphere.radius, 2, 0);
+    /* redeclaring replaces, even with another kind of value */
+    ok("#declare A = 1;\n#declare A = 3;\nsphere { 0, A }");
+    SR_ASSERT_NEAR(ctx->objects[0].g.sphere.radius, 3, 0);
+    ok("#declare A = 1;\n#declare A = <4,5,6>\nsphere { A, 1 }");
+    ASSERT_V3(ctx->objects[0].g.sphere.centre, 4, 5, 6, 0);
+    ok("#declare A = 1; #declare A = A + 1; sphere { 0, A }");
+    SR_ASSERT_NEAR(ctx->objects[0].g.sphere.radius, 2, 0);
+    /* pigment, finish and texture identifiers */
+    ok("#declare Pig = pigment { color rgb <0.4,0.5,0.6> }\n"
+       "#declare Fin = finish { phong 0.7 phong_size 20 }\n"
+       "sphere { 0, 1 pigment { Pig } finish { Fin diffuse 0.3 } }");
+    m = &ctx->materials[0];
+    ASSERT_RGB(m->pigment, 0.4, 0.5, 0.6, 1e-7);
+    SR_ASSERT_NEAR(m->finish.phong, 0.7, 1e-7);
+    SR_ASSERT_NEAR(m->finish.phong_size, 20, 0);
+    SR_ASSERT_NEAR(m->finish.diffuse, 0.3, 1e-7);          /* overridden after the base */
+    SR_ASSERT_NEAR(m->finish.ambient.r, 0.1, 1e-7);        /* untouched defaults */
+    ok("#declare T = texture { pigment { color rgb <0.2,0.3,0.4> } finish { specular 0.5 roughness 0.1 } }\n"
+       "sphere { 0, 1 texture { T } }\n"
+       "sphere { 0, 1 texture { T finish { ambient 0.2 } } }");
+    m = &ctx->materials[0];
+    ASSERT_RGB(m->pigment, 0.2, 0.3, 0.4, 1e-7);
+    SR_ASSERT_NEAR(m->finish.specular, 0.5, 1e-7);
+    SR_ASSERT_NEAR(m->finish.roughness, 0.1, 1e-7);
+    SR_ASSERT_NEAR(m->finish.diffuse, 0.6, 1e-7);
+    m = &ctx->materials[1];
+    SR_ASSERT_NEAR(m->finish.ambient.g, 0.2, 1e-7);
+    SR_ASSERT_NEAR(m->finish.specular, 0.5, 1e-7);
+    /* a texture built from declared pieces */
+    ok("#declare Pig = pigment { color rgb <0.9,0.8,0.7> }\n#declare Fin = finish { reflection 0.25 }\n"
+       "#declare T = texture { pigment { Pig } finish { Fin } }\nplane { y, 0 texture { T } }");
+    m = &ctx->materials[0];
+    ASSERT_RGB(m->pigment, 0.9, 0.8, 0.7, 1e-7);
+    ASSERT_RGB(m->finish.reflection, 0.25, 0.25, 0.25, 0);
+    /* declared values are copies: changing the name later does not change
+     * what was used */
+    ok("#declare R = 2;\nsphere { 0, R }\n#declare R = 5;\nsphere { 0, R }");
+    SR_ASSERT_NEAR(ctx->objects[0].g.sphere.radius, 2, 0);
+    SR_ASSERT_NEAR(ctx->objects[1].g.sphere.radius, 5, 0);
+    /* 40 characters is the longest identifier (POV-Ray's limit) */
+    ok("#declare A234567890123456789012345678901234567890 = 3;\n"
+       "sphere { 0, A234567890123456789012345678901234567890 }");
+    SR_ASSERT_NEAR(ctx->objects[0].g.sphere.radius, 3, 0);
+}
+
+static void test_declare_errors(void **state)
+{
+    (void)state;
+    expect_err("#declare sphere = 1;", SR_ERR_SYNTAX, 1, 10, "cannot #declare the keyword 'sphere'");
+    expect_err("#declare torus = 1;", SR_ERR_SYNTAX, 1, 10, "cannot #declare the keyword 'torus'");
+    expect_err("#declare S = sphere { 0, 1 }", SR_ERR_UNSUPPORTED, 1, 14, "declaring objects");
+    expect_err("#declare A2345678901234567890123456789012345678901 = 3;", SR_ERR_LIMIT, 1, 10, "longer than 40");
+    expect_err("#declare = 3;", SR_ERR_SYNTAX, 1, 10, "an identifier after #declare");
+    expect_err("#declare X 3;", SR_ERR_SYNTAX, 1, 12, "expected '='");
+    expect_err("#declare X =", SR_ERR_SYNTAX, 1, 13, "found end of file");
+    expect_err("#declare X = Y;", SR_ERR_SYNTAX, 1, 14, "undeclared identifier 'Y'");
+    expect_err("#declare X = torus { 1, 0.5 }", SR_ERR_UNSUPPORTED, 1, 14, "unsupported keyword 'torus'");
+    expect_err("sphere { 0, Undeclared_Thing }", SR_ERR_SYNTAX, 1, 13, "undeclared identifier 'Undeclared_Thing'");
+}
+
+/* ---- settings, camera, lights, objects: every keyword --------------------- */
+
+static void test_global_settings_and_background(void **state)
+{
+    (void)state;
+    ok("global_settings { assumed_gamma 1.0 ambient_light rgb <0.5,0.6,0.7> max_trace_level 7 adc_bailout 0.01 }\n"
+       "background { color rgb <0.1,0.2,0.3> }");
+    ASSERT_RGB(ctx->ambient_light, 0.5, 0.6, 0.7, 1e-7);
+    assert_int_equal(ctx->max_trace_level, 7);
+    SR_ASSERT_NEAR(ctx->adc_bailout, 0.01, 1e-7);
+    ASSERT_RGB(ctx->background, 0.1, 0.2, 0.3, 1e-7);
+    ok("background { rgb 1 }");
+    ASSERT_RGB(ctx->background, 1, 1, 1, 0);
+    ok("global_settings { max_trace_level 2.6 }");          /* integers are rounded */
+    assert_int_equal(ctx->max_trace_level, 3);
+    expect_err("global_settings { assumed_gamma 2.2 }", SR_ERR_UNSUPPORTED, 1, 19, "assumed_gamma");
+    expect_err("global_settings { max_trace_level 0 }", SR_ERR_RANGE, 1, 35, "max_trace_level out of range");
+    expect_err("global_settings { max_trace_level 300 }", SR_ERR_RANGE, 1, 35, "max_trace_level out of range");
+    expect_err("global_settings { max_trace_level 100 }", SR_ERR_LIMIT, 1, 19, "SR_MAX_TRACE_LEVEL");
+    expect_err("global_settings { adc_bailout -1 }", SR_ERR_RANGE, 1, 19, "adc_bailout");
+    expect_err("global_settings { radiosity { } }", SR_ERR_UNSUPPORTED, 1, 19, "unsupported keyword 'radiosity'");
+    expect_err("global_settings { phong 1 }", SR_ERR_SYNTAX, 1, 19, "keyword 'phong' is not allowed here");
+}
+
+static void test_camera_keywords(void **state)
+{
+    (void)state;
+    ok("camera { perspective location <1,2,3> direction <0,0,2> right <1.6,0,0> up <0,1.2,0> }");
+    ASSERT_V3(ctx->cam.location, 1, 2, 3, 0);
+    ASSERT_V3(ctx->cam.direction, 0, 0, 2, 0);
+    ASSERT_V3(ctx->cam.right, 1.6, 0, 0, 1e-7);
+    ASSERT_V3(ctx->cam.up, 0, 1.2, 0, 1e-7);
+    ok("camera { location <0,0,-5> look_at <0,0,0> sky <0,1,0> angle 90 aperture 0.5 blur_samples 8, 32 "
+       "focal_point <0,0,5> confidence 0.95 variance 0.001 }");
+    SR_ASSERT_NEAR(ctx->cam.aperture, 0.5, 0);
+    assert_int_equal(ctx->cam.blur_samples, 32);            /* "min, max": the max */
+    SR_ASSERT_NEAR(ctx->cam.focal_distance, 10, 1e-5);
+    SR_ASSERT_NEAR(ctx->cam.direction.z, 0.665, 1e-5);
+    ok("camera { blur_samples 4.4 aperture 1 }");
+    assert_int_equal(ctx->cam.blur_samples, 4);
+    expect_err("camera { angle 0 }", SR_ERR_RANGE, 1, 10, "angle");
+    expect_err("camera { angle 180 }", SR_ERR_RANGE, 1, 10, "angle");
+    expect_err("camera { aperture -1 }", SR_ERR_RANGE, 1, 10, "aperture");
+    expect_err("camera { blur_samples -1 }", SR_ERR_RANGE, 1, 23, "blur_samples out of range");
+    expect_err("camera { blur_samples 70000 }", SR_ERR_RANGE, 1, 23, "blur_samples out of range");
+    expect_err("camera { right <0,0,0> }", SR_ERR_RANGE, 1, 1, "must not be zero");
+    expect_err("camera { }\ncamera { }", SR_ERR_UNSUPPORTED, 2, 1, "more than one camera");
+    expect_err("camera { orthographic }", SR_ERR_UNSUPPORTED, 1, 10, "unsupported keyword 'orthographic'");
+    expect_err("camera { location <0,0,0> aperture 1 blur_samples 4 focal_point <0,0,0> }", SR_ERR_RANGE, 1, 1,
+               "focal_point");
+    expect_err("camera { phong 1 }", SR_ERR_SYNTAX, 1, 10, "keyword 'phong' is not allowed here");
+}
+
+static void test_camera_geometry_errors(void **state)
+{
+    (void)state;
+    /* sky parallel to the view direction: the default sky y, looking up */
+    expect_err("\n  camera { location <0,0,0> look_at <0,5,0> }", SR_ERR_RANGE, 2, 3, "sky is parallel");
+    expect_err("camera { location <1,1,1> look_at <1,1,2> sky <0,0,-3> }", SR_ERR_RANGE, 1, 1, "sky is parallel");
+    /* look_at at the location */
+    expect_err("camera {\n location <1,2,3>\n look_at <1,2,3>\n}", SR_ERR_RANGE, 1, 1, "look_at equals its location");
+    expect_err("camera { look_at 0 }", SR_ERR_RANGE, 1, 1, "look_at equals its location");
+}
+
+static void test_light_keywords(void **state)
+{
+    const sr_light *l;
+    (void)state;
+    ok("light_source { <1,2,3>, color rgb <0.5,0.6,0.7> translate <1,0,0> }");
+    l = &ctx->lights[0];
+    ASSERT_V3(l->pos, 2, 2, 3, 0);
+    ASSERT_RGB(l->colour, 0.5, 0.6, 0.7, 1e-7);
+    assert_false(l->area);
+    assert_false(l->shadowless);
+    ok("light_source { <0,10,0> rgb 1 area_light <4,0,0>, <0,0,2>, 5, 3 adaptive 1 jitter circular orient "
+       "fade_distance 5 fade_power 2 }");
+    l = &ctx->lights[0];
+    assert_true(l->area);
+    assert_int_equal(l->n1, 5);
+    assert_int_equal(l->n2, 3);
+    ASSERT_V3(l->axis1, 4, 0, 0, 0);
+    ASSERT_V3(l->axis2, 0, 0, 2, 0);
+    assert_int_equal(l->adaptive, 1);
+    assert_true(l->jitter && l->circular && l->orient);
+    SR_ASSERT_NEAR(l->fade_distance, 5, 0);
+    SR_ASSERT_NEAR(l->fade_power, 2, 0);
+    /* flags take an optional boolean */
+    ok("light_source { <0,10,0> color rgb 1 area_light x, z, 2, 2 jitter off circular 0 orient false "
+       "area_illumination off }");
+    l = &ctx->lights[0];
+    assert_false(l->jitter || l->circular || l->orient || l->area_illumination);
+    assert_int_equal(l->adaptive, -1);                      /* no adaptive: the full grid */
+    ok("light_source { <0,10,0> color rgb 1 shadowless }\nlight_source { <0,10,0> color rgb 1 }");
+    assert_int_equal(ctx->nlights, 2);
+    assert_true(ctx->lights[0].shadowless);
+    assert_false(ctx->lights[1].shadowless);
+    ok("light_source { <0,10,0> color rgb 1 area_light x, z, 2.5, 2 }");  /* sizes are rounded */
+    assert_int_equal(ctx->lights[0].n1, 3);
+    expect_err("light_source { <0,10,0> color rgb 1 area_light x, z, 2, 2 area_illumination }",
+               SR_ERR_UNSUPPORTED, 0, 0, "area_illumination");
+    expect_at("light_source { <0,10,0> color rgb 1 area_light x, z, 0, 2 }", SR_ERR_RANGE, "0, 2",
+               "area_light size out of range");
+    expect_at("light_source { <0,10,0> color rgb 1 area_light x, z, 2, 258 }", SR_ERR_RANGE, "258",
+               "area_light size out of range");
+    expect_err("light_source { <0,10,0> color rgb 1 adaptive 17 }", SR_ERR_RANGE, 1, 46, "adaptive level out of range");
+    expect_err("light_source { <0,10,0> color rgb 1 area_light x, z, 130, 2 adaptive 0 }", SR_ERR_LIMIT, 0, 0,
+               "SR_MAX_ADAPTIVE_SIZE");
+    expect_err("light_source { <0,10,0> color rgb 1 fade_power 65 }", SR_ERR_RANGE, 1, 37, "fade_power");
+    expect_err("light_source { <0,10,0> color rgb 1 fade_distance -1 }", SR_ERR_RANGE, 1, 37, "fade_distance");
+    expect_err("light_source { <0,10,0> color rgb 1 spotlight }", SR_ERR_UNSUPPORTED, 1, 37,
+               "unsupported keyword 'spotlight'");
+    expect_err("light_source { <0,10,0> }", SR_ERR_SYNTAX, 1, 25, "found '}'");
+    {
+        size_t n = 0;
+        int i;
+        for (i = 0; i < SR_MAX_LIGHTS + 1; i++)
+            n += (size_t)snprintf(text + n, sizeof text - n, "light_source { <0,%d,0> color rgb 1 }\n", i + 1);
+        expect_err(text, SR_ERR_LIMIT, SR_MAX_LIGHTS + 1, 1, "more light sources than SR_MAX_LIGHTS");
+    }
+}
+
+static void test_object_and_finish_keywords(void **state)
+{
+    const sr_material *m;
+    (void)state;
+    ok("sphere { <1,2,3>, 0.5 pigment { color rgb <0.1,0.2,0.3> } "
+       "finish { ambient 0.2 diffuse 0.7 brilliance 2 phong 0.8 phong_size 60 specular 0.4 roughness 0.02 "
+       "reflection 0.3 } no_shadow }");
+    m = &ctx->materials[0];
+    ASSERT_V3(ctx->objects[0].g.sphere.centre, 1, 2, 3, 0);
+    SR_ASSERT_NEAR(ctx->objects[0].g.sphere.radius, 0.5, 0);
+    assert_int_equal(ctx->objects[0].no_shadow, 1);
+    ASSERT_RGB(m->pigment, 0.1, 0.2, 0.3, 1e-7);
+    ASSERT_RGB(m->finish.ambient, 0.2, 0.2, 0.2, 1e-7);
+    SR_ASSERT_NEAR(m->finish.diffuse, 0.7, 1e-7);
+    SR_ASSERT_NEAR(m->finish.brilliance, 2, 0);
+    SR_ASSERT_NEAR(m->finish.phong, 0.8, 1e-7);
+    SR_ASSERT_NEAR(m->finish.phong_size, 60, 0);
+    SR_ASSERT_NEAR(m->finish.specular, 0.4, 1e-7);
+    SR_ASSERT_NEAR(m->finish.roughness, 0.02, 1e-7);
+    ASSERT_RGB(m->finish.reflection, 0.3, 0.3, 0.3, 1e-7);
+    /* ambient and reflection take colours; reflection its 3.5 block form */
+    ok("plane { <0,1,0>, -1 finish { ambient rgb <0.1,0.2,0.3> reflection rgb <0.5,0.25,0> } }\n"
+       "box { <0,0,0>, <1,1,1> finish { reflection { 0.4 } } }\n"
+       "box { <0,0,0>, <1,1,1> texture { pigment { color red 1 } finish { phong 1 } } }");
+    ASSERT_RGB(ctx->materials[0].finish.ambient, 0.1, 0.2, 0.3, 1e-7);
+    ASSERT_RGB(ctx->materials[0].finish.reflection, 0.5, 0.25, 0, 0);
+    SR_ASSERT_NEAR(ctx->objects[0].g.plane.dist, -1, 0);
+    ASSERT_RGB(ctx->materials[1].finish.reflection, 0.4, 0.4, 0.4, 1e-7);
+    ASSERT_RGB(ctx->materials[2].pigment, 1, 0, 0, 0);
+    SR_ASSERT_NEAR(ctx->materials[2].finish.phong, 1, 0);
+    assert_int_equal(ctx->nobjects, 3);
+    /* later blocks override earlier ones, item by item */
+    ok("sphere { 0, 1 pigment { color rgb 1 } finish { phong 1 } pigment { color rgb <0,0.5,0> } "
+       "finish { diffuse 0.1 } }");
+    ASSERT_RGB(ctx->materials[0].pigment, 0, 0.5, 0, 0);
+    SR_ASSERT_NEAR(ctx->materials[0].finish.phong, 1, 0);
+    SR_ASSERT_NEAR(ctx->materials[0].finish.diffuse, 0.1, 1e-7);
+    /* finish ranges */
+    expect_err("sphere { 0, 1 finish { roughness 0 } }", SR_ERR_RANGE, 1, 24, "roughness");
+    expect_err("sphere { 0, 1 finish { brilliance -1 } }", SR_ERR_RANGE, 1, 24, "brilliance");
+    expect_err("sphere { 0, 1 finish { phong_size -1 } }", SR_ERR_RANGE, 1, 24, "phong_size");
+    expect_err("sphere { 0, 1 finish { metallic } }", SR_ERR_UNSUPPORTED, 1, 24, "unsupported keyword 'metallic'");
+    expect_err("sphere { 0, 1 finish { reflection { 0.5 metallic } } }", SR_ERR_UNSUPPORTED, 1, 41, "metallic");
+    expect_err("sphere { 0, 1 pigment { checker } }", SR_ERR_UNSUPPORTED, 1, 25, "unsupported keyword 'checker'");
+    expect_err("sphere { 0, 1 texture { normal { bumps } } }", SR_ERR_UNSUPPORTED, 1, 25, "unsupported keyword 'normal'");
+    expect_err("sphere { 0, 1 rotate <0,45,0> }", SR_ERR_UNSUPPORTED, 1, 15, "unsupported keyword 'rotate'");
+    expect_err("sphere { 0, 1 look_at 0 }", SR_ERR_SYNTAX, 1, 15, "keyword 'look_at' is not allowed here");
+    expect_err("sphere { 0, 1 scale 0 }", SR_ERR_RANGE, 1, 21, "scale by zero");
+    expect_err("sphere { 0, 1e14 scale 1e14 }", SR_ERR_RANGE, 0, 0, "out of range");
+    expect_err("box { 0, 1e14 translate <1e15,0,0> }", SR_ERR_RANGE, 0, 0, "out of range");
+}
+
+/* Each keyword of the subset in a place where it is accepted. */
+static void test_every_keyword_is_known(void **state)
+{
+    static const char *const kw[] = {
+        "abs", "adaptive", "adc_bailout", "ambient", "ambient_light", "angle", "aperture", "area_illumination",
+        "area_light", "assumed_gamma", "background", "blue", "blur_samples", "box", "brilliance", "camera",
+        "circular", "color", "colour", "confidence", "cos", "diffuse", "direction", "fade_distance",
+        "fade_power", "false", "filter", "finish", "focal_point", "global_settings", "gray", "green", "grey",
+        "image_height", "image_width", "jitter", "light_source", "location", "look_at", "max",
+        "max_trace_level", "min", "no", "no_shadow", "off", "on", "orient", "perspective", "phong",
+        "phong_size", "pi", "pigment", "plane", "pow", "radians", "red", "reflection", "rgb", "rgbf", "rgbft",
+        "rgbt", "right", "roughness", "scale", "shadowless", "sin", "sky", "specular", "sphere", "sqrt",
+        "texture", "translate", "transmit", "true", "up", "variance", "x", "y", "yes", "z",
+    };
+    static const char *const not_kw[] = { "torus", "Red", "foo", "spheres", "sphere_", "Sphere", "rgbx", "" };
+    size_t i;
+    (void)state;
+    for (i = 0; i < sizeof kw / sizeof kw[0]; i++) {
+        assert_true(sr_is_known_keyword(kw[i], strlen(kw[i])));
+        assert_false(sr_is_unsupported_keyword(kw[i], strlen(kw[i])));
+    }
+    for (i = 0; i < sizeof not_kw / sizeof not_kw[0]; i++)
+        assert_false(sr_is_known_keyword(not_kw[i], strlen(not_kw[i])));
+    /* POV-Ray keywords outside the subset are recognised as such */
+    assert_true(sr_is_unsupported_keyword("torus", 5));
+    assert_true(sr_is_unsupported_keyword("union", 5));
+    assert_true(sr_is_unsupported_keyword("rotate", 6));
+    assert_true(sr_is_unsupported_keyword("spotlight", 9));
+    assert_false(sr_is_unsupported_keyword("tor", 3));
+    /* and one scene that uses all of them */
+    ok("#version 3.7;\n#include \"colors.inc\"\n"
+       "global_settings { assumed_gamma 1.0 ambient_light rgb 1 max_trace_level 5 adc_bailout 1/255 }\n"
+       "background { color red 0 green 0 blue 0 }\n"
+       "camera { perspective location <0,2,-5> look_at <0,1,0> sky y right x*image_width/image_height up y "
+       "direction z angle 60 aperture 0 blur_samples 1 focal_point <0,1,0> confidence 0.9 variance 0 }\n"
+       "light_source { <0,5,-5> colour rgb 1 area_light x, z, 2, 2 adaptive 0 jitter no circular yes orient on "
+       "area_illumination false shadowless fade_distance 10 fade_power 1 translate <0,1,0> }\n"
+       "sphere { <0,1,0>, 1 pigment { color rgbf <1,0,0,0> } finish { ambient 0.1 diffuse 0.6 brilliance 1 "
+       "phong 0 phong_size 40 specular 0 roughness 0.05 reflection 0 } scale 1 translate 0 no_shadow }\n"
+       "box { <-1,0,-1>, <1,0.1,1> texture { pigment { rgbt <1,1,1,0> } finish { } } }\n"
+       "plane { y, 0 pigment { rgbft <1,1,1,0,0> color gray 0.5 grey 0.5 filter 0 transmit 0 } }\n"
+       "sphere { <abs(-1), sqrt(4)*sin(0)+cos(0), max(min(1,2),pow(1,2))>, radians(pi) + (true - false) * off }\n");
+}
+
+/* ---- error paths, with positions -------------------------------------- */
+
+static void test_unsupported_keyword_position(void **state)
+{
+    (void)state;
+    expect_err("#version 3.7;\n"
+               "camera { location <0,0,-5> look_at 0 }\n"
+               "light_source { <0,5,-5> color rgb 1 }\n"
+               "sphere { 0, 1 pigment { color rgb 1 } }\n"
+               "// a comment\n"
+               "torus { 1, 0.25 }\n",
+               SR_ERR_UNSUPPORTED, 6, 1, "unsupported keyword 'torus'");
+    expect_err("union { sphere { 0, 1 } }", SR_ERR_UNSUPPORTED, 1, 1, "unsupported keyword 'union'");
+    expect_err("   \n\n\t  cylinder { 0, y, 1 }", SR_ERR_UNSUPPORTED, 3, 4, "unsupported keyword 'cylinder'");
+    expect_err("sphere { 0, 1 }\nfoo", SR_ERR_SYNTAX, 2, 1, "unknown keyword 'foo'");
+    expect_err("phong 1", SR_ERR_SYNTAX, 1, 1, "keyword 'phong' is not allowed here");
+    expect_err("sphere { 0, 1 } }", SR_ERR_SYNTAX, 1, 17, "found '}'");
+    expect_err("42", SR_ERR_SYNTAX, 1, 1, "expected a statement");
+}
+
+static void test_missing_braces(void **state)
+{
+    (void)state;
+    expect_err("sphere { <0,0,0>, 1\n", SR_ERR_SYNTAX, 2, 1, "found end of file");
+    expect_at("camera { location <0,0,0>", SR_ERR_SYNTAX, "", "found end of file");
+    expect_err("sphere <0,0,0>, 1 }", SR_ERR_SYNTAX, 1, 8, "expected '{', found '<'");
+    expect_err("sphere { 0, 1 pigment { color rgb 1 }", SR_ERR_SYNTAX, 1, 38, "found end of file");
+    expect_err("sphere { 0, 1 pigment color rgb 1 } }", SR_ERR_SYNTAX, 1, 23, "expected '{'");
+    expect_err("background { color rgb 1 ", SR_ERR_SYNTAX, 1, 26, "expected '}'");
+    expect_err("global_settings { max_trace_level 5", SR_ERR_SYNTAX, 1, 36, "found end of file");
+    expect_err("sphere { 0 1 }", SR_ERR_SYNTAX, 1, 12, "expected ','");
+}
+
+static void test_unterminated_comment_and_string(void **state)
+{
+    (void)state;
+    /* the error is at the comment's start or at the end of the file where it
+     * was found open - either is a fair place to point */
+    expect_err("sphere { 0, 1 }\n/* open\n", SR_ERR_SYNTAX, 0, 0, "unterminated /* comment");
+    assert_true((err.line == 2 && err.col == 1) || (err.line == 3 && err.col == 1));
+    expect_err("sphere { 0, /* open", SR_ERR_SYNTAX, 0, 0, "unterminated /* comment");
+    /* an unterminated string at the statement level: at its quote */
+    expect_err("sphere { 0, 1 }\n  \"abc", SR_ERR_SYNTAX, 2, 3, "unterminated string");
+}
+
+/* CORE BUG (src/parse_util.c:31, sr_fail_token): an error token (the lexer's
+ * SR_TOK_ERROR for an unterminated string or comment) reaching
+ * sr_fail_token is reported as "expected ..., found ''" and the lexer's
+ * message is lost. Callers that do not check for SR_TOK_ERROR first:
+ * #include (parse_scene.c, sr_parse_directive), #declare's name
+ * (sr_parse_declare) and the finish/texture blocks (parse_material.c,
+ * sr_unsupported_here). Input: #include "colors.inc   (no closing quote)
+ * Got: SR_ERR_SYNTAX 1:10 "expected a file name in quotes after #include,
+ * found ''". Expected: the lexer's "unterminated string" (at 1:10). */
+static void test_lexer_errors_keep_their_message_CORE_BUG(void **state)
+{
+    (void)state;
+    expect_err("#include \"colors.inc\n", SR_ERR_SYNTAX, 1, 10, "unterminated string");
+    expect_err("sphere { 0, 1 finish { \"phong\n } }", SR_ERR_SYNTAX, 1, 24, "unterminated string");
+    expect_err("sphere { 0, 1 texture { /* open", SR_ERR_SYNTAX, 0, 0, "unterminated /* comment");
+    expect_err("#declare /* open", SR_ERR_SYNTAX, 0, 0, "unterminated /* comment");
+}
+
+static void test_bad_characters(void **state)
+{
+    (void)state;
+    expect_err("sphere { 0, 1 } @", SR_ERR_SYNTAX, 1, 17, "unexpected character");
+    expect_err("sphere { 0, 1 @ }", SR_ERR_SYNTAX, 1, 15, "unexpected character");
+    expect_err("sphere { <1,$,3>, 1 }", SR_ERR_SYNTAX, 1, 13, "unexpected character");
+    expect_err("sphere { 0, 1 }\n\n   \xc3\xa9", SR_ERR_SYNTAX, 3, 4, "unexpected character");
+    expect_err("sphere { 0, 1 finish { @ } }", SR_ERR_SYNTAX, 1, 24, "'@'");
+}
+
+static void test_include_and_directives(void **state)
+{
+    (void)state;
+    ok("#include \"colors.inc\"");
+    expect_err("#include \"shapes.inc\"", SR_ERR_UNSUPPORTED, 1, 10, "cannot include \"shapes.inc\"");
+    expect_err("#include \"colors.inc\"\n#include \"textures.inc\"", SR_ERR_UNSUPPORTED, 2, 10, "textures.inc");
+    expect_err("#include colors.inc", SR_ERR_SYNTAX, 1, 10, "a file name in quotes");
+    expect_err("\n  #macro Foo() #end", SR_ERR_UNSUPPORTED, 2, 3, "unsupported directive '#macro'");
+    expect_err("#if (1) #end", SR_ERR_UNSUPPORTED, 1, 1, "unsupported directive '#if'");
+    expect_err("#while (0) #end", SR_ERR_UNSUPPORTED, 1, 1, "unsupported directive '#while'");
+    expect_err("#default { finish { ambient 0 } }", SR_ERR_UNSUPPORTED, 1, 1, "unsupported directive '#default'");
+    expect_err("#{", SR_ERR_UNSUPPORTED, 1, 1, "unsupported directive '#'");
+    expect_err("# 42", SR_ERR_UNSUPPORTED, 1, 1, "unsupported directive '#42'");
+    expect_err("#version", SR_ERR_SYNTAX, 1, 9, "found end of file");
+}
+
+static void test_scale_and_transparency(void **state)
+{
+    (void)state;
+    expect_err("sphere { 0, 1 scale <1,2,1> }", SR_ERR_UNSUPPORTED, 1, 21, "non-uniform scale");
+    expect_err("box { 0, 1 scale x }", SR_ERR_UNSUPPORTED, 1, 18, "non-uniform scale");
+    ok("sphere { 0, 1 scale <2,2,2> }");
+    SR_ASSERT_NEAR(ctx->objects[0].g.sphere.radius, 2, 0);
+    expect_err("sphere { 0, 1 pigment { color rgbf <1,0,0,0.5> } }", SR_ERR_UNSUPPORTED, 0, 0, "transparent");
+    expect_err("sphere { 0, 1 pigment { color rgbt <1,0,0,0.5> } }", SR_ERR_UNSUPPORTED, 0, 0, "transparent");
+    expect_err("sphere { 0, 1 pigment { color red 1 filter 0.5 } }", SR_ERR_UNSUPPORTED, 0, 0, "transparent");
+    expect_err("sphere { 0, 1 pigment { color red 1 transmit 0.2 } }", SR_ERR_UNSUPPORTED, 0, 0, "transparent");
+    expect_err("sphere { 0, 1 pigment { rgbf 0.5 } }", SR_ERR_UNSUPPORTED, 0, 0, "transparent");
+    expect_err("sphere { 0, 1 texture { pigment { rgbft <1,1,1,0,0.5> } } }", SR_ERR_UNSUPPORTED, 0, 0, "transparent");
+}
+
+/* CORE BUG (error positions): some errors are reported at whatever token
+ * follows the construct, or with no position at all.
+ * - src/parse_scene.c, sr_parse_object_modifiers, the two "transparent
+ *   pigments ... are not supported" sr_fail calls: at the token after the
+ *   pigment block. Input "sphere { 0, 1\n  pigment { color rgbf <1,0,0,0.5> }
+ *   \n\n}": got 4:1, expected line 2 (the pigment, 2:3, or its colour).
+ * - src/parse_scene.c, sr_xop ("or an error at the object's line", says its
+ *   comment): sr_fail reports the token after the transform. Input
+ *   "sphere { 0, 1e14\n  scale 1e14\n\n}": got 4:1, expected line 1 (the
+ *   object) or 2 (the scale).
+ * - src/context.c, sr_prepare_lights: "area_illumination is not supported
+ *   yet" and "adaptive area_light larger than SR_MAX_ADAPTIVE_SIZE" carry
+ *   line 0, col 0 (sr_light keeps no line). Expected: the light's line. */
+static void test_error_positions_CORE_BUG(void **state)
+{
+    (void)state;
+    expect_err("sphere { 0, 1\n  pigment { color rgbf <1,0,0,0.5> }\n\n}", SR_ERR_UNSUPPORTED, 2, 0, "transparent");
+    expect_err("sphere { 0, 1\n  texture { pigment { rgbt <1,0,0,0.5> } }\n\n}", SR_ERR_UNSUPPORTED, 2, 0,
+               "transparent");
+    expect_err("sphere { 0, 1e14\n  scale 1e14\n\n}", SR_ERR_RANGE, 0, 0, "out of range");
+    assert_true(err.line == 1 || err.line == 2);
+    expect_err("\nlight_source { <0,10,0> color rgb 1 area_light x, z, 2, 2 area_illumination }",
+               SR_ERR_UNSUPPORTED, 2, 0, "area_illumination");
+    expect_err("\n\nlight_source { <0,10,0> color rgb 1 area_light x, z, 130, 2 adaptive 0 }", SR_ERR_LIMIT, 3, 0,
+               "SR_MAX_ADAPTIVE_SIZE");
+}
+
+/* CORE BUG (src/parse_material.c, sr_unsupported_here): inside finish { }
+ * and texture { } any word that is not a keyword is reported as an
+ * "unsupported keyword" (SR_ERR_UNSUPPORTED), so an undeclared identifier
+ * or one of the wrong kind reads as a missing feature. pigment { } gets it
+ * right ("undeclared identifier", SR_ERR_SYNTAX).
+ * Input: "sphere { 0, 1 finish { Shiny } }" (Shiny never declared)
+ * Got: SR_ERR_UNSUPPORTED 1:24 "unsupported keyword 'Shiny' in a finish".
+ * Expected: SR_ERR_SYNTAX 1:24 "undeclared identifier 'Shiny'". */
+static void test_undeclared_identifier_in_finish_CORE_BUG(void **state)
+{
+    (void)state;
+    expect_err("sphere { 0, 1 pigment { Shiny } }", SR_ERR_SYNTAX, 1, 25, "undeclared identifier 'Shiny'");
+    expect_err("sphere { 0, 1 finish { Shiny } }", SR_ERR_SYNTAX, 1, 24, "undeclared identifier 'Shiny'");
+    expect_err("sphere { 0, 1 texture { Wood_Tex } }", SR_ERR_SYNTAX, 1, 25, "undeclared identifier 'Wood_Tex'");
+    /* a declared pigment where a finish belongs: a syntax error, not a
+     * missing feature */
+    expect_err("#declare P = pigment { color rgb 1 }\nsphere { 0, 1 finish { P } }", SR_ERR_SYNTAX, 2, 24, "'P'");
+}
+
+static void test_object_geometry_errors(void **state)
+{
+    (void)state;
+    expect_err("sphere { 0, 0 pigment { color rgb 1 } }\nplane { <0,0,0>, 1 }", SR_ERR_RANGE, 1, 1,
+               "sphere radius must be positive");
+    expect_err("\n\n   sphere { <1,2,3>, -1 }", SR_ERR_RANGE, 3, 4, "sphere radius must be positive");
+    expect_err("sphere { 0, 1 }\n plane { <0,0,0>, 1 }", SR_ERR_RANGE, 2, 2, "plane normal must not be zero");
+    expect_err("plane { 0, 1 }", SR_ERR_RANGE, 1, 1, "plane normal must not be zero");
+}
+
+/* The first error wins. */
+static void test_first_error_wins(void **state)
+{
+    (void)state;
+    expect_err("sphere { 0, -1 }\ntorus { 1, 2 }\n@", SR_ERR_RANGE, 1, 1, "radius");
+}
+
+/* 100000 nested parentheses, unary minuses or vector brackets: a clean
+ * SR_ERR_LIMIT at the 65th level (SR_MAX_NESTING is 64), no deep recursion. */
+static void test_deep_nesting(void **state)
+{
+    static const char *const openers[] = { "(", "-", "<", "+(" };
+    size_t k;
+    (void)state;
+    for (k = 0; k < sizeof openers / sizeof openers[0]; k++) {
+        size_t n = 0, i, ol = strlen(openers[k]);
+        n += (size_t)snprintf(text, sizeof text, "sphere { 0, ");
+        for (i = 0; i < 100000 && n + ol + 16 < sizeof text; i++) {
+            memcpy(text + n, openers[k], ol);
+            n += ol;
+        }
+        memcpy(text + n, "1 }", 4);
+        expect_err(text, SR_ERR_LIMIT, 1, 0, "nested too deeply");
+        assert_true(err.col > 12 && err.col < 12 + 70 * (int)ol);
+    }
+    /* 64 levels are fine */
+    {
+        size_t n = (size_t)snprintf(text, sizeof text, "sphere { 0, ");
+        int i;
+        for (i = 0; i < 60; i++)
+            text[n++] = '(';
+        text[n++] = '1';
+        for (i = 0; i < 60; i++)
+            text[n++] = ')';
+        memcpy(text + n, " }", 3);
+        ok(text);
+        SR_ASSERT_NEAR(ctx->objects[0].g.sphere.radius, 1, 0);
+    }
+}
+
+/* CORE BUG (src/parse_expr.c, sr_parse_rgb_form -> sr_parse_unary ->
+ * sr_parse_primary -> sr_parse_rgb_form): "rgb" takes its operand through
+ * sr_parse_unary, which only calls sr_enter for '-'/'+', so a chain
+ * "rgb rgb rgb ... 1" recurses without the SR_MAX_NESTING guard: 100000 of
+ * them overflow the stack (SIGSEGV on the host; on a board, a crash from a
+ * scene file). Expected: SR_ERR_LIMIT "nested too deeply", as for '('.
+ * Run in a child process so a crash fails this test, not the runner. */
+static void test_deep_rgb_chain_CORE_BUG(void **state)
+{
+    pid_t pid;
+    int status = 0;
+    (void)state;
+    fflush(NULL);
+    pid = fork();
+    assert_true(pid >= 0);
+    if (pid == 0) {
+        size_t n = (size_t)snprintf(text, sizeof text, "background { ");
+        sr_config cfg = { W, H, 1000u };
+        sr_context *c = NULL;
+        sr_error e;
+        sr_status st;
+        int i;
+        for (i = 0; i < 100000; i++) {
+            memcpy(text + n, "rgb ", 4);
+            n += 4;
+        }
+        memcpy(text + n, "1 }", 4);
+        st = sr_create(&c, blk.bytes, sizeof blk.bytes, &cfg, text, strlen(text), "deep.pov", &e);
+        _exit(st == SR_ERR_LIMIT && strstr(e.msg, "nested too deeply") ? 0 : 10 + (int)st);
+    }
+    assert_int_equal(waitpid(pid, &status, 0), pid);
+    if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) {
+        print_error("rgb chain: %s %d\n", WIFSIGNALED(status) ? "killed by signal" : "exit status",
+                    WIFSIGNALED(status) ? WTERMSIG(status) : WEXITSTATUS(status));
+        fail();
+    }
+}
+
+/* CORE BUG (include/scanray/sr_real.h:32 sr_floor_int, used by
+ * src/parse_expr.c sr_parse_int): the comment in sr_parse_int says |x| is
+ * within the parse range so floor cannot overflow, but that range is
+ * 1e15 and (int32_t)x is undefined beyond 2^31; for x = -1e10 x86 gives
+ * INT_MIN and then i - 1 overflows (UBSan: "signed integer overflow"; a
+ * SANITIZE=1 build aborts). The result happens to be the right error on
+ * x86, so this test passes in a plain build and aborts the program under
+ * SANITIZE=1 ("sr_real.h:35: runtime error: signed integer overflow:
+ * -2147483648 - 1"); on ARM the conversion saturates and i + 1 overflows.
+ * Expected: range-check x before converting. */
+static void test_huge_integer_arguments_CORE_BUG_UB(void **state)
+{
+    (void)state;
+    expect_err("camera { blur_samples -1e10 }", SR_ERR_RANGE, 1, 23, "blur_samples out of range");
+    expect_err("camera { blur_samples 1e12 }", SR_ERR_RANGE, 1, 23, "blur_samples out of range");
+    expect_err("global_settings { max_trace_level -3e9 }", SR_ERR_RANGE, 1, 35, "out of range");
+    expect_err("light_source { 0, 1 area_light x, z, 5e9, 2 }", SR_ERR_RANGE, 1, 38, "out of range");
+}
+
+/* Garbage never crashes the parser: random bytes (and random tokens) fail
+ * cleanly with a status, a position inside the text and a message. */
+static void test_garbage_input(void **state)
+{
+    static const char *const pieces[] = { "sphere", "{", "}", "<", ">", ",", "(", ")", "1", "-", "*", "/",
+                                          "pigment", "color", "rgb", "#declare", "X", "=", "\"", "/*", "*/",
+                                          "finish", "camera", "light_source", "area_light", "0.5", "e", "@" };
+    sr_test_rng g = { 4711u };
+    int k, failures = 0;
+    (void)state;
+    for (k = 0; k < 3000; k++) {
+        size_t len = (size_t)(sr_test_next(&g) % 400), i, n = 0;
+        int lines = 1;
+        sr_status st;
+        if (k % 2) {
+            for (i = 0; i < len; i++)
+                text[i] = (char)(sr_test_next(&g) & 0xff);
+            n = len;
+        } else {
+            for (i = 0; i < len / 4; i++) {
+                const char *pc = pieces[sr_test_next(&g) % (sizeof pieces / sizeof pieces[0])];
+                size_t pl = strlen(pc);
+                memcpy(text + n, pc, pl);
+                n += pl;
+                text[n++] = (sr_test_next(&g) % 8) ? ' ' : '\n';
+            }
+        }
+        for (i = 0; i < n; i++)
+            lines += text[i] == '\n';
+        st = run_len(text, n);
+        if (st != SR_OK) {
+            failures++;
+            assert_true(st > SR_OK && st < SR_STATUS_COUNT);
+            assert_true(err.line >= 0 && err.line <= lines);
+            assert_true(err.col >= 0 && err.col <= (int)n + 1);
+        }
+    }
+    assert_true(failures > 2500);
+}
+
+/* CORE BUG (minor; src/parse_scene.c, sr_parse_directive, the #include
+ * branch): the file name is copied into err.msg byte for byte, so control
+ * characters from the scene reach whoever prints the message (a terminal
+ * escape here); sr_fail_token keeps messages printable, this path does
+ * not. Input: #include "\x1b[2J" Got: msg with ESC. Expected: printable. */
+static void test_error_messages_are_printable_CORE_BUG(void **state)
+{
+    size_t i;
+    (void)state;
+    expect_err("#include \"\x1b[2J\x07\"", SR_ERR_UNSUPPORTED, 1, 10, "cannot include");
+    for (i = 0; err.msg[i]; i++)
+        assert_true(err.msg[i] >= 0x20 && err.msg[i] < 0x7f);
+}
+
+int main(void)
+{
+    const struct CMUnitTest tests[] = {
+        cmocka_unit_test(test_empty_file_is_ok),
+        cmocka_unit_test(test_default_material),
+        cmocka_unit_test(test_arithmetic_and_precedence),
+        cmocka_unit_test(test_functions_and_constants),
+        cmocka_unit_test(test_vectors),
+        cmocka_unit_test(test_expression_errors),
+        cmocka_unit_test(test_colours),
+        cmocka_unit_test(test_colors_inc),
+        cmocka_unit_test(test_declare_and_reuse),
+        cmocka_unit_test(test_declare_errors),
+        cmocka_unit_test(test_global_settings_and_background),
+        cmocka_unit_test(test_camera_keywords),
+        cmocka_unit_test(test_camera_geometry_errors),
+        cmocka_unit_test(test_light_keywords),
+        cmocka_unit_test(test_object_and_finish_keywords),
+        cmocka_unit_test(test_every_keyword_is_known),
+        cmocka_unit_test(test_unsupported_keyword_position),
+        cmocka_unit_test(test_missing_braces),
+        cmocka_unit_test(test_unterminated_comment_and_string),
+        cmocka_unit_test(test_lexer_errors_keep_their_message_CORE_BUG),
+        cmocka_unit_test(test_bad_characters),
+        cmocka_unit_test(test_include_and_directives),
+        cmocka_unit_test(test_scale_and_transparency),
+        cmocka_unit_test(test_error_positions_CORE_BUG),
+        cmocka_unit_test(test_undeclared_identifier_in_finish_CORE_BUG),
+        cmocka_unit_test(test_object_geometry_errors),
+        cmocka_unit_test(test_first_error_wins),
+        cmocka_unit_test(test_deep_nesting),
+        cmocka_unit_test(test_deep_rgb_chain_CORE_BUG),
+        cmocka_unit_test(test_huge_integer_arguments_CORE_BUG_UB),
+        cmocka_unit_test(test_garbage_input),
+        cmocka_unit_test(test_error_messages_are_printable_CORE_BUG),
+    };
+    return cmocka_run_group_tests(tests, NULL, NULL);
+}
