@@ -1,9 +1,10 @@
 /* sr_cycles.c - a 64-bit cycle count from the DWT or from SysTick.
  *
  * DWT CYCCNT is the natural choice, but it is optional in the architecture
- * and QEMU's M-profile models leave it out (DWT_CTRL reads NUMCOMP=0,
- * NOCYCCNT... or the counter simply never moves), so the counter is tried
- * and kept only if it advances. Otherwise SysTick runs from the processor
+ * and QEMU (7.2) does not model the DWT at all: 0xE0001000 is an unassigned
+ * PPB area and DEMCR an unknown NVIC offset (reads give 0, writes are
+ * dropped, both logged by -d unimp,guest_errors; no fault). So the counter
+ * is tried and kept only if it advances. Otherwise SysTick runs from the processor
  * clock (CLKSOURCE=1) over its full 24-bit range, and its wrap interrupt
  * counts the periods.
  *
