@@ -1,0 +1,180 @@
+# port/cortex-m/port.mk - bare-metal images for QEMU's MPS2 boards.
+#
+# Included by the top-level Makefile when PORT=cortex-m (it provides O,
+# BUILD=$(O)/cortex-m, Q, V, CFLAGS, SR_CORE_CFLAGS, SR_FPFLAGS, SR_WARN,
+# CORE_SRCS).
+#
+#   make PORT=cortex-m                 the three images below
+#   make PORT=cortex-m check           run them under QEMU, compare with the host CLI
+#   make PORT=cortex-m size            flash / RAM / stack of each image
+#   make PORT=cortex-m size-features   flash with each SR_ENABLE_* compiled out
+#   make PORT=cortex-m cycles          instructions per pixel, fixed vs soft-float (-icount)
+#   make PORT=cortex-m run             render once with the M3 image into $(BUILD)/run/
+#
+#   $(BUILD)/scanray.elf               Cortex-M3 (mps2-an385), fixed-point core
+#                                      (float core in soft-float until src/real_fixed.c exists)
+#   $(BUILD)/scanray-m3-softfloat.elf  Cortex-M3, float core in soft-float
+#   $(BUILD)/scanray-m4f.elf           Cortex-M4F (mps2-an386), float core on the FPU
+#
+# Knobs: SR_CM_SCENE, SR_CM_W, SR_CM_H (the embedded scene and image size),
+# SR_CM_BLOCK (the core's memory block, bytes), SR_CM_STACK (stack bytes),
+# SR_CM_CONFIG (extra -D for core and port, e.g. -DSR_MAX_ADAPTIVE_SIZE=17),
+# SR_CM_TIMEOUT (seconds per QEMU run), QEMU_SYSTEM_ARM, HOSTCC.
+# CROSS_COMPILE defaults to arm-none-eabi-; CC= on the command line wins.
+
+SR_CM := port/cortex-m
+
+.DEFAULT_GOAL := all
+
+SR_CM_CROSS := $(if $(CROSS_COMPILE),$(CROSS_COMPILE),arm-none-eabi-)
+ifeq ($(origin CC),command line)
+SR_CM_CC := $(CC)
+else
+SR_CM_CC := $(SR_CM_CROSS)gcc
+endif
+SR_CM_NM := $(SR_CM_CROSS)nm
+SR_CM_SIZE := $(SR_CM_CROSS)size
+QEMU_SYSTEM_ARM ?= qemu-system-arm
+HOSTCC ?= cc
+
+SR_CM_SCENE ?= scenes/soft_2x2.pov
+SR_CM_W ?= 160
+SR_CM_H ?= 120
+SR_CM_BLOCK ?= 6144
+SR_CM_STACK ?= 8192
+SR_CM_CONFIG ?=
+SR_CM_TIMEOUT ?= 600
+
+# The M3 image uses the fixed-point core as soon as it exists.
+SR_CM_HAVE_FIXED := $(if $(wildcard src/real_fixed.c),1,0)
+ifeq ($(SR_CM_HAVE_FIXED),1)
+SR_CM_M3_MATH := -DSR_FIXED=1 -Wfloat-conversion
+SR_CM_M3_SRCS := src/real_fixed.c
+SR_CM_M3_KIND := fixed
+else
+SR_CM_M3_MATH := -DSR_FIXED=0
+SR_CM_M3_SRCS :=
+SR_CM_M3_KIND := float
+endif
+
+SR_CM_CPU_M3 := -mcpu=cortex-m3 -mthumb -mfloat-abi=soft
+SR_CM_CPU_M4F := -mcpu=cortex-m4 -mthumb -mfpu=fpv4-sp-d16 -mfloat-abi=hard
+
+SR_CM_PORT_SRCS := $(SR_CM)/startup.c $(SR_CM)/main.c $(SR_CM)/sr_semihost.c \
+                   $(SR_CM)/sr_cycles.c $(SR_CM)/sr_mem.c
+SR_CM_LDS := $(SR_CM)/mps2.ld
+# every setting that changes an image's bytes
+SR_CM_DEFS = -DSR_CM_WIDTH=$(SR_CM_W) -DSR_CM_HEIGHT=$(SR_CM_H) -DSR_CM_BLOCK_SIZE=$(SR_CM_BLOCK) \
+             -DSR_CM_SCENE_NAME='"$(notdir $(SR_CM_SCENE))"' $(SR_CM_CONFIG)
+SR_CM_CFLAGS := -ffunction-sections -fdata-sections -MMD -MP
+SR_CM_LDFLAGS = -nostdlib -Wl,--gc-sections -Wl,--defsym,__stack_size=$(SR_CM_STACK) -Wl,-T,$(SR_CM_LDS)
+
+# $(call SR_CM_STAMP,file,variable): write the variable's value to file
+# unless the file holds it already (the name, not the value, is passed:
+# flags such as -Wl,--gc-sections carry commas)
+define SR_CM_STAMP
+ifneq ($$(strip $$(file <$(1))),$$(strip $$($(2))))
+$$(shell mkdir -p $(dir $(1)))
+$$(file >$(1),$$(strip $$($(2))))
+endif
+endef
+
+# $(call SR_CM_IMAGE,variant,image,cpu flags,core flags,extra core sources)
+# compiles the core and the port into $(BUILD)/variant/ and links the image.
+# Its flags are kept in $(BUILD)/variant/*.flags, each rewritten when it
+# changes, so SR_CM_BLOCK=... or SR_CM_STACK=... on the command line rebuilds
+# just what it affects (core objects, port objects, the link).
+define SR_CM_IMAGE
+SR_CM_CORE_OBJS_$(1) := $(patsubst %.c,$(BUILD)/$(1)/%.o,$(CORE_SRCS) $(5))
+SR_CM_PORT_OBJS_$(1) := $(patsubst %.c,$(BUILD)/$(1)/%.o,$(SR_CM_PORT_SRCS)) $(BUILD)/$(1)/scene.o
+SR_CM_OBJS_$(1) := $$(SR_CM_CORE_OBJS_$(1)) $$(SR_CM_PORT_OBJS_$(1))
+SR_CM_CORE_FLAGS_$(1) := $(SR_CM_CC) $(CFLAGS) $(SR_CORE_CFLAGS) $(3) $(4) $(SR_CM_CFLAGS) $(SR_CM_CONFIG)
+SR_CM_PORT_FLAGS_$(1) := $(SR_CM_DEFS) $(SR_CM_SCENE)
+SR_CM_LINK_FLAGS_$(1) := $(SR_CM_LDFLAGS)
+$$(eval $$(call SR_CM_STAMP,$(BUILD)/$(1)/core.flags,SR_CM_CORE_FLAGS_$(1)))
+$$(eval $$(call SR_CM_STAMP,$(BUILD)/$(1)/port.flags,SR_CM_PORT_FLAGS_$(1)))
+$$(eval $$(call SR_CM_STAMP,$(BUILD)/$(1)/link.flags,SR_CM_LINK_FLAGS_$(1)))
+$$(SR_CM_OBJS_$(1)): $(BUILD)/$(1)/core.flags
+$$(SR_CM_PORT_OBJS_$(1)): $(BUILD)/$(1)/port.flags
+
+$(BUILD)/$(1)/src/%.o: src/%.c $(SR_CM)/port.mk
+	@mkdir -p $$(dir $$@)
+	@$$(if $$(Q),echo "  CC      $$@")
+	$$(Q)$$(SR_CM_CC) $$(CFLAGS) $$(SR_CORE_CFLAGS) $(3) $(4) $$(SR_CM_CFLAGS) $$(SR_CM_CONFIG) -c -o $$@ $$<
+
+# the port: same config as the core (it reports sizeof(sr_worker)); the
+# mem* loops must stay loops
+$(BUILD)/$(1)/$(SR_CM)/%.o: $(SR_CM)/%.c $(SR_CM)/port.mk
+	@mkdir -p $$(dir $$@)
+	@$$(if $$(Q),echo "  CC      $$@")
+	$$(Q)$$(SR_CM_CC) $$(CFLAGS) $$(SR_CORE_CFLAGS) -I$(SR_CM) $(3) $(4) $$(SR_CM_CFLAGS) $$(SR_CM_DEFS) \
+	    -fno-tree-loop-distribute-patterns -c -o $$@ $$<
+
+$(BUILD)/$(1)/scene.o: $(SR_CM)/scene.S $(SR_CM_SCENE) $(SR_CM)/port.mk
+	@mkdir -p $$(dir $$@)
+	@$$(if $$(Q),echo "  AS      $$@")
+	$$(Q)$$(SR_CM_CC) $(3) -DSR_CM_SCENE='"$(SR_CM_SCENE)"' -c -o $$@ $$<
+
+$(2): $$(SR_CM_OBJS_$(1)) $(SR_CM_LDS) $(BUILD)/$(1)/link.flags
+	@mkdir -p $$(dir $$@)
+	@$$(if $$(Q),echo "  LD      $$@")
+	$$(Q)$$(SR_CM_CC) $(3) $$(CFLAGS) $$(SR_CM_LDFLAGS) -Wl,-Map,$$(@:.elf=.map) \
+	    -o $$@ $$(SR_CM_OBJS_$(1)) -lgcc
+
+-include $$(SR_CM_OBJS_$(1):.o=.d)
+endef
+
+SR_CM_ELF := $(BUILD)/scanray.elf
+SR_CM_ELF_SOFT := $(BUILD)/scanray-m3-softfloat.elf
+SR_CM_ELF_M4F := $(BUILD)/scanray-m4f.elf
+$(eval $(call SR_CM_IMAGE,m3,$(SR_CM_ELF),$(SR_CM_CPU_M3),$(SR_CM_M3_MATH),$(SR_CM_M3_SRCS)))
+$(eval $(call SR_CM_IMAGE,m3-softfloat,$(SR_CM_ELF_SOFT),$(SR_CM_CPU_M3),-DSR_FIXED=0,))
+$(eval $(call SR_CM_IMAGE,m4f,$(SR_CM_ELF_M4F),$(SR_CM_CPU_M4F),-DSR_FIXED=0,))
+
+# The M3 image with each feature compiled out, then all three: link only
+# (soft_2x2.pov needs area lights, so the no-area variants would not render).
+SR_CM_FEATURES := dof area_lights reflection
+SR_CM_FEAT_DEF_dof := -DSR_ENABLE_DOF=0
+SR_CM_FEAT_DEF_area_lights := -DSR_ENABLE_AREA_LIGHTS=0
+SR_CM_FEAT_DEF_reflection := -DSR_ENABLE_REFLECTION=0
+SR_CM_FEAT_DEF_all := -DSR_ENABLE_DOF=0 -DSR_ENABLE_AREA_LIGHTS=0 -DSR_ENABLE_REFLECTION=0
+SR_CM_FEAT_ELFS := $(foreach f,$(SR_CM_FEATURES) all,$(BUILD)/features/scanray-no-$(f).elf)
+$(foreach f,$(SR_CM_FEATURES) all,$(eval $(call SR_CM_IMAGE,no-$(f),$(BUILD)/features/scanray-no-$(f).elf,$(SR_CM_CPU_M3),$(SR_CM_M3_MATH) $(SR_CM_FEAT_DEF_$(f)),$(SR_CM_M3_SRCS))))
+
+# an image that faults on purpose, to check the fault report
+SR_CM_ELF_FAULT := $(BUILD)/test/scanray-fault.elf
+$(eval $(call SR_CM_IMAGE,fault,$(SR_CM_ELF_FAULT),$(SR_CM_CPU_M3),-DSR_FIXED=0 -DSR_CM_FAULT_TEST=1,))
+
+SR_CM_IMAGES := $(SR_CM_ELF) $(SR_CM_ELF_SOFT) $(SR_CM_ELF_M4F)
+
+# The host CLI and sr_psnr the images are compared with, built natively in
+# the same O (a sub-make: this Makefile pass only knows the cortex-m rules).
+SR_CM_HOST_CLI := $(O)/host/scanray
+SR_CM_HOST_PSNR := $(O)/host/sr_psnr
+SR_CM_ENV = QEMU="$(QEMU_SYSTEM_ARM)" SR_CM_TIMEOUT=$(SR_CM_TIMEOUT) NM="$(SR_CM_NM)" SIZE="$(SR_CM_SIZE)" \
+            SR_CM_W=$(SR_CM_W) SR_CM_H=$(SR_CM_H) SR_CM_SCENE=$(SR_CM_SCENE) SR_CM_M3_KIND=$(SR_CM_M3_KIND)
+
+.PHONY: all check size size-features cycles run host-tools
+all: $(SR_CM_IMAGES)
+
+host-tools:
+	$(Q)$(MAKE) --no-print-directory PORT=host O=$(O) CROSS_COMPILE= CC=$(HOSTCC) \
+	    $(SR_CM_HOST_CLI) $(SR_CM_HOST_PSNR)
+
+check: $(SR_CM_IMAGES) $(SR_CM_ELF_FAULT) host-tools
+	$(Q)$(SR_CM_ENV) $(SR_CM)/check.sh $(SR_CM_ELF) $(SR_CM_ELF_SOFT) $(SR_CM_ELF_M4F) \
+	    $(SR_CM_HOST_CLI) $(SR_CM_HOST_PSNR) $(SR_CM_ELF_FAULT)
+
+size: $(SR_CM_IMAGES)
+	$(Q)$(SR_CM_ENV) $(SR_CM)/size.sh $(SR_CM_ELF) $(SR_CM_ELF_SOFT) $(SR_CM_ELF_M4F)
+
+size-features: $(SR_CM_ELF) $(SR_CM_FEAT_ELFS)
+	$(Q)$(SR_CM_ENV) $(SR_CM)/size.sh --static $(SR_CM_ELF) $(SR_CM_FEAT_ELFS)
+
+cycles: $(SR_CM_IMAGES)
+	$(Q)$(SR_CM_ENV) $(SR_CM)/cycles.sh $(SR_CM_ELF) $(SR_CM_ELF_SOFT) $(SR_CM_ELF_M4F)
+
+run: $(SR_CM_ELF)
+	@mkdir -p $(BUILD)/run
+	$(Q)$(SR_CM_ENV) $(SR_CM)/qemu.sh mps2-an385 $(SR_CM_ELF) $(BUILD)/run; \
+	    st=$$?; cat $(BUILD)/run/stderr.txt; echo "exit status $$st, wrote $(BUILD)/run/scanray.ppm"; exit $$st
