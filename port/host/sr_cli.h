@@ -41,14 +41,16 @@ typedef struct sr_options {
  * SR_EXIT_USAGE after printing the error. */
 int sr_cli_parse_args(int argc, char **argv, sr_options *opt);
 
-/* Output stream: a file written beside its target and renamed at the end
- * (a failed run never clobbers an existing file), or stdout. */
+/* Output stream: a regular file is written beside its target and renamed
+ * at the end (a failed run never clobbers an existing file); stdout, a
+ * device or a FIFO is written in place. */
 typedef struct sr_output {
     FILE *f;
     const char *final_path;   /* NULL for stdout */
     char *tmp_path;
     int failed;
     int broken_pipe;
+    int in_place;             /* a device or FIFO, written directly */
 } sr_output;
 
 int sr_output_open(sr_output *out, const char *path, char *err, size_t errlen);

@@ -21,6 +21,25 @@ int sr_output_open(sr_output *out, const char *path, char *err, size_t errlen)
         return 0;
     }
     {
+        struct stat st;
+        /* A device, FIFO or socket (/dev/null, /dev/fb-less panels, a named
+         * pipe) is written in place: renaming over it would replace the
+         * node itself. Only regular files get the write-beside-and-rename. */
+        if (stat(path, &st) == 0 && !S_ISREG(st.st_mode)) {
+            if (S_ISDIR(st.st_mode)) {
+                snprintf(err, errlen, "%s: is a directory", path);
+                return -1;
+            }
+            out->f = fopen(path, "wb");
+            if (!out->f) {
+                snprintf(err, errlen, "%s: %s", path, strerror(errno));
+                return -1;
+            }
+            out->in_place = 1;
+            return 0;
+        }
+    }
+    {
         size_t n = strlen(path) + 32;
         int fd;
         out->tmp_path = malloc(n);
@@ -62,7 +81,7 @@ int sr_output_write(sr_output *out, const void *data, size_t n)
             out->broken_pipe = 1;
         return -1;
     }
-    /* stdout is a stream: every row leaves as soon as it exists */
+    /* stdout and devices are streams: every row leaves as soon as it exists */
     if (!out->final_path && fflush(out->f) != 0) {
         out->failed = 1;
         if (errno == EPIPE)
@@ -77,6 +96,14 @@ int sr_output_close(sr_output *out, int ok, char *err, size_t errlen)
     int rc = 0;
     if (!out->f)
         return 0;
+    if (out->in_place) {
+        if (fclose(out->f) != 0 && ok && !out->broken_pipe) {
+            snprintf(err, errlen, "write failed: %s", strerror(errno));
+            rc = -1;
+        }
+        out->f = NULL;
+        return rc;
+    }
     if (!out->final_path) {
         if (fflush(out->f) != 0 && !out->broken_pipe) {
             if (errno == EPIPE)
