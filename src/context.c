@@ -59,8 +59,10 @@ static sr_status sr_prepare_lights(sr_context *ctx, sr_error *err, const char *f
             (l->n1 > SR_MAX_ADAPTIVE_SIZE || l->n2 > SR_MAX_ADAPTIVE_SIZE))
             return sr_set_error(err, SR_ERR_LIMIT, file,
                                 "adaptive area_light larger than SR_MAX_ADAPTIVE_SIZE", 0);
+#if SR_ENABLE_AREA_LIGHTS
         if (l->area && sr_light_prepare(ctx, l) < 0)
             return SR_ERR_NOMEM;
+#endif
         l->colour_decides = csum > SR_R(0.1) || csum < SR_R(-0.1);
         l->fades = l->fade_distance > 0 && l->fade_power > 0;
         if (l->area)

@@ -17,6 +17,7 @@
 #include "sample.h"
 #include "util.h"
 
+#if SR_ENABLE_AREA_LIGHTS
 /* 1-D weights of the quadrant recursion over [a, b] with total `weight`
  * (in 2^-15 units); depth is bounded by log2(n) + 2. */
 static void sr_weights_1d(uint16_t *w, int a, int b, uint32_t weight)
@@ -43,6 +44,8 @@ int sr_light_prepare(sr_context *ctx, sr_light *l)
     l->wv = wv;
     return 0;
 }
+
+#endif
 
 /* Offset of grid coordinate i of n from the centre, in axis units. */
 static sr_real sr_grid_offset(int i, int n)
@@ -96,6 +99,7 @@ static int sr_trace_sample(const sr_area_ctx *ac, int u, int v)
     return !hit;
 }
 
+#if SR_ENABLE_AREA_LIGHTS
 /* Adaptive: the grid point's result, traced at most once per point. */
 static int sr_sample_memo(const sr_area_ctx *ac, int u, int v)
 {
@@ -156,6 +160,8 @@ static void sr_orient_axes(const sr_light *l, sr_vec3 p, sr_vec3 *a1, sr_vec3 *a
     *a2 = sr_v3_scale(b2, len2);
 }
 
+#endif
+
 sr_real sr_light_visibility(const sr_context *ctx, sr_worker *w, int li, sr_vec3 p,
                             int skip, const sr_sample_key *key)
 {
@@ -172,6 +178,7 @@ sr_real sr_light_visibility(const sr_context *ctx, sr_worker *w, int li, sr_vec3
     ac.a2 = l->axis2;
     if (!l->area)
         return sr_trace_sample(&ac, 0, 0) ? SR_R(1) : SR_R(0);
+#if SR_ENABLE_AREA_LIGHTS
     if (l->orient)
         sr_orient_axes(l, p, &ac.a1, &ac.a2);
     if (l->adaptive >= 0) {
@@ -192,4 +199,7 @@ sr_real sr_light_visibility(const sr_context *ctx, sr_worker *w, int li, sr_vec3
         }
         return sr_from_q30(sum);
     }
+#else
+    return 0;   /* unreachable: the parser refuses area_light */
+#endif
 }

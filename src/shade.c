@@ -96,7 +96,9 @@ sr_rgb sr_trace(const sr_context *ctx, sr_worker *w, const sr_ray *primary, cons
 {
     sr_rgb total = sr_rgb3(0, 0, 0);
     sr_rgb weight = sr_rgb3(SR_R(1), SR_R(1), SR_R(1));
+#if SR_ENABLE_REFLECTION
     sr_real ray_weight = SR_R(1);
+#endif
     sr_ray r = *primary;
     sr_sample_key k = *key;
     int skip = -1;

@@ -58,8 +58,10 @@ typedef struct sr_worker {
     uint32_t last_occluder[SR_MAX_LIGHTS]; /* object index + 1, 0 = none */
     /* adaptive area lights: which grid points were traced at this shading
      * point, and their result (each grid point at most once per point) */
+#if SR_ENABLE_AREA_LIGHTS
     uint8_t adaptive_done[(SR_MAX_ADAPTIVE_SIZE * SR_MAX_ADAPTIVE_SIZE + 7) / 8];
     uint8_t adaptive_lit[(SR_MAX_ADAPTIVE_SIZE * SR_MAX_ADAPTIVE_SIZE + 7) / 8];
+#endif
 } sr_worker;
 
 /* The scanline sink, in the spirit of LVGL's flush callback. Any callback
