@@ -958,9 +958,10 @@ int main(void)
         cmocka_unit_test(test_first_error_wins),
         cmocka_unit_test(test_deep_nesting),
         cmocka_unit_test(test_deep_rgb_chain_CORE_BUG),
-        cmocka_unit_test(test_huge_integer_arguments_CORE_BUG_UB),
         cmocka_unit_test(test_garbage_input),
         cmocka_unit_test(test_error_messages_are_printable_CORE_BUG),
+        /* last: under SANITIZE=1 it aborts the program */
+        cmocka_unit_test(test_huge_integer_arguments_CORE_BUG_UB),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
