@@ -801,6 +801,40 @@ static void test_scene_nearest_and_occluded_vs_brute_force(void **state)
     assert_true(occl > 200);
 }
 
+/* CORE BUG (src/bvh.c, sr_node_hit): the node test is not conservative for
+ * a ray parallel to an axis whose origin lies exactly on the node's high
+ * bound on that axis: inv_d is +1e20 for d = 0, so t2 = (hi - o) * inv_d =
+ * 0, tmax becomes 0 < tmin and the whole subtree is culled - while
+ * sr_object_intersect (origin on the slab boundary = inside, as
+ * POVRAY-NOTES says) hits the box. So a scene with a BVH (8+ bounded
+ * objects) renders differently from the same geometry with 7.
+ * Input: 8 boxes <-1,2i,-1>,<1,2i+0.5,1>; ray o = (1, 0.25, -5), d = +z.
+ * Got: sr_scene_nearest 0 (miss); sr_object_intersect(box 0) 1, t = 4.
+ * (At x = -1, the low bound, both hit.) Expected: the same answer. */
+static void test_bvh_agrees_on_face_plane_rays_CORE_BUG(void **state)
+{
+    static char text[4096];
+    size_t n = 0;
+    int i;
+    sr_context *ctx;
+    static const float xs[] = { -1, 1 };
+    size_t k;
+    (void)state;
+    for (i = 0; i < 8; i++)
+        n += (size_t)snprintf(text + n, sizeof text - n, "box { <-1,%d,-1>, <1,%g,1> }\n", 2 * i, 2 * i + 0.5);
+    ctx = sr_test_ctx(&blk, text, 4, 4);
+    assert_non_null(ctx->bvh);
+    for (k = 0; k < sizeof xs / sizeof xs[0]; k++) {
+        sr_ray r = ray_of(xs[k], 0.25, -5, 0, 0, 1);
+        sr_hit h, hb;
+        uint32_t last = 0;
+        int brute = sr_object_intersect(&ctx->objects[0], &r, SR_RAY_TMIN, SR_REAL_MAX, &hb);
+        assert_true(brute);
+        assert_int_equal(sr_scene_nearest(ctx, &r, -1, &h), brute);
+        assert_int_equal(sr_scene_occluded(ctx, &r, SR_R(10), -1, &last) != 0, brute);
+    }
+}
+
 static void test_scene_skip(void **state)
 {
     sr_context *ctx = sr_test_ctx(&blk, "sphere { <0,0,5>, 1 } sphere { <0,0,10>, 1 }", 4, 4);
@@ -849,6 +883,7 @@ int main(void)
         cmocka_unit_test(test_property_boxes),
         cmocka_unit_test(test_scene_nearest_and_occluded_vs_brute_force),
         cmocka_unit_test(test_scene_skip),
+        cmocka_unit_test(test_bvh_agrees_on_face_plane_rays_CORE_BUG),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
