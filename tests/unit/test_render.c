@@ -14,6 +14,8 @@
 #include <stdarg.h>
 #include <stddef.h>
 
+#include <pthread.h>
+
 #include <cmocka.h>
 
 #include "sr_test.h"
@@ -149,6 +151,56 @@ static void test_rebuilt_context_same_bytes(void **state)
     memset(blk.bytes, 0x77, sizeof blk.bytes);       /* whatever was in the block */
     render_in_order(ctx_of(scenes[0], MAXW, MAXH, 0), img_b, order, 0);
     assert_memory_equal(img_a, img_b, sizeof img_a);
+}
+
+/* sr_render_line is reentrant: threads rendering interleaved rows of one
+ * context, each with its own worker, produce the serial image. */
+typedef struct thread_job {
+    const sr_context *ctx;
+    uint8_t *img;
+    int first, step;
+    sr_status st;
+} thread_job;
+
+static void *render_rows(void *arg)
+{
+    thread_job *j = arg;
+    sr_worker w;
+    int y;
+    sr_worker_init(&w);
+    j->st = SR_OK;
+    for (y = j->first; y < j->ctx->cfg.height && j->st == SR_OK; y += j->step)
+        j->st = sr_render_line(j->ctx, &w, y, row_of(j->img, j->ctx->cfg.width, y));
+    return NULL;
+}
+
+static void test_threads_render_the_serial_image(void **state)
+{
+    enum { NT = 4 };
+    size_t s;
+    (void)state;
+    for (s = 0; s < sizeof scenes / sizeof scenes[0]; s++) {
+        sr_context *ctx = ctx_of(scenes[s], MAXW, MAXH, 0);
+        pthread_t th[NT];
+        thread_job jobs[NT];
+        int order[MAXH], i;
+        for (i = 0; i < MAXH; i++)
+            order[i] = i;
+        render_in_order(ctx, img_a, order, 0);
+        memset(img_b, 0, sizeof img_b);
+        for (i = 0; i < NT; i++) {
+            jobs[i].ctx = ctx;
+            jobs[i].img = img_b;
+            jobs[i].first = i;
+            jobs[i].step = NT;
+            assert_int_equal(pthread_create(&th[i], NULL, render_rows, &jobs[i]), 0);
+        }
+        for (i = 0; i < NT; i++) {
+            assert_int_equal(pthread_join(th[i], NULL), 0);
+            assert_int_equal(jobs[i].st, SR_OK);
+        }
+        assert_memory_equal(img_a, img_b, sizeof img_a);
+    }
 }
 
 /* ---- the sink ---------------------------------------------------------- */
@@ -568,6 +620,7 @@ int main(void)
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_rows_do_not_depend_on_order_or_worker),
         cmocka_unit_test(test_rebuilt_context_same_bytes),
+        cmocka_unit_test(test_threads_render_the_serial_image),
         cmocka_unit_test(test_sink_gets_rows_in_order),
         cmocka_unit_test(test_sink_sub_range_and_empty_range),
         cmocka_unit_test(test_sink_abort),
