@@ -615,6 +615,38 @@ static void test_every_keyword_is_known(void **state)
        "sphere { <abs(-1), sqrt(4)*sin(0)+cos(0), max(min(1,2),pow(1,2))>, radians(pi) + (true - false) * off }\n");
 }
 
+/* CORE BUG (minor; src/keywords.c, sr_unsupported): the list of POV-Ray
+ * keywords outside the subset misses many POV-Ray 3.7 reserved words, so
+ * valid POV-Ray reads as a typo: "sphere { 0, 1 no_image }" gives
+ * SR_ERR_SYNTAX "unknown keyword 'no_image'" and "sphere { 0, vlength(x) }"
+ * SR_ERR_SYNTAX "undeclared identifier 'vlength'" instead of
+ * SR_ERR_UNSUPPORTED "unsupported keyword '...'". The words below are all
+ * reserved in POV-Ray 3.7 (object modifiers, spotlight items, 3.7's srgb
+ * colours, float/vector functions, built-in identifiers); each should be
+ * known or known-unsupported. */
+static void test_povray_keywords_are_recognised_CORE_BUG(void **state)
+{
+    static const char *const pov37[] = {
+        "bounded_by", "double_illuminate", "no_image", "no_reflection", "no_radiosity", "inverse", "open",
+        "sturm", "sphere_sweep", "ovus", "radius", "falloff", "tightness", "srgb", "srgbf", "srgbt", "srgbft",
+        "acos", "asin", "degrees", "int", "div", "vlength", "vnormalize", "vdot", "vcross", "vrotate", "clock",
+        "frame_number", "max_intersections", "ultra_wide_angle", "uv_mapping", "cutaway_textures",
+        "max_gradient", "accuracy", "threshold", "strength",
+    };
+    size_t i;
+    int missing = 0;
+    (void)state;
+    for (i = 0; i < sizeof pov37 / sizeof pov37[0]; i++) {
+        size_t n = strlen(pov37[i]);
+        if (!sr_is_known_keyword(pov37[i], n) && !sr_is_unsupported_keyword(pov37[i], n)) {
+            print_error("POV-Ray 3.7 keyword '%s' is neither known nor known-unsupported\n", pov37[i]);
+            missing++;
+        }
+    }
+    assert_int_equal(missing, 0);
+    expect_err("sphere { 0, 1 no_image }", SR_ERR_UNSUPPORTED, 1, 15, "unsupported keyword 'no_image'");
+}
+
 /* ---- error paths, with positions -------------------------------------- */
 
 static void test_unsupported_keyword_position(void **state)
@@ -945,6 +977,7 @@ int main(void)
         cmocka_unit_test(test_light_keywords),
         cmocka_unit_test(test_object_and_finish_keywords),
         cmocka_unit_test(test_every_keyword_is_known),
+        cmocka_unit_test(test_povray_keywords_are_recognised_CORE_BUG),
         cmocka_unit_test(test_unsupported_keyword_position),
         cmocka_unit_test(test_missing_braces),
         cmocka_unit_test(test_unterminated_comment_and_string),
