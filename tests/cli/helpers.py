@@ -1,0 +1,205 @@
+#!/usr/bin/env python3
+"""helpers.py - byte-level checks and drivers for tests/cli/run.sh.
+
+    helpers.py bytes FILE SKIP       histogram "value:count ..." of the bytes after SKIP
+    helpers.py swapped A B           B is A with every 16-bit word byte-swapped
+    helpers.py rgb565 PPM RAW        RAW (big-endian 565, no dither) rounds PPM's pixels
+    helpers.py gray8 PPM RAW         each RAW byte lies within the pixel's min..max channel
+    helpers.py pty CMD...            run CMD with stdout on a pseudo-terminal; prints
+                                     "RC BYTES_ON_TTY", CMD's stderr goes to our stderr
+    helpers.py stream W H ROWS CMD...  read CMD's stdout as it comes; prints
+                                     "T_FIRST T_TOTAL BYTES RC" (T_FIRST: header + ROWS rows)
+    helpers.py gen KIND FILE         write a generated scene (the kinds are in gen())
+"""
+import os
+import random
+import select
+import subprocess
+import sys
+import threading
+import time
+
+
+def ppm_header(w, h):
+    return b"P6\n%d %d\n255\n" % (w, h)
+
+
+def cmd_bytes(path, skip):
+    data = open(path, "rb").read()[int(skip):]
+    hist = {}
+    for b in data:
+        hist[b] = hist.get(b, 0) + 1
+    return " ".join("%d:%d" % (k, hist[k]) for k in sorted(hist))
+
+
+def cmd_swapped(a, b):
+    x, y = open(a, "rb").read(), open(b, "rb").read()
+    if len(x) != len(y) or len(x) % 2:
+        return "sizes %d and %d" % (len(x), len(y))
+    for i in range(0, len(x), 2):
+        if x[i] != y[i + 1] or x[i + 1] != y[i]:
+            return "word %d: %02x%02x vs %02x%02x" % (i // 2, x[i], x[i + 1], y[i], y[i + 1])
+    return "ok"
+
+
+def read_ppm_pixels(path):
+    data = open(path, "rb").read()
+    parts = data.split(b"\n", 3)
+    w, h = (int(v) for v in parts[1].split())
+    px = parts[3]
+    return w, h, [tuple(px[i:i + 3]) for i in range(0, w * h * 3, 3)]
+
+
+def cmd_rgb565(ppm, raw):
+    w, h, px = read_ppm_pixels(ppm)
+    data = open(raw, "rb").read()
+    if len(data) != w * h * 2:
+        return "size %d, expected %d" % (len(data), w * h * 2)
+    for i, (r, g, b) in enumerate(px):
+        v = (data[2 * i] << 8) | data[2 * i + 1]          # big-endian
+        r5, g6, b5 = v >> 11, (v >> 5) & 63, v & 31
+        # rounding to the nearest level: at most half a level (255/62, 255/126) off
+        for got, want, levels in ((r5, r, 31), (g6, g, 63), (b5, b, 31)):
+            err = abs(got * 255.0 / levels - want)
+            if err > 255.0 / (2 * levels) + 0.51:
+                return "pixel %d (%d,%d): rgb %d,%d,%d became %d,%d,%d (565)" % (
+                    i, i % w, i // w, r, g, b, r5, g6, b5)
+    return "ok"
+
+
+def cmd_gray8(ppm, raw):
+    w, h, px = read_ppm_pixels(ppm)
+    data = open(raw, "rb").read()
+    if len(data) != w * h:
+        return "size %d, expected %d" % (len(data), w * h)
+    for i, p in enumerate(px):
+        if not (min(p) - 1 <= data[i] <= max(p) + 1):
+            return "pixel %d (%d,%d): rgb %s became gray %d" % (i, i % w, i // w, p, data[i])
+    return "ok"
+
+
+def cmd_pty(cmd):
+    import pty
+    master, slave = pty.openpty()
+    p = subprocess.Popen(cmd, stdin=subprocess.DEVNULL, stdout=slave, stderr=subprocess.PIPE)
+    os.close(slave)
+    got = [0]
+
+    def drain():                      # so a program writing to the tty never blocks
+        while True:
+            try:
+                r, _, _ = select.select([master], [], [], 0.2)
+                if not r:
+                    if p.poll() is not None:
+                        return
+                    continue
+                chunk = os.read(master, 65536)
+            except OSError:           # EIO once the last slave fd is closed
+                return
+            if not chunk:
+                return
+            got[0] += len(chunk)
+
+    t = threading.Thread(target=drain)
+    t.start()
+    err = p.stderr.read()
+    rc = p.wait()
+    t.join(10)
+    os.close(master)
+    sys.stderr.buffer.write(err)
+    return "%d %d" % (rc, got[0])
+
+
+def cmd_stream(w, h, rows, cmd):
+    need = len(ppm_header(int(w), int(h))) + int(rows) * int(w) * 3
+    t0 = time.monotonic()
+    p = subprocess.Popen(cmd, stdin=subprocess.DEVNULL, stdout=subprocess.PIPE,
+                         stderr=subprocess.DEVNULL)
+    got, t_first = 0, None
+    while True:
+        chunk = p.stdout.read1(1 << 16)
+        if not chunk:
+            break
+        got += len(chunk)
+        if t_first is None and got >= need:
+            t_first = time.monotonic() - t0
+    t_total = time.monotonic() - t0
+    rc = p.wait()
+    return "%.4f %.4f %d %d" % (t_first if t_first is not None else -1, t_total, got, rc)
+
+
+# ---- hostile scenes ----------------------------------------------------------
+
+KEYWORDS = ("sphere box plane camera light_source area_light adaptive jitter circular orient "
+            "pigment finish texture color rgb rgbft location look_at aperture blur_samples "
+            "focal_point reflection phong specular scale translate #declare #include "
+            "global_settings max_trace_level background x y z pi sqrt pow").split()
+PUNCT = list("{}<>(),+-*/;=\"") + ["/*", "*/", "//", "\n", "1", "0.5", "1e30", "-2", "Foo"]
+
+
+def gen(kind, path):
+    n = 100000
+    if kind == "urandom":            # 1 MB of seeded pseudo-random bytes
+        data = random.Random(20240607).randbytes(1000000)
+    elif kind == "tokens":           # 1 MB of shuffled scene-language tokens
+        r = random.Random(1234)
+        out, size = [], 0
+        words = KEYWORDS + PUNCT
+        while size < 1000000:
+            w = r.choice(words)
+            out.append(w)
+            size += len(w) + 1
+        data = " ".join(out).encode()
+    elif kind == "parens":
+        data = ("#declare A = " + "(" * n + "1" + ")" * n + ";\n").encode()
+    elif kind == "braces":
+        data = ("{" * n + "}" * n + "\n").encode()
+    elif kind == "sphere_braces":
+        data = ("sphere { 0, 1 " + "texture { " * n + "\n").encode()
+    elif kind == "vectors":
+        data = ("sphere { " + "<" * n + "0" + ">" * n + ", 1 }\n").encode()
+    elif kind == "unary":
+        data = ("#declare A = " + "-" * n + "1;\n").encode()
+    elif kind == "comments":         # nested block comments, closed
+        data = ("/*" * n + "*/" * n + "\nsphere { 0, 1 }\n").encode()
+    elif kind == "declares":         # 20000 declares, each naming the one before
+        lines = ["#declare V0 = 0;"]
+        lines += ["#declare V%d = V%d + 1;" % (i, i - 1) for i in range(1, 20000)]
+        lines.append("camera { location <0, 0, -5> look_at 0 }")
+        lines.append("light_source { <2, 3, -4> color rgb 1 }")
+        lines.append("sphere { 0, V19999 / 19999 pigment { color rgb 1 } }")
+        data = ("\n".join(lines) + "\n").encode()
+    elif kind == "nul":              # a NUL byte between two tokens, line 2 column 15
+        data = (b"camera { location <0, 0, -5> look_at 0 }\n"
+                b"sphere { 0, 1 \x00 pigment { color rgb 1 } }\n")
+    else:
+        raise SystemExit("gen: unknown kind " + kind)
+    with open(path, "wb") as f:
+        f.write(data)
+    return "ok"
+
+
+def main(argv):
+    if len(argv) < 2:
+        raise SystemExit(__doc__)
+    cmd, args = argv[1], argv[2:]
+    if cmd == "bytes":
+        print(cmd_bytes(*args))
+    elif cmd == "swapped":
+        print(cmd_swapped(*args))
+    elif cmd == "rgb565":
+        print(cmd_rgb565(*args))
+    elif cmd == "gray8":
+        print(cmd_gray8(*args))
+    elif cmd == "pty":
+        print(cmd_pty(args))
+    elif cmd == "stream":
+        print(cmd_stream(args[0], args[1], args[2], args[3:]))
+    elif cmd == "gen":
+        print(gen(*args))
+    else:
+        raise SystemExit("helpers.py: unknown command " + cmd)
+
+
+if __name__ == "__main__":
+    main(sys.argv)

@@ -1,0 +1,369 @@
+#!/usr/bin/env bash
+# tests/cli/run.sh - black-box tests of the host CLI: usage and scene errors,
+# hostile input. Every case asserts something the CLI or the core could get
+# wrong.
+#
+# usage: tests/cli/run.sh SCANRAY OUTDIR
+#
+#   SCANRAY  the host CLI (build/host/scanray)
+#   OUTDIR   scratch folder for scenes and renders, one subfolder per case
+#
+# Environment:
+#   RUN_TARGET   command prefix for every scanray run, e.g. "qemu-arm -L
+#                /usr/arm-linux-gnueabihf" for a cross build; empty natively
+#   CLI_CASES    space-separated globs of case names to run (default: all)
+#   CLI_TIMEOUT  seconds one scanray run may take before it counts as a hang
+#                (default 120)
+#
+# Needs bash, python3 (tests/cli/helpers.py), coreutils (timeout, cmp, stat).
+# Output: one line per case, "cli: NAME PASS|FAIL (detail)", then
+# "N passed, M failed" as the last line. Exit 0 if all passed, 1 if any
+# failed, 2 on a usage error of this script.
+set -uo pipefail
+
+if (( $# != 2 )); then
+    echo "usage: tests/cli/run.sh SCANRAY OUTDIR" >&2
+    exit 2
+fi
+here=$(cd "$(dirname "$0")" && pwd)
+root=$(cd "$here/../.." && pwd)
+read -r -a run_target <<< "${RUN_TARGET:-}"   # word-split on purpose: "qemu-arm -L DIR"
+tmo=${CLI_TIMEOUT:-120}
+helpers=$here/helpers.py
+# the interpreter itself, not a version-manager shim (each shim call costs ~0.5 s)
+python=$(python3 -c 'import sys; print(sys.executable)' 2>/dev/null) || python=python3
+
+if [[ ! -x "$1" ]]; then
+    echo "cli: '$1' is not an executable file" >&2
+    exit 2
+fi
+scanray=$(cd "$(dirname "$1")" && pwd)/$(basename "$1")
+mkdir -p "$2" || exit 2
+out=$(cd "$2" && pwd)
+scenes=$root/scenes
+
+# ---- helpers -------------------------------------------------------------------
+
+# sr OUT ERR ARGS...: run scanray (under RUN_TARGET, with a hang guard), stdout
+# to OUT, stderr to ERR, stdin from /dev/null; sets rc. The options in $math
+# go first.
+rc=0
+math=()
+sr() {
+    local o=$1 e=$2
+    shift 2
+    timeout -k 5 "$tmo" "${run_target[@]}" "$scanray" "${math[@]}" "$@" >"$o" 2>"$e" </dev/null
+    rc=$?
+}
+
+why=""
+fail_() { why="$*"; return 1; }
+first_line() { head -n 1 "$1" | cut -c 1-160; }
+
+# expect_rc N ERR: the last run exited N
+expect_rc() {
+    if (( rc != $1 )); then
+        fail_ "exit $rc, expected $1: $(first_line "$2")"
+        return 1
+    fi
+}
+# a run that fails must fail cleanly: exit 1 or 2, a message, no signal, no
+# sanitizer report, no hang
+expect_clean_failure() {
+    local err=$1
+    if (( rc == 124 || rc == 137 )); then fail_ "hang: killed after ${tmo}s"; return 1; fi
+    if (( rc >= 128 )); then fail_ "killed by signal $((rc - 128)): $(first_line "$err")"; return 1; fi
+    if grep -qE 'Sanitizer|runtime error:' "$err"; then fail_ "sanitizer: $(grep -m1 -E 'Sanitizer|runtime error:' "$err")"; return 1; fi
+    if (( rc != 1 && rc != 2 )); then fail_ "exit $rc, expected 1 or 2: $(first_line "$err")"; return 1; fi
+    if [[ ! -s "$err" ]]; then fail_ "exit $rc with nothing on stderr"; return 1; fi
+    if ! grep -q '^scanray: ' "$err"; then fail_ "stderr does not start 'scanray: ': $(first_line "$err")"; return 1; fi
+}
+expect_empty() {   # FILE WHAT
+    if [[ -s "$1" ]]; then fail_ "$2 not empty ($(wc -c <"$1") bytes): $(head -c 80 "$1" | tr -c '[:print:]' '.')"; return 1; fi
+}
+expect_ppm() {     # FILE W H: exactly "P6\nW H\n255\n" and W*H*3 bytes after it
+    local hdr size want
+    hdr=$(printf 'P6\n%d %d\n255\n_' "$2" "$3")
+    hdr=${hdr%_}
+    if ! cmp -s <(printf '%s' "$hdr") <(head -c "${#hdr}" "$1"); then
+        fail_ "$(basename "$1"): header $(head -c "${#hdr}" "$1" | od -An -c | tr -s ' ' | head -c 80), expected P6\\n$2 $3\\n255\\n"
+        return 1
+    fi
+    size=$(stat -c %s "$1")
+    want=$(( ${#hdr} + $2 * $3 * 3 ))
+    (( size == want )) || { fail_ "$(basename "$1"): $size bytes, expected $want"; return 1; }
+}
+expect_same() {    # A B WHAT
+    if ! cmp -s "$1" "$2"; then
+        fail_ "$3: $(cmp "$1" "$2" 2>&1 | head -n 1), $(cmp -l "$1" "$2" 2>/dev/null | wc -l) bytes differ"
+        return 1
+    fi
+}
+no_tmp_files() {   # DIR: nothing named *.tmp.* in it
+    local t
+    t=$(find "$1" -maxdepth 1 -name '*.tmp.*' -printf '%f ' | head -c 200)
+    if [[ -n "$t" ]]; then fail_ "temporary files left behind: $t"; return 1; fi
+}
+stat_of() {        # ERRFILE NAME -> value of NAME=value
+    sed -n "s/^$2=//p" "$1" | head -n 1
+}
+
+# ---- scenes ----------------------------------------------------------------------
+
+cases_dir=$out/cases
+rm -rf "$cases_dir"
+mkdir -p "$cases_dir"
+S=$out/scenes
+mkdir -p "$S"
+
+: > "$S/empty.pov"
+# line 6, column 1 is 'torus'
+cat > "$S/torus.pov" <<'EOF'
+// a scene with one object outside the subset
+#version 3.7;
+camera { location <0, 1, -5> look_at 0 }
+light_source { <2, 4, -3> color rgb 1 }
+sphere { 0, 1 pigment { color rgb 1 } }
+torus { 1, 0.25 pigment { color rgb 1 } }
+EOF
+# line 3, column 13 is 'Foo'
+cat > "$S/undeclared.pov" <<'EOF'
+camera { location <0, 1, -5> look_at 0 }
+light_source { <2, 4, -3> color rgb 1 }
+sphere { 0, Foo pigment { color rgb 1 } }
+EOF
+# the sphere's block never closes: the error is at the end of the file (line 4)
+cat > "$S/unclosed.pov" <<'EOF'
+camera { location <0, 1, -5> look_at 0 }
+light_source { <2, 4, -3> color rgb 1 }
+sphere { 0, 1 pigment { color rgb 1 }
+EOF
+cat > "$S/include.pov" <<'EOF'
+#include "foo.inc"
+sphere { 0, 1 }
+EOF
+
+# ---- cases ------------------------------------------------------------------------
+
+# usage_case SUBSTRING ARGS...: exit 2, the message on stderr names SUBSTRING, stdout empty
+usage_case() {
+    local d=$1 want=$2
+    shift 2
+    sr "$d/out" "$d/err" "$@"
+    expect_rc 2 "$d/err" || return 1
+    expect_empty "$d/out" stdout || return 1
+    grep -qF -- "$want" "$d/err" || { fail_ "message does not mention '$want': $(first_line "$d/err")"; return 1; }
+    grep -q '^scanray: ' "$d/err" || { fail_ "message not prefixed 'scanray: '"; return 1; }
+    why=$(first_line "$d/err")
+}
+balls=$scenes/soft_2x2.pov
+c_usage_unknown_option()  { usage_case "$1" "--bogus" --bogus "$balls"; }
+c_usage_missing_scene()   { usage_case "$1" "no scene" -W 64 -H 48; }
+c_usage_two_scenes()      { usage_case "$1" "more than one scene" "$balls" "$scenes/soft_16x16.pov"; }
+c_usage_width_zero()      { usage_case "$1" "'0'" -W 0 "$balls"; }
+c_usage_width_huge()      { usage_case "$1" "99999999999" -W 99999999999 "$balls"; }
+c_usage_width_abc()       { usage_case "$1" "abc" -W abc "$balls"; }
+c_usage_height_negative() { usage_case "$1" "-5" -H -5 "$balls"; }
+c_usage_gamma_zero()      { usage_case "$1" "gamma" --gamma 0 "$balls"; }
+c_usage_gamma_x()         { usage_case "$1" "gamma" --gamma x "$balls"; }
+c_usage_threads_zero()    { usage_case "$1" "thread" -j 0 "$balls"; }
+c_usage_lines_reversed()  { usage_case "$1" "5:2" --lines 5:2 "$balls"; }
+c_usage_lines_past_height() { usage_case "$1" "height" -W 64 -H 48 --lines 40:49 "$balls"; }
+c_usage_format_bogus()    { usage_case "$1" "bogus" --format bogus "$balls"; }
+c_usage_math_bogus()      { usage_case "$1" "bogus" --math bogus "$balls"; }
+c_usage_missing_value()   { usage_case "$1" "-W" "$balls" -W; }
+
+c_help() {
+    local d=$1
+    sr "$d/out" "$d/err" --help
+    expect_rc 0 "$d/err" || return 1
+    grep -q '^usage: scanray' "$d/out" || { fail_ "no 'usage: scanray' on stdout"; return 1; }
+    expect_empty "$d/err" stderr || return 1
+    why="$(wc -l <"$d/out") lines"
+}
+c_version() {
+    local d=$1
+    sr "$d/out" "$d/err" --version
+    expect_rc 0 "$d/err" || return 1
+    grep -qE '^scanray [0-9]+\.[0-9]+' "$d/out" || { fail_ "stdout: $(first_line "$d/out")"; return 1; }
+    expect_empty "$d/err" stderr || return 1
+    why=$(first_line "$d/out")
+}
+# --version must not promise a core that --math cannot select
+c_version_names_cores() {
+    local d=$1 v fixed_ok
+    sr "$d/v" "$d/verr" --version
+    v=$(first_line "$d/v")
+    sr "$d/out" "$d/err" --math fixed -q -W 8 -H 6 -o "$d/f.ppm" "$S/empty.pov"
+    fixed_ok=$rc
+    if (( fixed_ok == 0 )) && ! grep -qi fixed <<<"$v"; then
+        fail_ "--math fixed works but --version says: $v"; return 1
+    fi
+    if (( fixed_ok != 0 )) && grep -qi fixed <<<"$v"; then
+        fail_ "--version says '$v' but --math fixed exits $fixed_ok: $(first_line "$d/err")"; return 1
+    fi
+    why="$v; --math fixed exit $fixed_ok"
+}
+
+# ---- scene errors
+
+c_scene_unsupported_keyword() {
+    local d=$1 want="scanray: $S/torus.pov:6:1: unsupported keyword 'torus'"
+    sr "$d/out" "$d/err" -q -W 64 -H 48 "$S/torus.pov"
+    expect_rc 2 "$d/err" || return 1
+    expect_empty "$d/out" stdout || return 1
+    [[ "$(cat "$d/err")" == "$want" ]] || { fail_ "stderr '$(cat "$d/err")', expected '$want'"; return 1; }
+}
+c_scene_undeclared() {
+    local d=$1 want="scanray: $S/undeclared.pov:3:13: undeclared identifier 'Foo'"
+    sr "$d/out" "$d/err" -q -W 64 -H 48 "$S/undeclared.pov"
+    expect_rc 2 "$d/err" || return 1
+    expect_empty "$d/out" stdout || return 1
+    [[ "$(cat "$d/err")" == "$want" ]] || { fail_ "stderr '$(cat "$d/err")', expected '$want'"; return 1; }
+}
+c_scene_unclosed_brace() {
+    local d=$1
+    sr "$d/out" "$d/err" -q -W 64 -H 48 "$S/unclosed.pov"
+    expect_rc 2 "$d/err" || return 1
+    expect_empty "$d/out" stdout || return 1
+    grep -qE "^scanray: $S/unclosed.pov:4:1: .*end of file" "$d/err" ||
+        { fail_ "expected '$S/unclosed.pov:4:1: ... end of file', got: $(first_line "$d/err")"; return 1; }
+    why=$(first_line "$d/err" | sed "s#$S/##")
+}
+c_scene_include() {
+    local d=$1
+    sr "$d/out" "$d/err" -q -W 64 -H 48 "$S/include.pov"
+    expect_rc 2 "$d/err" || return 1
+    expect_empty "$d/out" stdout || return 1
+    grep -qE "^scanray: $S/include.pov:1:[0-9]+: .*foo\.inc" "$d/err" ||
+        { fail_ "expected '$S/include.pov:1:COL: ... foo.inc', got: $(first_line "$d/err")"; return 1; }
+    why=$(first_line "$d/err" | sed "s#$S/##")
+}
+c_scene_missing_file() {   # reading the scene is I/O: exit 1
+    local d=$1
+    sr "$d/out" "$d/err" -q -W 64 -H 48 "$d/no-such-scene.pov"
+    expect_rc 1 "$d/err" || return 1
+    expect_empty "$d/out" stdout || return 1
+    grep -qF "$d/no-such-scene.pov" "$d/err" || { fail_ "message does not name the file: $(first_line "$d/err")"; return 1; }
+    why=$(first_line "$d/err" | sed "s#$d/##")
+}
+
+# ---- hostile input: never a crash, always a message
+
+hostile_case() {   # DIR KIND: generated scene must fail cleanly
+    local d=$1 kind=$2
+    "$python" "$helpers" gen "$kind" "$d/$kind.pov" >/dev/null || { fail_ "gen $kind"; return 1; }
+    sr "$d/out" "$d/err" -q -W 32 -H 24 "$d/$kind.pov"
+    expect_clean_failure "$d/err" || return 1
+    expect_empty "$d/out" stdout || return 1
+    why="exit $rc: $(first_line "$d/err" | sed "s#$d/##")"
+}
+c_hostile_random_1mb()     { hostile_case "$1" urandom; }
+c_hostile_token_soup_1mb() { hostile_case "$1" tokens; }
+c_hostile_nested_parens()  { hostile_case "$1" parens; }
+c_hostile_nested_braces()  { hostile_case "$1" braces; }
+c_hostile_nested_blocks()  { hostile_case "$1" sphere_braces; }
+c_hostile_nested_vectors() { hostile_case "$1" vectors; }
+c_hostile_unary_chain()    { hostile_case "$1" unary; }
+c_hostile_nul_byte() {
+    local d=$1
+    hostile_case "$d" nul || return 1
+    grep -qE "^scanray: $d/nul.pov:2:15: " "$d/err" || { fail_ "error not located at 2:15: $(first_line "$d/err")"; return 1; }
+}
+# NUMBER in a scene that renders fine otherwise: must be 'number out of range'
+number_case() {
+    local d=$1 num=$2
+    printf 'camera { location <0, 0, -5> look_at 0 }\nlight_source { <2, 3, -4> color rgb 1 }\nsphere { 0, %s pigment { color rgb 1 } }\n' "$num" > "$d/num.pov"
+    sr "$d/out" "$d/err" -q -W 32 -H 24 -o "$d/out.ppm" "$d/num.pov"
+    if (( rc == 0 )); then fail_ "radius $num accepted (exit 0)"; return 1; fi
+    expect_clean_failure "$d/err" || return 1
+    expect_rc 2 "$d/err" || return 1
+    grep -qE "^scanray: $d/num.pov:3:[0-9]+: number (.* )?out of range" "$d/err" ||
+        { fail_ "expected 'num.pov:3:COL: number [N ]out of range', got: $(first_line "$d/err")"; return 1; }
+    why=$(first_line "$d/err" | sed "s#$d/##")
+}
+c_hostile_number_1e999()    { number_case "$1" 1e999; }
+c_hostile_number_26_digits() { number_case "$1" 99999999999999999999999999; }
+c_hostile_number_neg_1e40() { number_case "$1" -1e40; }
+c_hostile_absurd_size() {
+    local d=$1
+    sr "$d/out" "$d/err" -q -W 99999999999 -H 99999999999 "$S/empty.pov"
+    expect_rc 2 "$d/err" || return 1
+    sr "$d/out" "$d/err" -q -W 16385 -H 10 "$S/empty.pov"
+    expect_rc 2 "$d/err" || return 1
+    sr "$d/out" "$d/err" -q -W 10 -H -1 "$S/empty.pov"
+    expect_rc 2 "$d/err" || return 1
+    # the largest legal frame, one row of it: exit 0 and exactly one raw row
+    sr "$d/row" "$d/err" -q -W 16384 -H 16384 --lines 16383:16384 "$S/empty.pov"
+    expect_rc 0 "$d/err" || return 1
+    [[ $(wc -c <"$d/row") -eq $((16384 * 3)) ]] || { fail_ "16384x16384 --lines 16383:16384 wrote $(wc -c <"$d/row") bytes, expected $((16384 * 3))"; return 1; }
+}
+c_hostile_huge_file() {    # larger than the CLI's 64 MiB scene limit (a sparse file)
+    local d=$1
+    truncate -s 65M "$d/huge.pov" || { fail_ "truncate"; return 1; }
+    sr "$d/out" "$d/err" -q -W 32 -H 24 "$d/huge.pov"
+    rm -f "$d/huge.pov"
+    expect_clean_failure "$d/err" || return 1
+    expect_empty "$d/out" stdout || return 1
+    why="exit $rc: $(first_line "$d/err" | sed "s#$d/##")"
+}
+c_hostile_20000_declares() {
+    local d=$1
+    "$python" "$helpers" gen declares "$d/declares.pov" >/dev/null
+    sr "$d/out.ppm" "$d/err" -q -W 32 -H 24 "$d/declares.pov"
+    expect_rc 0 "$d/err" || return 1
+    expect_ppm "$d/out.ppm" 32 24 || return 1
+    # the sphere of radius V19999/19999 = 1 fills the middle: not background
+    local mid
+    mid=$(tail -c +$(( 13 + (12 * 32 + 16) * 3 + 1 )) "$d/out.ppm" | head -c 3 | od -An -tu1 | tr -s ' ')
+    [[ "$mid" != " 0 0 0" ]] || { fail_ "centre pixel is background: the declared radius was lost"; return 1; }
+}
+c_hostile_nested_comments() {
+    local d=$1
+    "$python" "$helpers" gen comments "$d/c.pov" >/dev/null
+    sr "$d/out.ppm" "$d/err" -q -W 32 -H 24 "$d/c.pov"
+    expect_rc 0 "$d/err" || return 1
+    expect_ppm "$d/out.ppm" 32 24 || return 1
+}
+c_hostile_empty_file() {   # default camera, no objects: all background (black)
+    local d=$1 h
+    sr "$d/out.ppm" "$d/err" -q -W 32 -H 24 "$S/empty.pov"
+    expect_rc 0 "$d/err" || return 1
+    expect_ppm "$d/out.ppm" 32 24 || return 1
+    h=$("$python" "$helpers" bytes "$d/out.ppm" 13)
+    [[ "$h" == "0:$((32 * 24 * 3))" ]] || { fail_ "pixel bytes (value:count) $h, expected all 0"; return 1; }
+}
+
+# ---- run ----------------------------------------------------------------------------
+
+pass=0
+fail=0
+failed=()
+selected() {
+    local g
+    [[ -z "${CLI_CASES:-}" ]] && return 0
+    for g in $CLI_CASES; do
+        # shellcheck disable=SC2053
+        [[ "$1" == $g ]] && return 0
+    done
+    return 1
+}
+# every c_NAME function above is a case, run in the order they are written
+for fn in $(grep -oE '^c_[a-z0-9_]+\(\)' "$here/run.sh" | tr -d '()'); do
+    name=${fn#c_}
+    selected "$name" || continue
+    d=$cases_dir/$name
+    mkdir -p "$d"
+    why=""
+    if "$fn" "$d"; then
+        pass=$((pass + 1))
+        echo "cli: $name PASS${why:+ ($why)}"
+    else
+        fail=$((fail + 1))
+        failed+=("$name")
+        echo "cli: $name FAIL (${why:-failed})"
+    fi
+done
+(( fail > 0 )) && echo "cli: failed: ${failed[*]}"
+echo "$pass passed, $fail failed"
+(( fail == 0 ))
