@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # tests/cli/run.sh - black-box tests of the host CLI: usage and scene errors,
-# hostile input. Every case asserts something the CLI or the core could get
-# wrong.
+# hostile input, output-file safety, stdout and streaming. Every case asserts
+# something the CLI or the core could get wrong.
 #
 # usage: tests/cli/run.sh SCANRAY OUTDIR
 #
@@ -55,6 +55,8 @@ sr() {
     timeout -k 5 "$tmo" "${run_target[@]}" "$scanray" "${math[@]}" "$@" >"$o" 2>"$e" </dev/null
     rc=$?
 }
+# the same command line, for helpers.py to run itself
+sr_cmd=("${run_target[@]}" "$scanray")
 
 why=""
 fail_() { why="$*"; return 1; }
@@ -332,6 +334,236 @@ c_hostile_empty_file() {   # default camera, no objects: all background (black)
     expect_ppm "$d/out.ppm" 32 24 || return 1
     h=$("$python" "$helpers" bytes "$d/out.ppm" 13)
     [[ "$h" == "0:$((32 * 24 * 3))" ]] || { fail_ "pixel bytes (value:count) $h, expected all 0"; return 1; }
+}
+
+# ---- output files
+
+old_content() {    # FILE: fill with bytes a render could never produce
+    printf 'old content, not a PPM\n' > "$1"
+    head -c 4096 /dev/zero | tr '\0' 'x' >> "$1"
+    cp "$1" "$1.orig"
+}
+c_out_failed_run_keeps_file() {
+    local d=$1
+    mkdir -p "$d/o"
+    old_content "$d/o/out.ppm"
+    mv "$d/o/out.ppm.orig" "$d/orig"
+    sr "$d/stdout" "$d/err" -q -W 64 -H 48 -o "$d/o/out.ppm" "$S/torus.pov"
+    expect_rc 2 "$d/err" || return 1
+    expect_same "$d/orig" "$d/o/out.ppm" "bad scene changed the output file" || return 1
+    no_tmp_files "$d/o" || return 1
+    sr "$d/stdout" "$d/err" -q -W 64 -H 48 --mem 2000 -o "$d/o/out.ppm" "$balls"
+    expect_rc 1 "$d/err" || return 1
+    expect_same "$d/orig" "$d/o/out.ppm" "--mem 2000 changed the output file" || return 1
+    no_tmp_files "$d/o" || return 1
+}
+# a render that fails while writing: file size limit, SIGXFSZ ignored so the
+# write returns EFBIG like a full disk would return ENOSPC
+c_out_write_error_keeps_file() {
+    local d=$1
+    mkdir -p "$d/o"
+    old_content "$d/o/out.ppm"
+    mv "$d/o/out.ppm.orig" "$d/orig"
+    ( trap '' XFSZ; ulimit -f 16; exec timeout -k 5 "$tmo" "${run_target[@]}" "$scanray" \
+        -q -W 200 -H 150 -o "$d/o/out.ppm" "$balls" ) >"$d/stdout" 2>"$d/err" </dev/null
+    rc=$?
+    expect_rc 1 "$d/err" || return 1
+    expect_clean_failure "$d/err" || return 1
+    expect_same "$d/orig" "$d/o/out.ppm" "failed write changed the output file" || return 1
+    no_tmp_files "$d/o" || return 1
+    why=$(first_line "$d/err" | sed "s#$d/##")
+}
+# start a slow render to OUT in the background; wait until its temporary file
+# exists; sets bg_pid
+slow_render_bg() {   # DIR OUT
+    local d=$1 o=$2 _
+    timeout -k 5 "$tmo" "${run_target[@]}" "$scanray" -q -j 1 -W 640 -H 480 -o "$o" \
+        "$scenes/soft_16x16.pov" >"$d/stdout" 2>"$d/err" </dev/null &
+    bg_pid=$!
+    for _ in $(seq 1 500); do
+        compgen -G "$o.tmp.*" >/dev/null && return 0
+        kill -0 "$bg_pid" 2>/dev/null || return 1
+        sleep 0.02
+    done
+    return 1
+}
+c_out_interrupted_keeps_file() {   # SIGTERM mid-render: old file intact, no temporary left
+    local d=$1
+    mkdir -p "$d/o"
+    old_content "$d/o/out.ppm"
+    mv "$d/o/out.ppm.orig" "$d/orig"
+    slow_render_bg "$d" "$d/o/out.ppm" || { wait; fail_ "no temporary file appeared during the render"; return 1; }
+    sleep 0.2
+    kill -TERM "$bg_pid"
+    wait "$bg_pid"
+    rc=$?
+    expect_same "$d/orig" "$d/o/out.ppm" "interrupted render changed the output file" || return 1
+    no_tmp_files "$d/o" || { why="after SIGTERM (exit $rc): $why"; return 1; }
+    why="exit $rc"
+}
+c_out_atomic_replace() {
+    local d=$1 ino0 ino1
+    mkdir -p "$d/o"
+    old_content "$d/o/out.ppm"
+    mv "$d/o/out.ppm.orig" "$d/orig"
+    ln "$d/o/out.ppm" "$d/o/link.ppm"          # a hard link keeps the old inode's bytes
+    ino0=$(stat -c %i "$d/o/out.ppm")
+    slow_render_bg "$d" "$d/o/out.ppm" || { wait; fail_ "no temporary file appeared during the render"; return 1; }
+    expect_same "$d/orig" "$d/o/out.ppm" "output file changed while rendering" || { kill "$bg_pid"; wait; return 1; }
+    wait "$bg_pid"
+    rc=$?
+    expect_rc 0 "$d/err" || return 1
+    expect_ppm "$d/o/out.ppm" 640 480 || return 1
+    ino1=$(stat -c %i "$d/o/out.ppm")
+    (( ino0 != ino1 )) || { fail_ "same inode: the file was rewritten in place, not renamed over"; return 1; }
+    expect_same "$d/orig" "$d/o/link.ppm" "the old file's other link changed" || return 1
+    no_tmp_files "$d/o" || return 1
+}
+c_out_missing_directory() {
+    local d=$1
+    sr "$d/stdout" "$d/err" -q -W 32 -H 24 -o "$d/no/such/dir/out.ppm" "$balls"
+    expect_rc 1 "$d/err" || return 1
+    expect_empty "$d/stdout" stdout || return 1
+    grep -qF "$d/no/such/dir/out.ppm" "$d/err" || { fail_ "message does not name the path: $(first_line "$d/err")"; return 1; }
+    why=$(first_line "$d/err" | sed "s#$d/##")
+}
+c_out_to_directory() {     # -o DIR: exit 1, the directory untouched, no temporary left
+    local d=$1
+    mkdir -p "$d/o/target"
+    touch "$d/o/target/keep"
+    sr "$d/stdout" "$d/err" -q -W 32 -H 24 -o "$d/o/target" "$balls"
+    expect_rc 1 "$d/err" || return 1
+    [[ -d "$d/o/target" && -e "$d/o/target/keep" ]] || { fail_ "the directory was replaced"; return 1; }
+    no_tmp_files "$d/o" || return 1
+    why=$(first_line "$d/err" | sed "s#$d/##")
+}
+# -o naming a FIFO: the image goes into it, and it stays a FIFO (a rename
+# over it would leave the reader waiting and a regular file in its place)
+c_out_fifo() {
+    local d=$1 reader src _
+    mkdir -p "$d/o"
+    mkfifo "$d/o/pipe" || { fail_ "mkfifo"; return 1; }
+    timeout 60 cat "$d/o/pipe" > "$d/got" &
+    reader=$!
+    sr "$d/stdout" "$d/err" -q -W 32 -H 24 -o "$d/o/pipe" "$balls"
+    src=$rc
+    for _ in $(seq 1 50); do kill -0 "$reader" 2>/dev/null || break; sleep 0.1; done
+    kill "$reader" 2>/dev/null
+    wait "$reader" 2>/dev/null
+    [[ -p "$d/o/pipe" ]] || { fail_ "exit $src, and the FIFO was replaced by a $(stat -c %F "$d/o/pipe" 2>/dev/null || echo 'missing file')"; return 1; }
+    rc=$src
+    expect_rc 0 "$d/err" || return 1
+    expect_ppm "$d/got" 32 24 || { why="read from the FIFO: $why"; return 1; }
+    no_tmp_files "$d/o" || return 1
+}
+# -o naming a character device (what -o /dev/null does): it stays a device.
+# Never aims at the real /dev/null where it could be replaced: a private node
+# made with mknod, or /dev/null only where this user cannot create files in /dev.
+c_out_char_device() {
+    local d=$1 dev
+    mkdir -p "$d/o"
+    if mknod "$d/o/null" c 1 3 2>/dev/null; then
+        dev=$d/o/null
+    elif [[ ! -w /dev ]]; then
+        dev=/dev/null
+    else
+        why="skipped: cannot make a device node, and /dev is writable"
+        return 0
+    fi
+    sr "$d/stdout" "$d/err" -q -W 32 -H 24 -o "$dev" "$balls"
+    [[ -c "$dev" ]] || { fail_ "exit $rc, and -o $(basename "$dev") (a copy of /dev/null) was replaced by a $(stat -c %F "$dev")"; return 1; }
+    expect_rc 0 "$d/err" || { why="-o $dev: $why"; return 1; }
+    no_tmp_files "$d/o" || return 1
+}
+c_out_honours_umask() {    # a new output file gets the mode any file would: 0666 & ~umask
+    local d=$1 m
+    ( umask 077; exec timeout -k 5 "$tmo" "${run_target[@]}" "$scanray" -q -W 8 -H 6 \
+        -o "$d/private.ppm" "$S/empty.pov" ) >"$d/stdout" 2>"$d/err" </dev/null
+    rc=$?
+    expect_rc 0 "$d/err" || return 1
+    m=$(stat -c %a "$d/private.ppm")
+    [[ "$m" == 600 ]] || { fail_ "umask 077 gave mode $m, expected 600"; return 1; }
+    ( umask 022; exec timeout -k 5 "$tmo" "${run_target[@]}" "$scanray" -q -W 8 -H 6 \
+        -o "$d/public.ppm" "$S/empty.pov" ) >"$d/stdout" 2>"$d/err" </dev/null
+    m=$(stat -c %a "$d/public.ppm")
+    [[ "$m" == 644 ]] || { fail_ "umask 022 gave mode $m, expected 644"; return 1; }
+}
+
+# ---- stdout
+
+c_stdout_refuses_tty() {
+    local d=$1 r
+    r=$("$python" "$helpers" pty "${sr_cmd[@]}" -q -W 32 -H 24 "$balls" 2>"$d/err")
+    rc=${r% *}
+    expect_rc 2 "$d/err" || return 1
+    [[ "${r#* }" == 0 ]] || { fail_ "${r#* } bytes written to the terminal"; return 1; }
+    grep -qi 'terminal' "$d/err" || { fail_ "message does not say 'terminal': $(first_line "$d/err")"; return 1; }
+    r=$("$python" "$helpers" pty "${sr_cmd[@]}" -q -W 32 -H 24 -o - "$balls" 2>"$d/err")
+    rc=${r% *}
+    expect_rc 2 "$d/err" || { why="-o -: $why"; return 1; }
+    [[ "${r#* }" == 0 ]] || { fail_ "-o -: ${r#* } bytes written to the terminal"; return 1; }
+    # a file output with a terminal on stdout is fine
+    r=$("$python" "$helpers" pty "${sr_cmd[@]}" -q -W 32 -H 24 -o "$d/f.ppm" "$balls" 2>"$d/err")
+    rc=${r% *}
+    expect_rc 0 "$d/err" || { why="-o FILE: $why"; return 1; }
+    expect_ppm "$d/f.ppm" 32 24 || return 1
+    why=$(first_line "$d/err")
+}
+c_stdout_pipe_p6() {
+    local d=$1
+    timeout -k 5 "$tmo" "${run_target[@]}" "$scanray" -q -W 64 -H 48 "$balls" 2>"$d/err" </dev/null | cat > "$d/a.ppm"
+    rc=${PIPESTATUS[0]}
+    expect_rc 0 "$d/err" || return 1
+    expect_ppm "$d/a.ppm" 64 48 || return 1
+    timeout -k 5 "$tmo" "${run_target[@]}" "$scanray" -q -W 64 -H 48 -o - "$balls" 2>"$d/err" </dev/null | cat > "$d/b.ppm"
+    rc=${PIPESTATUS[0]}
+    expect_rc 0 "$d/err" || return 1
+    expect_same "$d/a.ppm" "$d/b.ppm" "no -o and -o - differ" || return 1
+    sr "$d/c.ppm" "$d/err" -q -W 64 -H 48 -o "$d/file.ppm" "$balls"
+    expect_same "$d/a.ppm" "$d/file.ppm" "pipe and file outputs differ" || return 1
+    expect_empty "$d/c.ppm" "stdout with -o FILE" || return 1
+}
+c_stdout_closed_pipe() {
+    local d=$1
+    timeout -k 5 "$tmo" "${run_target[@]}" "$scanray" -o - "$scenes/soft_16x16.pov" -W 640 -H 480 \
+        2>"$d/err" </dev/null | head -c 100 >/dev/null
+    rc=${PIPESTATUS[0]}
+    (( rc < 124 )) || { fail_ "exit $rc (signal or hang)"; return 1; }
+    expect_empty "$d/err" stderr || return 1
+    why="exit $rc"
+}
+
+c_stdout_write_error() {   # a full device on stdout: exit 1 and say so
+    local d=$1
+    [[ -c /dev/full && -w /dev/full ]] || { why="skipped: no /dev/full"; return 0; }
+    timeout -k 5 "$tmo" "${run_target[@]}" "$scanray" -q -W 64 -H 48 "$balls" >/dev/full 2>"$d/err" </dev/null
+    rc=$?
+    expect_rc 1 "$d/err" || return 1
+    expect_clean_failure "$d/err" || return 1
+    why=$(first_line "$d/err")
+}
+
+c_ppm_header() {
+    local d=$1 wh w h
+    for wh in 64x48 1x1 7x3 333x2; do
+        w=${wh%x*}; h=${wh#*x}
+        sr "$d/$wh.ppm" "$d/err" -q -W "$w" -H "$h" "$balls"
+        expect_rc 0 "$d/err" || return 1
+        expect_ppm "$d/$wh.ppm" "$w" "$h" || return 1
+    done
+}
+
+# the header and the first rows reach a pipe long before the frame is done
+c_stream_first_rows() {
+    local d=$1 r first total
+    r=$("$python" "$helpers" stream 640 480 10 "${sr_cmd[@]}" -q -j 1 -W 640 -H 480 -o - "$scenes/soft_16x16.pov")
+    read -r first total bytes rc <<<"$r"
+    [[ -n "${rc:-}" ]] || { fail_ "the stream reader failed: $r"; return 1; }
+    expect_rc 0 /dev/null || return 1
+    (( bytes == 15 + 640 * 480 * 3 )) || { fail_ "$bytes bytes, expected $((15 + 640 * 480 * 3))"; return 1; }
+    awk -v f="$first" -v t="$total" 'BEGIN { exit !(f >= 0 && f < 0.25 * t) }' ||
+        { fail_ "header + 10 rows after ${first}s of ${total}s"; return 1; }
+    why="10 rows after ${first}s of ${total}s"
 }
 
 # ---- run ----------------------------------------------------------------------------
