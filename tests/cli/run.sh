@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # tests/cli/run.sh - black-box tests of the host CLI: usage and scene errors,
-# hostile input, output-file safety, stdout and streaming. Every case asserts
-# something the CLI or the core could get wrong.
+# hostile input, output-file safety, stdout and streaming, determinism, the
+# effect-plan counters (--stats), shadow-acne twins, pixel formats, --mem and
+# --gamma. Every case asserts something the CLI or the core could get wrong.
 #
 # usage: tests/cli/run.sh SCANRAY OUTDIR
 #
@@ -564,6 +565,341 @@ c_stream_first_rows() {
     awk -v f="$first" -v t="$total" 'BEGIN { exit !(f >= 0 && f < 0.25 * t) }' ||
         { fail_ "header + 10 rows after ${first}s of ${total}s"; return 1; }
     why="10 rows after ${first}s of ${total}s"
+}
+
+# ---- determinism
+
+c_det_threads() {
+    local d=$1 sc j
+    for sc in dof_near adaptive_17 many_spheres; do
+        for j in 1 2 7; do
+            sr "$d/$sc-j$j.ppm" "$d/err" -q -W 64 -H 48 -j "$j" "$scenes/$sc.pov"
+            expect_rc 0 "$d/err" || return 1
+        done
+        expect_same "$d/$sc-j1.ppm" "$d/$sc-j2.ppm" "$sc -j 1 vs -j 2" || return 1
+        expect_same "$d/$sc-j1.ppm" "$d/$sc-j7.ppm" "$sc -j 1 vs -j 7" || return 1
+    done
+}
+bands_case() {     # DIR JOBS [OPTIONS...]: three --lines bands concatenate to the full frame
+    local d=$1 j=$2 b
+    shift 2
+    sr "$d/full" "$d/err" -q -W 48 -H 240 -j "$j" "$@" "$scenes/dof_near.pov"
+    expect_rc 0 "$d/err" || return 1
+    : > "$d/cat"
+    for b in 0:100 100:173 173:240; do
+        sr "$d/band" "$d/err" -q -W 48 -H 240 -j "$j" --lines "$b" "$@" "$scenes/dof_near.pov"
+        expect_rc 0 "$d/err" || { why="--lines $b: $why"; return 1; }
+        cat "$d/band" >> "$d/cat"
+    done
+    expect_same "$d/full" "$d/cat" "bands 0:100 100:173 173:240 vs the full frame" || return 1
+}
+c_det_lines_bands()        { bands_case "$1" 1; }
+c_det_lines_bands_j3()     { bands_case "$1" 3; }
+c_det_lines_bands_rgb565() { bands_case "$1" 2 --format rgb565; }   # dither keyed on the image row
+
+# ---- effect counters
+
+# Scenes for the effect counters: one fixed geometry, the light varies.
+stats_camera='camera { location <0, 2, -6> look_at <0, 0.5, 0> }'
+stats_geometry='plane  { y, 0 pigment { color rgb 0.8 } }
+sphere { <-1, 1, 0>, 1 pigment { color rgb <1, 0.2, 0.2> } }
+box    { <0.5, 0, -0.5>, <1.5, 1, 0.5> pigment { color rgb <0.2, 1, 0.2> } }'
+stats_scene() {    # NAME [TEXT...]: the camera (unless $cam is set), the geometry, TEXT
+    local name=$1
+    shift
+    printf '%s\n' "${cam:-$stats_camera}" "$stats_geometry" "$@" > "$S/$name.pov"
+}
+
+c_stats_output() {
+    local d=$1 k
+    sr "$d/out.ppm" "$d/err" -q --stats -W 64 -H 48 -o - "$balls"
+    expect_rc 0 "$d/err" || return 1
+    expect_ppm "$d/out.ppm" 64 48 || { why="stdout with --stats: $why"; return 1; }
+    for k in pixels primary_rays shadow_rays reflection_rays; do
+        grep -qE "^$k=[0-9]+$" "$d/err" || { fail_ "no '$k=N' line on stderr"; return 1; }
+    done
+    k=$(grep -cvE '^[a-z_0-9]+=[^ ]*$' "$d/err")
+    (( k == 0 )) || { fail_ "$k stderr lines are not name=value: $(grep -m1 -vE '^[a-z_0-9]+=' "$d/err")"; return 1; }
+    [[ $(stat_of "$d/err" pixels) == 3072 ]] || { fail_ "pixels=$(stat_of "$d/err" pixels), expected 3072"; return 1; }
+}
+# the work counted does not depend on the thread count, and a band counts its rows only
+c_stats_threads_and_bands() {
+    local d=$1 k a b sc
+    for sc in reflect dof_near; do
+        sr "$d/a.ppm" "$d/a.err" -q --stats -j 1 -W 64 -H 48 "$scenes/$sc.pov"
+        expect_rc 0 "$d/a.err" || return 1
+        sr "$d/b.ppm" "$d/b.err" -q --stats -j 3 -W 64 -H 48 "$scenes/$sc.pov"
+        expect_rc 0 "$d/b.err" || return 1
+        for k in pixels primary_rays shadow_rays reflection_rays; do
+            a=$(stat_of "$d/a.err" $k)
+            b=$(stat_of "$d/b.err" $k)
+            [[ -n "$a" && "$a" == "$b" ]] || { fail_ "$sc: $k=$a with -j 1, $b with -j 3"; return 1; }
+        done
+    done
+    sr "$d/c.ppm" "$d/c.err" -q --stats -j 2 -W 64 -H 48 --lines 10:20 "$scenes/dof_near.pov"
+    expect_rc 0 "$d/c.err" || return 1
+    a=$(stat_of "$d/c.err" pixels)
+    b=$(stat_of "$d/c.err" primary_rays)
+    (( a == 640 && b == 24 * 640 )) || { fail_ "--lines 10:20 at width 64: pixels=$a primary_rays=$b, expected 640 and $((24 * 640))"; return 1; }
+}
+
+# stats SCENE: run it at 64x48 with --stats; sets pixels primary shadow refl
+stats() {
+    local d=$1 sc=$2
+    sr "$d/out.ppm" "$d/err" -q --stats -W 64 -H 48 -o "$d/out.ppm" "$sc"
+    expect_rc 0 "$d/err" || return 1
+    pixels=$(stat_of "$d/err" pixels)
+    primary=$(stat_of "$d/err" primary_rays)
+    shadow=$(stat_of "$d/err" shadow_rays)
+    refl=$(stat_of "$d/err" reflection_rays)
+    [[ -n "$pixels" && -n "$primary" && -n "$shadow" && -n "$refl" ]] || { fail_ "missing counters"; return 1; }
+}
+expect_eq() {      # WHAT GOT WANT
+    (( $2 == $3 )) || { fail_ "$1=$2, expected $3"; return 1; }
+    why="$1=$2"
+}
+key_light='light_source { <-3, 6, -4> color rgb 1 }'
+camera_blur() {    # APERTURE SAMPLES
+    printf 'camera { location <0, 2, -6> look_at <0, 0.5, 0> aperture %s blur_samples %s focal_point <0, 0.5, 0> }\n' "$1" "$2"
+}
+c_stats_no_blur() {
+    stats_scene noblur "$key_light"
+    stats "$1" "$S/noblur.pov" || return 1
+    expect_eq primary_rays "$primary" "$pixels"
+}
+c_stats_blur_7() {
+    cam=$(camera_blur 0.5 7) stats_scene blur7 "$key_light"
+    stats "$1" "$S/blur7.pov" || return 1
+    expect_eq primary_rays "$primary" "$((7 * pixels))"
+}
+c_stats_blur_aperture_0() {
+    cam=$(camera_blur 0 7) stats_scene blur_ap0 "$key_light"
+    stats "$1" "$S/blur_ap0.pov" || return 1
+    expect_eq primary_rays "$primary" "$pixels"
+}
+c_stats_blur_samples_1() {
+    cam=$(camera_blur 0.5 1) stats_scene blur_s1 "$key_light"
+    stats "$1" "$S/blur_s1.pov" || return 1
+    expect_eq primary_rays "$primary" "$pixels"
+}
+c_stats_no_reflection() {
+    local d=$1
+    stats_scene norefl "$key_light" 'sphere { <-2.5, 0.5, -1>, 0.5 finish { reflection 0 phong 1 } }'
+    stats "$d" "$S/norefl.pov" || return 1
+    expect_eq reflection_rays "$refl" 0 || return 1
+    # and the counter does count when there is a mirror
+    stats_scene refl "$key_light" 'sphere { <-2.5, 0.5, -1>, 0.5 finish { reflection 0.5 } }'
+    stats "$d" "$S/refl.pov" || return 1
+    (( refl > 0 )) || { fail_ "a mirror ball gave reflection_rays=0"; return 1; }
+    why="0 without a mirror, $refl with one"
+}
+c_stats_shadowless_only() {
+    stats_scene shadowless 'light_source { <-3, 6, -4> color rgb 1 shadowless }' \
+        'light_source { <3, 6, -4> color rgb 0.5 area_light 2*x, 2*z, 4, 4 shadowless }'
+    stats "$1" "$S/shadowless.pov" || return 1
+    expect_eq shadow_rays "$shadow" 0
+}
+c_stats_point_light() {    # one ray per lit point at most, and some
+    stats_scene point "$key_light"
+    stats "$1" "$S/point.pov" || return 1
+    (( shadow > 0 && shadow <= pixels )) || { fail_ "shadow_rays=$shadow, expected 1..$pixels"; return 1; }
+    why="shadow_rays=$shadow of $pixels pixels"
+}
+c_stats_area_grid() {      # n1 x n2 rays per lit point, lit points counted with a point light
+    local d=$1 lit
+    stats_scene point "$key_light"
+    stats "$d" "$S/point.pov" || return 1
+    lit=$shadow
+    stats_scene area35 'light_source { <-3, 6, -4> color rgb 1 area_light 2*x, 2*z, 3, 5 }'
+    stats "$d" "$S/area35.pov" || return 1
+    expect_eq shadow_rays "$shadow" "$((15 * lit))" || return 1
+    stats_scene area1616 'light_source { <-3, 6, -4> color rgb 1 area_light 2*x, 2*z, 16, 16 jitter }'
+    stats "$d" "$S/area1616.pov" || return 1
+    expect_eq "shadow_rays(16x16 jitter)" "$shadow" "$((256 * lit))" || return 1
+    why="3x5: $((15 * lit)), 16x16: $shadow for $lit lit points"
+}
+c_stats_adaptive_0_unoccluded() {   # a plane alone: the four corners agree, no subdivision
+    local d=$1 lit
+    printf '%s\n' 'camera { location <0, 2, -6> look_at <0, 0.5, 0> }' 'plane { y, 0 pigment { color rgb 0.8 } }' \
+        "$key_light" > "$S/plane_point.pov"
+    stats "$d" "$S/plane_point.pov" || return 1
+    lit=$shadow
+    (( lit > 0 )) || { fail_ "no lit points"; return 1; }
+    printf '%s\n' 'camera { location <0, 2, -6> look_at <0, 0.5, 0> }' 'plane { y, 0 pigment { color rgb 0.8 } }' \
+        'light_source { <-3, 6, -4> color rgb 1 area_light 2*x, 2*z, 9, 9 adaptive 0 }' > "$S/plane_adaptive.pov"
+    stats "$d" "$S/plane_adaptive.pov" || return 1
+    expect_eq shadow_rays "$shadow" "$((4 * lit))" || return 1
+    why="shadow_rays=$shadow = 4 x $lit"
+}
+c_stats_area_1x1() {
+    local d=$1 lit
+    stats_scene point "$key_light"
+    stats "$d" "$S/point.pov" || return 1
+    lit=$shadow
+    stats_scene area11 'light_source { <-3, 6, -4> color rgb 1 area_light 2*x, 2*z, 1, 1 }'
+    stats "$d" "$S/area11.pov" || return 1
+    expect_eq shadow_rays "$shadow" "$lit" || return 1
+    local a b
+    a=$(tail -c +14 "$d/out.ppm" | md5sum)
+    stats "$d" "$S/point.pov" || return 1
+    b=$(tail -c +14 "$d/out.ppm" | md5sum)
+    [[ "$a" == "$b" ]] || { fail_ "a 1x1 area light renders differently from a point light"; return 1; }
+}
+c_stats_no_lights() {
+    stats_scene nolights
+    stats "$1" "$S/nolights.pov" || return 1
+    expect_eq shadow_rays "$shadow" 0
+}
+c_stats_light_behind() {   # below the floor, under the box: every visible surface faces away
+    printf '%s\n' 'camera { location <0, 2, -6> look_at <0, 0.5, 0> }' 'plane { y, 0 pigment { color rgb 0.8 } }' \
+        'box { <0.5, 0, -0.5>, <1.5, 1, 0.5> pigment { color rgb <0.2, 1, 0.2> } }' \
+        'light_source { <1, -5, 0> color rgb 1 }' 'light_source { <1, -5, 0> color rgb 1 area_light x, z, 4, 4 }' > "$S/behind.pov"
+    stats "$1" "$S/behind.pov" || return 1
+    expect_eq shadow_rays "$shadow" 0
+}
+
+# ---- shadow-acne twins: a grazing light, with and without shadows, same bytes
+
+light_at_elevation() {   # DEGREES Y0 -> a point 10000 units away, DEGREES above the plane y = Y0
+    awk -v e="$1" -v y0="$2" 'BEGIN { r = e * atan2(0, -1) / 180;
+        printf "<%.6f, %.6f, %.6f>", -6000 * cos(r), y0 + 10000 * sin(r), -8000 * cos(r) }'
+}
+# twin_case DIR NAME OBJECT CAMERA Y0: OBJECT (FIN stands for its finish) lit from
+# 0.5, 1 and 2 degrees above the horizon of height Y0 (the top of the object)
+twin_case() {
+    local d=$1 name=$2 obj=$3 cam=$4 y0=$5 el lp fin='finish { ambient 0.1 diffuse 0.9 phong 0 specular 0 }'
+    for el in 0.5 1 2; do
+        lp=$(light_at_elevation "$el" "$y0")
+        printf '%s\n%s\nlight_source { %s color rgb 1 }\n' "$cam" "${obj/FIN/$fin}" "$lp" > "$d/lit.pov"
+        printf '%s\n%s\nlight_source { %s color rgb 1 shadowless }\n' "$cam" "${obj/FIN/$fin}" "$lp" > "$d/shadowless.pov"
+        printf '%s\n%s\n' "$cam" "${obj/FIN/$fin}" > "$d/dark.pov"
+        sr "$d/lit.ppm" "$d/err" -q -W 96 -H 72 "$d/lit.pov"
+        expect_rc 0 "$d/err" || return 1
+        sr "$d/shadowless.ppm" "$d/err" -q -W 96 -H 72 "$d/shadowless.pov"
+        expect_rc 0 "$d/err" || return 1
+        sr "$d/dark.ppm" "$d/err" -q -W 96 -H 72 "$d/dark.pov"
+        expect_rc 0 "$d/err" || return 1
+        # the light must actually reach the object, or the twins prove nothing
+        cmp -s "$d/lit.ppm" "$d/dark.ppm" && { fail_ "$name at ${el} deg: the light changes nothing"; return 1; }
+        expect_same "$d/lit.ppm" "$d/shadowless.ppm" "$name at ${el} deg: shadowed vs shadowless" || return 1
+    done
+}
+c_twin_sphere() {
+    twin_case "$1" sphere 'sphere { <0, 1, 0>, 1 pigment { color rgb 1 } FIN }' \
+        'camera { location <0, 3, -6> look_at <0, 0.5, 0> }' 1 || return 1
+    twin_case "$1" "big far sphere" 'sphere { <0, 100, 400>, 100 pigment { color rgb 1 } FIN }' \
+        'camera { location <0, 150, -200> look_at <0, 100, 400> }' 100
+}
+c_twin_plane() {
+    twin_case "$1" plane 'plane { y, 0 pigment { color rgb 1 } FIN }' \
+        'camera { location <0, 3, -6> look_at <0, 0.5, 0> }' 0 || return 1
+    twin_case "$1" "high plane" 'plane { y, 500 pigment { color rgb 1 } FIN }' \
+        'camera { location <0, 503, -6> look_at <0, 500.5, 0> }' 500
+}
+c_twin_box() {
+    twin_case "$1" box 'box { <-1, 0, -1>, <1, 1, 1> pigment { color rgb 1 } FIN }' \
+        'camera { location <0, 3, -6> look_at <0, 0.5, 0> }' 1 || return 1
+    twin_case "$1" "scaled box" 'box { 0, 1 scale 200 translate <-100, 0, 300> pigment { color rgb 1 } FIN }' \
+        'camera { location <0, 400, -600> look_at <0, 100, 400> }' 200
+}
+
+# ---- formats
+
+c_fmt_rgb565_size() {
+    local d=$1
+    sr "$d/out" "$d/err" -q -W 64 -H 48 --format rgb565 "$balls"
+    expect_rc 0 "$d/err" || return 1
+    [[ $(wc -c <"$d/out") -eq $((64 * 48 * 2)) ]] || { fail_ "$(wc -c <"$d/out") bytes, expected $((64 * 48 * 2))"; return 1; }
+}
+c_fmt_rgb565le_swapped() {
+    local d=$1 r
+    sr "$d/be" "$d/err" -q -W 64 -H 48 --format rgb565 --no-dither "$balls"
+    expect_rc 0 "$d/err" || return 1
+    sr "$d/le" "$d/err" -q -W 64 -H 48 --format rgb565le --no-dither "$balls"
+    expect_rc 0 "$d/err" || return 1
+    [[ $(wc -c <"$d/le") -eq $((64 * 48 * 2)) ]] || { fail_ "rgb565le: $(wc -c <"$d/le") bytes, expected $((64 * 48 * 2))"; return 1; }
+    r=$("$python" "$helpers" swapped "$d/be" "$d/le")
+    [[ "$r" == ok ]] || { fail_ "rgb565le is not rgb565 byte-swapped: $r"; return 1; }
+}
+c_fmt_rgb565_values() {    # big-endian, each channel rounded to its nearest level
+    local d=$1 r
+    sr "$d/ppm" "$d/err" -q -W 64 -H 48 "$scenes/spec_box.pov"
+    expect_rc 0 "$d/err" || return 1
+    sr "$d/565" "$d/err" -q -W 64 -H 48 --format rgb565 --no-dither "$scenes/spec_box.pov"
+    expect_rc 0 "$d/err" || return 1
+    r=$("$python" "$helpers" rgb565 "$d/ppm" "$d/565")
+    [[ "$r" == ok ]] || { fail_ "$r"; return 1; }
+}
+c_fmt_gray8() {
+    local d=$1 r
+    sr "$d/out" "$d/err" -q -W 64 -H 48 --format gray8 "$balls"
+    expect_rc 0 "$d/err" || return 1
+    [[ $(wc -c <"$d/out") -eq $((64 * 48)) ]] || { fail_ "$(wc -c <"$d/out") bytes, expected $((64 * 48))"; return 1; }
+    sr "$d/ppm" "$d/err" -q -W 64 -H 48 "$scenes/spec_box.pov"
+    expect_rc 0 "$d/err" || return 1
+    sr "$d/g" "$d/err" -q -W 64 -H 48 --format gray8 --no-dither "$scenes/spec_box.pov"
+    expect_rc 0 "$d/err" || return 1
+    r=$("$python" "$helpers" gray8 "$d/ppm" "$d/g")
+    [[ "$r" == ok ]] || { fail_ "$r"; return 1; }
+}
+
+# ---- memory
+
+c_mem_too_small() {
+    local d=$1
+    sr "$d/out" "$d/err" -q -W 64 -H 48 --mem 2000 "$balls"
+    expect_rc 1 "$d/err" || return 1
+    expect_empty "$d/out" stdout || return 1
+    grep -qi 'memory' "$d/err" || { fail_ "message does not mention memory: $(first_line "$d/err")"; return 1; }
+    why=$(first_line "$d/err" | sed "s#$scenes/##")
+}
+c_mem_enough() {
+    local d=$1
+    sr "$d/a.ppm" "$d/err" -q -W 64 -H 48 "$balls"
+    sr "$d/b.ppm" "$d/err" -q -W 64 -H 48 --mem 1000000 "$balls"
+    expect_rc 0 "$d/err" || return 1
+    expect_same "$d/a.ppm" "$d/b.ppm" "--mem 1000000 vs the default block" || return 1
+}
+c_mem_exact() {            # memory_used from --stats is enough, one byte less is not
+    local d=$1 used
+    sr "$d/a.ppm" "$d/err" -q --stats -W 64 -H 48 "$balls"
+    used=$(stat_of "$d/err" memory_used)
+    [[ -n "$used" ]] || { fail_ "no memory_used in --stats"; return 1; }
+    sr "$d/b.ppm" "$d/err" -q -W 64 -H 48 --mem "$used" "$balls"
+    expect_rc 0 "$d/err" || { why="--mem $used (memory_used): $why"; return 1; }
+    expect_same "$d/a.ppm" "$d/b.ppm" "--mem memory_used vs the default block" || return 1
+    sr "$d/c.ppm" "$d/err" -q -W 64 -H 48 --mem "$((used - 1))" "$balls"
+    expect_rc 1 "$d/err" || { why="--mem $((used - 1)): $why"; return 1; }
+    why="memory_used=$used"
+}
+
+# ---- gamma
+
+# a flat colour everywhere: pigment rgb 0.2, ambient 1, no diffuse, same background
+cat > "$S/flat.pov" <<'EOF'
+camera { location <0, 1, -5> look_at <0, 0, 0> }
+background { color rgb 0.2 }
+plane  { y, 0 pigment { color rgb 0.2 } finish { ambient 1 diffuse 0 } }
+sphere { <0, 0.5, 0>, 0.5 pigment { color rgb 0.2 } finish { ambient 1 diffuse 0 } }
+EOF
+flat_bytes() {     # DIR [OPTIONS...] -> histogram of the pixel bytes of flat.pov
+    local d=$1
+    shift
+    sr "$d/flat.ppm" "$d/err" -q -W 16 -H 12 "$@" "$S/flat.pov"
+    (( rc == 0 )) || { echo "exit $rc"; return; }
+    "$python" "$helpers" bytes "$d/flat.ppm" 13
+}
+c_gamma_linear() {         # 0.2 -> floor(255 * 0.2 + 0.5) = 51
+    local h
+    h=$(flat_bytes "$1" --gamma 1.0)
+    [[ "$h" == "51:576" ]] || { fail_ "--gamma 1.0: bytes $h, expected all 51"; return 1; }
+}
+c_gamma_default_srgb() {   # sRGB(0.2) = 1.055 * 0.2^(1/2.4) - 0.055 = 0.4845 -> 124
+    local h
+    h=$(flat_bytes "$1")
+    [[ "$h" == "124:576" ]] || { fail_ "default gamma: bytes $h, expected all 124"; return 1; }
+    h=$(flat_bytes "$1" --gamma 2.2)   # 255 * 0.2^(1/2.2) = 122.9 -> 123
+    [[ "$h" == "123:576" ]] || { fail_ "--gamma 2.2: bytes $h, expected all 123"; return 1; }
 }
 
 # ---- run ----------------------------------------------------------------------------
