@@ -2,7 +2,9 @@
 # tests/cli/run.sh - black-box tests of the host CLI: usage and scene errors,
 # hostile input, output-file safety, stdout and streaming, determinism, the
 # effect-plan counters (--stats), shadow-acne twins, pixel formats, --mem and
-# --gamma. Every case asserts something the CLI or the core could get wrong.
+# --gamma; then a selection of them again under --math fixed (skipped, and
+# reported as such, when the binary has no fixed-point core). Every case asserts
+# something the CLI or the core could get wrong.
 #
 # usage: tests/cli/run.sh SCANRAY OUTDIR
 #
@@ -47,7 +49,7 @@ scenes=$root/scenes
 
 # sr OUT ERR ARGS...: run scanray (under RUN_TARGET, with a hang guard), stdout
 # to OUT, stderr to ERR, stdin from /dev/null; sets rc. The options in $math
-# go first.
+# (--math fixed for the fixed_* cases) go first.
 rc=0
 math=()
 sr() {
@@ -901,6 +903,54 @@ c_gamma_default_srgb() {   # sRGB(0.2) = 1.055 * 0.2^(1/2.4) - 0.055 = 0.4845 ->
     h=$(flat_bytes "$1" --gamma 2.2)   # 255 * 0.2^(1/2.2) = 122.9 -> 123
     [[ "$h" == "123:576" ]] || { fail_ "--gamma 2.2: bytes $h, expected all 123"; return 1; }
 }
+
+# ---- the fixed-point core: the same promises under --math fixed
+
+fixed_state=""     # "yes", or why not, once known
+fixed_case() {     # DIR FUNCTION: run a case above with --math fixed
+    local d=$1 fn=$2 r
+    if [[ -z "$fixed_state" ]]; then
+        if timeout -k 5 "$tmo" "${run_target[@]}" "$scanray" --math fixed -q -W 4 -H 3 \
+            -o "$d/probe.ppm" "$S/empty.pov" >/dev/null 2>"$d/probe.err" </dev/null; then
+            fixed_state=yes
+        else
+            fixed_state="$(first_line "$d/probe.err")"
+            fixed_state=${fixed_state:-no fixed-point core}
+        fi
+    fi
+    if [[ "$fixed_state" != yes ]]; then
+        why="skipped: $fixed_state"
+        return 0
+    fi
+    math=(--math fixed)
+    "$fn" "$d"
+    r=$?
+    math=()
+    return "$r"
+}
+c_fixed_hostile_random_1mb()     { fixed_case "$1" c_hostile_random_1mb; }
+c_fixed_hostile_token_soup_1mb() { fixed_case "$1" c_hostile_token_soup_1mb; }
+c_fixed_hostile_nested_parens()  { fixed_case "$1" c_hostile_nested_parens; }
+c_fixed_hostile_nul_byte()       { fixed_case "$1" c_hostile_nul_byte; }
+c_fixed_hostile_number_1e999()   { fixed_case "$1" c_hostile_number_1e999; }
+c_fixed_hostile_number_26_digits() { fixed_case "$1" c_hostile_number_26_digits; }
+c_fixed_hostile_number_neg_1e40() { fixed_case "$1" c_hostile_number_neg_1e40; }
+c_fixed_hostile_empty_file()     { fixed_case "$1" c_hostile_empty_file; }
+c_fixed_det_threads()            { fixed_case "$1" c_det_threads; }
+c_fixed_det_lines_bands_j3()     { fixed_case "$1" c_det_lines_bands_j3; }
+c_fixed_stats_blur_7()           { fixed_case "$1" c_stats_blur_7; }
+c_fixed_stats_blur_aperture_0()  { fixed_case "$1" c_stats_blur_aperture_0; }
+c_fixed_stats_no_reflection()    { fixed_case "$1" c_stats_no_reflection; }
+c_fixed_stats_shadowless_only()  { fixed_case "$1" c_stats_shadowless_only; }
+c_fixed_stats_area_grid()        { fixed_case "$1" c_stats_area_grid; }
+c_fixed_stats_adaptive_0_unoccluded() { fixed_case "$1" c_stats_adaptive_0_unoccluded; }
+c_fixed_stats_light_behind()     { fixed_case "$1" c_stats_light_behind; }
+c_fixed_twin_sphere()            { fixed_case "$1" c_twin_sphere; }
+c_fixed_twin_plane()             { fixed_case "$1" c_twin_plane; }
+c_fixed_twin_box()               { fixed_case "$1" c_twin_box; }
+c_fixed_mem_exact()              { fixed_case "$1" c_mem_exact; }
+c_fixed_gamma_linear()           { fixed_case "$1" c_gamma_linear; }
+c_fixed_gamma_default_srgb()     { fixed_case "$1" c_gamma_default_srgb; }
 
 # ---- run ----------------------------------------------------------------------------
 
