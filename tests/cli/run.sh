@@ -956,7 +956,6 @@ c_fixed_gamma_default_srgb()     { fixed_case "$1" c_gamma_default_srgb; }
 
 pass=0
 fail=0
-failed=()
 selected() {
     local g
     [[ -z "${CLI_CASES:-}" ]] && return 0
@@ -978,10 +977,8 @@ for fn in $(grep -oE '^c_[a-z0-9_]+\(\)' "$here/run.sh" | tr -d '()'); do
         echo "cli: $name PASS${why:+ ($why)}"
     else
         fail=$((fail + 1))
-        failed+=("$name")
         echo "cli: $name FAIL (${why:-failed})"
     fi
 done
-(( fail > 0 )) && echo "cli: failed: ${failed[*]}"
 echo "$pass passed, $fail failed"
 (( fail == 0 ))
