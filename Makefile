@@ -27,7 +27,19 @@ endif
 NM ?= $(CROSS_COMPILE)nm
 OBJCOPY ?= $(CROSS_COMPILE)objcopy
 CFLAGS ?= -O2 -g
-PKG_CONFIG ?= $(if $(CROSS_COMPILE),$(CROSS_COMPILE)pkg-config,pkg-config)
+# Cross builds find the target's libraries (libgpiod-dev:arm64, ...) through
+# multiarch: the triplet's pkg-config wrapper if there is one, else plain
+# pkg-config pointed at /usr/lib/<triplet>/pkgconfig.
+ifneq ($(CROSS_COMPILE),)
+CROSS_TRIPLET := $(patsubst %-,%,$(CROSS_COMPILE))
+ifneq ($(shell command -v $(CROSS_COMPILE)pkg-config 2>/dev/null),)
+PKG_CONFIG ?= $(CROSS_COMPILE)pkg-config
+else
+PKG_CONFIG ?= PKG_CONFIG_LIBDIR=/usr/lib/$(CROSS_TRIPLET)/pkgconfig:/usr/share/pkgconfig pkg-config
+endif
+else
+PKG_CONFIG ?= pkg-config
+endif
 
 ifeq ($(V),1)
 Q :=

@@ -99,22 +99,26 @@ int sr_bvh_build(sr_context *ctx, uint32_t *bounded, int n)
     return sr_bvh_build_node(ctx, 0, n, 0);
 }
 
-/* Slab test of a node's box against the ray over [tmin, tmax]. */
+/* Narrow [tmin, tmax] to one slab of a node's box. An axis the ray runs
+ * parallel to is no constraint while the origin is inside the slab, its
+ * faces included (as in the box test: (hi - o) * 1/d would be 0 * big). */
+static int sr_slab(sr_real lo, sr_real hi, sr_real o, sr_real d, sr_real inv, sr_real *tmin, sr_real *tmax)
+{
+    sr_real t1, t2;
+    if (sr_abs(d) < SR_PARALLEL_EPS)
+        return o >= lo && o <= hi;
+    t1 = sr_smul(lo - o, inv);
+    t2 = sr_smul(hi - o, inv);
+    *tmin = sr_max(*tmin, sr_min(t1, t2));
+    *tmax = sr_min(*tmax, sr_max(t1, t2));
+    return *tmin <= *tmax;
+}
+
 static int sr_node_hit(const sr_bvh_node *n, const sr_ray *r, sr_real tmin, sr_real tmax)
 {
-    sr_real t1 = sr_smul(n->lo.x - r->o.x, r->inv_d.x), t2 = sr_smul(n->hi.x - r->o.x, r->inv_d.x);
-    sr_real a = sr_min(t1, t2), b = sr_max(t1, t2);
-    tmin = sr_max(tmin, a);
-    tmax = sr_min(tmax, b);
-    t1 = sr_smul(n->lo.y - r->o.y, r->inv_d.y);
-    t2 = sr_smul(n->hi.y - r->o.y, r->inv_d.y);
-    tmin = sr_max(tmin, sr_min(t1, t2));
-    tmax = sr_min(tmax, sr_max(t1, t2));
-    t1 = sr_smul(n->lo.z - r->o.z, r->inv_d.z);
-    t2 = sr_smul(n->hi.z - r->o.z, r->inv_d.z);
-    tmin = sr_max(tmin, sr_min(t1, t2));
-    tmax = sr_min(tmax, sr_max(t1, t2));
-    return tmin <= tmax;
+    return sr_slab(n->lo.x, n->hi.x, r->o.x, r->d.x, r->inv_d.x, &tmin, &tmax) &&
+           sr_slab(n->lo.y, n->hi.y, r->o.y, r->d.y, r->inv_d.y, &tmin, &tmax) &&
+           sr_slab(n->lo.z, n->hi.z, r->o.z, r->d.z, r->inv_d.z, &tmin, &tmax);
 }
 
 #define SR_BVH_STACK (SR_BVH_MAX_DEPTH + 2)

@@ -43,6 +43,17 @@ static void sr_build_encoding(sr_context *ctx)
     }
 }
 
+static sr_status sr_light_error(sr_error *err, sr_status st, const char *file, const sr_light *l,
+                                const char *msg)
+{
+    sr_set_error(err, st, file, msg, 0);
+    if (err) {
+        err->line = l->line;
+        err->col = l->col;
+    }
+    return st;
+}
+
 static sr_status sr_prepare_lights(sr_context *ctx, sr_error *err, const char *file)
 {
     int i;
@@ -53,12 +64,11 @@ static sr_status sr_prepare_lights(sr_context *ctx, sr_error *err, const char *f
                         (sr_v3_len(l->axis1) == 0 && sr_v3_len(l->axis2) == 0)))
             l->area = 0;        /* 1x1 or zero-size: exactly a point light */
         if (l->area && l->area_illumination)
-            return sr_set_error(err, SR_ERR_UNSUPPORTED, file,
-                                "area_illumination is not supported yet", 0);
+            return sr_light_error(err, SR_ERR_UNSUPPORTED, file, l, "area_illumination is not supported yet");
         if (l->area && l->adaptive >= 0 &&
             (l->n1 > SR_MAX_ADAPTIVE_SIZE || l->n2 > SR_MAX_ADAPTIVE_SIZE))
-            return sr_set_error(err, SR_ERR_LIMIT, file,
-                                "adaptive area_light larger than SR_MAX_ADAPTIVE_SIZE", 0);
+            return sr_light_error(err, SR_ERR_LIMIT, file, l,
+                                  "adaptive area_light larger than SR_MAX_ADAPTIVE_SIZE (sr_config.h)");
 #if SR_ENABLE_AREA_LIGHTS
         if (l->area && sr_light_prepare(ctx, l) < 0)
             return SR_ERR_NOMEM;

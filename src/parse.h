@@ -66,6 +66,7 @@ typedef struct sr_parser {
     sr_error *err;
     const char *file;
     int depth;               /* nesting of braces and parentheses */
+    int item_line, item_col; /* the modifier being applied, for its errors */
     int failed;
     sr_status status;        /* of the first error */
     int colors_included;
@@ -81,6 +82,7 @@ typedef struct sr_parser {
 int sr_fail_at(sr_parser *p, sr_status st, int line, int col, const char *a, const char *b, const char *c);
 int sr_fail(sr_parser *p, sr_status st, const char *a, const char *b, const char *c);
 int sr_fail_token(sr_parser *p, const char *what);   /* "expected X, found 'tok'" */
+int sr_fail_lex(sr_parser *p);                       /* the scanner's error */
 #define SR_TRY(expr) do { if ((expr) < 0) return -1; } while (0)
 
 void sr_next(sr_parser *p);
@@ -89,6 +91,9 @@ int sr_is_word(const sr_parser *p, const char *w);
 int sr_expect_punct(sr_parser *p, char c);
 int sr_accept_punct(sr_parser *p, char c);
 int sr_enter(sr_parser *p);     /* nesting guard */
+/* append n bytes of s, any unprintable byte as '?' (messages stay text) */
+struct sr_strbuf;
+void sr_put_printable(struct sr_strbuf *sb, const char *s, size_t n);
 void sr_leave(sr_parser *p);
 
 /* parse_expr.c */

@@ -133,7 +133,6 @@ static int sr_parse_term(sr_parser *p, sr_value *out)
 
 int sr_parse_expression(sr_parser *p, sr_value *out)
 {
-    SR_TRY(sr_enter(p));
     SR_TRY(sr_parse_term(p, out));
     while (sr_is_punct(p, '+') || sr_is_punct(p, '-')) {
         sr_value rhs;
@@ -143,7 +142,6 @@ int sr_parse_expression(sr_parser *p, sr_value *out)
         SR_TRY(sr_parse_term(p, &rhs));
         SR_TRY(sr_binary(p, out, &rhs, op, line, col));
     }
-    sr_leave(p);
     return 0;
 }
 
@@ -324,7 +322,20 @@ static int sr_parse_identifier(sr_parser *p, sr_value *out)
     return sr_fail(p, SR_ERR_SYNTAX, "undeclared identifier '", name, "'");
 }
 
+static int sr_parse_primary_inner(sr_parser *p, sr_value *out);
+
+/* Every primary counts toward the nesting limit: 'rgb rgb rgb ...' and
+ * 'color color ...' recurse through here without a bracket. */
 static int sr_parse_primary(sr_parser *p, sr_value *out)
+{
+    int rc;
+    SR_TRY(sr_enter(p));
+    rc = sr_parse_primary_inner(p, out);
+    sr_leave(p);
+    return rc;
+}
+
+static int sr_parse_primary_inner(sr_parser *p, sr_value *out)
 {
     sr_token *t = &p->tok;
     if (t->kind == SR_TOK_NUMBER) {
@@ -349,7 +360,7 @@ static int sr_parse_primary(sr_parser *p, sr_value *out)
     if (sr_is_punct(p, '<'))
         return sr_parse_vector_literal(p, out);
     if (t->kind == SR_TOK_ERROR)
-        return sr_fail(p, SR_ERR_SYNTAX, p->lx.error, "", "");
+        return sr_fail_lex(p);
     if (t->kind != SR_TOK_WORD)
         return sr_fail_token(p, "a number, vector or colour");
 
@@ -466,8 +477,11 @@ int sr_parse_int(sr_parser *p, int lo, int hi, const char *what, int *out)
     int line = p->tok.line, col = p->tok.col;
     int32_t i;
     SR_TRY(sr_parse_float(p, &x));
-    /* POV-Ray rounds integer arguments; |x| is within the parse range,
-     * so floor and the difference cannot overflow */
+    /* range first: converting a value beyond int32 would be undefined */
+    if (!(x >= sr_from_int(lo > -16383 ? lo - 1 : -16383) &&
+          x <= sr_from_int(hi < 16383 ? hi + 1 : 16383)))
+        return sr_fail_at(p, SR_ERR_RANGE, line, col, what, " out of range", "");
+    /* POV-Ray rounds integer arguments */
     i = sr_floor_int(x);
     if (x - sr_from_int(i) >= SR_R(0.5))
         i++;

@@ -37,9 +37,27 @@ static int sr_unsupported_here(sr_parser *p, const char *block)
         return sr_fail_token(p, "a keyword or '}'");
     sr_sb_init(&sb, name, sizeof name);
     sr_sb_putn(&sb, p->tok.text, p->tok.len);
-    if (sr_is_unsupported_keyword(p->tok.text, p->tok.len) || !sr_is_known_keyword(p->tok.text, p->tok.len))
+    if (sr_is_unsupported_keyword(p->tok.text, p->tok.len))
         return sr_fail(p, SR_ERR_UNSUPPORTED, "unsupported keyword '", name, block);
-    return sr_fail(p, SR_ERR_SYNTAX, "keyword '", name, block);
+    if (sr_is_known_keyword(p->tok.text, p->tok.len))
+        return sr_fail(p, SR_ERR_SYNTAX, "keyword '", name, block);
+    {
+        /* not a keyword: an identifier that is undeclared or of the wrong kind */
+        const sr_decl *d = sr_lookup(p, p->tok.text, p->tok.len);
+        static const char *const kinds[] = { "a number", "a vector", "a colour", "a pigment",
+                                             "a finish", "a texture" };
+        if (!d)
+            return sr_fail(p, SR_ERR_SYNTAX, "undeclared identifier '", name, "'");
+        {
+            char what[SR_MAX_IDENT + 4];
+            sr_strbuf wb;
+            sr_sb_init(&wb, what, sizeof what);
+            sr_sb_puts(&wb, "'");
+            sr_sb_puts(&wb, name);
+            sr_sb_puts(&wb, "' is ");
+            return sr_fail(p, SR_ERR_SYNTAX, what, kinds[d->value.kind], block + 1);
+        }
+    }
 }
 
 int sr_parse_pigment_block(sr_parser *p, sr_real pigment[5])

@@ -17,7 +17,7 @@ static int sr_unsupported_word(sr_parser *p, const char *where)
     char name[SR_MAX_IDENT + 1];
     sr_strbuf sb;
     if (p->tok.kind == SR_TOK_ERROR)
-        return sr_fail(p, SR_ERR_SYNTAX, p->lx.error, "", "");
+        return sr_fail_lex(p);
     if (p->tok.kind != SR_TOK_WORD)
         return sr_fail_token(p, where);
     sr_sb_init(&sb, name, sizeof name);
@@ -121,7 +121,7 @@ static int sr_parse_directive(sr_parser *p)
         if (!sr_streq_n(p->tok.text, p->tok.len, "colors.inc")) {
             char file[64];
             sr_sb_init(&sb, file, sizeof file);
-            sr_sb_putn(&sb, p->tok.text, p->tok.len);
+            sr_put_printable(&sb, p->tok.text, p->tok.len > 48 ? 48 : p->tok.len);
             return sr_fail(p, SR_ERR_UNSUPPORTED, "cannot include \"", file,
                            "\": only \"colors.inc\" is built in");
         }
@@ -356,7 +356,8 @@ static int sr_parse_uniform_scale(sr_parser *p, sr_real *s)
 static int sr_xop(sr_parser *p, sr_real *x, char op, sr_real y)
 {
     if (sr_parse_arith(op, *x, y, x) < 0)
-        return sr_fail(p, SR_ERR_RANGE, "transformed object out of range", SR_PARSE_RANGE_TEXT, "");
+        return sr_fail_at(p, SR_ERR_RANGE, p->item_line, p->item_col, "transformed object out of range",
+                          SR_PARSE_RANGE_TEXT, "");
     return 0;
 }
 
@@ -376,9 +377,11 @@ static int sr_parse_light(sr_parser *p)
     sr_value c;
     int line = p->tok.line, col = p->tok.col;
     if (ctx->nlights >= SR_MAX_LIGHTS)
-        return sr_fail(p, SR_ERR_LIMIT, "more light sources than SR_MAX_LIGHTS", "", "");
+        return sr_fail(p, SR_ERR_LIMIT, "more light sources than SR_MAX_LIGHTS allows (sr_config.h)", "", "");
     l = &ctx->lights[ctx->nlights++];
     sr_memzero(l, sizeof *l);
+    l->line = line;
+    l->col = col;
     l->n1 = l->n2 = 1;
     l->adaptive = -1;
     sr_next(p);
@@ -436,6 +439,8 @@ static int sr_parse_light(sr_parser *p)
                 return sr_fail_at(p, SR_ERR_RANGE, ln, cl, "fade_power must be in 0..64", "", "");
         } else if (sr_is_word(p, "translate")) {
             sr_vec3 t;
+            p->item_line = ln;
+            p->item_col = cl;
             sr_next(p);
             SR_TRY(sr_parse_vector(p, &t));
             SR_TRY(sr_v3_op(p, &l->pos, '+', t));
@@ -445,8 +450,6 @@ static int sr_parse_light(sr_parser *p)
     }
     sr_next(p);
     sr_leave(p);
-    (void)line;
-    (void)col;
     return 0;
 }
 
@@ -507,6 +510,8 @@ static int sr_apply_scale(sr_parser *p, sr_object *o, sr_real s)
 static int sr_parse_object_modifiers(sr_parser *p, sr_obj_node *n)
 {
     while (!sr_is_punct(p, '}')) {
+        p->item_line = p->tok.line;
+        p->item_col = p->tok.col;
         if (sr_is_word(p, "pigment")) {
             sr_real pig[5];
             pig[0] = n->mat.pigment.r;
@@ -517,7 +522,8 @@ static int sr_parse_object_modifiers(sr_parser *p, sr_obj_node *n)
             SR_TRY(sr_parse_pigment_block(p, pig));
             n->mat.pigment = sr_rgb3(pig[0], pig[1], pig[2]);
             if (pig[3] != 0 || pig[4] != 0)
-                return sr_fail(p, SR_ERR_UNSUPPORTED, "transparent pigments (filter, transmit) are not supported", "", "");
+                return sr_fail_at(p, SR_ERR_UNSUPPORTED, p->item_line, p->item_col,
+                                  "transparent pigments (filter, transmit) are not supported", "", "");
         } else if (sr_is_word(p, "finish")) {
             sr_next(p);
             SR_TRY(sr_parse_finish_block(p, &n->mat.finish));
@@ -531,7 +537,8 @@ static int sr_parse_object_modifiers(sr_parser *p, sr_obj_node *n)
             SR_TRY(sr_parse_texture_block(p, pig, &n->mat.finish));
             n->mat.pigment = sr_rgb3(pig[0], pig[1], pig[2]);
             if (pig[3] != 0 || pig[4] != 0)
-                return sr_fail(p, SR_ERR_UNSUPPORTED, "transparent pigments (filter, transmit) are not supported", "", "");
+                return sr_fail_at(p, SR_ERR_UNSUPPORTED, p->item_line, p->item_col,
+                                  "transparent pigments (filter, transmit) are not supported", "", "");
         } else if (sr_is_word(p, "translate")) {
             sr_vec3 t;
             sr_next(p);

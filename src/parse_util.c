@@ -33,6 +33,8 @@ int sr_fail_token(sr_parser *p, const char *what)
 {
     char msg[128];
     sr_strbuf sb;
+    if (p->tok.kind == SR_TOK_ERROR)   /* the scanner's own words are better */
+        return sr_fail_lex(p);
     sr_sb_init(&sb, msg, sizeof msg);
     sr_sb_puts(&sb, "expected ");
     sr_sb_puts(&sb, what);
@@ -40,16 +42,34 @@ int sr_fail_token(sr_parser *p, const char *what)
     if (p->tok.kind == SR_TOK_EOF) {
         sr_sb_puts(&sb, "end of file");
     } else {
-        size_t n = p->tok.len > 32 ? 32 : p->tok.len;
-        size_t i;
         sr_sb_puts(&sb, p->tok.kind == SR_TOK_DIRECTIVE ? "'#" : "'");
-        for (i = 0; i < n; i++) {
-            char ch[2];
-            ch[0] = (p->tok.text[i] >= 0x20 && p->tok.text[i] < 0x7f) ? p->tok.text[i] : '?';
-            ch[1] = '\0';
-            sr_sb_puts(&sb, ch);
-        }
+        sr_put_printable(&sb, p->tok.text, p->tok.len > 32 ? 32 : p->tok.len);
         sr_sb_puts(&sb, "'");
+    }
+    return sr_fail(p, SR_ERR_SYNTAX, msg, 0, 0);
+}
+
+/* The scanner's error, naming the offending byte when there is one. */
+int sr_fail_lex(sr_parser *p)
+{
+    char msg[64];
+    sr_strbuf sb;
+    sr_sb_init(&sb, msg, sizeof msg);
+    sr_sb_puts(&sb, p->lx.error);
+    if (p->tok.len == 1) {
+        unsigned char c = (unsigned char)p->tok.text[0];
+        if (c >= 0x20 && c < 0x7f) {
+            char q[4] = { ' ', '\'', 0, '\'' };
+            sr_sb_putn(&sb, q, 2);
+            sr_sb_putn(&sb, (const char *)&p->tok.text[0], 1);
+            sr_sb_putn(&sb, q + 3, 1);
+        } else {
+            static const char hex[] = "0123456789abcdef";
+            char h[6] = { ' ', '0', 'x', 0, 0, 0 };
+            h[3] = hex[c >> 4];
+            h[4] = hex[c & 15];
+            sr_sb_puts(&sb, h);
+        }
     }
     return sr_fail(p, SR_ERR_SYNTAX, msg, 0, 0);
 }
@@ -77,7 +97,7 @@ int sr_expect_punct(sr_parser *p, char c)
         return 0;
     }
     if (p->tok.kind == SR_TOK_ERROR)
-        return sr_fail(p, SR_ERR_SYNTAX, p->lx.error, "", "");
+        return sr_fail_lex(p);
     what[0] = '\'';
     what[1] = c;
     what[2] = '\'';
@@ -96,9 +116,27 @@ int sr_accept_punct(sr_parser *p, char c)
 
 int sr_enter(sr_parser *p)
 {
-    if (++p->depth > SR_MAX_NESTING)
-        return sr_fail(p, SR_ERR_LIMIT, "nested too deeply (more than SR_MAX_NESTING levels)", "", "");
+    if (++p->depth > SR_MAX_NESTING) {
+        char msg[64];
+        sr_strbuf sb;
+        sr_sb_init(&sb, msg, sizeof msg);
+        sr_sb_puts(&sb, "nested too deeply (more than ");
+        sr_sb_putint(&sb, SR_MAX_NESTING);
+        sr_sb_puts(&sb, " levels)");
+        return sr_fail(p, SR_ERR_LIMIT, msg, 0, 0);
+    }
     return 0;
+}
+
+void sr_put_printable(sr_strbuf *sb, const char *s, size_t n)
+{
+    size_t i;
+    for (i = 0; i < n; i++) {
+        char ch[2];
+        ch[0] = (s[i] >= 0x20 && s[i] < 0x7f) ? s[i] : '?';
+        ch[1] = '\0';
+        sr_sb_puts(sb, ch);
+    }
 }
 
 void sr_leave(sr_parser *p)

@@ -98,10 +98,15 @@ sr_real sr_pow(sr_real base, sr_real e)
         return 0;
     if (base == 1)
         return 1;
-    /* Small integer exponents (phong_size 40, brilliance 1, ...) by
-     * repeated squaring: exact to the last bit, the common case. */
+    /* Small integer exponents (brilliance 2, roughness 0.25 ...) by
+     * repeated squaring: each squaring doubles the relative error, so only
+     * up to 2^3; larger ones (phong_size 40) go through exp2/log2, whose
+     * error does not grow with the exponent. The range check comes first:
+     * converting a float beyond int to int is undefined. */
+    if (!(e >= -1024 && e <= 1024))
+        return sr_exp2f(e * sr_log2f(base));
     n = (int)e;
-    if ((float)n == e && n > 0 && n <= 1024) {
+    if ((float)n == e && n > 0 && n <= 8) {
         float r = 1.0f, p = base;
         while (n) {
             if (n & 1)

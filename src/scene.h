@@ -54,6 +54,7 @@ typedef struct sr_light {
     int colour_decides;      /* |R|+|G|+|B| > 0.1: corners that differ matter */
     sr_real fade_distance, fade_power;
     int fades;
+    int line, col;           /* of the light_source keyword, for errors */
 } sr_light;
 
 typedef struct sr_camera {

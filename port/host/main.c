@@ -258,7 +258,9 @@ int main(int argc, char **argv)
         if (sr_output_open(&run.out, run.opt.output, msg, sizeof msg) != 0) {
             fprintf(stderr, "scanray: %s\n", msg);
             free(block);
-            return sr_finish(&run, run.opt.output ? SR_EXIT_RENDER : SR_EXIT_USAGE);
+            /* a terminal on stdout is a usage error; a file we cannot create is I/O */
+            return sr_finish(&run, run.opt.output && strcmp(run.opt.output, "-") ? SR_EXIT_RENDER
+                                                                                 : SR_EXIT_USAGE);
         }
         run.conv = malloc(sr_row_bytes(&run.opt));
         if (run.opt.format == SR_FMT_PPM && run.opt.y0 == 0) {

@@ -42,7 +42,7 @@ static int sr_parse_long(const char *s, long lo, long hi, long *out)
 {
     char *end;
     long v;
-    if (!s || !*s)
+    if (!s || !(*s >= '0' && *s <= '9'))   /* digits only: no space, sign or junk */
         return -1;
     errno = 0;
     v = strtol(s, &end, 10);
@@ -109,7 +109,11 @@ int sr_cli_parse_args(int argc, char **argv, sr_options *opt)
             sr_usage(stdout);
             return 1;
         } else if (!strcmp(a, "--version")) {
-            printf("scanray %s (%s core)\n", SR_VERSION_STRING, "float and fixed");
+#ifdef SR_HAVE_FIXED_CORE
+            printf("scanray %s (float and fixed-point cores)\n", SR_VERSION_STRING);
+#else
+            printf("scanray %s (float core)\n", SR_VERSION_STRING);
+#endif
             return 1;
         } else if (!strcmp(a, "-W") || !strcmp(a, "-H")) {
             if (!(v = sr_need(argc, argv, &i)))

@@ -2,12 +2,42 @@
  * renamed over it only when the render succeeded; or stdout. */
 #include <errno.h>
 #include <fcntl.h>
+#include <signal.h>
 #include <stdlib.h>
 #include <string.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
 #include "sr_cli.h"
+
+/* The temporary file of the run, for the signal handler: a render killed
+ * by SIGINT/SIGTERM/SIGHUP removes it and leaves the target untouched. */
+static volatile sig_atomic_t sr_tmp_live;
+static char sr_tmp_for_signal[4096];
+
+static void sr_on_fatal_signal(int sig)
+{
+    if (sr_tmp_live)
+        unlink(sr_tmp_for_signal);     /* async-signal-safe */
+    signal(sig, SIG_DFL);
+    raise(sig);
+}
+
+static void sr_guard_tmp(const char *path)
+{
+    struct sigaction sa;
+    size_t n = strlen(path);
+    if (n >= sizeof sr_tmp_for_signal)
+        return;
+    memcpy(sr_tmp_for_signal, path, n + 1);
+    sr_tmp_live = 1;
+    memset(&sa, 0, sizeof sa);
+    sa.sa_handler = sr_on_fatal_signal;
+    sigemptyset(&sa.sa_mask);
+    sigaction(SIGINT, &sa, NULL);
+    sigaction(SIGTERM, &sa, NULL);
+    sigaction(SIGHUP, &sa, NULL);
+}
 
 int sr_output_open(sr_output *out, const char *path, char *err, size_t errlen)
 {
@@ -56,7 +86,13 @@ int sr_output_open(sr_output *out, const char *path, char *err, size_t errlen)
             out->tmp_path = NULL;
             return -1;
         }
-        fchmod(fd, 0644 & ~(mode_t)0);
+        {
+            /* mkstemp makes 0600: give the file what open(O_CREAT, 0666) would */
+            mode_t mask = umask(0);
+            umask(mask);
+            fchmod(fd, 0666 & ~mask);
+        }
+        sr_guard_tmp(out->tmp_path);
         out->f = fdopen(fd, "wb");
         if (!out->f) {
             snprintf(err, errlen, "%s: %s", path, strerror(errno));
@@ -134,6 +170,7 @@ int sr_output_close(sr_output *out, int ok, char *err, size_t errlen)
     }
     if (rc != 0 || !ok || out->failed)
         unlink(out->tmp_path);
+    sr_tmp_live = 0;
     free(out->tmp_path);
     out->tmp_path = NULL;
     return rc;
