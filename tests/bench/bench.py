@@ -99,7 +99,7 @@ def last_error(p):
     """The last stderr line of a failed command, without 'scanray: FILE: '."""
     lines = p.stderr.strip().splitlines() or ["exit status %d" % p.returncode]
     msg = re.sub(r"^scanray: ", "", lines[-1])
-    return re.sub(r"^\S+\.pov: ", "", msg)
+    return re.sub(r"^\S+\.pov(:[0-9]+)*: ", "", msg)
 
 
 def run(cmd, **kw):

@@ -98,6 +98,14 @@ def steps_text(pts, unit=""):
     return "; ".join(parts)
 
 
+def med_of(xs):
+    xs = sorted(xs)
+    if not xs:
+        return None
+    n = len(xs)
+    return xs[n // 2] if n % 2 else (xs[n // 2 - 1] + xs[n // 2]) / 2
+
+
 def knee_text(k, name):
     if not k:
         return "No knee in this range (fewer than 3 points or a straight line)."
@@ -155,20 +163,21 @@ def reading(b):
     if len(sz) >= 2:
         a, z = sz[0], sz[-1]
         px = (z["width"] * z["height"]) / (a["width"] * a["height"])
-        tr = z["sr_wall_med"] / a["sr_wall_med"]
+        fixed = [r["sr_wall_med"] - r["sr_render_med"] for r in sz if r["sr_render_med"]]
+        per_px = ["%.2f µs at %s" % (1e6 * r["sr_render_med"] / (r["width"] * r["height"]),
+                                     r["value"]) for r in sz if r["sr_render_med"]]
         lines.append(
             "- **Image size** (soft_16x16, each render upscaled by pixel replication to %dx%d and "
             "compared with a 2×2-supersampled render of that size — the error a viewer of a "
-            "%dx%d display sees): %s. %.0f× the pixels cost ×%.1f wall time (%.2f µs per pixel "
-            "at %s, %.2f µs at %s)%s." % (
+            "%dx%d display sees): %s. %.0f× the pixels cost ×%.1f wall time. Render time per "
+            "pixel (`seconds=` ÷ pixels): %s — the same shadow rays per pixel at every size; "
+            "on top of it each process spends about %s s outside the render (start-up, parse, "
+            "output), which is what the smallest images mostly pay for." % (
                 z["width"], z["height"], z["width"], z["height"],
                 "; ".join("%s %s dB in %s s" % (r["value"], f(r["sr_psnr"]), secs(r["sr_wall_med"]))
                           for r in sz),
-                px, tr,
-                1e6 * a["sr_wall_med"] / (a["width"] * a["height"]), a["value"],
-                1e6 * z["sr_wall_med"] / (z["width"] * z["height"]), z["value"],
-                ": the fixed start-up cost still shows at the small end" if tr < px / 2 else
-                ": time is proportional to pixels (shadow rays per pixel stay the same)"))
+                px, z["sr_wall_med"] / a["sr_wall_med"], ", ".join(per_px),
+                secs(med_of(fixed))))
     ai = {r["value"]: r for r in rows if r["knob"] == "area_illumination"}
     if ai:
         off, on = ai.get("off"), ai.get("on")
@@ -180,11 +189,13 @@ def reading(b):
                                              ref.get("by", NA), f(off and off["sr_psnr"]),
                                              f(off and off["pov_psnr"])))
         if on:
-            txt += ("; shading at every sample (on) scores %s dB (POV-Ray) and costs POV-Ray ×%s "
-                    "the time of off" % (
+            txt += ("; shading at every sample (on) scores %s dB (POV-Ray) and takes POV-Ray ×%s "
+                    "the wall time of off (trace time ×%s)" % (
                         f(on["pov_psnr"]),
                         f(on["pov_wall_med"] / off["pov_wall_med"])
-                        if on["pov_wall_med"] and off and off["pov_wall_med"] else NA))
+                        if on["pov_wall_med"] and off and off["pov_wall_med"] else NA,
+                        f(on["pov_trace_med"] / off["pov_trace_med"])
+                        if on["pov_trace_med"] and off and off["pov_trace_med"] else NA))
             if on["sr_wall_med"] is None:
                 txt += "; scanray: n/a (%s)" % (on["note"] or "not supported")
             else:
