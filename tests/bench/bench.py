@@ -557,8 +557,9 @@ class Bench:
         ai = self.v_grid(g, ai=True, tag="ref_soft_g%d_ai" % g)
         r = self.sr_reference("soft_ai", ai, w, h)
         if r["path"] is None:
-            log("scanray cannot render the area_illumination reference (%s); "
-                "using POV-Ray's" % r["note"])
+            log("scanray cannot render the area_illumination reference (%s); %s" % (
+                r["note"], "using POV-Ray's" if self.use_pov else
+                "no reference for that knob (povray not installed)"))
             r2 = self.pov_reference("soft_ai", ai, w, h)
             r2["sr_note"] = r["note"]
             r = r2
