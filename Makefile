@@ -53,7 +53,11 @@ TARGET_MACHINE := $(shell $(CC) -dumpmachine 2>/dev/null)
 ifneq ($(CROSS_COMPILE),)
 QEMU_ARCH := $(firstword $(subst -, ,$(TARGET_MACHINE)))
 QEMU_ARCH := $(patsubst arm%,arm,$(QEMU_ARCH))
-RUN_TARGET ?= qemu-$(QEMU_ARCH) -L /usr/$(patsubst %-,%,$(CROSS_COMPILE))
+# The cross toolchain's own libc comes first: with multiarch target
+# packages installed (libcmocka-dev:arm64 pulls in libc6:arm64), the loader
+# would otherwise mix two libc builds, and threads hang under qemu-user.
+RUN_TARGET ?= qemu-$(QEMU_ARCH) -L /usr/$(patsubst %-,%,$(CROSS_COMPILE)) \
+              -E LD_LIBRARY_PATH=/usr/$(patsubst %-,%,$(CROSS_COMPILE))/lib
 else
 RUN_TARGET ?=
 endif
@@ -229,6 +233,9 @@ check-fuzz-regressions: $(FUZZ_BIN)
 
 fuzz: $(FUZZ_BIN)
 	$(Q)tests/fuzz/run.sh $(FUZZ_BIN) $(O)/fuzz $(FUZZ_SECONDS)
+
+# ---- the accuracy-vs-time benchmark (tests/bench/README.md) ----------------
+include tests/bench/bench.mk
 
 # render a scene (the README's main command)
 SCENE ?= scenes/soft_2x2.pov

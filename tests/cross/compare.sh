@@ -1,0 +1,44 @@
+#!/usr/bin/env bash
+# tests/cross/compare.sh HOST_SCANRAY PSNR OUTDIR "RUN_TARGET" CROSS_SCANRAY
+# Renders every bundled scene with the x86-64 build and with a cross build
+# (under qemu-user): fixed-point output must be byte-identical, float output
+# within 8 levels per channel (no -ffast-math, contraction off).
+set -u
+host=$1
+psnr=$2
+out=$3
+run=$4
+cross=$5
+here=$(cd "$(dirname "$0")" && pwd)
+mkdir -p "$out"
+pass=0
+fail=0
+arch=$(basename "$(dirname "$(dirname "$cross")")")
+for scene in "$here"/../../scenes/*.pov; do
+    name=$(basename "$scene" .pov)
+    for math in fixed float; do
+        a="$out/$name.$math.host.ppm"
+        b="$out/$name.$math.cross.ppm"
+        # shellcheck disable=SC2086
+        if ! "$host" -q -W 160 -H 120 --math $math -o "$a" "$scene" ||
+           ! $run "$cross" -q -W 160 -H 120 --math $math -o "$b" "$scene"; then
+            echo "cross: $arch $name $math FAIL (render failed)"
+            fail=$((fail + 1))
+            continue
+        fi
+        res=$("$psnr" "$a" "$b")
+        maxdiff=$(sed -E 's/.*maxdiff=([0-9]+).*/\1/' <<<"$res")
+        if [ $math = fixed ] && cmp -s "$a" "$b"; then
+            echo "cross: $arch $name fixed PASS (byte-identical)"
+            pass=$((pass + 1))
+        elif [ $math = float ] && [ "$maxdiff" -le 8 ]; then
+            echo "cross: $arch $name float PASS ($res)"
+            pass=$((pass + 1))
+        else
+            echo "cross: $arch $name $math FAIL ($res)"
+            fail=$((fail + 1))
+        fi
+    done
+done
+echo "$pass passed, $fail failed"
+[ $fail -eq 0 ]
