@@ -3,6 +3,7 @@
  * always tested; scenes with few bounded objects use a flat loop. */
 #include "geom.h"
 #include "bvh.h"
+#include "shadow.h"
 #include "util.h"
 
 static sr_real sr_centroid(const sr_object *o, int axis)
@@ -183,11 +184,23 @@ int sr_scene_nearest(const sr_context *ctx, const sr_ray *r, int skip, sr_hit *h
     return hit->obj >= 0;
 }
 
+/* A sphere as a shadow caster, without per-point constants (the BVH path). */
+static inline int sr_sphere_blocks(const sr_object *o, const sr_ray *r, sr_real tmax)
+{
+    sr_vec3 f = sr_v3_sub(r->o, o->g.sphere.centre);
+    sr_wide r2 = sr_wmul(o->g.sphere.radius, o->g.sphere.radius);
+    return sr_sphere_any_hit(f, sr_v3_dotw(f, f) - r2, r2, 0, r->d, tmax);
+}
+
 static int sr_blocks(const sr_context *ctx, int oi, const sr_ray *r, sr_real tmax)
 {
     sr_hit h;
     const sr_object *o = &ctx->objects[oi];
-    return !o->no_shadow && sr_object_intersect(o, r, SR_SHADOW_TMIN, tmax, &h);
+    if (o->no_shadow)
+        return 0;
+    if (o->type == SR_OBJ_SPHERE)
+        return sr_sphere_blocks(o, r, tmax);
+    return sr_object_intersect(o, r, SR_SHADOW_TMIN, tmax, &h);
 }
 
 /* Is anything opaque between the ray origin and distance tmax? Tries the

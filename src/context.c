@@ -121,6 +121,10 @@ static sr_status sr_prepare_objects(sr_context *ctx)
     if (ctx->nbounded >= SR_BVH_MIN_OBJECTS && sr_bvh_build(ctx, ctx->bounded, ctx->nbounded) < 0)
         return SR_ERR_NOMEM;
     ctx->plan.objects = ctx->nobjects;
+    ctx->needs_inv_d = ctx->bvh != 0;
+    for (i = 0; i < ctx->nobjects; i++)
+        if (ctx->objects[i].type == SR_OBJ_BOX)
+            ctx->needs_inv_d = 1;
     return SR_OK;
 }
 

@@ -15,6 +15,7 @@
 #include "light.h"
 #include "rng.h"
 #include "sample.h"
+#include "shadow.h"
 #include "util.h"
 
 #if SR_ENABLE_AREA_LIGHTS
@@ -33,6 +34,19 @@ static void sr_weights_1d(uint16_t *w, int a, int b, uint32_t weight)
 
 int sr_light_prepare(sr_context *ctx, sr_light *l)
 {
+    /* grid point (u, v) = grid_origin + u step1 + v step2: no division per
+     * shadow ray (jitter, circular and orient take the general path) */
+    l->plain_grid = !l->jitter && !l->circular && !l->orient;
+    l->grid_origin = l->pos;
+    l->step1 = l->step2 = sr_v3(0, 0, 0);
+    if (l->n1 > 1) {
+        l->grid_origin = sr_v3_sub(l->grid_origin, sr_v3_scale(l->axis1, SR_R(0.5)));
+        l->step1 = sr_v3_div(l->axis1, sr_from_int(l->n1 - 1));
+    }
+    if (l->n2 > 1) {
+        l->grid_origin = sr_v3_sub(l->grid_origin, sr_v3_scale(l->axis2, SR_R(0.5)));
+        l->step2 = sr_v3_div(l->axis2, sr_from_int(l->n2 - 1));
+    }
     uint16_t *wu, *wv;
     wu = (uint16_t *)sr_arena_alloc(&ctx->arena, sizeof(uint16_t) * (size_t)l->n1);
     wv = (uint16_t *)sr_arena_alloc(&ctx->arena, sizeof(uint16_t) * (size_t)l->n2);
@@ -60,18 +74,42 @@ typedef struct sr_area_ctx {
     int li;
     sr_vec3 p, a1, a2;       /* a1, a2: the axes, turned by `orient` */
     int skip;
+    sr_shadow_point sp;      /* the occluders' constants at p */
     const sr_sample_key *key;
 } sr_area_ctx;
 
 /* One shadow ray toward grid point (u, v): 1 if it reaches the light. */
+/* The shadow ray from the shading point toward s: 1 if it reaches s. */
+static int sr_trace_to(const sr_area_ctx *ac, sr_vec3 s)
+{
+    sr_vec3 d = sr_v3_sub(s, ac->p);
+    sr_real dist = sr_v3_len(d);
+    sr_ray r;
+    int hit;
+    ac->w->stats.shadow_rays++;
+    if (!(dist > SR_SHADOW_TMIN * 2))
+        return 1;                       /* the point is on the light sample */
+    /* 1/d per axis (three divisions) only where a box or the BVH needs it */
+    r.o = ac->p;
+    r.d = sr_v3_div(d, dist);
+    if (ac->ctx->needs_inv_d)
+        sr_ray_init(&r, r.o, r.d);
+    hit = sr_shadow_blocked(&ac->sp, ac->ctx, &r, dist, &ac->w->last_occluder[ac->li]);
+    if (hit == 2)
+        ac->w->stats.occluder_cache_hits++;
+    return !hit;
+}
+
 static int sr_trace_sample(const sr_area_ctx *ac, int u, int v)
 {
     const sr_light *l = ac->l;
-    sr_real su = sr_grid_offset(u, l->n1), sv = sr_grid_offset(v, l->n2);
-    sr_vec3 s, d;
-    sr_real dist;
-    sr_ray r;
-    int hit;
+    sr_real su, sv;
+    sr_vec3 s;
+    if (l->plain_grid)   /* the common case: no jitter, circular or orient */
+        return sr_trace_to(ac, sr_v3_add(l->grid_origin, sr_v3_add(sr_v3_scale(l->step1, sr_from_int(u)),
+                                                                    sr_v3_scale(l->step2, sr_from_int(v)))));
+    su = sr_grid_offset(u, l->n1);
+    sv = sr_grid_offset(v, l->n2);
     if (l->jitter) {
         /* up to half a spacing either way, keyed by pixel, sample and bounce
          * (which fix the shading point) and by light and grid point */
@@ -87,16 +125,7 @@ static int sr_trace_sample(const sr_area_ctx *ac, int u, int v)
     if (l->circular)
         sr_square_to_disc(&su, &sv);
     s = sr_v3_add(l->pos, sr_v3_add(sr_v3_scale(ac->a1, su), sr_v3_scale(ac->a2, sv)));
-    d = sr_v3_sub(s, ac->p);
-    dist = sr_v3_len(d);
-    ac->w->stats.shadow_rays++;
-    if (!(dist > SR_SHADOW_TMIN * 2))
-        return 1;                       /* the point is on the light sample */
-    sr_ray_init(&r, ac->p, sr_v3_div(d, dist));
-    hit = sr_scene_occluded(ac->ctx, &r, dist, ac->skip, &ac->w->last_occluder[ac->li]);
-    if (hit == 2)
-        ac->w->stats.occluder_cache_hits++;
-    return !hit;
+    return sr_trace_to(ac, s);
 }
 
 #if SR_ENABLE_AREA_LIGHTS
@@ -176,8 +205,9 @@ sr_real sr_light_visibility(const sr_context *ctx, sr_worker *w, int li, sr_vec3
     ac.key = key;
     ac.a1 = l->axis1;
     ac.a2 = l->axis2;
+    sr_shadow_point_init(&ac.sp, ctx, p, skip);
     if (!l->area)
-        return sr_trace_sample(&ac, 0, 0) ? SR_R(1) : SR_R(0);
+        return sr_trace_to(&ac, l->pos) ? SR_R(1) : SR_R(0);
 #if SR_ENABLE_AREA_LIGHTS
     if (l->orient)
         sr_orient_axes(l, p, &ac.a1, &ac.a2);

@@ -11,22 +11,16 @@
 
 typedef union { float f; uint32_t u; } sr_f32_bits;
 
-#if defined(__SSE__) || defined(__aarch64__) || (defined(__ARM_FP) && (__ARM_FP & 4))
-#define SR_HW_SQRT 1
-#endif
-
+#ifndef SR_HW_SQRT
+/* Newton on 1/sqrt(a) from the classic bit-level first guess; three steps
+ * reach float precision, the last multiply gives sqrt(a). */
 sr_real sr_sqrt(sr_real a)
 {
-    if (!(a > 0))
-        return 0;
-#ifdef SR_HW_SQRT
-    return __builtin_sqrtf(a);
-#else
-    /* Newton on 1/sqrt(a) from the classic bit-level first guess; three
-     * steps reach float precision, the last multiply gives sqrt(a). */
     sr_f32_bits b;
     float x, half = a * 0.5f;
     int i;
+    if (!(a > 0))
+        return 0;
     b.f = a;
     b.u = 0x5f3759dfu - (b.u >> 1);
     x = b.f;
@@ -34,13 +28,8 @@ sr_real sr_sqrt(sr_real a)
         x = x * (1.5f - half * x * x);
     x = a * x;                      /* sqrt(a), nearly */
     return 0.5f * (x + a / x);      /* one Heron step rounds it off */
+}
 #endif
-}
-
-sr_real sr_wsqrt(sr_wide w)
-{
-    return sr_sqrt(w);
-}
 
 /* log2(x) for x > 0: split off the exponent, then a series of
  * atanh in s = (m-1)/(m+1), m in [sqrt(1/2), sqrt(2)). */

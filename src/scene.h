@@ -54,6 +54,8 @@ typedef struct sr_light {
     int colour_decides;      /* |R|+|G|+|B| > 0.1: corners that differ matter */
     sr_real fade_distance, fade_power;
     int fades;
+    int plain_grid;          /* no jitter/circular/orient: the grid below */
+    sr_vec3 grid_origin, step1, step2;
     int line, col;           /* of the light_source keyword, for errors */
 } sr_light;
 
@@ -95,6 +97,7 @@ struct sr_context {
     int nplanes;
     uint32_t *bounded;       /* indices of bounded objects, or NULL with a BVH */
     int nbounded;
+    int needs_inv_d;         /* boxes or a BVH: rays carry 1/d */
     sr_bvh_node *bvh;
     uint32_t *bvh_index;
     int bvh_nodes;

@@ -36,6 +36,11 @@
 #define SR_MAX_ADAPTIVE_SIZE 129  /* n1, n2 of an adaptive area light: sizes the
                                      per-worker sample memo, 2 bits a grid point */
 #endif
+#ifndef SR_SHADOW_FLAT_MAX
+#define SR_SHADOW_FLAT_MAX 16     /* up to this many objects, shadow rays use per-point
+                                     constants (a caster table of ~48 bytes each on the
+                                     stack); more objects go through the BVH */
+#endif
 #ifndef SR_MAX_TRACE_LEVEL
 #define SR_MAX_TRACE_LEVEL 64     /* cap on max_trace_level (POV-Ray allows 256) */
 #endif

@@ -52,7 +52,6 @@ static inline sr_wide sr_wmul(sr_real a, sr_real b) { return a * b; }
 static inline sr_wide sr_wfrom(sr_real a) { return a; }
 static inline sr_real sr_wto(sr_wide w) { return w; }
 static inline sr_real sr_wdiv(sr_wide num, sr_real den) { return num / den; }
-sr_real sr_wsqrt(sr_wide w);               /* w >= 0 */
 
 /* A fraction q / 2^30, q <= 2^30 (area-light weights). */
 static inline sr_real sr_from_q30(uint32_t q)
@@ -60,12 +59,23 @@ static inline sr_real sr_from_q30(uint32_t q)
     return (sr_real)q * SR_R(9.3132257e-10);   /* 2^-30 */
 }
 
-sr_real sr_sqrt(sr_real a);                 /* a >= 0; sqrt of a negative is 0 */
+/* sqrt; of a negative or NaN, 0. One instruction where the FPU has it
+ * (the Makefile passes -fno-math-errno, so no libm call is emitted). */
+#if defined(__SSE__) || defined(__aarch64__) || (defined(__ARM_FP) && (__ARM_FP & 4))
+#define SR_HW_SQRT 1
+static inline sr_real sr_sqrt(sr_real a) { return a > 0 ? __builtin_sqrtf(a) : 0; }
+#else
+sr_real sr_sqrt(sr_real a);
+#endif
 sr_real sr_pow(sr_real base, sr_real e);    /* base >= 0; pow(0, e>0) = 0 */
 sr_real sr_sin(sr_real a);
 sr_real sr_cos(sr_real a);
 
 #endif /* SR_FIXED */
+
+#if !SR_FIXED
+static inline sr_real sr_wsqrt(sr_wide w) { return sr_sqrt(w); }
+#endif
 
 static inline sr_real sr_min(sr_real a, sr_real b) { return a < b ? a : b; }
 static inline sr_real sr_max(sr_real a, sr_real b) { return a > b ? a : b; }

@@ -1,0 +1,64 @@
+/* shadow.h - shadow rays from one shading point. Everything about an
+ * occluder that does not depend on the ray's direction (for a sphere
+ * f = p - centre and |f|^2 - r^2, for a plane its distance from p) is
+ * computed once per point and light, then reused by every grid sample:
+ * a 16x16 area light casts 256 rays from the same point. */
+#ifndef SR_SHADOW_H
+#define SR_SHADOW_H
+
+#include "geom.h"
+
+typedef struct sr_caster {
+    int32_t index;           /* into ctx->objects */
+    uint8_t type;
+    uint8_t naive;           /* sphere: b^2 - c is accurate enough (see shadow.c) */
+    sr_vec3 f;               /* sphere: p - centre */
+    sr_wide c, r2;           /* sphere: |f|^2 - r^2 and r^2 */
+    sr_real num;             /* plane: dist - n.p */
+} sr_caster;
+
+typedef struct sr_shadow_point {
+    sr_vec3 p;
+    int skip;                /* the object p lies on, when it cannot shadow p */
+    int flat;                /* 1: casters[] holds every shadow caster of the scene */
+    int n;
+    sr_caster casters[SR_SHADOW_FLAT_MAX];
+} sr_shadow_point;
+
+/* Any root of t^2 + 2bt + c = 0 (b = f.d) in (SR_SHADOW_TMIN, tmax): the
+ * sphere test of every shadow ray. f = origin - centre, c = |f|^2 - r^2;
+ * naive: use b^2 - c for the discriminant (see shadow.c for when). */
+static inline int sr_sphere_any_hit(sr_vec3 f, sr_wide c, sr_wide r2, int naive, sr_vec3 d, sr_real tmax)
+{
+    sr_real b = sr_v3_dot(f, d), h, t;
+    sr_wide disc;
+    if (b > 0 && c > 0)
+        return 0;                     /* outside, moving away */
+    if (naive) {
+        disc = sr_wmul(b, b) - c;
+    } else {
+        sr_vec3 perp = sr_v3_sub(f, sr_v3_scale(d, b));
+        disc = r2 - sr_v3_dotw(perp, perp);
+    }
+    if (disc < 0)
+        return 0;
+    h = sr_wsqrt(disc);
+    if (c > 0) {
+        /* outside: the near root in the stable form c / (h - b) */
+        t = sr_wdiv(c, h - b);
+        if (t > SR_SHADOW_TMIN)
+            return t < tmax;
+    }
+    t = h - b;                        /* the far root */
+    return t > SR_SHADOW_TMIN && t < tmax;
+}
+
+void sr_shadow_point_init(sr_shadow_point *sp, const sr_context *ctx, sr_vec3 p, int skip);
+
+/* Is the unit-direction ray from sp->p blocked before distance dist?
+ * 0: no; 1: yes; 2: yes, by the last occluder (which is tried first and
+ * updated). */
+int sr_shadow_blocked(const sr_shadow_point *sp, const sr_context *ctx, const sr_ray *r,
+                      sr_real dist, uint32_t *last_occluder);
+
+#endif
