@@ -28,7 +28,7 @@ static uint64_t sr_isqrt64(uint64_t v)
     return res;
 }
 
-sr_real sr_wsqrt(sr_wide w)
+sr_real sr_fx_wsqrt(int64_t w)
 {
     uint64_t r;
     if (w <= 0)
@@ -37,9 +37,9 @@ sr_real sr_wsqrt(sr_wide w)
     return r > (uint64_t)INT32_MAX ? INT32_MAX : (sr_real)r;
 }
 
-sr_real sr_sqrt(sr_real a)
+sr_real sr_fx_sqrt(sr_real a)
 {
-    return a <= 0 ? 0 : sr_wsqrt((int64_t)a * SR_FX_ONE);
+    return a <= 0 ? 0 : sr_fx_wsqrt((int64_t)a * SR_FX_ONE);
 }
 
 /* log2(x) in Q16.16 for x > 0: the exponent from the top bit, then 16
@@ -94,7 +94,7 @@ static sr_real sr_fx_exp2(int32_t z)
     return r > (uint64_t)INT32_MAX ? INT32_MAX : (sr_real)r;
 }
 
-sr_real sr_pow(sr_real base, sr_real e)
+sr_real sr_fx_pow(sr_real base, sr_real e)
 {
     int64_t z;
     int32_t n;
@@ -144,7 +144,7 @@ static sr_real sr_fx_cos_kernel(sr_real x)
     return SR_FX_ONE - sr_mul(x2 / 2, t);
 }
 
-sr_real sr_sin(sr_real a)
+sr_real sr_fx_sin(sr_real a)
 {
     /* k = round(a / (pi/2)); r = a - k pi/2 with pi/2 in Q32.32 */
     const int64_t half_pi_q32 = 6746518852ll;       /* pi/2 * 2^32 */
@@ -159,9 +159,9 @@ sr_real sr_sin(sr_real a)
     }
 }
 
-sr_real sr_cos(sr_real a)
+sr_real sr_fx_cos(sr_real a)
 {
-    return sr_sin(sr_fx_saturate((int64_t)a + 102944));
+    return sr_fx_sin(sr_fx_saturate((int64_t)a + 102944));
 }
 
 /* mant * 10^exp10 to Q16.16, rounded to nearest, in integers only: exact

@@ -57,8 +57,9 @@ static inline sr_real sr_fx_checked(int64_t v)
  * GCC and Clang shift signed values arithmetically on every target */
 static inline int64_t sr_fx_round16(int64_t p) { return (p + 0x8000) >> 16; }
 
-static inline sr_real sr_mul(sr_real a, sr_real b) { return sr_fx_checked(sr_fx_round16((int64_t)a * b)); }
-static inline sr_real sr_smul(sr_real a, sr_real b) { return sr_fx_saturate(sr_fx_round16((int64_t)a * b)); }
+/* ---- the Q16.16 operations, libfixmath style ---------------------------- */
+static inline sr_real sr_fx_mul(sr_real a, sr_real b) { return sr_fx_checked(sr_fx_round16((int64_t)a * b)); }
+static inline sr_real sr_fx_smul(sr_real a, sr_real b) { return sr_fx_saturate(sr_fx_round16((int64_t)a * b)); }
 
 /* a / b rounded to nearest; b = 0 saturates by the sign of a */
 static inline int64_t sr_fx_div64(int64_t num, int64_t den)
@@ -74,7 +75,7 @@ static inline int64_t sr_fx_div64(int64_t num, int64_t den)
         q += ((num < 0) != (den < 0)) ? -1 : 1;
     return q;
 }
-static inline sr_real sr_div(sr_real a, sr_real b)
+static inline sr_real sr_fx_div(sr_real a, sr_real b)
 {
 #if SR_FIXED_TRAP
     if (b == 0)
@@ -82,9 +83,25 @@ static inline sr_real sr_div(sr_real a, sr_real b)
 #endif
     return sr_fx_checked(sr_fx_div64((int64_t)a * SR_FX_ONE, b));
 }
-static inline sr_real sr_sdiv(sr_real a, sr_real b) { return sr_fx_saturate(sr_fx_div64((int64_t)a * SR_FX_ONE, b)); }
+static inline sr_real sr_fx_sdiv(sr_real a, sr_real b) { return sr_fx_saturate(sr_fx_div64((int64_t)a * SR_FX_ONE, b)); }
+static inline sr_real sr_fx_from_int(int32_t i) { return sr_fx_checked((int64_t)i * SR_FX_ONE); }
 
-static inline sr_real sr_from_int(int32_t i) { return sr_fx_checked((int64_t)i * SR_FX_ONE); }
+sr_real sr_fx_wsqrt(int64_t w);            /* w >= 0, Q32.32 -> Q16.16, rounded */
+sr_real sr_fx_sqrt(sr_real a);
+sr_real sr_fx_pow(sr_real base, sr_real e);
+sr_real sr_fx_sin(sr_real a);
+sr_real sr_fx_cos(sr_real a);
+
+/* ---- the scalar interface of sr_real.h, in Q16.16 ----------------------- */
+static inline sr_real sr_mul(sr_real a, sr_real b) { return sr_fx_mul(a, b); }
+static inline sr_real sr_smul(sr_real a, sr_real b) { return sr_fx_smul(a, b); }
+static inline sr_real sr_div(sr_real a, sr_real b) { return sr_fx_div(a, b); }
+static inline sr_real sr_sdiv(sr_real a, sr_real b) { return sr_fx_sdiv(a, b); }
+static inline sr_real sr_from_int(int32_t i) { return sr_fx_from_int(i); }
+static inline sr_real sr_sqrt(sr_real a) { return sr_fx_sqrt(a); }
+static inline sr_real sr_pow(sr_real base, sr_real e) { return sr_fx_pow(base, e); }
+static inline sr_real sr_sin(sr_real a) { return sr_fx_sin(a); }
+static inline sr_real sr_cos(sr_real a) { return sr_fx_cos(a); }
 static inline int32_t sr_floor_int(sr_real a) { return a >> 16; }
 static inline sr_real sr_from_u32_unit(uint32_t h) { return (sr_real)(h >> 16); }
 static inline sr_real sr_abs(sr_real a) { return a < 0 ? (a == INT32_MIN ? INT32_MAX : -a) : a; }
@@ -94,11 +111,6 @@ static inline sr_wide sr_wmul(sr_real a, sr_real b) { return (int64_t)a * b; }
 static inline sr_wide sr_wfrom(sr_real a) { return (int64_t)a * SR_FX_ONE; }
 static inline sr_real sr_wto(sr_wide w) { return sr_fx_checked(sr_fx_round16(w)); }
 static inline sr_real sr_wdiv(sr_wide num, sr_real den) { return sr_fx_saturate(sr_fx_div64(num, den)); }
-
-sr_real sr_wsqrt(sr_wide w);               /* w >= 0, Q32.32 -> Q16.16 */
-sr_real sr_sqrt(sr_real a);
-sr_real sr_pow(sr_real base, sr_real e);
-sr_real sr_sin(sr_real a);
-sr_real sr_cos(sr_real a);
+static inline sr_real sr_wsqrt(sr_wide w) { return sr_fx_wsqrt(w); }
 
 #endif
