@@ -100,14 +100,15 @@ static int sr_trace_to(const sr_area_ctx *ac, sr_vec3 s)
     return !hit;
 }
 
-static int sr_trace_sample(const sr_area_ctx *ac, int u, int v)
+/* Where grid point (u, v) is for this shading point (jitter, circular and
+ * orient move it). */
+static sr_vec3 sr_sample_pos(const sr_area_ctx *ac, int u, int v)
 {
     const sr_light *l = ac->l;
     sr_real su, sv;
-    sr_vec3 s;
     if (l->plain_grid)   /* the common case: no jitter, circular or orient */
-        return sr_trace_to(ac, sr_v3_add(l->grid_origin, sr_v3_add(sr_v3_scale(l->step1, sr_from_int(u)),
-                                                                    sr_v3_scale(l->step2, sr_from_int(v)))));
+        return sr_v3_add(l->grid_origin, sr_v3_add(sr_v3_scale(l->step1, sr_from_int(u)),
+                                                   sr_v3_scale(l->step2, sr_from_int(v))));
     su = sr_grid_offset(u, l->n1);
     sv = sr_grid_offset(v, l->n2);
     if (l->jitter) {
@@ -124,8 +125,12 @@ static int sr_trace_sample(const sr_area_ctx *ac, int u, int v)
     }
     if (l->circular)
         sr_square_to_disc(&su, &sv);
-    s = sr_v3_add(l->pos, sr_v3_add(sr_v3_scale(ac->a1, su), sr_v3_scale(ac->a2, sv)));
-    return sr_trace_to(ac, s);
+    return sr_v3_add(l->pos, sr_v3_add(sr_v3_scale(ac->a1, su), sr_v3_scale(ac->a2, sv)));
+}
+
+static int sr_trace_sample(const sr_area_ctx *ac, int u, int v)
+{
+    return sr_trace_to(ac, sr_sample_pos(ac, u, v));
 }
 
 #if SR_ENABLE_AREA_LIGHTS
@@ -191,21 +196,52 @@ static void sr_orient_axes(const sr_light *l, sr_vec3 p, sr_vec3 *a1, sr_vec3 *a
 
 #endif
 
+static void sr_area_ctx_init(sr_area_ctx *ac, const sr_context *ctx, sr_worker *w, int li, sr_vec3 p,
+                             int skip, const sr_sample_key *key)
+{
+    ac->ctx = ctx;
+    ac->w = w;
+    ac->l = &ctx->lights[li];
+    ac->li = li;
+    ac->p = p;
+    ac->skip = skip;
+    ac->key = key;
+    ac->a1 = ac->l->axis1;
+    ac->a2 = ac->l->axis2;
+    sr_shadow_point_init(&ac->sp, ctx, p, skip);
+}
+
+#if SR_ENABLE_AREA_LIGHTS
+/* area_illumination on: every grid sample is a point light of the full
+ * colour at its own position; shade() gives its contribution (zero where the
+ * surface faces away, and then no shadow ray is cast), and the weighted
+ * mean uses the same quadrant weights as the shadow fraction. */
+sr_rgb sr_light_area_illuminate(const sr_context *ctx, sr_worker *w, int li, sr_vec3 p, int skip,
+                                const sr_sample_key *key, sr_sample_shader shade, void *user)
+{
+    sr_area_ctx ac;
+    sr_rgb sum = sr_rgb3(0, 0, 0);
+    int u, v;
+    sr_area_ctx_init(&ac, ctx, w, li, p, skip, key);
+    if (ac.l->orient)
+        sr_orient_axes(ac.l, p, &ac.a1, &ac.a2);
+    for (u = 0; u < ac.l->n1; u++)
+        for (v = 0; v < ac.l->n2; v++) {
+            sr_vec3 s = sr_sample_pos(&ac, u, v);
+            sr_rgb c = shade(user, s);
+            if ((c.r != 0 || c.g != 0 || c.b != 0) && (ac.l->shadowless || sr_trace_to(&ac, s)))
+                sum = sr_rgb_add(sum, sr_rgb_scale(c, sr_from_q30((uint32_t)ac.l->wu[u] * ac.l->wv[v])));
+        }
+    return sum;
+}
+#endif
+
 sr_real sr_light_visibility(const sr_context *ctx, sr_worker *w, int li, sr_vec3 p,
                             int skip, const sr_sample_key *key)
 {
     const sr_light *l = &ctx->lights[li];
     sr_area_ctx ac;
-    ac.ctx = ctx;
-    ac.w = w;
-    ac.l = l;
-    ac.li = li;
-    ac.p = p;
-    ac.skip = skip;
-    ac.key = key;
-    ac.a1 = l->axis1;
-    ac.a2 = l->axis2;
-    sr_shadow_point_init(&ac.sp, ctx, p, skip);
+    sr_area_ctx_init(&ac, ctx, w, li, p, skip, key);
     if (!l->area)
         return sr_trace_to(&ac, l->pos) ? SR_R(1) : SR_R(0);
 #if SR_ENABLE_AREA_LIGHTS

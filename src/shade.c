@@ -60,6 +60,32 @@ static sr_real sr_fade(const sr_light *l, sr_real dist)
     return sr_div(SR_R(2), SR_R(1) + sr_pow(sr_div(dist, l->fade_distance), l->fade_power));
 }
 
+#if SR_ENABLE_AREA_LIGHTS
+/* One sample of an area_illumination light, shaded as a point light. */
+typedef struct sr_sample_shading {
+    const sr_material *m;
+    const sr_light *l;
+    sr_vec3 p, n, view_d, refl_d;
+} sr_sample_shading;
+
+static sr_rgb sr_shade_sample(void *user, sr_vec3 s)
+{
+    const sr_sample_shading *ss = user;
+    sr_vec3 to = sr_v3_sub(s, ss->p);
+    sr_real dist = sr_v3_len(to), ndotl;
+    sr_vec3 ldir;
+    sr_rgb lc;
+    if (!(dist > 0))
+        return sr_rgb3(0, 0, 0);
+    ldir = sr_v3_div(to, dist);
+    ndotl = sr_v3_dot(ss->n, ldir);
+    if (ndotl < SR_NDOTL_MIN)
+        return sr_rgb3(0, 0, 0);
+    lc = ss->l->fades ? sr_rgb_scale(ss->l->colour, sr_fade(ss->l, dist)) : ss->l->colour;
+    return sr_rgb_mul(lc, sr_light_terms(ss->m, ss->l, ss->n, ss->view_d, ss->refl_d, ldir, ndotl));
+}
+#endif
+
 static sr_rgb sr_shade_point(const sr_context *ctx, sr_worker *w, const sr_ray *r, const sr_hit *hit,
                              sr_vec3 p, sr_vec3 n, int skip, const sr_sample_key *key)
 {
@@ -75,6 +101,19 @@ static sr_rgb sr_shade_point(const sr_context *ctx, sr_worker *w, const sr_ray *
         sr_vec3 ldir;
         sr_real ndotl, vis;
         sr_rgb lc;
+#if SR_ENABLE_AREA_LIGHTS
+        if (l->area && l->area_illumination) {
+            sr_sample_shading ss;
+            ss.m = m;
+            ss.l = l;
+            ss.p = p;
+            ss.n = n;
+            ss.view_d = r->d;
+            ss.refl_d = refl_d;
+            c = sr_rgb_add(c, sr_light_area_illuminate(ctx, w, li, p, skip, key, sr_shade_sample, &ss));
+            continue;
+        }
+#endif
         if (!(dist > 0))
             continue;
         ldir = sr_v3_div(to, dist);

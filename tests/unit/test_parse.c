@@ -496,8 +496,10 @@ static void test_light_keywords(void **state)
     assert_false(ctx->lights[1].shadowless);
     ok("light_source { <0,10,0> color rgb 1 area_light x, z, 2.5, 2 }");  /* sizes are rounded */
     assert_int_equal(ctx->lights[0].n1, 3);
-    expect_err("light_source { <0,10,0> color rgb 1 area_light x, z, 2, 2 area_illumination }",
-               SR_ERR_UNSUPPORTED, 0, 0, "area_illumination");
+    ok("light_source { <0,10,0> color rgb 1 area_light x, z, 2, 2 area_illumination }");
+    assert_true(ctx->lights[0].area_illumination);
+    expect_err("light_source { <0,10,0> color rgb 1 area_light x, z, 3, 3 adaptive 1 area_illumination }",
+               SR_ERR_UNSUPPORTED, 0, 0, "area_illumination with adaptive");
     expect_at("light_source { <0,10,0> color rgb 1 area_light x, z, 0, 2 }", SR_ERR_RANGE, "0, 2",
                "area_light size out of range");
     expect_at("light_source { <0,10,0> color rgb 1 area_light x, z, 2, 258 }", SR_ERR_RANGE, "258",
@@ -761,9 +763,9 @@ static void test_scale_and_transparency(void **state)
  *   comment): sr_fail reports the token after the transform. Input
  *   "sphere { 0, 1e14\n  scale 1e14\n\n}": got 4:1, expected line 1 (the
  *   object) or 2 (the scale).
- * - src/context.c, sr_prepare_lights: "area_illumination is not supported
- *   yet" and "adaptive area_light larger than SR_MAX_ADAPTIVE_SIZE" carry
- *   line 0, col 0 (sr_light keeps no line). Expected: the light's line. */
+ * - src/context.c, sr_prepare_lights: "area_illumination with adaptive is
+ *   not supported" and "adaptive area_light larger than SR_MAX_ADAPTIVE_SIZE"
+ *   carried line 0, col 0 (sr_light kept no line). Expected: the light's line. */
 static void test_error_positions_CORE_BUG(void **state)
 {
     (void)state;
@@ -772,7 +774,7 @@ static void test_error_positions_CORE_BUG(void **state)
                "transparent");
     expect_err("sphere { 0, 1e14\n  scale 1e14\n\n}", SR_ERR_RANGE, 0, 0, "out of range");
     assert_true(err.line == 1 || err.line == 2);
-    expect_err("\nlight_source { <0,10,0> color rgb 1 area_light x, z, 2, 2 area_illumination }",
+    expect_err("\nlight_source { <0,10,0> color rgb 1 area_light x, z, 3, 3 adaptive 0 area_illumination }",
                SR_ERR_UNSUPPORTED, 2, 0, "area_illumination");
     expect_err("\n\nlight_source { <0,10,0> color rgb 1 area_light x, z, 130, 2 adaptive 0 }", SR_ERR_LIMIT, 3, 0,
                "SR_MAX_ADAPTIVE_SIZE");
