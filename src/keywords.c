@@ -73,18 +73,7 @@ static const char *const sr_unsupported[] = {
 
 static int sr_in_sorted(const char *const *list, int n, const char *name, size_t len)
 {
-    int lo = 0, hi = n - 1;
-    while (lo <= hi) {
-        int mid = (lo + hi) / 2;
-        int cmp = sr_strcmp_n(name, len, list[mid]);
-        if (cmp == 0)
-            return 1;
-        if (cmp < 0)
-            hi = mid - 1;
-        else
-            lo = mid + 1;
-    }
-    return 0;
+    return sr_sorted_find(list, (size_t)n, sizeof *list, name, len) >= 0;
 }
 
 int sr_is_known_keyword(const char *name, size_t len)

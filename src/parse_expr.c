@@ -276,27 +276,19 @@ const sr_decl *sr_lookup(const sr_parser *p, const char *name, size_t len)
 
 int sr_lookup_builtin_colour(const sr_parser *p, const char *name, size_t len, sr_value *out)
 {
-    int lo = 0, hi = sr_colors_inc_count - 1;
+    int i;
     if (!p->colors_included)
         return 0;
-    while (lo <= hi) {
-        int mid = (lo + hi) / 2;
-        int cmp = sr_strcmp_n(name, len, sr_colors_inc[mid].name);
-        if (cmp == 0) {
-            sr_memzero(out, sizeof *out);
-            out->kind = SR_V_COLOUR;
-            out->v[0] = sr_colors_inc[mid].rgb[0];
-            out->v[1] = sr_colors_inc[mid].rgb[1];
-            out->v[2] = sr_colors_inc[mid].rgb[2];
-            out->v[3] = sr_from_int(sr_colors_inc[mid].filter);
-            return 1;
-        }
-        if (cmp < 0)
-            hi = mid - 1;
-        else
-            lo = mid + 1;
-    }
-    return 0;
+    i = sr_sorted_find(sr_colors_inc, (size_t)sr_colors_inc_count, sizeof sr_colors_inc[0], name, len);
+    if (i < 0)
+        return 0;
+    sr_memzero(out, sizeof *out);
+    out->kind = SR_V_COLOUR;
+    out->v[0] = sr_colors_inc[i].rgb[0];
+    out->v[1] = sr_colors_inc[i].rgb[1];
+    out->v[2] = sr_colors_inc[i].rgb[2];
+    out->v[3] = sr_from_int(sr_colors_inc[i].filter);
+    return 1;
 }
 
 static int sr_parse_identifier(sr_parser *p, sr_value *out)

@@ -205,33 +205,27 @@ static int sr_parse_camera(sr_parser *p)
     SR_TRY(sr_expect_punct(p, '{'));
     SR_TRY(sr_enter(p));
     while (!sr_is_punct(p, '}')) {
+        /* the vector items: keyword, where it goes, the flag it sets */
+        const struct { const char *word; sr_vec3 *dst; int *has; } vec_items[] = {
+            { "location", &c->location, &c->has_location },
+            { "look_at", &c->look_at, &c->has_look_at },
+            { "right", &c->right, &c->has_right },
+            { "up", &c->up, &c->has_up },
+            { "sky", &c->sky, &c->has_sky },
+            { "direction", &c->direction, &c->has_direction },
+            { "focal_point", &c->focal_point, &c->has_focal_point },
+        };
         int line = p->tok.line, col = p->tok.col;
-        if (sr_is_word(p, "perspective")) {
+        size_t vi;
+        for (vi = 0; vi < sizeof vec_items / sizeof vec_items[0]; vi++)
+            if (sr_is_word(p, vec_items[vi].word))
+                break;
+        if (vi < sizeof vec_items / sizeof vec_items[0]) {
             sr_next(p);
-        } else if (sr_is_word(p, "location")) {
+            SR_TRY(sr_parse_vector(p, vec_items[vi].dst));
+            *vec_items[vi].has = 1;
+        } else if (sr_is_word(p, "perspective")) {
             sr_next(p);
-            SR_TRY(sr_parse_vector(p, &c->location));
-            c->has_location = 1;
-        } else if (sr_is_word(p, "look_at")) {
-            sr_next(p);
-            SR_TRY(sr_parse_vector(p, &c->look_at));
-            c->has_look_at = 1;
-        } else if (sr_is_word(p, "right")) {
-            sr_next(p);
-            SR_TRY(sr_parse_vector(p, &c->right));
-            c->has_right = 1;
-        } else if (sr_is_word(p, "up")) {
-            sr_next(p);
-            SR_TRY(sr_parse_vector(p, &c->up));
-            c->has_up = 1;
-        } else if (sr_is_word(p, "sky")) {
-            sr_next(p);
-            SR_TRY(sr_parse_vector(p, &c->sky));
-            c->has_sky = 1;
-        } else if (sr_is_word(p, "direction")) {
-            sr_next(p);
-            SR_TRY(sr_parse_vector(p, &c->direction));
-            c->has_direction = 1;
         } else if (sr_is_word(p, "angle")) {
             sr_next(p);
             SR_TRY(sr_parse_float(p, &c->angle));
@@ -243,10 +237,6 @@ static int sr_parse_camera(sr_parser *p)
             SR_TRY(sr_parse_float(p, &c->aperture));
             if (c->aperture < 0)
                 return sr_fail_at(p, SR_ERR_RANGE, line, col, "aperture must not be negative", "", "");
-        } else if (sr_is_word(p, "focal_point")) {
-            sr_next(p);
-            SR_TRY(sr_parse_vector(p, &c->focal_point));
-            c->has_focal_point = 1;
         } else if (sr_is_word(p, "blur_samples")) {
             int n;
             sr_next(p);

@@ -70,3 +70,20 @@ int sr_strcmp_n(const char *a, size_t alen, const char *b)
             return ca - cb;
     }
 }
+
+int sr_sorted_find(const void *table, size_t n, size_t stride, const char *name, size_t len)
+{
+    size_t lo = 0, hi = n;
+    while (lo < hi) {
+        size_t mid = lo + (hi - lo) / 2;
+        const char *key = *(const char *const *)(const void *)((const char *)table + mid * stride);
+        int cmp = sr_strcmp_n(name, len, key);
+        if (cmp == 0)
+            return (int)mid;
+        if (cmp < 0)
+            hi = mid;
+        else
+            lo = mid + 1;
+    }
+    return -1;
+}

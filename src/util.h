@@ -28,4 +28,7 @@ int sr_streq_n(const char *a, size_t alen, const char *b); /* a[0..alen) == NUL-
 size_t sr_strlen(const char *s);
 /* strcmp of a[0..alen) against NUL-terminated b */
 int sr_strcmp_n(const char *a, size_t alen, const char *b);
+/* Binary search of name[0..len) in a table of n entries sorted by the
+ * string at the start of each entry (stride bytes apart): its index or -1. */
+int sr_sorted_find(const void *table, size_t n, size_t stride, const char *name, size_t len);
 #endif
