@@ -4,8 +4,10 @@
 #                     tests/bench/REPORT.md and tests/bench/accuracy_vs_time.png
 #   make bench-quick  ~1 min (CI): small images, 3 runs, sanity checks on the
 #                     numbers; writes only $(O)/bench-quick/
+# Both first run make PORT=cortex-m O=$(O) size, size-features (not
+# bench-quick) and cycles, which build in $(O)/cortex-m/.
 .PHONY: bench bench-quick
 bench: $(CLI) $(PSNR)
-	tests/bench/run.sh $(CLI) $(PSNR) $(O)/bench
+	tests/bench/run.sh --build-root $(O) $(CLI) $(PSNR) $(O)/bench
 bench-quick: $(CLI) $(PSNR)
-	tests/bench/run.sh --quick $(CLI) $(PSNR) $(O)/bench-quick
+	tests/bench/run.sh --quick --build-root $(O) $(CLI) $(PSNR) $(O)/bench-quick

@@ -2,6 +2,7 @@
 """bench.py - what accuracy costs in time: the sweep behind tests/bench/run.sh.
 
     python3 tests/bench/bench.py [--quick] [--no-povray] [--report-dir DIR]
+                                 [--cortex-m BUILD_ROOT | --cortex-m-skip WHY]
                                  SCANRAY PSNR OUTDIR
 
 Run it through tests/bench/run.sh, which checks the tools first. For every
@@ -14,6 +15,8 @@ with sr_psnr, and writes
     OUTDIR/summary.json         headline figures, machine, checks
     REPORT_DIR/REPORT.md        table + reading (tests/bench/ for the full run)
     REPORT_DIR/accuracy_vs_time.png   error vs time, log axes (gnuplot)
+    OUTDIR/cortex_m.csv         with --cortex-m: flash, RAM, instructions per
+                                pixel of the bare-metal images (cortex_m.py)
 
 then runs sanity checks on the numbers (never on timing thresholds), prints
 "N passed, M failed" and exits 1 if any failed. Python 3 standard library,
@@ -36,6 +39,7 @@ import time
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import first_line  # noqa: E402  (time to the first streamed row)
+import cortex_m  # noqa: E402  (make PORT=cortex-m size / size-features / cycles)
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 ROOT = os.path.dirname(os.path.dirname(HERE))
@@ -261,6 +265,8 @@ class Bench:
         self.report_dir = os.path.abspath(args.report_dir or
                                           (self.out if args.quick else HERE))
         self.use_pov = not args.no_povray
+        self.cm_root = args.cortex_m
+        self.cm_skip = args.cortex_m_skip
         self.vdir = os.path.join(self.out, "variants")
         self.idir = os.path.join(self.out, "img")
         self.cache = os.environ.get("BENCH_CACHE") or os.path.join(self.out, "povray-cache")
@@ -866,6 +872,9 @@ class Bench:
         for name in ("soft", "adaptive", "dof", "size"):
             self.check("reference %s rendered" % name, self.refs[name]["path"] is not None,
                        self.refs[name]["note"])
+        if "targets" in self.summary["cortex_m"]:
+            for name, ok, detail in cortex_m.checks(self.summary["cortex_m"]):
+                self.check(name, ok, detail)
 
     # -- output --
 
@@ -976,8 +985,17 @@ class Bench:
             return None, "gnuplot failed: " + p.stderr.strip()[-300:]
         return png, ""
 
+    def cortex_m(self):
+        """The bare-metal images: built and measured first, from the same tree as
+        the host binary just copied (others may be editing src/)."""
+        if self.cm_root:
+            self.summary["cortex_m"] = cortex_m.run(self.cm_root, self.out, self.quick, log)
+        else:
+            self.summary["cortex_m"] = dict(skipped=self.cm_skip or "not requested")
+
     def run_all(self):
         self.summary["machine"] = dict(nproc=self.nproc, cpu=self.cpu, load_start=self.load_start)
+        self.cortex_m()
         self.references()
         self.headline()
         self.sweep_grid()
@@ -1020,6 +1038,9 @@ def main():
     ap.add_argument("--quick", action="store_true")
     ap.add_argument("--no-povray", action="store_true")
     ap.add_argument("--report-dir")
+    ap.add_argument("--cortex-m", metavar="BUILD_ROOT",
+                    help="run make PORT=cortex-m O=BUILD_ROOT size/size-features/cycles")
+    ap.add_argument("--cortex-m-skip", metavar="WHY", help="why the Cortex-M section is skipped")
     ap.add_argument("scanray")
     ap.add_argument("psnr")
     ap.add_argument("outdir")
