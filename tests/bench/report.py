@@ -8,6 +8,7 @@ import datetime
 import math
 import os
 import subprocess
+import sys
 
 NA = "n/a"
 
@@ -239,6 +240,160 @@ def reading(b):
     return lines
 
 
+# ---- Cortex-M (cortex_m.py) -------------------------------------------------------
+
+def _cm_image(cm, name):
+    return next((d for d in cm.get("images", []) if d["image"] == name), {})
+
+
+def cm_ratio(cm):
+    """(fixed, soft-float) instructions per pixel on the M3, or None."""
+    fx = _cm_image(cm, "scanray").get("instructions_per_pixel")
+    sf = _cm_image(cm, "scanray-m3-softfloat").get("instructions_per_pixel")
+    fixed = _cm_image(cm, "scanray").get("math_fixed") == 1
+    return (fx, sf) if fx and sf and fixed else None
+
+
+def cm_headline(cm):
+    r = cm_ratio(cm)
+    if not r:
+        return []
+    c = cm.get("config", {})
+    return ["| Cortex-M3 (no FPU): fixed point vs float in soft-float, instructions per pixel "
+            "(%s %sx%s under QEMU `-icount`) | **%.2f× fewer** (%s vs %s) | — |" % (
+                os.path.basename(c.get("scene", NA)), c.get("width"), c.get("height"),
+                r[1] / r[0], f(r[0]), f(r[1]))]
+
+
+def cortex_m_section(cm, out_rel="build/bench"):
+    """The "Cortex-M" section of REPORT.md from summary["cortex_m"]."""
+    L = ["## Cortex-M: flash, RAM and instructions per pixel", ""]
+    if "targets" not in cm:
+        L.append("**Skipped: %s.**" % cm.get("skipped", "not run"))
+        L.append("")
+        return L
+    c = cm.get("config", {})
+    t = cm["targets"]
+    ran = [(k, v) for k, v in t.items() if "seconds" in v]
+    L.append("The bare-metal images of `port/cortex-m/` (its README), measured by `make "
+             "PORT=cortex-m O=%s %s` at the start of the bench, right "
+             "after the host binaries were copied: `%s` at %sx%s, core block %s bytes, stack %s bytes; %s `%s`; %s. Flash "
+             "and RAM are bytes (`size` runs each image once for its stack high-water mark). "
+             "Instructions per pixel are `sr_render`'s, counted by QEMU with `-icount shift=0`: "
+             "QEMU retires one instruction per cycle, a real Cortex-M3 spends more (loads 2, taken "
+             "branches 2–4, `sdiv` up to 12), so they are a lower bound on its cycles. The targets "
+             "took %s (builds included, `make -j%s`). Raw numbers: `%s/cortex_m.csv`, make output "
+             "in `%s/cortex-m/`." % (
+                 os.path.relpath(cm["build_root"], os.getcwd()), " ".join(k for k, _ in ran),
+                 c.get("scene", NA),
+                 c.get("width"), c.get("height"), f(c.get("block")), f(c.get("stack")),
+                 c.get("cc_version", NA), c.get("opt", NA), c.get("qemu_version", NA),
+                 ", ".join("`%s` %.1f s%s" % (k, v["seconds"],
+                                              "" if v["status"] == 0 else
+                                              " (**failed**, exit status %d)" % v["status"])
+                           for k, v in ran) or "nothing",
+                 cm.get("jobs", "") , out_rel, out_rel))
+    fails = [(k, v) for k, v in ran if v["status"] != 0]
+    if fails or cm.get("errors"):
+        L.append("")
+        for k, v in fails:
+            by_msg = {}                # the same message from every image: say it once
+            for e in cm.get("errors", []):
+                if e.startswith(k + ": "):
+                    img, _, msg = e[len(k) + 2:].partition(": ")
+                    by_msg.setdefault(msg, []).append(img)
+            L.append("- **`make PORT=cortex-m %s` failed** (exit status %d): %s" % (
+                k, v["status"], "; ".join("%s: %s" % (", ".join("`%s`" % i for i in imgs), msg)
+                                          for msg, imgs in by_msg.items())
+                or v.get("error", NA)))
+    L.append("")
+    L.append("| image | CPU | core | flash: text + data | RAM: data + bss + stack high-water "
+             "| stack high-water / reserved | core block: used / size | sizeof(sr_worker) "
+             "| instructions/pixel |")
+    L.append("|---|---|---|---:|---:|---:|---:|---:|---:|")
+    for d in cm.get("images", []):
+        has = d.get("flash") is not None
+        L.append("| `%s.elf` | %s | %s | %s | %s | %s | %s | %s | %s |" % (
+            d["image"], d["cpu"], d["core"],
+            "**%s** (%s + %s)" % (f(d["flash"]), f(d["text"]), f(d["data"])) if has else NA,
+            "**%s** (%s + %s + %s)" % (f(d["ram"]), f(d["data"]), f(d["bss"]), f(d["stack_hw"]))
+            if has else NA,
+            "%s / %s" % (f(d["stack_hw"]), f(d["stack"])) if has else NA,
+            "%s / %s" % (f(d["used"]), f(d["block"])) if has else NA,
+            f(d.get("worker")), "**%s**" % f(d["instructions_per_pixel"])
+            if d.get("instructions_per_pixel") else NA))
+    L.append("")
+    fx, sf, m4 = (_cm_image(cm, n) for n in ("scanray", "scanray-m3-softfloat", "scanray-m4f"))
+    r = cm_ratio(cm)
+    if r:
+        txt = ("On the Cortex-M3, which has no FPU, the fixed-point core takes **%s instructions "
+               "per pixel against %s** for the float core in soft-float (libgcc `__aeabi_f*`): "
+               "**%.2f× fewer** — that is where fixed point pays" % (f(r[0]), f(r[1]), r[1] / r[0]))
+        if fx.get("flash") and sf.get("flash"):
+            txt += (", for %s bytes %s flash (%s vs %s)" % (
+                f(abs(fx["flash"] - sf["flash"])), "more" if fx["flash"] > sf["flash"] else "less",
+                f(fx["flash"]), f(sf["flash"])))
+        txt += "."
+        if m4.get("instructions_per_pixel"):
+            txt += (" With an FPU (M4F) the float core needs %s, %.2f× fewer again. These are "
+                    "ratios of instruction counts; on silicon the cycles per instruction differ "
+                    "between the builds (loads, divides, libgcc calls), so the cycle ratio will "
+                    "not be exactly the same." % (
+                        f(m4["instructions_per_pixel"]), r[0] / m4["instructions_per_pixel"]))
+        L.append(txt)
+        L.append("")
+    elif "status" in t.get("cycles", {}):
+        L.append("No fixed vs soft-float ratio: %s." % (
+            "the M3 image is not the fixed-point build (src/real_fixed.c missing)"
+            if fx.get("math_fixed") == 0 else "`make cycles` gave no figures"))
+        L.append("")
+    rams = [d["ram"] for d in (fx, sf, m4) if d.get("ram")]
+    if rams and fx.get("bss"):
+        L.append("RAM is %s–%s bytes in all three: the core's block (%s of the %s-byte bss; "
+                 "`sr_memory_used()` = %s) and the stack, whose high-water mark (%s bytes in the "
+                 "fixed-point image) is %.0f %% `sr_worker`, which `sr_render` keeps there "
+                 "(%s bytes)." % (
+                     f(min(rams)), f(max(rams)), f(fx["block"]), f(fx["bss"]), f(fx["used"]),
+                     f(fx["stack_hw"]), 100.0 * fx["worker"] / fx["stack_hw"], f(fx["worker"])))
+        L.append("")
+    fs = cm.get("features", [])
+    if fs:
+        base = fs[0]
+        L.append("Flash of the M3 image (`%s.elf`, %s) with features compiled out "
+                 "(`make size-features`: link-only builds, not run — without area lights "
+                 "the scene would not load):" % (base["image"], fx.get("core", NA)))
+        L.append("")
+        L.append("| compiled out | flash | delta | delta % | bss |")
+        L.append("|---|---:|---:|---:|---:|")
+        for x in fs:
+            L.append("| %s | %s | %s | %s | %s |" % (
+                x["compiled_out"] if x["compiled_out"] in ("nothing", "all of the above")
+                else "`%s`" % x["compiled_out"], f(x["flash"]),
+                "{:+,}".format(x["delta"]) if x["delta"] else "0",
+                "%+.1f %%" % (100.0 * x["delta"] / base["flash"]) if x["delta"] else "—",
+                f(x["bss"])))
+        L.append("")
+        single = [x for x in fs[1:] if x["compiled_out"] != "all of the above"]
+        allx = next((x for x in fs if x["compiled_out"] == "all of the above"), None)
+        txt = []
+        if single:
+            big = min(single, key=lambda x: x["delta"])
+            txt.append("Alone, `%s` saves the most flash (%s bytes)" % (
+                big["compiled_out"], f(-big["delta"])))
+        if allx:
+            txt.append("all of them together %s bytes (%.1f %%)" % (
+                f(-allx["delta"]), -100.0 * allx["delta"] / base["flash"]))
+        same_bss = len({x["bss"] for x in fs}) == 1
+        L.append("; ".join(txt) + (". RAM does not change: the bss is the core's block, sized "
+                                    "by `SR_CM_BLOCK`, not by the features." if same_bss else "."))
+        L.append("")
+    elif t.get("size-features", {}).get("skipped"):
+        L.append("Flash per feature compiled out: not measured (`make size-features` is left "
+                 "out of `%s`)." % t["size-features"]["skipped"])
+        L.append("")
+    return L
+
+
 # ---- the report -----------------------------------------------------------------
 
 def table(rows):
@@ -260,6 +415,24 @@ def table(rows):
                        secs(r["pov_trace_med"]), f(r["pov_shadow_tests"]), f(r["pov_rmse"], 3),
                        f(r["pov_psnr"]), f(r["sr_vs_pov_psnr"])))
     return out
+
+
+def main(argv):
+    """report.py --cortex-m OUTDIR: print the Cortex-M section from OUTDIR/cortex_m.json
+    (or OUTDIR/summary.json), to check it without a whole bench run."""
+    import json
+    if len(argv) != 2 or argv[0] != "--cortex-m":
+        print("usage: report.py --cortex-m OUTDIR", file=sys.stderr)
+        return 2
+    p = os.path.join(argv[1], "cortex_m.json")
+    if os.path.exists(p):
+        with open(p) as fh:
+            cm = json.load(fh)
+    else:
+        with open(os.path.join(argv[1], "summary.json")) as fh:
+            cm = json.load(fh).get("cortex_m", {})
+    print("\n".join(cm_headline(cm) + [""] + cortex_m_section(cm, os.path.relpath(argv[1]))))
+    return 0
 
 
 def write(b, path, png):
@@ -328,6 +501,7 @@ def write(b, path, png):
                 secs(v["first_max"]), secs(v["total_med"])))
         else:
             L.append("| time to first scanline -j %d | failed: %s | — |" % (j, v.get("error")))
+    L.extend(cm_headline(s.get("cortex_m", {})))
     L.append("")
     L.append("![error vs time](accuracy_vs_time.png)" if png else "_(plot not written: %s)_" % s.get("plot"))
     L.append("")
@@ -365,6 +539,7 @@ def write(b, path, png):
                 spread(r["pov_wall_med"], r["pov_wall_min"], r["pov_wall_max"]),
                 secs(r["pov_trace_med"]), f(r["sr_vs_pov_psnr"])))
     L.append("")
+    L.extend(cortex_m_section(s.get("cortex_m", {}), os.path.relpath(b.out, os.getcwd())))
     L.append("## Cross-checks")
     L.append("")
     x = s.get("psnr_crosscheck", {})
@@ -406,3 +581,7 @@ def write(b, path, png):
     with open(path, "w") as fh:
         fh.write("\n".join(L))
     return path
+
+
+if __name__ == "__main__":
+    sys.exit(main(sys.argv[1:]))
