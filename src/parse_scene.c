@@ -385,6 +385,11 @@ static int sr_parse_light(sr_parser *p)
     l->colour = sr_rgb3(c.v[0], c.v[1], c.v[2]);
     while (!sr_is_punct(p, '}')) {
         int ln = p->tok.line, cl = p->tok.col;
+        /* the flags that take an optional boolean */
+        int *flag = sr_is_word(p, "jitter") ? &l->jitter
+                  : sr_is_word(p, "circular") ? &l->circular
+                  : sr_is_word(p, "orient") ? &l->orient
+                  : sr_is_word(p, "area_illumination") ? &l->area_illumination : 0;
         if (sr_is_word(p, "area_light")) {
             sr_next(p);
 #if !SR_ENABLE_AREA_LIGHTS
@@ -402,18 +407,9 @@ static int sr_parse_light(sr_parser *p)
         } else if (sr_is_word(p, "adaptive")) {
             sr_next(p);
             SR_TRY(sr_parse_int(p, 0, 16, "adaptive level", &l->adaptive));
-        } else if (sr_is_word(p, "jitter")) {
+        } else if (flag) {
             sr_next(p);
-            SR_TRY(sr_parse_bool_opt(p, &l->jitter));
-        } else if (sr_is_word(p, "circular")) {
-            sr_next(p);
-            SR_TRY(sr_parse_bool_opt(p, &l->circular));
-        } else if (sr_is_word(p, "orient")) {
-            sr_next(p);
-            SR_TRY(sr_parse_bool_opt(p, &l->orient));
-        } else if (sr_is_word(p, "area_illumination")) {
-            sr_next(p);
-            SR_TRY(sr_parse_bool_opt(p, &l->area_illumination));
+            SR_TRY(sr_parse_bool_opt(p, flag));
         } else if (sr_is_word(p, "shadowless")) {
             sr_next(p);
             l->shadowless = 1;
