@@ -80,7 +80,7 @@ typedef struct sr_area_ctx {
 
 /* One shadow ray toward grid point (u, v): 1 if it reaches the light. */
 /* The shadow ray from the shading point toward s: 1 if it reaches s. */
-static int sr_trace_to(const sr_area_ctx *ac, sr_vec3 s)
+static SR_HOT_INLINE int sr_trace_to(const sr_area_ctx *ac, sr_vec3 s)
 {
     sr_vec3 d = sr_v3_sub(s, ac->p);
     sr_real dist = sr_v3_len(d);
@@ -102,7 +102,7 @@ static int sr_trace_to(const sr_area_ctx *ac, sr_vec3 s)
 
 /* Where grid point (u, v) is for this shading point (jitter, circular and
  * orient move it). */
-static sr_vec3 sr_sample_pos(const sr_area_ctx *ac, int u, int v)
+static SR_HOT_INLINE sr_vec3 sr_sample_pos(const sr_area_ctx *ac, int u, int v)
 {
     const sr_light *l = ac->l;
     sr_real su, sv;

@@ -49,7 +49,7 @@ void sr_shadow_point_init(sr_shadow_point *sp, const sr_context *ctx, sr_vec3 p,
     }
 }
 
-static inline int sr_caster_blocks(const sr_caster *c, const sr_context *ctx, const sr_ray *r, sr_real tmax)
+static SR_HOT_INLINE int sr_caster_blocks(const sr_caster *c, const sr_context *ctx, const sr_ray *r, sr_real tmax)
 {
     if (c->type == SR_OBJ_SPHERE)
         return sr_sphere_any_hit(c->f, c->c, c->r2, c->naive, r->d, tmax);

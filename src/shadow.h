@@ -28,7 +28,7 @@ typedef struct sr_shadow_point {
 /* Any root of t^2 + 2bt + c = 0 (b = f.d) in (SR_SHADOW_TMIN, tmax): the
  * sphere test of every shadow ray. f = origin - centre, c = |f|^2 - r^2;
  * naive: use b^2 - c for the discriminant (see shadow.c for when). */
-static inline int sr_sphere_any_hit(sr_vec3 f, sr_wide c, sr_wide r2, int naive, sr_vec3 d, sr_real tmax)
+static SR_HOT_INLINE int sr_sphere_any_hit(sr_vec3 f, sr_wide c, sr_wide r2, int naive, sr_vec3 d, sr_real tmax)
 {
     sr_real b = sr_v3_dot(f, d), h, t;
     sr_wide disc;

@@ -14,6 +14,14 @@
 #include <stdint.h>
 #include "sr_config.h"
 
+/* For the few functions on the shadow-ray path (run ~10^8 times a frame)
+ * whose inlining must not depend on the compiler's size heuristics. */
+#if defined(__GNUC__)
+#define SR_HOT_INLINE inline __attribute__((always_inline))
+#else
+#define SR_HOT_INLINE inline
+#endif
+
 #if SR_FIXED
 #include "sr_fixed.h"
 #else
