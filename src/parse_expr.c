@@ -117,32 +117,30 @@ static int sr_binary(sr_parser *p, sr_value *a, sr_value *b, char op, int line, 
     return 0;
 }
 
-static int sr_parse_term(sr_parser *p, sr_value *out)
+/* One precedence level: operand (op operand)*, with ops a or b. */
+static int sr_parse_level(sr_parser *p, sr_value *out, char a, char b,
+                          int (*operand)(sr_parser *, sr_value *))
 {
-    SR_TRY(sr_parse_unary(p, out));
-    while (sr_is_punct(p, '*') || sr_is_punct(p, '/')) {
+    SR_TRY(operand(p, out));
+    while (sr_is_punct(p, a) || sr_is_punct(p, b)) {
         sr_value rhs;
         char op = p->tok.text[0];
         int line = p->tok.line, col = p->tok.col;
         sr_next(p);
-        SR_TRY(sr_parse_unary(p, &rhs));
+        SR_TRY(operand(p, &rhs));
         SR_TRY(sr_binary(p, out, &rhs, op, line, col));
     }
     return 0;
 }
 
+static int sr_parse_term(sr_parser *p, sr_value *out)
+{
+    return sr_parse_level(p, out, '*', '/', sr_parse_unary);
+}
+
 int sr_parse_expression(sr_parser *p, sr_value *out)
 {
-    SR_TRY(sr_parse_term(p, out));
-    while (sr_is_punct(p, '+') || sr_is_punct(p, '-')) {
-        sr_value rhs;
-        char op = p->tok.text[0];
-        int line = p->tok.line, col = p->tok.col;
-        sr_next(p);
-        SR_TRY(sr_parse_term(p, &rhs));
-        SR_TRY(sr_binary(p, out, &rhs, op, line, col));
-    }
-    return 0;
+    return sr_parse_level(p, out, '+', '-', sr_parse_term);
 }
 
 /* '(' expr ')' as a function argument list of n floats */

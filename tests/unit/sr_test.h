@@ -100,4 +100,27 @@ static inline void sr_test_fmt(char *buf, size_t n, float v)
     snprintf(buf, n, "%.9g", (double)v);
 }
 
+
+/* Double-precision vectors: the independent reference the camera and lens
+ * tests compare the core with. */
+typedef struct dvec {
+    double x, y, z;
+} dvec;
+
+static inline dvec dmk(double x, double y, double z)
+{
+    dvec d;
+    d.x = x;
+    d.y = y;
+    d.z = z;
+    return d;
+}
+static inline dvec dv(sr_vec3 v) { return dmk(v.x, v.y, v.z); }
+static inline double ddot(dvec a, dvec b) { return a.x * b.x + a.y * b.y + a.z * b.z; }
+static inline double dlen(dvec a) { return sqrt(ddot(a, a)); }
+static inline dvec dscale(dvec a, double s) { return dmk(a.x * s, a.y * s, a.z * s); }
+static inline dvec dadd(dvec a, dvec b) { return dmk(a.x + b.x, a.y + b.y, a.z + b.z); }
+static inline dvec dsub(dvec a, dvec b) { return dmk(a.x - b.x, a.y - b.y, a.z - b.z); }
+static inline dvec dmadd(dvec a, dvec b, double s) { return dmk(a.x + b.x * s, a.y + b.y * s, a.z + b.z * s); }
+
 #endif

@@ -23,31 +23,6 @@
 
 static sr_test_block blk;
 
-typedef struct dvec {
-    double x, y, z;
-} dvec;
-
-static dvec dv(sr_vec3 v)
-{
-    dvec d;
-    d.x = v.x;
-    d.y = v.y;
-    d.z = v.z;
-    return d;
-}
-static dvec dmk(double x, double y, double z)
-{
-    dvec d;
-    d.x = x;
-    d.y = y;
-    d.z = z;
-    return d;
-}
-static double ddot(dvec a, dvec b) { return a.x * b.x + a.y * b.y + a.z * b.z; }
-static double dlen(dvec a) { return sqrt(ddot(a, a)); }
-static dvec dscale(dvec a, double s) { return dmk(a.x * s, a.y * s, a.z * s); }
-static dvec dadd(dvec a, dvec b) { return dmk(a.x + b.x, a.y + b.y, a.z + b.z); }
-static dvec dsub(dvec a, dvec b) { return dmk(a.x - b.x, a.y - b.y, a.z - b.z); }
 static dvec dcross(dvec a, dvec b)
 {
     return dmk(a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x);
