@@ -75,10 +75,14 @@ SR_SANFLAGS := -fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-
 endif
 
 # The core: freestanding C99, no libc headers, no heap.
-SR_CORE_CFLAGS := -std=c99 -ffreestanding $(SR_FPFLAGS) $(SR_WARN) -Wdouble-promotion \
+# SR_CONFIG_FLAGS: the core's compile-time switches (sr_config.h), e.g.
+# SR_CONFIG_FLAGS="-DSR_ENABLE_DOF=0 -DSR_MAX_LIGHTS=4"; passed to the core
+# and to everything that includes its headers, so sizes always agree.
+SR_CONFIG_FLAGS ?=
+SR_CORE_CFLAGS := -std=c99 -ffreestanding $(SR_FPFLAGS) $(SR_WARN) -Wdouble-promotion $(SR_CONFIG_FLAGS) \
                   -Iinclude -Isrc $(SR_SANFLAGS)
 # Ports and tests: hosted C99 with POSIX.
-SR_HOST_CFLAGS := -std=c99 -D_POSIX_C_SOURCE=200809L $(SR_FPFLAGS) $(SR_WARN) \
+SR_HOST_CFLAGS := -std=c99 -D_POSIX_C_SOURCE=200809L $(SR_FPFLAGS) $(SR_WARN) $(SR_CONFIG_FLAGS) \
                   -Iinclude $(SR_SANFLAGS)
 
 CORE_SRCS := $(filter-out src/mem.c src/real_fixed.c,$(wildcard src/*.c))
@@ -112,7 +116,7 @@ CLI_OBJS := $(patsubst %.c,$(BUILD)/%.o,$(CLI_SRCS))
 CLI := $(BUILD)/scanray
 PSNR := $(BUILD)/sr_psnr
 
-.PHONY: all check check-unit check-cli check-parity check-core-rules check-fixed check-vm check-fuzz-regressions fuzz clean run help
+.PHONY: all check check-variants check-unit check-cli check-parity check-core-rules check-fixed check-vm check-fuzz-regressions fuzz clean run help
 all: $(LIB) $(FX_LIB) $(CLI)
 
 $(BUILD)/core/obj/%.o: src/%.c $(wildcard include/scanray/*.h src/*.h) Makefile
@@ -211,6 +215,11 @@ check-fixed: $(CLI) $(PSNR)
 	$(Q)RUN_TARGET="$(RUN_TARGET)" tests/fixed/run.sh $(CLI) $(PSNR) $(BUILD)/fixed-tests
 
 check: all check-core-rules check-unit check-cli check-fixed check-parity
+
+# every SR_ENABLE_* combination built with -Werror and compared with the
+# full build scene by scene (CI runs it; about 7 builds)
+check-variants: $(CLI)
+	$(Q)tests/variants/run.sh $(CLI) $(O)/variants
 
 # the real-kernel test: a static CLI in QEMU with vfb and gpio-sim
 # (tests/vm/deps.sh installs the kernel, headers and source it needs)

@@ -105,10 +105,6 @@ static sr_status sr_prepare_objects(sr_context *ctx)
         if (m->reflective)
             ctx->plan.reflective_objects++;
     }
-#if !SR_ENABLE_REFLECTION
-    if (ctx->plan.reflective_objects)
-        return SR_ERR_UNSUPPORTED;
-#endif
     ctx->planes = (uint32_t *)sr_arena_alloc(&ctx->arena, sizeof(uint32_t) * (size_t)(np + 1));
     ctx->bounded = (uint32_t *)sr_arena_alloc(&ctx->arena, sizeof(uint32_t) * (size_t)(nb + 1));
     if (!ctx->planes || !ctx->bounded)
@@ -142,10 +138,8 @@ sr_status sr_scene_prepare(sr_context *ctx, sr_error *err)
         }
         return SR_ERR_RANGE;
     }
+    /* a compiled-out reflection is refused by the parser, at its keyword */
     st = sr_prepare_objects(ctx);
-    if (st == SR_ERR_UNSUPPORTED)
-        return sr_set_error(err, st, err ? err->file : 0,
-                            "reflection was compiled out (SR_ENABLE_REFLECTION=0)", 0);
     if (st == SR_OK)
         st = sr_prepare_lights(ctx, err, err ? err->file : 0);
     if (st != SR_OK)

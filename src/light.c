@@ -128,12 +128,12 @@ static SR_HOT_INLINE sr_vec3 sr_sample_pos(const sr_area_ctx *ac, int u, int v)
     return sr_v3_add(l->pos, sr_v3_add(sr_v3_scale(ac->a1, su), sr_v3_scale(ac->a2, sv)));
 }
 
+#if SR_ENABLE_AREA_LIGHTS
 static int sr_trace_sample(const sr_area_ctx *ac, int u, int v)
 {
     return sr_trace_to(ac, sr_sample_pos(ac, u, v));
 }
 
-#if SR_ENABLE_AREA_LIGHTS
 /* Adaptive: the grid point's result, traced at most once per point. */
 static int sr_sample_memo(const sr_area_ctx *ac, int u, int v)
 {

@@ -153,6 +153,11 @@ int sr_parse_finish_block(sr_parser *p, sr_finish *f)
         } else if (sr_is_word(p, "reflection")) {
             sr_next(p);
             SR_TRY(sr_parse_reflection(p, &f->reflection));
+#if !SR_ENABLE_REFLECTION
+            if (sr_rgb_maxc(f->reflection) > 0)
+                return sr_fail_at(p, SR_ERR_UNSUPPORTED, line, col,
+                                  "reflection was compiled out (SR_ENABLE_REFLECTION=0)", "", "");
+#endif
         } else {
             return sr_unsupported_here(p, "' in a finish");
         }

@@ -1,0 +1,93 @@
+#!/usr/bin/env bash
+# tests/variants/run.sh - every combination of the core's feature switches
+# (SR_ENABLE_AREA_LIGHTS, SR_ENABLE_DOF, SR_ENABLE_REFLECTION), built with
+# -Werror like libfixmath's variant builds, each checked against the full
+# build on every bundled scene, in float and in fixed point:
+#   - a scene that needs a compiled-out feature is refused with exit 2 and
+#     "FILE:LINE:COL: ... compiled out", LINE and COL > 0;
+#   - any other scene renders byte for byte as the full build renders it.
+# Which features a scene needs is read from the full build's --stats
+# (blur_samples > 1, area_lights > 0, reflective_objects > 0).
+#
+# usage: tests/variants/run.sh FULL_SCANRAY OUTDIR
+set -uo pipefail
+(( $# == 2 )) || { echo "usage: tests/variants/run.sh FULL_SCANRAY OUTDIR" >&2; exit 2; }
+full=$1
+out=$2
+root=$(cd "$(dirname "$0")/../.." && pwd)
+mkdir -p "$out" || exit 2
+out=$(cd "$out" && pwd)
+W=48
+H=36
+pass=0
+fail=0
+ok() { pass=$((pass + 1)); }
+bad() { echo "variants: FAIL: $*"; fail=$((fail + 1)); }
+
+# what each bundled scene needs, and its full-build images
+declare -A needs
+for scene in "$root"/scenes/*.pov; do
+    name=$(basename "$scene" .pov)
+    stats=$("$full" -q --stats -W $W -H $H -o "$out/$name.full.float.ppm" "$scene" 2>&1 >/dev/null) ||
+        { bad "$name: the full build failed"; continue; }
+    "$full" -q --math fixed -W $W -H $H -o "$out/$name.full.fixed.ppm" "$scene" ||
+        { bad "$name: the full build failed in fixed point"; continue; }
+    n=""
+    grep -qE '^blur_samples=([2-9]|[1-9][0-9]+)$' <<<"$stats" && n+=" dof"
+    grep -qE '^area_lights=[1-9]' <<<"$stats" && n+=" area"
+    grep -qE '^reflective_objects=[1-9]' <<<"$stats" && n+=" reflection"
+    needs[$name]=$n
+done
+
+for area in 0 1; do
+  for dof in 0 1; do
+    for refl in 0 1; do
+        (( area && dof && refl )) && continue          # the full build itself
+        tag="area${area}-dof${dof}-refl${refl}"
+        flags="-DSR_ENABLE_AREA_LIGHTS=$area -DSR_ENABLE_DOF=$dof -DSR_ENABLE_REFLECTION=$refl"
+        if ! make -s -C "$root" O="$out/$tag" WERROR=1 SR_CONFIG_FLAGS="$flags" \
+                "$out/$tag/host/scanray" > "$out/$tag.build.log" 2>&1; then
+            bad "$tag: does not build with -Werror (see $out/$tag.build.log)"
+            sed -n '1,20p' "$out/$tag.build.log"
+            continue
+        fi
+        ok
+        cli=$out/$tag/host/scanray
+        off=""
+        (( area )) || off+=" area"
+        (( dof )) || off+=" dof"
+        (( refl )) || off+=" reflection"
+        for scene in "$root"/scenes/*.pov; do
+            name=$(basename "$scene" .pov)
+            [[ -n "${needs[$name]+x}" ]] || continue
+            missing=""
+            for f in ${needs[$name]}; do
+                [[ " $off " == *" $f "* ]] && missing+=" $f"
+            done
+            for math in float fixed; do
+                img="$out/$tag.$name.$math.ppm"
+                rm -f "$img"
+                "$cli" -q --math $math -W $W -H $H -o "$img" "$scene" 2> "$out/err.txt"
+                rc=$?
+                if [[ -n "$missing" ]]; then
+                    if (( rc == 2 )) && grep -qE "$name\.pov:[1-9][0-9]*:[1-9][0-9]*: .*compiled out" "$out/err.txt" \
+                            && [[ ! -e "$img" ]]; then
+                        ok
+                    else
+                        bad "$tag $name $math: needs${missing}: expected exit 2 with FILE:LINE:COL 'compiled out' and no image, got exit $rc: $(head -c 300 "$out/err.txt")"
+                    fi
+                elif (( rc != 0 )); then
+                    bad "$tag $name $math: exit $rc: $(head -c 300 "$out/err.txt")"
+                elif cmp -s "$img" "$out/$name.full.$math.ppm"; then
+                    ok
+                else
+                    bad "$tag $name $math: the image differs from the full build's"
+                fi
+            done
+        done
+    done
+  done
+done
+echo "variants: $pass passed, $fail failed"
+echo "$pass passed, $fail failed"
+(( fail == 0 ))
