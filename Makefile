@@ -124,10 +124,22 @@ $(BUILD)/core/obj/%.o: src/%.c $(wildcard include/scanray/*.h src/*.h) Makefile
 	@$(if $(Q),echo "  CC      $<")
 	$(Q)$(CC) $(CFLAGS) $(SR_CORE_CFLAGS) -c -o $@ $<
 
+# The public API: every function declared (not static) in include/scanray/.
+# The archives export these names and nothing else (check-core-rules).
+SR_PUBLIC_SYMS := $(BUILD)/public.syms
+$(SR_PUBLIC_SYMS): $(wildcard include/scanray/*.h) Makefile
+	@mkdir -p $(dir $@)
+	$(Q)grep -hE '^[a-z][a-z0-9_ ]*[ *]sr_[a-z0-9_]+\(' include/scanray/*.h | grep -v '^static' | \
+	    sed -E 's/^[^(]*[ *](sr_[a-z0-9_]+)\(.*/\1/' | sort -u > $@
+
 # The archive holds one relocatable object linked from all core objects, so
 # `nm -u` on it lists exactly what the core needs from outside (mem* only).
-$(BUILD)/core/scanray.o: $(CORE_OBJS)
+# Internal symbols are made local after the partial link; the unit tests,
+# which call internals, link the unlocalised .raw object.
+$(BUILD)/core/scanray.o.raw: $(CORE_OBJS)
 	$(Q)$(CC) $(SR_SANFLAGS) -r -nostdlib -o $@ $^
+$(BUILD)/core/scanray.o: $(BUILD)/core/scanray.o.raw $(SR_PUBLIC_SYMS)
+	$(Q)$(OBJCOPY) --keep-global-symbols=$(SR_PUBLIC_SYMS) $< $@
 
 $(LIB): $(BUILD)/core/scanray.o
 	@$(if $(Q),echo "  AR      $@")
@@ -138,13 +150,14 @@ $(BUILD)/core-fx/obj/%.o: src/%.c $(wildcard include/scanray/*.h src/*.h) Makefi
 	@$(if $(Q),echo "  CC [fx] $<")
 	$(Q)$(CC) $(CFLAGS) $(SR_CORE_CFLAGS) $(SR_FIXED_CFLAGS) -c -o $@ $<
 
-# Both cores link into one CLI: every global symbol sr_X of the fixed core
-# is renamed sr_fx_X (port/host/sr_fixed_api.h declares the public ones).
-$(BUILD)/core-fx/scanray_fx.o: $(FX_CORE_OBJS)
-	$(Q)$(CC) $(SR_SANFLAGS) -r -nostdlib -o $@.raw $^
-	$(Q)$(NM) -g --defined-only $@.raw | awk '$$3 ~ /^sr_/ {print $$3, "sr_fx_" substr($$3, 4)} \
-	    $$3 ~ /^__odr_asan\.sr_/ {print $$3, "__odr_asan.sr_fx_" substr($$3, 15)}' > $@.syms
-	$(Q)$(OBJCOPY) --redefine-syms=$@.syms $@.raw $@
+# Both cores link into one CLI: the fixed core's internal symbols are made
+# local and each public sr_X is renamed sr_fx_X (port/host/sr_fixed_api.h
+# declares them).
+$(BUILD)/core-fx/scanray_fx.o: $(FX_CORE_OBJS) $(SR_PUBLIC_SYMS)
+	$(Q)$(CC) $(SR_SANFLAGS) -r -nostdlib -o $@.raw $(FX_CORE_OBJS)
+	$(Q)$(OBJCOPY) --keep-global-symbols=$(SR_PUBLIC_SYMS) $@.raw $@.pub
+	$(Q)$(NM) -g --defined-only $@.pub | awk '$$3 ~ /^sr_/ {print $$3, "sr_fx_" substr($$3, 4)}' > $@.syms
+	$(Q)$(OBJCOPY) --redefine-syms=$@.syms $@.pub $@
 
 $(FX_LIB): $(BUILD)/core-fx/scanray_fx.o
 	@$(if $(Q),echo "  AR      $@")
@@ -170,11 +183,15 @@ UNIT_LIBS := $(shell $(PKG_CONFIG) --libs cmocka 2>/dev/null || echo -lcmocka)
 
 # a unit test links the core archive and, if it tests a port, that port's
 # sources (named in the test file's "// links:" line)
-$(BUILD)/tests/%: tests/unit/%.c $(LIB) $(wildcard tests/unit/*.h)
+# (the port sources are prerequisites too: touching one rebuilds its test)
+sr_unit_links = $(shell sed -n 's|^// links: ||p' $(1))
+.SECONDEXPANSION:
+$(BUILD)/tests/%: tests/unit/%.c $(BUILD)/core/scanray.o.raw $(wildcard tests/unit/*.h) \
+                  $$(call sr_unit_links,tests/unit/$$*.c) $(wildcard port/*/*.h)
 	@mkdir -p $(dir $@)
 	@$(if $(Q),echo "  TEST    $@")
 	$(Q)$(CC) $(CFLAGS) $(SR_HOST_CFLAGS) $(HOST_PORT_DEFS) -Isrc -Iport/host -Iport/linux-fb -Iport/gpiod -o $@ $< \
-	    $(shell sed -n 's|^// links: ||p' $<) $(LIB) $(UNIT_LIBS) -lm
+	    $(shell sed -n 's|^// links: ||p' $<) $(BUILD)/core/scanray.o.raw $(UNIT_LIBS) -lm
 
 # the property test once more against the fixed core (its unrenamed object)
 UNIT_BINS += $(BUILD)/tests/test_property_fx
@@ -198,8 +215,8 @@ check-core-rules: $(LIB) $(FX_LIB)
 ifeq ($(SANITIZE),1)
 	@echo "core-rules: not checked in a SANITIZE=1 build (run plain 'make check')"
 else
-	$(Q)tests/core_rules.sh $(LIB) $(NM)
-	$(Q)tests/core_rules.sh $(FX_LIB) $(NM)
+	$(Q)tests/core_rules.sh $(LIB) $(NM) $(SR_PUBLIC_SYMS)
+	$(Q)tests/core_rules.sh $(FX_LIB) $(NM) $(SR_PUBLIC_SYMS) sr_fx_
 endif
 
 check-unit: $(UNIT_BINS)

@@ -1,10 +1,15 @@
 #!/usr/bin/env bash
-# tests/core_rules.sh LIB NM - the core's standing rules, checked on every
-# `make check`: freestanding headers only, no heap, no mutable globals, and
-# nothing but mem* needed from outside the archive.
+# tests/core_rules.sh LIB NM [PUBLIC_SYMS [PREFIX]] - the core's standing
+# rules, checked on every `make check`: freestanding headers only, no heap,
+# no mutable globals, nothing but mem* needed from outside the archive, and
+# (with PUBLIC_SYMS, one name a line) nothing exported but the public API;
+# PREFIX is what the archive's names start with instead of sr_ (the fixed
+# core's public names are renamed sr_fx_*).
 set -u
 lib=$1
 nm=${2:-nm}
+public=${3:-}
+prefix=${4:-sr_}
 fail=0
 bad() { echo "core-rules: FAIL: $*"; fail=$((fail + 1)); }
 
@@ -27,6 +32,12 @@ objdump=${OBJDUMP:-${nm%nm}objdump}
 globals=$("$objdump" -t "$lib" | awk '$0 ~ / O / {print}' | grep -E '\s(\.data|\.bss|\.sdata|\.sbss|\*COM\*)(\.[^ ]*)?\s' \
           | grep -v '\.data\.rel\.ro' | awk '{print $NF}' | sort -u)
 [ -n "$globals" ] && bad "writable data in the core (no mutable globals allowed): $(echo $globals)"
+
+if [ -n "$public" ]; then
+    extra=$("$nm" -g --defined-only "$lib" | awk 'NF == 3 {print $3}' | sed "s/^$prefix/sr_/" | sort -u | \
+            comm -23 - <(sort -u "$public"))
+    [ -n "$extra" ] && bad "$lib exports names outside the public API (include/scanray/): $(echo $extra)"
+fi
 
 if [ $fail -eq 0 ]; then
     echo "core-rules: freestanding headers, no heap, no mutable globals, nm -u: $("$nm" -u "$lib" | awk 'NF {print $NF}' | grep -v ':$' | sort -u | tr '\n' ' ')"
