@@ -85,7 +85,7 @@ SR_CORE_CFLAGS := -std=c99 -ffreestanding $(SR_FPFLAGS) $(SR_WARN) -Wdouble-prom
 SR_HOST_CFLAGS := -std=c99 -D_POSIX_C_SOURCE=200809L $(SR_FPFLAGS) $(SR_WARN) $(SR_CONFIG_FLAGS) \
                   -Iinclude $(SR_SANFLAGS)
 
-CORE_SRCS := $(filter-out src/mem.c src/real_fixed.c,$(wildcard src/*.c))
+CORE_SRCS := $(filter-out src/real_fixed.c,$(wildcard src/*.c))
 # The fixed-point core: the same sources with SR_FIXED=1. -Wfloat-conversion
 # catches a double constant that slipped past SR_R(). FIXED_TRAP=1 makes
 # every checked fixed-point operation trap on overflow (the debug build).

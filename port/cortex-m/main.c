@@ -16,11 +16,11 @@
 #ifndef SR_CM_HEIGHT
 #define SR_CM_HEIGHT 120
 #endif
-/* The core's memory block, sized from the memory_used= this program prints:
- * soft_2x2.pov at 160x120 uses 6048 bytes on a 32-bit target (port.mk's
- * SR_CM_BLOCK sets it; sr_create fails with SR_ERR_NOMEM if it is short). */
+/* The core's memory block, sized from the memory_used= this program prints
+ * (soft_2x2.pov needs 6832 bytes on a 32-bit target). port.mk's SR_CM_BLOCK
+ * (default 8192) sets it; sr_create fails with SR_ERR_NOMEM if it is short. */
 #ifndef SR_CM_BLOCK_SIZE
-#define SR_CM_BLOCK_SIZE 6144
+#define SR_CM_BLOCK_SIZE 8192
 #endif
 #ifndef SR_CM_SCENE_NAME
 #define SR_CM_SCENE_NAME "scene.pov"

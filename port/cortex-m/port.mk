@@ -12,7 +12,6 @@
 #   make PORT=cortex-m run             render once with the M3 image into $(BUILD)/run/
 #
 #   $(BUILD)/scanray.elf               Cortex-M3 (mps2-an385), fixed-point core
-#                                      (float core in soft-float until src/real_fixed.c exists)
 #   $(BUILD)/scanray-m3-softfloat.elf  Cortex-M3, float core in soft-float
 #   $(BUILD)/scanray-m4f.elf           Cortex-M4F (mps2-an386), float core on the FPU
 #
