@@ -61,13 +61,16 @@ static int sr_bad(const char *spec, char *err, size_t errlen, const char *what)
     return SR_LEDS_BADSPEC;
 }
 
-/* "every=N" */
+/* "every=N", at most once */
 static int sr_parse_every(const char *spec, const char *val, size_t n,
-                          sr_leds_spec *out, char *err, size_t errlen)
+                          sr_leds_spec *out, char *err, size_t errlen, int *seen)
 {
     long v = sr_parse_num(val, n, SR_LEDS_EVERY_MAX, 0);
     char msg[64];
 
+    if (*seen)
+        return sr_bad(spec, err, errlen, "every is given twice");
+    *seen = 1;
     if (v < 0) {
         snprintf(msg, sizeof msg, "every needs a number of lines in 1..%d",
                  SR_LEDS_EVERY_MAX);
@@ -111,7 +114,7 @@ static int sr_parse_line(const char *spec, int r, const char *val, size_t n,
 
 /* One "key=value" item of n characters; roles only when allow_roles. */
 static int sr_parse_item(const char *spec, const char *item, size_t n, int allow_roles,
-                         sr_leds_spec *out, char *err, size_t errlen)
+                         sr_leds_spec *out, char *err, size_t errlen, int *every_seen)
 {
     const char *eq = memchr(item, '=', n);
     size_t klen;
@@ -124,7 +127,7 @@ static int sr_parse_item(const char *spec, const char *item, size_t n, int allow
     }
     klen = (size_t)(eq - item);
     if (klen == 5 && memcmp(item, "every", 5) == 0)
-        return sr_parse_every(spec, eq + 1, n - klen - 1, out, err, errlen);
+        return sr_parse_every(spec, eq + 1, n - klen - 1, out, err, errlen, every_seen);
     for (r = 0; allow_roles && r < SR_LED_COUNT; r++)
         if (klen == strlen(sr_role_names[r]) && memcmp(item, sr_role_names[r], klen) == 0)
             return sr_parse_line(spec, r, eq + 1, n - klen - 1, out, err, errlen);
@@ -136,10 +139,12 @@ static int sr_parse_item(const char *spec, const char *item, size_t n, int allow
 static int sr_parse_items(const char *spec, const char *s, size_t n, int allow_roles,
                           sr_leds_spec *out, char *err, size_t errlen)
 {
+    int every_seen = 0;
+
     while (n > 0) {
         const char *comma = memchr(s, ',', n);
         size_t len = comma ? (size_t)(comma - s) : n;
-        int rc = sr_parse_item(spec, s, len, allow_roles, out, err, errlen);
+        int rc = sr_parse_item(spec, s, len, allow_roles, out, err, errlen, &every_seen);
         if (rc != 0)
             return rc;
         if (comma == NULL)

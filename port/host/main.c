@@ -8,6 +8,8 @@
 #include <signal.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/stat.h>
+#include <sys/sysmacros.h>
 #include <unistd.h>
 
 #include "sr_cli.h"
@@ -18,6 +20,7 @@
 #endif
 #ifdef SR_HAVE_LEDS
 #include "sr_leds.h"
+#include "sr_leds_spec.h"
 #endif
 
 #define SR_MAX_SCENE_BYTES (64u << 20)   /* a scene file larger than this is refused */
@@ -50,13 +53,14 @@ static char *sr_read_file(const char *path, size_t *len)
         size_t got;
         if (n == cap) {
             char *nb;
-            if (cap >= SR_MAX_SCENE_BYTES) {
+            if (n > SR_MAX_SCENE_BYTES) {      /* one byte past the limit was read */
                 fprintf(stderr, "scanray: %s: scene file larger than %u MiB\n", path, SR_MAX_SCENE_BYTES >> 20);
                 free(buf);
                 buf = NULL;
                 break;
             }
-            cap = cap ? cap * 2 : 65536;
+            /* up to the limit plus one byte, to tell "exactly 64 MiB" from "more" */
+            cap = cap ? (cap * 2 > SR_MAX_SCENE_BYTES ? SR_MAX_SCENE_BYTES + 1u : cap * 2) : 65536;
             nb = realloc(buf, cap + 1);
             if (!nb) {
                 fprintf(stderr, "scanray: %s: out of memory\n", path);
@@ -177,8 +181,71 @@ static int sr_finish(sr_run *run, int code)
 #ifdef SR_HAVE_FB
     sr_fb_close(run->fb);
 #endif
+    sr_output_close(&run->out, 0, NULL, 0);   /* discards a temporary; no-op once closed */
     free(run->conv);
     return code;
+}
+
+/* Two names for one file: compare by identity, or by resolved path when
+ * neither exists yet. The null device may be named any number of times. */
+static int sr_same_file(const struct stat *a, const struct stat *b)
+{
+    if (a->st_dev != b->st_dev || a->st_ino != b->st_ino)
+        return 0;
+    return !(S_ISCHR(a->st_mode) && major(a->st_rdev) == 1 && minor(a->st_rdev) == 3);
+}
+
+/* The scene's identity: the file, or stdin for "-". */
+static int sr_scene_identity(const char *scene, struct stat *st)
+{
+    return strcmp(scene, "-") ? stat(scene, st) : fstat(STDIN_FILENO, st);
+}
+
+/* -o naming the scene would put the image over the scene. */
+static int sr_check_output_not_scene(const sr_run *run)
+{
+    struct stat so, ss;
+    if (sr_output_identity(&run->out, &so) == 0 && sr_scene_identity(run->opt.scene, &ss) == 0 &&
+        sr_same_file(&so, &ss)) {
+        fprintf(stderr, "scanray: %s: is the scene file %s: refusing to write the image over it\n",
+                run->out.name, run->opt.scene);
+        return SR_EXIT_USAGE;
+    }
+    return 0;
+}
+
+/* --leds sim:FILE naming the scene or the output: refused before anything
+ * is opened for writing (the log would be truncated, or interleaved with
+ * the image). */
+static int sr_check_led_log(const sr_run *run)
+{
+#ifdef SR_HAVE_LEDS
+    sr_leds_spec spec;
+    char err[256], *log = NULL;
+    struct stat sl, so, ss;
+    int magic, clash = 0;
+    if (!run->opt.leds_spec || sr_leds_spec_parse(run->opt.leds_spec, &spec, err, sizeof err) != 0 ||
+        spec.kind != SR_LEDS_KIND_SIM || !spec.path[0])
+        return 0;                         /* bad specs are reported when the LEDs open */
+    if (stat(spec.path, &sl) == 0) {
+        if (sr_scene_identity(run->opt.scene, &ss) == 0 && sr_same_file(&sl, &ss))
+            clash = 1;
+        else if (sr_output_identity(&run->out, &so) == 0 && sr_same_file(&sl, &so))
+            clash = 2;
+    } else if (run->out.kind == SR_OUT_REPLACE && !run->out.exists &&
+               sr_path_resolve(spec.path, &log, &magic) == 0 && !strcmp(log, run->out.target)) {
+        clash = 2;                        /* neither exists yet, same place */
+    }
+    free(log);
+    if (clash) {
+        fprintf(stderr, "scanray: --leds: the LED log %s is the %s %s: refusing to write both to it\n",
+                spec.path, clash == 1 ? "scene file" : "output", clash == 1 ? run->opt.scene : run->out.name);
+        return SR_EXIT_USAGE;
+    }
+#else
+    (void)run;
+#endif
+    return 0;
 }
 
 int main(int argc, char **argv)
@@ -197,8 +264,13 @@ int main(int argc, char **argv)
     double t0;
     sr_status st;
 
+    /* before anything is opened: a closed 0, 1 or 2 gets /dev/null */
+    if (sr_stdfds_ensure_open() != 0)
+        return SR_EXIT_RENDER;
     memset(&run, 0, sizeof run);
+    run.out.fd = -1;
     signal(SIGPIPE, SIG_IGN);          /* a closed pipe shows up as EPIPE */
+    sr_tmp_guard_install();
     rc = sr_cli_parse_args(argc, argv, &run.opt);
     if (rc)
         return rc == 1 ? SR_EXIT_OK : rc;
@@ -207,8 +279,29 @@ int main(int argc, char **argv)
         fprintf(stderr, "scanray: --math fixed: this scanray was built without the fixed-point core\n");
         return SR_EXIT_USAGE;
     }
-    if ((rc = sr_open_leds(&run)) != 0)
+    if (!strcmp(run.opt.scene, "-") && sr_stdfd_was_closed(STDIN_FILENO)) {
+        fprintf(stderr, "scanray: -: standard input was closed when scanray started (no scene to read)\n");
+        return SR_EXIT_RENDER;
+    }
+    /* with --fb and no -o, the framebuffer is the only output */
+    run.streaming = !(run.opt.fb_dev && !run.opt.output);
+    if (run.streaming) {
+        rc = sr_output_plan(&run.out, run.opt.output, run.opt.force, msg, sizeof msg);
+        if (rc == 0)
+            rc = sr_check_output_not_scene(&run);
+        else
+            fprintf(stderr, "scanray: %s\n", msg);
+        if (rc == 0)
+            rc = sr_check_led_log(&run);
+        if (rc != 0) {
+            sr_output_close(&run.out, 0, msg, sizeof msg);
+            return rc;
+        }
+    }
+    if ((rc = sr_open_leds(&run)) != 0) {
+        sr_output_close(&run.out, 0, msg, sizeof msg);
         return rc;
+    }
 #ifdef SR_HAVE_LEDS
     sr_leds_begin(run.leds);
 #endif
@@ -219,21 +312,14 @@ int main(int argc, char **argv)
     cfg.width = run.opt.width;
     cfg.height = run.opt.height;
     cfg.gamma_milli = run.opt.gamma_milli;
-    block_size = run.opt.mem_bytes ? run.opt.mem_bytes : (16u << 20) + len * 64u;
-    block = malloc(block_size);
-    if (!block) {
-        fprintf(stderr, "scanray: cannot allocate a %zu-byte memory block\n", block_size);
-        free(text);
-        return sr_finish(&run, SR_EXIT_RENDER);
-    }
-    st = core->create(&ctx, block, block_size, &cfg, text, len, run.opt.scene, &err);
+    st = sr_create_in_block(core, &ctx, &block, run.opt.mem_bytes, &cfg, text, len, run.opt.scene,
+                            &err, &block_size);
     free(text);
     if (st != SR_OK) {
         if (err.line > 0)
             fprintf(stderr, "scanray: %s:%d:%d: %s\n", run.opt.scene, err.line, err.col, err.msg);
         else
             fprintf(stderr, "scanray: %s: %s\n", run.opt.scene, err.msg[0] ? err.msg : sr_strerror(st));
-        free(block);
         return sr_finish(&run, st == SR_ERR_NOMEM ? SR_EXIT_RENDER : SR_EXIT_USAGE);
     }
 
@@ -252,15 +338,11 @@ int main(int argc, char **argv)
         return sr_finish(&run, SR_EXIT_USAGE);
     }
 #endif
-    /* with --fb and no -o, the framebuffer is the only output */
-    run.streaming = !(run.opt.fb_dev && !run.opt.output);
     if (run.streaming) {
-        if (sr_output_open(&run.out, run.opt.output, msg, sizeof msg) != 0) {
+        if ((rc = sr_output_open(&run.out, msg, sizeof msg)) != 0) {
             fprintf(stderr, "scanray: %s\n", msg);
             free(block);
-            /* a terminal on stdout is a usage error; a file we cannot create is I/O */
-            return sr_finish(&run, run.opt.output && strcmp(run.opt.output, "-") ? SR_EXIT_RENDER
-                                                                                 : SR_EXIT_USAGE);
+            return sr_finish(&run, rc);
         }
         run.conv = malloc(sr_row_bytes(&run.opt));
         if (run.opt.format == SR_FMT_PPM && run.opt.y0 == 0) {
@@ -289,6 +371,7 @@ int main(int argc, char **argv)
     if (run.streaming) {
         int broken = run.out.broken_pipe;
         int ok = st == SR_OK;
+        int write_errno = errno;
         if (sr_output_close(&run.out, ok, msg, sizeof msg) != 0 && !broken) {
             fprintf(stderr, "scanray: %s\n", msg);
             return sr_finish(&run, SR_EXIT_RENDER);
@@ -296,8 +379,7 @@ int main(int argc, char **argv)
         if (broken)                       /* the reader went away: end quietly */
             return sr_finish(&run, SR_EXIT_OK);
         if (!ok && st == SR_ERR_ABORTED) {
-            fprintf(stderr, "scanray: %s: write failed: %s\n",
-                    run.opt.output ? run.opt.output : "standard output", strerror(errno));
+            fprintf(stderr, "scanray: %s: write failed: %s\n", run.out.name, strerror(write_errno));
             return sr_finish(&run, SR_EXIT_RENDER);
         }
     }

@@ -13,6 +13,7 @@ static void sr_usage(FILE *f)
           "\n"
           "  -W N, -H N          image size (default 320x240)\n"
           "  -o FILE             output file; '-' or none: stdout (never a terminal)\n"
+          "  --force             replace a read-only output file\n"
           "  --format F          ppm (default), rgb565 (big-endian, SPI panels),\n"
           "                      rgb565le, gray8: raw row streams after the first\n"
           "  --no-dither         round instead of ordered dithering (565, gray8, fb)\n"
@@ -52,11 +53,13 @@ static int sr_parse_long(const char *s, long lo, long hi, long *out)
     return 0;
 }
 
-/* G as a decimal with up to 3 fraction digits -> G * 1000. */
+/* G as a decimal -> G * 1000, in 100..10000 (0.1 to 10). Digits past the
+ * third decimal are dropped from the value but still count for the range:
+ * 10.0001 is above 10. */
 static int sr_parse_gamma(const char *s, unsigned *out)
 {
-    unsigned long whole = 0, frac = 0;
-    int digits = 0, n = 0;
+    unsigned long whole = 0, frac = 0, milli;
+    int digits = 0, n = 0, finer = 0;
     const char *p = s;
     while (*p >= '0' && *p <= '9' && n < 3) {
         whole = whole * 10u + (unsigned long)(*p++ - '0');
@@ -66,10 +69,14 @@ static int sr_parse_gamma(const char *s, unsigned *out)
         return -1;
     if (*p == '.') {
         p++;
+        if (n == 0 && !(*p >= '0' && *p <= '9'))
+            return -1;                       /* "." alone */
         while (*p >= '0' && *p <= '9') {
             if (digits < 3) {
                 frac = frac * 10u + (unsigned long)(*p - '0');
                 digits++;
+            } else if (*p != '0') {
+                finer = 1;                   /* a non-zero digit past the thousandths */
             }
             p++;
         }
@@ -80,9 +87,10 @@ static int sr_parse_gamma(const char *s, unsigned *out)
         frac *= 10u;
         digits++;
     }
-    if (whole * 1000u + frac < 100u || whole * 1000u + frac > 10000u)
+    milli = whole * 1000u + frac;
+    if (milli < 100u || milli > 10000u || (milli == 10000u && finer))
         return -1;
-    *out = (unsigned)(whole * 1000u + frac);
+    *out = (unsigned)milli;
     return 0;
 }
 
@@ -182,6 +190,8 @@ int sr_cli_parse_args(int argc, char **argv, sr_options *opt)
             if (sr_parse_long(v, 1024, LONG_MAX, &n))
                 return sr_bad("--mem takes a byte count of at least 1024, not", v);
             opt->mem_bytes = (size_t)n;
+        } else if (!strcmp(a, "--force")) {
+            opt->force = 1;
         } else if (!strcmp(a, "--stats")) {
             opt->stats = 1;
         } else if (!strcmp(a, "-q") || !strcmp(a, "--quiet")) {

@@ -4,7 +4,9 @@
 
 #include <stddef.h>
 #include <stdint.h>
+#include <signal.h>
 #include <stdio.h>
+#include <sys/stat.h>
 
 #include "scanray/scanray.h"
 #include "sr_core_select.h"
@@ -35,28 +37,74 @@ typedef struct sr_options {
     const char *fb_dev;       /* --fb */
     const char *leds_spec;    /* --leds */
     size_t mem_bytes;         /* --mem: size of the core's block (0: automatic) */
+    int force;                /* --force: replace a read-only output file */
 } sr_options;
 
 /* Returns 0 to go on, 1 when --help/--version printed, or
  * SR_EXIT_USAGE after printing the error. */
 int sr_cli_parse_args(int argc, char **argv, sr_options *opt);
 
-/* Output stream: a regular file is written beside its target and renamed
- * at the end (a failed run never clobbers an existing file); stdout, a
- * device or a FIFO is written in place. */
+/* Output stream (sr_output.c). sr_output_plan() resolves the target and
+ * refuses what must not be written (a terminal, a directory, a read-only
+ * file unless force, a stdout closed at start) before anything is opened
+ * for writing; sr_output_open() opens it. A regular file is written beside
+ * the file the path leads to (through symlinks) and renamed over it at the
+ * end, so a failed run never clobbers it; stdout, a descriptor, a device or
+ * a FIFO is written in place. plan and open return 0 or an SR_EXIT_* code
+ * with the message in err. */
+typedef enum sr_out_kind {
+    SR_OUT_STREAM,            /* stdout or a descriptor of ours */
+    SR_OUT_IN_PLACE,          /* a character device, FIFO or foreign descriptor */
+    SR_OUT_REPLACE            /* a regular or new file: temporary + rename */
+} sr_out_kind;
+
 typedef struct sr_output {
     FILE *f;
-    const char *final_path;   /* NULL for stdout */
-    char *tmp_path;
+    sr_out_kind kind;
+    const char *name;         /* for messages: the path as given, or "standard output" */
+    char *target;             /* the resolved path (IN_PLACE, REPLACE) */
+    char *tmp_path;           /* REPLACE: the file being written */
+    int fd;                   /* STREAM: a dup of the descriptor, -1 for stdout */
+    int exists;               /* the target existed at plan time, with status st */
+    struct stat st;
+    int owner_errno;          /* REPLACE: why the old owner could not be kept */
     int failed;
     int broken_pipe;
-    int in_place;             /* a device or FIFO, written directly */
 } sr_output;
 
-int sr_output_open(sr_output *out, const char *path, char *err, size_t errlen);
+int sr_output_plan(sr_output *out, const char *path, int force, char *err, size_t errlen);
+int sr_output_open(sr_output *out, char *err, size_t errlen);
 int sr_output_write(sr_output *out, const void *data, size_t n);
-/* Commit (ok) or discard. Returns 0 on success. */
+/* Commit (ok) or discard; also frees a planned output never opened.
+ * Returns 0 on success. */
 int sr_output_close(sr_output *out, int ok, char *err, size_t errlen);
+/* The file the output is (its status), or -1 for a file not yet created. */
+int sr_output_identity(const sr_output *out, struct stat *st);
+
+/* Follow path's symlinks as open() would (sr_path.c): *resolved (malloc'd)
+ * is the absolute path of what they lead to, existing or not; *magic is
+ * set when the chain ends at a /proc link to a descriptor, resolved is
+ * then that link. Returns 0, or -1 with errno (ELOOP, ENOENT, EISDIR...). */
+int sr_path_resolve(const char *path, char **resolved, int *magic);
+
+/* Removing the temporary output file on a terminating signal
+ * (sr_tmp_guard.c). */
+void sr_tmp_guard_install(void);
+void sr_tmp_guard_block(sigset_t *old);
+void sr_tmp_guard_unblock(const sigset_t *old);
+int sr_tmp_guard_arm(const char *path);
+void sr_tmp_guard_disarm(void);
+
+/* Descriptors 0..2 open on /dev/null if they were closed (sr_stdfds.c). */
+int sr_stdfds_ensure_open(void);
+int sr_stdfd_was_closed(int fd);
+
+/* The core's memory block (sr_block.c): size bytes if size is non-zero,
+ * else grown from a small start until the scene fits or the cap is hit.
+ * Returns the core's status; *block is the block to free (or NULL). */
+sr_status sr_create_in_block(const sr_core *core, sr_context **ctx, void **block,
+                             size_t size, const sr_config *cfg, const char *text, size_t len,
+                             const char *file, sr_error *err, size_t *block_size);
 
 /* Progress on stderr (when it is a terminal): lines done, rays/s, time left. */
 typedef struct sr_progress {

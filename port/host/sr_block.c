@@ -1,0 +1,76 @@
+/* sr_block.c - the core's one memory block, sized by the host.
+ *
+ * With --mem the block is exactly that size. Without it the host grows
+ * it: a first try of SR_BLOCK_START + SR_BLOCK_PER_BYTE x the scene size,
+ * doubled on SR_ERR_NOMEM up to SR_BLOCK_CAP_BASE + SR_BLOCK_CAP_PER_BYTE x
+ * the scene size. A scene never asks for more than it needs to within a
+ * factor of two, a 50 MB scene no longer asks for 3.2 GB before parsing,
+ * and the core still never allocates: each try is a fresh block and a
+ * fresh sr_create (the pixels never depend on the block's size).
+ */
+#include <stdlib.h>
+#include <string.h>
+
+#include "sr_cli.h"
+
+#define SR_BLOCK_START (1u << 20)          /* first try: 1 MiB ... */
+#define SR_BLOCK_PER_BYTE 8u               /* ... + 8 bytes per scene byte */
+#define SR_BLOCK_CAP_BASE (16u << 20)      /* the most: 16 MiB ... */
+#define SR_BLOCK_CAP_PER_BYTE 64u          /* ... + 64 bytes per scene byte */
+
+static sr_status sr_try_block(const sr_core *core, sr_context **ctx, void **block, size_t size,
+                              const sr_config *cfg, const char *text, size_t len,
+                              const char *file, sr_error *err, int *no_block)
+{
+    *block = malloc(size);
+    *no_block = !*block;
+    if (!*block) {
+        memset(err, 0, sizeof *err);
+        snprintf(err->msg, sizeof err->msg, "cannot allocate a %zu-byte memory block "
+                 "(--mem BYTES sets its size)", size);
+        return SR_ERR_NOMEM;
+    }
+    return core->create(ctx, *block, size, cfg, text, len, file, err);
+}
+
+sr_status sr_create_in_block(const sr_core *core, sr_context **ctx, void **block,
+                             size_t size, const sr_config *cfg, const char *text, size_t len,
+                             const char *file, sr_error *err, size_t *block_size)
+{
+    size_t cap;
+    sr_status st;
+    int no_block;
+    *block = NULL;
+    *ctx = NULL;
+    if (size) {
+        *block_size = size;
+        st = sr_try_block(core, ctx, block, size, cfg, text, len, file, err, &no_block);
+        if (st != SR_OK) {
+            free(*block);
+            *block = NULL;
+        }
+        return st;
+    }
+    cap = SR_BLOCK_CAP_BASE + len * SR_BLOCK_CAP_PER_BYTE;   /* len <= 64 MiB: no overflow */
+    size = SR_BLOCK_START + len * SR_BLOCK_PER_BYTE;
+    for (;;) {
+        if (size > cap)
+            size = cap;
+        *block_size = size;
+        st = sr_try_block(core, ctx, block, size, cfg, text, len, file, err, &no_block);
+        if (st == SR_OK)
+            return st;
+        free(*block);
+        *block = NULL;
+        if (st != SR_ERR_NOMEM || size == cap || no_block)
+            break;
+        size = size > cap / 2 ? cap : size * 2;
+    }
+    if (st == SR_ERR_NOMEM && size == cap && !no_block) {
+        memset(err, 0, sizeof *err);
+        snprintf(err->msg, sizeof err->msg, "the scene needs more than %zu bytes of memory, "
+                 "the automatic limit for its size (16 MiB + 64 x the file size); "
+                 "give a larger block with --mem BYTES", cap);
+    }
+    return st;
+}
