@@ -156,20 +156,20 @@ static int sr_open_leds(sr_run *run)
 }
 
 static void sr_print_stats(const sr_context *ctx, const sr_stats *st, const sr_core *core,
-                           double seconds, int threads)
+                           double seconds, int threads, size_t block_size)
 {
     sr_plan plan;
     core->get_plan(ctx, &plan);
     fprintf(stderr,
             "pixels=%llu\nprimary_rays=%llu\nshadow_rays=%llu\nreflection_rays=%llu\n"
             "occluder_cache_hits=%llu\nlights=%d\narea_lights=%d\nshadow_lights=%d\n"
-            "blur_samples=%d\nreflective_objects=%d\nobjects=%d\nmemory_used=%zu\n"
+            "blur_samples=%d\nreflective_objects=%d\nobjects=%d\nmemory_used=%zu\nmemory_block=%zu\n"
             "math=%s\nthreads=%d\nseconds=%.3f\n",
             (unsigned long long)st->pixels, (unsigned long long)st->primary_rays,
             (unsigned long long)st->shadow_rays, (unsigned long long)st->reflection_rays,
             (unsigned long long)st->occluder_cache_hits, plan.lights, plan.area_lights,
             plan.shadow_lights, plan.blur_samples, plan.reflective_objects, plan.objects,
-            core->memory_used(ctx), core->name, threads, seconds);
+            core->memory_used(ctx), block_size, core->name, threads, seconds);
 }
 
 static int sr_finish(sr_run *run, int code)
@@ -365,7 +365,7 @@ int main(int argc, char **argv)
     st = sr_render_threads(core, ctx, cfg.width, threads, run.opt.y0, run.opt.y1, sr_emit_row, &run, &stats);
     sr_progress_finish(&run.progress);
     if (run.opt.stats)
-        sr_print_stats(ctx, &stats, core, sr_now() - t0, threads);
+        sr_print_stats(ctx, &stats, core, sr_now() - t0, threads, block_size);
     free(block);
 
     if (run.streaming) {

@@ -1,10 +1,12 @@
 /* sr_block.c - the core's one memory block, sized by the host.
  *
  * With --mem the block is exactly that size. Without it the host grows
- * it: a first try of SR_BLOCK_START + SR_BLOCK_PER_BYTE x the scene size,
- * doubled on SR_ERR_NOMEM up to SR_BLOCK_CAP_BASE + SR_BLOCK_CAP_PER_BYTE x
- * the scene size. A scene never asks for more than it needs to within a
- * factor of two, a 50 MB scene no longer asks for 3.2 GB before parsing,
+ * it: a first try of 1 MiB + 4 x the scene size, doubled on SR_ERR_NOMEM up
+ * to 16 MiB + 64 x the scene size (the old fixed default, now a ceiling).
+ * Dense scenes need about 25 bytes per scene byte (65,535 spheres, 18 MB),
+ * comments and blanks none. The block is never more than twice what the
+ * scene needs (or the first try), a 50 MB scene of comments asks for
+ * about 200 MB instead of 3.2 GB, a failed try costs at most one parse,
  * and the core still never allocates: each try is a fresh block and a
  * fresh sr_create (the pixels never depend on the block's size).
  */
@@ -14,7 +16,7 @@
 #include "sr_cli.h"
 
 #define SR_BLOCK_START (1u << 20)          /* first try: 1 MiB ... */
-#define SR_BLOCK_PER_BYTE 8u               /* ... + 8 bytes per scene byte */
+#define SR_BLOCK_PER_BYTE 4u               /* ... + 4 bytes per scene byte */
 #define SR_BLOCK_CAP_BASE (16u << 20)      /* the most: 16 MiB ... */
 #define SR_BLOCK_CAP_PER_BYTE 64u          /* ... + 64 bytes per scene byte */
 
