@@ -203,6 +203,7 @@ check-unit: $(UNIT_BINS)
 
 check-cli: $(CLI) $(PSNR)
 	$(Q)RUN_TARGET="$(RUN_TARGET)" tests/cli/run.sh $(CLI) $(BUILD)/cli-tests
+	$(Q)RUN_TARGET="$(RUN_TARGET)" tests/cli/output_safety.sh $(CLI) $(BUILD)/cli-tests
 
 check-parity: $(CLI) $(PSNR)
 	$(Q)RUN_TARGET="$(RUN_TARGET)" tests/parity/run.sh $(CLI) $(PSNR) $(BUILD)/parity

@@ -144,8 +144,8 @@ int sr_output_plan(sr_output *out, const char *path, int force, char *err, size_
         return SR_EXIT_RENDER;
     }
     if (!sr_may_replace(out->target, &out->st, force)) {
-        snprintf(err, errlen, "%s: is read-only (mode %04o): not replaced (--force replaces it)",
-                 path, (unsigned)(out->st.st_mode & 07777));
+        snprintf(err, errlen, "%s: is read-only%s (mode %04o): not replaced (--force replaces it)",
+                 path, geteuid() != 0 ? " for this user" : "", (unsigned)(out->st.st_mode & 07777));
         return SR_EXIT_RENDER;
     }
     return 0;
