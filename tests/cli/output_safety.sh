@@ -290,10 +290,10 @@ c_os_closed_stderr_stats() {   # --stats with stderr closed: not inside the imag
     expect_ppm "$d/out.ppm" 8 6 || return 1
 }
 c_os_closed_stderr_leds() {    # --leds sim (on stderr) with stderr closed: no LED lines in the image
-    local d=$1
-    closed 2 "$d/stdout" "$d/err" -q --leds sim -W 8 -H 6 -o "$d/out.ppm" "$small"
+    local d=$1                 # (every=1: the busy LED changes on every row, while the file is open)
+    closed 2 "$d/stdout" "$d/err" -q --leds sim,every=1 -W 8 -H 32 -o "$d/out.ppm" "$small"
     expect_rc 0 "$d/err" || return 1
-    expect_ppm "$d/out.ppm" 8 6 || return 1
+    expect_ppm "$d/out.ppm" 8 32 || return 1
 }
 c_os_closed_stdout_led_log() { # image to a closed stdout, LEDs to a file: refused, the log not made
     local d=$1
