@@ -347,12 +347,15 @@ sig_case() {
     no_tmp "$d" || { why="SIG$sig: $why"; return 1; }
 }
 c_os_signals() {
-    local d=$1 s
-    for s in HUP INT QUIT TERM USR1 USR2 ALRM VTALRM PROF XCPU XFSZ RTMIN+1; do
+    local d=$1 s list="HUP INT QUIT TERM USR1 USR2 ALRM VTALRM PROF XCPU XFSZ RTMIN+1"
+    # qemu-user keeps host real-time signals for itself: a host SIGRTMIN+1
+    # never reaches the guest, so that one is only sent natively
+    (( ${#run_target[@]} )) && list=${list% RTMIN+1}
+    for s in $list; do
         mkdir -p "$d/$s"
         sig_case "$d/$s" "$s" || return 1
     done
-    why="HUP INT QUIT TERM USR1 USR2 ALRM VTALRM PROF XCPU XFSZ RTMIN+1"
+    why=$list
 }
 c_os_signal_through_link() {   # the temporary is beside the real file in another directory
     local d=$1 r
