@@ -201,12 +201,13 @@ static int sr_scene_identity(const char *scene, struct stat *st)
     return strcmp(scene, "-") ? stat(scene, st) : fstat(STDIN_FILENO, st);
 }
 
-/* -o naming the scene would put the image over the scene. */
+/* -o naming the scene would put the image over the scene (a socket that is
+ * both stdin and stdout, as inetd hands over, is fine). */
 static int sr_check_output_not_scene(const sr_run *run)
 {
     struct stat so, ss;
-    if (sr_output_identity(&run->out, &so) == 0 && sr_scene_identity(run->opt.scene, &ss) == 0 &&
-        sr_same_file(&so, &ss)) {
+    if (sr_output_identity(&run->out, &so) == 0 && S_ISREG(so.st_mode) &&
+        sr_scene_identity(run->opt.scene, &ss) == 0 && sr_same_file(&so, &ss)) {
         fprintf(stderr, "scanray: %s: is the scene file %s: refusing to write the image over it\n",
                 run->out.name, run->opt.scene);
         return SR_EXIT_USAGE;
@@ -230,9 +231,9 @@ static int sr_check_led_log(const sr_run *run)
     if (stat(spec.path, &sl) == 0) {
         if (sr_scene_identity(run->opt.scene, &ss) == 0 && sr_same_file(&sl, &ss))
             clash = 1;
-        else if (sr_output_identity(&run->out, &so) == 0 && sr_same_file(&sl, &so))
+        else if (run->streaming && sr_output_identity(&run->out, &so) == 0 && sr_same_file(&sl, &so))
             clash = 2;
-    } else if (run->out.kind == SR_OUT_REPLACE && !run->out.exists &&
+    } else if (run->streaming && run->out.kind == SR_OUT_REPLACE && !run->out.exists &&
                sr_path_resolve(spec.path, &log, &magic) == 0 && !strcmp(log, run->out.target)) {
         clash = 2;                        /* neither exists yet, same place */
     }
@@ -291,12 +292,12 @@ int main(int argc, char **argv)
             rc = sr_check_output_not_scene(&run);
         else
             fprintf(stderr, "scanray: %s\n", msg);
-        if (rc == 0)
-            rc = sr_check_led_log(&run);
-        if (rc != 0) {
-            sr_output_close(&run.out, 0, msg, sizeof msg);
-            return rc;
-        }
+    }
+    if (rc == 0)
+        rc = sr_check_led_log(&run);
+    if (rc != 0) {
+        sr_output_close(&run.out, 0, msg, sizeof msg);
+        return rc;
     }
     if ((rc = sr_open_leds(&run)) != 0) {
         sr_output_close(&run.out, 0, msg, sizeof msg);

@@ -491,6 +491,11 @@ c_os_led_log_is_scene() {      # --leds sim:SCENE: refused before anything is wr
         expect_same "$d/s.pov.orig" "$d/s.pov" "the scene changed" || return 1
         [[ ! -e "$d/out.ppm" ]] || { fail_ "an output file was made"; return 1; }
     done
+    # the framebuffer as the only output (no -o): still refused first
+    sr "$d/stdout" "$d/err" -q -W 8 -H 6 --fb "$d/no_fb" --leds "sim:$d/s.pov" "$d/s.pov"
+    expect_rc 2 "$d/err" || { why="--fb: $why"; return 1; }
+    expect_msg "$d/err" "scene" || return 1
+    expect_same "$d/s.pov.orig" "$d/s.pov" "the scene changed (--fb)" || return 1
     no_tmp "$d" || return 1
 }
 c_os_led_log_is_output() {     # --leds sim:OUT (the same name, a link to it, a new name, stdout): refused
