@@ -186,8 +186,8 @@ static int sr_finish(sr_run *run, int code)
     return code;
 }
 
-/* Two names for one file: compare by identity, or by resolved path when
- * neither exists yet. The null device may be named any number of times. */
+/* Two names for one existing file (device and inode). The null device may
+ * be named any number of times. */
 static int sr_same_file(const struct stat *a, const struct stat *b)
 {
     if (a->st_dev != b->st_dev || a->st_ino != b->st_ino)

@@ -601,6 +601,11 @@ c_os_stdout_error_names_it() { # a write error on stdout names "standard output"
     done
     why=$(first_line "$d/err")
 }
+# can the binary start under a 600 MB address-space limit? (a sanitizer build
+# cannot; the outer subshell keeps bash's "Aborted" report quiet)
+starts_under_ulimit() {
+    ( ( ulimit -v 600000; exec "${srun[@]}" --version ) >/dev/null 2>&1 ) 2>/dev/null
+}
 # a scene that needs ~25 bytes per byte of text: 65,000 small spheres
 dense_scene() {
     { printf 'camera { location <0, 1, -5> look_at 0 }\nlight_source { <5, 5, -5> color rgb 1 }\n'
@@ -633,7 +638,7 @@ c_os_mem_big_text_small_block() {  # 16 MiB of blanks: the first try (1 MiB + 4 
     why="memory_block=$block (the old default: $(( (16 << 20) + 64 * len )))"
     # under a 600 MB address-space limit it still renders (the old default asked for 1.1 GB);
     # a sanitizer build cannot start under such a limit: then this part is not run
-    if ( ulimit -v 600000; exec "${srun[@]}" --version ) >/dev/null 2>&1; then
+    if starts_under_ulimit; then
         ( ulimit -v 600000; exec timeout -k 5 "$tmo" "${srun[@]}" -q -W 8 -H 6 "$d/big.pov" ) \
             >"$d/b.ppm" 2>"$d/err" </dev/null
         rc=$?
@@ -646,7 +651,7 @@ c_os_mem_big_text_small_block() {  # 16 MiB of blanks: the first try (1 MiB + 4 
 }
 c_os_mem_alloc_failure_names_mem() {  # a block that cannot be allocated: exit 1, the message names --mem
     local d=$1
-    ( ulimit -v 600000; exec "${srun[@]}" --version ) >/dev/null 2>&1 ||
+    starts_under_ulimit ||
         { why="skipped: the binary cannot start under ulimit -v (sanitizer build)"; return 0; }
     dense_scene "$d/dense.pov"
     ( ulimit -v 600000; exec timeout -k 5 "$tmo" "${srun[@]}" -q -W 8 -H 6 --mem 1000000000 "$d/dense.pov" ) \
