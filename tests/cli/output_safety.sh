@@ -604,7 +604,7 @@ c_os_stdout_error_names_it() { # a write error on stdout names "standard output"
 # can the binary start under a 600 MB address-space limit? (a sanitizer build
 # cannot; the outer subshell keeps bash's "Aborted" report quiet)
 starts_under_ulimit() {
-    ( ( ulimit -v 600000; exec "${srun[@]}" --version ) >/dev/null 2>&1 ) 2>/dev/null
+    ( ( ulimit -v 600000; exec "${srun[@]}" --version ) >/dev/null 2>&1; r=$?; exit "$r" ) 2>/dev/null
 }
 # a scene that needs ~25 bytes per byte of text: 65,000 small spheres
 dense_scene() {
