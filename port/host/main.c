@@ -384,6 +384,10 @@ int main(int argc, char **argv)
             return sr_finish(&run, SR_EXIT_RENDER);
         }
     }
+    if (st == SR_ERR_NOMEM) {             /* the host's row ring or threads, not the block */
+        fprintf(stderr, "scanray: render failed: out of memory for the row buffers or threads\n");
+        return sr_finish(&run, SR_EXIT_RENDER);
+    }
     if (st != SR_OK) {
         fprintf(stderr, "scanray: render failed: %s\n", sr_strerror(st));
         return sr_finish(&run, SR_EXIT_RENDER);

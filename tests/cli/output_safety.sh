@@ -663,6 +663,32 @@ c_os_mem_alloc_failure_names_mem() {  # a block that cannot be allocated: exit 1
     why=$(first_line "$d/err" | sed "s#$d/##")
 }
 
+c_os_mem_grow_failure_names_mem() {  # growing stops at a block that cannot be allocated: exit 1, names --mem
+    local d=$1 base kb
+    starts_under_ulimit ||
+        { why="skipped: the binary cannot start under ulimit -v (sanitizer build)"; return 0; }
+    # the smallest address-space limit (KB) the binary starts under, in 2 MB steps
+    for (( kb = 4000; kb <= 200000; kb += 2000 )); do
+        ( ( ulimit -v "$kb"; exec "${srun[@]}" --version ) >/dev/null 2>&1; r=$?; exit "$r" ) 2>/dev/null && break
+    done
+    base=$kb
+    dense_scene "$d/dense.pov"            # 1 MB of text: tries 5.2, 10.4, 20.8 MB; needs 18.2 MB
+    # 16 MB above that: the 2 MB text buffer and the 5.2 and 10.4 MB tries fit, 20.8 MB does not
+    ( ulimit -v $((base + 16000)); exec timeout -k 5 "$tmo" "${srun[@]}" -q -j 1 -W 8 -H 6 "$d/dense.pov" ) \
+        >"$d/out" 2>"$d/err" </dev/null
+    rc=$?
+    expect_rc 1 "$d/err" || { why="ulimit -v $((base + 16000)): $why"; return 1; }
+    expect_msg "$d/err" "cannot allocate" || return 1
+    expect_msg "$d/err" "--mem" || return 1
+    [[ ! -s "$d/out" ]] || { fail_ "something was written to stdout"; return 1; }
+    # and with room for the grown block it renders
+    ( ulimit -v $((base + 64000)); exec timeout -k 5 "$tmo" "${srun[@]}" -q -j 1 -W 8 -H 6 "$d/dense.pov" ) \
+        >"$d/out" 2>"$d/err" </dev/null
+    rc=$?
+    expect_rc 0 "$d/err" || { why="ulimit -v $((base + 64000)): $why"; return 1; }
+    why="start at ulimit -v $base KB; $(first_line "$d/err" | sed "s#$d/##")"
+}
+
 # ---- run ----------------------------------------------------------------------------
 
 pass=0
