@@ -266,8 +266,11 @@ int main(int argc, char **argv)
     sr_status st;
 
     /* before anything is opened: a closed 0, 1 or 2 gets /dev/null */
-    if (sr_stdfds_ensure_open() != 0)
+    if (sr_stdfds_ensure_open() != 0) {
+        fprintf(stderr, "scanray: descriptor 0, 1 or 2 is closed and /dev/null cannot be opened: %s\n",
+                strerror(errno));         /* lost if it is 2 that is closed */
         return SR_EXIT_RENDER;
+    }
     memset(&run, 0, sizeof run);
     run.out.fd = -1;
     signal(SIGPIPE, SIG_IGN);          /* a closed pipe shows up as EPIPE */

@@ -681,12 +681,12 @@ c_os_mem_grow_failure_names_mem() {  # growing stops at a block that cannot be a
     expect_msg "$d/err" "cannot allocate" || return 1
     expect_msg "$d/err" "--mem" || return 1
     [[ ! -s "$d/out" ]] || { fail_ "something was written to stdout"; return 1; }
+    why="start at ulimit -v $base KB; at +16000: $(first_line "$d/err" | sed "s#$d/##")"
     # and with room for the grown block it renders
     ( ulimit -v $((base + 64000)); exec timeout -k 5 "$tmo" "${srun[@]}" -q -j 1 -W 8 -H 6 "$d/dense.pov" ) \
         >"$d/out" 2>"$d/err" </dev/null
     rc=$?
     expect_rc 0 "$d/err" || { why="ulimit -v $((base + 64000)): $why"; return 1; }
-    why="start at ulimit -v $base KB; $(first_line "$d/err" | sed "s#$d/##")"
 }
 
 # ---- run ----------------------------------------------------------------------------
