@@ -665,6 +665,8 @@ c_os_mem_alloc_failure_names_mem() {  # a block that cannot be allocated: exit 1
 
 c_os_mem_grow_failure_names_mem() {  # growing stops at a block that cannot be allocated: exit 1, names --mem
     local d=$1 base kb
+    # under qemu-user the emulator's own buffers (a 128 MB code cache) decide these limits
+    (( ${#run_target[@]} == 0 )) || { why="skipped: not meaningful under RUN_TARGET (qemu-user); run natively"; return 0; }
     starts_under_ulimit ||
         { why="skipped: the binary cannot start under ulimit -v (sanitizer build)"; return 0; }
     # the smallest address-space limit (KB) the binary starts under, in 2 MB steps
