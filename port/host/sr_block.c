@@ -10,6 +10,7 @@
  * and the core still never allocates: each try is a fresh block and a
  * fresh sr_create (the pixels never depend on the block's size).
  */
+#include <stdint.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -19,6 +20,15 @@
 #define SR_BLOCK_PER_BYTE 4u               /* ... + 4 bytes per scene byte */
 #define SR_BLOCK_CAP_BASE (16u << 20)      /* the most: 16 MiB ... */
 #define SR_BLOCK_CAP_PER_BYTE 64u          /* ... + 64 bytes per scene byte */
+
+/* base + len * per, saturating at SIZE_MAX (a 32-bit size_t overflows at
+ * 64 x 64 MiB). */
+static size_t sr_base_plus(size_t base, size_t len, size_t per)
+{
+    if (len > (SIZE_MAX - base) / per)
+        return SIZE_MAX;
+    return base + len * per;
+}
 
 static sr_status sr_try_block(const sr_core *core, sr_context **ctx, void **block, size_t size,
                               const sr_config *cfg, const char *text, size_t len,
@@ -53,8 +63,8 @@ sr_status sr_create_in_block(const sr_core *core, sr_context **ctx, void **block
         }
         return st;
     }
-    cap = SR_BLOCK_CAP_BASE + len * SR_BLOCK_CAP_PER_BYTE;   /* len <= 64 MiB: no overflow */
-    size = SR_BLOCK_START + len * SR_BLOCK_PER_BYTE;
+    cap = sr_base_plus(SR_BLOCK_CAP_BASE, len, SR_BLOCK_CAP_PER_BYTE);
+    size = sr_base_plus(SR_BLOCK_START, len, SR_BLOCK_PER_BYTE);
     for (;;) {
         if (size > cap)
             size = cap;
@@ -70,9 +80,8 @@ sr_status sr_create_in_block(const sr_core *core, sr_context **ctx, void **block
     }
     if (st == SR_ERR_NOMEM && size == cap && !no_block) {
         memset(err, 0, sizeof *err);
-        snprintf(err->msg, sizeof err->msg, "the scene needs more than %zu bytes of memory, "
-                 "the automatic limit for its size (16 MiB + 64 x the file size); "
-                 "give a larger block with --mem BYTES", cap);
+        snprintf(err->msg, sizeof err->msg, "needs more than the automatic %zu-byte "
+                 "block (16 MiB + 64 x its size): use --mem BYTES", cap);
     }
     return st;
 }
