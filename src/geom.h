@@ -17,9 +17,15 @@ typedef struct sr_hit {
 
 /* Camera and reflected rays: the nearest hit with t >= 1e-4 (POV-Ray's
  * depth tolerance). Shadow rays: an occluder counts when
- * 1e-3 < t < distance - 1e-3. */
+ * 1e-4 < t < distance - 1e-4. The surface the ray starts on is never
+ * intersected (shadow.c decides it exactly), so the tolerance only guards
+ * other objects' roots: POV-Ray's full shadow test uses 1e-3 (against its
+ * own self-intersections), its re-test of a light's last occluder 1e-4,
+ * which keeps contact shadows in tiny scenes. One value for every ray keeps
+ * a pixel independent of render order; 1e-3 lost the contact shadows of
+ * the balls scaled by 0.001 (39.9 dB from POV-Ray, 51.4 dB with 1e-4). */
 #define SR_RAY_TMIN SR_R(1e-4)
-#define SR_SHADOW_TMIN SR_R(1e-3)
+#define SR_SHADOW_TMIN SR_R(1e-4)
 
 /* |d| below this, an axis is parallel to a box slab or a plane (in fixed
  * point: the smallest step; a zero d is then caught by saturation). */

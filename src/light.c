@@ -73,7 +73,6 @@ typedef struct sr_area_ctx {
     const sr_light *l;
     int li;
     sr_vec3 p, a1, a2;       /* a1, a2: the axes, turned by `orient` */
-    int skip;
     sr_shadow_point sp;      /* the occluders' constants at p */
     const sr_sample_key *key;
 } sr_area_ctx;
@@ -94,7 +93,7 @@ static SR_HOT_INLINE int sr_trace_to(const sr_area_ctx *ac, sr_vec3 s)
     r.d = sr_v3_div(d, dist);
     if (ac->ctx->needs_inv_d)
         sr_ray_init(&r, r.o, r.d);
-    hit = sr_shadow_blocked(&ac->sp, ac->ctx, &r, dist, &ac->w->last_occluder[ac->li]);
+    hit = sr_shadow_blocked(&ac->sp, ac->ctx, &r, s, dist, &ac->w->last_occluder[ac->li]);
     if (hit == 2)
         ac->w->stats.occluder_cache_hits++;
     return !hit;
@@ -197,18 +196,17 @@ static void sr_orient_axes(const sr_light *l, sr_vec3 p, sr_vec3 *a1, sr_vec3 *a
 #endif
 
 static void sr_area_ctx_init(sr_area_ctx *ac, const sr_context *ctx, sr_worker *w, int li, sr_vec3 p,
-                             int skip, const sr_sample_key *key)
+                             const sr_shadow_self *self, const sr_sample_key *key)
 {
     ac->ctx = ctx;
     ac->w = w;
     ac->l = &ctx->lights[li];
     ac->li = li;
     ac->p = p;
-    ac->skip = skip;
     ac->key = key;
     ac->a1 = ac->l->axis1;
     ac->a2 = ac->l->axis2;
-    sr_shadow_point_init(&ac->sp, ctx, p, skip);
+    sr_shadow_point_init(&ac->sp, ctx, p, self);
 }
 
 #if SR_ENABLE_AREA_LIGHTS
@@ -216,13 +214,14 @@ static void sr_area_ctx_init(sr_area_ctx *ac, const sr_context *ctx, sr_worker *
  * colour at its own position; shade() gives its contribution (zero where the
  * surface faces away, and then no shadow ray is cast), and the weighted
  * mean uses the same quadrant weights as the shadow fraction. */
-sr_rgb sr_light_area_illuminate(const sr_context *ctx, sr_worker *w, int li, sr_vec3 p, int skip,
-                                const sr_sample_key *key, sr_sample_shader shade, void *user)
+sr_rgb sr_light_area_illuminate(const sr_context *ctx, sr_worker *w, int li, sr_vec3 p,
+                                const sr_shadow_self *self, const sr_sample_key *key, sr_sample_shader shade,
+                                void *user)
 {
     sr_area_ctx ac;
     sr_rgb sum = sr_rgb3(0, 0, 0);
     int u, v;
-    sr_area_ctx_init(&ac, ctx, w, li, p, skip, key);
+    sr_area_ctx_init(&ac, ctx, w, li, p, self, key);
     if (ac.l->orient)
         sr_orient_axes(ac.l, p, &ac.a1, &ac.a2);
     for (u = 0; u < ac.l->n1; u++)
@@ -237,11 +236,11 @@ sr_rgb sr_light_area_illuminate(const sr_context *ctx, sr_worker *w, int li, sr_
 #endif
 
 sr_real sr_light_visibility(const sr_context *ctx, sr_worker *w, int li, sr_vec3 p,
-                            int skip, const sr_sample_key *key)
+                            const sr_shadow_self *self, const sr_sample_key *key)
 {
     const sr_light *l = &ctx->lights[li];
     sr_area_ctx ac;
-    sr_area_ctx_init(&ac, ctx, w, li, p, skip, key);
+    sr_area_ctx_init(&ac, ctx, w, li, p, self, key);
     if (!l->area)
         return sr_trace_to(&ac, l->pos) ? SR_R(1) : SR_R(0);
 #if SR_ENABLE_AREA_LIGHTS

@@ -3,6 +3,7 @@
 #define SR_LIGHT_H
 
 #include "geom.h"
+#include "shadow.h"
 
 /* What identifies a shading point to the random streams (jitter). */
 typedef struct sr_sample_key {
@@ -10,15 +11,16 @@ typedef struct sr_sample_key {
 } sr_sample_key;
 
 /* Fraction of light li that reaches p (0..1), casting shadow rays.
- * skip: an object that cannot shadow p (its own convex surface), or -1. */
+ * self: the object p lies on and the side it is seen from (NULL: none). */
 sr_real sr_light_visibility(const sr_context *ctx, sr_worker *w, int li, sr_vec3 p,
-                            int skip, const sr_sample_key *key);
+                            const sr_shadow_self *self, const sr_sample_key *key);
 
 /* area_illumination: the weighted sum over the grid of shade(user, sample
  * position) for the samples that see p. */
 typedef sr_rgb (*sr_sample_shader)(void *user, sr_vec3 sample_pos);
-sr_rgb sr_light_area_illuminate(const sr_context *ctx, sr_worker *w, int li, sr_vec3 p, int skip,
-                                const sr_sample_key *key, sr_sample_shader shade, void *user);
+sr_rgb sr_light_area_illuminate(const sr_context *ctx, sr_worker *w, int li, sr_vec3 p,
+                                const sr_shadow_self *self, const sr_sample_key *key, sr_sample_shader shade,
+                                void *user);
 
 /* Init-time: the full grid's per-axis weights into the arena. */
 int sr_light_prepare(sr_context *ctx, sr_light *l);

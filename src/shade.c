@@ -87,7 +87,7 @@ static sr_rgb sr_shade_sample(void *user, sr_vec3 s)
 #endif
 
 static sr_rgb sr_shade_point(const sr_context *ctx, sr_worker *w, const sr_ray *r, const sr_hit *hit,
-                             sr_vec3 p, sr_vec3 n, int skip, const sr_sample_key *key)
+                             sr_vec3 p, sr_vec3 n, const sr_shadow_self *self, const sr_sample_key *key)
 {
     const sr_material *m = &ctx->materials[ctx->objects[hit->obj].material];
     sr_rgb c = sr_rgb_mul(sr_rgb_mul(m->finish.ambient, m->pigment), ctx->ambient_light);
@@ -110,7 +110,7 @@ static sr_rgb sr_shade_point(const sr_context *ctx, sr_worker *w, const sr_ray *
             ss.n = n;
             ss.view_d = r->d;
             ss.refl_d = refl_d;
-            c = sr_rgb_add(c, sr_light_area_illuminate(ctx, w, li, p, skip, key, sr_shade_sample, &ss));
+            c = sr_rgb_add(c, sr_light_area_illuminate(ctx, w, li, p, self, key, sr_shade_sample, &ss));
             continue;
         }
 #endif
@@ -120,7 +120,7 @@ static sr_rgb sr_shade_point(const sr_context *ctx, sr_worker *w, const sr_ray *
         ndotl = sr_v3_dot(n, ldir);
         if (ndotl < SR_NDOTL_MIN)
             continue;
-        vis = l->shadowless ? SR_R(1) : sr_light_visibility(ctx, w, li, p, skip, key);
+        vis = l->shadowless ? SR_R(1) : sr_light_visibility(ctx, w, li, p, self, key);
         if (vis == 0)
             continue;
         lc = sr_rgb_scale(l->colour, vis);
@@ -150,6 +150,7 @@ sr_rgb sr_trace(const sr_context *ctx, sr_worker *w, const sr_ray *primary, cons
         sr_vec3 p, n;
         const sr_object *o;
         const sr_material *m;
+        sr_shadow_self self;
         int outside;
         if (!sr_scene_nearest(ctx, &r, skip, &hit)) {
             total = sr_rgb_add(total, sr_rgb_mul(weight, ctx->background));
@@ -163,11 +164,16 @@ sr_rgb sr_trace(const sr_context *ctx, sr_worker *w, const sr_ray *primary, cons
         if (!outside)
             n = sr_v3_neg(n);          /* shade the side the ray sees */
         k.level = (uint32_t)level;
-        /* A convex surface seen from outside cannot shadow or reflect onto
-         * itself; a plane never can. Skipping it removes shadow acne at
-         * grazing angles without an epsilon offset. */
+        /* A convex surface seen from outside cannot reflect onto itself; a
+         * plane never can: the mirrored ray skips it. Shadow rays never
+         * intersect the surface p lies on; shadow.c decides exactly whether
+         * it blocks (a sample below the tangent plane, the inside of a
+         * sphere or box), without an epsilon. */
         skip = (outside || o->type == SR_OBJ_PLANE) ? hit.obj : -1;
-        total = sr_rgb_add(total, sr_rgb_mul(weight, sr_shade_point(ctx, w, &r, &hit, p, n, skip, &k)));
+        self.obj = hit.obj;
+        self.inside = !outside && o->type != SR_OBJ_PLANE;
+        self.n = n;
+        total = sr_rgb_add(total, sr_rgb_mul(weight, sr_shade_point(ctx, w, &r, &hit, p, n, &self, &k)));
 #if SR_ENABLE_REFLECTION
         if (!m->reflective || level == ctx->max_trace_level)
             break;

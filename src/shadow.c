@@ -10,6 +10,36 @@
  *
  * Plane: t = (dist - n.p) / n.d; the numerator is per point, and the test
  * t in (tmin, tmax) is made by multiplication, without the division.
+ *
+ * The object p lies on (sp->self) is never intersected: the root at p
+ * itself is only known up to p's rounding error, which no fixed tolerance
+ * bounds (on a 16,000-unit sphere in float it exceeds 1e-3). It is decided
+ * exactly instead, with a sign test and an inside test, the same in both
+ * maths:
+ *
+ * - A sphere or a box O is convex, so the points of the ray inside O form
+ *   one interval. p is on O's surface: the interval starts at t = 0 when d
+ *   heads into O (strictly into the half-space of p's tangent plane that
+ *   holds O), and is the point p alone otherwise. Heading in, the ray leaves
+ *   O again at some t_exit > 0, and it has crossed O's surface before the
+ *   light sample s iff t_exit < dist, i.e. iff s lies outside O. So
+ *       O blocks  <=>  d heads into O  and  s is not inside O.
+ *   Seen from outside, n (turned toward the viewer) points out of O: d heads
+ *   in iff n.d < 0. Seen from inside, n points into O: iff n.d > 0. With
+ *   n.d = 0 the ray only grazes O (POV-Ray finds no crossing beyond its
+ *   tolerance): not blocked. This is what POV-Ray computes for area-light
+ *   samples below the tangent plane (the ray enters the object and leaves
+ *   it before the sample), and for a point inside a sky sphere: an interior
+ *   light is never shadowed by the sphere, an exterior one always is.
+ * - A plane meets the ray from p only at p itself: it never blocks (POV-Ray:
+ *   the same; a plane lit by an area light half below it renders as with the
+ *   plane skipped).
+ * - Point lights: shade.c casts no shadow ray unless n.L >= 1e-10 at the
+ *   light, with L computed by the same subtraction, length and division as
+ *   the shadow ray's d, so n.d >= 0 bit for bit: a convex object seen from
+ *   outside never shadows itself, and a light inside a sphere or box seen
+ *   from inside is inside O. Shadowed twins of shadowless ones are
+ *   therefore exact for point lights.
  */
 #include "shadow.h"
 
@@ -17,11 +47,15 @@
  * the discriminant's magnitude, far below a pixel's worth (float only) */
 #define SR_NAIVE_RATIO SR_R(1e4)
 
-void sr_shadow_point_init(sr_shadow_point *sp, const sr_context *ctx, sr_vec3 p, int skip)
+void sr_shadow_point_init(sr_shadow_point *sp, const sr_context *ctx, sr_vec3 p, const sr_shadow_self *self)
 {
-    int i;
+    int i, skip = self ? self->obj : -1;
     sp->p = p;
     sp->skip = skip;
+    if (self)
+        sp->self = *self;
+    else
+        sp->self.obj = -1;
     sp->n = 0;
     sp->flat = !ctx->bvh && ctx->nobjects <= SR_SHADOW_FLAT_MAX;
     if (!sp->flat)
@@ -68,11 +102,41 @@ static SR_HOT_INLINE int sr_caster_blocks(const sr_caster *c, const sr_context *
     }
 }
 
-int sr_shadow_blocked(const sr_shadow_point *sp, const sr_context *ctx, const sr_ray *r,
+/* Does the object p lies on block the ray toward s? (see the top) */
+static SR_HOT_INLINE int sr_self_blocks(const sr_shadow_point *sp, const sr_context *ctx, const sr_ray *r, sr_vec3 s)
+{
+    const sr_object *o;
+    sr_real nd;
+    if (sp->self.obj < 0)
+        return 0;
+    o = &ctx->objects[sp->self.obj];
+    if (o->type == SR_OBJ_PLANE || o->no_shadow)
+        return 0;
+    nd = sr_v3_dot(sp->self.n, r->d);
+    if (sp->self.inside ? !(nd > 0) : !(nd < 0))
+        return 0;                     /* leaves O (or grazes it) at p */
+    /* heading into O: it blocks unless the sample lies on or inside O (on
+     * O's surface it is where the ray leaves, which POV-Ray's dist - 1e-3
+     * bound does not count). No squares of a far sample's offsets: they
+     * could overflow fixed point. */
+    if (o->type == SR_OBJ_SPHERE) {
+        sr_vec3 f = sr_v3_sub(s, o->g.sphere.centre);
+        sr_real rad = o->g.sphere.radius;
+        if (sr_abs(f.x) > rad || sr_abs(f.y) > rad || sr_abs(f.z) > rad)
+            return 1;
+        return sr_v3_dotw(f, f) > sr_wmul(rad, rad);
+    }
+    return s.x < o->g.box.lo.x || s.x > o->g.box.hi.x || s.y < o->g.box.lo.y || s.y > o->g.box.hi.y ||
+           s.z < o->g.box.lo.z || s.z > o->g.box.hi.z;
+}
+
+int sr_shadow_blocked(const sr_shadow_point *sp, const sr_context *ctx, const sr_ray *r, sr_vec3 s,
                       sr_real dist, uint32_t *last)
 {
     sr_real tmax = dist - SR_SHADOW_TMIN;
     int i, first = -1;
+    if (sr_self_blocks(sp, ctx, r, s))
+        return 1;
     if (!sp->flat)
         return sr_scene_occluded(ctx, r, dist, sp->skip, last);
     /* the last occluder first: the same test as the others, so the answer

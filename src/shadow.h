@@ -17,9 +17,20 @@ typedef struct sr_caster {
     sr_real num;             /* plane: dist - n.p */
 } sr_caster;
 
+/* The object a shading point lies on, and from which side it is seen. Its
+ * own surface is never intersected by the shadow rays (a hit point's
+ * rounding error can exceed any fixed tolerance: a 16,000-unit sphere in
+ * float); sr_self_blocks decides exactly instead (see shadow.c). */
+typedef struct sr_shadow_self {
+    int obj;                 /* index into ctx->objects, -1: none */
+    int inside;              /* the viewing ray met a sphere's or box's inside */
+    sr_vec3 n;               /* the shading normal at p, toward the viewer */
+} sr_shadow_self;
+
 typedef struct sr_shadow_point {
     sr_vec3 p;
-    int skip;                /* the object p lies on, when it cannot shadow p */
+    int skip;                /* the object p lies on: never intersected */
+    sr_shadow_self self;
     int flat;                /* 1: casters[] holds every shadow caster of the scene */
     int n;
     sr_caster casters[SR_SHADOW_FLAT_MAX];
@@ -53,12 +64,13 @@ static SR_HOT_INLINE int sr_sphere_any_hit(sr_vec3 f, sr_wide c, sr_wide r2, int
     return t > SR_SHADOW_TMIN && t < tmax;
 }
 
-void sr_shadow_point_init(sr_shadow_point *sp, const sr_context *ctx, sr_vec3 p, int skip);
+/* self may be NULL (no object at p). */
+void sr_shadow_point_init(sr_shadow_point *sp, const sr_context *ctx, sr_vec3 p, const sr_shadow_self *self);
 
-/* Is the unit-direction ray from sp->p blocked before distance dist?
+/* Is the unit-direction ray from sp->p toward s, at distance dist, blocked?
  * 0: no; 1: yes; 2: yes, by the last occluder (which is tried first and
  * updated). */
-int sr_shadow_blocked(const sr_shadow_point *sp, const sr_context *ctx, const sr_ray *r,
+int sr_shadow_blocked(const sr_shadow_point *sp, const sr_context *ctx, const sr_ray *r, sr_vec3 s,
                       sr_real dist, uint32_t *last_occluder);
 
 #endif

@@ -10,7 +10,8 @@
  * traces the 4 corners of a region, each grid point at most once, and
  * splits while the level is below N or adjacent corners differ by more than
  * 0.1 in |dR|+|dG|+|dB|; a shadow-ray occluder counts when
- * 1e-3 < t < distance - 1e-3.
+ * 1e-4 < t < distance - 1e-4, and the object the point lies on blocks
+ * exactly when the ray heads into it and the sample lies outside it.
  *
  * Every scene here has its light centre at (0,10,0) over the shading point
  * at the origin, axes 4x and 4z unless said otherwise; an occluder for one
@@ -74,7 +75,7 @@ static sr_real vis_at(const sr_context *ctx, sr_vec3 p, uint64_t *rays)
     sr_sample_key key = { 0, 0, 0, 0 };
     sr_real v;
     sr_worker_init(&w);
-    v = sr_light_visibility(ctx, &w, 0, p, -1, &key);
+    v = sr_light_visibility(ctx, &w, 0, p, NULL, &key);
     if (rays)
         *rays = w.stats.shadow_rays;
     return v;
@@ -422,7 +423,7 @@ static void test_jitter_is_reproducible(void **state)
         key.y = 3;
         key.sample = 0;
         key.level = 1;
-        first[k] = sr_light_visibility(ctx, &w, 0, sr_v3(0, 0, 0), -1, &key);
+        first[k] = sr_light_visibility(ctx, &w, 0, sr_v3(0, 0, 0), NULL, &key);
         assert_true(first[k] >= 0 && first[k] <= 1);
         if (k > 0 && first[k] != first[0])
             distinct++;
@@ -437,7 +438,7 @@ static void test_jitter_is_reproducible(void **state)
         key.y = 3;
         key.sample = 0;
         key.level = 1;
-        assert_true(sr_light_visibility(ctx, &w, 0, sr_v3(0, 0, 0), -1, &key) == first[k]);
+        assert_true(sr_light_visibility(ctx, &w, 0, sr_v3(0, 0, 0), NULL, &key) == first[k]);
     }
 }
 
@@ -446,30 +447,135 @@ static void test_jitter_is_reproducible(void **state)
 static void test_shadow_ray_tolerances(void **state)
 {
     (void)state;
-    /* a thin slab entirely within 1e-3 of the point: ignored */
+    /* a thin slab entirely within 1e-4 of the point: ignored */
     scene_reset();
     scene_add("light_source { <0,10,0> color rgb 1 }\n");
-    scene_add("box { <-1, 0.0002, -1>, <1, 0.0008, 1> }\n");
+    scene_add("box { <-1, 0.00002, -1>, <1, 0.00008, 1> }\n");
     ASSERT_VIS(scene_ctx(), 1, 1);
-    /* just beyond 1e-3: it shadows */
+    /* just beyond 1e-4 (POV-Ray's full test would ignore it: 1e-3): it shadows */
     scene_reset();
     scene_add("light_source { <0,10,0> color rgb 1 }\n");
-    scene_add("box { <-1, 0.0015, -1>, <1, 0.002, 1> }\n");
+    scene_add("box { <-1, 0.00015, -1>, <1, 0.0002, 1> }\n");
     ASSERT_VIS(scene_ctx(), 0, 1);
-    /* an occluder starting within 1e-3 of the light: ignored */
     scene_reset();
     scene_add("light_source { <0,10,0> color rgb 1 }\n");
-    scene_add("box { <-1, 9.9995, -1>, <1, 12, 1> }\n");
+    scene_add("box { <-1, 0.0005, -1>, <1, 0.0008, 1> }\n");
+    ASSERT_VIS(scene_ctx(), 0, 1);
+    /* an occluder starting within 1e-4 of the light: ignored */
+    scene_reset();
+    scene_add("light_source { <0,10,0> color rgb 1 }\n");
+    scene_add("box { <-1, 9.99995, -1>, <1, 12, 1> }\n");
     ASSERT_VIS(scene_ctx(), 1, 1);
     scene_reset();
     scene_add("light_source { <0,10,0> color rgb 1 }\n");
-    scene_add("box { <-1, 9.998, -1>, <1, 12, 1> }\n");
+    scene_add("box { <-1, 9.9997, -1>, <1, 12, 1> }\n");
     ASSERT_VIS(scene_ctx(), 0, 1);
     /* beyond the light: ignored */
     scene_reset();
     scene_add("light_source { <0,10,0> color rgb 1 }\n");
     scene_add("sphere { <0, 15, 0>, 1 }\n");
     ASSERT_VIS(scene_ctx(), 1, 1);
+}
+
+/* ---- the object the point lies on (shadow.c) ------------------------------ */
+
+/* Visibility of light 0 from p on object 0, seen from outside or inside. */
+static sr_real vis_self(const sr_context *ctx, sr_vec3 p, sr_vec3 n, int inside)
+{
+    sr_worker w;
+    sr_sample_key key = { 0, 0, 0, 0 };
+    sr_shadow_self self;
+    self.obj = 0;
+    self.inside = inside;
+    self.n = n;
+    sr_worker_init(&w);
+    return sr_light_visibility(ctx, &w, 0, p, &self, &key);
+}
+
+/* A unit sphere seen from outside at p = (1,0,0) (tangent plane x = 1),
+ * lit by a 1x3 area light whose samples (weights 1/4, 1/2, 1/4) lie above,
+ * on, inside or behind it. */
+static void test_self_sphere_outside_shadows_samples_below_tangent_plane(void **state)
+{
+    sr_context *ctx;
+    (void)state;
+    /* samples (1,2,-4), (1,2,0), (1,2,4): all on the tangent plane, where the
+     * ray only grazes the sphere: not blocked */
+    scene_reset();
+    scene_add("sphere { 0, 1 }\n");
+    scene_add("light_source { <1,2,0> color rgb 1 area_light <0,0,0>, <0,0,8>, 1, 3 }\n");
+    ctx = scene_ctx();
+    SR_ASSERT_NEAR(vis_self(ctx, sr_v3(1, 0, 0), sr_v3(1, 0, 0), 0), SR_R(1), 0);
+    scene_reset();
+    scene_add("sphere { 0, 1 }\n");
+    scene_add("light_source { <5,0,0> color rgb 1 area_light <0,0,0>, <-10,0,0>, 1, 3 }\n");
+    ctx = scene_ctx();
+    /* samples at x = 10, 5, 0: the last is inside the sphere: not blocked */
+    SR_ASSERT_NEAR(vis_self(ctx, sr_v3(1, 0, 0), sr_v3(1, 0, 0), 0), SR_R(1), 0);
+    scene_reset();
+    scene_add("sphere { 0, 1 }\n");
+    scene_add("light_source { <5,0,0> color rgb 1 area_light <0,0,0>, <-14,0,0>, 1, 3 }\n");
+    ctx = scene_ctx();
+    /* samples at x = 12, 5, -2: the last is behind the sphere: blocked */
+    SR_ASSERT_NEAR(vis_self(ctx, sr_v3(1, 0, 0), sr_v3(1, 0, 0), 0), SR_R(0.75), 0);
+    /* the same from a point off the axis, the sample row offset in y: the
+     * ray toward (-2, 0.5, 0) from (0.6, 0.8, 0) heads into the sphere */
+    scene_reset();
+    scene_add("sphere { 0, 1 }\n");
+    scene_add("light_source { <5,0.5,0> color rgb 1 area_light <0,0,0>, <-14,0,0>, 1, 3 }\n");
+    ctx = scene_ctx();
+    SR_ASSERT_NEAR(vis_self(ctx, sr_v3(0.6, 0.8, 0), sr_v3(0.6, 0.8, 0), 0), SR_R(0.75), 0);
+}
+
+static void test_self_plane_never_shadows(void **state)
+{
+    sr_context *ctx;
+    (void)state;
+    /* half the samples below the plane: POV-Ray lights them all */
+    scene_reset();
+    scene_add("plane { y, 0 }\n");
+    scene_add("light_source { <0,1,0> color rgb 1 area_light <0,0,0>, <0,4,0>, 1, 3 }\n");
+    ctx = scene_ctx();
+    SR_ASSERT_NEAR(vis_self(ctx, sr_v3(0, 0, 0), sr_v3(0, 1, 0), 0), SR_R(1), 0);
+    SR_ASSERT_NEAR(vis_self(ctx, sr_v3(3, 0, 2), sr_v3(0, 1, 0), 1), SR_R(1), 0);
+}
+
+/* Inside a sphere or a box: a light inside is never shadowed by it, a light
+ * outside always is, at every scale the subset accepts. */
+static void test_self_inside_sphere_and_box(void **state)
+{
+    static const double radii[] = { 10, 1000, 8000, 16000 };
+    size_t i;
+    (void)state;
+    for (i = 0; i < sizeof radii / sizeof radii[0]; i++) {
+        double r = radii[i];
+        sr_context *ctx;
+        /* p on the sphere at 60 degrees, n pointing to the centre */
+        sr_vec3 p = sr_v3(SR_R(0.6 * r), SR_R(0.8 * r), 0), n = sr_v3(SR_R(-0.6), SR_R(-0.8), 0);
+        scene_reset();
+        scene_add("sphere { 0, %.9g }\n", r);
+        scene_add("light_source { <%.9g, %.9g, %.9g> color rgb 1 }\n", 0.3 * r, -0.2 * r, 0.1 * r);
+        ctx = scene_ctx();
+        SR_ASSERT_NEAR(vis_self(ctx, p, n, 1), SR_R(1), 0);
+        scene_reset();
+        scene_add("sphere { 0, %.9g }\n", r);
+        scene_add("light_source { <%.9g, %.9g, %.9g> color rgb 1 }\n", 0.3 * r, -1.2 * r, 0.1 * r);
+        ctx = scene_ctx();
+        SR_ASSERT_NEAR(vis_self(ctx, p, n, 1), SR_R(0), 0);
+        /* a box: p on its top face y = r, seen from below */
+        p = sr_v3(SR_R(0.25 * r), SR_R(r), SR_R(-0.5 * r));
+        n = sr_v3(0, SR_R(-1), 0);
+        scene_reset();
+        scene_add("box { -%.9g, %.9g }\n", r, r);
+        scene_add("light_source { <%.9g, %.9g, %.9g> color rgb 1 }\n", -0.9 * r, -0.99 * r, 0.9 * r);
+        ctx = scene_ctx();
+        SR_ASSERT_NEAR(vis_self(ctx, p, n, 1), SR_R(1), 0);
+        scene_reset();
+        scene_add("box { -%.9g, %.9g }\n", r, r);
+        scene_add("light_source { <%.9g, %.9g, %.9g> color rgb 1 }\n", -0.9 * r, -0.99 * r, 1.1 * r);
+        ctx = scene_ctx();
+        SR_ASSERT_NEAR(vis_self(ctx, p, n, 1), SR_R(0), 0);
+    }
 }
 
 /* The last-occluder cache never changes an answer: the same points with one
@@ -491,7 +597,7 @@ static void test_occluder_cache_does_not_change_results(void **state)
     sr_worker_init(&shared);
     for (k = 0; k < 400; k++) {
         sr_vec3 p = sr_v3((float)sr_test_uniform(&g, -5, 5), 0, (float)sr_test_uniform(&g, -5, 5));
-        sr_real a = sr_light_visibility(ctx, &shared, 0, p, -1, &key);
+        sr_real a = sr_light_visibility(ctx, &shared, 0, p, NULL, &key);
         assert_true(a == vis_at(ctx, p, NULL));
     }
     assert_true(shared.stats.occluder_cache_hits > 0);
@@ -591,6 +697,9 @@ int main(void)
         cmocka_unit_test(test_orient_faces_the_point),
         cmocka_unit_test(test_jitter_is_reproducible),
         cmocka_unit_test(test_shadow_ray_tolerances),
+        cmocka_unit_test(test_self_sphere_outside_shadows_samples_below_tangent_plane),
+        cmocka_unit_test(test_self_plane_never_shadows),
+        cmocka_unit_test(test_self_inside_sphere_and_box),
         cmocka_unit_test(test_occluder_cache_does_not_change_results),
         cmocka_unit_test(test_unoccluded_area_light_renders_as_point_light),
         cmocka_unit_test(test_light_behind_surface_casts_no_rays),
