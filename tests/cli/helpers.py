@@ -5,12 +5,14 @@
     helpers.py swapped A B           B is A with every 16-bit word byte-swapped
     helpers.py rgb565 PPM RAW        RAW (big-endian 565, no dither) rounds PPM's pixels
     helpers.py gray8 PPM RAW         each RAW byte lies within the pixel's min..max channel
+    helpers.py psnr A B              PSNR of two PPMs in dB, all channels ("inf": equal)
     helpers.py pty CMD...            run CMD with stdout on a pseudo-terminal; prints
                                      "RC BYTES_ON_TTY", CMD's stderr goes to our stderr
     helpers.py stream W H ROWS CMD...  read CMD's stdout as it comes; prints
                                      "T_FIRST T_TOTAL BYTES RC" (T_FIRST: header + ROWS rows)
     helpers.py gen KIND FILE         write a generated scene (the kinds are in gen())
 """
+import math
 import os
 import random
 import select
@@ -48,6 +50,18 @@ def read_ppm_pixels(path):
     w, h = (int(v) for v in parts[1].split())
     px = parts[3]
     return w, h, [tuple(px[i:i + 3]) for i in range(0, w * h * 3, 3)]
+
+
+def cmd_psnr(a, b):
+    """PSNR in dB over all channels of two PPMs of one size ("inf" if equal)."""
+    wa, ha, pa = read_ppm_pixels(a)
+    wb, hb, pb = read_ppm_pixels(b)
+    if (wa, ha) != (wb, hb):
+        return "size %dx%d vs %dx%d" % (wa, ha, wb, hb)
+    se = sum((x - y) ** 2 for p, q in zip(pa, pb) for x, y in zip(p, q))
+    if se == 0:
+        return "inf"
+    return "%.2f" % (10 * math.log10(255.0 ** 2 * 3 * wa * ha / se))
 
 
 def cmd_rgb565(ppm, raw):
@@ -187,6 +201,8 @@ def main(argv):
         print(cmd_bytes(*args))
     elif cmd == "swapped":
         print(cmd_swapped(*args))
+    elif cmd == "psnr":
+        print(cmd_psnr(*args))
     elif cmd == "rgb565":
         print(cmd_rgb565(*args))
     elif cmd == "gray8":

@@ -805,6 +805,88 @@ c_twin_box() {
         'camera { location <0, 400, -600> look_at <0, 100, 400> }' 200
 }
 
+# ---- shadow-acne twins, concave and tiny: the object a point lies on is
+# decided exactly (src/shadow.c), at every scale, in both maths
+
+# twin_scene DIR OBJECT CAMERA LIGHT [LIGHT_ITEMS]: renders DIR/lit.ppm,
+# DIR/shadowless.ppm and DIR/dark.ppm (no light) at 96x72; fails when the
+# light changes nothing (the twins would prove nothing)
+twin_scene() {
+    local d=$1 obj=$2 cam=$3 lp=$4 items=${5:-} fin='finish { ambient 0.1 diffuse 0.9 phong 0 specular 0 }'
+    printf '%s\n%s\nlight_source { %s color rgb 1 %s }\n' "$cam" "${obj/FIN/$fin}" "$lp" "$items" > "$d/lit.pov"
+    printf '%s\n%s\nlight_source { %s color rgb 1 %s shadowless }\n' "$cam" "${obj/FIN/$fin}" "$lp" "$items" > "$d/shadowless.pov"
+    printf '%s\n%s\n' "$cam" "${obj/FIN/$fin}" > "$d/dark.pov"
+    local f
+    for f in lit shadowless dark; do
+        sr "$d/$f.ppm" "$d/err" -q -W 96 -H 72 "$d/$f.pov"
+        expect_rc 0 "$d/err" || return 1
+    done
+    cmp -s "$d/lit.ppm" "$d/dark.ppm" && { fail_ "the light changes nothing"; return 1; }
+    return 0
+}
+# inside_twins DIR KIND S: camera and a point light (then an area light whose
+# samples all lie inside) within a sphere or box of size S: never shadowed
+# by it, so lit == shadowless, byte for byte
+inside_twins() {
+    local d=$1 kind=$2 s=$3 obj
+    if [[ $kind == sphere ]]; then
+        obj="sphere { 0, $s pigment { color rgb 1 } FIN }"
+    else
+        obj="box { <-$s, -0.6 * $s, -0.8 * $s>, <$s, 0.7 * $s, $s> pigment { color rgb 1 } FIN }"
+    fi
+    local cam="camera { location <0, 0, -0.5 * $s> look_at <0.3 * $s, -0.1 * $s, $s> }"
+    twin_scene "$d" "$obj" "$cam" "<0.3 * $s, 0.5 * $s, -0.2 * $s>" || { why="$kind $s: $why"; return 1; }
+    expect_same "$d/lit.ppm" "$d/shadowless.ppm" "inside a $kind of size $s, point light" || return 1
+    twin_scene "$d" "$obj" "$cam" "<0.3 * $s, 0.5 * $s, -0.2 * $s>" \
+        "area_light <0.4 * $s, 0, 0>, <0, 0, 0.4 * $s>, 4, 4" || { why="$kind $s area: $why"; return 1; }
+    expect_same "$d/lit.ppm" "$d/shadowless.ppm" "inside a $kind of size $s, area light" || return 1
+}
+# (before this rule, float showed 287 acne pixels of 19,200 inside a sphere of
+# radius 8,000 and 3,944 at 16,000; 705 and 1,039 of 6,912 inside such a box)
+c_twin_inside_sphere() {
+    local s
+    for s in 10 1000 8000 16000 0.001; do inside_twins "$1" sphere $s || return 1; done
+}
+c_twin_inside_box() {
+    local s
+    for s in 10 1000 8000 16000 0.001; do inside_twins "$1" box $s || return 1; done
+}
+# the grazing twins of twin_case with the whole scene scaled by 0.001
+c_twin_tiny() {
+    local d=$1 el lp name obj cam
+    for el in 0.5 1 2; do
+        lp=$(awk -v e="$el" 'BEGIN { r = e * atan2(0, -1) / 180;
+            printf "<%.9f, %.9f, %.9f>", -6 * cos(r), 0.001 + 10 * sin(r), -8 * cos(r) }')
+        cam='camera { location <0, 0.003, -0.006> look_at <0, 0.0005, 0> }'
+        for name in sphere box; do
+            if [[ $name == sphere ]]; then obj='sphere { <0, 0.0005, 0>, 0.0005 pigment { color rgb 1 } FIN }'
+            else obj='box { <-0.001, 0, -0.001>, <0.001, 0.001, 0.001> pigment { color rgb 1 } FIN }'; fi
+            twin_scene "$d" "$obj" "$cam" "$lp" || { why="tiny $name at $el deg: $why"; return 1; }
+            expect_same "$d/lit.ppm" "$d/shadowless.ppm" "tiny $name at ${el} deg" || return 1
+        done
+    done
+}
+# area lights from outside: a plane never shadows itself (POV-Ray neither),
+# even with half the samples below it: exact
+c_twin_area_plane() {
+    local d=$1
+    twin_scene "$d" 'plane { y, 0 pigment { color rgb 1 } FIN }' 'camera { location <0, 3, -6> look_at <0, 0, 0> }' \
+        '<0, 0.5, 8>' 'area_light <8, 0, 0>, <0, 8, 0>, 5, 5' || return 1
+    expect_same "$d/lit.ppm" "$d/shadowless.ppm" "plane, area light straddling it"
+}
+# a sphere from outside under a grazing area light: the samples below each
+# point's tangent plane are shadowed (as in POV-Ray, whose own twins are
+# about 67 dB apart), nothing else: no acne (tens of dB), darker only
+c_twin_area_sphere() {
+    local d=$1 p
+    twin_scene "$d" 'sphere { 0, 1 pigment { color rgb 1 } FIN }' 'camera { location <0, 3, -6> look_at <0, 0, 0> }' \
+        '<-100, 0, 3>' 'area_light <0, 8, 0>, <0, 0, 8>, 5, 5' || return 1
+    cmp -s "$d/lit.ppm" "$d/shadowless.ppm" && { fail_ "no sample below the tangent plane was shadowed"; return 1; }
+    p=$("$python" "$helpers" psnr "$d/lit.ppm" "$d/shadowless.ppm")
+    awk -v p="$p" 'BEGIN { exit !(p + 0 >= 60) }' || { fail_ "lit vs shadowless: $p dB, expected >= 60"; return 1; }
+    why="lit vs shadowless $p dB"
+}
+
 # ---- formats
 
 c_fmt_rgb565_size() {
@@ -948,6 +1030,11 @@ c_fixed_stats_light_behind()     { fixed_case "$1" c_stats_light_behind; }
 c_fixed_twin_sphere()            { fixed_case "$1" c_twin_sphere; }
 c_fixed_twin_plane()             { fixed_case "$1" c_twin_plane; }
 c_fixed_twin_box()               { fixed_case "$1" c_twin_box; }
+c_fixed_twin_inside_sphere()     { fixed_case "$1" c_twin_inside_sphere; }
+c_fixed_twin_inside_box()        { fixed_case "$1" c_twin_inside_box; }
+c_fixed_twin_tiny()              { fixed_case "$1" c_twin_tiny; }
+c_fixed_twin_area_plane()        { fixed_case "$1" c_twin_area_plane; }
+c_fixed_twin_area_sphere()       { fixed_case "$1" c_twin_area_sphere; }
 c_fixed_mem_exact()              { fixed_case "$1" c_mem_exact; }
 c_fixed_gamma_linear()           { fixed_case "$1" c_gamma_linear; }
 c_fixed_gamma_default_srgb()     { fixed_case "$1" c_gamma_default_srgb; }

@@ -13,6 +13,8 @@
 #   focal-blur scenes at their own blur_samples        >= 30 dB (both are noisy)
 #   focal-blur scenes rendered to convergence by both  >= 40 dB: the camera block
 #     is rewritten to "blur_samples N variance 0" (POV-Ray N = 160, scanray 512)
+#   tests/parity/scenes/*.pov                          their own, in the block
+#     near the end (shadow rays: area_close >= 70 dB, balls_tiny >= 50 dB)
 #
 # POV-Ray renders are cached, keyed by a hash of the scene text, the POV-Ray
 # command line and POV-Ray's version, so reruns only render scanray.
@@ -207,6 +209,16 @@ for scene in "${scenes[@]}"; do
     else
         check "$name" "$scene" "$scene" $MIN_PLAIN
     fi
+done
+
+# ---- shadow rays (tests/parity/scenes): area-light samples below the lit
+# surface's tangent plane are shadowed (area_close: 46.8 dB before, 95.7
+# after), and contact shadows survive a scene scaled by 0.001 (balls_tiny:
+# 39.9 dB before, 51.4 after)
+for spec in area_close:70 balls_tiny:50; do
+    name=${spec%%:*}
+    wanted "$name" || continue
+    check "$name" "$here/scenes/$name.pov" "$here/scenes/$name.pov" "${spec#*:}"
 done
 
 echo "$passed passed, $failed failed"
