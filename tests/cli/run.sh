@@ -843,13 +843,15 @@ inside_twins() {
 }
 # (before this rule, float showed 287 acne pixels of 19,200 inside a sphere of
 # radius 8,000 and 3,944 at 16,000; 705 and 1,039 of 6,912 inside such a box)
+# (float accepts values up to 1e15, fixed point up to 16383)
+inside_scales() { echo 10 1000 8000 16000 0.001; (( ${#math[@]} )) || echo 1e6 1e12; }
 c_twin_inside_sphere() {
     local s
-    for s in 10 1000 8000 16000 0.001; do inside_twins "$1" sphere $s || return 1; done
+    for s in $(inside_scales); do inside_twins "$1" sphere "$s" || return 1; done
 }
 c_twin_inside_box() {
     local s
-    for s in 10 1000 8000 16000 0.001; do inside_twins "$1" box $s || return 1; done
+    for s in $(inside_scales); do inside_twins "$1" box "$s" || return 1; done
 }
 # the grazing twins of twin_case with the whole scene scaled by 0.001
 c_twin_tiny() {
