@@ -118,7 +118,7 @@ static sr_rgb sr_shade_point(const sr_context *ctx, sr_worker *w, const sr_ray *
             continue;
         ldir = sr_v3_div(to, dist);
         ndotl = sr_v3_dot(n, ldir);
-        if (ndotl < SR_NDOTL_MIN)
+        if (!(ndotl > 0) || ndotl < SR_NDOTL_MIN)   /* fixed point: 1e-10 rounds to 0 */
             continue;
         vis = l->shadowless ? SR_R(1) : sr_light_visibility(ctx, w, li, p, self, key);
         if (vis == 0)
@@ -159,6 +159,19 @@ sr_rgb sr_trace(const sr_context *ctx, sr_worker *w, const sr_ray *primary, cons
         o = &ctx->objects[hit.obj];
         m = &ctx->materials[o->material];
         p = sr_v3_madd(r.o, r.d, hit.t);
+        if (o->type == SR_OBJ_BOX) {
+            /* exactly on the face: N.L then sees no rounding across it (a
+             * light in the face's plane lights it in neither maths, as in
+             * POV-Ray, whose doubles leave N.L below 1e-10) */
+            const sr_real *face = (hit.face & 1) ? &o->g.box.hi.x : &o->g.box.lo.x;
+            int axis = hit.face >> 1;
+            if (axis == 0)
+                p.x = face[0];
+            else if (axis == 1)
+                p.y = face[1];
+            else
+                p.z = face[2];
+        }
         n = sr_object_normal(o, &hit, p);
         outside = sr_v3_dot(n, r.d) <= 0;
         if (!outside)

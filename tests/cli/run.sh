@@ -868,6 +868,21 @@ c_twin_tiny() {
         done
     done
 }
+# a light exactly in the plane of a box's top face: N.L = 0 there, so the
+# light adds nothing to it (POV-Ray: nothing, highlights included; before
+# the hit point was put on the face exactly, float rounding lit speckles)
+c_light_in_face_plane() {
+    local d=$1 f
+    local obj='box { <-10, 0, -10>, <10, 1, 10> pigment { color rgb 1 } finish { ambient 0.2 diffuse 0.6 phong 0.9 phong_size 5 specular 0.9 roughness 0.2 } }'
+    local cam='camera { location <0, 4, -1> look_at <0, 1, 0.5> angle 40 }'
+    printf '%s\n%s\nlight_source { <-3, 1, 2> color rgb 1 }\nlight_source { <0, 30, -5> color rgb 0.5 }\n' "$cam" "$obj" > "$d/lit.pov"
+    printf '%s\n%s\nlight_source { <0, 30, -5> color rgb 0.5 }\n' "$cam" "$obj" > "$d/dark.pov"
+    for f in lit dark; do
+        sr "$d/$f.ppm" "$d/err" -q -W 96 -H 72 "$d/$f.pov"
+        expect_rc 0 "$d/err" || return 1
+    done
+    expect_same "$d/lit.ppm" "$d/dark.ppm" "box top lit by a light in its plane"
+}
 # area lights from outside: a plane never shadows itself (POV-Ray neither),
 # even with half the samples below it: exact
 c_twin_area_plane() {
@@ -1037,6 +1052,7 @@ c_fixed_twin_inside_box()        { fixed_case "$1" c_twin_inside_box; }
 c_fixed_twin_tiny()              { fixed_case "$1" c_twin_tiny; }
 c_fixed_twin_area_plane()        { fixed_case "$1" c_twin_area_plane; }
 c_fixed_twin_area_sphere()       { fixed_case "$1" c_twin_area_sphere; }
+c_fixed_light_in_face_plane()    { fixed_case "$1" c_light_in_face_plane; }
 c_fixed_mem_exact()              { fixed_case "$1" c_mem_exact; }
 c_fixed_gamma_linear()           { fixed_case "$1" c_gamma_linear; }
 c_fixed_gamma_default_srgb()     { fixed_case "$1" c_gamma_default_srgb; }
