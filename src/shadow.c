@@ -31,11 +31,16 @@
  *   samples below the tangent plane (the ray enters the object and leaves
  *   it before the sample), and for a point inside a sky sphere: an interior
  *   light is never shadowed by the sphere, an exterior one always is.
+ *   POV-Ray only counts an exit beyond its 1e-3 tolerance, so it lights
+ *   the samples just below the tangent plane, and those seen from within
+ *   1e-3 of a box's edge (where n is one face's and the ray may leave
+ *   through the other): a level or two at grazing light (area_close in
+ *   tests/parity: 95.7 dB).
  * - A plane meets the ray from p only at p itself: it never blocks (POV-Ray:
  *   the same; a plane lit by an area light half below it renders as with the
  *   plane skipped).
- * - Point lights: shade.c casts no shadow ray unless n.L >= 1e-10 at the
- *   light, with L computed by the same subtraction, length and division as
+ * - Point lights: shade.c casts no shadow ray unless n.L > 0 (and >= 1e-10)
+ *   at the light, with L computed by the same subtraction, length and division as
  *   the shadow ray's d, so n.d >= 0 bit for bit: a convex object seen from
  *   outside never shadows itself, and a light inside a sphere or box seen
  *   from inside is inside O. Shadowed twins of shadowless ones are
