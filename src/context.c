@@ -63,9 +63,6 @@ static sr_status sr_prepare_lights(sr_context *ctx, sr_error *err, const char *f
         if (l->area && (l->n1 * l->n2 <= 1 ||
                         (sr_v3_len(l->axis1) == 0 && sr_v3_len(l->axis2) == 0)))
             l->area = 0;        /* 1x1 or zero-size: exactly a point light */
-        if (l->area && l->area_illumination && l->adaptive >= 0)
-            return sr_light_error(err, SR_ERR_UNSUPPORTED, file, l,
-                                  "area_illumination with adaptive is not supported (use a full grid)");
         if (l->area && l->adaptive >= 0 &&
             (l->n1 > SR_MAX_ADAPTIVE_SIZE || l->n2 > SR_MAX_ADAPTIVE_SIZE))
             return sr_light_error(err, SR_ERR_LIMIT, file, l,

@@ -11,6 +11,11 @@
  * independent and an interval of length <= 1 splits into its endpoints,
  * which leaves their weights unchanged), so a full grid is a flat loop over
  * precomputed weights. `adaptive N` follows POV-Ray's recursion itself.
+ *
+ * `circular` pushes each grid point radially out to the circle and `orient`
+ * turns that circle to face the shaded point, both as POV-Ray does (see
+ * sr_sample_pos and sr_orient_axes). `area_illumination` shades from every
+ * sample (sr_light_area_illuminate).
  */
 #include "light.h"
 #include "rng.h"
@@ -37,6 +42,7 @@ int sr_light_prepare(sr_context *ctx, sr_light *l)
     /* grid point (u, v) = grid_origin + u step1 + v step2: no division per
      * shadow ray (jitter, circular and orient take the general path) */
     l->plain_grid = !l->jitter && !l->circular && !l->orient;
+    l->orient_len = sr_v3_len(l->axis1);
     l->grid_origin = l->pos;
     l->step1 = l->step2 = sr_v3(0, 0, 0);
     if (l->n1 > 1) {
@@ -123,8 +129,14 @@ static SR_HOT_INLINE sr_vec3 sr_sample_pos(const sr_area_ctx *ac, int u, int v)
             sv = sv + sr_div(sr_rng_unit(ac->key->x, ac->key->y, smp ^ 0x80000000u, tag) - SR_R(0.5),
                              sr_from_int(l->n2 - 1));
     }
-    if (l->circular)
-        sr_square_to_disc(&su, &sv);
+    if (l->circular) {
+        /* POV-Ray nudges every grid point by +0.001 in u and v before the
+         * push, so the centre sample is not 0/0 (the parser makes sure a
+         * circular light has n1, n2 >= 2) */
+        su = su + SR_R(0.001);
+        sv = sv + SR_R(0.001);
+        sr_square_to_circle(&su, &sv);
+    }
     return sr_v3_add(l->pos, sr_v3_add(sr_v3_scale(ac->a1, su), sr_v3_scale(ac->a2, sv)));
 }
 
@@ -172,26 +184,29 @@ static uint32_t sr_block(const sr_area_ctx *ac, int u1, int v1, int u2, int v2, 
     return (uint32_t)(c0 + c1 + c2 + c3) * unit;   /* the mean of 4 corners */
 }
 
-/* `orient`: turn the rectangle to face p, keeping the axes' lengths. */
-static void sr_orient_axes(const sr_light *l, sr_vec3 p, sr_vec3 *a1, sr_vec3 *a2)
+/* `orient`, as POV-Ray builds it: a square frame perpendicular to the
+ * direction d from p to the light's centre, axis1' = unit(d x z) (d x y when
+ * d is within 0.01 of +-z in its z component), axis2' = unit(d x axis1'),
+ * both as long as axis1. The parser has made the light circular. */
+void sr_orient_axes(const sr_light *l, sr_vec3 p, sr_vec3 *a1, sr_vec3 *a2)
 {
-    sr_vec3 to = sr_v3_norm(sr_v3_sub(l->pos, p));
-    sr_vec3 b1 = sr_v3_sub(l->axis1, sr_v3_scale(to, sr_v3_dot(l->axis1, to)));
-    sr_real len1 = sr_v3_len(l->axis1), len2 = sr_v3_len(l->axis2);
-    sr_vec3 b2;
-    if (!(sr_v3_len(b1) > sr_mul(len1, SR_R(1e-3)))) {
-        /* axis1 points at p: build the frame from axis2 instead */
-        b2 = sr_v3_sub(l->axis2, sr_v3_scale(to, sr_v3_dot(l->axis2, to)));
-        b2 = sr_v3_norm(b2);
-        b1 = sr_v3_cross(b2, to);
-    } else {
-        b1 = sr_v3_norm(b1);
-        b2 = sr_v3_cross(to, b1);
-        if (sr_v3_dot(b2, l->axis2) < 0)
-            b2 = sr_v3_neg(b2);
+    sr_vec3 d = sr_v3_sub(l->pos, p);
+    sr_real len = sr_v3_len(d);
+    sr_vec3 b1, b2;
+    if (!(len > 0)) {         /* p is the centre: any frame will do */
+        *a1 = sr_v3_scale(sr_v3(SR_R(1), 0, 0), l->orient_len);
+        *a2 = sr_v3_scale(sr_v3(0, SR_R(1), 0), l->orient_len);
+        return;
     }
-    *a1 = sr_v3_scale(b1, len1);
-    *a2 = sr_v3_scale(b2, len2);
+    d = sr_v3_div(d, len);
+    if (sr_abs(sr_abs(d.z) - SR_R(1)) < SR_R(0.01))
+        b1 = sr_v3(-d.z, 0, d.x);                     /* d x y */
+    else
+        b1 = sr_v3(d.y, -d.x, 0);                     /* d x z */
+    b1 = sr_v3_norm(b1);
+    b2 = sr_v3_norm(sr_v3_cross(d, b1));
+    *a1 = sr_v3_scale(b1, l->orient_len);
+    *a2 = sr_v3_scale(b2, l->orient_len);
 }
 
 #endif
@@ -212,27 +227,33 @@ static void sr_area_ctx_init(sr_area_ctx *ac, const sr_context *ctx, sr_worker *
 }
 
 #if SR_ENABLE_AREA_LIGHTS
-/* area_illumination on: every grid sample is a point light of the full
- * colour at its own position; shade() gives its contribution (zero where the
- * surface faces away, and then no shadow ray is cast), and the weighted
- * mean uses the same quadrant weights as the shadow fraction. */
+/* area_illumination on, POV-Ray's ComputeFullAreaDiffuseLight: the light's
+ * colour scaled by the grid's shadow fraction (full or adaptive, exactly as
+ * without area_illumination), times the plain mean over all n1 x n2 samples
+ * of shade() -- each sample shaded as a point light of the full colour, zero
+ * where the surface faces away from it. No shadow ray per shaded sample. */
 sr_rgb sr_light_area_illuminate(const sr_context *ctx, sr_worker *w, int li, sr_vec3 p, int skip,
                                 const sr_sample_key *key, sr_sample_shader shade, void *user)
 {
+    const sr_light *l = &ctx->lights[li];
     sr_area_ctx ac;
     sr_rgb sum = sr_rgb3(0, 0, 0);
+    sr_real vis = l->shadowless ? SR_R(1) : sr_light_visibility(ctx, w, li, p, skip, key);
     int u, v;
+    if (vis == 0)
+        return sum;
     sr_area_ctx_init(&ac, ctx, w, li, p, skip, key);
-    if (ac.l->orient)
-        sr_orient_axes(ac.l, p, &ac.a1, &ac.a2);
-    for (u = 0; u < ac.l->n1; u++)
-        for (v = 0; v < ac.l->n2; v++) {
-            sr_vec3 s = sr_sample_pos(&ac, u, v);
-            sr_rgb c = shade(user, s);
-            if ((c.r != 0 || c.g != 0 || c.b != 0) && (ac.l->shadowless || sr_trace_to(&ac, s)))
-                sum = sr_rgb_add(sum, sr_rgb_scale(c, sr_from_q30((uint32_t)ac.l->wu[u] * ac.l->wv[v])));
-        }
-    return sum;
+    if (l->orient)
+        sr_orient_axes(l, p, &ac.a1, &ac.a2);
+    /* the mean of the rows' means: no sum of more than n2 terms (fixed
+     * point keeps its range on large grids) */
+    for (u = 0; u < l->n1; u++) {
+        sr_rgb row = sr_rgb3(0, 0, 0);
+        for (v = 0; v < l->n2; v++)
+            row = sr_rgb_add(row, shade(user, sr_sample_pos(&ac, u, v)));
+        sum = sr_rgb_add(sum, sr_rgb_scale(row, sr_div(SR_R(1), sr_from_int(l->n2))));
+    }
+    return sr_rgb_scale(sum, sr_div(vis, sr_from_int(l->n1)));
 }
 #endif
 

@@ -14,11 +14,15 @@ typedef struct sr_sample_key {
 sr_real sr_light_visibility(const sr_context *ctx, sr_worker *w, int li, sr_vec3 p,
                             int skip, const sr_sample_key *key);
 
-/* area_illumination: the weighted sum over the grid of shade(user, sample
- * position) for the samples that see p. */
+/* area_illumination: the grid's shadow fraction at p times the mean over all
+ * grid samples of shade(user, sample position). */
 typedef sr_rgb (*sr_sample_shader)(void *user, sr_vec3 sample_pos);
 sr_rgb sr_light_area_illuminate(const sr_context *ctx, sr_worker *w, int li, sr_vec3 p, int skip,
                                 const sr_sample_key *key, sr_sample_shader shade, void *user);
+
+/* `orient`: the light's axes turned to face p (POV-Ray's frame, both axes
+ * as long as axis1). */
+void sr_orient_axes(const sr_light *l, sr_vec3 p, sr_vec3 *a1, sr_vec3 *a2);
 
 /* Init-time: the full grid's per-axis weights into the arena. */
 int sr_light_prepare(sr_context *ctx, sr_light *l);

@@ -360,12 +360,75 @@ static int sr_v3_op(sr_parser *p, sr_vec3 *v, char op, sr_vec3 t)
 
 /* ---- light_source ------------------------------------------------------ */
 
+/* A parse warning about light l, with POV-Ray's text. The core has no
+ * warning channel yet: the bit records that the warning was given (tests
+ * read it); `text` is what POV-Ray prints, for the channel to print as
+ * "FILE:LINE:COL: warning: TEXT". */
+static void sr_light_warn(sr_parser *p, sr_light *l, unsigned bit, int line, int col, const char *text)
+{
+    (void)p;
+    (void)line;
+    (void)col;
+    (void)text;
+    l->warned |= bit;
+}
+
+/* orient, circular or area_illumination before (or without) area_light */
+static void sr_light_warn_not_area(sr_parser *p, sr_light *l, const int *flag, int line, int col)
+{
+    if (flag == &l->orient)
+        sr_light_warn(p, l, SR_LIGHT_WARN_ORIENT_NOT_AREA, line, col, "Orient only affects area_light");
+    else if (flag == &l->circular)
+        sr_light_warn(p, l, SR_LIGHT_WARN_CIRCULAR_NOT_AREA, line, col, "Circular only affects area_light");
+    else if (flag == &l->area_illumination)
+        sr_light_warn(p, l, SR_LIGHT_WARN_ILLUM_NOT_AREA, line, col,
+                      "Area_illumination only affects area_light");
+}
+
+/* At the light's closing brace, POV-Ray's rules for circular and orient
+ * (its Parse_Light_Source end and Post_Process): `circular` needs two or
+ * more samples per axis (an error); `orient` makes the light circular and
+ * uses axis1's length for both axes (warnings; the lengths are applied in
+ * light.c), and a circle on a 1 x n grid is then dropped again (a warning). */
+static int sr_light_check(sr_parser *p, sr_light *l, int circ_line, int circ_col)
+{
+    int line = p->tok.line, col = p->tok.col;
+    if (l->circular && (l->n1 <= 1 || l->n2 <= 1))
+        return sr_fail_at(p, SR_ERR_RANGE, circ_line, circ_col,
+                          "a circular area light needs more than 1 point per axis", "", "");
+    if (l->orient) {
+        sr_real len1 = sr_v3_len(l->axis1), len2 = sr_v3_len(l->axis2);
+        if (!l->circular) {
+            l->circular = 1;
+            sr_light_warn(p, l, SR_LIGHT_WARN_ORIENT_CIRCULAR, line, col,
+                          "Orient can only be used with circular area lights. "
+                          "This area light is now circular.");
+        }
+        /* POV-Ray's test is |len1 - len2| > 1e-10 in doubles: here any
+         * difference beyond our own rounding (a few Q16.16 steps) */
+        if (sr_abs(len1 - len2) > sr_mul(sr_max(len1, len2), SR_R(1e-5)) + SR_R(5e-5))
+            sr_light_warn(p, l, SR_LIGHT_WARN_ORIENT_LENGTHS, line, col,
+                          "When using orient, the two axes of the area light must be of equal length. "
+                          "Only the length of the first axis will be used.");
+        if (l->n1 != l->n2)
+            sr_light_warn(p, l, SR_LIGHT_WARN_ORIENT_SIZES, line, col,
+                          "When using orient, the two sample sizes for the area light should be equal.");
+        if (l->n1 <= 1 || l->n2 <= 1) {
+            l->circular = 0;
+            sr_light_warn(p, l, SR_LIGHT_WARN_CIRCULAR_OFF, line, col,
+                          "Circular area lights must have more than one sample along each axis.");
+        }
+    }
+    return 0;
+}
+
 static int sr_parse_light(sr_parser *p)
 {
     sr_context *ctx = p->ctx;
     sr_light *l;
     sr_value c;
     int line = p->tok.line, col = p->tok.col;
+    int circ_line = 0, circ_col = 0;     /* of the `circular` keyword */
     if (ctx->nlights >= SR_MAX_LIGHTS)
         return sr_fail(p, SR_ERR_LIMIT, "more light sources than SR_MAX_LIGHTS allows (sr_config.h)", "", "");
     l = &ctx->lights[ctx->nlights++];
@@ -408,6 +471,12 @@ static int sr_parse_light(sr_parser *p)
             sr_next(p);
             SR_TRY(sr_parse_int(p, 0, 16, "adaptive level", &l->adaptive));
         } else if (flag) {
+            if (!l->area)       /* POV-Ray warns even when area_light follows */
+                sr_light_warn_not_area(p, l, flag, ln, cl);
+            if (flag == &l->circular) {
+                circ_line = ln;
+                circ_col = cl;
+            }
             sr_next(p);
             SR_TRY(sr_parse_bool_opt(p, flag));
         } else if (sr_is_word(p, "shadowless")) {
@@ -434,6 +503,7 @@ static int sr_parse_light(sr_parser *p)
             return sr_unsupported_word(p, "a light_source item or '}'");
         }
     }
+    SR_TRY(sr_light_check(p, l, circ_line, circ_col));
     sr_next(p);
     sr_leave(p);
     return 0;

@@ -41,3 +41,18 @@ void sr_square_to_disc(sr_real *a, sr_real *b)
     *a = sr_mul(r, sr_cos(phi)) / 2;
     *b = sr_mul(r, sr_sin(phi)) / 2;
 }
+
+void sr_square_to_circle(sr_real *a, sr_real *b)
+{
+    /* (a, b) * max(|a|, |b|) / |(a, b)|, written as 1 / sqrt(1 + t^2) with
+     * t = min / max in [0, 1]: no square of a small number (Q16.16 would
+     * lose it near the centre) */
+    sr_real x = sr_abs(*a), y = sr_abs(*b);
+    sr_real big = sr_max(x, y), t, k;
+    if (big == 0)
+        return;
+    t = sr_div(sr_min(x, y), big);
+    k = sr_div(SR_R(1), sr_sqrt(SR_R(1) + sr_mul(t, t)));
+    *a = sr_mul(*a, k);
+    *b = sr_mul(*b, k);
+}

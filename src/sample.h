@@ -13,4 +13,10 @@ uint32_t sr_radical_inverse3(uint32_t k);
  * radius 1/2: area-preserving, no rejection loop. */
 void sr_square_to_disc(sr_real *a, sr_real *b);
 
+/* POV-Ray's `circular` area-light map of the same square onto the same
+ * disc: each point moves along its own direction from the centre until its
+ * distance equals its old max(|a|, |b|) (squares of the grid become circles;
+ * not area-preserving). */
+void sr_square_to_circle(sr_real *a, sr_real *b);
+
 #endif

@@ -39,6 +39,18 @@ typedef struct sr_object {
     int line;                /* where it was declared, for range errors */
 } sr_object;
 
+/* The parse warnings POV-Ray gives about a light (its exact texts are in
+ * parse_scene.c, sr_light_check); the parser records which ones it gave. */
+enum {
+    SR_LIGHT_WARN_ORIENT_NOT_AREA = 1u << 0,   /* orient before/without area_light */
+    SR_LIGHT_WARN_CIRCULAR_NOT_AREA = 1u << 1, /* circular before area_light */
+    SR_LIGHT_WARN_ILLUM_NOT_AREA = 1u << 2,    /* area_illumination before/without area_light */
+    SR_LIGHT_WARN_ORIENT_CIRCULAR = 1u << 3,   /* orient made the light circular */
+    SR_LIGHT_WARN_ORIENT_LENGTHS = 1u << 4,    /* orient: only axis1's length is used */
+    SR_LIGHT_WARN_ORIENT_SIZES = 1u << 5,      /* orient: n1 != n2 */
+    SR_LIGHT_WARN_CIRCULAR_OFF = 1u << 6       /* orient's circle dropped: n1 or n2 is 1 */
+};
+
 typedef struct sr_light {
     sr_vec3 pos;             /* the centre of an area light */
     sr_rgb colour;
@@ -54,6 +66,8 @@ typedef struct sr_light {
     int colour_decides;      /* |R|+|G|+|B| > 0.1: corners that differ matter */
     sr_real fade_distance, fade_power;
     int fades;
+    sr_real orient_len;      /* orient: |axis1|, the length of both turned axes */
+    unsigned warned;         /* SR_LIGHT_WARN_* bits: POV-Ray's parse warnings */
     int plain_grid;          /* no jitter/circular/orient: the grid below */
     sr_vec3 grid_origin, step1, step2;
     int line, col;           /* of the light_source keyword, for errors */

@@ -209,5 +209,15 @@ for scene in "${scenes[@]}"; do
     fi
 done
 
+# Area-light meanings (issue 8 points 2-4): area_illumination on odd, even and
+# adaptive grids, orient (forcing circular and axis1's length), a large
+# circular light. Single-feature scenes in tests/parity/area/.
+MIN_AREA=70
+for scene in "$here"/area/*.pov; do
+    name=area.$(basename "$scene" .pov)
+    wanted "$name" || continue
+    check "$name" "$scene" "$scene" $MIN_AREA
+done
+
 echo "$passed passed, $failed failed"
 (( failed == 0 ))

@@ -462,6 +462,54 @@ static void test_camera_geometry_errors(void **state)
     expect_err("camera { look_at 0 }", SR_ERR_RANGE, 1, 1, "look_at equals its location");
 }
 
+/* POV-Ray's rules for orient and circular (Parse_Light_Source's end and
+ * Post_Process), with the warnings it gives: measured with povray 3.7 on
+ * each of these lights. */
+static void test_orient_and_circular_rules(void **state)
+{
+    const sr_light *l;
+    (void)state;
+    /* orient alone: made circular, warned; equal axes and sizes: no more */
+    ok("light_source { <0,10,0> color rgb 1 area_light 2*x, 2*z, 4, 4 orient }");
+    l = &ctx->lights[0];
+    assert_true(l->orient && l->circular);
+    assert_int_equal(l->warned, SR_LIGHT_WARN_ORIENT_CIRCULAR);
+    /* circular orient: nothing to say */
+    ok("light_source { <0,10,0> color rgb 1 area_light 2*x, 2*z, 4, 4 circular orient }");
+    assert_true(ctx->lights[0].circular);
+    assert_int_equal(ctx->lights[0].warned, 0);
+    /* unequal axes and sizes: two warnings (the light keeps both axes; only
+     * axis1's length is used when rendering) */
+    ok("light_source { <0,10,0> color rgb 1 area_light x, 2*z, 3, 4 orient circular }");
+    l = &ctx->lights[0];
+    assert_int_equal(l->warned, SR_LIGHT_WARN_ORIENT_LENGTHS | SR_LIGHT_WARN_ORIENT_SIZES);
+    ASSERT_V3(l->axis2, 0, 0, 2, 0);
+    /* the same length along other directions is not a difference */
+    ok("light_source { <0,10,0> color rgb 1 area_light <3,4,0>, <0,0,5>, 3, 3 orient circular }");
+    assert_int_equal(ctx->lights[0].warned, 0);
+    /* orient on a 1 x n grid: made circular, then the circle dropped again */
+    ok("light_source { <0,10,0> color rgb 1 area_light x, 2*z, 1, 4 orient }");
+    l = &ctx->lights[0];
+    assert_true(l->orient);
+    assert_false(l->circular);
+    assert_int_equal(l->warned, SR_LIGHT_WARN_ORIENT_CIRCULAR | SR_LIGHT_WARN_ORIENT_LENGTHS |
+                                SR_LIGHT_WARN_ORIENT_SIZES | SR_LIGHT_WARN_CIRCULAR_OFF);
+    /* ... but an explicit circular on a 1 x n grid (or a point light) is an
+     * error, at the keyword */
+    expect_at("light_source { <0,10,0> color rgb 1 area_light x, z, 1, 4 circular }", SR_ERR_RANGE, "circular",
+              "more than 1 point per axis");
+    expect_at("light_source { <0,10,0> color rgb 1 circular }", SR_ERR_RANGE, "circular",
+              "more than 1 point per axis");
+    /* the keywords before area_light (or without one) are warned about */
+    ok("light_source { <0,10,0> color rgb 1 orient circular area_illumination area_light x, x, 3, 3 }");
+    l = &ctx->lights[0];
+    assert_true(l->orient && l->circular && l->area_illumination);
+    assert_int_equal(l->warned, SR_LIGHT_WARN_ORIENT_NOT_AREA | SR_LIGHT_WARN_CIRCULAR_NOT_AREA |
+                                SR_LIGHT_WARN_ILLUM_NOT_AREA);
+    ok("light_source { <0,10,0> color rgb 1 area_illumination }");
+    assert_int_equal(ctx->lights[0].warned, SR_LIGHT_WARN_ILLUM_NOT_AREA);
+}
+
 static void test_light_keywords(void **state)
 {
     const sr_light *l;
@@ -498,8 +546,11 @@ static void test_light_keywords(void **state)
     assert_int_equal(ctx->lights[0].n1, 3);
     ok("light_source { <0,10,0> color rgb 1 area_light x, z, 2, 2 area_illumination }");
     assert_true(ctx->lights[0].area_illumination);
-    expect_err("light_source { <0,10,0> color rgb 1 area_light x, z, 3, 3 adaptive 1 area_illumination }",
-               SR_ERR_UNSUPPORTED, 0, 0, "area_illumination with adaptive");
+    /* POV-Ray takes area_illumination with adaptive: the shadow fraction is
+     * adaptive, the shading uses every sample */
+    ok("light_source { <0,10,0> color rgb 1 area_light x, z, 3, 3 adaptive 1 area_illumination }");
+    assert_true(ctx->lights[0].area_illumination);
+    assert_int_equal(ctx->lights[0].adaptive, 1);
     expect_at("light_source { <0,10,0> color rgb 1 area_light x, z, 0, 2 }", SR_ERR_RANGE, "0, 2",
                "area_light size out of range");
     expect_at("light_source { <0,10,0> color rgb 1 area_light x, z, 2, 258 }", SR_ERR_RANGE, "258",
@@ -763,9 +814,9 @@ static void test_scale_and_transparency(void **state)
  *   comment): sr_fail reports the token after the transform. Input
  *   "sphere { 0, 1e14\n  scale 1e14\n\n}": got 4:1, expected line 1 (the
  *   object) or 2 (the scale).
- * - src/context.c, sr_prepare_lights: "area_illumination with adaptive is
- *   not supported" and "adaptive area_light larger than SR_MAX_ADAPTIVE_SIZE"
- *   carried line 0, col 0 (sr_light kept no line). Expected: the light's line. */
+ * - src/context.c, sr_prepare_lights: "adaptive area_light larger than
+ *   SR_MAX_ADAPTIVE_SIZE" carried line 0, col 0 (sr_light kept no line).
+ *   Expected: the light's line. */
 static void test_error_positions_CORE_BUG(void **state)
 {
     (void)state;
@@ -774,8 +825,6 @@ static void test_error_positions_CORE_BUG(void **state)
                "transparent");
     expect_err("sphere { 0, 1e14\n  scale 1e14\n\n}", SR_ERR_RANGE, 0, 0, "out of range");
     assert_true(err.line == 1 || err.line == 2);
-    expect_err("\nlight_source { <0,10,0> color rgb 1 area_light x, z, 3, 3 adaptive 0 area_illumination }",
-               SR_ERR_UNSUPPORTED, 2, 0, "area_illumination");
     expect_err("\n\nlight_source { <0,10,0> color rgb 1 area_light x, z, 130, 2 adaptive 0 }", SR_ERR_LIMIT, 3, 0,
                "SR_MAX_ADAPTIVE_SIZE");
 }
@@ -977,6 +1026,7 @@ int main(void)
         cmocka_unit_test(test_camera_keywords),
         cmocka_unit_test(test_camera_geometry_errors),
         cmocka_unit_test(test_light_keywords),
+        cmocka_unit_test(test_orient_and_circular_rules),
         cmocka_unit_test(test_object_and_finish_keywords),
         cmocka_unit_test(test_every_keyword_is_known),
         cmocka_unit_test(test_povray_keywords_are_recognised_CORE_BUG),
