@@ -24,6 +24,7 @@
 
 #include "sr_test.h"
 #include "light.h"
+#include "sample.h"
 
 static sr_test_block blk;
 static char scene[64 * 1024];
@@ -400,6 +401,244 @@ static void test_orient_faces_the_point(void **state)
     ASSERT_VIS(scene_ctx(), 1, 9);
 }
 
+/* POV-Ray's circular map (sr_square_to_circle): each point of the square
+ * [-1/2, 1/2]^2 keeps its direction from the centre and moves to the
+ * distance max(|a|, |b|): the square's edge lands on the circle of radius
+ * 1/2, everything else inside it. Not the concentric map, which turns
+ * points (compared at (0.5, 0.25), where the two differ by 4 degrees). */
+static void test_circular_map_is_radial(void **state)
+{
+    int i, j, n = 0;
+    (void)state;
+    for (i = -20; i <= 20; i++)
+        for (j = -20; j <= 20; j++) {
+            /* a 41 x 41 grid with the 0.001 offset, and its tiny copy near
+             * the centre (1e-3 of it) */
+            int tiny;
+            for (tiny = 0; tiny < 2; tiny++) {
+                double k = tiny ? 1e-3 : 1.0;
+                double a0 = k * (i / 40.0 + 0.001), b0 = k * (j / 40.0 + 0.001);
+                double want_r = fmax(fabs(a0), fabs(b0)), r, cross;
+                sr_real a = (sr_real)a0, b = (sr_real)b0;
+                sr_square_to_circle(&a, &b);
+                r = sqrt((double)a * a + (double)b * b);
+                SR_ASSERT_NEAR(r, want_r, 1e-6 * k);
+                assert_true(r <= 0.501 + 1e-6);      /* the +0.001 side's edge */
+                /* same direction: no turn, no flip */
+                cross = (double)a * b0 - (double)b * a0;
+                SR_ASSERT_NEAR(cross, 0, 1e-6 * k * k);
+                assert_true((double)a * a0 + (double)b * b0 > 0);
+                if (!tiny && (i == -20 || j == -20) && fabs(want_r - 0.499) < 1e-9)
+                    n++;     /* on the square's edge: on the circle */
+            }
+        }
+    assert_true(n > 0);
+    {
+        sr_real a = SR_R(0.5), b = SR_R(0.25), c = SR_R(0.5), d = SR_R(0.25);
+        sr_square_to_circle(&a, &b);
+        sr_square_to_disc(&c, &d);
+        SR_ASSERT_NEAR(atan2((double)b, (double)a), atan2(0.25, 0.5), 1e-6);
+        assert_true(fabs(atan2((double)d, (double)c) - atan2((double)b, (double)a)) > 0.06);
+    }
+    {
+        sr_real a = 0, b = 0;       /* the centre stays (no 0/0) */
+        sr_square_to_circle(&a, &b);
+        assert_true(a == 0 && b == 0);
+    }
+}
+
+/* A circular 9x9 light: every traced sample is on the disc of radius 2
+ * (axes 4x, 4z), the rim is reached, and no sample is where the square's
+ * corner was. Occluders can only tell rays apart, so the samples are read
+ * by blocking: a box just under the light over the square's corner region
+ * outside the disc blocks nothing. */
+static void test_circular_samples_stay_on_the_disc(void **state)
+{
+    (void)state;
+    scene_reset();
+    add_area_light(9, 9, "circular");
+    /* thin plate at y = 9.9 covering x, z in [1.5, 2.1]: outside the disc of
+     * radius 2 except a sliver -- the corner sample (2, 2) of the square
+     * would be under it, the disc's samples at radius <= 2 are not
+     * (the closest, at 45 degrees, sits at (1.41, 1.41)) */
+    scene_add("box { <1.5, 9.8, 1.5>, <2.1, 9.9, 2.1> }\n");
+    ASSERT_VIS(scene_ctx(), 1, 81);
+    /* the same plate over the rim at 0 degrees, (2, 0): blocks samples */
+    scene_reset();
+    add_area_light(9, 9, "circular");
+    scene_add("box { <1.9, 9.8, -0.1>, <2.1, 9.9, 0.1> }\n");
+    assert_true(vis(scene_ctx(), NULL) < 1);
+}
+
+/* POV-Ray's orient frame for p seen from the light: axis1' = unit(d x z)
+ * (unit(d x y) when |d.z| is within 0.01 of 1), axis2' = unit(d x axis1'),
+ * both |axis1| long whatever axis2's length; d = unit(centre - p). Checked
+ * for points all around the light, near the poles and on them. */
+static void test_orient_frame(void **state)
+{
+    static const double pts[][3] = {
+        { 0, 0, 0 }, { 3, 1, -2 }, { -5, 12, 7 }, { 0.5, 10, 0 }, { 0, 10, -9 }, { 0, 10, 9 },
+        { 0.05, 10, 5 }, { 0.3, 10.2, 4 }, { 0.8, 9.3, -3 }, { 20, 10, 0 }, { 0, -30, 0.001 },
+    };
+    sr_light l;
+    size_t i;
+    (void)state;
+    memset(&l, 0, sizeof l);
+    l.pos = sr_v3(0, 10, 0);
+    l.axis1 = sr_v3(3, 0, 0);
+    l.axis2 = sr_v3(0, 0, 1.5);         /* unequal: only axis1's length counts */
+    l.orient_len = 3;
+    for (i = 0; i < sizeof pts / sizeof pts[0]; i++) {
+        sr_vec3 p = sr_v3((sr_real)pts[i][0], (sr_real)pts[i][1], (sr_real)pts[i][2]);
+        sr_vec3 a1, a2;
+        double dx = 0 - pts[i][0], dy = 10 - pts[i][1], dz = 0 - pts[i][2];
+        double dl = sqrt(dx * dx + dy * dy + dz * dz);
+        dx /= dl, dy /= dl, dz /= dl;
+        sr_orient_axes(&l, p, &a1, &a2);
+        SR_ASSERT_NEAR(sqrt((double)sr_v3_dot(a1, a1)), 3, 1e-5);
+        SR_ASSERT_NEAR(sqrt((double)sr_v3_dot(a2, a2)), 3, 1e-5);
+        SR_ASSERT_NEAR(sr_v3_dot(a1, a2), 0, 1e-5);
+        SR_ASSERT_NEAR(a1.x * dx + a1.y * dy + a1.z * dz, 0, 1e-5);
+        SR_ASSERT_NEAR(a2.x * dx + a2.y * dy + a2.z * dz, 0, 1e-5);
+        if (fabs(fabs(dz) - 1) < 0.01) {
+            /* d x y = (-dz, 0, dx) */
+            SR_ASSERT_NEAR(a1.y, 0, 1e-6);
+            assert_true(a1.x * -dz + a1.z * dx > 0);
+        } else {
+            /* d x z = (dy, -dx, 0) */
+            SR_ASSERT_NEAR(a1.z, 0, 1e-6);
+            assert_true(a1.x * dy - a1.y * dx > 0);
+        }
+        /* axis2' = d x axis1' (right-handed), not its negative */
+        SR_ASSERT_NEAR(a2.x, (dy * a1.z - dz * a1.y), 1e-5);
+        SR_ASSERT_NEAR(a2.y, (dz * a1.x - dx * a1.z), 1e-5);
+        SR_ASSERT_NEAR(a2.z, (dx * a1.y - dy * a1.x), 1e-5);
+    }
+}
+
+/* Through the parser and the grid: orient with axes 4x and 1z makes a
+ * circle of radius 2 facing the point (axis1's length for both): a sample
+ * sits 2 units off the centre along axis2' = d x axis1', where the 1z axis2
+ * would have put none. From the origin d = +y, axis1' = y x z = +x,
+ * axis2' = y x x = -z: the middle column has samples at z = -+2 (v = 0, 2).
+ * The same light without orient (circular only) has them at z = -+0.5. */
+static void test_orient_uses_axis1_length(void **state)
+{
+    (void)state;
+    scene_reset();
+    scene_add("light_source { <0,10,0> color rgb 1 area_light <4,0,0>, <0,0,1>, 3, 3 orient }\n");
+    ASSERT_VIS(scene_ctx(), 1, 9);
+    scene_add("sphere { <0.0005, 5, -1>, 0.3 }\n");        /* halfway to (0, 10, -2) */
+    assert_true(vis(scene_ctx(), NULL) < 1);
+    scene_reset();
+    scene_add("light_source { <0,10,0> color rgb 1 area_light <4,0,0>, <0,0,1>, 3, 3 circular }\n");
+    scene_add("sphere { <0.0005, 5, -1>, 0.3 }\n");
+    ASSERT_VIS(scene_ctx(), 1, 9);
+}
+
+/* ---- area_illumination ---------------------------------------------------- */
+
+typedef struct shade_probe {
+    int calls;
+    sr_vec3 only;       /* shade 1 at this sample position, 0 elsewhere */
+    int use_only;
+} shade_probe;
+
+static sr_rgb probe_shade(void *user, sr_vec3 s)
+{
+    shade_probe *pr = user;
+    pr->calls++;
+    if (pr->use_only) {
+        sr_vec3 d = sr_v3_sub(s, pr->only);
+        return sr_v3_dot(d, d) < SR_R(1e-6) ? sr_rgb3(1, 1, 1) : sr_rgb3(0, 0, 0);
+    }
+    return sr_rgb3(s.x + 3, 1, 0);    /* positive; mean over the 4x4 square: 3 */
+}
+
+static sr_rgb illuminate(const sr_context *ctx, shade_probe *pr, uint64_t *rays)
+{
+    sr_worker w;
+    sr_sample_key key = { 0, 0, 0, 0 };
+    sr_rgb c;
+    sr_worker_init(&w);
+    c = sr_light_area_illuminate(ctx, &w, 0, sr_v3(0, 0, 0), -1, &key, probe_shade, pr);
+    *rays = w.stats.shadow_rays;
+    return c;
+}
+
+/* POV-Ray's ComputeFullAreaDiffuseLight: the whole grid's shadow fraction
+ * (its quadrant weights) times the plain mean of the per-sample shading
+ * over all n1 x n2 samples -- a blocked sample's shading still counts. */
+static void test_area_illumination_is_fraction_times_mean(void **state)
+{
+    shade_probe pr;
+    uint64_t rays;
+    sr_rgb c;
+    (void)state;
+    /* unblocked 3x3: mean of (x + 3) over the grid is 3 */
+    scene_reset();
+    add_area_light(3, 3, "area_illumination");
+    memset(&pr, 0, sizeof pr);
+    c = illuminate(scene_ctx(), &pr, &rays);
+    assert_int_equal(pr.calls, 9);
+    assert_int_equal(rays, 9);
+    SR_ASSERT_NEAR(c.r, 3, 1e-5);
+    SR_ASSERT_NEAR(c.g, 1, 1e-5);
+    /* the centre sample blocked: fraction 1 - 4/16 (its quadrant weight),
+     * the mean unchanged */
+    block_sample(3, 3, 1, 1);
+    memset(&pr, 0, sizeof pr);
+    c = illuminate(scene_ctx(), &pr, &rays);
+    SR_ASSERT_NEAR(c.r, 3 * 0.75, 1e-5);
+    SR_ASSERT_NEAR(c.g, 0.75, 1e-5);
+    /* only the blocked sample shades: it still gives 1/9 of the mean */
+    memset(&pr, 0, sizeof pr);
+    pr.use_only = 1;
+    pr.only = sr_v3(0, 10, 0);
+    c = illuminate(scene_ctx(), &pr, &rays);
+    SR_ASSERT_NEAR(c.r, 0.75 / 9, 1e-5);
+    /* a corner blocked on 5x5 (weight 1/64) */
+    scene_reset();
+    add_area_light(5, 5, "area_illumination");
+    block_sample(5, 5, 0, 0);
+    memset(&pr, 0, sizeof pr);
+    c = illuminate(scene_ctx(), &pr, &rays);
+    assert_int_equal(pr.calls, 25);
+    SR_ASSERT_NEAR(c.g, 1 - 1.0 / 64, 1e-5);
+    SR_ASSERT_NEAR(c.r, 3 * (1 - 1.0 / 64), 1e-4);
+    /* fully blocked: nothing, and nothing shaded */
+    scene_reset();
+    add_area_light(3, 3, "area_illumination");
+    scene_add("box { <-5, 4, -5>, <5, 5, 5> }\n");
+    memset(&pr, 0, sizeof pr);
+    c = illuminate(scene_ctx(), &pr, &rays);
+    assert_true(c.r == 0 && c.g == 0 && c.b == 0);
+    assert_int_equal(pr.calls, 0);
+}
+
+/* With adaptive the shadow fraction is adaptive's (4 corner rays when
+ * nothing differs) and the shading still uses every sample. */
+static void test_area_illumination_with_adaptive(void **state)
+{
+    shade_probe pr;
+    uint64_t rays;
+    sr_rgb c;
+    (void)state;
+    scene_reset();
+    add_area_light(5, 5, "adaptive 0 area_illumination");
+    memset(&pr, 0, sizeof pr);
+    c = illuminate(scene_ctx(), &pr, &rays);
+    assert_int_equal(rays, 4);
+    assert_int_equal(pr.calls, 25);
+    SR_ASSERT_NEAR(c.r, 3, 1e-5);
+    /* a sample adaptive 0 never traces is blocked: the fraction stays 1 */
+    block_sample(5, 5, 2, 2);
+    memset(&pr, 0, sizeof pr);
+    c = illuminate(scene_ctx(), &pr, &rays);
+    assert_int_equal(rays, 4);
+    SR_ASSERT_NEAR(c.g, 1, 1e-5);
+}
+
 static void test_jitter_is_reproducible(void **state)
 {
     sr_context *ctx;
@@ -589,6 +828,12 @@ int main(void)
         cmocka_unit_test(test_adaptive_random_occluders),
         cmocka_unit_test(test_circular_moves_corners),
         cmocka_unit_test(test_orient_faces_the_point),
+        cmocka_unit_test(test_circular_map_is_radial),
+        cmocka_unit_test(test_circular_samples_stay_on_the_disc),
+        cmocka_unit_test(test_orient_frame),
+        cmocka_unit_test(test_orient_uses_axis1_length),
+        cmocka_unit_test(test_area_illumination_is_fraction_times_mean),
+        cmocka_unit_test(test_area_illumination_with_adaptive),
         cmocka_unit_test(test_jitter_is_reproducible),
         cmocka_unit_test(test_shadow_ray_tolerances),
         cmocka_unit_test(test_occluder_cache_does_not_change_results),
