@@ -13,6 +13,7 @@
 #   focal-blur scenes at their own blur_samples        >= 30 dB (both are noisy)
 #   focal-blur scenes rendered to convergence by both  >= 40 dB: the camera block
 #     is rewritten to "blur_samples N variance 0" (POV-Ray N = 160, scanray 512)
+#   tests/parity/area/*.pov (area-light meanings, checked as area.NAME) >= 70 dB
 #
 # POV-Ray renders are cached, keyed by a hash of the scene text, the POV-Ray
 # command line and POV-Ray's version, so reruns only render scanray.
