@@ -11,7 +11,9 @@
  * Diffuse and highlights are computed once from a light's centre; an area
  * light's grid only scales them by the unoccluded fraction. Shadowless
  * lights give no highlights (as in POV-Ray). A light adds nothing where
- * N.L < 1e-10 at its centre, and casts no shadow rays there.
+ * N.L < 1e-10 at its centre, and casts no shadow rays there -- except with
+ * area_illumination, where (as in POV-Ray) the grid is always traced and
+ * each sample's own N.L decides whether it shades (light.c).
  */
 #include "shade.h"
 
