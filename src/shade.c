@@ -59,7 +59,14 @@ static sr_rgb sr_light_terms(const sr_material *m, const sr_light *l, sr_vec3 n,
 /* POV-Ray's fade: 2 / (1 + (d / fade_distance)^fade_power). */
 static sr_real sr_fade(const sr_light *l, sr_real dist)
 {
-    return sr_div(SR_R(2), SR_R(1) + sr_pow(sr_div(dist, l->fade_distance), l->fade_power));
+    sr_real q = sr_pow(sr_div(dist, l->fade_distance), l->fade_power);
+#if SR_FIXED
+    /* far points (a floor's horizon) saturate q: keep 1 + q in range; past
+     * 2^14 the fade is below 1.3e-4 anyway */
+    if (q > SR_R(16384))
+        q = SR_R(16384);
+#endif
+    return sr_div(SR_R(2), SR_R(1) + q);
 }
 
 #if SR_ENABLE_AREA_LIGHTS
