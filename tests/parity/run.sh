@@ -15,6 +15,7 @@
 #     is rewritten to "blur_samples N variance 0" (POV-Ray N = 160, scanray 512)
 #   tests/parity/scenes/*.pov                          their own, in the block
 #     near the end (shadow rays: area_close >= 70 dB, balls_tiny >= 50 dB)
+#   tests/parity/area/*.pov (area-light meanings, checked as area.NAME) >= 70 dB
 #
 # POV-Ray renders are cached, keyed by a hash of the scene text, the POV-Ray
 # command line and POV-Ray's version, so reruns only render scanray.
@@ -219,6 +220,16 @@ for spec in area_close:70 balls_tiny:50; do
     name=${spec%%:*}
     wanted "$name" || continue
     check "$name" "$here/scenes/$name.pov" "$here/scenes/$name.pov" "${spec#*:}"
+done
+
+# Area-light meanings (issue 8 points 2-4): area_illumination on odd, even and
+# adaptive grids, orient (forcing circular and axis1's length), a large
+# circular light. Single-feature scenes in tests/parity/area/.
+MIN_AREA=70
+for scene in "$here"/area/*.pov; do
+    name=area.$(basename "$scene" .pov)
+    wanted "$name" || continue
+    check "$name" "$scene" "$scene" $MIN_AREA
 done
 
 echo "$passed passed, $failed failed"
