@@ -562,7 +562,7 @@ static sr_rgb illuminate(const sr_context *ctx, shade_probe *pr, uint64_t *rays)
     sr_sample_key key = { 0, 0, 0, 0 };
     sr_rgb c;
     sr_worker_init(&w);
-    c = sr_light_area_illuminate(ctx, &w, 0, sr_v3(0, 0, 0), -1, &key, probe_shade, pr);
+    c = sr_light_area_illuminate(ctx, &w, 0, sr_v3(0, 0, 0), NULL, &key, probe_shade, pr);
     *rays = w.stats.shadow_rays;
     return c;
 }
