@@ -210,7 +210,13 @@ check-parity: $(CLI) $(PSNR)
 check-fixed: $(CLI) $(PSNR)
 	$(Q)RUN_TARGET="$(RUN_TARGET)" tests/fixed/run.sh $(CLI) $(PSNR) $(BUILD)/fixed-tests
 
-check: all check-core-rules check-unit check-cli check-fixed check-parity
+# single-feature variants of one base scene against POV-Ray at 160x120
+# (tests/parity/gen.py; POV-Ray renders cached in PARITY_CACHE)
+.PHONY: check-parity-gen
+check-parity-gen: $(CLI) $(PSNR)
+	$(Q)RUN_TARGET="$(RUN_TARGET)" python3 tests/parity/gen.py $(CLI) $(PSNR) $(BUILD)/parity-gen
+
+check: all check-core-rules check-unit check-cli check-fixed check-parity check-parity-gen
 
 # the real-kernel test: a static CLI in QEMU with vfb and gpio-sim
 # (tests/vm/deps.sh installs the kernel, headers and source it needs)
