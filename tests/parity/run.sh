@@ -8,10 +8,12 @@
 #   PSNR_BINARY     build/host/sr_psnr (tests/tools/sr_psnr.c)
 #   OUTDIR          where renders, converged scene variants and parity.log go
 #
-# Thresholds:
-#   scenes without focal blur                          >= 45 dB
-#   focal-blur scenes at their own blur_samples        >= 30 dB (both are noisy)
-#   focal-blur scenes rendered to convergence by both  >= 40 dB: the camera block
+# Thresholds (issue 8):
+#   scenes without focal blur and without jitter       >= 70 dB
+#   scenes with an area light's `jitter` (POV-Ray's is
+#     random, scanray's reproducible)                  >= 45 dB
+#   focal-blur scenes at their own blur_samples        >= 40 dB (both are noisy)
+#   focal-blur scenes rendered to convergence by both  >= 50 dB: the camera block
 #     is rewritten to "blur_samples N variance 0" (POV-Ray N = 160, scanray 512)
 #
 # POV-Ray renders are cached, keyed by a hash of the scene text, the POV-Ray
@@ -35,9 +37,10 @@ set -uo pipefail
 
 W=320
 H=240
-MIN_PLAIN=45
-MIN_DOF=30
-MIN_DOF_CONVERGED=40
+MIN_PLAIN=70
+MIN_JITTER=45
+MIN_DOF=40
+MIN_DOF_CONVERGED=50
 POV_CONV=${PARITY_POV_CONV_SAMPLES:-160}
 SR_CONV=${PARITY_SR_CONV_SAMPLES:-512}
 TIMEOUT=${PARITY_TIMEOUT:-600}
@@ -98,6 +101,12 @@ has_focal_blur() {
     text=$(strip_comments "$1")
     [[ "$text" =~ (^|[^A-Za-z0-9_])aperture([^A-Za-z0-9_]|$) ]] &&
     [[ "$text" =~ (^|[^A-Za-z0-9_])blur_samples([^A-Za-z0-9_]|$) ]]
+}
+
+has_jitter() {
+    local text
+    text=$(strip_comments "$1")
+    [[ "$text" =~ (^|[^A-Za-z0-9_])jitter([^A-Za-z0-9_]|$) ]]
 }
 
 # to_converged IN OUT SAMPLES: copy a scene, rewriting its camera block to
@@ -204,6 +213,8 @@ for scene in "${scenes[@]}"; do
             echo "parity: $name.converged psnr=error (min $MIN_DOF_CONVERGED) FAIL"
             failed=$((failed + 1))
         fi
+    elif has_jitter "$scene"; then
+        check "$name" "$scene" "$scene" $MIN_JITTER
     else
         check "$name" "$scene" "$scene" $MIN_PLAIN
     fi
