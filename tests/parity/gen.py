@@ -255,12 +255,14 @@ def variants():
     add(Variant("area_illumination_3x3", "area_illumination on 3x3 (issue 8.2)", light=area(3, 3, "area_illumination on")))
     add(Variant("area_illumination_4x4", "area_illumination on 4x4 (issue 8.2)", light=area(4, 4, "area_illumination on")))
     add(Variant("area_illumination_off", "area_illumination off = the default", light=area(4, 4, "area_illumination off")))
-    add(Variant("area_illumination_adaptive", "area_illumination with adaptive: refused",
-                expect="refuse", light=area(5, 5, "adaptive 1 area_illumination on")))
-    add(Variant("area_jitter_4x4", "jitter 4x4: POV-Ray's jitter is random, scanray's reproducible (own bar)",
-                min_db=40.0, light=area(4, 4, "jitter")))
-    add(Variant("area_jitter_adaptive", "jitter with adaptive 1 on 9x9 (own bar)", min_db=40.0,
-                light=area(9, 9, "adaptive 1 jitter")))
+    add(Variant("area_illumination_adaptive", "area_illumination with adaptive 1 (POV-Ray renders it)",
+                light=area(5, 5, "adaptive 1 area_illumination on")))
+    # jitter: POV-Ray's is random, scanray's reproducible. Bar: POV-Ray's own
+    # spread (the same file at +WT1 vs +WT2: 47.4 and 57.3 dB) less 3 dB.
+    add(Variant("area_jitter_4x4", "jitter 4x4 (bar: POV-Ray's own 1- vs 2-thread spread 47.4 dB, less 3)",
+                min_db=44.0, light=area(4, 4, "jitter")))
+    add(Variant("area_jitter_adaptive", "jitter with adaptive 1 on 9x9 (bar: POV-Ray's own spread 57.3 dB, less 3)",
+                min_db=54.0, light=area(9, 9, "adaptive 1 jitter")))
 
     # ---- objects ---------------------------------------------------------
     add(Variant("obj_sphere_inside", "the camera inside a big sphere",

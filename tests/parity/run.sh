@@ -10,8 +10,9 @@
 #
 # Thresholds (issue 8):
 #   scenes without focal blur and without jitter       >= 70 dB
-#   scenes with an area light's `jitter` (POV-Ray's is
-#     random, scanray's reproducible)                  >= 45 dB
+#   scenes with an area light's `jitter`               >= 30 dB: POV-Ray's jitter
+#     is random, scanray's reproducible; POV-Ray's own spread (+WT1 vs +WT2)
+#     is 33.0 dB on soft_2x2 with jitter, 61.7 dB on soft_16x16 with jitter
 #   focal-blur scenes at their own blur_samples        >= 40 dB (both are noisy)
 #   focal-blur scenes rendered to convergence by both  >= 50 dB: the camera block
 #     is rewritten to "blur_samples N variance 0" (POV-Ray N = 160, scanray 512)
@@ -38,7 +39,7 @@ set -uo pipefail
 W=320
 H=240
 MIN_PLAIN=70
-MIN_JITTER=45
+MIN_JITTER=30
 MIN_DOF=40
 MIN_DOF_CONVERGED=50
 POV_CONV=${PARITY_POV_CONV_SAMPLES:-160}
