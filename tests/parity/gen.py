@@ -17,7 +17,9 @@ Each variant expects one of:
             message on stderr (POV-Ray is not run)
   either    match, or a refusal as above (where the issue allows both)
 A refusal where a match is expected, a crash, a render where a refusal is
-expected: all are failures. Nothing is skipped.
+expected: all are failures. Nothing is skipped. Every variant scanray
+renders is also rendered with --math fixed and compared with the float
+render: NAME.fixed, >= 40 dB (the fixed-point bar of tests/fixed).
 
 Focal-blur variants are compared converged: POV-Ray with "blur_samples
 PARITY_POV_CONV_SAMPLES variance 0" (160), scanray with PARITY_SR_CONV_SAMPLES
@@ -52,6 +54,7 @@ import time
 W, H = 160, 120
 MIN_DEFAULT = 60.0
 MIN_CONVERGED = 50.0
+MIN_FIXED = 40.0        # scanray --math fixed against its float render (tests/fixed's bar)
 POV_ARGS = ["-D", "-A", "+W%d" % W, "+H%d" % H, "+FP", "+WT1"]
 
 # ---------------------------------------------------------------------------
@@ -492,11 +495,12 @@ class Runner:
         shutil.copyfile(cached, dst)
         return True
 
-    def scanray_run(self, scene_path, dst):
+    def scanray_run(self, scene_path, dst, extra=()):
         if os.path.exists(dst):
             os.remove(dst)
         try:
-            p = subprocess.run(self.target + [self.scanray, "-q", "-W", str(W), "-H", str(H), "-o", dst, scene_path],
+            p = subprocess.run(self.target + [self.scanray, "-q"] + list(extra) +
+                               ["-W", str(W), "-H", str(H), "-o", dst, scene_path],
                                stdout=subprocess.PIPE, stderr=subprocess.PIPE, timeout=self.timeout,
                                universal_newlines=True, errors="replace")
             return p.returncode, p.stderr
@@ -504,8 +508,39 @@ class Runner:
             return -1, "timeout"
 
     def run_one(self, v):
-        """Returns (line, passed, log lines)."""
+        """Returns ([(line, passed)], log lines): the POV-Ray check, then for
+        a variant scanray renders, fixed point against float."""
         log = []
+        line, ok = self.check_povray(v, log)
+        results = [(line, ok)]
+        sr_ppm = os.path.join(self.out, v.name + ".scanray.ppm")
+        if v.expect != "refuse" and os.path.exists(sr_ppm):
+            results.append(self.check_fixed(v, sr_ppm, log))
+        return results, log
+
+    def psnr_line(self, name, min_db, a, b, log):
+        p = subprocess.run(self.target + [self.psnr, "--min", str(min_db), a, b],
+                           stdout=subprocess.PIPE, stderr=subprocess.STDOUT, universal_newlines=True)
+        log.append("psnr    %s: %s" % (name, p.stdout.strip()))
+        m = re.match(r"psnr=(\S+)", p.stdout)
+        value = m.group(1) if m and p.returncode in (0, 1) else "error"
+        ok = p.returncode == 0 and value != "error"
+        return "gen: %s psnr=%s (min %g) %s" % (name, value, min_db, "PASS" if ok else "FAIL"), ok
+
+    def check_fixed(self, v, float_ppm, log):
+        """scanray --math fixed against scanray's float render (its own bar)."""
+        scene = os.path.join(self.out, v.name + (".converged-scanray.pov" if v.converged else ".pov"))
+        fx_ppm = os.path.join(self.out, v.name + ".fixed.ppm")
+        rc, err = self.scanray_run(scene, fx_ppm, ["--math", "fixed"])
+        name = v.name + ".fixed"
+        if rc != 0:
+            log.append("scanray %s: exit %d; %s" % (name, rc, err.strip().replace("\n", " | ")))
+            return "gen: %s psnr=error (min %g) FAIL  [scanray --math fixed exit %d: %s]" % (
+                name, MIN_FIXED, rc, err.strip().splitlines()[-1] if err.strip() else ""), False
+        return self.psnr_line(name, MIN_FIXED, float_ppm, fx_ppm, log)
+
+    def check_povray(self, v, log):
+        """Returns (line, passed)."""
         scene = os.path.join(self.out, v.name + ".pov")
         with open(scene, "w") as f:
             f.write(v.text)
@@ -531,20 +566,14 @@ class Runner:
                 ok = False
                 what += ", but POV-Ray renders it"
             return "gen: %s %s (expected refusal%s) %s" % (
-                v.name, what, " or match" if v.expect == "either" else "", "PASS" if ok else "FAIL"), ok, log
+                v.name, what, " or match" if v.expect == "either" else "", "PASS" if ok else "FAIL"), ok
         if rc != 0:
             return "gen: %s psnr=error (min %g) FAIL  [scanray exit %d: %s]" % (
-                v.name, v.min_db, rc, err.strip().splitlines()[-1] if err.strip() else ""), False, log
+                v.name, v.min_db, rc, err.strip().splitlines()[-1] if err.strip() else ""), False
         pov_ppm = os.path.join(self.out, v.name + ".povray.ppm")
         if not self.povray(pov_scene, pov_ppm, log):
-            return "gen: %s psnr=error (min %g) FAIL  [povray failed]" % (v.name, v.min_db), False, log
-        p = subprocess.run(self.target + [self.psnr, "--min", str(v.min_db), pov_ppm, sr_ppm],
-                           stdout=subprocess.PIPE, stderr=subprocess.STDOUT, universal_newlines=True)
-        log.append("psnr    %s: %s" % (v.name, p.stdout.strip()))
-        m = re.match(r"psnr=(\S+)", p.stdout)
-        value = m.group(1) if m and p.returncode in (0, 1) else "error"
-        ok = p.returncode == 0 and value != "error"
-        return "gen: %s psnr=%s (min %g) %s" % (v.name, value, v.min_db, "PASS" if ok else "FAIL"), ok, log
+            return "gen: %s psnr=error (min %g) FAIL  [povray failed]" % (v.name, v.min_db), False
+        return self.psnr_line(v.name, v.min_db, pov_ppm, sr_ppm, log)
 
 
 def wanted(name):
@@ -605,13 +634,14 @@ def main(argv):
             " ".join(runner.target), runner.scanray, W, H))
         with concurrent.futures.ThreadPoolExecutor(max_workers=jobs) as pool:
             # results in list order, whatever order they finish in
-            for line, ok, log in pool.map(runner.run_one, todo):
-                print(line, flush=True)
+            for results, log in pool.map(runner.run_one, todo):
+                for line, ok in results:
+                    print(line, flush=True)
+                    if ok:
+                        passed += 1
+                    else:
+                        failed += 1
                 logf.write("\n".join(log) + "\n")
-                if ok:
-                    passed += 1
-                else:
-                    failed += 1
         logf.write("%d passed, %d failed in %.1f s\n" % (passed, failed, time.time() - t0))
     print("%d passed, %d failed" % (passed, failed))
     return 0 if failed == 0 else 1
