@@ -168,6 +168,8 @@ def variants():
                 **cam("location <0, 8, 0> sky z look_at <0, 0, 0>")))
     add(Variant("cam_look_down_default_sky", "looking straight down, default sky: POV-Ray warns and renders (issue 8.7)",
                 **cam("location <0, 8, 0> look_at <0, 0, 0>")))
+    add(Variant("cam_look_down_up_z", "looking straight down with up z, default sky (issue 8.7)",
+                **cam("location <0, 8, 0> up z look_at <0, 0, 0>")))
     add(Variant("cam_perspective_after", "perspective after other items: a POV-Ray parse error (issue 8.7)",
                 expect="refuse", pov_error=True, **cam("location <0, 2, -6> perspective look_at <0, 0.8, 0>")))
     add(Variant("cam_focal_blur", "focal blur on the ball, compared converged", converged=True, min_db=MIN_CONVERGED,
@@ -276,6 +278,12 @@ def variants():
                 light="light_source { <-2, 4, -4> color rgb <1, 1, 1> }"))
     add(Variant("obj_plane_below", "the floor seen from below",
                 camera="camera { location <0, -2, -6> look_at <0, 0.5, 0> }"))
+    add(Variant("obj_box_below", "the box seen from below (no floor)", floor="",
+                camera="camera { location <1, -3, -4> look_at <1, 0.6, 0> }",
+                light="light_source { <-4, -6, -5> color rgb <1, 1, 1> }"))
+    add(Variant("obj_sphere_below", "the ball seen from below, lit from below (no floor)", floor="",
+                camera="camera { location <-1, -3, -4> look_at <-1.2, 1, 0> }",
+                light="light_source { <3, -6, -5> color rgb <1, 1, 1> }"))
     add(Variant("obj_plane_tilted", "a tilted plane with an offset",
                 floor="plane { <0.2, 1, -0.1>, -0.3 pigment { color rgb <0.8, 0.78, 0.7> } }"))
     add(Variant("obj_plane_ceiling", "a ceiling plane -y, -4 below the light",
@@ -361,6 +369,10 @@ def variants():
     add(Variant("dir_no_version_no_gamma", "no #version, no assumed_gamma: gamma off in POV-Ray (issue 8.5)", header=""))
     add(Variant("dir_version_37_no_gamma", "#version 3.7, no assumed_gamma: POV-Ray warns, uses 1.0 (issue 8.5)",
                 header="#version 3.7;\n"))
+    add(Variant("dir_version_35_gamma", "#version 3.5 with assumed_gamma 1.0",
+                header="#version 3.5;\nglobal_settings { assumed_gamma 1.0 }\n"))
+    add(Variant("dir_version_35_no_gamma", "#version 3.5, no assumed_gamma: gamma off in POV-Ray (issue 8.5)",
+                header="#version 3.5;\n"))
     add(Variant("dir_no_version_gamma", "no #version, assumed_gamma 1.0", header="global_settings { assumed_gamma 1.0 }\n"))
     add(Variant("dir_assumed_gamma_22", "assumed_gamma 2.2: refused", expect="refuse",
                 header="#version 3.7;\nglobal_settings { assumed_gamma 2.2 }\n"))
