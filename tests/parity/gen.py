@@ -480,17 +480,29 @@ class Runner:
         else:
             tmp = os.path.join(self.cache, "%s.tmp.%d.%d.ppm" % (key, os.getpid(), id(log)))
             t0 = time.time()
-            with open(os.path.join(self.cache, key + ".log"), "w") as lf:
-                try:
-                    rc = subprocess.run(["povray"] + POV_ARGS + ["+O" + tmp, scene_path], stdout=lf,
-                                        stderr=subprocess.STDOUT, timeout=self.timeout,
-                                        cwd=os.path.dirname(scene_path)).returncode
-                except subprocess.TimeoutExpired:
-                    rc = -1
+            # A scene POV-Ray should render gets a second try: one cold run on
+            # the loaded shared machine saw povray fail once on a scene it
+            # rendered every other time (logged when it happens).
+            for attempt in range(1 if must_fail else 2):
+                with open(os.path.join(self.cache, key + ".log"), "w") as lf:
+                    try:
+                        rc = subprocess.run(["povray"] + POV_ARGS + ["+O" + tmp, scene_path], stdout=lf,
+                                            stderr=subprocess.STDOUT, timeout=self.timeout,
+                                            cwd=os.path.dirname(scene_path)).returncode
+                    except subprocess.TimeoutExpired:
+                        rc = -1
+                if rc == 0 and os.path.exists(tmp):
+                    break
+                with open(os.path.join(self.cache, key + ".log"), errors="replace") as lf:
+                    tail = lf.read().splitlines()[-8:]
+                log.append("povray  %s: attempt %d failed (exit %d): %s" % (
+                    os.path.basename(scene_path), attempt + 1, rc, " | ".join(l.strip() for l in tail)))
             if rc != 0 or not os.path.exists(tmp):
                 log.append("povray failed on %s (log: %s.log)" % (scene_path, os.path.join(self.cache, key)))
                 with open(os.path.join(self.cache, key + ".log"), errors="replace") as lf:
-                    log.extend("        povray: " + l.rstrip() for l in lf if "rror" in l)
+                    lines = lf.read().splitlines()
+                log.append("        povray exit %d; its last lines:" % rc)
+                log.extend("        povray: " + l.rstrip() for l in lines[-8:])
                 if os.path.exists(tmp):
                     os.remove(tmp)
                 if must_fail:
@@ -574,9 +586,12 @@ class Runner:
         if v.expect == "refuse" or (v.expect == "either" and rc != 0):
             ok = refused
             what = "refused" if refused else ("rendered" if rc == 0 else "exit %d%s" % (rc, "" if located else ", no file:line:col"))
-            if v.pov_error and not self.povray(scene, os.path.join(self.out, v.name + ".povray.ppm"), log, must_fail=True):
-                ok = False
-                what += ", but POV-Ray renders it"
+            if v.pov_error:
+                if self.povray(scene, os.path.join(self.out, v.name + ".povray.ppm"), log, must_fail=True):
+                    what += ", POV-Ray refuses it too" if refused else " (POV-Ray refuses it)"
+                else:
+                    ok = False
+                    what += ", but POV-Ray renders it"
             return "gen: %s %s (expected refusal%s) %s" % (
                 v.name, what, " or match" if v.expect == "either" else "", "PASS" if ok else "FAIL"), ok
         if rc != 0:
