@@ -13,8 +13,9 @@ usage: tests/parity/gen.py SCANRAY PSNR OUTDIR     run every variant
 
 Each variant expects one of:
   match     PSNR(POV-Ray, scanray) >= its bar (default 60 dB at 160x120)
-  refuse    scanray refuses it on purpose: exit 2 and a "FILE:LINE:COL: "
-            message on stderr (POV-Ray is not run)
+  refuse    scanray refuses it on purpose: exit 2, a "FILE:LINE:COL: "
+            message on stderr and no image; a variant marked as a POV-Ray
+            parse error too must also fail in POV-Ray (checked, cached)
   either    match, or a refusal as above (where the issue allows both)
 A refusal where a match is expected, a crash, a render where a refusal is
 expected: all are failures. Nothing is skipped. Every variant scanray
