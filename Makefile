@@ -232,7 +232,13 @@ check-parity: $(CLI) $(PSNR)
 check-fixed: $(CLI) $(PSNR)
 	$(Q)RUN_TARGET="$(RUN_TARGET)" tests/fixed/run.sh $(CLI) $(PSNR) $(BUILD)/fixed-tests
 
-check: all check-core-rules check-unit check-cli check-fixed check-parity
+# single-feature variants of one base scene against POV-Ray at 160x120
+# (tests/parity/gen.py; POV-Ray renders cached in PARITY_CACHE)
+.PHONY: check-parity-gen
+check-parity-gen: $(CLI) $(PSNR)
+	$(Q)RUN_TARGET="$(RUN_TARGET)" python3 tests/parity/gen.py $(CLI) $(PSNR) $(BUILD)/parity-gen
+
+check: all check-core-rules check-unit check-cli check-fixed check-parity check-parity-gen
 
 # every SR_ENABLE_* combination built with -Werror and compared with the
 # full build scene by scene (CI runs it; about 7 builds)

@@ -8,10 +8,13 @@
 #   PSNR_BINARY     build/host/sr_psnr (tests/tools/sr_psnr.c)
 #   OUTDIR          where renders, converged scene variants and parity.log go
 #
-# Thresholds:
-#   scenes without focal blur                          >= 45 dB
-#   focal-blur scenes at their own blur_samples        >= 30 dB (both are noisy)
-#   focal-blur scenes rendered to convergence by both  >= 40 dB: the camera block
+# Thresholds (issue 8):
+#   scenes without focal blur and without jitter       >= 70 dB
+#   scenes with an area light's `jitter`               >= 30 dB: POV-Ray's jitter
+#     is random, scanray's reproducible; POV-Ray's own spread (+WT1 vs +WT2)
+#     is 33.0 dB on soft_2x2 with jitter, 61.7 dB on soft_16x16 with jitter
+#   focal-blur scenes at their own blur_samples        >= 40 dB (both are noisy)
+#   focal-blur scenes rendered to convergence by both  >= 50 dB: the camera block
 #     is rewritten to "blur_samples N variance 0" (POV-Ray N = 160, scanray 512)
 #   tests/parity/scenes/*.pov                          their own, in the block
 #     near the end (shadow rays: area_close >= 70 dB, balls_tiny >= 50 dB)
@@ -38,9 +41,10 @@ set -uo pipefail
 
 W=320
 H=240
-MIN_PLAIN=45
-MIN_DOF=30
-MIN_DOF_CONVERGED=40
+MIN_PLAIN=70
+MIN_JITTER=30
+MIN_DOF=40
+MIN_DOF_CONVERGED=50
 POV_CONV=${PARITY_POV_CONV_SAMPLES:-160}
 SR_CONV=${PARITY_SR_CONV_SAMPLES:-512}
 TIMEOUT=${PARITY_TIMEOUT:-600}
@@ -101,6 +105,12 @@ has_focal_blur() {
     text=$(strip_comments "$1")
     [[ "$text" =~ (^|[^A-Za-z0-9_])aperture([^A-Za-z0-9_]|$) ]] &&
     [[ "$text" =~ (^|[^A-Za-z0-9_])blur_samples([^A-Za-z0-9_]|$) ]]
+}
+
+has_jitter() {
+    local text
+    text=$(strip_comments "$1")
+    [[ "$text" =~ (^|[^A-Za-z0-9_])jitter([^A-Za-z0-9_]|$) ]]
 }
 
 # to_converged IN OUT SAMPLES: copy a scene, rewriting its camera block to
@@ -207,6 +217,8 @@ for scene in "${scenes[@]}"; do
             echo "parity: $name.converged psnr=error (min $MIN_DOF_CONVERGED) FAIL"
             failed=$((failed + 1))
         fi
+    elif has_jitter "$scene"; then
+        check "$name" "$scene" "$scene" $MIN_JITTER
     else
         check "$name" "$scene" "$scene" $MIN_PLAIN
     fi
