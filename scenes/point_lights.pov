@@ -24,9 +24,7 @@ light_source { <-4, 6, -3> color rgb <Key, 0, 0> }
 light_source { < 0, 7, -4> color rgb <0, Key, 0> }
 light_source { < 4, 6, -3> color rgb <0, 0, Key> }
 light_source { <0, 10, -10> color rgb <0.25, 0.25, 0.25> shadowless }
-// (0.85, not the box top's 0.8: a point light in the plane of a face makes
-// that face's lighting the rounding noise of the hit point, in both renderers)
-light_source { <2.8, 0.85, 1.2> color rgb <1.2, 0.9, 0.45> fade_distance 2 fade_power 2 }
+light_source { <2.8, 0.8, 1.2> color rgb <1.2, 0.9, 0.45> fade_distance 2 fade_power 2 }
 
 plane  { y, 0 pigment { color White } finish { ambient 0.1 diffuse 0.8 } }
 sphere { <0, 1, 0>, 1 texture { White_Tex } }
