@@ -101,6 +101,8 @@ HOST_PORT_LIBS :=
 HOST_PORT_DEFS :=
 -include port/linux-fb/module.mk
 -include port/gpiod/module.mk
+# PNG output of the CLI through libpng (optional, like the LED port)
+-include port/host/png.mk
 
 CORE_OBJS := $(patsubst src/%.c,$(BUILD)/core/obj/%.o,$(CORE_SRCS))
 LIB := $(BUILD)/libscanray.a
@@ -238,16 +240,15 @@ fuzz: $(FUZZ_BIN)
 include tests/bench/bench.mk
 
 # render a scene (the README's main command)
+# as PNG through the CLI itself; a CLI built without libpng writes PPM
+RUN_EXT := $(if $(filter 1,$(SR_PNG)),png,ppm)
 SCENE ?= scenes/soft_2x2.pov
 W ?= 320
 H ?= 240
 run: $(CLI)
 	@mkdir -p $(O)
-	$(CLI) -W $(W) -H $(H) -o $(O)/$(basename $(notdir $(SCENE))).ppm $(SCENE)
-	@if command -v pnmtopng >/dev/null; then \
-	    pnmtopng $(O)/$(basename $(notdir $(SCENE))).ppm > $(O)/$(basename $(notdir $(SCENE))).png && \
-	    echo "wrote $(O)/$(basename $(notdir $(SCENE))).png"; \
-	else echo "wrote $(O)/$(basename $(notdir $(SCENE))).ppm"; fi
+	$(CLI) -W $(W) -H $(H) -o $(O)/$(basename $(notdir $(SCENE))).$(RUN_EXT) $(SCENE)
+	@echo "wrote $(O)/$(basename $(notdir $(SCENE))).$(RUN_EXT)"
 
 endif
 

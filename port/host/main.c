@@ -13,6 +13,7 @@
 #include "sr_cli.h"
 #include "sr_core_select.h"
 #include "sr_pixfmt.h"
+#include "sr_png.h"
 #ifdef SR_HAVE_FB
 #include "sr_fb.h"
 #endif
@@ -27,6 +28,7 @@ typedef struct sr_run {
     sr_output out;
     int streaming;            /* an output stream is open */
     uint8_t *conv;            /* a row converted to the output format */
+    sr_png *png;              /* --format png: the encoder in front of out */
     sr_progress progress;
 #ifdef SR_HAVE_FB
     sr_fb *fb;
@@ -114,7 +116,10 @@ static int sr_emit_row(void *user, int y, const uint8_t *rgb, uint64_t rays)
             sr_pixfmt_gray8(rgb, o->width, y, d, run->conv);
             row = run->conv;
         }
-        if (sr_output_write(&run->out, row, sr_row_bytes(o)) != 0)
+        if (o->format == SR_FMT_PNG) {
+            if (sr_png_row(run->png, rgb) != 0)
+                return -1;
+        } else if (sr_output_write(&run->out, row, sr_row_bytes(o)) != 0)
             return -1;
     }
 #ifdef SR_HAVE_FB
@@ -127,6 +132,11 @@ static int sr_emit_row(void *user, int y, const uint8_t *rgb, uint64_t rays)
 #endif
     sr_progress_update(&run->progress, run->rows_done, rays);
     return 0;
+}
+
+static int sr_png_to_output(void *user, const void *data, size_t n)
+{
+    return sr_output_write(user, data, n);
 }
 
 static int sr_open_leds(sr_run *run)
@@ -269,6 +279,14 @@ int main(int argc, char **argv)
             int n = snprintf(hdr, sizeof hdr, "P6\n%d %d\n255\n", cfg.width, cfg.height);
             sr_output_write(&run.out, hdr, (size_t)n);
         }
+        if (run.opt.format == SR_FMT_PNG &&
+            !(run.png = sr_png_open(cfg.width, cfg.height, cfg.gamma_milli, sr_png_to_output, &run.out,
+                                    msg, sizeof msg))) {
+            fprintf(stderr, "scanray: %s\n", msg);
+            sr_output_close(&run.out, 0, msg, sizeof msg);
+            free(block);
+            return sr_finish(&run, SR_EXIT_RENDER);
+        }
     }
 
     threads = run.opt.threads;
@@ -287,6 +305,8 @@ int main(int argc, char **argv)
     free(block);
 
     if (run.streaming) {
+        if (sr_png_close(run.png, st == SR_OK) != 0 && st == SR_OK)
+            st = SR_ERR_ABORTED;          /* the last bytes did not go out */
         int broken = run.out.broken_pipe;
         int ok = st == SR_OK;
         if (sr_output_close(&run.out, ok, msg, sizeof msg) != 0 && !broken) {

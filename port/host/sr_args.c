@@ -3,8 +3,10 @@
 #include <limits.h>
 #include <stdlib.h>
 #include <string.h>
+#include <strings.h>
 
 #include "sr_cli.h"
+#include "sr_png.h"
 
 static void sr_usage(FILE *f)
 {
@@ -12,8 +14,9 @@ static void sr_usage(FILE *f)
           "Render a POV-Ray 3.7 scene (scanray's subset) scanline by scanline.\n"
           "\n"
           "  -W N, -H N          image size (default 320x240)\n"
-          "  -o FILE             output file; '-' or none: stdout (never a terminal)\n"
-          "  --format F          ppm (default), rgb565 (big-endian, SPI panels),\n"
+          "  -o FILE             output file; '-' or none: stdout (never a terminal);\n"
+          "                      FILE.png writes PNG unless --format says otherwise\n"
+          "  --format F          ppm (default), png, rgb565 (big-endian, SPI panels),\n"
           "                      rgb565le, gray8: raw row streams after the first\n"
           "  --no-dither         round instead of ordered dithering (565, gray8, fb)\n"
           "  --gamma G           output gamma; default: sRGB as POV-Ray 3.7 writes;\n"
@@ -86,6 +89,23 @@ static int sr_parse_gamma(const char *s, unsigned *out)
     return 0;
 }
 
+/* -o NAME.png (any case) means PNG unless --format was given. A PNG is one
+ * whole image: it has no raw bands to concatenate, so --lines must cover
+ * every row. */
+static int sr_check_png(sr_options *opt)
+{
+    size_t n = opt->output ? strlen(opt->output) : 0;
+    if (!opt->format_given && n > 4 && !strcasecmp(opt->output + n - 4, ".png"))
+        opt->format = SR_FMT_PNG;
+    if (opt->format != SR_FMT_PNG)
+        return 0;
+    if (!sr_png_built())
+        return sr_bad(SR_PNG_NOT_BUILT, NULL);
+    if (opt->y0 != 0 || opt->y1 != opt->height)
+        return sr_bad("--lines makes bands of raw rows: use --format ppm, not png", NULL);
+    return 0;
+}
+
 static const char *sr_need(int argc, char **argv, int *i)
 {
     if (*i + 1 >= argc)
@@ -132,11 +152,13 @@ int sr_cli_parse_args(int argc, char **argv, sr_options *opt)
         } else if (!strcmp(a, "--format")) {
             if (!(v = sr_need(argc, argv, &i)))
                 return sr_bad("missing format after", a);
+            opt->format_given = 1;
             if (!strcmp(v, "ppm")) opt->format = SR_FMT_PPM;
+            else if (!strcmp(v, "png")) opt->format = SR_FMT_PNG;
             else if (!strcmp(v, "rgb565")) opt->format = SR_FMT_RGB565;
             else if (!strcmp(v, "rgb565le")) opt->format = SR_FMT_RGB565LE;
             else if (!strcmp(v, "gray8")) opt->format = SR_FMT_GRAY8;
-            else return sr_bad("unknown format (ppm, rgb565, rgb565le, gray8):", v);
+            else return sr_bad("unknown format (ppm, png, rgb565, rgb565le, gray8):", v);
         } else if (!strcmp(a, "--no-dither")) {
             opt->dither = 0;
         } else if (!strcmp(a, "--gamma")) {
@@ -200,5 +222,5 @@ int sr_cli_parse_args(int argc, char **argv, sr_options *opt)
         return sr_bad("--lines goes past the image height", NULL);
     if (opt->y1 < 0)
         opt->y1 = opt->height;
-    return 0;
+    return sr_check_png(opt);
 }

@@ -18,7 +18,8 @@ typedef enum sr_out_format {
     SR_FMT_PPM,       /* binary P6 */
     SR_FMT_RGB565,    /* raw, big-endian: SPI panels (ST7789, ILI9341) */
     SR_FMT_RGB565LE,
-    SR_FMT_GRAY8
+    SR_FMT_GRAY8,
+    SR_FMT_PNG        /* 8-bit RGB through libpng (sr_png.h) */
 } sr_out_format;
 
 typedef struct sr_options {
@@ -32,6 +33,7 @@ typedef struct sr_options {
     int fixed;                /* --math fixed */
     int dither;               /* for 565 and gray8 */
     sr_out_format format;
+    int format_given;         /* --format was on the command line */
     const char *fb_dev;       /* --fb */
     const char *leds_spec;    /* --leds */
     size_t mem_bytes;         /* --mem: size of the core's block (0: automatic) */
