@@ -282,7 +282,7 @@ int main(int argc, char **argv)
         if (run.opt.format == SR_FMT_PNG &&
             !(run.png = sr_png_open(cfg.width, cfg.height, cfg.gamma_milli, sr_png_to_output, &run.out,
                                     msg, sizeof msg))) {
-            fprintf(stderr, "scanray: %s\n", msg);
+            fprintf(stderr, "scanray: %s: %s\n", run.opt.output ? run.opt.output : "standard output", msg);
             sr_output_close(&run.out, 0, msg, sizeof msg);
             free(block);
             return sr_finish(&run, SR_EXIT_RENDER);

@@ -4,6 +4,7 @@
  * so every entry point below sets its own. The write callback hands bytes
  * to the CLI's output stream; a failed write becomes a libpng error. The
  * file holds no time stamp: the same render gives the same bytes. */
+#include <errno.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -46,8 +47,11 @@ static void sr_png_on_warning(png_structp png, png_const_charp msg)
 static void sr_png_on_write(png_structp png, png_bytep data, size_t n)
 {
     sr_png *p = png_get_io_ptr(png);
-    if (p->write(p->user, data, n) != 0)
-        png_error(png, "write failed");
+    if (p->write(p->user, data, n) != 0) {
+        char msg[96];
+        snprintf(msg, sizeof msg, "write failed: %s", strerror(errno));
+        png_error(png, msg);
+    }
 }
 
 static void sr_png_on_flush(png_structp png)

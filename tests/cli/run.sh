@@ -845,6 +845,174 @@ c_fmt_gray8() {
     [[ "$r" == ok ]] || { fail_ "$r"; return 1; }
 }
 
+# ---- PNG output (port/host/sr_png.c, libpng)
+# Decoded by tests/cli/png_decode.py (Python's zlib, nothing shared with
+# libpng) and, where netpbm is installed, by pngtopnm too; both must give the
+# PPM's bytes. A scanray built without libpng (make SR_PNG=0, or no
+# libpng-dev) must refuse PNG naming the package; under CI=true that is only
+# accepted when SR_PNG=0 was asked for.
+
+png_decoder=$here/png_decode.py
+png_state=""
+png_built() {      # 0 if this scanray writes PNG; sets png_state otherwise
+    if [[ -z "$png_state" ]]; then
+        sr "$out/png_probe" "$out/png_probe.err" -q -W 4 -H 3 --format png -o - "$S/empty.pov"
+        if (( rc == 0 )); then png_state=built; else png_state="not built: $(first_line "$out/png_probe.err")"; fi
+    fi
+    [[ "$png_state" == built ]]
+}
+png_needed() {     # png_built, or why it may be missing; 1 = the case fails
+    png_built && return 0
+    if [[ "${CI:-}" == true && "${SR_PNG:-}" != 0 ]]; then
+        fail_ "PNG support $png_state (CI=true: install libpng-dev)"; return 1
+    fi
+    why="skipped: PNG $png_state (c_png_not_built checks the message)"
+    return 2
+}
+# png_same_as_ppm DIR NAME PNG PPM: both decoders turn PNG into PPM's bytes
+png_same_as_ppm() {
+    local d=$1 n=$2 r
+    r=$("$python" "$png_decoder" ppm "$3" "$d/$n.dec.ppm" 2>&1) || { fail_ "$n: png_decode: $r"; return 1; }
+    expect_same "$4" "$d/$n.dec.ppm" "$n: PNG decoded by png_decode.py vs the PPM" || return 1
+    if command -v pngtopnm >/dev/null; then
+        pngtopnm "$3" > "$d/$n.netpbm.ppm" 2>"$d/$n.netpbm.err" || { fail_ "$n: pngtopnm: $(first_line "$d/$n.netpbm.err")"; return 1; }
+        expect_same "$4" "$d/$n.netpbm.ppm" "$n: PNG decoded by pngtopnm vs the PPM" || return 1
+    elif [[ "${CI:-}" == true ]]; then
+        fail_ "pngtopnm missing (CI=true: install netpbm)"; return 1
+    fi
+}
+c_png_equals_ppm() {       # -o x.png, scene by scene, float and fixed
+    local d=$1 s m n=0
+    png_needed || return $(( $? == 2 ? 0 : 1 ))
+    for s in soft_2x2 spec_box reflect dof_near; do
+        for m in float fixed; do
+            sr "$d/$s.$m.ppm" "$d/err" -q -W 96 -H 72 --math $m "$scenes/$s.pov"
+            expect_rc 0 "$d/err" || return 1
+            sr "$d/stdout" "$d/err" -q -W 96 -H 72 --math $m -o "$d/$s.$m.png" "$scenes/$s.pov"
+            expect_rc 0 "$d/err" || return 1
+            expect_empty "$d/stdout" stdout || return 1
+            png_same_as_ppm "$d" "$s.$m" "$d/$s.$m.png" "$d/$s.$m.ppm" || return 1
+            n=$((n + 1))
+        done
+    done
+    no_tmp_files "$d" || return 1
+    why="$n images, decoded byte for byte"
+}
+c_png_format_flag_stdout() {   # --format png to a pipe: the same bytes as -o x.png
+    local d=$1
+    png_needed || return $(( $? == 2 ? 0 : 1 ))
+    sr "$d/out.png" "$d/err" -q -W 64 -H 48 --format png -o - "$balls"
+    expect_rc 0 "$d/err" || return 1
+    sr "$d/stdout" "$d/err" -q -W 64 -H 48 -o "$d/file.PNG" "$balls"
+    expect_rc 0 "$d/err" || return 1
+    expect_same "$d/file.PNG" "$d/out.png" "stdout PNG vs -o file.PNG" || return 1
+    sr "$d/ref.ppm" "$d/err" -q -W 64 -H 48 "$balls"
+    png_same_as_ppm "$d" stdout "$d/out.png" "$d/ref.ppm" || return 1
+}
+c_png_explicit_format_wins() {   # --format ppm -o x.png writes what was asked
+    local d=$1
+    sr "$d/stdout" "$d/err" -q -W 16 -H 12 --format ppm -o "$d/x.png" "$balls"
+    expect_rc 0 "$d/err" || return 1
+    expect_ppm "$d/x.png" 16 12 || return 1
+}
+c_png_deterministic_threads() {   # same file bytes for -j 1 and -j 2 (no time stamp)
+    local d=$1
+    png_needed || return $(( $? == 2 ? 0 : 1 ))
+    sr "$d/stdout" "$d/err" -q -j 1 -W 128 -H 96 -o "$d/j1.png" "$scenes/soft_16x16.pov"
+    expect_rc 0 "$d/err" || return 1
+    sr "$d/stdout" "$d/err" -q -j 2 -W 128 -H 96 -o "$d/j2.png" "$scenes/soft_16x16.pov"
+    expect_rc 0 "$d/err" || return 1
+    expect_same "$d/j1.png" "$d/j2.png" "PNG at -j 1 vs -j 2" || return 1
+}
+# the file gamma as POV-Ray 3.7 writes it (measured with povray +FN: IHDR
+# gAMA=45455 sRGB=0 for its default sRGB output): sRGB + gAMA 1/2.2 by
+# default, gAMA 1/G without sRGB for --gamma G; the pixels are the PPM's
+c_png_gamma_chunks() {
+    local d=$1 g want got
+    png_needed || return $(( $? == 2 ? 0 : 1 ))
+    for g in default:"IHDR gAMA=45455 sRGB=0 tEXt IDAT IEND" 1.0:"IHDR gAMA=100000 tEXt IDAT IEND" \
+             2.2:"IHDR gAMA=45455 tEXt IDAT IEND" 1.8:"IHDR gAMA=55556 tEXt IDAT IEND"; do
+        want=${g#*:}
+        g=${g%%:*}
+        local args=()
+        [[ $g != default ]] && args=(--gamma "$g")
+        sr "$d/$g.ppm" "$d/err" -q -W 32 -H 24 "${args[@]}" "$balls"
+        expect_rc 0 "$d/err" || return 1
+        sr "$d/stdout" "$d/err" -q -W 32 -H 24 "${args[@]}" -o "$d/$g.png" "$balls"
+        expect_rc 0 "$d/err" || return 1
+        got=$("$python" "$png_decoder" chunks "$d/$g.png" 2>&1)
+        [[ "$got" == "$want" ]] || { fail_ "--gamma $g: chunks '$got', expected '$want'"; return 1; }
+        png_same_as_ppm "$d" "gamma$g" "$d/$g.png" "$d/$g.ppm" || return 1
+    done
+}
+c_png_lines_refused() {    # a PNG is one whole image: no bands; the old file stays
+    local d=$1
+    png_needed || return $(( $? == 2 ? 0 : 1 ))
+    old_content "$d/out.png"
+    sr "$d/stdout" "$d/err" -q -W 64 -H 48 --lines 0:10 -o "$d/out.png" "$balls"
+    expect_rc 2 "$d/err" || return 1
+    grep -qF -- "--lines" "$d/err" || { fail_ "message does not name --lines: $(first_line "$d/err")"; return 1; }
+    expect_same "$d/out.png.orig" "$d/out.png" "refused --lines changed the file" || return 1
+    sr "$d/stdout" "$d/err" -q -W 64 -H 48 --lines 0:48 -o "$d/all.png" "$balls"
+    expect_rc 0 "$d/err" || { why="--lines 0:48 (every row): $why"; return 1; }
+    why=$(first_line "$d/err")
+}
+c_png_failed_run_keeps_file() {   # the PPM's atomic-replace rules, for PNG
+    local d=$1
+    png_needed || return $(( $? == 2 ? 0 : 1 ))
+    mkdir -p "$d/o"
+    old_content "$d/o/out.png"
+    mv "$d/o/out.png.orig" "$d/orig"
+    sr "$d/stdout" "$d/err" -q -W 64 -H 48 -o "$d/o/out.png" "$S/torus.pov"
+    expect_rc 2 "$d/err" || return 1
+    expect_same "$d/orig" "$d/o/out.png" "bad scene changed the output file" || return 1
+    no_tmp_files "$d/o" || return 1
+    slow_render_bg "$d" "$d/o/out.png" || { wait; fail_ "no temporary file appeared during the render"; return 1; }
+    sleep 0.2
+    kill -TERM "$bg_pid"
+    wait "$bg_pid"
+    rc=$?
+    expect_same "$d/orig" "$d/o/out.png" "interrupted PNG render changed the output file" || return 1
+    no_tmp_files "$d/o" || return 1
+    why="SIGTERM: exit $rc"
+}
+c_png_write_error_keeps_file() {   # the file size limit hits mid-image
+    local d=$1
+    png_needed || return $(( $? == 2 ? 0 : 1 ))
+    mkdir -p "$d/o"
+    old_content "$d/o/out.png"
+    mv "$d/o/out.png.orig" "$d/orig"
+    ( trap '' XFSZ; ulimit -f 16; exec timeout -k 5 "$tmo" "${run_target[@]}" "$scanray" \
+        -q -W 640 -H 480 -o "$d/o/out.png" "$balls" ) >"$d/stdout" 2>"$d/err" </dev/null
+    rc=$?
+    expect_rc 1 "$d/err" || return 1
+    expect_clean_failure "$d/err" || return 1
+    expect_same "$d/orig" "$d/o/out.png" "failed write changed the output file" || return 1
+    no_tmp_files "$d/o" || return 1
+    why=$(first_line "$d/err" | sed "s#$d/##")
+}
+c_png_write_error() {   # a device that refuses bytes: exit 1 and a message
+    local d=$1
+    png_needed || return $(( $? == 2 ? 0 : 1 ))
+    [[ -c /dev/full && -w /dev/full ]] || { why="skipped: no /dev/full"; return 0; }
+    sr "$d/stdout" "$d/err" -q -W 64 -H 48 -o /dev/full --format png "$balls"
+    expect_rc 1 "$d/err" || return 1
+    expect_clean_failure "$d/err" || return 1
+    why=$(first_line "$d/err")
+}
+c_png_not_built() {     # without libpng: exit 2 naming libpng-dev, no file
+    local d=$1
+    if png_built; then why="skipped: this scanray has PNG (make SR_PNG=0 builds one without)"; return 0; fi
+    sr "$d/stdout" "$d/err" -q -W 16 -H 12 -o "$d/x.png" "$balls"
+    expect_rc 2 "$d/err" || return 1
+    grep -qF "libpng-dev" "$d/err" || { fail_ "message does not name libpng-dev: $(first_line "$d/err")"; return 1; }
+    [[ ! -e "$d/x.png" ]] || { fail_ "x.png was created"; return 1; }
+    no_tmp_files "$d" || return 1
+    sr "$d/stdout" "$d/err" -q -W 16 -H 12 --format png "$balls"
+    expect_rc 2 "$d/err" || return 1
+    why=$(first_line "$d/err")
+}
+
 # ---- memory
 
 c_mem_too_small() {
