@@ -239,6 +239,80 @@ fuzz: $(FUZZ_BIN)
 # ---- the accuracy-vs-time benchmark (tests/bench/README.md) ----------------
 include tests/bench/bench.mk
 
+# ---- install: make install [PREFIX=/usr/local] [DESTDIR=] ------------------
+# The CLI, the public headers (include/scanray/), the float core
+# libscanray.a and the fixed-point core libscanray_fixed.a, their pkg-config
+# files scanray.pc and scanray-fixed.pc, the man page and the scenes
+# (share/scanray/scenes/). The installed fixed-point core keeps the API's
+# own names (sr_create ...; scanray-fixed.pc adds -DSR_FIXED=1): a program
+# links one core or the other. (The build tree's libscanray_fixed.a is the
+# CLI's copy, renamed sr_fx_* so both cores fit in one program.)
+# LIBDIR is PREFIX/lib; with CROSS_COMPILE it is Debian's multiarch
+# PREFIX/lib/TRIPLET (LIBDIR=PREFIX/lib for a plain sysroot). The .pc files
+# hold PREFIX and LIBDIR, never DESTDIR: for a sysroot install, point
+# PKG_CONFIG_SYSROOT_DIR at the sysroot.
+PREFIX ?= /usr/local
+BINDIR ?= $(PREFIX)/bin
+INCLUDEDIR ?= $(PREFIX)/include
+LIBDIR ?= $(if $(CROSS_COMPILE),$(PREFIX)/lib/$(CROSS_TRIPLET),$(PREFIX)/lib)
+PKGCONFIGDIR ?= $(LIBDIR)/pkgconfig
+MANDIR ?= $(PREFIX)/share/man
+DATADIR ?= $(PREFIX)/share/scanray
+INSTALL ?= install
+SR_VERSION := $(shell sed -n 's/^\#define SR_VERSION_STRING "\(.*\)"$$/\1/p' include/scanray/scanray.h)
+SR_PUBLIC_HEADERS := $(wildcard include/scanray/*.h)
+SR_SCENES := $(wildcard scenes/*.pov)
+SR_INSTALL_FX_LIB := $(BUILD)/install/libscanray_fixed.a
+
+$(SR_INSTALL_FX_LIB): $(BUILD)/core-fx/scanray_fx.o
+	@mkdir -p $(dir $@)
+	$(Q)cp $(BUILD)/core-fx/scanray_fx.o.raw $(BUILD)/install/scanray_fixed.o
+	$(Q)rm -f $@ && $(AR) rcs $@ $(BUILD)/install/scanray_fixed.o
+
+# a path under PREFIX is written ${prefix}/... so the .pc stays relocatable
+sr_pc_dir = $(patsubst $(PREFIX)/%,$${prefix}/%,$(1))
+# $(call sr_pc,NAME,LIB,MATH,DEFS): port/host/scanray.pc.in filled in, on stdout
+sr_pc = sed -e 's|@NAME@|$(1)|g' -e 's|@LIB@|$(2)|g' -e 's|@MATH@|$(3)|g' -e 's|@DEFS@|$(4)|g' \
+            -e 's|@PREFIX@|$(PREFIX)|g' -e 's|@INCLUDEDIR@|$(call sr_pc_dir,$(INCLUDEDIR))|g' \
+            -e 's|@LIBDIR@|$(call sr_pc_dir,$(LIBDIR))|g' -e 's|@VERSION@|$(SR_VERSION)|g' \
+            port/host/scanray.pc.in
+
+.PHONY: install uninstall check-install
+install: $(LIB) $(SR_INSTALL_FX_LIB) $(CLI)
+	@$(if $(Q),echo "  INSTALL $(DESTDIR)$(PREFIX)")
+	$(Q)$(INSTALL) -d $(DESTDIR)$(BINDIR) $(DESTDIR)$(INCLUDEDIR)/scanray $(DESTDIR)$(LIBDIR) \
+	    $(DESTDIR)$(PKGCONFIGDIR) $(DESTDIR)$(MANDIR)/man1 $(DESTDIR)$(DATADIR)/scenes
+	$(Q)$(INSTALL) -m 755 $(CLI) $(DESTDIR)$(BINDIR)/scanray
+	$(Q)$(INSTALL) -m 644 $(SR_PUBLIC_HEADERS) $(DESTDIR)$(INCLUDEDIR)/scanray/
+	$(Q)$(INSTALL) -m 644 $(LIB) $(SR_INSTALL_FX_LIB) $(DESTDIR)$(LIBDIR)/
+	$(Q)$(call sr_pc,scanray,scanray,float,) > $(BUILD)/install/scanray.pc
+	$(Q)$(call sr_pc,scanray-fixed,scanray_fixed,Q16.16 fixed point,-DSR_FIXED=1) > $(BUILD)/install/scanray-fixed.pc
+	$(Q)$(INSTALL) -m 644 $(BUILD)/install/scanray.pc $(BUILD)/install/scanray-fixed.pc $(DESTDIR)$(PKGCONFIGDIR)/
+	$(Q)$(INSTALL) -m 644 port/host/scanray.1 $(DESTDIR)$(MANDIR)/man1/scanray.1
+	$(Q)$(INSTALL) -m 644 $(SR_SCENES) $(DESTDIR)$(DATADIR)/scenes/
+
+# removes exactly what install wrote, then scanray's own directories if empty
+uninstall:
+	@$(if $(Q),echo "  UNINSTALL $(DESTDIR)$(PREFIX)")
+	$(Q)rm -f $(DESTDIR)$(BINDIR)/scanray \
+	    $(addprefix $(DESTDIR)$(INCLUDEDIR)/scanray/,$(notdir $(SR_PUBLIC_HEADERS))) \
+	    $(DESTDIR)$(LIBDIR)/libscanray.a $(DESTDIR)$(LIBDIR)/libscanray_fixed.a \
+	    $(DESTDIR)$(PKGCONFIGDIR)/scanray.pc $(DESTDIR)$(PKGCONFIGDIR)/scanray-fixed.pc \
+	    $(DESTDIR)$(MANDIR)/man1/scanray.1 \
+	    $(addprefix $(DESTDIR)$(DATADIR)/scenes/,$(notdir $(SR_SCENES)))
+	$(Q)rmdir $(DESTDIR)$(INCLUDEDIR)/scanray $(DESTDIR)$(DATADIR)/scenes $(DESTDIR)$(DATADIR) 2>/dev/null || true
+
+# install into a temporary DESTDIR, build the README's embedding example
+# against it with pkg-config alone, run it, check the man page, uninstall
+# (tests/install/run.sh). A sanitizer build's archives need the sanitizer
+# runtime: the example gets the same -fsanitize flags.
+check-install: $(LIB) $(SR_INSTALL_FX_LIB) $(CLI)
+	$(Q)MAKE="$(MAKE)" CC="$(CC)" RUN_TARGET="$(RUN_TARGET)" SR_EXTRA_CFLAGS="$(SR_SANFLAGS)" \
+	    PREFIX="$(PREFIX)" BINDIR="$(BINDIR)" INCLUDEDIR="$(INCLUDEDIR)" LIBDIR="$(LIBDIR)" \
+	    PKGCONFIGDIR="$(PKGCONFIGDIR)" MANDIR="$(MANDIR)" DATADIR="$(DATADIR)" \
+	    tests/install/run.sh $(BUILD)/install-tests
+check: check-install
+
 # render a scene (the README's main command)
 # as PNG through the CLI itself; a CLI built without libpng writes PPM
 RUN_EXT := $(if $(filter 1,$(SR_PNG)),png,ppm)
