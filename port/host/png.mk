@@ -18,3 +18,10 @@ HOST_PORT_CFLAGS += $(shell $(SR_PNG_PKG_CONFIG) --cflags libpng)
 HOST_PORT_LIBS   += $(shell $(SR_PNG_PKG_CONFIG) --static --libs libpng)
 HOST_PORT_DEFS   += -DSR_HAVE_PNG=1
 endif
+
+# the encoder's unit test (tests/unit/test_png.c) links sr_png.c and libpng
+$(BUILD)/tests/test_png: port/host/sr_png.c port/host/sr_png.h
+ifeq ($(SR_PNG),1)
+$(BUILD)/tests/test_png: SR_HOST_CFLAGS += $(shell $(SR_PNG_PKG_CONFIG) --cflags libpng)
+$(BUILD)/tests/test_png: UNIT_LIBS += $(shell $(SR_PNG_PKG_CONFIG) --libs libpng)
+endif
