@@ -30,7 +30,11 @@ static void sr_build_encoding(sr_context *ctx)
     for (b = 1; b < 256; b++) {
         sr_real v = sr_div(sr_from_int(2 * b - 1), SR_R(510));
         sr_real lin;
-        if (ctx->cfg.gamma_milli == 0) {
+        if (ctx->linear_output) {
+            /* POV-Ray with gamma correction off writes linear values
+             * whatever its File_Gamma says (measured) */
+            lin = v;
+        } else if (ctx->cfg.gamma_milli == 0) {
             /* sRGB: v = 12.92 x below x = 0.0031308, else 1.055 x^(1/2.4) - 0.055 */
             lin = v <= SR_R(0.04045) ? sr_div(v, SR_R(12.92))
                                      : sr_pow(sr_div(v + SR_R(0.055), SR_R(1.055)), SR_R(2.4));
@@ -183,6 +187,7 @@ sr_status sr_create(sr_context **out, void *mem, size_t mem_size, const sr_confi
         return sr_set_error(err, SR_ERR_NOMEM, file, "memory block too small for the context", 0);
     ctx->arena = arena;
     ctx->cfg = *cfg;
+    ctx->file = file;
     ctx->ambient_light = sr_rgb3(SR_R(1), SR_R(1), SR_R(1));
     ctx->max_trace_level = 5;
     ctx->adc_bailout = SR_R(0.0039215686);   /* 1/255 */

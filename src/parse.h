@@ -39,7 +39,13 @@ typedef struct sr_decl {
     sr_value value;
 } sr_decl;
 
-#define SR_DECL_BUCKETS 64
+/* The #declare table: chained hashing, with buckets allocated once from the
+ * block at the start of the parse, sized from the scene's length (a declare
+ * takes at least SR_DECL_MIN_BYTES of text) and capped by the block's free
+ * space, so lookups stay O(1) on average for any scene the block can hold. */
+#define SR_DECL_MIN_BUCKETS 64
+#define SR_DECL_MIN_BYTES 16      /* text per bucket: "#local a=1;\n" is 12 */
+#define SR_DECL_BLOCK_SHARE 16    /* buckets take at most 1/16 of the free block */
 
 /* Objects and materials are collected in lists while parsing, then copied
  * into arrays (their count is not known until the end of the file). */
@@ -49,7 +55,13 @@ typedef struct sr_obj_node {
     sr_material mat;
 } sr_obj_node;
 
-/* Camera items are applied in POV-Ray's fixed order at the end. */
+/* The camera's vectors while they are built. */
+typedef struct sr_cam_basis {
+    sr_vec3 location, direction, up, right, sky;
+} sr_cam_basis;
+
+/* Camera items are applied in POV-Ray's fixed order at the end; below
+ * language version 3.5, in file order as they are read (legacy). */
 typedef struct sr_camera_items {
     int has_location, has_look_at, has_right, has_up, has_sky, has_direction, has_angle;
     int has_focal_point;
@@ -57,6 +69,9 @@ typedef struct sr_camera_items {
     sr_real angle, aperture, confidence, variance;
     int blur_samples;
     int line, col;
+    int legacy;
+    sr_cam_basis legacy_basis;
+    sr_real legacy_focal_distance;   /* -1: none given */
 } sr_camera_items;
 
 typedef struct sr_parser {
@@ -70,9 +85,18 @@ typedef struct sr_parser {
     int failed;
     sr_status status;        /* of the first error */
     int colors_included;
+    int numeric_only;        /* inside rgb's expression: no colour keywords */
     int have_camera;
     sr_camera_items cam;
-    sr_decl *decls[SR_DECL_BUCKETS];
+    sr_decl **decls;          /* ndecl_buckets chains (a power of two) */
+    uint32_t ndecl_buckets;
+    /* #version: POV-Ray's language version x 100; what it changes in the
+     * subset is applied as the file is read (parse_version.c) */
+    int version;              /* of the last #version, 0 if none yet */
+    int version_line, version_col;   /* the statement that set it */
+    int first_version_line, first_version_col;
+    int statements_before_version;   /* a statement preceded the first #version */
+    int has_assumed_gamma;
     sr_obj_node *obj_head, *obj_tail;
     int nobjects;
 } sr_parser;
@@ -106,6 +130,9 @@ int sr_parse_arith(char op, sr_real a, sr_real b, sr_real *out);
 int sr_parse_colour(sr_parser *p, sr_value *out);        /* after 'color' or in its place */
 int sr_parse_bool_opt(sr_parser *p, int *out);           /* optional on/off/true/false/number */
 const sr_decl *sr_lookup(const sr_parser *p, const char *name, size_t len);
+/* the chain a name hashes to: one hash for lookup and insert */
+sr_decl **sr_decl_bucket(const sr_parser *p, const char *name, size_t len);
+int sr_decl_table_init(sr_parser *p, size_t text_len);
 int sr_lookup_builtin_colour(const sr_parser *p, const char *name, size_t len, sr_value *out);
 int sr_is_known_keyword(const char *name, size_t len);
 int sr_is_unsupported_keyword(const char *name, size_t len);
@@ -115,6 +142,17 @@ void sr_default_finish(sr_finish *f);
 int sr_parse_pigment_block(sr_parser *p, sr_real pigment[5]);
 int sr_parse_finish_block(sr_parser *p, sr_finish *f);
 int sr_parse_texture_block(sr_parser *p, sr_real pigment[5], sr_finish *f);
+
+/* parse_version.c: #version and the rules that depend on it */
+#define SR_POV_VERSION 370        /* the language version POV-Ray 3.7 reads by default */
+int sr_parse_version(sr_parser *p);              /* after '#version' */
+void sr_version_before_statement(sr_parser *p);  /* every other statement */
+void sr_version_colors_inc(sr_parser *p, int line, int col);  /* #include "colors.inc" */
+int sr_language_version(const sr_parser *p);     /* in effect now */
+void sr_version_finish(sr_parser *p);            /* end of file: gamma, warnings */
+/* ';' after #declare of a number, vector or colour: an error from 3.5 on,
+ * a warning before (as POV-Ray) */
+int sr_declare_semicolon(sr_parser *p);
 
 /* parse_scene.c (statements) uses all of the above */
 

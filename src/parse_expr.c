@@ -187,17 +187,16 @@ static int sr_parse_rgb_form(sr_parser *p, sr_value *out, int filter, int transm
     sr_value e;
     int line = p->tok.line, col = p->tok.col;
     int want = 3 + filter + transmit;
+    int rc;
     sr_next(p);
-    SR_TRY(sr_parse_unary(p, &e));
-    /* rgb binds like a unary operator over a following * or / chain */
-    while (sr_is_punct(p, '*') || sr_is_punct(p, '/')) {
-        sr_value rhs;
-        char op = p->tok.text[0];
-        int l2 = p->tok.line, c2 = p->tok.col;
-        sr_next(p);
-        SR_TRY(sr_parse_unary(p, &rhs));
-        SR_TRY(sr_binary(p, &e, &rhs, op, l2, c2));
-    }
+    /* POV-Ray: rgb takes the whole numeric expression after it, so
+     * rgb <a,b,c> + 0.1 adds 0.1 to the three channels (opaque) and
+     * rgb 0.5 * 0.5 + 0.1 is rgb 0.35 (measured); a colour keyword inside
+     * that expression is an error there */
+    p->numeric_only++;
+    rc = sr_parse_expression(p, &e);
+    p->numeric_only--;
+    SR_TRY(rc);
     SR_TRY(sr_check_numeric(p, &e, line, col));
     sr_memzero(out, sizeof *out);
     out->kind = SR_V_COLOUR;
@@ -233,15 +232,15 @@ int sr_parse_colour(sr_parser *p, sr_value *out)
         else if (sr_is_word(p, "blue")) ch = 2;
         else if (sr_is_word(p, "filter")) ch = 3;
         else if (sr_is_word(p, "transmit")) ch = 4;
-        else if (sr_is_word(p, "gray") || sr_is_word(p, "grey")) ch = 5;
+        else if (sr_is_word(p, "gray") || sr_is_word(p, "grey"))
+            /* not a colour channel in POV-Ray 3.7: 'color gray 0.7' is its parse error */
+            return sr_fail(p, SR_ERR_SYNTAX, "'gray' is not a colour keyword in POV-Ray 3.7 "
+                           "(write rgb 0.7 for a grey)", "", "");
         if (ch >= 0) {
             sr_real x;
             sr_next(p);
             SR_TRY(sr_parse_float(p, &x));
-            if (ch == 5)
-                out->v[0] = out->v[1] = out->v[2] = x;
-            else
-                out->v[ch] = x;
+            out->v[ch] = x;
             started = 1;
             continue;
         }
@@ -257,19 +256,6 @@ int sr_parse_colour(sr_parser *p, sr_value *out)
             started = 1;
         }
     }
-}
-
-const sr_decl *sr_lookup(const sr_parser *p, const char *name, size_t len)
-{
-    uint32_t h = 2166136261u;
-    size_t i;
-    const sr_decl *d;
-    for (i = 0; i < len; i++)
-        h = (h ^ (unsigned char)name[i]) * 16777619u;
-    for (d = p->decls[h % SR_DECL_BUCKETS]; d; d = d->next)
-        if (sr_streq_n(name, len, d->name))
-            return d;
-    return 0;
 }
 
 int sr_lookup_builtin_colour(const sr_parser *p, const char *name, size_t len, sr_value *out)
@@ -415,6 +401,9 @@ static int sr_parse_primary_inner(sr_parser *p, sr_value *out)
         sr_value_float(out, f == 'i' ? sr_min(a[0], a[1]) : sr_max(a[0], a[1]));
         return 0;
     }
+    if (p->numeric_only && (sr_is_word(p, "rgb") || sr_is_word(p, "rgbf") || sr_is_word(p, "rgbt") ||
+                            sr_is_word(p, "rgbft") || sr_is_word(p, "color") || sr_is_word(p, "colour")))
+        return sr_fail_token(p, "a numeric expression (a colour keyword starts a colour, not a term)");
     if (sr_is_word(p, "rgb"))
         return sr_parse_rgb_form(p, out, 0, 0);
     if (sr_is_word(p, "rgbf"))
@@ -467,16 +456,24 @@ int sr_parse_int(sr_parser *p, int lo, int hi, const char *what, int *out)
     int line = p->tok.line, col = p->tok.col;
     int32_t i;
     SR_TRY(sr_parse_float(p, &x));
+    char range[32];
+    sr_strbuf sb;
+    sr_sb_init(&sb, range, sizeof range);
+    sr_sb_puts(&sb, " out of range (");
+    sr_sb_putint(&sb, lo);
+    sr_sb_puts(&sb, "..");
+    sr_sb_putint(&sb, hi);
+    sr_sb_puts(&sb, ")");
     /* range first: converting a value beyond int32 would be undefined */
     if (!(x >= sr_from_int(lo > -16383 ? lo - 1 : -16383) &&
           x <= sr_from_int(hi < 16383 ? hi + 1 : 16383)))
-        return sr_fail_at(p, SR_ERR_RANGE, line, col, what, " out of range", "");
+        return sr_fail_at(p, SR_ERR_RANGE, line, col, what, range, "");
     /* POV-Ray rounds integer arguments */
     i = sr_floor_int(x);
     if (x - sr_from_int(i) >= SR_R(0.5))
         i++;
     if (i < lo || i > hi)
-        return sr_fail_at(p, SR_ERR_RANGE, line, col, what, " out of range", "");
+        return sr_fail_at(p, SR_ERR_RANGE, line, col, what, range, "");
     *out = (int)i;
     return 0;
 }

@@ -1,6 +1,7 @@
 /* parse_scene.c - statements: directives, camera, lights, objects, settings. */
 #include "parse.h"
 #include "util.h"
+#include "warn.h"
 
 static int sr_copy_name(sr_parser *p, char *dst)
 {
@@ -30,15 +31,6 @@ static int sr_unsupported_word(sr_parser *p, const char *where)
 }
 
 /* ---- #declare ---------------------------------------------------------- */
-
-static uint32_t sr_name_hash(const char *s, size_t n)
-{
-    uint32_t h = 2166136261u;
-    size_t i;
-    for (i = 0; i < n; i++)
-        h = (h ^ (unsigned char)s[i]) * 16777619u;
-    return h;
-}
 
 static int sr_parse_declare(sr_parser *p)
 {
@@ -86,16 +78,19 @@ static int sr_parse_declare(sr_parser *p)
     } else {
         SR_TRY(sr_parse_expression(p, &v));
     }
-    sr_accept_punct(p, ';');
+    if (v.kind == SR_V_FLOAT || v.kind == SR_V_VECTOR || v.kind == SR_V_COLOUR)
+        SR_TRY(sr_declare_semicolon(p));
+    else
+        sr_accept_punct(p, ';');
     d = (sr_decl *)sr_lookup(p, ntext, nlen);
     if (!d) {
-        uint32_t h = sr_name_hash(ntext, nlen) % SR_DECL_BUCKETS;
+        sr_decl **bucket = sr_decl_bucket(p, ntext, nlen);
         d = (sr_decl *)sr_arena_alloc(&p->ctx->arena, sizeof *d);
         if (!d)
             return sr_fail_at(p, SR_ERR_NOMEM, line, col, "memory block too small for the scene", "", "");
         sr_memcopy(d->name, name, sizeof d->name);
-        d->next = p->decls[h];
-        p->decls[h] = d;
+        d->next = *bucket;
+        *bucket = d;
     }
     d->value = v;
     return 0;
@@ -105,16 +100,14 @@ static int sr_parse_directive(sr_parser *p)
 {
     char name[SR_MAX_IDENT + 1];
     sr_strbuf sb;
-    if (sr_streq_n(p->tok.text, p->tok.len, "declare") || sr_streq_n(p->tok.text, p->tok.len, "local"))
+    if (sr_streq_n(p->tok.text, p->tok.len, "declare") || sr_streq_n(p->tok.text, p->tok.len, "local")) {
+        sr_version_before_statement(p);
         return sr_parse_declare(p);
-    if (sr_streq_n(p->tok.text, p->tok.len, "version")) {
-        sr_real v;
-        sr_next(p);
-        SR_TRY(sr_parse_float(p, &v));
-        sr_accept_punct(p, ';');
-        return 0;
     }
+    if (sr_streq_n(p->tok.text, p->tok.len, "version"))
+        return sr_parse_version(p);
     if (sr_streq_n(p->tok.text, p->tok.len, "include")) {
+        int line = p->tok.line, col = p->tok.col;
         sr_next(p);
         if (p->tok.kind != SR_TOK_STRING)
             return sr_fail_token(p, "a file name in quotes after #include");
@@ -126,6 +119,7 @@ static int sr_parse_directive(sr_parser *p)
                            "\": only \"colors.inc\" is built in");
         }
         p->colors_included = 1;
+        sr_version_colors_inc(p, line, col);
         sr_next(p);
         return 0;
     }
@@ -151,17 +145,27 @@ static int sr_parse_global_settings(sr_parser *p)
             if (g != SR_R(1))
                 return sr_fail_at(p, SR_ERR_UNSUPPORTED, line, col,
                                   "assumed_gamma other than 1.0 is not supported", "", "");
+            p->has_assumed_gamma = 1;
         } else if (sr_is_word(p, "ambient_light")) {
             sr_value c;
             sr_next(p);
             SR_TRY(sr_parse_colour(p, &c));
             ctx->ambient_light = sr_rgb3(c.v[0], c.v[1], c.v[2]);
         } else if (sr_is_word(p, "max_trace_level")) {
+            int n;
             sr_next(p);
-            SR_TRY(sr_parse_int(p, 1, 256, "max_trace_level", &ctx->max_trace_level));
-            if (ctx->max_trace_level > SR_MAX_TRACE_LEVEL)
+            SR_TRY(sr_parse_int(p, -16383, 16383, "max_trace_level", &n));
+            /* POV-Ray: below 1 traces as 1 (measured), above 256 warns and uses 256 */
+            if (n < 1)
+                n = 1;
+            if (n > 256) {
+                sr_warn(ctx, line, col, "maximum max_trace_level is 256 but %d was specified: using 256", n);
+                n = 256;
+            }
+            if (n > SR_MAX_TRACE_LEVEL)
                 return sr_fail_at(p, SR_ERR_LIMIT, line, col,
-                                  "max_trace_level above SR_MAX_TRACE_LEVEL", "", "");
+                                  "max_trace_level above SR_MAX_TRACE_LEVEL (sr_config.h)", "", "");
+            ctx->max_trace_level = n;
         } else if (sr_is_word(p, "adc_bailout")) {
             sr_next(p);
             SR_TRY(sr_parse_float(p, &ctx->adc_bailout));
@@ -193,124 +197,239 @@ static int sr_parse_background(sr_parser *p)
 
 /* ---- camera ------------------------------------------------------------ */
 
+static void sr_camera_defaults(sr_cam_basis *b)
+{
+    b->location = sr_v3(0, 0, 0);
+    b->direction = sr_v3(0, 0, SR_R(1));
+    b->up = sr_v3(0, SR_R(1), 0);
+    b->right = sr_v3(SR_R(1.33), 0, 0);     /* exactly 1.33, as POV-Ray */
+    b->sky = sr_v3(0, SR_R(1), 0);
+}
+
+static int sr_camera_nonzero(sr_parser *p, const sr_cam_basis *b, int line, int col)
+{
+    if (!(sr_v3_len(b->right) > 0) || !(sr_v3_len(b->direction) > 0) || !(sr_v3_len(b->up) > 0))
+        return sr_fail_at(p, SR_ERR_RANGE, line, col, "camera right, up and direction must not be zero", "", "");
+    return 0;
+}
+
+/* angle a (> 0): |direction| = |right| / tan(a/2) / 2 */
+static int sr_camera_angle(sr_parser *p, sr_cam_basis *b, sr_real angle, int line, int col)
+{
+    sr_real half = sr_div(sr_mul(angle, SR_PI), SR_R(360));
+    sr_real t = sr_div(sr_sin(half), sr_cos(half));
+    SR_TRY(sr_camera_nonzero(p, b, line, col));
+    b->direction = sr_v3_scale(sr_v3_norm(b->direction), sr_sdiv(sr_v3_len(b->right), t) / 2);
+    return 0;
+}
+
+/* look_at: keep |D|, |U|, |R| and the handedness of (U x D).R (POV-Ray
+ * counts 0 as left-handed); D^ = norm(look_at - location), R^ = norm(sky x D^),
+ * U^ = D^ x R^. With sky along the view (a camera looking straight down
+ * with the default sky), POV-Ray warns and keeps the right vector's
+ * direction instead of sky x D^: the image then equals `sky z` for the
+ * default right. */
+static int sr_camera_look_at(sr_parser *p, sr_cam_basis *b, sr_vec3 look_at, int line, int col)
+{
+    sr_vec3 dh, rh, uh, v;
+    sr_real lr, ld, lu, h;
+    SR_TRY(sr_camera_nonzero(p, b, line, col));
+    lr = sr_v3_len(b->right);
+    ld = sr_v3_len(b->direction);
+    lu = sr_v3_len(b->up);
+    h = sr_v3_dot(sr_v3_cross(b->up, b->direction), b->right) > 0 ? SR_R(1) : SR_R(-1);
+    v = sr_v3_sub(look_at, b->location);
+    if (!(sr_v3_len(v) > 0))
+        return sr_fail_at(p, SR_ERR_RANGE, line, col, "camera look_at equals its location", "", "");
+    dh = sr_v3_norm(v);
+    rh = sr_v3_cross(b->sky, dh);
+    if (!(sr_v3_len(rh) > sr_mul(SR_R(1e-6), sr_v3_len(b->sky)))) {
+        sr_warn(p->ctx, line, col, "camera location to look_at direction and sky direction should be "
+                                   "different: using the default/supplied right vector instead");
+        rh = b->right;
+        if (!(sr_v3_len(sr_v3_cross(sr_v3_norm(rh), dh)) > SR_R(1e-6)))
+            return sr_fail_at(p, SR_ERR_RANGE, line, col,
+                              "camera sky and right are both parallel to the view direction (set sky)", "", "");
+    }
+    rh = sr_v3_norm(rh);
+    uh = sr_v3_cross(dh, rh);
+    b->direction = sr_v3_scale(dh, ld);
+    b->right = sr_v3_scale(rh, sr_mul(h, lr));
+    b->up = sr_v3_scale(uh, lu);
+    return 0;
+}
+
+/* |cos| of the angle between a and b above 1e-3: POV-Ray warns (it tests
+ * the dot products against 1e-10 in double; a relative bound suits both
+ * maths here and only leaves out skews below 0.06 degrees). */
+static int sr_skewed(sr_vec3 a, sr_vec3 b)
+{
+    return sr_abs(sr_v3_dot(sr_v3_norm(a), sr_v3_norm(b))) > SR_R(1e-3);
+}
+
+/* One camera vector item: recorded, and in file order (language version
+ * below 3.5) applied at once. */
+static int sr_camera_vector_item(sr_parser *p, int item, sr_vec3 v, int line, int col)
+{
+    sr_camera_items *c = &p->cam;
+    sr_cam_basis *b = &c->legacy_basis;
+    switch (item) {
+    case 0: c->location = v; c->has_location = 1; break;
+    case 1: c->look_at = v; c->has_look_at = 1; break;
+    case 2: c->right = v; c->has_right = 1; break;
+    case 3: c->up = v; c->has_up = 1; break;
+    case 4: c->sky = v; c->has_sky = 1; break;
+    case 5: c->direction = v; c->has_direction = 1; break;
+    default: c->focal_point = v; c->has_focal_point = 1; break;
+    }
+    if (!c->legacy)
+        return 0;
+    switch (item) {
+    case 0: b->location = v; break;
+    case 1: return sr_camera_look_at(p, b, v, line, col);
+    case 2: b->right = v; break;
+    case 3: b->up = v; break;
+    case 4: b->sky = v; break;
+    case 5: b->direction = v; break;
+    default: c->legacy_focal_distance = sr_v3_len(sr_v3_sub(v, b->location)); break;
+    }
+    return 0;
+}
+
+static int sr_parse_blur_samples(sr_parser *p, int line, int col)
+{
+    int n, max;
+    sr_next(p);
+    SR_TRY(sr_parse_int(p, 1, SR_MAX_BLUR_SAMPLES, "blur_samples", &n));
+    if (sr_accept_punct(p, ',')) {   /* blur_samples min, max: scanray takes max */
+        SR_TRY(sr_parse_int(p, 1, SR_MAX_BLUR_SAMPLES, "blur_samples", &max));
+        if (n > max)
+            return sr_fail_at(p, SR_ERR_RANGE, line, col,
+                              "focal blur samples minimum must not be larger than maximum", "", "");
+        n = max;
+    }
+    p->cam.blur_samples = n;
+    return 0;
+}
+
 static int sr_parse_camera(sr_parser *p)
 {
     sr_camera_items *c = &p->cam;
+    int items = 0;
     if (p->have_camera)
         return sr_fail(p, SR_ERR_UNSUPPORTED, "more than one camera", "", "");
     p->have_camera = 1;
     c->line = p->tok.line;
     c->col = p->tok.col;
+    c->legacy = sr_language_version(p) < 350;
+    sr_camera_defaults(&c->legacy_basis);
+    c->legacy_focal_distance = -1;
     sr_next(p);
     SR_TRY(sr_expect_punct(p, '{'));
     SR_TRY(sr_enter(p));
     while (!sr_is_punct(p, '}')) {
-        /* the vector items: keyword, where it goes, the flag it sets */
-        const struct { const char *word; sr_vec3 *dst; int *has; } vec_items[] = {
-            { "location", &c->location, &c->has_location },
-            { "look_at", &c->look_at, &c->has_look_at },
-            { "right", &c->right, &c->has_right },
-            { "up", &c->up, &c->has_up },
-            { "sky", &c->sky, &c->has_sky },
-            { "direction", &c->direction, &c->has_direction },
-            { "focal_point", &c->focal_point, &c->has_focal_point },
+        static const char *const vec_items[] = {
+            "location", "look_at", "right", "up", "sky", "direction", "focal_point"
         };
         int line = p->tok.line, col = p->tok.col;
         size_t vi;
         for (vi = 0; vi < sizeof vec_items / sizeof vec_items[0]; vi++)
-            if (sr_is_word(p, vec_items[vi].word))
+            if (sr_is_word(p, vec_items[vi]))
                 break;
         if (vi < sizeof vec_items / sizeof vec_items[0]) {
+            sr_vec3 v;
             sr_next(p);
-            SR_TRY(sr_parse_vector(p, vec_items[vi].dst));
-            *vec_items[vi].has = 1;
+            SR_TRY(sr_parse_vector(p, &v));
+            SR_TRY(sr_camera_vector_item(p, (int)vi, v, line, col));
         } else if (sr_is_word(p, "perspective")) {
+            /* from 3.5 on the camera type comes before every other item */
+            if (items && !c->legacy)
+                return sr_fail(p, SR_ERR_SYNTAX, "'perspective' must be the first item of the camera", "", "");
             sr_next(p);
+            continue;
         } else if (sr_is_word(p, "angle")) {
             sr_next(p);
             SR_TRY(sr_parse_float(p, &c->angle));
-            if (!(c->angle > 0 && c->angle < SR_R(180)))
-                return sr_fail_at(p, SR_ERR_RANGE, line, col, "camera angle must be between 0 and 180", "", "");
-            c->has_angle = 1;
+            if (c->angle < 0)
+                return sr_fail_at(p, SR_ERR_RANGE, line, col, "negative camera angle", "", "");
+            if (!(c->angle < SR_R(180)))
+                return sr_fail_at(p, SR_ERR_RANGE, line, col, "camera angle must be smaller than 180", "", "");
+            c->has_angle = c->angle > 0;     /* angle 0 changes nothing */
+            if (c->legacy && c->has_angle)
+                SR_TRY(sr_camera_angle(p, &c->legacy_basis, c->angle, line, col));
         } else if (sr_is_word(p, "aperture")) {
             sr_next(p);
             SR_TRY(sr_parse_float(p, &c->aperture));
             if (c->aperture < 0)
                 return sr_fail_at(p, SR_ERR_RANGE, line, col, "aperture must not be negative", "", "");
         } else if (sr_is_word(p, "blur_samples")) {
-            int n;
+            SR_TRY(sr_parse_blur_samples(p, line, col));
+        } else if (sr_is_word(p, "confidence") || sr_is_word(p, "variance")) {
+            /* parsed and checked as POV-Ray does; scanray's blur takes
+             * exactly blur_samples samples */
+            int conf = p->tok.text[0] == 'c';
+            sr_real x;
             sr_next(p);
-            SR_TRY(sr_parse_int(p, 0, SR_MAX_BLUR_SAMPLES, "blur_samples", &n));
-            if (sr_accept_punct(p, ','))   /* blur_samples min, max: scanray takes max */
-                SR_TRY(sr_parse_int(p, 0, SR_MAX_BLUR_SAMPLES, "blur_samples", &n));
-            c->blur_samples = n;
-        } else if (sr_is_word(p, "confidence")) {
-            sr_next(p);
-            SR_TRY(sr_parse_float(p, &c->confidence));
-        } else if (sr_is_word(p, "variance")) {
-            sr_next(p);
-            SR_TRY(sr_parse_float(p, &c->variance));
+            SR_TRY(sr_parse_float(p, &x));
+            if (conf ? !(x > 0 && x < SR_R(1)) : !(x >= 0 && x <= SR_R(1)))
+                sr_warn(p->ctx, line, col, conf ? "illegal confidence value: the default is used"
+                                                : "illegal variance value: the default is used");
+            else if (conf)
+                c->confidence = x;
+            else
+                c->variance = x;
         } else {
             return sr_unsupported_word(p, "a camera item or '}'");
         }
+        items++;
     }
     sr_next(p);
     sr_leave(p);
     return 0;
 }
 
-static sr_real sr_sign(sr_real a) { return a < 0 ? SR_R(-1) : SR_R(1); }
-
-/* POV-Ray applies camera items in a fixed order, whatever the file's:
- * right, direction, angle, up, sky, location, look_at. */
+/* From 3.5 on POV-Ray applies camera items in a fixed order, whatever the
+ * file's: right, direction, angle, up, sky, location, look_at. Below 3.5
+ * they were applied as read (sr_camera_vector_item). */
 static int sr_build_camera(sr_parser *p)
 {
     sr_camera_items *c = &p->cam;
     sr_camera *cam = &p->ctx->cam;
-    sr_vec3 right = c->has_right ? c->right : sr_v3(SR_R(1.33), 0, 0);
-    sr_vec3 dir = c->has_direction ? c->direction : sr_v3(0, 0, SR_R(1));
-    sr_vec3 up = c->has_up ? c->up : sr_v3(0, SR_R(1), 0);
-    sr_vec3 sky = c->has_sky ? c->sky : sr_v3(0, SR_R(1), 0);
-    sr_vec3 loc = c->has_location ? c->location : sr_v3(0, 0, 0);
-    sr_real lr = sr_v3_len(right), ld = sr_v3_len(dir), lu = sr_v3_len(up);
-    if (!(lr > 0) || !(ld > 0) || !(lu > 0))
-        return sr_fail_at(p, SR_ERR_RANGE, c->line, c->col,
-                          "camera right, up and direction must not be zero", "", "");
-    if (c->has_angle) {
-        /* |direction| = |right| / tan(angle/2) / 2 */
-        sr_real half = sr_div(sr_mul(c->angle, SR_PI), SR_R(360));
-        sr_real t = sr_div(sr_sin(half), sr_cos(half));
-        dir = sr_v3_scale(sr_v3_norm(dir), sr_sdiv(lr, t) / 2);
-        ld = sr_v3_len(dir);
+    sr_cam_basis b;
+    sr_real ld;
+    if (c->legacy) {
+        b = c->legacy_basis;
+    } else {
+        sr_camera_defaults(&b);
+        if (c->has_right) b.right = c->right;
+        if (c->has_direction) b.direction = c->direction;
+        if (c->has_up) b.up = c->up;
+        if (c->has_sky) b.sky = c->sky;
+        if (c->has_location) b.location = c->location;
+        if (c->has_angle)
+            SR_TRY(sr_camera_angle(p, &b, c->angle, c->line, c->col));
+        if (c->has_look_at)
+            SR_TRY(sr_camera_look_at(p, &b, c->look_at, c->line, c->col));
     }
-    if (c->has_look_at) {
-        sr_vec3 dh, rh, uh, v;
-        sr_real h = sr_sign(sr_v3_dot(sr_v3_cross(up, dir), right));
-        v = sr_v3_sub(c->look_at, loc);
-        if (!(sr_v3_len(v) > 0))
-            return sr_fail_at(p, SR_ERR_RANGE, c->line, c->col, "camera look_at equals its location", "", "");
-        dh = sr_v3_norm(v);
-        rh = sr_v3_cross(sky, dh);
-        if (!(sr_v3_len(rh) > SR_R(1e-6)))
-            return sr_fail_at(p, SR_ERR_RANGE, c->line, c->col,
-                              "camera sky is parallel to the view direction (set sky or up)", "", "");
-        rh = sr_v3_norm(rh);
-        uh = sr_v3_cross(dh, rh);
-        dir = sr_v3_scale(dh, ld);
-        right = sr_v3_scale(rh, sr_mul(h, lr));
-        up = sr_v3_scale(uh, lu);
-    }
-    cam->location = loc;
-    cam->direction = dir;
-    cam->right = right;
-    cam->up = up;
-    cam->dir_unit = sr_v3_norm(dir);
-    cam->right_unit = sr_v3_norm(right);
-    cam->up_unit = sr_v3_norm(up);
+    SR_TRY(sr_camera_nonzero(p, &b, c->line, c->col));
+    if (sr_skewed(b.right, b.up) || sr_skewed(b.right, b.direction) || sr_skewed(b.up, b.direction))
+        sr_warn(p->ctx, c->line, c->col,
+                "camera vectors are not perpendicular (making look_at the last statement may help)");
+    ld = sr_v3_len(b.direction);
+    cam->location = b.location;
+    cam->direction = b.direction;
+    cam->right = b.right;
+    cam->up = b.up;
+    cam->dir_unit = sr_v3_norm(b.direction);
+    cam->right_unit = sr_v3_norm(b.right);
+    cam->up_unit = sr_v3_norm(b.up);
     cam->aperture = c->aperture;
     cam->lens_radius = sr_div(c->aperture, SR_R(4));
     cam->blur_samples = c->blur_samples;
-    cam->focal_distance = c->has_focal_point ? sr_v3_len(sr_v3_sub(c->focal_point, loc)) : ld;
+    if (c->legacy)
+        cam->focal_distance = c->legacy_focal_distance >= 0 ? c->legacy_focal_distance : ld;
+    else
+        cam->focal_distance = c->has_focal_point ? sr_v3_len(sr_v3_sub(c->focal_point, b.location)) : ld;
     if (cam->aperture > 0 && cam->blur_samples > 1) {
 #if !SR_ENABLE_DOF
         return sr_fail_at(p, SR_ERR_UNSUPPORTED, c->line, c->col,
@@ -514,11 +633,14 @@ static int sr_parse_object_modifiers(sr_parser *p, sr_obj_node *n)
             sr_next(p);
             SR_TRY(sr_parse_finish_block(p, &n->mat.finish));
         } else if (sr_is_word(p, "texture")) {
-            sr_real pig[5];
-            pig[0] = n->mat.pigment.r;
-            pig[1] = n->mat.pigment.g;
-            pig[2] = n->mat.pigment.b;
-            pig[3] = pig[4] = 0;
+            /* POV-Ray: each texture { } is a new layer that starts from the
+             * default texture (black pigment, default finish), laid over
+             * what the object had; pigment and finish after it change that
+             * top layer. Every layer is opaque (transparent pigments are
+             * refused below), so the top layer hides the ones under it:
+             * the object shows the last texture alone. */
+            sr_real pig[5] = { 0, 0, 0, 0, 0 };
+            sr_default_finish(&n->mat.finish);
             sr_next(p);
             SR_TRY(sr_parse_texture_block(p, pig, &n->mat.finish));
             n->mat.pigment = sr_rgb3(pig[0], pig[1], pig[2]);
@@ -609,6 +731,7 @@ static int sr_parse_statement(sr_parser *p)
 {
     if (p->tok.kind == SR_TOK_DIRECTIVE)
         return sr_parse_directive(p);
+    sr_version_before_statement(p);
     if (sr_is_word(p, "camera"))
         return sr_parse_camera(p);
     if (sr_is_word(p, "light_source"))
@@ -665,6 +788,10 @@ sr_status sr_parse_scene(sr_context *ctx, const char *text, size_t len, const ch
     p->ctx = ctx;
     p->err = err;
     p->file = file;
+    if (sr_decl_table_init(p, len) < 0) {
+        sr_fail_at(p, SR_ERR_NOMEM, 0, 0, "memory block too small for the parser", "", "");
+        return p->status;
+    }
     sr_lex_init(&p->lx, text, len);
     sr_next(p);
     while (p->tok.kind != SR_TOK_EOF) {
@@ -676,7 +803,9 @@ sr_status sr_parse_scene(sr_context *ctx, const char *text, size_t len, const ch
         }
     }
     if (!p->failed)
-        sr_build_camera(p);
+        sr_build_camera(p);      /* its warnings first, as POV-Ray's come while parsing */
+    if (!p->failed)
+        sr_version_finish(p);
     if (!p->failed)
         sr_collect_objects(p);
     return p->failed ? p->status : SR_OK;

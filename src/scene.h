@@ -83,6 +83,8 @@ typedef struct sr_bvh_node {
 struct sr_context {
     sr_arena arena;
     sr_config cfg;
+    const char *file;        /* the name given to sr_create, for warnings */
+    int linear_output;       /* the scene turned gamma correction off (#version) */
     sr_camera cam;
     sr_rgb background;
     sr_rgb ambient_light;

@@ -11,7 +11,7 @@ bad() { echo "core-rules: FAIL: $*"; fail=$((fail + 1)); }
 hdrs=$(grep -hoE '#\s*include\s*<[^>]+>' src/*.[ch] include/scanray/*.h | sed -E 's/.*<([^>]+)>.*/\1/' | sort -u)
 for h in $hdrs; do
     case $h in
-        stdint.h|stddef.h|stdbool.h|float.h|limits.h) ;;
+        stdint.h|stddef.h|stdbool.h|float.h|limits.h|stdarg.h) ;;
         *) bad "hosted header <$h> in the core: $(grep -lE "#\s*include\s*<$h>" src/*.[ch] include/scanray/*.h | tr '\n' ' ')" ;;
     esac
 done

@@ -23,15 +23,6 @@
 
 #define SR_VERSION_STRING "0.1.0"
 
-/* What a render needs to know besides the scene. */
-typedef struct sr_config {
-    int width, height;     /* image size in pixels, 1..SR_MAX_IMAGE_SIZE */
-    unsigned gamma_milli;  /* output gamma x1000: 0 = sRGB, POV-Ray 3.7's default
-                              file gamma; 1000 = linear; 2200 = a 1/2.2 power */
-} sr_config;
-
-#define SR_CONFIG_DEFAULT { 320, 240, 0u }
-
 /* Where an error was found. Filled by sr_create(); caller-owned, so two
  * contexts never share an error string. line/col are 1-based, 0 if none. */
 typedef struct sr_error {
@@ -40,6 +31,26 @@ typedef struct sr_error {
     int line, col;
     char msg[160];         /* e.g. "unsupported keyword 'torus'" */
 } sr_error;
+
+/* A warning: the scene renders, but as POV-Ray warns (e.g. "assumed_gamma
+ * not specified ..."). sr_create() calls it once per warning, in file order,
+ * with status SR_OK and file/line/col/msg filled; *w is valid only during
+ * the call. May be NULL: warnings are then dropped. */
+typedef void (*sr_warn_fn)(void *user, const sr_error *w);
+
+/* What a render needs to know besides the scene. */
+typedef struct sr_config {
+    int width, height;     /* image size in pixels, 1..SR_MAX_IMAGE_SIZE */
+    unsigned gamma_milli;  /* output gamma x1000: 0 = sRGB, POV-Ray 3.7's default
+                              file gamma; 1000 = linear; 2200 = a 1/2.2 power.
+                              A scene with gamma correction off (#version
+                              before 3.7, no assumed_gamma) is linear whatever
+                              this says, as in POV-Ray */
+    sr_warn_fn warn;       /* NULL: no warnings */
+    void *warn_user;       /* passed to warn */
+} sr_config;
+
+#define SR_CONFIG_DEFAULT { 320, 240, 0u, 0, 0 }
 
 /* Counters of the work done: the effect plan made visible. */
 typedef struct sr_stats {

@@ -42,10 +42,12 @@
                                      stack); more objects go through the BVH */
 #endif
 #ifndef SR_MAX_TRACE_LEVEL
-#define SR_MAX_TRACE_LEVEL 64     /* cap on max_trace_level (POV-Ray allows 256) */
+#define SR_MAX_TRACE_LEVEL 256    /* cap on max_trace_level: POV-Ray's own (the trace
+                                     is a loop, so a deep limit costs no stack) */
 #endif
 #ifndef SR_MAX_BLUR_SAMPLES
-#define SR_MAX_BLUR_SAMPLES 65536 /* cap on camera blur_samples */
+#define SR_MAX_BLUR_SAMPLES 16383 /* cap on camera blur_samples: the largest integer
+                                     fixed point reads (|x| <= 16383), for both maths */
 #endif
 #ifndef SR_MAX_NESTING
 #define SR_MAX_NESTING 64         /* nesting of braces and parentheses in a scene */
@@ -71,6 +73,9 @@
 #endif
 #if SR_MAX_TRACE_LEVEL < 1 || SR_MAX_TRACE_LEVEL > 256
 #error "SR_MAX_TRACE_LEVEL must be in 1..256"
+#endif
+#if SR_MAX_BLUR_SAMPLES < 1 || SR_MAX_BLUR_SAMPLES > 16383
+#error "SR_MAX_BLUR_SAMPLES must be in 1..16383 (the parser reads integers up to 16383)"
 #endif
 #if SR_MAX_NESTING < 4 || SR_MAX_NESTING > 1024
 #error "SR_MAX_NESTING must be in 4..1024 (it bounds the parser's recursion)"

@@ -168,6 +168,16 @@ static void sr_print_stats(const sr_context *ctx, const sr_stats *st, const sr_c
             core->memory_used(ctx), core->name, threads, seconds);
 }
 
+/* sr_config.warn: the core's warnings, as "scanray: FILE:LINE:COL: warning: TEXT" */
+static void sr_print_warning(void *user, const sr_error *w)
+{
+    (void)user;
+    if (w->line > 0)
+        fprintf(stderr, "scanray: %s:%d:%d: warning: %s\n", w->file, w->line, w->col, w->msg);
+    else
+        fprintf(stderr, "scanray: %s: warning: %s\n", w->file, w->msg);
+}
+
 static int sr_finish(sr_run *run, int code)
 {
 #ifdef SR_HAVE_LEDS
@@ -219,6 +229,8 @@ int main(int argc, char **argv)
     cfg.width = run.opt.width;
     cfg.height = run.opt.height;
     cfg.gamma_milli = run.opt.gamma_milli;
+    cfg.warn = sr_print_warning;
+    cfg.warn_user = NULL;
     block_size = run.opt.mem_bytes ? run.opt.mem_bytes : (16u << 20) + len * 64u;
     block = malloc(block_size);
     if (!block) {

@@ -133,7 +133,7 @@ static void test_empty_file_is_ok(void **state)
     static const char *empties[] = { "", "   \n\t\n", "// just a comment\n", "/* a /* nested */ one */",
                                      "#version 3.7;", "global_settings { assumed_gamma 1.0 }" };
     size_t i;
-    sr_config cfg = { W, H, 0u };
+    sr_config cfg = { W, H, 0u, 0, 0 };
     (void)state;
     for (i = 0; i < sizeof empties / sizeof empties[0]; i++) {
         ok(empties[i]);
@@ -284,10 +284,17 @@ static void test_colours(void **state)
     ASSERT_RGB(colour_of("", "rgb 0.5"), 0.5, 0.5, 0.5, 0);
     ASSERT_RGB(colour_of("", "color red 1 green 0.5"), 1, 0.5, 0, 0);
     ASSERT_RGB(colour_of("", "color blue 0.25"), 0, 0, 0.25, 0);
-    ASSERT_RGB(colour_of("", "color gray 0.3"), 0.3, 0.3, 0.3, 1e-7);
-    ASSERT_RGB(colour_of("", "color grey 0.7"), 0.7, 0.7, 0.7, 1e-7);
+    /* 'color gray 0.7' is a parse error in POV-Ray 3.7 (measured) */
+    expect_err("background { color gray 0.3 }", SR_ERR_SYNTAX, 1, 20, "'gray' is not a colour keyword");
+    expect_err("background { color red 1 grey 0.7 }", SR_ERR_SYNTAX, 1, 26, "not a colour keyword");
     ASSERT_RGB(colour_of("", "color <0.1,0.2,0.3>"), 0.1, 0.2, 0.3, 1e-7);
     ASSERT_RGB(colour_of("", "rgb <1,0.5,0>*0.5"), 0.5, 0.25, 0, 0);   /* rgb binds over * */
+    /* and over + and -: rgb <...> + 0.1 is opaque in POV-Ray (measured) */
+    ASSERT_RGB(colour_of("", "rgb <0.2,0.3,0.4> + 0.1"), 0.3, 0.4, 0.5, 1e-6);
+    ASSERT_RGB(colour_of("", "rgb 0.5*0.5 + 0.1"), 0.35, 0.35, 0.35, 1e-6);
+    ASSERT_RGB(colour_of("", "color rgb <0.2,0.3,0.4> - 0.1"), 0.1, 0.2, 0.3, 1e-6);
+    ok("sphere { 0, 1 pigment { rgb <0.2,0.3,0.4> + 0.1 } }");     /* not refused as transparent */
+    expect_err("background { rgb 0.1 + rgb 0.2 }", SR_ERR_SYNTAX, 1, 24, "numeric expression");
     ASSERT_RGB(colour_of("", "rgb x"), 1, 0, 0, 0);
     ASSERT_RGB(colour_of("", "rgbf <0.2,0.4,0.6,0>"), 0.2, 0.4, 0.6, 1e-7);
     ASSERT_RGB(colour_of("", "rgbt <0.2,0.4,0.6,0>"), 0.2, 0.4, 0.6, 1e-7);
@@ -341,7 +348,7 @@ static void test_declare_and_reuse(void **state)
     /* redeclaring replaces, even with another kind of value */
     ok("#declare A = 1;\n#declare A = 3;\nsphere { 0, A }");
     SR_ASSERT_NEAR(ctx->objects[0].g.sphere.radius, 3, 0);
-    ok("#declare A = 1;\n#declare A = <4,5,6>\nsphere { A, 1 }");
+    ok("#declare A = 1;\n#declare A = <4,5,6>;\nsphere { A, 1 }");
     ASSERT_V3(ctx->objects[0].g.sphere.centre, 4, 5, 6, 0);
     ok("#declare A = 1; #declare A = A + 1; sphere { 0, A }");
     SR_ASSERT_NEAR(ctx->objects[0].g.sphere.radius, 2, 0);
@@ -414,9 +421,17 @@ static void test_global_settings_and_background(void **state)
     ok("global_settings { max_trace_level 2.6 }");          /* integers are rounded */
     assert_int_equal(ctx->max_trace_level, 3);
     expect_err("global_settings { assumed_gamma 2.2 }", SR_ERR_UNSUPPORTED, 1, 19, "assumed_gamma");
-    expect_err("global_settings { max_trace_level 0 }", SR_ERR_RANGE, 1, 35, "max_trace_level out of range");
-    expect_err("global_settings { max_trace_level 300 }", SR_ERR_RANGE, 1, 35, "max_trace_level out of range");
-    expect_err("global_settings { max_trace_level 100 }", SR_ERR_LIMIT, 1, 19, "SR_MAX_TRACE_LEVEL");
+    /* POV-Ray traces max_trace_level 0 or below as 1 (measured) and caps
+     * it at 256 with a warning (test_warnings) */
+    ok("global_settings { max_trace_level 0 }");
+    assert_int_equal(ctx->max_trace_level, 1);
+    ok("global_settings { max_trace_level -5 }");
+    assert_int_equal(ctx->max_trace_level, 1);
+    ok("global_settings { max_trace_level 256 }");
+    assert_int_equal(ctx->max_trace_level, 256);
+    ok("global_settings { max_trace_level 300 }");
+    assert_int_equal(ctx->max_trace_level, 256);
+    expect_err("global_settings { max_trace_level 20000 }", SR_ERR_RANGE, 1, 35, "max_trace_level out of range");
     expect_err("global_settings { adc_bailout -1 }", SR_ERR_RANGE, 1, 19, "adc_bailout");
     expect_err("global_settings { radiosity { } }", SR_ERR_UNSUPPORTED, 1, 19, "unsupported keyword 'radiosity'");
     expect_err("global_settings { phong 1 }", SR_ERR_SYNTAX, 1, 19, "keyword 'phong' is not allowed here");
@@ -438,11 +453,26 @@ static void test_camera_keywords(void **state)
     SR_ASSERT_NEAR(ctx->cam.direction.z, 0.665, 1e-5);
     ok("camera { blur_samples 4.4 aperture 1 }");
     assert_int_equal(ctx->cam.blur_samples, 4);
-    expect_err("camera { angle 0 }", SR_ERR_RANGE, 1, 10, "angle");
+    ok("camera { direction <0,0,3> angle 0 }");            /* POV-Ray: angle 0 changes nothing */
+    ASSERT_V3(ctx->cam.direction, 0, 0, 3, 0);
+    expect_err("camera { angle -1 }", SR_ERR_RANGE, 1, 10, "negative camera angle");
     expect_err("camera { angle 180 }", SR_ERR_RANGE, 1, 10, "angle");
     expect_err("camera { aperture -1 }", SR_ERR_RANGE, 1, 10, "aperture");
     expect_err("camera { blur_samples -1 }", SR_ERR_RANGE, 1, 23, "blur_samples out of range");
     expect_err("camera { blur_samples 70000 }", SR_ERR_RANGE, 1, 23, "blur_samples out of range");
+    /* one limit, SR_MAX_BLUR_SAMPLES = 16383, in both maths */
+    ok("camera { aperture 1 blur_samples 16383 }");
+    assert_int_equal(ctx->cam.blur_samples, 16383);
+    ok("camera { aperture 1 blur_samples 16383, 16383 }");
+    assert_int_equal(ctx->cam.blur_samples, 16383);
+    expect_err("camera { blur_samples 16384 }", SR_ERR_RANGE, 1, 23, "blur_samples out of range (1..16383)");
+    expect_err("camera { blur_samples 4, 16384 }", SR_ERR_RANGE, 1, 26, "blur_samples out of range (1..16383)");
+    /* POV-Ray: "Illegal number of focal blur samples" for 0; min above max */
+    expect_err("camera { blur_samples 0 }", SR_ERR_RANGE, 1, 23, "blur_samples out of range");
+    expect_err("camera { blur_samples 8, 4 }", SR_ERR_RANGE, 1, 10, "minimum must not be larger");
+    /* POV-Ray: the camera type comes first ("perspective found instead") */
+    ok("camera { perspective perspective location <0,0,-1> }");
+    expect_err("camera { location <0,0,-1> perspective }", SR_ERR_SYNTAX, 1, 28, "'perspective' must be the first");
     expect_err("camera { right <0,0,0> }", SR_ERR_RANGE, 1, 1, "must not be zero");
     expect_err("camera { }\ncamera { }", SR_ERR_UNSUPPORTED, 2, 1, "more than one camera");
     expect_err("camera { orthographic }", SR_ERR_UNSUPPORTED, 1, 10, "unsupported keyword 'orthographic'");
@@ -454,9 +484,12 @@ static void test_camera_keywords(void **state)
 static void test_camera_geometry_errors(void **state)
 {
     (void)state;
-    /* sky parallel to the view direction: the default sky y, looking up */
-    expect_err("\n  camera { location <0,0,0> look_at <0,5,0> }", SR_ERR_RANGE, 2, 3, "sky is parallel");
-    expect_err("camera { location <1,1,1> look_at <1,1,2> sky <0,0,-3> }", SR_ERR_RANGE, 1, 1, "sky is parallel");
+    /* sky parallel to the view direction: POV-Ray warns and keeps the right
+     * vector (test_camera_straight_down); with right parallel too, refused */
+    expect_err("\n  camera { location <0,0,0> right <0,2,0> look_at <0,5,0> }", SR_ERR_RANGE, 2, 3,
+               "sky and right are both parallel");
+    expect_err("camera { location <1,1,1> look_at <1,1,2> sky <0,0,-3> right z }", SR_ERR_RANGE, 1, 1,
+               "both parallel");
     /* look_at at the location */
     expect_err("camera {\n location <1,2,3>\n look_at <1,2,3>\n}", SR_ERR_RANGE, 1, 1, "look_at equals its location");
     expect_err("camera { look_at 0 }", SR_ERR_RANGE, 1, 1, "look_at equals its location");
@@ -613,7 +646,7 @@ static void test_every_keyword_is_known(void **state)
        "sphere { <0,1,0>, 1 pigment { color rgbf <1,0,0,0> } finish { ambient 0.1 diffuse 0.6 brilliance 1 "
        "phong 0 phong_size 40 specular 0 roughness 0.05 reflection 0 } scale 1 translate 0 no_shadow }\n"
        "box { <-1,0,-1>, <1,0.1,1> texture { pigment { rgbt <1,1,1,0> } finish { } } }\n"
-       "plane { y, 0 pigment { rgbft <1,1,1,0,0> color gray 0.5 grey 0.5 filter 0 transmit 0 } }\n"
+       "plane { y, 0 pigment { rgbft <1,1,1,0,0> color red 0.5 filter 0 transmit 0 } }\n"
        "sphere { <abs(-1), sqrt(4)*sin(0)+cos(0), max(min(1,2),pow(1,2))>, radians(pi) + (true - false) * off }\n");
 }
 
@@ -866,7 +899,7 @@ static void test_deep_rgb_chain_CORE_BUG(void **state)
     assert_true(pid >= 0);
     if (pid == 0) {
         size_t n = (size_t)snprintf(text, sizeof text, "background { ");
-        sr_config cfg = { W, H, 1000u };
+        sr_config cfg = { W, H, 1000u, 0, 0 };
         sr_context *c = NULL;
         sr_error e;
         sr_status st;
@@ -877,7 +910,8 @@ static void test_deep_rgb_chain_CORE_BUG(void **state)
         }
         memcpy(text + n, "1 }", 4);
         st = sr_create(&c, blk.bytes, sizeof blk.bytes, &cfg, text, strlen(text), "deep.pov", &e);
-        _exit(st == SR_ERR_LIMIT && strstr(e.msg, "nested too deeply") ? 0 : 10 + (int)st);
+        /* rgb's expression may not hold another rgb (POV-Ray's parse error) */
+        _exit(st == SR_ERR_SYNTAX && strstr(e.msg, "numeric expression") ? 0 : 10 + (int)st);
     }
     assert_int_equal(waitpid(pid, &status, 0), pid);
     if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) {

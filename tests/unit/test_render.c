@@ -428,7 +428,7 @@ static uint8_t one_pixel(const char *text, unsigned gamma_milli, int channel)
 static uint8_t background_byte(double c, unsigned gamma_milli)
 {
     char text[128];
-    snprintf(text, sizeof text, "background { rgb <%.9g, 0, 0> }", c);
+    snprintf(text, sizeof text, "#version 3.7; global_settings { assumed_gamma 1.0 } background { rgb <%.9g, 0, 0> }", c);
     return one_pixel(text, gamma_milli, 0);
 }
 
