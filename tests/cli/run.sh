@@ -878,7 +878,10 @@ c_mem_exact() {            # memory_used from --stats is enough, one byte less i
 # ---- gamma
 
 # a flat colour everywhere: pigment rgb 0.2, ambient 1, no diffuse, same background
+# (a 3.7 scene with assumed_gamma: without them POV-Ray turns gamma correction off)
 cat > "$S/flat.pov" <<'EOF'
+#version 3.7;
+global_settings { assumed_gamma 1.0 }
 camera { location <0, 1, -5> look_at <0, 0, 0> }
 background { color rgb 0.2 }
 plane  { y, 0 pigment { color rgb 0.2 } finish { ambient 1 diffuse 0 } }

@@ -209,5 +209,17 @@ for scene in "${scenes[@]}"; do
     fi
 done
 
+# ---- parser rules: one scene per rule of POV-Ray's parser that changes the
+# picture (#version and gamma, the pre-3.5 camera order, a camera looking
+# straight down, layered textures, rgb <...> + f, max_trace_level's cap),
+# each in tests/parity/parser and each >= 70 dB against POV-Ray. Names are
+# parser_<file>, e.g. PARITY_SCENES="parser_version36".
+MIN_PARSER=70
+for scene in "$here"/parser/*.pov; do
+    name=parser_$(basename "$scene" .pov)
+    wanted "$name" || continue
+    check "$name" "$scene" "$scene" $MIN_PARSER
+done
+
 echo "$passed passed, $failed failed"
 (( failed == 0 ))

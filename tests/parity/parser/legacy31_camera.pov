@@ -1,0 +1,20 @@
+// legacy31_camera.pov - language version 3.1: camera items apply in file
+// order (sky and angle after look_at change nothing / rescale, right after
+// look_at replaces it); a #declare of a number may lack its ';' (a warning).
+#version 3.1;
+global_settings { assumed_gamma 1.0 }
+#declare Height = 3
+camera {
+  location <0, Height, -7>
+  look_at <0, 0.7, 0>
+  sky <0.3, 1, 0>
+  angle 60
+  right <1.5, 0, 0>
+}
+background { color rgb <0.2, 0.3, 0.5> }
+light_source { <-4, 8, -6> color rgb <1, 0.95, 0.9> }
+light_source { <5, 4, -3> color rgb <0.3, 0.35, 0.45> }
+plane { y, 0 pigment { rgb <0.55, 0.5, 0.45> } finish { diffuse 0.7 } }
+sphere { <-1.2, 0.8, 0>, 0.8 pigment { rgb <0.8, 0.25, 0.2> } finish { phong 0.6 phong_size 60 } }
+sphere { <1.1, 0.6, -0.6>, 0.6 pigment { rgb <0.2, 0.45, 0.8> } finish { specular 0.5 roughness 0.02 } }
+box { <0.2, 0, 0.8>, <1.8, 1.2, 2.0> pigment { rgb <0.9, 0.8, 0.3> } finish { ambient 0.15 } }
