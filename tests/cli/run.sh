@@ -907,6 +907,79 @@ c_gamma_default_srgb() {   # sRGB(0.2) = 1.055 * 0.2^(1/2.4) - 0.055 = 0.4845 ->
     [[ "$h" == "123:576" ]] || { fail_ "--gamma 2.2: bytes $h, expected all 123"; return 1; }
 }
 
+# ---- parser warnings: the core's warnings on stderr as "scanray: FILE:LINE:COL:
+# warning: TEXT", where POV-Ray warns, with POV-Ray's picture (issue 8)
+
+# pre37.pov: flat.pov as a 3.6 scene without assumed_gamma (gamma correction off)
+cat > "$S/pre37.pov" <<'EOF'
+#version 3.6;
+camera { location <0, 1, -5> look_at <0, 0, 0> }
+background { color rgb 0.2 }
+plane  { y, 0 pigment { color rgb 0.2 } finish { ambient 1 diffuse 0 } }
+sphere { <0, 0.5, 0>, 0.5 pigment { color rgb 0.2 } finish { ambient 1 diffuse 0 } }
+EOF
+# down.pov: a camera looking straight down with the default sky (line 3, column 1)
+# and down_sky_z.pov: the same camera with sky z, which POV-Ray's picture equals
+for sky in "" " sky z"; do
+    cat > "$S/down${sky:+_sky_z}.pov" <<EOF
+#version 3.7;
+global_settings { assumed_gamma 1.0 }
+camera { location <0, 6, 0> look_at <0, 0, 0>$sky }
+light_source { <2, 4, -3> color rgb 1 }
+sphere { <1, 0.5, 0.5>, 0.5 pigment { color rgb <1, 0.2, 0.1> } }
+box { <-1.5, 0, -0.5>, <-0.5, 0.3, 1.5> pigment { color rgb <0.1, 0.3, 1> } }
+plane { y, 0 pigment { color rgb 0.6 } }
+EOF
+done
+# a warning (line 2, column 19) before an error (line 3, column 1)
+cat > "$S/warn_then_error.pov" <<'EOF'
+#version 3.7;
+global_settings { max_trace_level 300 }
+torus { 1, 0.25 }
+EOF
+
+# gamma off: linear bytes (0.2 -> 51) whatever --gamma says, as POV-Ray ignores
+# its File_Gamma then, and exactly one warning line in the format
+c_parser_warning_gamma_off() {
+    local d=$1 h g want
+    want="scanray: $S/pre37.pov:1:1: warning: assumed_gamma not specified, so gamma_correction is turned off"
+    for g in "" "--gamma 2.2"; do
+        # shellcheck disable=SC2086
+        sr "$d/out" "$d/err" -q -W 16 -H 12 $g -o "$d/o.ppm" "$S/pre37.pov"
+        expect_rc 0 "$d/err" || return 1
+        h=$("$python" "$helpers" bytes "$d/o.ppm" 13)
+        [[ "$h" == "51:576" ]] || { fail_ "${g:-default gamma}: bytes $h, expected all 51 (linear)"; return 1; }
+        [[ $(wc -l < "$d/err") -eq 1 ]] || { fail_ "$(wc -l < "$d/err") stderr lines, expected 1"; return 1; }
+        grep -qF -- "$want" "$d/err" || { fail_ "stderr: $(first_line "$d/err")"; return 1; }
+    done
+    why=$(first_line "$d/err")
+}
+# straight down: POV-Ray's warning at the camera, and the picture of sky z
+c_parser_warning_camera_down() {
+    local d=$1
+    sr "$d/out" "$d/err" -q -W 48 -H 36 -o "$d/down.ppm" "$S/down.pov"
+    expect_rc 0 "$d/err" || return 1
+    grep -qF -- "scanray: $S/down.pov:3:1: warning: camera location to look_at direction and sky direction should be different" "$d/err" ||
+        { fail_ "stderr: $(first_line "$d/err")"; return 1; }
+    sr "$d/out" "$d/err2" -q -W 48 -H 36 -o "$d/skyz.ppm" "$S/down_sky_z.pov"
+    expect_rc 0 "$d/err2" || return 1
+    expect_empty "$d/err2" "stderr of the sky z twin" || return 1
+    cmp -s "$d/down.ppm" "$d/skyz.ppm" || { fail_ "straight down differs from sky z"; return 1; }
+    why=$(first_line "$d/err")
+}
+# warnings come as they are found: one before the error that stops the parse
+c_parser_warning_then_error() {
+    local d=$1
+    sr "$d/out" "$d/err" -q -W 16 -H 12 -o "$d/o.ppm" "$S/warn_then_error.pov"
+    expect_rc 2 "$d/err" || return 1
+    [[ ! -e "$d/o.ppm" ]] || { fail_ "a failed run wrote its output"; return 1; }
+    [[ "$(sed -n 1p "$d/err")" == "scanray: $S/warn_then_error.pov:2:19: warning: maximum max_trace_level is 256 but 300 was specified: using 256" ]] ||
+        { fail_ "first line: $(sed -n 1p "$d/err")"; return 1; }
+    sed -n 2p "$d/err" | grep -qF "scanray: $S/warn_then_error.pov:3:1: unsupported keyword 'torus'" ||
+        { fail_ "second line: $(sed -n 2p "$d/err")"; return 1; }
+    why=$(tr '\n' '|' < "$d/err" | cut -c 1-160)
+}
+
 # ---- the fixed-point core: the same promises under --math fixed
 
 fixed_state=""     # "yes", or why not, once known
@@ -954,6 +1027,8 @@ c_fixed_twin_box()               { fixed_case "$1" c_twin_box; }
 c_fixed_mem_exact()              { fixed_case "$1" c_mem_exact; }
 c_fixed_gamma_linear()           { fixed_case "$1" c_gamma_linear; }
 c_fixed_gamma_default_srgb()     { fixed_case "$1" c_gamma_default_srgb; }
+c_fixed_parser_warning_gamma_off()   { fixed_case "$1" c_parser_warning_gamma_off; }
+c_fixed_parser_warning_camera_down() { fixed_case "$1" c_parser_warning_camera_down; }
 
 # ---- run ----------------------------------------------------------------------------
 

@@ -6,18 +6,21 @@
  * Values are checked in the context the parser builds (src/scene.h);
  * defaults are POV-Ray's (POVRAY-NOTES.md, "Finish" and "Camera").
  */
+#include <math.h>
 #include <setjmp.h>
 #include <stdarg.h>
 #include <stddef.h>
 #include <stdlib.h>
 #include <sys/types.h>
 #include <sys/wait.h>
+#include <time.h>
 #include <unistd.h>
 
 #include <cmocka.h>
 
 #include "sr_test.h"
 #include "parse.h"
+#include "warn.h"
 
 #define W 64
 #define H 48
@@ -994,6 +997,282 @@ static void test_error_messages_are_printable_CORE_BUG(void **state)
         assert_true(err.msg[i] >= 0x20 && err.msg[i] < 0x7f);
 }
 
+/* ---- warnings, #version and POV-Ray's other parse rules ----------------- */
+/* Every rule here was measured against povray 3.7.0.10 (see
+ * tests/parity/parser for the same rules as whole pictures). */
+
+#define MAX_WARN 8
+static int nwarn;
+static sr_error warns[MAX_WARN];
+static int warn_marker;
+
+static void collect_warning(void *user, const sr_error *w)
+{
+    assert_ptr_equal(user, &warn_marker);
+    assert_int_equal(w->status, SR_OK);
+    assert_true(memchr(w->msg, '\0', sizeof w->msg) != NULL);
+    if (nwarn < MAX_WARN)
+        warns[nwarn] = *w;
+    nwarn++;
+}
+
+/* sr_create with the warning callback: the status, warnings in warns[] */
+static sr_status run_warn(const char *src)
+{
+    sr_config cfg = SR_CONFIG_DEFAULT;
+    cfg.width = W;
+    cfg.height = H;
+    cfg.warn = collect_warning;
+    cfg.warn_user = &warn_marker;
+    nwarn = 0;
+    ctx = NULL;
+    return sr_create(&ctx, blk.bytes, sizeof blk.bytes, &cfg, src, strlen(src), "test.pov", &err);
+}
+
+static sr_context *ok_warn(const char *src, int expected_warnings)
+{
+    sr_status st = run_warn(src);
+    if (st != SR_OK || nwarn != expected_warnings) {
+        int i;
+        print_error("scene: %s\n  %s (%s), %d warnings, expected %d\n", src, sr_strerror(st),
+                    st == SR_OK ? "" : err.msg, nwarn, expected_warnings);
+        for (i = 0; i < nwarn && i < MAX_WARN; i++)
+            print_error("  warning %d:%d: %s\n", warns[i].line, warns[i].col, warns[i].msg);
+        fail();
+    }
+    return ctx;
+}
+
+/* warning i is at line:col (0: not checked) and contains msg */
+static void expect_warning(int i, int line, int col, const char *msg)
+{
+    assert_true(i < nwarn && i < MAX_WARN);
+    if ((line && warns[i].line != line) || (col && warns[i].col != col) || !strstr(warns[i].msg, msg)) {
+        print_error("warning %d at %d:%d: \"%s\"\n  expected at %d:%d: \"...%s...\"\n", i, warns[i].line,
+                    warns[i].col, warns[i].msg, line, col, msg);
+        fail();
+    }
+    assert_string_equal(warns[i].file, "test.pov");
+}
+
+#define V37 "#version 3.7;\nglobal_settings { assumed_gamma 1.0 }\n"
+#define V31 "#version 3.1;\nglobal_settings { assumed_gamma 1.0 }\n"
+
+static void test_warning_channel(void **state)
+{
+    char big[400];
+    (void)state;
+    ok_warn(V37 "sphere { 0, 1 }", 0);
+    ok_warn("#version 3.6;\nsphere { 0, 1 }", 1);
+    expect_warning(0, 1, 1, "assumed_gamma not specified, so gamma_correction is turned off");
+    assert_true(ctx->linear_output);
+    /* without a callback the same scene is fine, and still linear */
+    assert_non_null(ok("#version 3.6;\nsphere { 0, 1 }"));
+    assert_true(ctx->linear_output);
+    /* sr_warn's format: %s %d %c %%, cut to the message size */
+    ok_warn(V37, 0);
+    sr_warn(ctx, 3, 4, "a %s b %d c %c %% e", "str", -42, 'x');
+    assert_int_equal(nwarn, 1);
+    expect_warning(0, 3, 4, "a str b -42 c x % e");
+    memset(big, 'w', sizeof big - 1);
+    big[sizeof big - 1] = '\0';
+    sr_warn(ctx, 0, 0, "%s", big);
+    assert_int_equal(nwarn, 2);
+    assert_int_equal(strlen(warns[1].msg), sizeof warns[1].msg - 1);
+    assert_int_equal(warns[1].line, 0);
+}
+
+static void test_version_and_gamma(void **state)
+{
+    (void)state;
+    /* 3.7 without assumed_gamma: a warning, gamma 1.0 (sRGB output) */
+    ok_warn("#version 3.7;\nsphere { 0, 1 }", 1);
+    expect_warning(0, 1, 1, "not specified in this POV-Ray 3.7 or later scene");
+    assert_false(ctx->linear_output);
+    /* no #version: pre-3.7 gamma, and POV-Ray's reminder */
+    ok_warn("sphere { 0, 1 }", 2);
+    expect_warning(0, 1, 1, "gamma_correction is turned off");
+    expect_warning(1, 1, 1, "did not contain a #version directive");
+    assert_true(ctx->linear_output);
+    /* assumed_gamma 1.0 makes the version irrelevant to gamma */
+    ok_warn("#version 3.6;\nglobal_settings { assumed_gamma 1.0 }", 0);
+    assert_false(ctx->linear_output);
+    /* the last #version decides */
+    ok_warn("#version 3.6;\n#version 3.7;\n", 1);
+    expect_warning(0, 2, 1, "3.7 or later");
+    assert_false(ctx->linear_output);
+    ok_warn("#version 3.7;\n#version 3.6;\n", 1);
+    assert_true(ctx->linear_output);
+    /* a statement before the first #version */
+    ok_warn("#declare A = 1;\n#version 3.7;\nglobal_settings { assumed_gamma 1.0 }", 1);
+    expect_warning(0, 2, 1, "other declarations preceding the first #version");
+    /* colors.inc before any #version sets 3.7 and counts as a declaration */
+    ok_warn("#include \"colors.inc\"\nbackground { Red }", 2);
+    expect_warning(0, 1, 1, "3.7 or later");
+    expect_warning(1, 1, 1, "preceding the first #version");
+    assert_false(ctx->linear_output);
+    ok_warn("#version 3.6;\n#include \"colors.inc\"\nbackground { Red }", 1);
+    assert_true(ctx->linear_output);           /* the include restores 3.6 */
+    /* 3.1 or earlier */
+    ok_warn(V31, 1);
+    expect_warning(0, 1, 1, "3.1 or earlier");
+    /* versions POV-Ray 3.7 refuses, rounded to x100 as POV-Ray does */
+    ok_warn("#version 3.704;\nglobal_settings { assumed_gamma 1.0 }", 0);
+    expect_err("#version 3.706;", SR_ERR_UNSUPPORTED, 1, 1, "requires POV-Ray version 3.71 or later");
+    expect_err("\n#version 3.8;", SR_ERR_UNSUPPORTED, 2, 1, "requires POV-Ray version 3.8 or later");
+    expect_err("#version 0.5;", SR_ERR_RANGE, 1, 1, "#version must be between 1.0 and 3.7");
+}
+
+static void test_declare_semicolon(void **state)
+{
+    (void)state;
+    /* from 3.5 on (and with no #version) a float, vector or colour needs ';' */
+    expect_err(V37 "#declare A = 1\nsphere { 0, A }", SR_ERR_SYNTAX, 4, 1, "needs ';'");
+    expect_err(V37 "#declare V = <1,2,3>\nsphere { V, 1 }", SR_ERR_SYNTAX, 4, 1, "needs ';'");
+    expect_err(V37 "#declare C = rgb 1\nbackground { C }", SR_ERR_SYNTAX, 4, 1, "needs ';'");
+    expect_err("#declare A = 1\nsphere { 0, A }", SR_ERR_SYNTAX, 2, 1, "needs ';'");
+    /* pigments, finishes and textures do not */
+    ok_warn(V37 "#declare P = pigment { rgb 1 }\n#declare F = finish { phong 1 }\n"
+            "#declare T = texture { pigment { P } }\nsphere { 0, 1 texture { T } }", 0);
+    /* before 3.5 a missing ';' is a warning, at the token that should be it */
+    ok_warn(V31 "#declare A = 2\nsphere { 0, A }", 2);
+    expect_warning(0, 4, 1, "require semi-colon");
+    SR_ASSERT_NEAR(ctx->objects[0].g.sphere.radius, 2, 0);
+    /* #version's own ';': always a warning */
+    ok_warn("#version 3.7\nglobal_settings { assumed_gamma 1.0 }", 1);
+    expect_warning(0, 2, 1, "require semi-colon");
+}
+
+static void test_camera_rules(void **state)
+{
+    sr_camera down, skyz;
+    (void)state;
+    /* straight down with the default sky: a warning, and the picture of sky z */
+    ok_warn(V37 "\n  camera { location <0,5,0> look_at 0 }", 1);
+    expect_warning(0, 4, 3, "look_at direction and sky direction should be different");
+    down = ctx->cam;
+    ok_warn(V37 "camera { location <0,5,0> look_at 0 sky z }", 0);
+    skyz = ctx->cam;
+    ASSERT_V3(down.right, skyz.right.x, skyz.right.y, skyz.right.z, 1e-6);
+    ASSERT_V3(down.up, skyz.up.x, skyz.up.y, skyz.up.z, 1e-6);
+    ASSERT_V3(down.direction, skyz.direction.x, skyz.direction.y, skyz.direction.z, 1e-6);
+    ASSERT_V3(down.right, 1.33, 0, 0, 1e-6);
+    /* up z: still warned; (up x direction).right = 0 counts as left-handed */
+    ok_warn(V37 "camera { location <0,5,0> up z look_at 0 }", 1);
+    ASSERT_V3(ctx->cam.right, -1.33, 0, 0, 1e-6);
+    ASSERT_V3(ctx->cam.up, 0, 0, 1, 1e-6);
+    /* vectors that are not perpendicular */
+    ok_warn(V37 "camera { up <0.3,1,0> }", 1);
+    expect_warning(0, 3, 1, "camera vectors are not perpendicular");
+    ok_warn(V37 "camera { location <0,2,-5> look_at <1,0,2> sky <0.2,1,0> angle 70 }", 0);
+    /* confidence and variance out of range: warned, default used */
+    ok_warn(V37 "camera { confidence 2 variance 3 }", 2);
+    expect_warning(0, 3, 10, "illegal confidence value");
+    expect_warning(1, 3, 23, "illegal variance value");
+    /* max_trace_level above 256 */
+    ok_warn(V37 "global_settings { max_trace_level 300 }", 1);
+    expect_warning(0, 3, 19, "maximum max_trace_level is 256 but 300 was specified");
+    assert_int_equal(ctx->max_trace_level, 256);
+}
+
+/* Below 3.5 camera items apply in file order. */
+static void test_legacy_camera_order(void **state)
+{
+    (void)state;
+    /* sky after look_at changes nothing below 3.5, rolls the view from 3.5 on */
+    ok_warn(V31 "camera { location <0,0,-5> look_at 0 sky <1,1,0> }", 1);
+    ASSERT_V3(ctx->cam.right, 1.33, 0, 0, 1e-6);
+    ok_warn(V37 "camera { location <0,0,-5> look_at 0 sky <1,1,0> }", 0);
+    assert_true(fabs(ctx->cam.right.y) > 0.5);
+    /* angle before right uses the default right's length (1.33) */
+    ok_warn(V31 "camera { angle 90 right <2,0,0> }", 1);
+    SR_ASSERT_NEAR(ctx->cam.direction.z, 0.665, 1e-5);
+    ASSERT_V3(ctx->cam.right, 2, 0, 0, 0);
+    ok_warn(V37 "camera { angle 90 right <2,0,0> }", 0);
+    SR_ASSERT_NEAR(ctx->cam.direction.z, 1.0, 1e-5);
+    /* look_at uses the location given before it */
+    ok_warn(V31 "camera { look_at <0,0,1> location <0,0,-5> }", 1);
+    ASSERT_V3(ctx->cam.location, 0, 0, -5, 0);
+    ASSERT_V3(ctx->cam.direction, 0, 0, 1, 1e-6);
+    /* the camera type may come anywhere below 3.5 */
+    ok_warn(V31 "camera { location <0,0,-1> perspective }", 1);
+    /* errors still point at the item */
+    expect_err(V31 "camera { location <1,1,1>\n look_at <1,1,1> }", SR_ERR_RANGE, 4, 2, "look_at equals");
+}
+
+static void test_layered_textures(void **state)
+{
+    const sr_material *m;
+    (void)state;
+    /* texture { } starts from the default texture: the pigment before it is gone */
+    ok("sphere { 0, 1 pigment { rgb 1 } texture { finish { ambient 1 } } }");
+    m = &ctx->materials[0];
+    ASSERT_RGB(m->pigment, 0, 0, 0, 0);
+    ASSERT_RGB(m->finish.ambient, 1, 1, 1, 0);
+    /* so is the finish before it */
+    ok("sphere { 0, 1 finish { phong 1 ambient 0.5 } texture { pigment { rgb <1,0,0> } } }");
+    m = &ctx->materials[0];
+    ASSERT_RGB(m->pigment, 1, 0, 0, 0);
+    SR_ASSERT_NEAR(m->finish.phong, 0, 0);
+    ASSERT_RGB(m->finish.ambient, 0.1, 0.1, 0.1, 1e-7);
+    /* an opaque second layer hides the first */
+    ok("sphere { 0, 1 texture { pigment { rgb <1,0,0> } finish { phong 1 } }\n"
+       "  texture { pigment { rgb <0,1,0> } } }");
+    m = &ctx->materials[0];
+    ASSERT_RGB(m->pigment, 0, 1, 0, 0);
+    SR_ASSERT_NEAR(m->finish.phong, 0, 0);
+    /* pigment and finish after a texture change its top layer */
+    ok("sphere { 0, 1 texture { pigment { rgb <1,0,0> } finish { phong 1 } } pigment { rgb <0,0,1> } }");
+    m = &ctx->materials[0];
+    ASSERT_RGB(m->pigment, 0, 0, 1, 0);
+    SR_ASSERT_NEAR(m->finish.phong, 1, 0);
+    /* a transparent layer would show the one below: refused, never merged */
+    expect_err("sphere { 0, 1 texture { pigment { rgb 1 } } texture { pigment { rgbt <0,1,0,0.5> } } }",
+               SR_ERR_UNSUPPORTED, 1, 45, "transparent pigments");
+}
+
+/* Issue 9: the #declare table is sized from the scene, so a few hundred
+ * thousand declares parse in bounded time. This asserts only that the parse
+ * completes and every name resolves to its own value; it prints the time
+ * (never asserted). Before the fix, 64 buckets made it quadratic. */
+static void test_many_declares(void **state)
+{
+    enum { N = 300000 };
+    size_t cap = (size_t)N * 64 + 256, len = 0, mem = (size_t)256 << 20;
+    char *src = malloc(cap);
+    void *block = malloc(mem);
+    sr_config cfg = SR_CONFIG_DEFAULT;
+    sr_context *c = NULL;
+    sr_error e;
+    sr_status st;
+    struct timespec t0, t1;
+    int i;
+    (void)state;
+    assert_non_null(src);
+    assert_non_null(block);
+    len += (size_t)snprintf(src + len, cap - len, V37);
+    for (i = 0; i < N; i++)
+        len += (size_t)snprintf(src + len, cap - len, "#declare Value_%d = %d;\n", i, i % 1000);
+    /* every 1000th one read back: Value_k is k % 1000 */
+    for (i = 0; i < N; i += 1000)
+        len += (size_t)snprintf(src + len, cap - len, "sphere { <Value_%d, Value_%d, 0>, 1 }\n", i + 7, N - 1 - i);
+    clock_gettime(CLOCK_MONOTONIC, &t0);
+    st = sr_create(&c, block, mem, &cfg, src, len, "declares.pov", &e);
+    clock_gettime(CLOCK_MONOTONIC, &t1);
+    if (st != SR_OK)
+        print_error("%s at %d:%d: %s\n", sr_strerror(st), e.line, e.col, e.msg);
+    assert_int_equal(st, SR_OK);
+    assert_int_equal(c->nobjects, N / 1000);
+    for (i = 0; i < N / 1000; i++) {
+        SR_ASSERT_NEAR(c->objects[i].g.sphere.centre.x, (i * 1000 + 7) % 1000, 0);
+        SR_ASSERT_NEAR(c->objects[i].g.sphere.centre.y, (N - 1 - i * 1000) % 1000, 0);
+    }
+    printf("    many declares: %d declares, %zu bytes parsed in %.3f s\n", N, len,
+           (double)(t1.tv_sec - t0.tv_sec) + (double)(t1.tv_nsec - t0.tv_nsec) * 1e-9);
+    free(block);
+    free(src);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -1029,6 +1308,13 @@ int main(void)
         cmocka_unit_test(test_deep_rgb_chain_CORE_BUG),
         cmocka_unit_test(test_garbage_input),
         cmocka_unit_test(test_error_messages_are_printable_CORE_BUG),
+        cmocka_unit_test(test_warning_channel),
+        cmocka_unit_test(test_version_and_gamma),
+        cmocka_unit_test(test_declare_semicolon),
+        cmocka_unit_test(test_camera_rules),
+        cmocka_unit_test(test_legacy_camera_order),
+        cmocka_unit_test(test_layered_textures),
+        cmocka_unit_test(test_many_declares),
         /* last: under SANITIZE=1 it aborts the program */
         cmocka_unit_test(test_huge_integer_arguments_CORE_BUG_UB),
     };
