@@ -121,7 +121,9 @@ expect_error() {
     done
 }
 expect_error look-at-location 'camera { location <1, 2, 3> look_at <1, 2, 3> }' 'look_at equals its location'
-expect_error sky-parallel 'camera { location <0, 5, 0> look_at <0, 0, 0> }' 'sky is parallel'
+# looking straight down with the default sky is POV-Ray's warning, not an
+# error (below: it renders as sky z); with right along the view too, refused
+expect_error sky-parallel 'camera { location <0, 5, 0> right <0, 2, 0> look_at <0, 0, 0> }' 'sky and right are both parallel'
 expect_error zero-normal 'plane { <0, 0, 0>, 1 }' 'plane normal must not be zero'
 expect_error focal-at-camera 'camera { location <0, 1, -5> look_at 0 aperture 1 blur_samples 4 focal_point <0, 1, -5> } sphere { 0, 1 }' 'focal_point is at the camera'
 expect_error zero-right 'camera { right 0 }' 'must not be zero'
@@ -149,6 +151,9 @@ expect_same one-by-one-area "$base light_source { <-3, 6, -3> color rgb 1 area_l
     "$base light_source { <-3, 6, -3> color rgb 1 }"
 expect_same aperture-zero "camera { location <0, 2, -6> look_at <0, 1, 0> aperture 0 blur_samples 16 } plane { y, 0 pigment { rgb 1 } } light_source { <-3, 6, -3> color rgb 1 }" \
     "camera { location <0, 2, -6> look_at <0, 1, 0> } plane { y, 0 pigment { rgb 1 } } light_source { <-3, 6, -3> color rgb 1 }"
+down='plane { y, 0 pigment { rgb 1 } } sphere { <1, 1, 0.5>, 1 pigment { rgb <1, 0.5, 0.2> } } light_source { <-3, 6, -3> color rgb 1 }'
+expect_same straight-down-is-sky-z "camera { location <0, 5, 0> look_at 0 } $down" \
+    "camera { location <0, 5, 0> look_at 0 sky z } $down"
 # the camera inside a sphere sees its inside, lit by a light inside it
 printf '%s\n' 'camera { location 0 look_at z } light_source { <0, 0.5, 0> color rgb 1 } sphere { 0, 2 pigment { rgb 1 } }' > "$out/inside.pov"
 for math in float fixed; do
