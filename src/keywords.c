@@ -15,7 +15,7 @@ static const char *const sr_keywords[] = {
     "phong", "phong_size", "pi", "pigment", "plane", "pow", "radians", "red", "reflection",
     "rgb", "rgbf", "rgbft", "rgbt", "right", "roughness", "scale", "shadowless", "sin",
     "sky", "specular", "sphere", "sqrt", "texture", "translate", "transmit", "true", "up",
-    "variance", "x", "y", "yes", "z",
+    "variance", "version", "x", "y", "yes", "z",
 };
 
 static const char *const sr_unsupported[] = {

@@ -234,8 +234,8 @@ int sr_parse_colour(sr_parser *p, sr_value *out)
         else if (sr_is_word(p, "transmit")) ch = 4;
         else if (sr_is_word(p, "gray") || sr_is_word(p, "grey"))
             /* not a colour channel in POV-Ray 3.7: 'color gray 0.7' is its parse error */
-            return sr_fail(p, SR_ERR_SYNTAX, "'gray' is not a colour keyword in POV-Ray 3.7 "
-                           "(write rgb 0.7 for a grey)", "", "");
+            return sr_fail(p, SR_ERR_SYNTAX, sr_is_word(p, "gray") ? "'gray'" : "'grey'",
+                           " is not a colour keyword in POV-Ray 3.7 (write rgb 0.7 for a grey)", "");
         if (ch >= 0) {
             sr_real x;
             sr_next(p);
@@ -345,6 +345,13 @@ static int sr_parse_primary_inner(sr_parser *p, sr_value *out)
         sr_memzero(out, sizeof *out);
         out->kind = SR_V_VECTOR;
         out->v[axis] = SR_R(1);
+        sr_next(p);
+        return 0;
+    }
+    if (sr_is_word(p, "version")) {
+        /* the language version in effect: 3.7 before any #version, as
+         * POV-Ray (include files save it, set their own and restore it) */
+        sr_value_float(out, sr_div(sr_from_int(sr_language_version(p)), SR_R(100)));
         sr_next(p);
         return 0;
     }

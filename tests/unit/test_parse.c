@@ -1113,6 +1113,13 @@ static void test_version_and_gamma(void **state)
     assert_false(ctx->linear_output);
     ok_warn("#version 3.6;\n#include \"colors.inc\"\nbackground { Red }", 1);
     assert_true(ctx->linear_output);           /* the include restores 3.6 */
+    /* `version` is the language version in effect (3.7 before any #version):
+     * the include-file idiom saves and restores it */
+    ok_warn("#declare Saved = version;\n#version 3.6;\n#version Saved;\nglobal_settings { assumed_gamma 1.0 }", 1);
+    expect_warning(0, 2, 1, "preceding the first #version");
+    SR_ASSERT_NEAR(float_of("version"), 3.7, 1e-6);
+    ok_warn("#version 3.6;\n#declare Saved = version;\n#version 3.7;\n#version Saved;\n", 1);
+    assert_true(ctx->linear_output);
     /* 3.1 or earlier */
     ok_warn(V31, 1);
     expect_warning(0, 1, 1, "3.1 or earlier");
