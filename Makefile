@@ -213,7 +213,7 @@ $(BUILD)/tests/test_fixed_ops_fx: tests/unit/test_fixed_ops.c $(BUILD)/core-fx/s
 	$(Q)$(CC) $(CFLAGS) $(SR_HOST_CFLAGS) -DSR_FIXED=1 -DSR_FIXED_TRAP=1 -Isrc -o $@ $< \
 	    $(BUILD)/core-fx/scanray_fx.o.raw $(UNIT_LIBS) -lm
 
-check-core-rules: $(LIB) $(FX_LIB) $(SR_INSTALL_FX_LIB)
+check-core-rules: $(LIB) $(FX_LIB)
 ifeq ($(SANITIZE),1)
 	@echo "core-rules: not checked in a SANITIZE=1 build (run plain 'make check')"
 else
@@ -298,6 +298,8 @@ SR_PUBLIC_HEADERS := $(wildcard include/scanray/*.h)
 SR_SCENES := $(wildcard scenes/*.pov)
 SR_INSTALL_FX_LIB := $(BUILD)/install/libscanray_fixed.a
 
+# the installed fixed-point archive is checked by the core rules too
+check-core-rules: $(SR_INSTALL_FX_LIB)
 $(SR_INSTALL_FX_LIB): $(BUILD)/core-fx/scanray_fx.o
 	@mkdir -p $(dir $@)
 	$(Q)cp $(BUILD)/core-fx/scanray_fx.o.pub $(BUILD)/install/scanray_fixed.o

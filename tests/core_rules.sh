@@ -12,11 +12,16 @@ public=${3:-}
 prefix=${4:-sr_}
 fail=0
 bad() { echo "core-rules: FAIL: $*"; fail=$((fail + 1)); }
+if [ ! -f "$lib" ] || ! "$nm" "$lib" > /dev/null; then
+    echo "core-rules: FAIL: cannot read the archive '$lib'"
+    echo "0 passed, 1 failed"
+    exit 1
+fi
 
 hdrs=$(grep -hoE '#\s*include\s*<[^>]+>' src/*.[ch] include/scanray/*.h | sed -E 's/.*<([^>]+)>.*/\1/' | sort -u)
 for h in $hdrs; do
     case $h in
-        stdint.h|stddef.h|stdbool.h|float.h|limits.h) ;;
+        stdint.h|stddef.h|stdbool.h|float.h|limits.h|stdarg.h) ;;
         *) bad "hosted header <$h> in the core: $(grep -lE "#\s*include\s*<$h>" src/*.[ch] include/scanray/*.h | tr '\n' ' ')" ;;
     esac
 done

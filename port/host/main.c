@@ -182,6 +182,16 @@ static void sr_print_stats(const sr_context *ctx, const sr_stats *st, const sr_c
             core->memory_used(ctx), block_size, core->name, threads, seconds);
 }
 
+/* sr_config.warn: the core's warnings, as "scanray: FILE:LINE:COL: warning: TEXT" */
+static void sr_print_warning(void *user, const sr_error *w)
+{
+    (void)user;
+    if (w->line > 0)
+        fprintf(stderr, "scanray: %s:%d:%d: warning: %s\n", w->file, w->line, w->col, w->msg);
+    else
+        fprintf(stderr, "scanray: %s: warning: %s\n", w->file, w->msg);
+}
+
 static int sr_finish(sr_run *run, int code)
 {
 #ifdef SR_HAVE_LEDS
@@ -326,6 +336,8 @@ int main(int argc, char **argv)
     cfg.width = run.opt.width;
     cfg.height = run.opt.height;
     cfg.gamma_milli = run.opt.gamma_milli;
+    cfg.warn = sr_print_warning;
+    cfg.warn_user = NULL;
     st = sr_create_in_block(core, &ctx, &block, run.opt.mem_bytes, &cfg, text, len, run.opt.scene,
                             &err, &block_size);
     free(text);

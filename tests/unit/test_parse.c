@@ -6,18 +6,21 @@
  * Values are checked in the context the parser builds (src/scene.h);
  * defaults are POV-Ray's (POVRAY-NOTES.md, "Finish" and "Camera").
  */
+#include <math.h>
 #include <setjmp.h>
 #include <stdarg.h>
 #include <stddef.h>
 #include <stdlib.h>
 #include <sys/types.h>
 #include <sys/wait.h>
+#include <time.h>
 #include <unistd.h>
 
 #include <cmocka.h>
 
 #include "sr_test.h"
 #include "parse.h"
+#include "warn.h"
 
 #define W 64
 #define H 48
@@ -133,7 +136,7 @@ static void test_empty_file_is_ok(void **state)
     static const char *empties[] = { "", "   \n\t\n", "// just a comment\n", "/* a /* nested */ one */",
                                      "#version 3.7;", "global_settings { assumed_gamma 1.0 }" };
     size_t i;
-    sr_config cfg = { W, H, 0u };
+    sr_config cfg = { W, H, 0u, 0, 0 };
     (void)state;
     for (i = 0; i < sizeof empties / sizeof empties[0]; i++) {
         ok(empties[i]);
@@ -284,10 +287,17 @@ static void test_colours(void **state)
     ASSERT_RGB(colour_of("", "rgb 0.5"), 0.5, 0.5, 0.5, 0);
     ASSERT_RGB(colour_of("", "color red 1 green 0.5"), 1, 0.5, 0, 0);
     ASSERT_RGB(colour_of("", "color blue 0.25"), 0, 0, 0.25, 0);
-    ASSERT_RGB(colour_of("", "color gray 0.3"), 0.3, 0.3, 0.3, 1e-7);
-    ASSERT_RGB(colour_of("", "color grey 0.7"), 0.7, 0.7, 0.7, 1e-7);
+    /* 'color gray 0.7' is a parse error in POV-Ray 3.7 (measured) */
+    expect_err("background { color gray 0.3 }", SR_ERR_SYNTAX, 1, 20, "'gray' is not a colour keyword");
+    expect_err("background { color red 1 grey 0.7 }", SR_ERR_SYNTAX, 1, 26, "not a colour keyword");
     ASSERT_RGB(colour_of("", "color <0.1,0.2,0.3>"), 0.1, 0.2, 0.3, 1e-7);
     ASSERT_RGB(colour_of("", "rgb <1,0.5,0>*0.5"), 0.5, 0.25, 0, 0);   /* rgb binds over * */
+    /* and over + and -: rgb <...> + 0.1 is opaque in POV-Ray (measured) */
+    ASSERT_RGB(colour_of("", "rgb <0.2,0.3,0.4> + 0.1"), 0.3, 0.4, 0.5, 1e-6);
+    ASSERT_RGB(colour_of("", "rgb 0.5*0.5 + 0.1"), 0.35, 0.35, 0.35, 1e-6);
+    ASSERT_RGB(colour_of("", "color rgb <0.2,0.3,0.4> - 0.1"), 0.1, 0.2, 0.3, 1e-6);
+    ok("sphere { 0, 1 pigment { rgb <0.2,0.3,0.4> + 0.1 } }");     /* not refused as transparent */
+    expect_err("background { rgb 0.1 + rgb 0.2 }", SR_ERR_SYNTAX, 1, 24, "numeric expression");
     ASSERT_RGB(colour_of("", "rgb x"), 1, 0, 0, 0);
     ASSERT_RGB(colour_of("", "rgbf <0.2,0.4,0.6,0>"), 0.2, 0.4, 0.6, 1e-7);
     ASSERT_RGB(colour_of("", "rgbt <0.2,0.4,0.6,0>"), 0.2, 0.4, 0.6, 1e-7);
@@ -341,7 +351,7 @@ static void test_declare_and_reuse(void **state)
     /* redeclaring replaces, even with another kind of value */
     ok("#declare A = 1;\n#declare A = 3;\nsphere { 0, A }");
     SR_ASSERT_NEAR(ctx->objects[0].g.sphere.radius, 3, 0);
-    ok("#declare A = 1;\n#declare A = <4,5,6>\nsphere { A, 1 }");
+    ok("#declare A = 1;\n#declare A = <4,5,6>;\nsphere { A, 1 }");
     ASSERT_V3(ctx->objects[0].g.sphere.centre, 4, 5, 6, 0);
     ok("#declare A = 1; #declare A = A + 1; sphere { 0, A }");
     SR_ASSERT_NEAR(ctx->objects[0].g.sphere.radius, 2, 0);
@@ -414,9 +424,17 @@ static void test_global_settings_and_background(void **state)
     ok("global_settings { max_trace_level 2.6 }");          /* integers are rounded */
     assert_int_equal(ctx->max_trace_level, 3);
     expect_err("global_settings { assumed_gamma 2.2 }", SR_ERR_UNSUPPORTED, 1, 19, "assumed_gamma");
-    expect_err("global_settings { max_trace_level 0 }", SR_ERR_RANGE, 1, 35, "max_trace_level out of range");
-    expect_err("global_settings { max_trace_level 300 }", SR_ERR_RANGE, 1, 35, "max_trace_level out of range");
-    expect_err("global_settings { max_trace_level 100 }", SR_ERR_LIMIT, 1, 19, "SR_MAX_TRACE_LEVEL");
+    /* POV-Ray traces max_trace_level 0 or below as 1 (measured) and caps
+     * it at 256 with a warning (test_warnings) */
+    ok("global_settings { max_trace_level 0 }");
+    assert_int_equal(ctx->max_trace_level, 1);
+    ok("global_settings { max_trace_level -5 }");
+    assert_int_equal(ctx->max_trace_level, 1);
+    ok("global_settings { max_trace_level 256 }");
+    assert_int_equal(ctx->max_trace_level, 256);
+    ok("global_settings { max_trace_level 300 }");
+    assert_int_equal(ctx->max_trace_level, 256);
+    expect_err("global_settings { max_trace_level 20000 }", SR_ERR_RANGE, 1, 35, "max_trace_level out of range");
     expect_err("global_settings { adc_bailout -1 }", SR_ERR_RANGE, 1, 19, "adc_bailout");
     expect_err("global_settings { radiosity { } }", SR_ERR_UNSUPPORTED, 1, 19, "unsupported keyword 'radiosity'");
     expect_err("global_settings { phong 1 }", SR_ERR_SYNTAX, 1, 19, "keyword 'phong' is not allowed here");
@@ -438,11 +456,26 @@ static void test_camera_keywords(void **state)
     SR_ASSERT_NEAR(ctx->cam.direction.z, 0.665, 1e-5);
     ok("camera { blur_samples 4.4 aperture 1 }");
     assert_int_equal(ctx->cam.blur_samples, 4);
-    expect_err("camera { angle 0 }", SR_ERR_RANGE, 1, 10, "angle");
+    ok("camera { direction <0,0,3> angle 0 }");            /* POV-Ray: angle 0 changes nothing */
+    ASSERT_V3(ctx->cam.direction, 0, 0, 3, 0);
+    expect_err("camera { angle -1 }", SR_ERR_RANGE, 1, 10, "negative camera angle");
     expect_err("camera { angle 180 }", SR_ERR_RANGE, 1, 10, "angle");
     expect_err("camera { aperture -1 }", SR_ERR_RANGE, 1, 10, "aperture");
     expect_err("camera { blur_samples -1 }", SR_ERR_RANGE, 1, 23, "blur_samples out of range");
     expect_err("camera { blur_samples 70000 }", SR_ERR_RANGE, 1, 23, "blur_samples out of range");
+    /* one limit, SR_MAX_BLUR_SAMPLES = 16383, in both maths */
+    ok("camera { aperture 1 blur_samples 16383 }");
+    assert_int_equal(ctx->cam.blur_samples, 16383);
+    ok("camera { aperture 1 blur_samples 16383, 16383 }");
+    assert_int_equal(ctx->cam.blur_samples, 16383);
+    expect_err("camera { blur_samples 16384 }", SR_ERR_RANGE, 1, 23, "blur_samples out of range (1..16383)");
+    expect_err("camera { blur_samples 4, 16384 }", SR_ERR_RANGE, 1, 26, "blur_samples out of range (1..16383)");
+    /* POV-Ray: "Illegal number of focal blur samples" for 0; min above max */
+    expect_err("camera { blur_samples 0 }", SR_ERR_RANGE, 1, 23, "blur_samples out of range");
+    expect_err("camera { blur_samples 8, 4 }", SR_ERR_RANGE, 1, 10, "minimum must not be larger");
+    /* POV-Ray: the camera type comes first ("perspective found instead") */
+    ok("camera { perspective perspective location <0,0,-1> }");
+    expect_err("camera { location <0,0,-1> perspective }", SR_ERR_SYNTAX, 1, 28, "'perspective' must be the first");
     expect_err("camera { right <0,0,0> }", SR_ERR_RANGE, 1, 1, "must not be zero");
     expect_err("camera { }\ncamera { }", SR_ERR_UNSUPPORTED, 2, 1, "more than one camera");
     expect_err("camera { orthographic }", SR_ERR_UNSUPPORTED, 1, 10, "unsupported keyword 'orthographic'");
@@ -454,9 +487,12 @@ static void test_camera_keywords(void **state)
 static void test_camera_geometry_errors(void **state)
 {
     (void)state;
-    /* sky parallel to the view direction: the default sky y, looking up */
-    expect_err("\n  camera { location <0,0,0> look_at <0,5,0> }", SR_ERR_RANGE, 2, 3, "sky is parallel");
-    expect_err("camera { location <1,1,1> look_at <1,1,2> sky <0,0,-3> }", SR_ERR_RANGE, 1, 1, "sky is parallel");
+    /* sky parallel to the view direction: POV-Ray warns and keeps the right
+     * vector (test_camera_straight_down); with right parallel too, refused */
+    expect_err("\n  camera { location <0,0,0> right <0,2,0> look_at <0,5,0> }", SR_ERR_RANGE, 2, 3,
+               "sky and right are both parallel");
+    expect_err("camera { location <1,1,1> look_at <1,1,2> sky <0,0,-3> right z }", SR_ERR_RANGE, 1, 1,
+               "both parallel");
     /* look_at at the location */
     expect_err("camera {\n location <1,2,3>\n look_at <1,2,3>\n}", SR_ERR_RANGE, 1, 1, "look_at equals its location");
     expect_err("camera { look_at 0 }", SR_ERR_RANGE, 1, 1, "look_at equals its location");
@@ -664,7 +700,7 @@ static void test_every_keyword_is_known(void **state)
        "sphere { <0,1,0>, 1 pigment { color rgbf <1,0,0,0> } finish { ambient 0.1 diffuse 0.6 brilliance 1 "
        "phong 0 phong_size 40 specular 0 roughness 0.05 reflection 0 } scale 1 translate 0 no_shadow }\n"
        "box { <-1,0,-1>, <1,0.1,1> texture { pigment { rgbt <1,1,1,0> } finish { } } }\n"
-       "plane { y, 0 pigment { rgbft <1,1,1,0,0> color gray 0.5 grey 0.5 filter 0 transmit 0 } }\n"
+       "plane { y, 0 pigment { rgbft <1,1,1,0,0> color red 0.5 filter 0 transmit 0 } }\n"
        "sphere { <abs(-1), sqrt(4)*sin(0)+cos(0), max(min(1,2),pow(1,2))>, radians(pi) + (true - false) * off }\n");
 }
 
@@ -915,7 +951,7 @@ static void test_deep_rgb_chain_CORE_BUG(void **state)
     assert_true(pid >= 0);
     if (pid == 0) {
         size_t n = (size_t)snprintf(text, sizeof text, "background { ");
-        sr_config cfg = { W, H, 1000u };
+        sr_config cfg = { W, H, 1000u, 0, 0 };
         sr_context *c = NULL;
         sr_error e;
         sr_status st;
@@ -926,7 +962,8 @@ static void test_deep_rgb_chain_CORE_BUG(void **state)
         }
         memcpy(text + n, "1 }", 4);
         st = sr_create(&c, blk.bytes, sizeof blk.bytes, &cfg, text, strlen(text), "deep.pov", &e);
-        _exit(st == SR_ERR_LIMIT && strstr(e.msg, "nested too deeply") ? 0 : 10 + (int)st);
+        /* rgb's expression may not hold another rgb (POV-Ray's parse error) */
+        _exit(st == SR_ERR_SYNTAX && strstr(e.msg, "numeric expression") ? 0 : 10 + (int)st);
     }
     assert_int_equal(waitpid(pid, &status, 0), pid);
     if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) {
@@ -1009,6 +1046,289 @@ static void test_error_messages_are_printable_CORE_BUG(void **state)
         assert_true(err.msg[i] >= 0x20 && err.msg[i] < 0x7f);
 }
 
+/* ---- warnings, #version and POV-Ray's other parse rules ----------------- */
+/* Every rule here was measured against povray 3.7.0.10 (see
+ * tests/parity/parser for the same rules as whole pictures). */
+
+#define MAX_WARN 8
+static int nwarn;
+static sr_error warns[MAX_WARN];
+static int warn_marker;
+
+static void collect_warning(void *user, const sr_error *w)
+{
+    assert_ptr_equal(user, &warn_marker);
+    assert_int_equal(w->status, SR_OK);
+    assert_true(memchr(w->msg, '\0', sizeof w->msg) != NULL);
+    if (nwarn < MAX_WARN)
+        warns[nwarn] = *w;
+    nwarn++;
+}
+
+/* sr_create with the warning callback: the status, warnings in warns[] */
+static sr_status run_warn(const char *src)
+{
+    sr_config cfg = SR_CONFIG_DEFAULT;
+    cfg.width = W;
+    cfg.height = H;
+    cfg.warn = collect_warning;
+    cfg.warn_user = &warn_marker;
+    nwarn = 0;
+    ctx = NULL;
+    return sr_create(&ctx, blk.bytes, sizeof blk.bytes, &cfg, src, strlen(src), "test.pov", &err);
+}
+
+static sr_context *ok_warn(const char *src, int expected_warnings)
+{
+    sr_status st = run_warn(src);
+    if (st != SR_OK || nwarn != expected_warnings) {
+        int i;
+        print_error("scene: %s\n  %s (%s), %d warnings, expected %d\n", src, sr_strerror(st),
+                    st == SR_OK ? "" : err.msg, nwarn, expected_warnings);
+        for (i = 0; i < nwarn && i < MAX_WARN; i++)
+            print_error("  warning %d:%d: %s\n", warns[i].line, warns[i].col, warns[i].msg);
+        fail();
+    }
+    return ctx;
+}
+
+/* warning i is at line:col (0: not checked) and contains msg */
+static void expect_warning(int i, int line, int col, const char *msg)
+{
+    assert_true(i < nwarn && i < MAX_WARN);
+    if ((line && warns[i].line != line) || (col && warns[i].col != col) || !strstr(warns[i].msg, msg)) {
+        print_error("warning %d at %d:%d: \"%s\"\n  expected at %d:%d: \"...%s...\"\n", i, warns[i].line,
+                    warns[i].col, warns[i].msg, line, col, msg);
+        fail();
+    }
+    assert_string_equal(warns[i].file, "test.pov");
+}
+
+#define V37 "#version 3.7;\nglobal_settings { assumed_gamma 1.0 }\n"
+#define V31 "#version 3.1;\nglobal_settings { assumed_gamma 1.0 }\n"
+
+static void test_warning_channel(void **state)
+{
+    char big[400];
+    (void)state;
+    ok_warn(V37 "sphere { 0, 1 }", 0);
+    ok_warn("#version 3.6;\nsphere { 0, 1 }", 1);
+    expect_warning(0, 1, 1, "assumed_gamma not specified, so gamma_correction is turned off");
+    assert_true(ctx->linear_output);
+    /* without a callback the same scene is fine, and still linear */
+    assert_non_null(ok("#version 3.6;\nsphere { 0, 1 }"));
+    assert_true(ctx->linear_output);
+    /* sr_warn's format: %s %d %c %%, cut to the message size */
+    ok_warn(V37, 0);
+    sr_warn(ctx, 3, 4, "a %s b %d c %c %% e", "str", -42, 'x');
+    assert_int_equal(nwarn, 1);
+    expect_warning(0, 3, 4, "a str b -42 c x % e");
+    memset(big, 'w', sizeof big - 1);
+    big[sizeof big - 1] = '\0';
+    sr_warn(ctx, 0, 0, "%s", big);
+    assert_int_equal(nwarn, 2);
+    assert_int_equal(strlen(warns[1].msg), sizeof warns[1].msg - 1);
+    assert_int_equal(warns[1].line, 0);
+}
+
+static void test_version_and_gamma(void **state)
+{
+    (void)state;
+    /* 3.7 without assumed_gamma: a warning, gamma 1.0 (sRGB output) */
+    ok_warn("#version 3.7;\nsphere { 0, 1 }", 1);
+    expect_warning(0, 1, 1, "not specified in this POV-Ray 3.7 or later scene");
+    assert_false(ctx->linear_output);
+    /* no #version: pre-3.7 gamma, and POV-Ray's reminder */
+    ok_warn("sphere { 0, 1 }", 2);
+    expect_warning(0, 1, 1, "gamma_correction is turned off");
+    expect_warning(1, 1, 1, "did not contain a #version directive");
+    assert_true(ctx->linear_output);
+    /* assumed_gamma 1.0 makes the version irrelevant to gamma */
+    ok_warn("#version 3.6;\nglobal_settings { assumed_gamma 1.0 }", 0);
+    assert_false(ctx->linear_output);
+    /* the last #version decides */
+    ok_warn("#version 3.6;\n#version 3.7;\n", 1);
+    expect_warning(0, 2, 1, "3.7 or later");
+    assert_false(ctx->linear_output);
+    ok_warn("#version 3.7;\n#version 3.6;\n", 1);
+    assert_true(ctx->linear_output);
+    /* a statement before the first #version */
+    ok_warn("#declare A = 1;\n#version 3.7;\nglobal_settings { assumed_gamma 1.0 }", 1);
+    expect_warning(0, 2, 1, "other declarations preceding the first #version");
+    /* colors.inc before any #version sets 3.7 and counts as a declaration */
+    ok_warn("#include \"colors.inc\"\nbackground { Red }", 2);
+    expect_warning(0, 1, 1, "3.7 or later");
+    expect_warning(1, 1, 1, "preceding the first #version");
+    assert_false(ctx->linear_output);
+    ok_warn("#version 3.6;\n#include \"colors.inc\"\nbackground { Red }", 1);
+    assert_true(ctx->linear_output);           /* the include restores 3.6 */
+    /* `version` is the language version in effect (3.7 before any #version):
+     * the include-file idiom saves and restores it */
+    ok_warn("#declare Saved = version;\n#version 3.6;\n#version Saved;\nglobal_settings { assumed_gamma 1.0 }", 1);
+    expect_warning(0, 2, 1, "preceding the first #version");
+    SR_ASSERT_NEAR(float_of("version"), 3.7, 1e-6);
+    ok_warn("#version 3.6;\n#declare Saved = version;\n#version 3.7;\n#version Saved;\n", 1);
+    assert_true(ctx->linear_output);
+    /* 3.1 or earlier */
+    ok_warn(V31, 1);
+    expect_warning(0, 1, 1, "3.1 or earlier");
+    /* versions POV-Ray 3.7 refuses, rounded to x100 as POV-Ray does */
+    ok_warn("#version 3.704;\nglobal_settings { assumed_gamma 1.0 }", 0);
+    expect_err("#version 3.706;", SR_ERR_UNSUPPORTED, 1, 1, "requires POV-Ray version 3.71 or later");
+    expect_err("\n#version 3.8;", SR_ERR_UNSUPPORTED, 2, 1, "requires POV-Ray version 3.8 or later");
+    expect_err("#version 0.5;", SR_ERR_RANGE, 1, 1, "#version must be between 1.0 and 3.7");
+}
+
+static void test_declare_semicolon(void **state)
+{
+    (void)state;
+    /* from 3.5 on (and with no #version) a float, vector or colour needs ';' */
+    expect_err(V37 "#declare A = 1\nsphere { 0, A }", SR_ERR_SYNTAX, 4, 1, "needs ';'");
+    expect_err(V37 "#declare V = <1,2,3>\nsphere { V, 1 }", SR_ERR_SYNTAX, 4, 1, "needs ';'");
+    expect_err(V37 "#declare C = rgb 1\nbackground { C }", SR_ERR_SYNTAX, 4, 1, "needs ';'");
+    expect_err("#declare A = 1\nsphere { 0, A }", SR_ERR_SYNTAX, 2, 1, "needs ';'");
+    /* pigments, finishes and textures do not */
+    ok_warn(V37 "#declare P = pigment { rgb 1 }\n#declare F = finish { phong 1 }\n"
+            "#declare T = texture { pigment { P } }\nsphere { 0, 1 texture { T } }", 0);
+    /* before 3.5 a missing ';' is a warning, at the token that should be it */
+    ok_warn(V31 "#declare A = 2\nsphere { 0, A }", 2);
+    expect_warning(0, 4, 1, "require semi-colon");
+    SR_ASSERT_NEAR(ctx->objects[0].g.sphere.radius, 2, 0);
+    /* #version's own ';': always a warning */
+    ok_warn("#version 3.7\nglobal_settings { assumed_gamma 1.0 }", 1);
+    expect_warning(0, 2, 1, "require semi-colon");
+}
+
+static void test_camera_rules(void **state)
+{
+    sr_camera down, skyz;
+    (void)state;
+    /* straight down with the default sky: a warning, and the picture of sky z */
+    ok_warn(V37 "\n  camera { location <0,5,0> look_at 0 }", 1);
+    expect_warning(0, 4, 3, "look_at direction and sky direction should be different");
+    down = ctx->cam;
+    ok_warn(V37 "camera { location <0,5,0> look_at 0 sky z }", 0);
+    skyz = ctx->cam;
+    ASSERT_V3(down.right, skyz.right.x, skyz.right.y, skyz.right.z, 1e-6);
+    ASSERT_V3(down.up, skyz.up.x, skyz.up.y, skyz.up.z, 1e-6);
+    ASSERT_V3(down.direction, skyz.direction.x, skyz.direction.y, skyz.direction.z, 1e-6);
+    ASSERT_V3(down.right, 1.33, 0, 0, 1e-6);
+    /* up z: still warned; (up x direction).right = 0 counts as left-handed */
+    ok_warn(V37 "camera { location <0,5,0> up z look_at 0 }", 1);
+    ASSERT_V3(ctx->cam.right, -1.33, 0, 0, 1e-6);
+    ASSERT_V3(ctx->cam.up, 0, 0, 1, 1e-6);
+    /* vectors that are not perpendicular */
+    ok_warn(V37 "camera { up <0.3,1,0> }", 1);
+    expect_warning(0, 3, 1, "camera vectors are not perpendicular");
+    ok_warn(V37 "camera { location <0,2,-5> look_at <1,0,2> sky <0.2,1,0> angle 70 }", 0);
+    /* confidence and variance out of range: warned, default used */
+    ok_warn(V37 "camera { confidence 2 variance 3 }", 2);
+    expect_warning(0, 3, 10, "illegal confidence value");
+    expect_warning(1, 3, 23, "illegal variance value");
+    /* max_trace_level above 256 */
+    ok_warn(V37 "global_settings { max_trace_level 300 }", 1);
+    expect_warning(0, 3, 19, "maximum max_trace_level is 256 but 300 was specified");
+    assert_int_equal(ctx->max_trace_level, 256);
+}
+
+/* Below 3.5 camera items apply in file order. */
+static void test_legacy_camera_order(void **state)
+{
+    (void)state;
+    /* sky after look_at changes nothing below 3.5, rolls the view from 3.5 on */
+    ok_warn(V31 "camera { location <0,0,-5> look_at 0 sky <1,1,0> }", 1);
+    ASSERT_V3(ctx->cam.right, 1.33, 0, 0, 1e-6);
+    ok_warn(V37 "camera { location <0,0,-5> look_at 0 sky <1,1,0> }", 0);
+    assert_true(fabs(ctx->cam.right.y) > 0.5);
+    /* angle before right uses the default right's length (1.33) */
+    ok_warn(V31 "camera { angle 90 right <2,0,0> }", 1);
+    SR_ASSERT_NEAR(ctx->cam.direction.z, 0.665, 1e-5);
+    ASSERT_V3(ctx->cam.right, 2, 0, 0, 0);
+    ok_warn(V37 "camera { angle 90 right <2,0,0> }", 0);
+    SR_ASSERT_NEAR(ctx->cam.direction.z, 1.0, 1e-5);
+    /* look_at uses the location given before it */
+    ok_warn(V31 "camera { look_at <0,0,1> location <0,0,-5> }", 1);
+    ASSERT_V3(ctx->cam.location, 0, 0, -5, 0);
+    ASSERT_V3(ctx->cam.direction, 0, 0, 1, 1e-6);
+    /* the camera type may come anywhere below 3.5 */
+    ok_warn(V31 "camera { location <0,0,-1> perspective }", 1);
+    /* errors still point at the item */
+    expect_err(V31 "camera { location <1,1,1>\n look_at <1,1,1> }", SR_ERR_RANGE, 4, 2, "look_at equals");
+}
+
+static void test_layered_textures(void **state)
+{
+    const sr_material *m;
+    (void)state;
+    /* texture { } starts from the default texture: the pigment before it is gone */
+    ok("sphere { 0, 1 pigment { rgb 1 } texture { finish { ambient 1 } } }");
+    m = &ctx->materials[0];
+    ASSERT_RGB(m->pigment, 0, 0, 0, 0);
+    ASSERT_RGB(m->finish.ambient, 1, 1, 1, 0);
+    /* so is the finish before it */
+    ok("sphere { 0, 1 finish { phong 1 ambient 0.5 } texture { pigment { rgb <1,0,0> } } }");
+    m = &ctx->materials[0];
+    ASSERT_RGB(m->pigment, 1, 0, 0, 0);
+    SR_ASSERT_NEAR(m->finish.phong, 0, 0);
+    ASSERT_RGB(m->finish.ambient, 0.1, 0.1, 0.1, 1e-7);
+    /* an opaque second layer hides the first */
+    ok("sphere { 0, 1 texture { pigment { rgb <1,0,0> } finish { phong 1 } }\n"
+       "  texture { pigment { rgb <0,1,0> } } }");
+    m = &ctx->materials[0];
+    ASSERT_RGB(m->pigment, 0, 1, 0, 0);
+    SR_ASSERT_NEAR(m->finish.phong, 0, 0);
+    /* pigment and finish after a texture change its top layer */
+    ok("sphere { 0, 1 texture { pigment { rgb <1,0,0> } finish { phong 1 } } pigment { rgb <0,0,1> } }");
+    m = &ctx->materials[0];
+    ASSERT_RGB(m->pigment, 0, 0, 1, 0);
+    SR_ASSERT_NEAR(m->finish.phong, 1, 0);
+    /* a transparent layer would show the one below: refused, never merged */
+    expect_err("sphere { 0, 1 texture { pigment { rgb 1 } } texture { pigment { rgbt <0,1,0,0.5> } } }",
+               SR_ERR_UNSUPPORTED, 1, 45, "transparent pigments");
+}
+
+/* Issue 9: the #declare table is sized from the scene, so a few hundred
+ * thousand declares parse in bounded time. This asserts only that the parse
+ * completes and every name resolves to its own value; it prints the time
+ * (never asserted). Before the fix, 64 buckets made it quadratic. */
+static void test_many_declares(void **state)
+{
+    enum { N = 300000 };
+    size_t cap = (size_t)N * 64 + 256, len = 0, mem = (size_t)256 << 20;
+    char *src = malloc(cap);
+    void *block = malloc(mem);
+    sr_config cfg = SR_CONFIG_DEFAULT;
+    sr_context *c = NULL;
+    sr_error e;
+    sr_status st;
+    struct timespec t0, t1;
+    int i;
+    (void)state;
+    assert_non_null(src);
+    assert_non_null(block);
+    len += (size_t)snprintf(src + len, cap - len, V37);
+    for (i = 0; i < N; i++)
+        len += (size_t)snprintf(src + len, cap - len, "#declare Value_%d = %d;\n", i, i % 1000);
+    /* every 1000th one read back: Value_k is k % 1000 */
+    for (i = 0; i < N; i += 1000)
+        len += (size_t)snprintf(src + len, cap - len, "sphere { <Value_%d, Value_%d, 0>, 1 }\n", i + 7, N - 1 - i);
+    clock_gettime(CLOCK_MONOTONIC, &t0);
+    st = sr_create(&c, block, mem, &cfg, src, len, "declares.pov", &e);
+    clock_gettime(CLOCK_MONOTONIC, &t1);
+    if (st != SR_OK)
+        print_error("%s at %d:%d: %s\n", sr_strerror(st), e.line, e.col, e.msg);
+    assert_int_equal(st, SR_OK);
+    assert_int_equal(c->nobjects, N / 1000);
+    for (i = 0; i < N / 1000; i++) {
+        SR_ASSERT_NEAR(c->objects[i].g.sphere.centre.x, (i * 1000 + 7) % 1000, 0);
+        SR_ASSERT_NEAR(c->objects[i].g.sphere.centre.y, (N - 1 - i * 1000) % 1000, 0);
+    }
+    printf("    many declares: %d declares, %zu bytes parsed in %.3f s\n", N, len,
+           (double)(t1.tv_sec - t0.tv_sec) + (double)(t1.tv_nsec - t0.tv_nsec) * 1e-9);
+    free(block);
+    free(src);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -1045,6 +1365,13 @@ int main(void)
         cmocka_unit_test(test_deep_rgb_chain_CORE_BUG),
         cmocka_unit_test(test_garbage_input),
         cmocka_unit_test(test_error_messages_are_printable_CORE_BUG),
+        cmocka_unit_test(test_warning_channel),
+        cmocka_unit_test(test_version_and_gamma),
+        cmocka_unit_test(test_declare_semicolon),
+        cmocka_unit_test(test_camera_rules),
+        cmocka_unit_test(test_legacy_camera_order),
+        cmocka_unit_test(test_layered_textures),
+        cmocka_unit_test(test_many_declares),
         /* last: under SANITIZE=1 it aborts the program */
         cmocka_unit_test(test_huge_integer_arguments_CORE_BUG_UB),
     };
