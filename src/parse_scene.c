@@ -593,7 +593,12 @@ static int sr_parse_light(sr_parser *p)
                 circ_col = cl;
             }
             sr_next(p);
-            SR_TRY(sr_parse_bool_opt(p, flag));
+            /* only area_illumination takes a value; POV-Ray refuses one
+             * after jitter, circular or orient (the next item check does) */
+            if (flag == &l->area_illumination)
+                SR_TRY(sr_parse_bool_opt(p, flag));
+            else
+                *flag = 1;
         } else if (sr_is_word(p, "shadowless")) {
             sr_next(p);
             l->shadowless = 1;

@@ -568,11 +568,20 @@ static void test_light_keywords(void **state)
     assert_true(l->jitter && l->circular && l->orient);
     SR_ASSERT_NEAR(l->fade_distance, 5, 0);
     SR_ASSERT_NEAR(l->fade_power, 2, 0);
-    /* flags take an optional boolean */
-    ok("light_source { <0,10,0> color rgb 1 area_light x, z, 2, 2 jitter off circular 0 orient false "
-       "area_illumination off }");
+    /* area_illumination takes an optional boolean; jitter, circular and
+     * orient take none (POV-Ray: "No matching } in 'light_source', float
+     * function 'on' found instead") */
+    ok("light_source { <0,10,0> color rgb 1 area_light x, z, 2, 2 area_illumination off }");
     l = &ctx->lights[0];
     assert_false(l->jitter || l->circular || l->orient || l->area_illumination);
+    ok("light_source { <0,10,0> color rgb 1 area_light x, z, 2, 2 area_illumination }");
+    assert_true(ctx->lights[0].area_illumination);
+    expect_at("light_source { <0,10,0> color rgb 1 area_light x, z, 2, 2 jitter off }", SR_ERR_SYNTAX, "off",
+              "not allowed here");
+    expect_at("light_source { <0,10,0> color rgb 1 area_light x, z, 2, 2 circular 0 }", SR_ERR_SYNTAX, "0 }",
+              "");
+    expect_at("light_source { <0,10,0> color rgb 1 area_light x, z, 2, 2 orient on }", SR_ERR_SYNTAX, "on }",
+              "not allowed here");
     assert_int_equal(l->adaptive, -1);                      /* no adaptive: the full grid */
     ok("light_source { <0,10,0> color rgb 1 shadowless }\nlight_source { <0,10,0> color rgb 1 }");
     assert_int_equal(ctx->nlights, 2);
@@ -695,7 +704,7 @@ static void test_every_keyword_is_known(void **state)
        "background { color red 0 green 0 blue 0 }\n"
        "camera { perspective location <0,2,-5> look_at <0,1,0> sky y right x*image_width/image_height up y "
        "direction z angle 60 aperture 0 blur_samples 1 focal_point <0,1,0> confidence 0.9 variance 0 }\n"
-       "light_source { <0,5,-5> colour rgb 1 area_light x, z, 2, 2 adaptive 0 jitter no circular yes orient on "
+       "light_source { <0,5,-5> colour rgb 1 area_light x, z, 2, 2 adaptive 0 jitter circular orient "
        "area_illumination false shadowless fade_distance 10 fade_power 1 translate <0,1,0> }\n"
        "sphere { <0,1,0>, 1 pigment { color rgbf <1,0,0,0> } finish { ambient 0.1 diffuse 0.6 brilliance 1 "
        "phong 0 phong_size 40 specular 0 roughness 0.05 reflection 0 } scale 1 translate 0 no_shadow }\n"
