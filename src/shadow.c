@@ -5,7 +5,7 @@
  * (b > 0, c > 0) is rejected at once. The discriminant b^2 - c cancels
  * badly only when |f| >> r (a small sphere far away): there the stable
  * r^2 - |f - (f.d)d|^2 of geom.c is used instead. In fixed point b^2 and c
- * are exact Q32.32 integers, so the short form is always exact enough.
+ * are exact Q32.32 integers but b is rounded: see SR_NAIVE_RATIO.
  * The near root of an outside origin is c / (h - b), the stable form.
  *
  * Plane: t = (dist - n.p) / n.d; the numerator is per point, and the test
@@ -14,8 +14,16 @@
 #include "shadow.h"
 
 /* |f|^2 below this times r^2: b^2 - c loses at most ~1e-7 * 1e4 = 1e-3 of
- * the discriminant's magnitude, far below a pixel's worth (float only) */
+ * the discriminant's magnitude, far below a pixel's worth. In fixed point
+ * b = f.d is rounded to 2^-17 and d itself to ~2^-16 of its length, so
+ * b^2 - c is off by up to ~2 |f|^2 2^-16: with |f|^2 < 64 r^2 that is under
+ * 0.2 % of r^2. Past it (a small sphere seen from a far point, e.g. the
+ * inside of a sky sphere) the short form gives false shadows. */
+#if SR_FIXED
+#define SR_NAIVE_RATIO 64
+#else
 #define SR_NAIVE_RATIO SR_R(1e4)
+#endif
 
 void sr_shadow_point_init(sr_shadow_point *sp, const sr_context *ctx, sr_vec3 p, int skip)
 {
@@ -38,11 +46,7 @@ void sr_shadow_point_init(sr_shadow_point *sp, const sr_context *ctx, sr_vec3 p,
             c->f = sr_v3_sub(p, o->g.sphere.centre);
             c->r2 = sr_wmul(o->g.sphere.radius, o->g.sphere.radius);
             c->c = sr_v3_dotw(c->f, c->f) - c->r2;
-#if SR_FIXED
-            c->naive = 1;
-#else
             c->naive = c->c < c->r2 * SR_NAIVE_RATIO;
-#endif
         } else if (o->type == SR_OBJ_PLANE) {
             c->num = o->g.plane.dist - sr_v3_dot(o->g.plane.normal, p);
         }
