@@ -1,6 +1,7 @@
 /* context.c - sr_create: the memory block, the parse, the precomputation
  * and the effect plan. Nothing is allocated after it returns. */
 #include "bvh.h"
+#include "fixed_range.h"
 #include "light.h"
 #include "normalize.h"
 #include "parse.h"
@@ -59,7 +60,8 @@ static sr_status sr_prepare_lights(sr_context *ctx, sr_error *err, const char *f
     int i;
     for (i = 0; i < ctx->nlights; i++) {
         sr_light *l = &ctx->lights[i];
-        sr_real csum = l->colour.r + l->colour.g + l->colour.b;
+        /* wide: three components of up to 16383 would overflow Q16.16 */
+        sr_wide csum = sr_wfrom(l->colour.r) + sr_wfrom(l->colour.g) + sr_wfrom(l->colour.b);
         if (l->area && (l->n1 * l->n2 <= 1 ||
                         (sr_v3_len(l->axis1) == 0 && sr_v3_len(l->axis2) == 0)))
             l->area = 0;        /* 1x1 or zero-size: exactly a point light */
@@ -74,7 +76,7 @@ static sr_status sr_prepare_lights(sr_context *ctx, sr_error *err, const char *f
         if (l->area && sr_light_prepare(ctx, l) < 0)
             return SR_ERR_NOMEM;
 #endif
-        l->colour_decides = csum > SR_R(0.1) || csum < SR_R(-0.1);
+        l->colour_decides = csum > sr_wfrom(SR_R(0.1)) || csum < sr_wfrom(SR_R(-0.1));
         l->fades = l->fade_distance > 0 && l->fade_power > 0;
         if (l->area)
             ctx->plan.area_lights++;
@@ -148,6 +150,8 @@ sr_status sr_scene_prepare(sr_context *ctx, sr_error *err)
                             "reflection was compiled out (SR_ENABLE_REFLECTION=0)", 0);
     if (st == SR_OK)
         st = sr_prepare_lights(ctx, err, err ? err->file : 0);
+    if (st == SR_OK)
+        st = sr_check_colour_range(ctx, err);
     if (st != SR_OK)
         return st;
     ctx->plan.blur_samples = (ctx->cam.aperture > 0 && ctx->cam.blur_samples > 1) ? ctx->cam.blur_samples : 1;

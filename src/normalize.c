@@ -14,32 +14,37 @@
 
 #if SR_FIXED
 
-static sr_real sr_absmax3(sr_vec3 v)
+/* The sums below are taken in 64 bits: each value is at most 16383 (the
+ * parser's limit), but a light's centre plus both axes reaches 3 x 16383. */
+static int64_t sr_absmax3(sr_vec3 v)
 {
     return sr_max(sr_abs(v.x), sr_max(sr_abs(v.y), sr_abs(v.z)));
 }
 
-/* The largest coordinate or length of anything finite in the scene. */
-static sr_real sr_scene_extent(const sr_context *ctx)
+static int64_t sr_max64(int64_t a, int64_t b) { return a > b ? a : b; }
+
+/* The largest coordinate or length of anything finite in the scene, in
+ * Q16.16 units (may exceed 32767). */
+static int64_t sr_scene_extent(const sr_context *ctx)
 {
-    sr_real e = sr_absmax3(ctx->cam.location);
+    int64_t e = sr_absmax3(ctx->cam.location);
     int i;
-    e = sr_max(e, ctx->cam.focal_distance);
-    e = sr_max(e, ctx->cam.aperture);
+    e = sr_max64(e, ctx->cam.focal_distance);
+    e = sr_max64(e, ctx->cam.aperture);
     for (i = 0; i < ctx->nobjects; i++) {
         const sr_object *o = &ctx->objects[i];
         if (o->type == SR_OBJ_SPHERE)
-            e = sr_max(e, sr_absmax3(o->g.sphere.centre) + o->g.sphere.radius);
+            e = sr_max64(e, sr_absmax3(o->g.sphere.centre) + o->g.sphere.radius);
         else if (o->type == SR_OBJ_PLANE)
-            e = sr_max(e, sr_abs(o->g.plane.dist));
+            e = sr_max64(e, sr_abs(o->g.plane.dist));
         else
-            e = sr_max(e, sr_max(sr_absmax3(o->g.box.lo), sr_absmax3(o->g.box.hi)));
+            e = sr_max64(e, sr_max64(sr_absmax3(o->g.box.lo), sr_absmax3(o->g.box.hi)));
     }
     for (i = 0; i < ctx->nlights; i++) {
         const sr_light *l = &ctx->lights[i];
         /* an axis with one sample is not sampled: it does not count */
-        e = sr_max(e, sr_absmax3(l->pos) + (l->n1 > 1 ? sr_absmax3(l->axis1) : 0) +
-                          (l->n2 > 1 ? sr_absmax3(l->axis2) : 0));
+        e = sr_max64(e, sr_absmax3(l->pos) + (l->n1 > 1 ? sr_absmax3(l->axis1) : 0) +
+                            (l->n2 > 1 ? sr_absmax3(l->axis2) : 0));
     }
     return e;
 }
@@ -59,12 +64,10 @@ static sr_vec3 sr_shift3(sr_vec3 v, int k)
 
 int sr_scene_normalize(sr_context *ctx)
 {
-    sr_real e = sr_scene_extent(ctx);
+    int64_t e = sr_scene_extent(ctx);
     int k = 0, i;
-    if (e <= 0)
-        return 0;
-    /* bring e into [8, 16) */
-    while (e < SR_R(8) && k < 14) {
+    /* bring e into [8, 16) (e < 2^16 * 49149 < 2^32: at most 12 halvings) */
+    while (e > 0 && e < SR_R(8) && k < 14) {
         e = e * 2;
         k++;
     }
@@ -73,6 +76,14 @@ int sr_scene_normalize(sr_context *ctx)
         k--;
     }
     ctx->scale_log2 = k;
+    /* fade_distance is not part of the extent (it may be far larger than
+     * the scene): it is kept in Q32.32, where fade_distance * 2^k is exact
+     * for every k in [-14, 14] (16383 * 2^14 * 2^32 < 2^63), and the fade
+     * takes ratios of it without overflow (sr_wratio) */
+    for (i = 0; i < ctx->nlights; i++) {
+        sr_light *l = &ctx->lights[i];
+        l->fade_w = (sr_wide)l->fade_distance << (16 + k);
+    }
     if (k == 0)
         return 0;
     ctx->cam.location = sr_shift3(ctx->cam.location, k);
@@ -98,7 +109,6 @@ int sr_scene_normalize(sr_context *ctx)
         l->pos = sr_shift3(l->pos, k);
         l->axis1 = sr_shift3(l->axis1, k);
         l->axis2 = sr_shift3(l->axis2, k);
-        l->fade_distance = sr_shift(l->fade_distance, k);
     }
     return 0;
 }
@@ -107,7 +117,10 @@ int sr_scene_normalize(sr_context *ctx)
 
 int sr_scene_normalize(sr_context *ctx)
 {
+    int i;
     ctx->scale_log2 = 0;
+    for (i = 0; i < ctx->nlights; i++)
+        ctx->lights[i].fade_w = ctx->lights[i].fade_distance;
     return 0;
 }
 

@@ -34,7 +34,9 @@ static sr_rgb sr_pixel(const sr_context *ctx, sr_worker *w, int x, int y)
 #if SR_ENABLE_DOF
     if (ctx->plan.blur_samples > 1) {
         int n = ctx->plan.blur_samples, k;
-        sr_rgb sum = sr_rgb3(0, 0, 0);
+        /* the sum of up to SR_MAX_BLUR_SAMPLES colours leaves Q16.16's
+         * range (4000 samples of 10): kept in sr_acc, the mean fits again */
+        sr_acc sum_r = 0, sum_g = 0, sum_b = 0;
         /* Per-pixel Cranley-Patterson shifts of two low-discrepancy point
          * sets: Hammersley on the lens, (base 2, base 3) in the pixel. */
         uint32_t lens_u = sr_hash4(key.x, key.y, 0, SR_RNG_LENS);
@@ -49,10 +51,15 @@ static sr_rgb sr_pixel(const sr_context *ctx, sr_worker *w, int x, int y)
             sr_real py = sr_from_int(y) + sr_from_u32_unit(sr_radical_inverse3((uint32_t)k + 1u) + sub_v);
             key.sample = (uint32_t)k;
             sr_camera_lens_ray(&ctx->cam, cfg, px, py, lu, lv, &r);
-            sum = sr_rgb_add(sum, sr_trace(ctx, w, &r, &key));
+            {
+                sr_rgb c = sr_trace(ctx, w, &r, &key);
+                sum_r = sr_acc_add(sum_r, c.r);
+                sum_g = sr_acc_add(sum_g, c.g);
+                sum_b = sr_acc_add(sum_b, c.b);
+            }
         }
         w->stats.primary_rays += (uint64_t)n;
-        return sr_rgb3(sum.r / n, sum.g / n, sum.b / n);
+        return sr_rgb3(sr_acc_mean(sum_r, n), sr_acc_mean(sum_g, n), sr_acc_mean(sum_b, n));
     }
 #endif
     sr_camera_ray(&ctx->cam, cfg, sr_from_int(x) + SR_R(0.5), sr_from_int(y) + SR_R(0.5), &r);

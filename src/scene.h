@@ -52,7 +52,8 @@ typedef struct sr_light {
     const uint16_t *wu, *wv; /* full grid: POV-Ray's quadrant-average weight of
                                 each column/row, in 2^-15 (see light.c) */
     int colour_decides;      /* |R|+|G|+|B| > 0.1: corners that differ matter */
-    sr_real fade_distance, fade_power;
+    sr_real fade_distance, fade_power;   /* as written (not scaled) */
+    sr_wide fade_w;          /* fade_distance in scene units, wide (normalize.c) */
     int fades;
     int plain_grid;          /* no jitter/circular/orient: the grid below */
     sr_vec3 grid_origin, step1, step2;

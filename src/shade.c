@@ -54,10 +54,20 @@ static sr_rgb sr_light_terms(const sr_material *m, const sr_light *l, sr_vec3 n,
     return c;
 }
 
-/* POV-Ray's fade: 2 / (1 + (d / fade_distance)^fade_power). */
+/* POV-Ray's fade: 2 / (1 + (d / fade_distance)^fade_power), in [0, 2].
+ * Only ratios of at most 1 are formed, so nothing overflows however far the
+ * point or however small the fade distance (in fixed point d / fd could be
+ * 10^6, and its power far more): with x = (d/fd)^p when d <= fd, the fade
+ * is 2 / (1 + x); with y = (fd/d)^p otherwise, 2y / (1 + y). */
 static sr_real sr_fade(const sr_light *l, sr_real dist)
 {
-    return sr_div(SR_R(2), SR_R(1) + sr_pow(sr_div(dist, l->fade_distance), l->fade_power));
+    sr_wide d = sr_wfrom(dist);
+    if (d <= l->fade_w)
+        return sr_div(SR_R(2), SR_R(1) + sr_pow(sr_wratio(d, l->fade_w), l->fade_power));
+    {
+        sr_real y = sr_pow(sr_wratio(l->fade_w, d), l->fade_power);
+        return sr_div(y * 2, SR_R(1) + y);
+    }
 }
 
 #if SR_ENABLE_AREA_LIGHTS
@@ -158,6 +168,16 @@ sr_rgb sr_trace(const sr_context *ctx, sr_worker *w, const sr_ray *primary, cons
         o = &ctx->objects[hit.obj];
         m = &ctx->materials[o->material];
         p = sr_v3_madd(r.o, r.d, hit.t);
+#if SR_FIXED
+        /* Ray origins stay within SR_T_FAR of the scene (|x| <= 16 after
+         * normalize.c), so o + t d (t < SR_T_FAR) cannot overflow and a
+         * reflection chain along far planes cannot walk out of Q16.16: a hit
+         * point farther than that (only a plane can be there) is a miss. */
+        if (sr_max(sr_abs(p.x), sr_max(sr_abs(p.y), sr_abs(p.z))) > SR_T_FAR) {
+            total = sr_rgb_add(total, sr_rgb_mul(weight, ctx->background));
+            break;
+        }
+#endif
         n = sr_object_normal(o, &hit, p);
         outside = sr_v3_dot(n, r.d) <= 0;
         if (!outside)

@@ -113,4 +113,26 @@ static inline sr_real sr_wto(sr_wide w) { return sr_fx_checked(sr_fx_round16(w))
 static inline sr_real sr_wdiv(sr_wide num, sr_real den) { return sr_fx_saturate(sr_fx_div64(num, den)); }
 static inline sr_real sr_wsqrt(sr_wide w) { return sr_fx_wsqrt(w); }
 
+/* num / den for 0 <= num <= den, den > 0, any two Q32.32 values: a result in
+ * [0, 1] that cannot overflow (ratios of distances, e.g. the fade). Both are
+ * shifted right together until den < 2^46, so num * 2^16 fits in 64 bits;
+ * the bits dropped are below 2^-30 of den, far under one Q16.16 step. */
+static inline sr_real sr_wratio(sr_wide num, sr_wide den)
+{
+    while (den >= ((int64_t)1 << 46)) {
+        num >>= 1;
+        den >>= 1;
+    }
+    if (den <= 0)
+        return num > 0 ? SR_FX_ONE : 0;
+    return (sr_real)sr_fx_div64(num * SR_FX_ONE, den);
+}
+
+/* An accumulator for a sum of many Q16.16 values (the focal-blur samples of
+ * a pixel): the raw sum in 64 bits holds 2^32 terms of any value, and their
+ * mean is in range again (between the smallest and the largest term). */
+typedef int64_t sr_acc;
+static inline sr_acc sr_acc_add(sr_acc acc, sr_real a) { return acc + a; }
+static inline sr_real sr_acc_mean(sr_acc acc, int n) { return (sr_real)(acc / n); }
+
 #endif

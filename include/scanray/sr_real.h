@@ -60,6 +60,13 @@ static inline sr_wide sr_wmul(sr_real a, sr_real b) { return a * b; }
 static inline sr_wide sr_wfrom(sr_real a) { return a; }
 static inline sr_real sr_wto(sr_wide w) { return w; }
 static inline sr_real sr_wdiv(sr_wide num, sr_real den) { return num / den; }
+/* num / den for 0 <= num <= den (see sr_fixed.h) */
+static inline sr_real sr_wratio(sr_wide num, sr_wide den) { return den > 0 ? num / den : (num > 0 ? 1 : 0); }
+
+/* A sum of many values and its mean (the focal-blur samples of a pixel). */
+typedef float sr_acc;
+static inline sr_acc sr_acc_add(sr_acc acc, sr_real a) { return acc + a; }
+static inline sr_real sr_acc_mean(sr_acc acc, int n) { return acc / (sr_real)n; }
 
 /* A fraction q / 2^30, q <= 2^30 (area-light weights). */
 static inline sr_real sr_from_q30(uint32_t q)

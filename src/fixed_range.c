@@ -1,0 +1,150 @@
+/* fixed_range.c - fixed point only: a proof at load that no colour
+ * quantity of the render leaves Q16.16, or a refusal naming the culprit.
+ *
+ * Positions are handled by normalize.c (the scene spans [8, 16) units, hit
+ * points beyond SR_T_FAR are misses). Colours are not scaled: a light of
+ * rgb 1000 on a white finish with phong gives thousands before the output
+ * clamps it, and products and sums of such values would overflow. So every
+ * colour quantity shade.c and render.c form is bounded here, in 64-bit
+ * integers from the scene's own values:
+ *
+ *   light     L = |colour| x (2 if it fades: POV-Ray's fade is at most 2)
+ *   finish    T = |diffuse| |pigment| K + (|phong| + |specular|) K
+ *             (K = 2 bounds (N.L)^brilliance and the highlight powers: their
+ *             bases are cosines, at most 1 plus a few rounding steps)
+ *   point     S = |ambient| |pigment| |ambient_light| + sum over lights L T
+ *   chain     sum over levels i < max_trace_level of W^i max(S, |background|)
+ *             (W: the largest reflection component; 0 levels past the first
+ *             without a reflective material)
+ *   blur      the mean of the samples, within the largest sample (sr_acc)
+ *
+ * Each product's bound is rounded up by one step (sr_mul rounds to
+ * nearest). Every bound must stay below SR_COLOUR_LIMIT = 16384, half of
+ * Q16.16's range, which leaves room for the rounding of the area-light
+ * weights. A scene past it is refused with the reason; it is never rendered
+ * with a saturated sum. The bound is loose (the fade at 2, cosines at 1),
+ * so only scenes with very bright lights or deep chains of reflection > 1
+ * are refused: the float build renders those.
+ */
+#include "fixed_range.h"
+#include "util.h"
+
+#if SR_FIXED
+
+typedef uint64_t sr_bound;                     /* a bound on |x|, in 2^-16 */
+#define SR_BOUND_CAP ((sr_bound)1 << 40)       /* "far too big": no overflow below */
+#define SR_COLOUR_LIMIT ((sr_bound)16384 << 16)
+
+static sr_bound sr_b(sr_real x) { return x < 0 ? (sr_bound)(-(int64_t)x) : (sr_bound)x; }
+static sr_bound sr_b_rgb(sr_rgb c) { sr_bound r = sr_b(c.r), g = sr_b(c.g), b = sr_b(c.b);
+    return r > g ? (r > b ? r : b) : (g > b ? g : b); }
+static sr_bound sr_b_min(sr_bound a, sr_bound b) { return a < b ? a : b; }
+static sr_bound sr_b_max(sr_bound a, sr_bound b) { return a > b ? a : b; }
+static sr_bound sr_b_add(sr_bound a, sr_bound b) { return sr_b_min(a + b, SR_BOUND_CAP); }
+static sr_bound sr_b_mul(sr_bound a, sr_bound b)
+{
+    if (a >= ((sr_bound)1 << 31) || b >= ((sr_bound)1 << 31))
+        return SR_BOUND_CAP;
+    return sr_b_min(((a * b) >> 16) + 1, SR_BOUND_CAP);
+}
+
+/* the largest intermediate bound met so far, and where it came from */
+typedef struct sr_worst {
+    sr_bound value;
+    int line, col;
+    const char *what;
+} sr_worst;
+
+static sr_bound sr_note(sr_worst *w, sr_bound v, int line, int col, const char *what)
+{
+    if (v > w->value) {
+        w->value = v;
+        w->line = line;
+        w->col = col;
+        w->what = what;
+    }
+    return v;
+}
+
+#define SR_K ((sr_bound)2 << 16)
+
+sr_status sr_check_colour_range(const sr_context *ctx, sr_error *err)
+{
+    sr_worst w = { 0, 0, 0, 0 };
+    sr_bound lights[SR_MAX_LIGHTS], s_max = 0, refl = 0, chain = 0, weight = (sr_bound)1 << 16;
+    int i, li, level, levels = 1;
+    for (li = 0; li < ctx->nlights; li++) {
+        const sr_light *l = &ctx->lights[li];
+        lights[li] = sr_note(&w, sr_b_mul(sr_b_rgb(l->colour), (sr_bound)(l->fades ? 2 : 1) << 16),
+                             l->line, l->col, "light colour x fade");
+    }
+    for (i = 0; i < ctx->nobjects; i++) {
+        const sr_object *o = &ctx->objects[i];
+        const sr_material *m = &ctx->materials[o->material];
+        const sr_finish *f = &m->finish;
+        sr_bound pig = sr_b_rgb(m->pigment), t, s;
+        t = sr_note(&w, sr_b_mul(pig, sr_note(&w, sr_b_mul(sr_b(f->diffuse), SR_K), o->line, 1, "diffuse")),
+                    o->line, 1, "diffuse x pigment");
+        t = sr_b_add(t, sr_b_mul(sr_b(f->phong), SR_K));
+        t = sr_b_add(t, sr_b_mul(sr_b(f->specular), SR_K));
+        sr_note(&w, t, o->line, 1, "the finish's light terms");
+        s = sr_note(&w, sr_b_mul(sr_b_rgb(f->ambient), pig), o->line, 1, "ambient x pigment");
+        s = sr_b_mul(s, sr_b_rgb(ctx->ambient_light));
+        for (li = 0; li < ctx->nlights; li++)
+            s = sr_b_add(s, sr_b_mul(lights[li], t));
+        sr_note(&w, s, o->line, 1, "the sum of the lights on this surface");
+        if (s > s_max)
+            s_max = s;
+        if (m->reflective) {
+            refl = sr_b_max(refl, sr_b_rgb(f->reflection));
+            levels = ctx->max_trace_level;
+        }
+    }
+    s_max = sr_b_max(s_max, sr_b_rgb(ctx->background));
+    for (level = 0; level < levels; level++) {
+        chain = sr_b_add(chain, sr_b_mul(weight, s_max));
+        if (level + 1 < levels)
+            weight = sr_b_mul(weight, refl);
+        chain = sr_b_max(chain, weight);       /* the weight itself must fit too */
+        if (weight == 0)
+            break;
+    }
+    if (chain > w.value) {
+        /* blame the first mirror (or keep the brightest surface) */
+        for (i = 0; i < ctx->nobjects; i++)
+            if (ctx->materials[ctx->objects[i].material].reflective) {
+                w.line = ctx->objects[i].line;
+                w.col = 1;
+                break;
+            }
+        w.value = chain;
+        w.what = "the reflection chain (reflection x max_trace_level)";
+    }
+    if (w.value < SR_COLOUR_LIMIT)
+        return SR_OK;
+    if (err) {
+        sr_strbuf sb;
+        err->status = SR_ERR_RANGE;
+        err->line = w.line;
+        err->col = w.col;
+        sr_sb_init(&sb, err->msg, sizeof err->msg);
+        sr_sb_puts(&sb, "colours too bright for fixed point: ");
+        sr_sb_puts(&sb, w.what);
+        sr_sb_puts(&sb, " can reach ");
+        sr_sb_putint(&sb, w.value >= SR_BOUND_CAP ? 16777216L : (long)(w.value >> 16));
+        sr_sb_puts(&sb, w.value >= SR_BOUND_CAP ? "+" : "");
+        sr_sb_puts(&sb, " (fixed point holds < 16384; the float build renders it)");
+    }
+    return SR_ERR_RANGE;
+}
+
+#else
+
+sr_status sr_check_colour_range(const sr_context *ctx, sr_error *err)
+{
+    (void)ctx;
+    (void)err;
+    return SR_OK;
+}
+
+#endif

@@ -1,0 +1,14 @@
+/* fixed_range.h - fixed point: prove at load that the colours fit. */
+#ifndef SR_FIXED_RANGE_H
+#define SR_FIXED_RANGE_H
+
+#include "scene.h"
+
+/* Fixed point: bound every colour quantity of the render (light colour x
+ * fade, finish terms, the shading sum, the reflection chain) from the
+ * scene's values; SR_ERR_RANGE with the culprit's line:col in err when a
+ * bound reaches SR_COLOUR_LIMIT. Float: SR_OK. Call after the lights and
+ * materials are prepared. */
+sr_status sr_check_colour_range(const sr_context *ctx, sr_error *err);
+
+#endif
