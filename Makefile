@@ -112,7 +112,7 @@ CLI_OBJS := $(patsubst %.c,$(BUILD)/%.o,$(CLI_SRCS))
 CLI := $(BUILD)/scanray
 PSNR := $(BUILD)/sr_psnr
 
-.PHONY: all check check-unit check-cli check-parity check-core-rules check-fixed check-vm check-fuzz-regressions fuzz clean run help
+.PHONY: all check check-unit check-cli check-parity check-core-rules check-fixed check-fixed-random check-vm check-fuzz-regressions fuzz clean run help
 all: $(LIB) $(FX_LIB) $(CLI)
 
 $(BUILD)/core/obj/%.o: src/%.c $(wildcard include/scanray/*.h src/*.h) Makefile
@@ -209,6 +209,14 @@ check-parity: $(CLI) $(PSNR)
 
 check-fixed: $(CLI) $(PSNR)
 	$(Q)RUN_TARGET="$(RUN_TARGET)" tests/fixed/run.sh $(CLI) $(PSNR) $(BUILD)/fixed-tests
+
+# random valid scenes, fixed point against float (tests/fixed/random.py):
+# within 30 dB or refused at load with file:line:col. CI runs a bounded
+# number in the ASan/UBSan + FIXED_TRAP=1 build.
+N ?= 300
+SEED ?= 1
+check-fixed-random: $(CLI)
+	$(Q)RUN_TARGET="$(RUN_TARGET)" python3 tests/fixed/random.py $(CLI) $(BUILD)/fixed-random $(N) $(SEED)
 
 check: all check-core-rules check-unit check-cli check-fixed check-parity
 

@@ -133,17 +133,9 @@ static sr_status sr_prepare_objects(sr_context *ctx)
 
 sr_status sr_scene_prepare(sr_context *ctx, sr_error *err)
 {
-    sr_status st;
-    int bad_line = sr_scene_normalize(ctx);
-    if (bad_line) {
-        sr_set_error(err, SR_ERR_RANGE, err ? err->file : 0,
-                     "sphere radius too small to represent at this scene's size (fixed point)", 0);
-        if (err) {
-            err->line = bad_line;
-            err->col = 1;
-        }
-        return SR_ERR_RANGE;
-    }
+    sr_status st = sr_scene_normalize(ctx, err);
+    if (st != SR_OK)
+        return st;
     st = sr_prepare_objects(ctx);
     if (st == SR_ERR_UNSUPPORTED)
         return sr_set_error(err, st, err ? err->file : 0,

@@ -92,7 +92,7 @@ sr_status sr_check_colour_range(const sr_context *ctx, sr_error *err)
         s = sr_b_mul(s, sr_b_rgb(ctx->ambient_light));
         for (li = 0; li < ctx->nlights; li++)
             s = sr_b_add(s, sr_b_mul(lights[li], t));
-        sr_note(&w, s, o->line, 1, "the sum of the lights on this surface");
+        sr_note(&w, s, o->line, 1, "the sum of the lights x finish on this surface");
         if (s > s_max)
             s_max = s;
         if (m->reflective) {
@@ -109,7 +109,7 @@ sr_status sr_check_colour_range(const sr_context *ctx, sr_error *err)
         if (weight == 0)
             break;
     }
-    if (chain > w.value) {
+    if (w.value < SR_COLOUR_LIMIT && chain > w.value) {
         /* blame the first mirror (or keep the brightest surface) */
         for (i = 0; i < ctx->nobjects; i++)
             if (ctx->materials[ctx->objects[i].material].reflective) {

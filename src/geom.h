@@ -25,7 +25,14 @@ typedef struct sr_hit {
  * point: the smallest step; a zero d is then caught by saturation). */
 #if SR_FIXED
 #define SR_PARALLEL_EPS SR_REAL_EPS
-#define SR_T_FAR SR_R(8192)    /* 512 scene extents (see normalize.c): beyond, a miss */
+#define SR_T_FAR SR_REAL_MAX
+/* Hit points: the scene spans |x| < 16 (normalize.c); a plane can be hit
+ * much farther (the horizon). A hit beyond SR_FAR_SHADE is shaded at that
+ * distance along the ray (only a plane can be there: see shade.c), and a
+ * reflection chain continues only from points within SR_ORIGIN_MAX, so
+ * |origin| + SR_FAR_SHADE < 12289 and no position overflows. */
+#define SR_FAR_SHADE SR_R(8192)
+#define SR_ORIGIN_MAX SR_R(4096)
 #else
 #define SR_PARALLEL_EPS SR_R(1e-10)
 #define SR_T_FAR SR_REAL_MAX

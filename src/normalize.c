@@ -9,8 +9,20 @@
  * every position and length is multiplied by a power of two chosen here:
  * exact shifts, the same on every architecture. The float build renders
  * the scene as written.
+ *
+ * The range argument. Geometry (objects, the camera, its focal distance and
+ * aperture) is brought to |x| < 16. Lights only need their vectors to the
+ * scene to fit, so a light may stay far away: its reach (centre plus its
+ * sampled axes, in 64 bits: 3 x 16383 overflows Q16.16) must be at most
+ * SR_LIGHT_REACH = 16384 after scaling, and where it is not, the scale is
+ * lowered until it is. Then every light-to-point vector is below 16384 + the
+ * hit-point bound of geom.h (12288) < 32768. A scene whose geometry that
+ * leaves under one unit across (a light over 2^14 times farther away than
+ * the scene is large) is refused, naming the light: its objects would keep
+ * too few bits. fade_distance is kept wide (fade_w), never shifted.
  */
 #include "normalize.h"
+#include "util.h"
 
 #if SR_FIXED
 
@@ -23,9 +35,9 @@ static int64_t sr_absmax3(sr_vec3 v)
 
 static int64_t sr_max64(int64_t a, int64_t b) { return a > b ? a : b; }
 
-/* The largest coordinate or length of anything finite in the scene, in
- * Q16.16 units (may exceed 32767). */
-static int64_t sr_scene_extent(const sr_context *ctx)
+/* The largest coordinate or length of the scene's geometry, in Q16.16
+ * units (may exceed 32767). */
+static int64_t sr_geometry_extent(const sr_context *ctx)
 {
     int64_t e = sr_absmax3(ctx->cam.location);
     int i;
@@ -40,13 +52,18 @@ static int64_t sr_scene_extent(const sr_context *ctx)
         else
             e = sr_max64(e, sr_max64(sr_absmax3(o->g.box.lo), sr_absmax3(o->g.box.hi)));
     }
-    for (i = 0; i < ctx->nlights; i++) {
-        const sr_light *l = &ctx->lights[i];
-        /* an axis with one sample is not sampled: it does not count */
-        e = sr_max64(e, sr_absmax3(l->pos) + (l->n1 > 1 ? sr_absmax3(l->axis1) : 0) +
-                            (l->n2 > 1 ? sr_absmax3(l->axis2) : 0));
-    }
     return e;
+}
+
+/* How far from the origin a light's samples reach, per coordinate: the
+ * centre plus each sampled axis's largest component (a sample is at most
+ * half an axis from the centre, plus jitter's half spacing, at most another
+ * half); twice that with orient, which turns an axis of largest component m
+ * and length up to sqrt(3) m. An axis with one sample is not sampled. */
+static int64_t sr_light_reach(const sr_light *l)
+{
+    int64_t a = (l->n1 > 1 ? sr_absmax3(l->axis1) : 0) + (l->n2 > 1 ? sr_absmax3(l->axis2) : 0);
+    return sr_absmax3(l->pos) + (l->orient ? 2 * a : a);
 }
 
 /* x * 2^k, rounded to nearest for k < 0 */
@@ -62,11 +79,26 @@ static sr_vec3 sr_shift3(sr_vec3 v, int k)
     return sr_v3(sr_shift(v.x, k), sr_shift(v.y, k), sr_shift(v.z, k));
 }
 
-int sr_scene_normalize(sr_context *ctx)
+static sr_status sr_normalize_error(sr_error *err, int line, int col, const char *msg)
 {
-    int64_t e = sr_scene_extent(ctx);
+    if (err) {
+        sr_strbuf sb;
+        err->status = SR_ERR_RANGE;
+        err->line = line;
+        err->col = col;
+        sr_sb_init(&sb, err->msg, sizeof err->msg);
+        sr_sb_puts(&sb, msg);
+    }
+    return SR_ERR_RANGE;
+}
+
+#define SR_LIGHT_REACH ((int64_t)16384 << 16)
+
+sr_status sr_scene_normalize(sr_context *ctx, sr_error *err)
+{
+    int64_t e = sr_geometry_extent(ctx);
     int k = 0, i;
-    /* bring e into [8, 16) (e < 2^16 * 49149 < 2^32: at most 12 halvings) */
+    /* bring e into [8, 16) (e < 2^16 * 32766 < 2^31: at most 11 halvings) */
     while (e > 0 && e < SR_R(8) && k < 14) {
         e = e * 2;
         k++;
@@ -75,17 +107,28 @@ int sr_scene_normalize(sr_context *ctx)
         e = e / 2;
         k--;
     }
+    /* then lower the scale until every light's reach fits */
+    for (i = 0; i < ctx->nlights; i++) {
+        int64_t reach = sr_light_reach(&ctx->lights[i]);
+        int kl = k;
+        while (kl > -14 && (kl >= 0 ? reach << kl : reach >> -kl) > SR_LIGHT_REACH)
+            kl--;
+        if (kl < k) {
+            e = kl >= 0 ? sr_geometry_extent(ctx) << kl : sr_geometry_extent(ctx) >> -kl;
+            if (e < SR_R(1) && sr_geometry_extent(ctx) > 0)
+                return sr_normalize_error(err, ctx->lights[i].line, ctx->lights[i].col,
+                                          "light too far from the scene for fixed point (more than "
+                                          "16384 times the scene's size): move it closer or use float");
+            k = kl;
+        }
+    }
     ctx->scale_log2 = k;
-    /* fade_distance is not part of the extent (it may be far larger than
-     * the scene): it is kept in Q32.32, where fade_distance * 2^k is exact
-     * for every k in [-14, 14] (16383 * 2^14 * 2^32 < 2^63), and the fade
-     * takes ratios of it without overflow (sr_wratio) */
     for (i = 0; i < ctx->nlights; i++) {
         sr_light *l = &ctx->lights[i];
         l->fade_w = (sr_wide)l->fade_distance << (16 + k);
     }
     if (k == 0)
-        return 0;
+        return SR_OK;
     ctx->cam.location = sr_shift3(ctx->cam.location, k);
     ctx->cam.focal_distance = sr_shift(ctx->cam.focal_distance, k);
     ctx->cam.aperture = sr_shift(ctx->cam.aperture, k);
@@ -96,7 +139,8 @@ int sr_scene_normalize(sr_context *ctx)
             o->g.sphere.centre = sr_shift3(o->g.sphere.centre, k);
             o->g.sphere.radius = sr_shift(o->g.sphere.radius, k);
             if (o->g.sphere.radius <= 0)
-                return o->line;
+                return sr_normalize_error(err, o->line, 1,
+                                          "sphere radius too small to represent at this scene's size (fixed point)");
         } else if (o->type == SR_OBJ_PLANE) {
             o->g.plane.dist = sr_shift(o->g.plane.dist, k);
         } else {
@@ -110,18 +154,19 @@ int sr_scene_normalize(sr_context *ctx)
         l->axis1 = sr_shift3(l->axis1, k);
         l->axis2 = sr_shift3(l->axis2, k);
     }
-    return 0;
+    return SR_OK;
 }
 
 #else
 
-int sr_scene_normalize(sr_context *ctx)
+sr_status sr_scene_normalize(sr_context *ctx, sr_error *err)
 {
     int i;
     ctx->scale_log2 = 0;
     for (i = 0; i < ctx->nlights; i++)
         ctx->lights[i].fade_w = ctx->lights[i].fade_distance;
-    return 0;
+    (void)err;
+    return SR_OK;
 }
 
 #endif

@@ -161,22 +161,29 @@ sr_rgb sr_trace(const sr_context *ctx, sr_worker *w, const sr_ray *primary, cons
         const sr_object *o;
         const sr_material *m;
         int outside;
+#if SR_FIXED
+        int far;
+#endif
         if (!sr_scene_nearest(ctx, &r, skip, &hit)) {
             total = sr_rgb_add(total, sr_rgb_mul(weight, ctx->background));
             break;
         }
         o = &ctx->objects[hit.obj];
         m = &ctx->materials[o->material];
+#if SR_FIXED
+        /* Origins are within SR_ORIGIN_MAX of the scene's centre, where every
+         * bounded object is nearer than SR_FAR_SHADE: a hit farther is on a
+         * plane near the horizon (float finds it at 10^6). It is shaded at
+         * SR_FAR_SHADE along the ray (the light there comes at the same
+         * grazing angle) and, being too far to start a ray from, reflects the
+         * background. */
+        far = hit.t > SR_FAR_SHADE;
+        if (far)
+            hit.t = SR_FAR_SHADE;
+#endif
         p = sr_v3_madd(r.o, r.d, hit.t);
 #if SR_FIXED
-        /* Ray origins stay within SR_T_FAR of the scene (|x| <= 16 after
-         * normalize.c), so o + t d (t < SR_T_FAR) cannot overflow and a
-         * reflection chain along far planes cannot walk out of Q16.16: a hit
-         * point farther than that (only a plane can be there) is a miss. */
-        if (sr_max(sr_abs(p.x), sr_max(sr_abs(p.y), sr_abs(p.z))) > SR_T_FAR) {
-            total = sr_rgb_add(total, sr_rgb_mul(weight, ctx->background));
-            break;
-        }
+        far = far || sr_max(sr_abs(p.x), sr_max(sr_abs(p.y), sr_abs(p.z))) > SR_ORIGIN_MAX;
 #endif
         n = sr_object_normal(o, &hit, p);
         outside = sr_v3_dot(n, r.d) <= 0;
@@ -195,6 +202,12 @@ sr_rgb sr_trace(const sr_context *ctx, sr_worker *w, const sr_ray *primary, cons
         if (ray_weight < ctx->adc_bailout)
             break;
         weight = sr_rgb_mul(weight, m->finish.reflection);
+#if SR_FIXED
+        if (far) {
+            total = sr_rgb_add(total, sr_rgb_mul(weight, ctx->background));
+            break;
+        }
+#endif
         {
             sr_vec3 d = sr_v3_madd(r.d, n, -2 * sr_v3_dot(r.d, n));
             sr_ray_init(&r, p, sr_v3_norm(d));
@@ -202,6 +215,9 @@ sr_rgb sr_trace(const sr_context *ctx, sr_worker *w, const sr_ray *primary, cons
         w->stats.reflection_rays++;
 #else
         (void)m;
+#if SR_FIXED
+        (void)far;
+#endif
         break;
 #endif
     }

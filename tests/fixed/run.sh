@@ -6,6 +6,7 @@
 #   - a scene fixed point cannot represent fails at load, naming value and line
 #   - shadow acne at grazing light on a sphere, a plane and a box, both maths
 #   - degenerate input: defined behaviour or a clear error, both maths
+#   - issue 9: scenes that overflowed fixed point: close to float, or refused
 # Prints one line per case and "N passed, M failed" last; exit 1 on failure.
 set -u
 sr=$1
@@ -165,6 +166,74 @@ EOF
         bad "camera-inside-sphere-$math" "$(cat "$out/inside.$math.err")"
     fi
 done
+
+# ---- issue 9: fixed point that never lies ----------------------------------
+# Each case once broke fixed point on a valid scene (overflow: a wrong
+# picture or, under UBSan + FIXED_TRAP=1, a report). Now fixed renders it
+# close to float, or refuses it at load with file:line:col and the reason.
+# fixed_case NAME SCENE MIN [args]: float and fixed render, fixed >= MIN dB
+fixed_case() {
+    local name=$1 scene=$here/scenes/$2 min=$3
+    shift 3
+    if render "$name.float" float "$scene" "$@" && render "$name.fixed" fixed "$scene" "$@"; then
+        psnr_at_least "$name" "$out/$name.fixed.ppm" "$out/$name.float.ppm" "$min"
+    else
+        bad "$name" "render failed: $(cat "$out/$name.fixed.err" "$out/$name.float.err")"
+    fi
+}
+# the sum of 4000 blur samples of a bright light (was black blotches)
+fixed_case range-blur-4000-bright blur_bright.pov 40 -W 32 -H 24
+# an area light at 16000 with axes of 16000 by a small scene (the light
+# vanished: 12 dB)
+fixed_case range-area-light-far area_far.pov 45 -W 80 -H 60
+# fade_distance 0.001, fade_power 2 (signed overflow in the fade)
+fixed_case range-fade-tiny fade_tiny.pov 60 -W 80 -H 60
+# a light of rgb 12000 (signed overflow in |R|+|G|+|B|)
+fixed_case range-colour-sum colour_sum.pov 45 -W 80 -H 60
+# two facing mirrors, 64 levels, bright lights: the reflection sum
+fixed_case range-mirrors mirrors.pov 45 -W 80 -H 60
+# a 2000-unit sky sphere around a small scene (was 41 dB here, 83 pixels
+# off by more than 20 levels): at least 45 dB and at most 0.1 % of the
+# pixels off by more than 20
+fixed_case range-sky-sphere sky_sphere.pov 45 -W 160 -H 120
+if off=$(python3 - "$out/range-sky-sphere.fixed.ppm" "$out/range-sky-sphere.float.ppm" 2>&1 <<'PY'
+import sys
+a, b = (open(f, 'rb').read() for f in sys.argv[1:3])
+a, b = a[a.index(b'255\n') + 4:], b[b.index(b'255\n') + 4:]
+n = sum(1 for i in range(0, len(a), 3) if max(abs(a[i + k] - b[i + k]) for k in range(3)) > 20)
+print(n)
+sys.exit(0 if len(a) == len(b) and n * 1000 <= len(a) // 3 else 1)
+PY
+); then
+    ok "range-sky-sphere-speckles" "$off of 19200 pixels off by > 20, max 19"
+else
+    bad "range-sky-sphere-speckles" "$off of 19200 pixels off by > 20, max 19"
+fi
+# three lights of rgb 3000 on a white phong sphere: the shading sum cannot
+# be represented: refused at load naming the sphere; float renders it
+render range-bright-sum.float float "$here/scenes/bright_sum.pov" -W 40 -H 30 && ok "range-bright-sum-float-renders" \
+    || bad "range-bright-sum-float-renders" "$(cat "$out/range-bright-sum.float.err")"
+rm -f "$out/range-bright-sum.fixed.ppm"
+render range-bright-sum.fixed fixed "$here/scenes/bright_sum.pov" -W 40 -H 30
+rc=$?
+if [ $rc -eq 2 ] && [ ! -e "$out/range-bright-sum.fixed.ppm" ] &&
+    grep -q "bright_sum.pov:11:1: colours too bright for fixed point: .* can reach [0-9]* (fixed point holds < 16384" "$out/range-bright-sum.fixed.err"; then
+    ok "range-bright-sum-refused" "$(cat "$out/range-bright-sum.fixed.err")"
+else
+    bad "range-bright-sum-refused" "exit $rc: $(cat "$out/range-bright-sum.fixed.err")"
+fi
+# a tiny scene under a light 10^5 times farther: refused at load naming the light
+rm -f "$out/range-light-too-far.fixed.ppm"
+render range-light-too-far.fixed fixed "$here/scenes/light_too_far.pov" -W 40 -H 30
+rc=$?
+if [ $rc -eq 2 ] && [ ! -e "$out/range-light-too-far.fixed.ppm" ] &&
+    grep -q "light_too_far.pov:6:1: light too far from the scene for fixed point" "$out/range-light-too-far.fixed.err"; then
+    ok "range-light-too-far-refused" "$(cat "$out/range-light-too-far.fixed.err")"
+else
+    bad "range-light-too-far-refused" "exit $rc: $(cat "$out/range-light-too-far.fixed.err")"
+fi
+render range-light-too-far.float float "$here/scenes/light_too_far.pov" -W 40 -H 30 && ok "range-light-too-far-float-renders" \
+    || bad "range-light-too-far-float-renders" "$(cat "$out/range-light-too-far.float.err")"
 
 echo "$pass passed, $fail failed"
 [ "$fail" -eq 0 ]
