@@ -88,12 +88,34 @@ static void test_rounding(void **state)
     assert_int_equal(sr_wsqrt(sr_wmul(SR_R(300), SR_R(300))), SR_R(300)); /* past 181^2 */
 }
 
+/* issue 9: the wide helpers the range argument rests on */
+static void test_wide_ratio_and_accumulator(void **state)
+{
+    sr_acc acc = 0;
+    int i;
+    (void)state;
+    /* ratios of Q32.32 values far past Q16.16, never overflowing */
+    assert_int_equal(sr_wratio((int64_t)1 << 60, (int64_t)1 << 61), SR_R(0.5));
+    assert_int_equal(sr_wratio(sr_wfrom(SR_R(3)), sr_wfrom(SR_R(3))), SR_R(1));
+    assert_int_equal(sr_wratio(0, (int64_t)1 << 62), 0);
+    assert_int_equal(sr_wratio(sr_wfrom(SR_R(1)), (int64_t)16383 << 46), 0);  /* 2^-44: below a step */
+    assert_int_equal(sr_wratio(sr_wfrom(SR_R(0.001)), sr_wfrom(SR_R(16000))), 0);
+    assert_int_equal(sr_wratio(sr_wfrom(SR_R(1)), sr_wfrom(SR_R(4))), SR_R(0.25));
+    /* 65536 samples of 30000 sum to ~2^47 raw; their mean is 30000 again */
+    for (i = 0; i < 65536; i++)
+        acc = sr_acc_add(acc, SR_R(30000));
+    assert_int_equal(sr_acc_mean(acc, 65536), SR_R(30000));
+    acc = sr_acc_add(sr_acc_add(0, SR_R(-32768)), SR_R(32767));
+    assert_int_equal(sr_acc_mean(acc, 2), SR_R(-0.5));
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_checked_ops_trap),
         cmocka_unit_test(test_saturating_ops_do_not_trap),
         cmocka_unit_test(test_rounding),
+        cmocka_unit_test(test_wide_ratio_and_accumulator),
     };
     return cmocka_run_group_tests_name("fixed-point operations", tests, NULL, NULL);
 }
