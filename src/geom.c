@@ -127,7 +127,13 @@ sr_vec3 sr_object_normal(const sr_object *o, const sr_hit *hit, sr_vec3 p)
 {
     switch (o->type) {
     case SR_OBJ_SPHERE:
+#if SR_FIXED
+        /* divided, not times 1/r: 1/r of a sky sphere of radius 1000 keeps
+         * six bits in Q16.16 (a normal 1 % short) */
+        return sr_v3_div(sr_v3_sub(p, o->g.sphere.centre), o->g.sphere.radius);
+#else
         return sr_v3_scale(sr_v3_sub(p, o->g.sphere.centre), o->g.sphere.inv_radius);
+#endif
     case SR_OBJ_PLANE:
         return o->g.plane.normal;
     default: {

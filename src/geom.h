@@ -26,13 +26,15 @@ typedef struct sr_hit {
 #if SR_FIXED
 #define SR_PARALLEL_EPS SR_REAL_EPS
 #define SR_T_FAR SR_REAL_MAX
-/* Hit points: the scene spans |x| < 16 (normalize.c); a plane can be hit
- * much farther (the horizon). A hit beyond SR_FAR_SHADE is shaded at that
- * distance along the ray (only a plane can be there: see shade.c), and a
- * reflection chain continues only from points within SR_ORIGIN_MAX, so
- * |origin| + SR_FAR_SHADE < 12289 and no position overflows. */
+/* Hit points: the scene spans |x| < 16, its planes |x| <= SR_ORIGIN_MAX
+ * (normalize.c); a plane can be hit much farther (the horizon). A
+ * reflection chain continues only from points
+ * within SR_ORIGIN_MAX, from where every bounded object is nearer than
+ * 2 x 2048 x sqrt(3) < SR_FAR_SHADE; a hit beyond SR_FAR_SHADE (only a
+ * plane) is shaded at that distance along the ray (see shade.c). So
+ * |origin| + SR_FAR_SHADE <= 10240 and no position overflows. */
 #define SR_FAR_SHADE SR_R(8192)
-#define SR_ORIGIN_MAX SR_R(4096)
+#define SR_ORIGIN_MAX SR_R(2048)
 #else
 #define SR_PARALLEL_EPS SR_R(1e-10)
 #define SR_T_FAR SR_REAL_MAX

@@ -11,17 +11,19 @@
  * the scene as written.
  *
  * The range argument. Geometry (objects, the camera, its focal distance and
- * aperture) is brought to |x| < 16. Lights only need their vectors to the
+ * aperture) is brought to |x| < 16, but for planes: they must only lie
+ * within SR_ORIGIN_MAX (2048, geom.h), the scale lowered until they do. Lights only need their vectors to the
  * scene to fit, so a light may stay far away: its reach (centre plus its
  * sampled axes, in 64 bits: 3 x 16383 overflows Q16.16) must be at most
  * SR_LIGHT_REACH = 16384 after scaling, and where it is not, the scale is
  * lowered until it is. Then every light-to-point vector is below 16384 + the
- * hit-point bound of geom.h (12288) < 32768. A scene whose geometry that
+ * hit-point bound of geom.h (10240) < 32768. A scene whose geometry that
  * leaves under one unit across (a light over 2^14 times farther away than
  * the scene is large) is refused, naming the light: its objects would keep
  * too few bits. fade_distance is kept wide (fade_w), never shifted.
  */
 #include "normalize.h"
+#include "geom.h"
 #include "util.h"
 
 #if SR_FIXED
@@ -35,25 +37,42 @@ static int64_t sr_absmax3(sr_vec3 v)
 
 static int64_t sr_max64(int64_t a, int64_t b) { return a > b ? a : b; }
 
-/* The largest coordinate or length of the scene's geometry, in Q16.16
- * units (may exceed 32767). */
+/* Planes are unbounded: a far floor (plane y, -1000 under a small scene)
+ * does not set the scale, it only bounds it (SR_FAR_REACH). A sphere around
+ * the camera (a sky sphere) does set it: its inside shades itself, and
+ * with its surface at 2000 units a hit point's rounding (2000 x 2^-16)
+ * would far exceed the shadow tolerance SR_SHADOW_TMIN (self-shadowing
+ * speckles); at 16 units it does not. */
+static int sr_far_surface(const sr_object *o)
+{
+    return o->type == SR_OBJ_PLANE;
+}
+
+/* How far from the origin an object reaches, per coordinate. */
+static int64_t sr_object_reach(const sr_object *o)
+{
+    if (o->type == SR_OBJ_SPHERE)
+        return sr_absmax3(o->g.sphere.centre) + o->g.sphere.radius;
+    if (o->type == SR_OBJ_PLANE)
+        return sr_abs(o->g.plane.dist);
+    return sr_max64(sr_absmax3(o->g.box.lo), sr_absmax3(o->g.box.hi));
+}
+
+/* The largest coordinate or length of the scene's geometry but its
+ * planes, in Q16.16 units (may exceed 32767). */
 static int64_t sr_geometry_extent(const sr_context *ctx)
 {
     int64_t e = sr_absmax3(ctx->cam.location);
     int i;
     e = sr_max64(e, ctx->cam.focal_distance);
     e = sr_max64(e, ctx->cam.aperture);
-    for (i = 0; i < ctx->nobjects; i++) {
-        const sr_object *o = &ctx->objects[i];
-        if (o->type == SR_OBJ_SPHERE)
-            e = sr_max64(e, sr_absmax3(o->g.sphere.centre) + o->g.sphere.radius);
-        else if (o->type == SR_OBJ_PLANE)
-            e = sr_max64(e, sr_abs(o->g.plane.dist));
-        else
-            e = sr_max64(e, sr_max64(sr_absmax3(o->g.box.lo), sr_absmax3(o->g.box.hi)));
-    }
+    for (i = 0; i < ctx->nobjects; i++)
+        if (!sr_far_surface(&ctx->objects[i]))
+            e = sr_max64(e, sr_object_reach(&ctx->objects[i]));
     return e;
 }
+
+static int64_t sr_shift64(int64_t x, int k) { return k >= 0 ? x << k : x >> -k; }
 
 /* How far from the origin a light's samples reach, per coordinate: the
  * centre plus each sampled axis's largest component (a sample is at most
@@ -93,6 +112,24 @@ static sr_status sr_normalize_error(sr_error *err, int line, int col, const char
 }
 
 #define SR_LIGHT_REACH ((int64_t)16384 << 16)
+#define SR_FAR_REACH ((int64_t)SR_ORIGIN_MAX)
+
+/* The largest k' <= k with reach * 2^k' <= limit; an error naming the
+ * item when the geometry would then be under one unit across. */
+static sr_status sr_lower_scale(const sr_context *ctx, int64_t reach, int64_t limit, int *k,
+                                int line, int col, const char *msg, sr_error *err)
+{
+    int kl = *k;
+    while (kl > -14 && sr_shift64(reach, kl) > limit)
+        kl--;
+    if (kl < *k) {
+        int64_t g = sr_geometry_extent(ctx);
+        if (g > 0 && sr_shift64(g, kl) < SR_R(1))
+            return sr_normalize_error(err, line, col, msg);
+        *k = kl;
+    }
+    return SR_OK;
+}
 
 sr_status sr_scene_normalize(sr_context *ctx, sr_error *err)
 {
@@ -107,20 +144,24 @@ sr_status sr_scene_normalize(sr_context *ctx, sr_error *err)
         e = e / 2;
         k--;
     }
-    /* then lower the scale until every light's reach fits */
+    /* then lower the scale until every light and far surface fits */
     for (i = 0; i < ctx->nlights; i++) {
-        int64_t reach = sr_light_reach(&ctx->lights[i]);
-        int kl = k;
-        while (kl > -14 && (kl >= 0 ? reach << kl : reach >> -kl) > SR_LIGHT_REACH)
-            kl--;
-        if (kl < k) {
-            e = kl >= 0 ? sr_geometry_extent(ctx) << kl : sr_geometry_extent(ctx) >> -kl;
-            if (e < SR_R(1) && sr_geometry_extent(ctx) > 0)
-                return sr_normalize_error(err, ctx->lights[i].line, ctx->lights[i].col,
-                                          "light too far from the scene for fixed point (more than "
-                                          "16384 times the scene's size): move it closer or use float");
-            k = kl;
-        }
+        sr_status st = sr_lower_scale(ctx, sr_light_reach(&ctx->lights[i]), SR_LIGHT_REACH, &k,
+                                      ctx->lights[i].line, ctx->lights[i].col,
+                                      "light too far from the scene for fixed point (more than "
+                                      "16384 times the scene's size): move it closer or use float", err);
+        if (st != SR_OK)
+            return st;
+    }
+    for (i = 0; i < ctx->nobjects; i++) {
+        const sr_object *o = &ctx->objects[i];
+        sr_status st = sr_far_surface(o)
+            ? sr_lower_scale(ctx, sr_object_reach(o), SR_FAR_REACH, &k, o->line, 1,
+                             "plane too far from the scene for fixed point (more than 2048 "
+                             "times the scene's size): move it closer or use float", err)
+            : SR_OK;
+        if (st != SR_OK)
+            return st;
     }
     ctx->scale_log2 = k;
     for (i = 0; i < ctx->nlights; i++) {

@@ -10,7 +10,7 @@ circular, orient, area_illumination, shadowless, fade), reflection, focal
 blur, textures, finishes, #declare of numbers, colours, pigments, finishes
 and textures, named colours from colors.inc, global settings and
 background. One scene in three is drawn at an extreme magnitude (a scene
-scale from 0.01 to ~300, sky spheres of radius up to 3000, area-light axes up
+scale from 0.01 to ~300, sky spheres up to 400 times the scene (radius <= 3000), area-light axes up
 to 16383, bright lights,
 deep reflection) so the fixed-point range checks are reached; the rest are
 ordinary. Every scene is valid for the float build (tests/fixed/random.py
@@ -170,8 +170,10 @@ class Gen:
             # an enclosing sky sphere, a POV-Ray idiom
             # (radius <= 3000: past it float itself shows shadow acne inside
             # the sphere, issue 9's "inside a large sphere", and is no
-            # reference)
-            rad = min(3000.0, self.u(100, 2500) * S)
+            # reference. At most 400 scene units, 2000 object radii: the
+            # sky sets fixed point's scale, and at ~5000 radii a small sphere
+            # keeps ~200 steps, too few for its sharp highlights at 32x24)
+            rad = min(3000.0, self.u(50, 400) * S)
             self.emit("sphere { 0, %s pigment { color %s } finish { ambient %s diffuse %s }%s }"
                       % (num(rad), self.colour(0.2, 1), num(self.u(0.2, 1)), num(self.u(0, 0.6)),
                          " no_shadow" if self.chance(0.5) else ""))
