@@ -57,6 +57,12 @@ static int sr_plane_intersect(const sr_object *o, const sr_ray *r, sr_real tmin,
     if (sr_abs(denom) < SR_PARALLEL_EPS)
         return 0;
     t = sr_sdiv(o->g.plane.dist - sr_v3_dot(o->g.plane.normal, r->o), denom);
+#if SR_FIXED
+    /* a plane ahead beyond Q16.16's range (the horizon): a hit at the far
+     * end, which shade.c shades at SR_FAR_SHADE along the ray */
+    if (t == SR_REAL_MAX)
+        t = SR_REAL_MAX - 1;
+#endif
     if (!(t >= tmin && t < tmax))
         return 0;
     hit->t = t;

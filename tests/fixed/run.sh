@@ -209,6 +209,9 @@ PY
 else
     bad "range-sky-sphere-speckles" "$off of 19200 pixels off by > 20, max 19"
 fi
+# a floor 1000 units under a 2-unit scene (was 21 dB: the scene shrunk,
+# the floor near the horizon missed)
+fixed_case range-far-floor far_floor.pov 45 -W 160 -H 120
 # three lights of rgb 3000 on a white phong sphere: the shading sum cannot
 # be represented: refused at load naming the sphere; float renders it
 render range-bright-sum.float float "$here/scenes/bright_sum.pov" -W 40 -H 30 && ok "range-bright-sum-float-renders" \
