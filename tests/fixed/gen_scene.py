@@ -10,7 +10,7 @@ circular, orient, area_illumination, shadowless, fade), reflection, focal
 blur, textures, finishes, #declare of numbers, colours, pigments, finishes
 and textures, named colours from colors.inc, global settings and
 background. One scene in three is drawn at an extreme magnitude (a scene
-scale from 0.01 to ~300, sky spheres up to 400 times the scene (radius <= 3000), area-light axes up
+scale from 0.01 to ~300, sky spheres up to 400 times the scene (radius <= 1000), area-light axes up
 to 16383, bright lights,
 deep reflection) so the fixed-point range checks are reached; the rest are
 ordinary. Every scene is valid for the float build (tests/fixed/random.py
@@ -160,20 +160,25 @@ class Gen:
             else:
                 nrm = self.r.choice([[0, 1, 0], [0, 1, 0], [1, 0, 0], [0, 0, -1],
                                      [self.u(-1, 1), self.u(0.2, 1), self.u(-1, 1)]])
-                self.plane_normals.append(nrm)
                 d = self.u(-1, 0.5) * S
-                if self.chance(0.3):
+                # no two planes in the same place (coincident surfaces have
+                # no right answer: which one wins is a rounding coin toss)
+                if any(n == nrm and abs(d - d2) < 0.05 * S for n, d2 in self.planes):
+                    continue
+                self.planes.append((nrm, d))
+                self.plane_normals.append(nrm)
+                if self.chance(0.3) and nrm == [0, 1, 0]:
                     self.emit("plane { %s, 0 %s translate %s%s }" % (vec(nrm), mat, vec([0, d, 0]), extra))
                 else:
                     self.emit("plane { %s, %s %s%s }" % (vec(nrm), num(d), mat, extra))
         if self.chance(self.p_sky):
             # an enclosing sky sphere, a POV-Ray idiom
-            # (radius <= 3000: past it float itself shows shadow acne inside
-            # the sphere, issue 9's "inside a large sphere", and is no
-            # reference. At most 400 scene units, 2000 object radii: the
+            # (radius <= 1000: from 3000 float itself shows shadow acne
+            # inside the sphere - issue 9's "inside a large sphere", seeds
+            # 1818 and 2055 of an earlier version - and is no reference. At most 400 scene units, 2000 object radii: the
             # sky sets fixed point's scale, and at ~5000 radii a small sphere
             # keeps ~200 steps, too few for its sharp highlights at 32x24)
-            rad = min(3000.0, self.u(50, 400) * S)
+            rad = min(1000.0, self.u(50, 400) * S)
             self.emit("sphere { 0, %s pigment { color %s } finish { ambient %s diffuse %s }%s }"
                       % (num(rad), self.colour(0.2, 1), num(self.u(0.2, 1)), num(self.u(0, 0.6)),
                          " no_shadow" if self.chance(0.5) else ""))
@@ -305,6 +310,7 @@ class Gen:
         head = self.lines
         self.lines = []
         self.plane_normals = []
+        self.planes = []
         self.objects()
         objects = self.lines
         self.lines = []
