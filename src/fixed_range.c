@@ -1,8 +1,9 @@
 /* fixed_range.c - fixed point only: a proof at load that no colour
  * quantity of the render leaves Q16.16, or a refusal naming the culprit.
  *
- * Positions are handled by normalize.c (the scene spans [8, 16) units, hit
- * points beyond SR_T_FAR are misses). Colours are not scaled: a light of
+ * Positions are handled by normalize.c and geom.h (the geometry spans
+ * [8, 16) units, planes and far lights bound the scale, hit points past
+ * SR_FAR_SHADE are shaded there). Colours are not scaled: a light of
  * rgb 1000 on a white finish with phong gives thousands before the output
  * clamps it, and products and sums of such values would overflow. So every
  * colour quantity shade.c and render.c form is bounded here, in 64-bit
@@ -36,10 +37,9 @@ typedef uint64_t sr_bound;                     /* a bound on |x|, in 2^-16 */
 #define SR_COLOUR_LIMIT ((sr_bound)16384 << 16)
 
 static sr_bound sr_b(sr_real x) { return x < 0 ? (sr_bound)(-(int64_t)x) : (sr_bound)x; }
-static sr_bound sr_b_rgb(sr_rgb c) { sr_bound r = sr_b(c.r), g = sr_b(c.g), b = sr_b(c.b);
-    return r > g ? (r > b ? r : b) : (g > b ? g : b); }
 static sr_bound sr_b_min(sr_bound a, sr_bound b) { return a < b ? a : b; }
 static sr_bound sr_b_max(sr_bound a, sr_bound b) { return a > b ? a : b; }
+static sr_bound sr_b_rgb(sr_rgb c) { return sr_b_max(sr_b(c.r), sr_b_max(sr_b(c.g), sr_b(c.b))); }
 static sr_bound sr_b_add(sr_bound a, sr_bound b) { return sr_b_min(a + b, SR_BOUND_CAP); }
 static sr_bound sr_b_mul(sr_bound a, sr_bound b)
 {
