@@ -106,6 +106,9 @@ def main():
                     refused += 1
                     key = re.sub(r"[-0-9.]+", "N", m.group(3))[:70]
                     reasons[key] = reasons.get(key, 0) + 1
+            elif rc_x is not None and rc_x < 0:
+                why = "fixed killed by signal %d%s: %s" % (-rc_x, " (SIGILL: a FIXED_TRAP=1 overflow trap)"
+                                                           if -rc_x == 4 else "", err_x.strip()[:300])
             else:
                 why = "fixed exit %s: %s" % (rc_x, err_x.strip()[:300])
         if why:
