@@ -118,7 +118,7 @@ CLI_OBJS := $(patsubst %.c,$(BUILD)/%.o,$(CLI_SRCS))
 CLI := $(BUILD)/scanray
 PSNR := $(BUILD)/sr_psnr
 
-.PHONY: all check check-variants check-unit check-cli check-parity check-core-rules check-fixed check-vm check-fuzz-regressions fuzz clean run help
+.PHONY: all check check-variants check-unit check-cli check-parity check-core-rules check-fixed check-fixed-random check-vm check-fuzz-regressions fuzz clean run help
 all: $(LIB) $(FX_LIB) $(CLI)
 
 $(BUILD)/core/obj/%.o: src/%.c $(wildcard include/scanray/*.h src/*.h) Makefile
@@ -247,6 +247,15 @@ check: all check-core-rules check-unit check-cli check-fixed check-parity check-
 # full build scene by scene (CI runs it; about 7 builds)
 check-variants: $(CLI)
 	$(Q)tests/variants/run.sh $(CLI) $(O)/variants
+
+# random valid scenes, fixed point against float (tests/fixed/random.py):
+# within 30 dB or refused at load with file:line:col. CI runs a bounded
+# number in the ASan/UBSan + FIXED_TRAP=1 build.
+N ?= 300
+SEED ?= 1
+check-fixed-random: $(CLI)
+	$(Q)RUN_TARGET="$(RUN_TARGET)" python3 tests/fixed/random.py $(CLI) $(BUILD)/fixed-random $(N) $(SEED)
+
 
 # the real-kernel test: a static CLI in QEMU with vfb and gpio-sim
 # (tests/vm/deps.sh installs the kernel, headers and source it needs)

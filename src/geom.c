@@ -57,6 +57,12 @@ static int sr_plane_intersect(const sr_object *o, const sr_ray *r, sr_real tmin,
     if (sr_abs(denom) < SR_PARALLEL_EPS)
         return 0;
     t = sr_sdiv(o->g.plane.dist - sr_v3_dot(o->g.plane.normal, r->o), denom);
+#if SR_FIXED
+    /* a plane ahead beyond Q16.16's range (the horizon): a hit at the far
+     * end, which shade.c shades at SR_FAR_SHADE along the ray */
+    if (t == SR_REAL_MAX)
+        t = SR_REAL_MAX - 1;
+#endif
     if (!(t >= tmin && t < tmax))
         return 0;
     hit->t = t;
@@ -127,7 +133,13 @@ sr_vec3 sr_object_normal(const sr_object *o, const sr_hit *hit, sr_vec3 p)
 {
     switch (o->type) {
     case SR_OBJ_SPHERE:
+#if SR_FIXED
+        /* divided, not times 1/r: 1/r of a sky sphere of radius 1000 keeps
+         * six bits in Q16.16 (a normal 1 % short) */
+        return sr_v3_div(sr_v3_sub(p, o->g.sphere.centre), o->g.sphere.radius);
+#else
         return sr_v3_scale(sr_v3_sub(p, o->g.sphere.centre), o->g.sphere.inv_radius);
+#endif
     case SR_OBJ_PLANE:
         return o->g.plane.normal;
     default: {

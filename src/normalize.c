@@ -9,39 +9,80 @@
  * every position and length is multiplied by a power of two chosen here:
  * exact shifts, the same on every architecture. The float build renders
  * the scene as written.
+ *
+ * The range argument. Geometry (objects, the camera, its focal distance and
+ * aperture) is brought to |x| < 16, but for planes: they must only lie
+ * within SR_ORIGIN_MAX (2048, geom.h), the scale lowered until they do. Lights only need their vectors to the
+ * scene to fit, so a light may stay far away: its reach (centre plus its
+ * sampled axes, in 64 bits: 3 x 16383 overflows Q16.16) must be at most
+ * SR_LIGHT_REACH = 16384 after scaling, and where it is not, the scale is
+ * lowered until it is. Then every light-to-point vector is below 16384 + the
+ * hit-point bound of geom.h (10240) < 32768. A scene whose geometry that
+ * leaves under one unit across (a light over 2^14 times farther away than
+ * the scene is large) is refused, naming the light: its objects would keep
+ * too few bits. fade_distance is kept wide (fade_w), never shifted.
  */
 #include "normalize.h"
+#include "geom.h"
+#include "util.h"
 
 #if SR_FIXED
 
-static sr_real sr_absmax3(sr_vec3 v)
+/* The sums below are taken in 64 bits: each value is at most 16383 (the
+ * parser's limit), but a light's centre plus both axes reaches 3 x 16383. */
+static int64_t sr_absmax3(sr_vec3 v)
 {
     return sr_max(sr_abs(v.x), sr_max(sr_abs(v.y), sr_abs(v.z)));
 }
 
-/* The largest coordinate or length of anything finite in the scene. */
-static sr_real sr_scene_extent(const sr_context *ctx)
+static int64_t sr_max64(int64_t a, int64_t b) { return a > b ? a : b; }
+
+/* Planes are unbounded: a far floor (plane y, -1000 under a small scene)
+ * does not set the scale, it only bounds it (SR_FAR_REACH). A sphere around
+ * the camera (a sky sphere) does set it: its inside shades itself, and
+ * with its surface at 2000 units a hit point's rounding (2000 x 2^-16)
+ * would far exceed the shadow tolerance SR_SHADOW_TMIN (self-shadowing
+ * speckles); at 16 units it does not. */
+static int sr_far_surface(const sr_object *o)
 {
-    sr_real e = sr_absmax3(ctx->cam.location);
+    return o->type == SR_OBJ_PLANE;
+}
+
+/* How far from the origin an object reaches, per coordinate. */
+static int64_t sr_object_reach(const sr_object *o)
+{
+    if (o->type == SR_OBJ_SPHERE)
+        return sr_absmax3(o->g.sphere.centre) + o->g.sphere.radius;
+    if (o->type == SR_OBJ_PLANE)
+        return sr_abs(o->g.plane.dist);
+    return sr_max64(sr_absmax3(o->g.box.lo), sr_absmax3(o->g.box.hi));
+}
+
+/* The largest coordinate or length of the scene's geometry but its
+ * planes, in Q16.16 units (may exceed 32767). */
+static int64_t sr_geometry_extent(const sr_context *ctx)
+{
+    int64_t e = sr_absmax3(ctx->cam.location);
     int i;
-    e = sr_max(e, ctx->cam.focal_distance);
-    e = sr_max(e, ctx->cam.aperture);
-    for (i = 0; i < ctx->nobjects; i++) {
-        const sr_object *o = &ctx->objects[i];
-        if (o->type == SR_OBJ_SPHERE)
-            e = sr_max(e, sr_absmax3(o->g.sphere.centre) + o->g.sphere.radius);
-        else if (o->type == SR_OBJ_PLANE)
-            e = sr_max(e, sr_abs(o->g.plane.dist));
-        else
-            e = sr_max(e, sr_max(sr_absmax3(o->g.box.lo), sr_absmax3(o->g.box.hi)));
-    }
-    for (i = 0; i < ctx->nlights; i++) {
-        const sr_light *l = &ctx->lights[i];
-        /* an axis with one sample is not sampled: it does not count */
-        e = sr_max(e, sr_absmax3(l->pos) + (l->n1 > 1 ? sr_absmax3(l->axis1) : 0) +
-                          (l->n2 > 1 ? sr_absmax3(l->axis2) : 0));
-    }
+    e = sr_max64(e, ctx->cam.focal_distance);
+    e = sr_max64(e, ctx->cam.aperture);
+    for (i = 0; i < ctx->nobjects; i++)
+        if (!sr_far_surface(&ctx->objects[i]))
+            e = sr_max64(e, sr_object_reach(&ctx->objects[i]));
     return e;
+}
+
+static int64_t sr_shift64(int64_t x, int k) { return k >= 0 ? x << k : x >> -k; }
+
+/* How far from the origin a light's samples reach, per coordinate: the
+ * centre plus each sampled axis's largest component (a sample is at most
+ * half an axis from the centre, plus jitter's half spacing, at most another
+ * half); twice that with orient, which turns an axis of largest component m
+ * and length up to sqrt(3) m. An axis with one sample is not sampled. */
+static int64_t sr_light_reach(const sr_light *l)
+{
+    int64_t a = (l->n1 > 1 ? sr_absmax3(l->axis1) : 0) + (l->n2 > 1 ? sr_absmax3(l->axis2) : 0);
+    return sr_absmax3(l->pos) + (l->orient ? 2 * a : a);
 }
 
 /* x * 2^k, rounded to nearest for k < 0 */
@@ -57,14 +98,45 @@ static sr_vec3 sr_shift3(sr_vec3 v, int k)
     return sr_v3(sr_shift(v.x, k), sr_shift(v.y, k), sr_shift(v.z, k));
 }
 
-int sr_scene_normalize(sr_context *ctx)
+static sr_status sr_normalize_error(sr_error *err, int line, int col, const char *msg)
 {
-    sr_real e = sr_scene_extent(ctx);
+    if (err) {
+        sr_strbuf sb;
+        err->status = SR_ERR_RANGE;
+        err->line = line;
+        err->col = col;
+        sr_sb_init(&sb, err->msg, sizeof err->msg);
+        sr_sb_puts(&sb, msg);
+    }
+    return SR_ERR_RANGE;
+}
+
+#define SR_LIGHT_REACH ((int64_t)16384 << 16)
+#define SR_FAR_REACH ((int64_t)SR_ORIGIN_MAX)
+
+/* The largest k' <= k with reach * 2^k' <= limit; an error naming the
+ * item when the geometry would then be under one unit across. */
+static sr_status sr_lower_scale(const sr_context *ctx, int64_t reach, int64_t limit, int *k,
+                                int line, int col, const char *msg, sr_error *err)
+{
+    int kl = *k;
+    while (kl > -14 && sr_shift64(reach, kl) > limit)
+        kl--;
+    if (kl < *k) {
+        int64_t g = sr_geometry_extent(ctx);
+        if (g > 0 && sr_shift64(g, kl) < SR_R(1))
+            return sr_normalize_error(err, line, col, msg);
+        *k = kl;
+    }
+    return SR_OK;
+}
+
+sr_status sr_scene_normalize(sr_context *ctx, sr_error *err)
+{
+    int64_t e = sr_geometry_extent(ctx);
     int k = 0, i;
-    if (e <= 0)
-        return 0;
-    /* bring e into [8, 16) */
-    while (e < SR_R(8) && k < 14) {
+    /* bring e into [8, 16) (e < 2^16 * 32766 < 2^31: at most 11 halvings) */
+    while (e > 0 && e < SR_R(8) && k < 14) {
         e = e * 2;
         k++;
     }
@@ -72,9 +144,32 @@ int sr_scene_normalize(sr_context *ctx)
         e = e / 2;
         k--;
     }
+    /* then lower the scale until every light and far surface fits */
+    for (i = 0; i < ctx->nlights; i++) {
+        sr_status st = sr_lower_scale(ctx, sr_light_reach(&ctx->lights[i]), SR_LIGHT_REACH, &k,
+                                      ctx->lights[i].line, ctx->lights[i].col,
+                                      "light too far from the scene for fixed point (more than "
+                                      "16384 times the scene's size): move it closer or use float", err);
+        if (st != SR_OK)
+            return st;
+    }
+    for (i = 0; i < ctx->nobjects; i++) {
+        const sr_object *o = &ctx->objects[i];
+        sr_status st = sr_far_surface(o)
+            ? sr_lower_scale(ctx, sr_object_reach(o), SR_FAR_REACH, &k, o->line, 1,
+                             "plane too far from the scene for fixed point (more than 2048 "
+                             "times the scene's size): move it closer or use float", err)
+            : SR_OK;
+        if (st != SR_OK)
+            return st;
+    }
     ctx->scale_log2 = k;
+    for (i = 0; i < ctx->nlights; i++) {
+        sr_light *l = &ctx->lights[i];
+        l->fade_w = (sr_wide)l->fade_distance << (16 + k);
+    }
     if (k == 0)
-        return 0;
+        return SR_OK;
     ctx->cam.location = sr_shift3(ctx->cam.location, k);
     ctx->cam.focal_distance = sr_shift(ctx->cam.focal_distance, k);
     ctx->cam.aperture = sr_shift(ctx->cam.aperture, k);
@@ -85,7 +180,8 @@ int sr_scene_normalize(sr_context *ctx)
             o->g.sphere.centre = sr_shift3(o->g.sphere.centre, k);
             o->g.sphere.radius = sr_shift(o->g.sphere.radius, k);
             if (o->g.sphere.radius <= 0)
-                return o->line;
+                return sr_normalize_error(err, o->line, 1,
+                                          "sphere radius too small to represent at this scene's size (fixed point)");
         } else if (o->type == SR_OBJ_PLANE) {
             o->g.plane.dist = sr_shift(o->g.plane.dist, k);
         } else {
@@ -98,17 +194,20 @@ int sr_scene_normalize(sr_context *ctx)
         l->pos = sr_shift3(l->pos, k);
         l->axis1 = sr_shift3(l->axis1, k);
         l->axis2 = sr_shift3(l->axis2, k);
-        l->fade_distance = sr_shift(l->fade_distance, k);
     }
-    return 0;
+    return SR_OK;
 }
 
 #else
 
-int sr_scene_normalize(sr_context *ctx)
+sr_status sr_scene_normalize(sr_context *ctx, sr_error *err)
 {
+    int i;
     ctx->scale_log2 = 0;
-    return 0;
+    for (i = 0; i < ctx->nlights; i++)
+        ctx->lights[i].fade_w = ctx->lights[i].fade_distance;
+    (void)err;
+    return SR_OK;
 }
 
 #endif

@@ -64,7 +64,8 @@ typedef struct sr_light {
     const uint16_t *wu, *wv; /* full grid: POV-Ray's quadrant-average weight of
                                 each column/row, in 2^-15 (see light.c) */
     int colour_decides;      /* |R|+|G|+|B| > 0.1: corners that differ matter */
-    sr_real fade_distance, fade_power;
+    sr_real fade_distance, fade_power;   /* as written (not scaled) */
+    sr_wide fade_w;          /* fade_distance in scene units, wide (normalize.c) */
     int fades;
     sr_real orient_len;      /* orient: |axis1|, the length of both turned axes */
     unsigned warned;         /* SR_LIGHT_WARN_* bits: POV-Ray's parse warnings */

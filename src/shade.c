@@ -56,17 +56,20 @@ static sr_rgb sr_light_terms(const sr_material *m, const sr_light *l, sr_vec3 n,
     return c;
 }
 
-/* POV-Ray's fade: 2 / (1 + (d / fade_distance)^fade_power). */
+/* POV-Ray's fade: 2 / (1 + (d / fade_distance)^fade_power), in [0, 2].
+ * Only ratios of at most 1 are formed, so nothing overflows however far the
+ * point or however small the fade distance (in fixed point d / fd could be
+ * 10^6, and its power far more): with x = (d/fd)^p when d <= fd, the fade
+ * is 2 / (1 + x); with y = (fd/d)^p otherwise, 2y / (1 + y). */
 static sr_real sr_fade(const sr_light *l, sr_real dist)
 {
-    sr_real q = sr_pow(sr_div(dist, l->fade_distance), l->fade_power);
-#if SR_FIXED
-    /* far points (a floor's horizon) saturate q: keep 1 + q in range; past
-     * 2^14 the fade is below 1.3e-4 anyway */
-    if (q > SR_R(16384))
-        q = SR_R(16384);
-#endif
-    return sr_div(SR_R(2), SR_R(1) + q);
+    sr_wide d = sr_wfrom(dist);
+    if (d <= l->fade_w)
+        return sr_div(SR_R(2), SR_R(1) + sr_pow(sr_wratio(d, l->fade_w), l->fade_power));
+    {
+        sr_real y = sr_pow(sr_wratio(l->fade_w, d), l->fade_power);
+        return sr_div(y * 2, SR_R(1) + y);
+    }
 }
 
 #if SR_ENABLE_AREA_LIGHTS
@@ -161,12 +164,26 @@ sr_rgb sr_trace(const sr_context *ctx, sr_worker *w, const sr_ray *primary, cons
         const sr_material *m;
         sr_shadow_self self;
         int outside;
+#if SR_FIXED
+        int far;
+#endif
         if (!sr_scene_nearest(ctx, &r, skip, &hit)) {
             total = sr_rgb_add(total, sr_rgb_mul(weight, ctx->background));
             break;
         }
         o = &ctx->objects[hit.obj];
         m = &ctx->materials[o->material];
+#if SR_FIXED
+        /* Origins are within SR_ORIGIN_MAX of the scene's centre, where every
+         * bounded object is nearer than SR_FAR_SHADE: a hit farther is on a
+         * plane near the horizon (float finds it at 10^6). It is shaded at
+         * SR_FAR_SHADE along the ray (the light there comes at the same
+         * grazing angle) and, being too far to start a ray from, reflects the
+         * background. */
+        far = hit.t > SR_FAR_SHADE;
+        if (far)
+            hit.t = SR_FAR_SHADE;
+#endif
         p = sr_v3_madd(r.o, r.d, hit.t);
         if (o->type == SR_OBJ_BOX) {
             /* exactly on the face: N.L then sees no rounding across it (a
@@ -181,6 +198,9 @@ sr_rgb sr_trace(const sr_context *ctx, sr_worker *w, const sr_ray *primary, cons
             else
                 p.z = face[2];
         }
+#if SR_FIXED
+        far = far || sr_max(sr_abs(p.x), sr_max(sr_abs(p.y), sr_abs(p.z))) > SR_ORIGIN_MAX;
+#endif
         n = sr_object_normal(o, &hit, p);
         outside = sr_v3_dot(n, r.d) <= 0;
         if (!outside)
@@ -203,6 +223,12 @@ sr_rgb sr_trace(const sr_context *ctx, sr_worker *w, const sr_ray *primary, cons
         if (ray_weight < ctx->adc_bailout)
             break;
         weight = sr_rgb_mul(weight, m->finish.reflection);
+#if SR_FIXED
+        if (far) {
+            total = sr_rgb_add(total, sr_rgb_mul(weight, ctx->background));
+            break;
+        }
+#endif
         {
             sr_vec3 d = sr_v3_madd(r.d, n, -2 * sr_v3_dot(r.d, n));
             sr_ray_init(&r, p, sr_v3_norm(d));
@@ -210,6 +236,9 @@ sr_rgb sr_trace(const sr_context *ctx, sr_worker *w, const sr_ray *primary, cons
         w->stats.reflection_rays++;
 #else
         (void)m;
+#if SR_FIXED
+        (void)far;
+#endif
         break;
 #endif
     }
