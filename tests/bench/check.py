@@ -1,0 +1,138 @@
+#!/usr/bin/env python3
+"""check.py - the bench's sanity checks: the numbers parse and hang together.
+
+    python3 tests/bench/check.py OUTDIR REPORT_DIR
+
+Reads OUTDIR/results.csv, meta.json, cortex_m.csv / cortex_m.json (or
+skipped.txt) and checks what must hold whatever the machine: times > 0,
+min <= median <= max, ray counts matching the knobs, PSNR rising with samples,
+the Cortex-M figures consistent - never a timing threshold. Prints a line per
+check and "N passed, M failed"; exits 1 if any failed.
+"""
+import csv
+import json
+import os
+import sys
+
+results = []
+
+
+def check(name, ok, detail=""):
+    results.append(bool(ok))
+    print("check: %-36s %s%s" % (name, "PASS" if ok else "FAIL", "  (%s)" % detail if detail else ""))
+
+
+def num(s):
+    return None if s == "n/a" else float(s)
+
+
+def main(argv):
+    out, rdir = argv
+    with open(os.path.join(out, "meta.json")) as f:
+        meta = json.load(f)
+    with open(os.path.join(out, "results.csv"), newline="") as f:
+        raw = list(csv.DictReader(f))
+    text = {"section", "knob", "value", "scene", "threads", "ref", "sr_times", "pov_times", "note"}
+    bad, rows = [], []
+    for r in raw:
+        try:
+            rows.append(dict(r, **{k: num(v) for k, v in r.items() if k not in text}))
+        except ValueError as e:
+            bad.append("%s=%s: %s" % (r["knob"], r["value"], e))
+    check("results.csv parses", rows and not bad, "; ".join(bad[:3]))
+    name = lambda r: "%s %s=%s" % (r["section"], r["knob"], r["value"])  # noqa: E731
+
+    bad = [name(r) + " " + w for r in rows for w in ("sr", "pov") if r[w + "_wall_med"] is not None and
+           not 0 < r[w + "_wall_min"] <= r[w + "_wall_med"] <= r[w + "_wall_max"]]
+    bad += [name(r) + " trace" for r in rows if r["pov_trace_med"] is not None and r["pov_trace_med"] <= 0]
+    check("times positive, min <= median <= max", not bad, ", ".join(bad[:3]))
+    bad = [name(r) + ": " + r["note"] for r in rows if r["sr_wall_med"] is None]
+    check("scanray rendered every variant", not bad, "; ".join(bad[:3]))
+    if meta["povray"]:
+        bad = meta["pov_failures"] + [name(r) for r in rows if r["section"] in ("sweep", "bvh") and
+                                      r["knob"] != "math" and r["pov_wall_med"] is None]
+        check("povray rendered every variant", not bad, "; ".join(bad[:3]))
+    refs = meta["refs"]
+    for ref in ("soft", "adaptive", "dof", "soft_ai", "size"):
+        check("reference %s rendered" % ref, refs.get(ref, {}).get("ok"), refs.get(ref, {}).get("note", "missing"))
+
+    sweep = lambda knob: [r for r in rows if r["section"] == "sweep" and r["knob"] == knob]  # noqa: E731
+    grid = [r for r in sweep("grid") if r["shadow_rays"]]
+    base = [r for r in grid if r["value"] == "1"]
+    worst = max((abs(r["shadow_rays"] / (float(r["value"]) ** 2 * base[0]["shadow_rays"]) - 1)
+                 for r in grid), default=1) if base else 1
+    check("grid: shadow_rays ~ n^2", len(grid) > 1 and worst < 0.10,
+          "largest deviation from n^2 x shadow_rays(n=1): %.2f %%" % (100 * worst))
+    bad = []
+    for r in rows:
+        want = r["width"] * r["height"] * (float(r["value"]) if r["knob"] == "blur_samples" else 1)
+        if r["primary_rays"] is not None and r["primary_rays"] != want:
+            bad.append("%s: %d != %d" % (name(r), r["primary_rays"], want))
+    check("primary_rays = pixels x samples", not bad and any(r["primary_rays"] for r in rows), "; ".join(bad[:3]))
+    bad = [name(r) for r in rows if r["reflection_rays"] not in (None, 0)]
+    check("reflection_rays = 0 (no mirrors)", not bad, ", ".join(bad))
+    for knob in ("grid", "blur_samples"):
+        pts = sorted((float(r["value"]), r["sr_psnr"]) for r in sweep(knob) if r["sr_psnr"] is not None)
+        check("%s: PSNR rises" % knob, len(pts) >= 3 and all(b[1] > a[1] for a, b in zip(pts, pts[1:])),
+              " < ".join("%g:%.1f" % p for p in pts))
+    for sec in ("sweep", "adaptive_hl"):
+        for a in [r for r in rows if r["section"] == sec and r["knob"] == "adaptive"]:
+            f = [r for r in rows if r["section"] == sec and r["knob"] == "full_grid" and r["value"] == a["value"]]
+            check("%s %s: adaptive 1 casts fewer shadow rays" % (sec, a["value"]),
+                  f and a["shadow_rays"] and f[0]["shadow_rays"] and a["shadow_rays"] < f[0]["shadow_rays"],
+                  "%s vs %s" % (a["shadow_rays"], f and f[0]["shadow_rays"]))
+    bvh = [r for r in rows if r["section"] == "bvh"]
+    check("bvh: same primary rays, N+1 objects",
+          bvh and len({r["primary_rays"] for r in bvh}) == 1 and
+          all(r["objects"] == float(r["value"]) + 1 for r in bvh),
+          ", ".join("%s:%s" % (r["value"], r["objects"]) for r in bvh))
+    ttfl = [r for r in rows if r["section"] == "first_line"]
+    check("first scanline: 0 < t <= whole image", len(ttfl) == 2 and all(
+        r["first_row_min"] is not None and 0 < r["first_row_min"] and r["first_row_med"] <= r["sr_wall_med"]
+        for r in ttfl), "; ".join(r["note"] for r in ttfl if r["note"]))
+    x = meta.get("imagemagick")
+    if x and x["imagemagick"] is not None:
+        check("sr_psnr = ImageMagick PSNR", abs(x["sr_psnr"] - x["imagemagick"]) < 0.01,
+              "%.4f vs %.4f" % (x["sr_psnr"], x["imagemagick"]))
+
+    skipped = os.path.join(out, "skipped.txt")
+    skipped = open(skipped).read() if os.path.exists(skipped) else ""
+    if "Cortex-M" not in skipped:
+        cortex_m(out)
+    check("plot written", os.path.exists(os.path.join(rdir, "accuracy_vs_time.png")) or "the plot" in skipped)
+    print("%d passed, %d failed" % (sum(results), len(results) - sum(results)))
+    return 0 if all(results) else 1
+
+
+def cortex_m(out):
+    try:
+        with open(os.path.join(out, "cortex_m.csv"), newline="") as f:
+            rows = [{k: v if k in ("kind", "image", "cpu", "core", "compiled_out") else num(v)
+                     for k, v in r.items()} for r in csv.DictReader(f)]
+        with open(os.path.join(out, "cortex_m.json")) as f:
+            cm = json.load(f)
+    except (OSError, ValueError) as e:
+        check("cortex-m: results parse", False, str(e))
+        return
+    imgs = {r["image"]: r for r in rows if r["kind"] == "image"}
+    t, cfg = cm["targets"], cm["config"]
+
+    def target(name, bad):
+        check("cortex-m: make %s parses" % name, t[name]["status"] == 0 and not bad,
+              "; ".join(bad + t[name]["errors"])[:300])
+    target("size", [i for i, d in imgs.items() if d["flash"] is None or not (
+        d["flash"] > 0 and 0 < d["stack_hw"] <= d["stack"] and d["ram"] == d["data"] + d["bss"] + d["stack_hw"]
+        and 0 < d["used"] <= d["block"] <= d["bss"])])
+    target("cycles", [i for i, d in imgs.items() if not (d["instructions_per_pixel"] or 0) > 0 or
+                      d["pixels"] != cfg["width"] * cfg["height"]] +
+           ([] if imgs["scanray"]["math_fixed"] == 1 else ["scanray.elf is not the fixed-point build"]))
+    if "size-features" in t:
+        fs = [r for r in rows if r["kind"] == "feature"]
+        target("size-features", (["the full image is not first"] if not fs or fs[0]["compiled_out"] != "nothing"
+                                 or fs[0]["flash_delta"] != 0 else []) +
+               ["%s grows the flash" % r["compiled_out"] for r in fs if r["flash_delta"] > 0] +
+               (["full flash differs from make size"] if fs and fs[0]["flash"] != imgs["scanray"]["flash"] else []))
+
+
+if __name__ == "__main__":
+    sys.exit(main(sys.argv[1:]))
