@@ -1,14 +1,11 @@
 #!/usr/bin/env python3
-"""measure.py - the measurements of the bench: every row of OUTDIR/results.csv.
+"""measure.py - the bench's measurements: OUTDIR/results.csv and meta.json.
 
-    python3 tests/bench/measure.py [--quick] [--no-povray] SCANRAY PSNR OUTDIR
+    python3 tests/bench/measure.py [--quick] [--no-povray] SCANRAY PSNR OUTDIR   (run.sh calls it)
 
-(run.sh calls it.) Renders variants of the bundled scenes (sed/awk rewrites
-into OUTDIR/variants/) with scanray -j 1 and POV-Ray 3.7 +WT1, the runs of
-all the values of a knob and of both renderers interleaved, and measures each
-image's error against the same scene converged, by sr_psnr. Writes
-OUTDIR/results.csv (one row per scene/knob/value) and OUTDIR/meta.json
-(machine, versions, references, cross-checks). Python 3 standard library.
+Renders variants of the bundled scenes (sed/awk rewrites in OUTDIR/variants/)
+with scanray -j 1 and POV-Ray 3.7 +WT1, runs interleaved, and measures each
+image's error against the same scene converged, by sr_psnr. Standard library.
 """
 import argparse
 import csv
@@ -54,13 +51,11 @@ FIELDS = ["section", "knob", "value", "scene", "width", "height", "threads", "re
 
 
 def run(cmd):
-    return subprocess.run(cmd, capture_output=True, text=True, errors="replace")
-
-
-def timed(cmd):
+    """The finished command, with its wall time in .seconds."""
     t0 = time.perf_counter()
-    p = run(cmd)
-    return p, time.perf_counter() - t0
+    p = subprocess.run(cmd, capture_output=True, text=True, errors="replace")
+    p.seconds = time.perf_counter() - t0
+    return p
 
 
 def last_line(p):
@@ -80,11 +75,6 @@ def other_cores(t0):
     """Cores busy with OTHER work since cpu_now() gave T0 (0 = quiet machine)."""
     t1 = cpu_now()
     return max(0.0, (t1[1] - t0[1] - (t1[2] - t0[2])) / max(t1[0] - t0[0], 1e-9))
-
-
-def loadavg():
-    with open("/proc/loadavg") as f:
-        return " ".join(f.read().split()[:3])
 
 
 # ---- P6 images, for the image-size knob -------------------------------------
@@ -158,8 +148,7 @@ class Bench:
         self.out = os.path.abspath(a.outdir)
         self.scanray, self.psnr = a.scanray, a.psnr
         self.vdir, self.idir = os.path.join(self.out, "variants"), os.path.join(self.out, "img")
-        self.cache = os.environ.get("BENCH_CACHE") or os.path.join(self.out, "povray-cache")
-        for d in (self.vdir, self.idir, self.cache):
+        for d in (self.vdir, self.idir):
             os.makedirs(d, exist_ok=True)
         self.pov = None
         if not a.no_povray:
@@ -234,23 +223,12 @@ class Bench:
         return out if p.returncode == 0 else None
 
     def pov_ref(self, name, scene, w, h):
-        """A converged POV-Ray render, cached by scene text, options and version."""
-        with open(scene, "rb") as f:
-            key = hashlib.sha256(f.read() + " ".join(self.pov_cmd("", w, h, "", None)).encode() +
-                                 self.pov.encode()).hexdigest()[:24]
-        cached, out = os.path.join(self.cache, key + ".ppm"), os.path.join(self.idir, "ref_%s.pov.ppm" % name)
-        note = "cached"
-        if not os.path.exists(cached):
-            tmp = cached[:-4] + ".tmp.ppm"
-            p = run(self.pov_cmd(scene, w, h, tmp, None))
-            if p.returncode != 0 or not os.path.exists(tmp):
-                self.pov_failures.append("reference %s: %s" % (name, last_line(p)))
-                return None
-            os.replace(tmp, cached)
-            note = "rendered"
-        shutil.copyfile(cached, out)
-        self.refs[name] = dict(by="povray", ok=True, note=note)
-        return out
+        """A converged POV-Ray render (default threads), for one cross-check."""
+        out = os.path.join(self.idir, "ref_%s.pov.ppm" % name)
+        p = run(self.pov_cmd(scene, w, h, out, None))
+        ok = p.returncode == 0 and os.path.exists(out)
+        self.refs[name] = dict(by="povray", ok=ok, note="" if ok else last_line(p))
+        return out if ok else None
 
     def measure(self, section, items, ref=None, ref_label="", runs_sr=None, runs_pov=None):
         """Time ITEMS (dicts: knob, value, scene, w, h; optional threads, extra,
@@ -268,29 +246,26 @@ class Bench:
                       trace=[], povt=[], stats={}, sr_err="", pov_err="")
             it.setdefault("threads", 1)
             it["pov"] = it.get("pov", True) and self.pov is not None
-            for img in (it["sr_img"], it["pov_img"]):
-                if os.path.exists(img):
-                    os.remove(img)
         for r in range(max(runs_sr, runs_pov)):
             for it in items:
                 if r < runs_sr and not it["sr_err"]:
-                    p, dt = timed(self.sr_cmd(it["scene"], it["w"], it["h"], it["sr_img"],
+                    p = run(self.sr_cmd(it["scene"], it["w"], it["h"], it["sr_img"],
                                               it["threads"], it.get("extra", ())))
                     if p.returncode != 0:
                         it["sr_err"] = last_line(p)
                         continue
                     it["stats"] = dict(re.findall(r"^([a-z_]+)=(\S+)$", p.stderr, re.M))
-                    it["sr"].append(dt)
+                    it["sr"].append(p.seconds)
                     it["render"].append(float(it["stats"].get("seconds", "nan")))
                 if r < runs_pov and it["pov"] and not it["pov_err"]:
-                    p, dt = timed(self.pov_cmd(it["scene"], it["w"], it["h"], it["pov_img"],
+                    p = run(self.pov_cmd(it["scene"], it["w"], it["h"], it["pov_img"],
                                                it["threads"]))
                     tr = re.search(r"Trace Time:.*\(([0-9.]+) seconds\)", p.stderr)
                     if p.returncode != 0 or not tr or not os.path.exists(it["pov_img"]):
                         it["pov_err"] = last_line(p)
                         self.pov_failures.append("%s %s: %s" % (it["knob"], it["value"], it["pov_err"]))
                         continue
-                    it["povt"].append(dt)
+                    it["povt"].append(p.seconds)
                     it["trace"].append(float(tr.group(1)))
                     sh = re.search(r"Shadow Ray Tests:\s+([0-9]+)", p.stderr)
                     it["pov_shadow"] = sh and int(sh.group(1))
@@ -419,12 +394,6 @@ def log(msg):
     print("bench: " + msg, flush=True)
 
 
-def cell(v):
-    if v is None:
-        return "n/a"
-    return "%.6g" % v if isinstance(v, float) else v
-
-
 def main():
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--quick", action="store_true")
@@ -432,14 +401,15 @@ def main():
     for name in ("scanray", "psnr", "outdir"):
         ap.add_argument(name)
     a = ap.parse_args()
-    t0, load0, start = cpu_now(), loadavg(), time.strftime("%Y-%m-%d %H:%M UTC", time.gmtime())
+    t0, load0, start = cpu_now(), open("/proc/loadavg").read().rsplit(" ", 2)[0], time.strftime("%Y-%m-%d %H:%M UTC", time.gmtime())
     b = Bench(a)
     extra = b.run_all()
     with open(os.path.join(b.out, "results.csv"), "w", newline="") as f:
         wr = csv.DictWriter(f, FIELDS)
         wr.writeheader()
         for r in b.rows:
-            wr.writerow({k: cell(r.get(k)) for k in FIELDS})
+            wr.writerow({k: "n/a" if r.get(k) is None else "%.6g" % r[k] if isinstance(r[k], float)
+                         else r[k] for k in FIELDS})
     with open("/proc/cpuinfo") as f:
         cpu = (re.findall(r"^model name\s*:\s*(.*)$", f.read(), re.M) or ["unknown"])[0]
     with open(a.scanray, "rb") as f:
@@ -447,7 +417,7 @@ def main():
     head = run(["git", "-C", ROOT, "rev-parse", "--short", "HEAD"]).stdout.strip()
     meta = dict(mode="quick" if a.quick else "full", config=b.c, start=start,
                 minutes=(time.time() - t0[0]) / 60, tree=head, nproc=os.cpu_count(), cpu=cpu,
-                load_start=load0, load_end=loadavg(), other_cores=other_cores(t0),
+                load_start=load0, load_end=open("/proc/loadavg").read().rsplit(" ", 2)[0], other_cores=other_cores(t0),
                 scanray=(lambda v: (v.stdout + v.stderr).strip())(run([a.scanray, "--version"])), scanray_sha=sha,
                 povray=b.pov, **extra)
     with open(os.path.join(b.out, "meta.json"), "w") as f:

@@ -95,33 +95,12 @@ def headlines(rows, meta, cm):
                     "**%s fewer** (%s vs %s); **%s dB**" % (
                         times(div(v(full[0], "shadow_rays"), v(ad[0], "shadow_rays"))),
                         cnt(v(ad[0], "shadow_rays")), cnt(v(full[0], "shadow_rays")), db(v(ad[0], "sr_psnr")))))
-    for a in pick("sweep", "adaptive"):
-        f = pick("sweep", "full_grid", a["value"])[0]
-        out.append(("adaptive_17 %sx%s: %s×%s `adaptive 1` vs full: shadow rays; scanray time; PSNR vs "
-                    "reference" % (a["width"], a["height"], a["value"], a["value"]),
-                    "%s fewer (%s vs %s); %s s vs %s s; %s vs %s dB" % (
-                        times(div(v(f, "shadow_rays"), v(a, "shadow_rays"))), cnt(v(a, "shadow_rays")),
-                        cnt(v(f, "shadow_rays")), secs(v(a, "sr_wall_med")), secs(v(f, "sr_wall_med")),
-                        db(v(a, "sr_psnr")), db(v(f, "sr_psnr")))))
     bvh = pick("bvh", "spheres")
     if len(bvh) > 1:
-        a, b = bvh[0], bvh[-1]
         out.append(("BVH: many_spheres %s → %s spheres: wall time ratio (goal: far slower than the objects)"
-                    % (a["value"], b["value"]),
-                    "scanray ×%.2f (render ×%.2f); POV-Ray ×%.2f" % tuple(
-                        div(v(b, k), v(a, k)) or float("nan")
+                    % (bvh[0]["value"], bvh[-1]["value"]), "scanray ×%s (render ×%s); POV-Ray ×%s" % tuple(
+                        "%.2f" % (div(v(bvh[-1], k), v(bvh[0], k)) or math.nan)
                         for k in ("sr_wall_med", "sr_render_med", "pov_wall_med"))))
-    t1, td = pick("sweep", "threads", "1"), pick("sweep", "threads", "default")
-    if t1 and td:
-        out.append(("threads: -j 1 ÷ default threads, wall time (nproc %s)" % meta["nproc"],
-                    "scanray ×%s; POV-Ray ×%s" % tuple(
-                        "%.2f" % (div(v(t1[0], k), v(td[0], k)) or float("nan"))
-                        for k in ("sr_wall_med", "pov_wall_med"))))
-    fl, fx = pick("sweep", "math", "float"), pick("sweep", "math", "fixed")
-    if fl and fx:
-        out.append(("--math fixed ÷ float, wall time on this host (with its FPU); PSNR fixed, float",
-                    "×%.2f; %s dB, %s dB" % (div(v(fx[0], "sr_wall_med"), v(fl[0], "sr_wall_med")) or
-                                             float("nan"), db(v(fx[0], "sr_psnr")), db(v(fl[0], "sr_psnr")))))
     for r in pick("first_line", "threads"):
         out.append(("time to first scanline, soft_16x16 %sx%s, -j %s (header + 1 row on the pipe); whole image"
                     % (r["width"], r["height"], r["value"]),

@@ -16,7 +16,6 @@
 # arm-none-eabi-gcc and qemu-system-arm (gcc-arm-none-eabi, qemu-system-arm).
 # With CI=true a missing tool is a failure; else its part is skipped with a
 # message naming the package (gnuplot is required for the full run).
-# BENCH_CACHE: where converged POV-Ray references are cached (OUTDIR/povray-cache).
 set -uo pipefail
 
 here=$(cd "$(dirname "$0")" && pwd)
