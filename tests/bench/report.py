@@ -173,15 +173,13 @@ def main(argv):
         return 2
     out, rdir = argv
 
-    def load(name, default=None):
-        path = os.path.join(out, name)
-        if not os.path.exists(path):
+    def load(name, read, default=None):
+        if not os.path.exists(os.path.join(out, name)):
             return default
-        with open(path, newline="") as f:
-            return json.load(f) if name.endswith(".json") else \
-                list(csv.DictReader(f)) if name.endswith(".csv") else f.read().strip()
-    rows, meta = load("results.csv"), load("meta.json")
-    cm, cmj = load("cortex_m.csv", []), load("cortex_m.json", {})
+        with open(os.path.join(out, name), newline="") as f:
+            return read(f)
+    rows, meta = load("results.csv", lambda f: list(csv.DictReader(f))), load("meta.json", json.load)
+    cm, cmj = load("cortex_m.csv", lambda f: list(csv.DictReader(f)), []), load("cortex_m.json", json.load)
     run = table(["run", ""], [
         ("date, duration", "%s, %.1f min (%s run); tree %s" % (meta["start"], meta["minutes"], meta["mode"],
                                                                 meta["tree"])),
@@ -191,7 +189,7 @@ def main(argv):
         ("scanray", "%s (binary sha256 %s…, copied before the run)" % (meta["scanray"].replace("\n", " "),
                                                                      meta["scanray_sha"])),
         ("POV-Ray", meta["povray"] or "not installed")] +
-        [("skipped", s) for s in (load("skipped.txt") or "").splitlines()])
+        [("skipped", s) for s in load("skipped.txt", lambda f: f.read().splitlines(), [])])
     ref = [r for r in rows if r["knob"] == "grid"]
     x, crosschecks = meta.get("imagemagick"), []
     if x:

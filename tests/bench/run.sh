@@ -3,19 +3,13 @@
 #
 # usage: tests/bench/run.sh [--quick] [--report-dir DIR] [--build-root O] SCANRAY PSNR OUTDIR
 #
-#   make bench        full sweep; rewrites tests/bench/REPORT.md and accuracy_vs_time.png
-#   make bench-quick  --quick: small images, 3 runs; report and plot go to OUTDIR
-#
-# Steps, one job each: cortex_m.py (make PORT=cortex-m O=O size [size-features]
-# cycles -> OUTDIR/cortex_m.csv), measure.py (the sweep -> OUTDIR/results.csv),
-# report.py (CSV -> REPORT.md tables + plot.gp), check.py (the numbers parse
-# and are sane; never a timing threshold). Last line "N passed, M failed";
-# exit 0 if all passed, 1 if any failed, 2 on a usage error.
-#
-# Needs python3, sed, awk, make, gnuplot (Debian gnuplot-nox), povray (povray),
-# arm-none-eabi-gcc and qemu-system-arm (gcc-arm-none-eabi, qemu-system-arm).
-# With CI=true a missing tool is a failure; else its part is skipped with a
-# message naming the package (gnuplot is required for the full run).
+# Runs cortex_m.py (-> OUTDIR/cortex_m.csv), measure.py (-> OUTDIR/results.csv),
+# report.py (-> REPORT.md and accuracy_vs_time.png in DIR: tests/bench/, or
+# OUTDIR with --quick) and check.py (the numbers are sane; never a timing
+# threshold). Last line "N passed, M failed"; exit 1 if any failed, 2 on a
+# usage error. A missing povray, gnuplot or Cortex-M tool skips its part with a
+# message naming the Debian package; with CI=true (or gnuplot in a full run)
+# it is a failure.
 set -uo pipefail
 
 here=$(cd "$(dirname "$0")" && pwd)
@@ -46,9 +40,7 @@ missing() {
     [[ ${CI:-} == true ]] && fail "$1 not found — install the Debian package $2"
     echo "bench: *** $1 not found: $3 SKIPPED — install the Debian package $2 ***" | tee -a "$out/skipped.txt"
 }
-for tool in python3 sed awk make; do
-    command -v "$tool" >/dev/null 2>&1 || fail "$tool not found"
-done
+for tool in python3 sed awk make; do command -v "$tool" >/dev/null || fail "$tool not found"; done
 povray=()
 missing povray povray "POV-Ray columns" && povray=(--no-povray)
 if (( ${#quick[@]} == 0 )) && ! command -v gnuplot >/dev/null 2>&1; then
