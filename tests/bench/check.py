@@ -124,7 +124,7 @@ def cortex_m(out):
         d["flash"] > 0 and 0 < d["stack_hw"] <= d["stack"] and d["ram"] == d["data"] + d["bss"] + d["stack_hw"]
         and 0 < d["used"] <= d["block"] <= d["bss"])])
     target("cycles", [i for i, d in imgs.items() if not (d["instructions_per_pixel"] or 0) > 0 or
-                      d["pixels"] != cfg["width"] * cfg["height"]] +
+                      d["pixels"] != int(cfg["width"] or 0) * int(cfg["height"] or 0)] +
            ([] if imgs["scanray"]["math_fixed"] == 1 else ["scanray.elf is not the fixed-point build"]))
     if "size-features" in t:
         fs = [r for r in rows if r["kind"] == "feature"]

@@ -1,17 +1,13 @@
 #!/usr/bin/env python3
-"""cortex_m.py - the Cortex-M reading: flash, RAM and instructions per pixel of
-the bare-metal images (port/cortex-m/README.md).
+"""cortex_m.py - the Cortex-M reading: flash, RAM and instructions per pixel
+of the bare-metal images (port/cortex-m/README.md).
 
     python3 tests/bench/cortex_m.py [--quick] BUILD_ROOT OUTDIR
 
-Runs `make PORT=cortex-m O=BUILD_ROOT size size-features cycles` from the top
-of the tree, one target at a time (--quick: no size-features, which builds
-four more images), keeps each target's output in OUTDIR/cortex-m/TARGET.log
-and writes what they print as OUTDIR/cortex_m.csv (a row per image and per
-feature build) and OUTDIR/cortex_m.json (each target's exit status and
-seconds, the build's scene, size, block, stack and tool versions). A failing
-target is recorded there, not raised: check.py fails on it. The port's knobs
-(SR_CM_*) come from the environment; make's own MAKEFLAGS are not passed on.
+Runs `make PORT=cortex-m O=BUILD_ROOT size cycles size-features` (--quick: not
+size-features) and writes what they print as OUTDIR/cortex_m.csv and .json;
+a failing target is recorded there (check.py fails on it), not raised. The
+SR_CM_* knobs come from the environment; make's own MAKEFLAGS are not passed.
 """
 import csv
 import json
@@ -63,26 +59,20 @@ def parse(texts):
 
 
 def config(build):
-    """Scene, size, block, stack and compiler of the M3 image, from the flags
-    files port.mk keeps beside its objects."""
-    def read(name):
-        try:
+    """Scene, size and compiler of the M3 image (from the flags port.mk keeps
+    beside its objects), the compiler's and QEMU's versions."""
+    text = ""
+    for name in ("port.flags", "core.flags"):
+        if os.path.exists(os.path.join(build, "m3", name)):
             with open(os.path.join(build, "m3", name)) as f:
-                return f.read().strip()
-        except OSError:
-            return ""
-    port, core, link = read("port.flags"), read("core.flags"), read("link.flags")
-    cfg = {}
-    for key, text, pat in (("width", port, r"-DSR_CM_WIDTH=(\d+)"), ("height", port, r"-DSR_CM_HEIGHT=(\d+)"),
-                           ("block", port, r"-DSR_CM_BLOCK_SIZE=(\d+)"), ("scene", port, r"(\S+\.pov)\s*$"),
-                           ("stack", link, r"__stack_size=(\d+)"), ("opt", core, r"(-O[0-9sgz]?)\b")):
-        m = re.search(pat, text)
-        cfg[key] = m and (int(m.group(1)) if m.group(1).isdigit() else m.group(1))
-    for key, tool in (("cc", core.split()[0] if core else "arm-none-eabi-gcc"),
+                text += f.read() + "\n"
+    cfg = {k: (re.findall(pat, text, re.M) or [None])[0] for k, pat in (
+        ("width", r"-DSR_CM_WIDTH=(\d+)"), ("height", r"-DSR_CM_HEIGHT=(\d+)"),
+        ("scene", r"(\S+\.pov)\s*$"), ("cc", r"^(\S+gcc)\b"), ("opt", r"\s(-O[0-9sgz]?)\s"))}
+    for key, tool in (("cc", cfg["cc"] or "arm-none-eabi-gcc"),
                       ("qemu", os.environ.get("QEMU_SYSTEM_ARM", "qemu-system-arm"))):
         try:
-            cfg[key] = subprocess.run([tool, "--version"], capture_output=True,
-                                      text=True).stdout.partition("\n")[0]
+            cfg[key] = subprocess.run([tool, "--version"], capture_output=True, text=True).stdout.partition("\n")[0]
         except OSError:
             cfg[key] = None
     return cfg

@@ -141,7 +141,6 @@ def cortex_m(cm, cmj):
     c, t = cmj["config"], cmj["targets"]
     config = table(["", ""], [
         ("scene, size", "`%s` at %sx%s" % (c["scene"], c["width"], c["height"])),
-        ("core block, stack (bytes)", "%s, %s" % (cnt(c["block"]), cnt(c["stack"]))),
         ("compiler", "%s `%s`" % (c["cc"], c["opt"])), ("QEMU", c["qemu"]),
         ("targets (seconds, builds included)", ", ".join("`%s` %s s (exit %d)" % (k, x["seconds"], x["status"])
                                                          for k, x in t.items()))])
