@@ -238,7 +238,7 @@ class Bench:
         one comparable with REF first)."""
         runs_sr = runs_sr or self.c["runs_sr"]
         runs_pov = runs_pov if runs_pov is not None else self.c["runs_pov"]
-        log("%s %s: %s" % (section, items[0]["knob"], ", ".join(str(i["value"]) for i in items)))
+        log("%s: %s" % (section, ", ".join("%s=%s" % (i["knob"], i["value"]) for i in items)))
         t0 = cpu_now()
         for it in items:
             base = os.path.join(self.idir, "%s_%s_%s" % (section, it["knob"], it["value"]))
@@ -401,7 +401,10 @@ def main():
     for name in ("scanray", "psnr", "outdir"):
         ap.add_argument(name)
     a = ap.parse_args()
-    t0, load0, start = cpu_now(), open("/proc/loadavg").read().rsplit(" ", 2)[0], time.strftime("%Y-%m-%d %H:%M UTC", time.gmtime())
+    def loadavg():
+        with open("/proc/loadavg") as f:
+            return f.read().rsplit(" ", 2)[0]
+    t0, load0, start = cpu_now(), loadavg(), time.strftime("%Y-%m-%d %H:%M UTC", time.gmtime())
     b = Bench(a)
     extra = b.run_all()
     with open(os.path.join(b.out, "results.csv"), "w", newline="") as f:
@@ -417,7 +420,7 @@ def main():
     head = run(["git", "-C", ROOT, "rev-parse", "--short", "HEAD"]).stdout.strip()
     meta = dict(mode="quick" if a.quick else "full", config=b.c, start=start,
                 minutes=(time.time() - t0[0]) / 60, tree=head, nproc=os.cpu_count(), cpu=cpu,
-                load_start=load0, load_end=open("/proc/loadavg").read().rsplit(" ", 2)[0], other_cores=other_cores(t0),
+                load_start=load0, load_end=loadavg(), other_cores=other_cores(t0),
                 scanray=(lambda v: (v.stdout + v.stderr).strip())(run([a.scanray, "--version"])), scanray_sha=sha,
                 povray=b.pov, **extra)
     with open(os.path.join(b.out, "meta.json"), "w") as f:
