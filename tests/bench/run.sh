@@ -38,7 +38,8 @@ fail() { echo "bench: $1"; echo "0 passed, 1 failed"; exit 1; }
 missing() {
     command -v "$1" >/dev/null 2>&1 && return 1
     [[ ${CI:-} == true ]] && fail "$1 not found — install the Debian package $2"
-    echo "bench: *** $1 not found: $3 SKIPPED — install the Debian package $2 ***" | tee -a "$out/skipped.txt"
+    echo "$1 not found: $3 skipped — install the Debian package $2" >>"$out/skipped.txt"
+    echo "bench: *** $1 not found: $3 SKIPPED — install the Debian package $2 ***"
 }
 for tool in python3 sed awk make; do command -v "$tool" >/dev/null || fail "$tool not found"; done
 povray=()
