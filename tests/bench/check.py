@@ -53,7 +53,7 @@ def main(argv):
                                       r["knob"] != "math" and r["pov_wall_med"] is None]
         check("povray rendered every variant", not bad, "; ".join(bad[:3]))
     refs = meta["refs"]
-    for ref in ("soft", "adaptive", "dof", "soft_ai", "size"):
+    for ref in ("soft", "adaptive", "dof", "soft_ai", "size") + (("soft_pov",) if meta["povray"] else ()):
         check("reference %s rendered" % ref, refs.get(ref, {}).get("ok"), refs.get(ref, {}).get("note", "missing"))
 
     sweep = lambda knob: [r for r in rows if r["section"] == "sweep" and r["knob"] == knob]  # noqa: E731
