@@ -5,7 +5,8 @@
 #   make run SCENE=scenes/soft_2x2.pov   render a scene to $(O)/SCENE.png
 #   make CROSS_COMPILE=aarch64-linux-gnu- O=build-arm64   cross build
 #   make SANITIZE=1 check      ASan + UBSan build and tests
-#   V=1 verbose, O=dir build directory, PORT=host|cortex-m
+#   V=1 verbose, O=dir build directory, PORT=host|cortex-m|template|NAME (port/NAME/port.mk)
+#   SR_PORTS="linux-fb gpiod"  the CLI's optional device ports (default: all)
 #
 # CC= and CFLAGS= from the command line (Buildroot style) are honoured: the
 # flags the project needs live in SR_* variables and are always added.
@@ -94,17 +95,30 @@ FX_CORE_SRCS := $(CORE_SRCS) src/real_fixed.c
 
 BUILD := $(O)/$(PORT)
 
-ifeq ($(PORT),cortex-m)
-include port/cortex-m/port.mk
+# ---- ports: PORT=NAME builds port/NAME/port.mk's targets instead of the host's
+# (a new port is a new folder: port/template/ is one to copy). The port.mk
+# sees everything defined above (CORE_SRCS, SR_CORE_CFLAGS, BUILD, Q ...).
+ifneq ($(PORT),host)
+ifeq ($(wildcard port/$(PORT)/port.mk),)
+$(error PORT=$(PORT): there is no port/$(PORT)/port.mk (ports: host $(patsubst port/%/port.mk,%,$(wildcard port/*/port.mk))))
+endif
+include port/$(PORT)/port.mk
 else
 
 # ---- host -------------------------------------------------------------------
-HOST_PORT_SRCS :=
-HOST_PORT_CFLAGS :=
+# port/common/: what every port shares (pixel formats, error messages).
+HOST_PORT_SRCS := port/common/sr_pixfmt.c port/common/sr_errf.c
+HOST_PORT_CFLAGS := -Iport/common
 HOST_PORT_LIBS :=
 HOST_PORT_DEFS :=
--include port/linux-fb/module.mk
--include port/gpiod/module.mk
+# The CLI's optional device ports, each a port/NAME/module.mk that appends
+# to HOST_PORT_*: linux-fb (--fb) and gpiod (--leds). SR_PORTS picks them
+# (default: every folder that has one), e.g. `make SR_PORTS=gpiod` builds
+# without the framebuffer; a port left out (or its folder deleted) makes
+# its option say that it was not built.
+SR_PORTS ?= $(patsubst port/%/module.mk,%,$(wildcard port/*/module.mk))
+$(foreach p,$(SR_PORTS),$(if $(wildcard port/$(p)/module.mk),,$(error SR_PORTS: there is no port/$(p)/module.mk)))
+include $(foreach p,$(SR_PORTS),port/$(p)/module.mk)
 # PNG output of the CLI through libpng (optional, like the LED port)
 -include port/host/png.mk
 
@@ -187,12 +201,17 @@ UNIT_LIBS := $(shell $(PKG_CONFIG) --libs cmocka 2>/dev/null || echo -lcmocka)
 # sources (named in the test file's "// links:" line)
 # (the port sources are prerequisites too: touching one rebuilds its test)
 sr_unit_links = $(shell sed -n 's|^// links: ||p' $(1))
+# a test that links an optional port's files (port/NAME/...) is built only
+# when SR_PORTS has NAME
+sr_unit_ports = $(filter-out host common,$(foreach f,$(filter port/%,$(call sr_unit_links,$(1))),$(word 2,$(subst /, ,$(f)))))
+UNIT_SRCS := $(foreach t,$(UNIT_SRCS),$(if $(filter-out $(SR_PORTS),$(call sr_unit_ports,$(t))),,$(t)))
+UNIT_BINS := $(patsubst tests/unit/%.c,$(BUILD)/tests/%,$(UNIT_SRCS))
 .SECONDEXPANSION:
 $(BUILD)/tests/%: tests/unit/%.c $(BUILD)/core/scanray.o.raw $(wildcard tests/unit/*.h) \
                   $$(call sr_unit_links,tests/unit/$$*.c) $(wildcard port/*/*.h)
 	@mkdir -p $(dir $@)
 	@$(if $(Q),echo "  TEST    $@")
-	$(Q)$(CC) $(CFLAGS) $(SR_HOST_CFLAGS) $(HOST_PORT_DEFS) -Isrc -Iport/host -Iport/linux-fb -Iport/gpiod -o $@ $< \
+	$(Q)$(CC) $(CFLAGS) $(SR_HOST_CFLAGS) $(HOST_PORT_DEFS) -Isrc -Iport/host -Iport/common -Iport/linux-fb -Iport/gpiod -o $@ $< \
 	    $(shell sed -n 's|^// links: ||p' $<) $(BUILD)/core/scanray.o.raw $(UNIT_LIBS) -lm
 
 # the property test once more against the fixed core (its unrenamed object)

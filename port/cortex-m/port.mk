@@ -59,8 +59,9 @@ endif
 SR_CM_CPU_M3 := -mcpu=cortex-m3 -mthumb -mfloat-abi=soft
 SR_CM_CPU_M4F := -mcpu=cortex-m4 -mthumb -mfpu=fpv4-sp-d16 -mfloat-abi=hard
 
-SR_CM_PORT_SRCS := $(SR_CM)/startup.c $(SR_CM)/main.c $(SR_CM)/sr_semihost.c \
-                   $(SR_CM)/sr_cycles.c $(SR_CM)/sr_mem.c
+# port/common/ holds what bare-metal ports share: semihosting and mem*
+SR_CM_PORT_SRCS := $(SR_CM)/startup.c $(SR_CM)/main.c port/common/sr_semihost.c \
+                   $(SR_CM)/sr_cycles.c port/common/sr_mem.c
 SR_CM_LDS := $(SR_CM)/mps2.ld
 # every setting that changes an image's bytes
 SR_CM_DEFS = -DSR_CM_WIDTH=$(SR_CM_W) -DSR_CM_HEIGHT=$(SR_CM_H) -DSR_CM_BLOCK_SIZE=$(SR_CM_BLOCK) \
@@ -103,10 +104,10 @@ $(BUILD)/$(1)/src/%.o: src/%.c $(SR_CM)/port.mk
 
 # the port: same config as the core (it reports sizeof(sr_worker)); the
 # mem* loops must stay loops
-$(BUILD)/$(1)/$(SR_CM)/%.o: $(SR_CM)/%.c $(SR_CM)/port.mk
+$(BUILD)/$(1)/port/%.o: port/%.c $(SR_CM)/port.mk
 	@mkdir -p $$(dir $$@)
 	@$$(if $$(Q),echo "  CC      $$@")
-	$$(Q)$$(SR_CM_CC) $$(CFLAGS) $$(SR_CORE_CFLAGS) -I$(SR_CM) $(3) $(4) $$(SR_CM_CFLAGS) $$(SR_CM_DEFS) \
+	$$(Q)$$(SR_CM_CC) $$(CFLAGS) $$(SR_CORE_CFLAGS) -I$(SR_CM) -Iport/common $(3) $(4) $$(SR_CM_CFLAGS) $$(SR_CM_DEFS) \
 	    -fno-tree-loop-distribute-patterns -c -o $$@ $$<
 
 $(BUILD)/$(1)/scene.o: $(SR_CM)/scene.S $(SR_CM_SCENE) $(SR_CM)/port.mk

@@ -1,5 +1,6 @@
 # port/gpiod/module.mk - status LEDs (busy/done/error), for the host CLI.
-# Included by the top-level Makefile; it only appends to HOST_PORT_* (and
+# Included by the top-level Makefile when SR_PORTS names gpiod (the
+# default); it only appends to HOST_PORT_* (and
 # sets the SR_GPIOD_* variables it owns).
 #
 # The libgpiod API is chosen at build time with pkg-config:

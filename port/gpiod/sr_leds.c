@@ -27,7 +27,7 @@ int sr_leds_open(sr_leds **out, const char *spec, char *err, size_t errlen)
         return rc;
     leds = calloc(1, sizeof *leds);
     if (leds == NULL) {
-        sr_leds_errf(err, errlen, "LEDs off: out of memory");
+        sr_errf(err, errlen, "LEDs off: out of memory");
         return SR_LEDS_WARN;
     }
     if (s.kind == SR_LEDS_KIND_SIM)

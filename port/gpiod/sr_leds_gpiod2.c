@@ -46,12 +46,12 @@ static int sr_gpiod2_find(struct gpiod_chip *chip, size_t nlines, const sr_leds_
     if (off < 0) {
         off = gpiod_chip_get_line_offset_from_name(chip, want->name);
         if (off < 0) {
-            sr_leds_errf(err, errlen, "LEDs off: %s LED: no line named '%s' on %s",
+            sr_errf(err, errlen, "LEDs off: %s LED: no line named '%s' on %s",
                          role, want->name, spec->path);
             return SR_LEDS_WARN;
         }
     } else if ((size_t)off >= nlines) {
-        sr_leds_errf(err, errlen, "LEDs off: %s LED: %s has no line %d (it has %zu lines)",
+        sr_errf(err, errlen, "LEDs off: %s LED: %s has no line %d (it has %zu lines)",
                      role, spec->path, off, nlines);
         return SR_LEDS_WARN;
     }
@@ -59,7 +59,7 @@ static int sr_gpiod2_find(struct gpiod_chip *chip, size_t nlines, const sr_leds_
     info = gpiod_chip_get_line_info(chip, (unsigned)off);
     if (info != NULL && gpiod_line_info_is_used(info)) {
         const char *who = gpiod_line_info_get_consumer(info);
-        sr_leds_errf(err, errlen, "LEDs off: %s LED: line %s of %s is in use by '%s'",
+        sr_errf(err, errlen, "LEDs off: %s LED: line %s of %s is in use by '%s'",
                      role, want->name, spec->path, who ? who : "the kernel");
         gpiod_line_info_free(info);
         return SR_LEDS_WARN;
@@ -78,7 +78,7 @@ static int sr_gpiod2_duplicate(const sr_leds_spec *spec, const unsigned *offset,
 
     for (q = 0; q < r; q++)
         if (spec->line[q].used && offset[q] == offset[r]) {
-            sr_leds_errf(err, errlen, "LEDs off: %s and %s LEDs are both line %u of %s",
+            sr_errf(err, errlen, "LEDs off: %s and %s LEDs are both line %u of %s",
                          sr_leds_role_name(q), sr_leds_role_name(r), offset[r], spec->path);
             return 1;
         }
@@ -124,12 +124,12 @@ int sr_leds_gpio_open(const sr_leds_spec *spec, const sr_leds_backend **be,
 
     g = calloc(1, sizeof *g);
     if (g == NULL) {
-        sr_leds_errf(err, errlen, "LEDs off: out of memory");
+        sr_errf(err, errlen, "LEDs off: out of memory");
         return SR_LEDS_WARN;
     }
     chip = gpiod_chip_open(spec->path);
     if (chip == NULL) {
-        sr_leds_errf(err, errlen, "LEDs off: cannot open GPIO chip %s: %s",
+        sr_errf(err, errlen, "LEDs off: cannot open GPIO chip %s: %s",
                      spec->path, strerror(errno));
         free(g);
         return SR_LEDS_WARN;
@@ -150,7 +150,7 @@ int sr_leds_gpio_open(const sr_leds_spec *spec, const sr_leds_backend **be,
     }
     g->req = sr_gpiod2_request(chip, offsets, n);
     if (g->req == NULL) {
-        sr_leds_errf(err, errlen, "LEDs off: cannot request the LED lines of %s: %s",
+        sr_errf(err, errlen, "LEDs off: cannot request the LED lines of %s: %s",
                      spec->path, strerror(errno));
         goto fail;
     }

@@ -8,7 +8,7 @@ int sr_leds_gpio_open(const sr_leds_spec *spec, const sr_leds_backend **be,
 {
     (void)be;
     (void)impl;
-    sr_leds_errf(err, errlen, "LEDs off: %s: LED support was not built "
+    sr_errf(err, errlen, "LEDs off: %s: LED support was not built "
                  "(install libgpiod-dev and rebuild)", spec->path);
     return SR_LEDS_WARN;
 }

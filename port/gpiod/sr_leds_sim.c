@@ -38,7 +38,7 @@ int sr_leds_sim_open(const sr_leds_spec *spec, const sr_leds_backend **be,
     sr_leds_sim *sim = calloc(1, sizeof *sim);
 
     if (sim == NULL) {
-        sr_leds_errf(err, errlen, "LEDs off: out of memory");
+        sr_errf(err, errlen, "LEDs off: out of memory");
         return SR_LEDS_WARN;
     }
     if (spec->path[0] == '\0') {
@@ -46,7 +46,7 @@ int sr_leds_sim_open(const sr_leds_spec *spec, const sr_leds_backend **be,
     } else {
         sim->log = fopen(spec->path, "w");
         if (sim->log == NULL) {
-            sr_leds_errf(err, errlen, "LEDs off: cannot write the LED log %s: %s",
+            sr_errf(err, errlen, "LEDs off: cannot write the LED log %s: %s",
                          spec->path, strerror(errno));
             free(sim);
             return SR_LEDS_WARN;

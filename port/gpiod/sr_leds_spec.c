@@ -2,7 +2,6 @@
 #include "sr_leds_spec.h"
 #include "sr_leds.h"
 
-#include <stdarg.h>
 #include <stdio.h>
 #include <string.h>
 
@@ -13,17 +12,6 @@ static const char *const sr_role_names[SR_LED_COUNT] = { "busy", "done", "error"
 const char *sr_leds_role_name(int role)
 {
     return (role >= 0 && role < SR_LED_COUNT) ? sr_role_names[role] : "?";
-}
-
-void sr_leds_errf(char *err, size_t errlen, const char *fmt, ...)
-{
-    va_list ap;
-
-    if (err == NULL || errlen == 0)
-        return;
-    va_start(ap, fmt);
-    vsnprintf(err, errlen, fmt, ap);
-    va_end(ap);
 }
 
 /* Parse n characters of all digits as a number in 1..max (0 allowed when
@@ -57,7 +45,7 @@ static int sr_is_digits(const char *s, size_t n)
 
 static int sr_bad(const char *spec, char *err, size_t errlen, const char *what)
 {
-    sr_leds_errf(err, errlen, "bad LED spec '%s': %s (%s)", spec, what, SR_LEDS_SYNTAX);
+    sr_errf(err, errlen, "bad LED spec '%s': %s (%s)", spec, what, SR_LEDS_SYNTAX);
     return SR_LEDS_BADSPEC;
 }
 

@@ -5,6 +5,8 @@
 
 #include <stddef.h>
 
+#include "sr_errf.h"
+
 /* The three roles, also the index into the arrays below. */
 enum { SR_LED_BUSY = 0, SR_LED_DONE = 1, SR_LED_ERROR = 2, SR_LED_COUNT = 3 };
 
@@ -51,11 +53,5 @@ int sr_leds_sim_open(const sr_leds_spec *spec, const sr_leds_backend **be,
 int sr_leds_gpio_open(const sr_leds_spec *spec, const sr_leds_backend **be,
                       void **impl, char *err, size_t errlen);
 
-/* snprintf into err if err is not NULL (shared by the backends). */
-void sr_leds_errf(char *err, size_t errlen, const char *fmt, ...)
-#if defined(__GNUC__)
-    __attribute__((format(printf, 3, 4)))
-#endif
-    ;
 
 #endif

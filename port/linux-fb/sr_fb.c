@@ -2,11 +2,11 @@
 #define _DEFAULT_SOURCE 1   /* mmap flags, ioctl */
 
 #include "sr_fb.h"
+#include "sr_errf.h"
 
 #include <errno.h>
 #include <fcntl.h>
 #include <linux/fb.h>
-#include <stdarg.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -29,24 +29,13 @@ struct sr_fb {
     uint8_t *row;            /* img_w pixels in screen format */
 };
 
-static void sr_fb_err(char *err, size_t errlen, const char *fmt, ...)
-{
-    va_list ap;
-
-    if (err == NULL || errlen == 0)
-        return;
-    va_start(ap, fmt);
-    vsnprintf(err, errlen, fmt, ap);
-    va_end(ap);
-}
-
 /* Refuse what the converter cannot write. Returns 0 or -1 with err set. */
 static int sr_fb_check_mode(const char *dev, const struct fb_fix_screeninfo *fix,
                             const struct fb_var_screeninfo *var,
                             char *err, size_t errlen)
 {
     if (fix->type != FB_TYPE_PACKED_PIXELS) {
-        sr_fb_err(err, errlen, "%s: framebuffer type %u (planar or interleaved) "
+        sr_errf(err, errlen, "%s: framebuffer type %u (planar or interleaved) "
                   "is not supported; need packed 16 or 32 bpp truecolor",
                   dev, fix->type);
         return -1;
@@ -54,35 +43,35 @@ static int sr_fb_check_mode(const char *dev, const struct fb_fix_screeninfo *fix
     if (fix->visual == FB_VISUAL_PSEUDOCOLOR ||
         fix->visual == FB_VISUAL_STATIC_PSEUDOCOLOR ||
         fix->visual == FB_VISUAL_MONO01 || fix->visual == FB_VISUAL_MONO10) {
-        sr_fb_err(err, errlen, "%s: %u bpp palette/mono format (visual %u) is not "
+        sr_errf(err, errlen, "%s: %u bpp palette/mono format (visual %u) is not "
                   "supported; need 16 or 32 bpp truecolor (set the mode first, "
                   "e.g. fbset -depth 16)", dev, var->bits_per_pixel, fix->visual);
         return -1;
     }
     if (fix->visual != FB_VISUAL_TRUECOLOR) {
-        sr_fb_err(err, errlen, "%s: visual %u at %u bpp is not supported "
+        sr_errf(err, errlen, "%s: visual %u at %u bpp is not supported "
                   "(directcolor, FOURCC); need 16 or 32 bpp truecolor",
                   dev, fix->visual, var->bits_per_pixel);
         return -1;
     }
     if (var->grayscale > 1) {
-        sr_fb_err(err, errlen, "%s: FOURCC mode 0x%08x is not supported; need "
+        sr_errf(err, errlen, "%s: FOURCC mode 0x%08x is not supported; need "
                   "16 or 32 bpp truecolor", dev, var->grayscale);
         return -1;
     }
     if (var->bits_per_pixel != 16 && var->bits_per_pixel != 32) {
-        sr_fb_err(err, errlen, "%s: %u bpp truecolor is not supported; need 16 "
+        sr_errf(err, errlen, "%s: %u bpp truecolor is not supported; need 16 "
                   "or 32 bpp", dev, var->bits_per_pixel);
         return -1;
     }
     if (var->red.msb_right || var->green.msb_right || var->blue.msb_right) {
-        sr_fb_err(err, errlen, "%s: bit-reversed channels (msb_right) are not "
+        sr_errf(err, errlen, "%s: bit-reversed channels (msb_right) are not "
                   "supported", dev);
         return -1;
     }
     if (var->xres == 0 || var->yres == 0 ||
         var->xres > SR_FB_MAX_SIDE || var->yres > SR_FB_MAX_SIDE) {
-        sr_fb_err(err, errlen, "%s: implausible resolution %ux%u", dev,
+        sr_errf(err, errlen, "%s: implausible resolution %ux%u", dev,
                   var->xres, var->yres);
         return -1;
     }
@@ -114,7 +103,7 @@ static int sr_fb_layout(sr_fb *fb, const char *dev,
     in->fmt.order = SR_ORDER_NATIVE;
     why = sr_pixfmt_check(&in->fmt);
     if (why != NULL) {
-        sr_fb_err(err, errlen, "%s: %u bpp layout r%u:%u g%u:%u b%u:%u a%u:%u "
+        sr_errf(err, errlen, "%s: %u bpp layout r%u:%u g%u:%u b%u:%u a%u:%u "
                   "is not supported (%s)", dev, var->bits_per_pixel,
                   var->red.offset, var->red.length, var->green.offset,
                   var->green.length, var->blue.offset, var->blue.length,
@@ -134,7 +123,7 @@ static int sr_fb_layout(sr_fb *fb, const char *dev,
     need = (size_t)(in->yoffset + in->yres - 1) * (size_t)in->line_length +
            (size_t)(in->xoffset + in->xres) * (size_t)fb->bytes;
     if (in->line_length < in->xres * fb->bytes || need > fix->smem_len) {
-        sr_fb_err(err, errlen, "%s: visible area %dx%d at +%d+%d (line %d bytes) "
+        sr_errf(err, errlen, "%s: visible area %dx%d at +%d+%d (line %d bytes) "
                   "does not fit in %u bytes of video memory", dev, in->xres,
                   in->yres, in->xoffset, in->yoffset, in->line_length,
                   fix->smem_len);
@@ -182,7 +171,7 @@ static int sr_fb_map(sr_fb *fb, const char *dev, const struct fb_fix_screeninfo 
     fb->map_len = lead + fix->smem_len;
     p = mmap(NULL, fb->map_len, PROT_READ | PROT_WRITE, MAP_SHARED, fb->fd, 0);
     if (p == MAP_FAILED) {
-        sr_fb_err(err, errlen, "%s: mmap of %zu bytes failed: %s", dev,
+        sr_errf(err, errlen, "%s: mmap of %zu bytes failed: %s", dev,
                   fb->map_len, strerror(errno));
         return -1;
     }
@@ -203,13 +192,13 @@ int sr_fb_open(sr_fb **out, const char *dev, int img_w, int img_h,
     *out = NULL;
     if (dev == NULL || img_w < 1 || img_h < 1 ||
         img_w > SR_FB_MAX_SIDE || img_h > SR_FB_MAX_SIDE) {
-        sr_fb_err(err, errlen, "%s: bad image size %dx%d", dev ? dev : "(null)",
+        sr_errf(err, errlen, "%s: bad image size %dx%d", dev ? dev : "(null)",
                   img_w, img_h);
         return -1;
     }
     fb = calloc(1, sizeof *fb);
     if (fb == NULL) {
-        sr_fb_err(err, errlen, "%s: out of memory", dev);
+        sr_errf(err, errlen, "%s: out of memory", dev);
         return -1;
     }
     fb->map = MAP_FAILED;
@@ -218,16 +207,16 @@ int sr_fb_open(sr_fb **out, const char *dev, int img_w, int img_h,
     fb->dither = SR_DITHER_BAYER4;
     fb->fd = open(dev, O_RDWR | O_CLOEXEC);
     if (fb->fd < 0) {
-        sr_fb_err(err, errlen, "%s: cannot open: %s", dev, strerror(errno));
+        sr_errf(err, errlen, "%s: cannot open: %s", dev, strerror(errno));
         goto fail;
     }
     if (ioctl(fb->fd, FBIOGET_FSCREENINFO, &fix) != 0) {
-        sr_fb_err(err, errlen, "%s: FBIOGET_FSCREENINFO failed (not a framebuffer?): %s",
+        sr_errf(err, errlen, "%s: FBIOGET_FSCREENINFO failed (not a framebuffer?): %s",
                   dev, strerror(errno));
         goto fail;
     }
     if (ioctl(fb->fd, FBIOGET_VSCREENINFO, &var) != 0) {
-        sr_fb_err(err, errlen, "%s: FBIOGET_VSCREENINFO failed: %s", dev,
+        sr_errf(err, errlen, "%s: FBIOGET_VSCREENINFO failed: %s", dev,
                   strerror(errno));
         goto fail;
     }
@@ -236,7 +225,7 @@ int sr_fb_open(sr_fb **out, const char *dev, int img_w, int img_h,
         goto fail;
     fb->row = malloc((size_t)img_w * (size_t)fb->bytes);
     if (fb->row == NULL) {
-        sr_fb_err(err, errlen, "%s: out of memory", dev);
+        sr_errf(err, errlen, "%s: out of memory", dev);
         goto fail;
     }
     if (sr_fb_map(fb, dev, &fix, err, errlen) != 0)

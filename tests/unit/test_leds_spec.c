@@ -1,8 +1,8 @@
 /* test_leds_spec.c - port/gpiod: the spec parser, the LED sequence of a
  * render (through the sim backend) and the no-libgpiod stub.
  * Link: port/gpiod/sr_leds.c port/gpiod/sr_leds_spec.c port/gpiod/sr_leds_sim.c
- *       port/gpiod/sr_leds_nogpiod.c  (-Iport/gpiod -lcmocka) */
-// links: port/gpiod/sr_leds.c port/gpiod/sr_leds_spec.c port/gpiod/sr_leds_sim.c port/gpiod/sr_leds_nogpiod.c
+ *       port/gpiod/sr_leds_nogpiod.c port/common/sr_errf.c  (-Iport/gpiod -Iport/common -lcmocka) */
+// links: port/gpiod/sr_leds.c port/gpiod/sr_leds_spec.c port/gpiod/sr_leds_sim.c port/gpiod/sr_leds_nogpiod.c port/common/sr_errf.c
 #define _DEFAULT_SOURCE 1   /* mkstemp */
 
 #include <setjmp.h>

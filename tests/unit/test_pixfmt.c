@@ -1,6 +1,6 @@
-/* test_pixfmt.c - port/linux-fb/sr_pixfmt.c: 565, gray, fb layouts, dithering.
- * Link: port/linux-fb/sr_pixfmt.c  (-Iport/linux-fb -lcmocka) */
-// links: port/linux-fb/sr_pixfmt.c
+/* test_pixfmt.c - port/common/sr_pixfmt.c: 565, gray, fb layouts, dithering.
+ * Link: port/common/sr_pixfmt.c  (-Iport/common -lcmocka) */
+// links: port/common/sr_pixfmt.c
 #include <setjmp.h>
 #include <stdarg.h>
 #include <stddef.h>

@@ -1,5 +1,5 @@
 /* sr_semihost.h - ARM semihosting (bkpt 0xab on M-profile), only the calls
- * this port needs: files, the console and exit with a status.
+ * the bare-metal ARM ports need: files, the console and exit with a status.
  *
  * The debugger or QEMU (-semihosting-config enable=on,target=native) serves
  * the calls; without one, bkpt 0xab faults. Paths are relative to the

@@ -1,4 +1,5 @@
-/* sr_mem.c - memcpy, memset, memmove and memcmp for the bare-metal link.
+/* sr_mem.c - memcpy, memset, memmove and memcmp for a bare-metal link (any
+ * port without a libc: cortex-m, and a board copied from port/template).
  *
  * The core calls memcpy/memset (GCC emits them for struct copies and
  * zeroing even with -ffreestanding). Built with
