@@ -27,6 +27,8 @@ static int sr_band_flush(sr_band_sink *b)
     int i = b->cur;
     if (b->rows_in_band == 0)
         return 0;
+    if (b->buf[1])
+        sr_band_wait(b, 1 - i);           /* one transfer at a time, in order */
     b->bands++;
     if (b->flush && b->flush(b->user, b->band_y, b->rows_in_band, b->buf[i])) {
         b->failed = 1;                    /* a failed start is not waited for */

@@ -14,9 +14,11 @@
  *
  * It is a plain sr_sink (no core change): the core hands over each row as it
  * is rendered; the row is converted into its place in the current band; a
- * full band (and the last, shorter one) goes to flush. Before a buffer is
- * written again, wait(buffer) is called, so flush may return while the
- * transfer is still running. The bytes sent do not depend on the band
+ * full band (and the last, shorter one) goes to flush. flush may return
+ * while the transfer is still running: wait(buffer) is called before that
+ * buffer is written again and before the next flush starts (at most one
+ * transfer runs, bands leave in order), and for every buffer before
+ * sr_render returns. The bytes sent do not depend on the band
  * height or the number of buffers: conversion is keyed by the pixel's
  * (x, y) alone (sr_pixfmt.h).
  *
