@@ -262,6 +262,17 @@ check-parity-gen: $(CLI) $(PSNR)
 
 check: all check-core-rules check-unit check-cli check-fixed check-parity check-parity-gen
 
+# the CLI with an optional device port left out (SR_PORTS): it builds, renders
+# the same bytes, and its --fb / --leds says the port was not built
+# (tests/ports/optional.sh; two more CLI builds in $(O)/ports-*)
+.PHONY: check-ports-optional
+check-ports-optional: $(CLI)
+	$(Q)$(MAKE) --no-print-directory O=$(O)/ports-nofb SR_PORTS=gpiod $(O)/ports-nofb/$(PORT)/scanray
+	$(Q)$(MAKE) --no-print-directory O=$(O)/ports-noleds SR_PORTS=linux-fb $(O)/ports-noleds/$(PORT)/scanray
+	$(Q)RUN_TARGET="$(RUN_TARGET)" tests/ports/optional.sh $(CLI) $(O)/ports-nofb/$(PORT)/scanray \
+	    $(O)/ports-noleds/$(PORT)/scanray $(BUILD)/ports-tests
+check: check-ports-optional
+
 # every SR_ENABLE_* combination built with -Werror and compared with the
 # full build scene by scene (CI runs it; about 7 builds)
 check-variants: $(CLI)
