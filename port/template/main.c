@@ -91,16 +91,22 @@ int main(void)
     sr_error err;
     sr_status st;
     sr_sink sink;
-    sr_band_sink band = { { 0, 0 }, sizeof sr_tpl_band[0], SR_TPL_BAND_ROWS, SR_TPL_BPP,
-                          sr_pixfmt_rgb565be, SR_DITHER_BAYER4, sr_tpl_flush, sr_tpl_wait, 0,
-                          0, 0, 0, 0, { 0, 0 }, 0, 0 };
+    /* the display's side of the band contract (sr_band.h) */
+    sr_band_sink band = {
+        .buf = { sr_tpl_band[0], SR_TPL_BUFFERS == 2 ? sr_tpl_band[SR_TPL_BUFFERS - 1] : 0 },
+        .buf_size = sizeof sr_tpl_band[0],
+        .rows_per_band = SR_TPL_BAND_ROWS,
+        .bytes_per_pixel = SR_TPL_BPP,
+        .convert = sr_pixfmt_rgb565be,     /* what the panel takes */
+        .dither = SR_DITHER_BAYER4,        /* as the host CLI's --format rgb565 */
+        .flush = sr_tpl_flush,
+        .wait = sr_tpl_wait,
+    };
 
     if (sr_board_init() != 0) {
         sr_board_puts("scanray: board init failed\n");
         return 1;
     }
-    band.buf[0] = sr_tpl_band[0];
-    band.buf[1] = SR_TPL_BUFFERS == 2 ? sr_tpl_band[SR_TPL_BUFFERS - 1] : 0;
     cfg.width = SR_TPL_WIDTH;
     cfg.height = SR_TPL_HEIGHT;
     st = sr_create(&ctx, sr_tpl_block, sizeof sr_tpl_block, &cfg, sr_scene_text,
