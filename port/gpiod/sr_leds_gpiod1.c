@@ -49,33 +49,33 @@ static int sr_gpiod1_take(sr_gpiod1 *g, const sr_leds_spec *spec, int r,
         line = gpiod_chip_get_line(g->chip, (unsigned)want->offset);
         if (line == NULL) {
             sr_errf(err, errlen, "LEDs off: %s LED: %s has no line %d "
-                         "(it has %u lines)", role, spec->path, want->offset,
-                         gpiod_chip_num_lines(g->chip));
+                    "(it has %u lines)", role, spec->path, want->offset,
+                    gpiod_chip_num_lines(g->chip));
             return SR_LEDS_WARN;
         }
     } else {
         line = gpiod_chip_find_line(g->chip, want->name);
         if (line == NULL) {
             sr_errf(err, errlen, "LEDs off: %s LED: no line named '%s' on %s",
-                         role, want->name, spec->path);
+                    role, want->name, spec->path);
             return SR_LEDS_WARN;
         }
     }
     for (q = 0; q < r; q++)       /* a name and an offset can meet on one line */
         if (g->line[q] == line) {
             sr_errf(err, errlen, "LEDs off: %s and %s LEDs are both line %u of %s",
-                         sr_leds_role_name(q), role, gpiod_line_offset(line), spec->path);
+                    sr_leds_role_name(q), role, gpiod_line_offset(line), spec->path);
             return SR_LEDS_WARN;
         }
     if (gpiod_line_is_used(line)) {
         const char *who = gpiod_line_consumer(line);
         sr_errf(err, errlen, "LEDs off: %s LED: line %s of %s is in use by '%s'",
-                     role, want->name, spec->path, who ? who : "the kernel");
+                role, want->name, spec->path, who ? who : "the kernel");
         return SR_LEDS_WARN;
     }
     if (gpiod_line_request_output(line, SR_LEDS_CONSUMER, 0) != 0) {
         sr_errf(err, errlen, "LEDs off: %s LED: cannot request line %s of %s: %s",
-                     role, want->name, spec->path, strerror(errno));
+                role, want->name, spec->path, strerror(errno));
         return SR_LEDS_WARN;
     }
     g->line[r] = line;
@@ -95,7 +95,7 @@ int sr_leds_gpio_open(const sr_leds_spec *spec, const sr_leds_backend **be,
     g->chip = gpiod_chip_open(spec->path);
     if (g->chip == NULL) {
         sr_errf(err, errlen, "LEDs off: cannot open GPIO chip %s: %s",
-                     spec->path, strerror(errno));
+                spec->path, strerror(errno));
         free(g);
         return SR_LEDS_WARN;
     }

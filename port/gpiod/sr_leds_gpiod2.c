@@ -47,12 +47,12 @@ static int sr_gpiod2_find(struct gpiod_chip *chip, size_t nlines, const sr_leds_
         off = gpiod_chip_get_line_offset_from_name(chip, want->name);
         if (off < 0) {
             sr_errf(err, errlen, "LEDs off: %s LED: no line named '%s' on %s",
-                         role, want->name, spec->path);
+                    role, want->name, spec->path);
             return SR_LEDS_WARN;
         }
     } else if ((size_t)off >= nlines) {
         sr_errf(err, errlen, "LEDs off: %s LED: %s has no line %d (it has %zu lines)",
-                     role, spec->path, off, nlines);
+                role, spec->path, off, nlines);
         return SR_LEDS_WARN;
     }
     /* a clearer message than the request's EBUSY, naming the holder */
@@ -60,7 +60,7 @@ static int sr_gpiod2_find(struct gpiod_chip *chip, size_t nlines, const sr_leds_
     if (info != NULL && gpiod_line_info_is_used(info)) {
         const char *who = gpiod_line_info_get_consumer(info);
         sr_errf(err, errlen, "LEDs off: %s LED: line %s of %s is in use by '%s'",
-                     role, want->name, spec->path, who ? who : "the kernel");
+                role, want->name, spec->path, who ? who : "the kernel");
         gpiod_line_info_free(info);
         return SR_LEDS_WARN;
     }
@@ -79,7 +79,7 @@ static int sr_gpiod2_duplicate(const sr_leds_spec *spec, const unsigned *offset,
     for (q = 0; q < r; q++)
         if (spec->line[q].used && offset[q] == offset[r]) {
             sr_errf(err, errlen, "LEDs off: %s and %s LEDs are both line %u of %s",
-                         sr_leds_role_name(q), sr_leds_role_name(r), offset[r], spec->path);
+                    sr_leds_role_name(q), sr_leds_role_name(r), offset[r], spec->path);
             return 1;
         }
     return 0;
@@ -130,7 +130,7 @@ int sr_leds_gpio_open(const sr_leds_spec *spec, const sr_leds_backend **be,
     chip = gpiod_chip_open(spec->path);
     if (chip == NULL) {
         sr_errf(err, errlen, "LEDs off: cannot open GPIO chip %s: %s",
-                     spec->path, strerror(errno));
+                spec->path, strerror(errno));
         free(g);
         return SR_LEDS_WARN;
     }
@@ -151,7 +151,7 @@ int sr_leds_gpio_open(const sr_leds_spec *spec, const sr_leds_backend **be,
     g->req = sr_gpiod2_request(chip, offsets, n);
     if (g->req == NULL) {
         sr_errf(err, errlen, "LEDs off: cannot request the LED lines of %s: %s",
-                     spec->path, strerror(errno));
+                spec->path, strerror(errno));
         goto fail;
     }
     gpiod_chip_close(chip);   /* the request lives on without the chip */

@@ -9,6 +9,6 @@ int sr_leds_gpio_open(const sr_leds_spec *spec, const sr_leds_backend **be,
     (void)be;
     (void)impl;
     sr_errf(err, errlen, "LEDs off: %s: LED support was not built "
-                 "(install libgpiod-dev and rebuild)", spec->path);
+            "(install libgpiod-dev and rebuild)", spec->path);
     return SR_LEDS_WARN;
 }

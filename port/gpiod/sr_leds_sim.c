@@ -47,7 +47,7 @@ int sr_leds_sim_open(const sr_leds_spec *spec, const sr_leds_backend **be,
         sim->log = fopen(spec->path, "w");
         if (sim->log == NULL) {
             sr_errf(err, errlen, "LEDs off: cannot write the LED log %s: %s",
-                         spec->path, strerror(errno));
+                    spec->path, strerror(errno));
             free(sim);
             return SR_LEDS_WARN;
         }

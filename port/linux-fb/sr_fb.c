@@ -36,43 +36,43 @@ static int sr_fb_check_mode(const char *dev, const struct fb_fix_screeninfo *fix
 {
     if (fix->type != FB_TYPE_PACKED_PIXELS) {
         sr_errf(err, errlen, "%s: framebuffer type %u (planar or interleaved) "
-                  "is not supported; need packed 16 or 32 bpp truecolor",
-                  dev, fix->type);
+                "is not supported; need packed 16 or 32 bpp truecolor",
+                dev, fix->type);
         return -1;
     }
     if (fix->visual == FB_VISUAL_PSEUDOCOLOR ||
         fix->visual == FB_VISUAL_STATIC_PSEUDOCOLOR ||
         fix->visual == FB_VISUAL_MONO01 || fix->visual == FB_VISUAL_MONO10) {
         sr_errf(err, errlen, "%s: %u bpp palette/mono format (visual %u) is not "
-                  "supported; need 16 or 32 bpp truecolor (set the mode first, "
-                  "e.g. fbset -depth 16)", dev, var->bits_per_pixel, fix->visual);
+                "supported; need 16 or 32 bpp truecolor (set the mode first, "
+                "e.g. fbset -depth 16)", dev, var->bits_per_pixel, fix->visual);
         return -1;
     }
     if (fix->visual != FB_VISUAL_TRUECOLOR) {
         sr_errf(err, errlen, "%s: visual %u at %u bpp is not supported "
-                  "(directcolor, FOURCC); need 16 or 32 bpp truecolor",
-                  dev, fix->visual, var->bits_per_pixel);
+                "(directcolor, FOURCC); need 16 or 32 bpp truecolor",
+                dev, fix->visual, var->bits_per_pixel);
         return -1;
     }
     if (var->grayscale > 1) {
         sr_errf(err, errlen, "%s: FOURCC mode 0x%08x is not supported; need "
-                  "16 or 32 bpp truecolor", dev, var->grayscale);
+                "16 or 32 bpp truecolor", dev, var->grayscale);
         return -1;
     }
     if (var->bits_per_pixel != 16 && var->bits_per_pixel != 32) {
         sr_errf(err, errlen, "%s: %u bpp truecolor is not supported; need 16 "
-                  "or 32 bpp", dev, var->bits_per_pixel);
+                "or 32 bpp", dev, var->bits_per_pixel);
         return -1;
     }
     if (var->red.msb_right || var->green.msb_right || var->blue.msb_right) {
         sr_errf(err, errlen, "%s: bit-reversed channels (msb_right) are not "
-                  "supported", dev);
+                "supported", dev);
         return -1;
     }
     if (var->xres == 0 || var->yres == 0 ||
         var->xres > SR_FB_MAX_SIDE || var->yres > SR_FB_MAX_SIDE) {
         sr_errf(err, errlen, "%s: implausible resolution %ux%u", dev,
-                  var->xres, var->yres);
+                var->xres, var->yres);
         return -1;
     }
     return 0;
@@ -104,10 +104,10 @@ static int sr_fb_layout(sr_fb *fb, const char *dev,
     why = sr_pixfmt_check(&in->fmt);
     if (why != NULL) {
         sr_errf(err, errlen, "%s: %u bpp layout r%u:%u g%u:%u b%u:%u a%u:%u "
-                  "is not supported (%s)", dev, var->bits_per_pixel,
-                  var->red.offset, var->red.length, var->green.offset,
-                  var->green.length, var->blue.offset, var->blue.length,
-                  var->transp.offset, var->transp.length, why);
+                "is not supported (%s)", dev, var->bits_per_pixel,
+                var->red.offset, var->red.length, var->green.offset,
+                var->green.length, var->blue.offset, var->blue.length,
+                var->transp.offset, var->transp.length, why);
         return -1;
     }
     sr_pixfmt_name(&in->fmt, in->name, sizeof in->name);
@@ -124,9 +124,9 @@ static int sr_fb_layout(sr_fb *fb, const char *dev,
            (size_t)(in->xoffset + in->xres) * (size_t)fb->bytes;
     if (in->line_length < in->xres * fb->bytes || need > fix->smem_len) {
         sr_errf(err, errlen, "%s: visible area %dx%d at +%d+%d (line %d bytes) "
-                  "does not fit in %u bytes of video memory", dev, in->xres,
-                  in->yres, in->xoffset, in->yoffset, in->line_length,
-                  fix->smem_len);
+                "does not fit in %u bytes of video memory", dev, in->xres,
+                in->yres, in->xoffset, in->yoffset, in->line_length,
+                fix->smem_len);
         return -1;
     }
     return 0;
@@ -172,7 +172,7 @@ static int sr_fb_map(sr_fb *fb, const char *dev, const struct fb_fix_screeninfo 
     p = mmap(NULL, fb->map_len, PROT_READ | PROT_WRITE, MAP_SHARED, fb->fd, 0);
     if (p == MAP_FAILED) {
         sr_errf(err, errlen, "%s: mmap of %zu bytes failed: %s", dev,
-                  fb->map_len, strerror(errno));
+                fb->map_len, strerror(errno));
         return -1;
     }
     fb->map = p;
@@ -193,7 +193,7 @@ int sr_fb_open(sr_fb **out, const char *dev, int img_w, int img_h,
     if (dev == NULL || img_w < 1 || img_h < 1 ||
         img_w > SR_FB_MAX_SIDE || img_h > SR_FB_MAX_SIDE) {
         sr_errf(err, errlen, "%s: bad image size %dx%d", dev ? dev : "(null)",
-                  img_w, img_h);
+                img_w, img_h);
         return -1;
     }
     fb = calloc(1, sizeof *fb);
@@ -212,12 +212,12 @@ int sr_fb_open(sr_fb **out, const char *dev, int img_w, int img_h,
     }
     if (ioctl(fb->fd, FBIOGET_FSCREENINFO, &fix) != 0) {
         sr_errf(err, errlen, "%s: FBIOGET_FSCREENINFO failed (not a framebuffer?): %s",
-                  dev, strerror(errno));
+                dev, strerror(errno));
         goto fail;
     }
     if (ioctl(fb->fd, FBIOGET_VSCREENINFO, &var) != 0) {
         sr_errf(err, errlen, "%s: FBIOGET_VSCREENINFO failed: %s", dev,
-                  strerror(errno));
+                strerror(errno));
         goto fail;
     }
     if (sr_fb_check_mode(dev, &fix, &var, err, errlen) != 0 ||
