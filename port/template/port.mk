@@ -74,7 +74,7 @@ $(1).main.o: $(SR_TPL)/main.c $(SR_TPL)/sr_board.h $(wildcard port/common/*.h in
 	    -DSR_TPL_BAND_ROWS=$(2) -DSR_TPL_BUFFERS=$(3) -c -o $$@ $$<
 $(1): $(1).main.o $(SR_TPL_CORE_OBJS) $(SR_TPL_COMMON_OBJS) $(SR_TPL_BOARD_OBJ) $(BUILD)/scene.o
 	@$$(if $$(Q),echo "  LD [tpl] $$@")
-	$$(Q)$$(CC) $$(CFLAGS) $$(LDFLAGS) -o $$@ $$^
+	$$(Q)$$(CC) $$(CFLAGS) $$(SR_SANFLAGS) $$(LDFLAGS) -o $$@ $$^
 endef
 
 SR_TPL_ELF := $(BUILD)/scanray

@@ -108,8 +108,9 @@ rm -rf "$BIN"
 mkdir -p "$BIN"
 FB="$ROOT/port/linux-fb"
 LEDS="$ROOT/port/gpiod"
-FLAGS="-std=c99 -O2 -Wall -Wextra -Wpedantic -Wshadow -Wstrict-prototypes -Wmissing-prototypes -static -I$ROOT/include -I$FB -I$LEDS"
-LEDSRC="$LEDS/sr_leds.c $LEDS/sr_leds_spec.c $LEDS/sr_leds_sim.c"
+COMMON="$ROOT/port/common"   # pixel formats and the error formatter the ports share
+FLAGS="-std=c99 -O2 -Wall -Wextra -Wpedantic -Wshadow -Wstrict-prototypes -Wmissing-prototypes -static -I$ROOT/include -I$COMMON -I$FB -I$LEDS"
+LEDSRC="$LEDS/sr_leds.c $LEDS/sr_leds_spec.c $LEDS/sr_leds_sim.c $COMMON/sr_errf.c"
 build() {
     out=$1
     shift
@@ -124,15 +125,15 @@ build() {
 }
 # shellcheck disable=SC2086
 build vm_fbset "$HERE/vm_fbset.c"
-build vm_fbcheck "$HERE/vm_fbcheck.c" "$FB/sr_pixfmt.c"
+build vm_fbcheck "$HERE/vm_fbcheck.c" "$COMMON/sr_pixfmt.c"
 build vm_gpiohold "$HERE/vm_gpiohold.c"
 # shellcheck disable=SC2086
-build vm_pattern1 "$HERE/vm_pattern.c" "$FB/sr_fb.c" "$FB/sr_pixfmt.c" $LEDSRC \
+build vm_pattern1 "$HERE/vm_pattern.c" "$FB/sr_fb.c" "$COMMON/sr_pixfmt.c" $LEDSRC \
     "$LEDS/sr_leds_gpiod1.c" "$LIBGPIOD1"
 if [ -n "$GPIOD2" ]; then
     # shellcheck disable=SC2086
     build vm_pattern2 -I"$GPIOD2/usr/include" "$HERE/vm_pattern.c" "$FB/sr_fb.c" \
-        "$FB/sr_pixfmt.c" $LEDSRC "$LEDS/sr_leds_gpiod2.c" "$GPIOD2/usr/lib/$TRIPLET/libgpiod.a"
+        "$COMMON/sr_pixfmt.c" $LEDSRC "$LEDS/sr_leds_gpiod2.c" "$GPIOD2/usr/lib/$TRIPLET/libgpiod.a"
 fi
 
 # --- the CLI ------------------------------------------------------------------
