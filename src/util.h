@@ -7,7 +7,7 @@
 
 /* The compiler turns these into inline code or calls to memset/memcpy, the
  * only library symbols the core may need (a bare-metal port supplies them:
- * port/cortex-m/sr_mem.c). */
+ * port/common/sr_mem.c). */
 #define sr_memzero(p, n) __builtin_memset((p), 0, (n))
 #define sr_memcopy(d, s, n) __builtin_memcpy((d), (s), (n))
 
