@@ -39,8 +39,8 @@ typedef struct sr_hit {
  * 2 x 2048 x sqrt(3) < SR_FAR_SHADE; a hit beyond SR_FAR_SHADE (only a
  * plane) is shaded at that distance along the ray (see shade.c). So
  * |origin| + SR_FAR_SHADE <= 10240 and no position overflows. */
-#define SR_FAR_SHADE SR_R(8192)
-#define SR_ORIGIN_MAX SR_R(2048)
+#define SR_FAR_SHADE SR_R(SR_FX_INT_LIMIT / 4)      /* 8192 */
+#define SR_ORIGIN_MAX SR_R(SR_FX_INT_LIMIT / 16)     /* 2048 */
 #else
 #define SR_PARALLEL_EPS SR_R(1e-10)
 #define SR_T_FAR SR_REAL_MAX

@@ -111,7 +111,7 @@ static sr_status sr_normalize_error(sr_error *err, int line, int col, const char
     return SR_ERR_RANGE;
 }
 
-#define SR_LIGHT_REACH ((int64_t)16384 << 16)
+#define SR_LIGHT_REACH ((int64_t)(SR_FX_SCENE_MAX + 1) << SR_FX_FRAC_BITS)   /* 16384 */
 #define SR_FAR_REACH ((int64_t)SR_ORIGIN_MAX)
 
 /* The largest k' <= k with reach * 2^k' <= limit; an error naming the
@@ -166,7 +166,7 @@ sr_status sr_scene_normalize(sr_context *ctx, sr_error *err)
     ctx->scale_log2 = k;
     for (i = 0; i < ctx->nlights; i++) {
         sr_light *l = &ctx->lights[i];
-        l->fade_w = (sr_wide)l->fade_distance << (16 + k);
+        l->fade_w = (sr_wide)l->fade_distance << (SR_FX_FRAC_BITS + k);
     }
     if (k == 0)
         return SR_OK;

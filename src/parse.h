@@ -3,19 +3,29 @@
 #define SR_PARSE_H
 
 #include "lex.h"
+#include "real.h"
 #include "scene.h"
+
+#define SR_PARSE_STR_(x) #x
+#define SR_PARSE_STR(x) SR_PARSE_STR_(x)
 
 /* Largest |value| a scene may hold. Float: beyond it squares and sums of
  * coordinates lose all meaning. Fixed point: half the Q16.16 range, so a
  * sum or difference of two values never overflows; the scene is then
  * scaled to about 16 units before rendering (normalize.c). */
 #if SR_FIXED
-#define SR_PARSE_VALUE_MAX SR_R(16383)
-#define SR_PARSE_RANGE_TEXT " (fixed point holds |x| <= 16383)"
+#define SR_PARSE_VALUE_MAX SR_R(SR_FX_SCENE_MAX)
+#define SR_PARSE_RANGE_TEXT " (fixed point holds |x| <= " SR_PARSE_STR(SR_FX_SCENE_MAX) ")"
 #else
 #define SR_PARSE_VALUE_MAX SR_R(1.0e15)
 #define SR_PARSE_RANGE_TEXT ""
 #endif
+
+/* Largest |n| of an integer argument (blur_samples, max_trace_level, ...),
+ * in both maths: the fixed-point scene range, kept in float too so that a
+ * scene's integer limits (and SR_MAX_BLUR_SAMPLES, sr_config.h) do not
+ * depend on the build. Values themselves are bounded by SR_PARSE_VALUE_MAX. */
+#define SR_PARSE_INT_MAX 16383
 
 /* The value of an expression or a #declare. */
 typedef enum sr_value_kind {
@@ -155,9 +165,5 @@ void sr_version_finish(sr_parser *p);            /* end of file: gamma, warnings
 int sr_declare_semicolon(sr_parser *p);
 
 /* parse_scene.c (statements) uses all of the above */
-
-/* number conversion, in real_float.c / real_fixed.c: mant * 10^exp10,
- * correctly rounded where the representation allows; -1 if out of range. */
-int sr_real_from_decimal(uint64_t mant, int32_t exp10, sr_real *out);
 
 #endif

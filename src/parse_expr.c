@@ -64,34 +64,11 @@ static int sr_check_range(sr_parser *p, const sr_value *v, int line, int col)
     return 0;
 }
 
-/* a op b, or -1 if the result leaves the representable range (checked in
- * 64 bits in fixed point, so an overflow is an error, never a wrap). */
+/* a op b, or -1 if the result leaves the parse range (the scalar layer
+ * checks it: real.h) */
 int sr_parse_arith(char op, sr_real a, sr_real b, sr_real *out)
 {
-#if SR_FIXED
-    int64_t r;
-    switch (op) {
-    case '+': r = (int64_t)a + b; break;
-    case '-': r = (int64_t)a - b; break;
-    case '*': r = sr_fx_round16((int64_t)a * b); break;
-    default: r = sr_fx_div64((int64_t)a * SR_FX_ONE, b); break;
-    }
-    if (r > SR_PARSE_VALUE_MAX || r < -SR_PARSE_VALUE_MAX)
-        return -1;
-    *out = (sr_real)r;
-#else
-    sr_real r;
-    switch (op) {
-    case '+': r = a + b; break;
-    case '-': r = a - b; break;
-    case '*': r = a * b; break;
-    default: r = a / b; break;
-    }
-    if (!(r <= SR_PARSE_VALUE_MAX && r >= -SR_PARSE_VALUE_MAX))
-        return -1;
-    *out = r;
-#endif
-    return 0;
+    return sr_real_op_within(op, a, b, SR_PARSE_VALUE_MAX, out);
 }
 
 static int sr_binary(sr_parser *p, sr_value *a, sr_value *b, char op, int line, int col)
@@ -472,8 +449,8 @@ int sr_parse_int(sr_parser *p, int lo, int hi, const char *what, int *out)
     sr_sb_putint(&sb, hi);
     sr_sb_puts(&sb, ")");
     /* range first: converting a value beyond int32 would be undefined */
-    if (!(x >= sr_from_int(lo > -16383 ? lo - 1 : -16383) &&
-          x <= sr_from_int(hi < 16383 ? hi + 1 : 16383)))
+    if (!(x >= sr_from_int(lo > -SR_PARSE_INT_MAX ? lo - 1 : -SR_PARSE_INT_MAX) &&
+          x <= sr_from_int(hi < SR_PARSE_INT_MAX ? hi + 1 : SR_PARSE_INT_MAX)))
         return sr_fail_at(p, SR_ERR_RANGE, line, col, what, range, "");
     /* POV-Ray rounds integer arguments */
     i = sr_floor_int(x);

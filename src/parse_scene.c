@@ -154,7 +154,7 @@ static int sr_parse_global_settings(sr_parser *p)
         } else if (sr_is_word(p, "max_trace_level")) {
             int n;
             sr_next(p);
-            SR_TRY(sr_parse_int(p, -16383, 16383, "max_trace_level", &n));
+            SR_TRY(sr_parse_int(p, -SR_PARSE_INT_MAX, SR_PARSE_INT_MAX, "max_trace_level", &n));
             /* POV-Ray: below 1 traces as 1 (measured), above 256 warns and uses 256 */
             if (n < 1)
                 n = 1;

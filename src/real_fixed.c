@@ -3,7 +3,9 @@
 #include "scanray/sr_real.h"
 
 #if SR_FIXED
-#include "parse.h"
+#include "real.h"
+
+#define SR_FX_HALF_PI SR_R(1.5707963267948966)   /* 102944 in Q16.16 */
 
 /* floor(sqrt(v)) of a 64-bit value, bit by bit (no division). */
 static uint64_t sr_isqrt64(uint64_t v)
@@ -51,10 +53,10 @@ static int32_t sr_fx_log2(sr_real x)
     uint64_t y;
     while (!((uint32_t)x >> m))
         m--;
-    result = (int32_t)(m - 16) * SR_FX_ONE;
+    result = (int32_t)(m - SR_FX_FRAC_BITS) * SR_FX_ONE;
     /* y = x / 2^m in [1, 2) as Q2.30 */
     y = m >= 30 ? (uint64_t)(uint32_t)x : (uint64_t)(uint32_t)x << (30 - m);
-    for (i = 15; i >= 0; i--) {
+    for (i = SR_FX_FRAC_BITS - 1; i >= 0; i--) {
         y = (y * y) >> 30;
         if (y >= ((uint64_t)2 << 30)) {
             y >>= 1;
@@ -64,7 +66,10 @@ static int32_t sr_fx_log2(sr_real x)
     return result;
 }
 
-/* 2^(2^-k) for k = 1..16 in Q2.30 */
+/* 2^(2^-k) for k = 1..16 in Q2.30: one per fraction bit */
+#if SR_FX_FRAC_BITS > 16
+#error "sr_exp2_frac holds 16 fraction bits"
+#endif
 static const uint32_t sr_exp2_frac[16] = {
     1518500250u, 1276901417u, 1170923762u, 1121280436u, 1097253708u, 1085434106u,
     1079572136u, 1076653033u, 1075196443u, 1074468888u, 1074105294u, 1073923544u,
@@ -75,22 +80,22 @@ static const uint32_t sr_exp2_frac[16] = {
  * multiplies by 2^(2^-k). */
 static sr_real sr_fx_exp2(int32_t z)
 {
-    int32_t n = z >> 16;               /* floor */
-    uint32_t f = (uint32_t)z & 0xffffu;
+    int32_t n = z >> SR_FX_FRAC_BITS;  /* floor */
+    uint32_t f = (uint32_t)z & (uint32_t)(SR_FX_ONE - 1);
     uint64_t r = (uint64_t)1 << 30;    /* Q2.30 */
     int k;
-    if (n >= 15)
+    if (n >= 31 - SR_FX_FRAC_BITS)     /* 2^n reaches the format's limit */
         return INT32_MAX;
-    if (n < -17)
+    if (n < -(SR_FX_FRAC_BITS + 1))    /* below half a step */
         return 0;
-    for (k = 0; k < 16; k++)
-        if (f & (0x8000u >> k))
+    for (k = 0; k < SR_FX_FRAC_BITS; k++)
+        if (f & ((uint32_t)SR_FX_HALF >> k))
             r = (r * sr_exp2_frac[k]) >> 30;
     /* r in [1, 2) Q2.30 -> Q16.16, times 2^n */
-    if (n + 16 - 30 >= 0)
-        r <<= (n + 16 - 30);
+    if (n + SR_FX_FRAC_BITS - 30 >= 0)
+        r <<= (n + SR_FX_FRAC_BITS - 30);
     else
-        r = (r + ((uint64_t)1 << (30 - 16 - n - 1))) >> (30 - 16 - n);
+        r = (r + ((uint64_t)1 << (30 - SR_FX_FRAC_BITS - n - 1))) >> (30 - SR_FX_FRAC_BITS - n);
     return r > (uint64_t)INT32_MAX ? INT32_MAX : (sr_real)r;
 }
 
@@ -105,8 +110,8 @@ sr_real sr_fx_pow(sr_real base, sr_real e)
     if (base == SR_FX_ONE)
         return SR_FX_ONE;
     /* small integer exponents by repeated squaring (phong_size 40 ...) */
-    n = e >> 16;
-    if ((e & 0xffff) == 0 && n > 0 && n <= 1024) {
+    n = e >> SR_FX_FRAC_BITS;
+    if ((e & (SR_FX_ONE - 1)) == 0 && n > 0 && n <= 1024) {
         int64_t r = SR_FX_ONE, p = base;
         while (n) {
             if (n & 1)
@@ -146,10 +151,11 @@ static sr_real sr_fx_cos_kernel(sr_real x)
 
 sr_real sr_fx_sin(sr_real a)
 {
-    /* k = round(a / (pi/2)); r = a - k pi/2 with pi/2 in Q32.32 */
-    const int64_t half_pi_q32 = 6746518852ll;       /* pi/2 * 2^32 */
-    int64_t k = sr_fx_div64(a, 102944);   /* pi/2 in Q16.16 = 102944 */
-    int64_t r = ((int64_t)a * 65536 - k * half_pi_q32) / 65536;
+    /* k = round(a / (pi/2)); r = a - k pi/2 with pi/2 in Q(32 - F).(2F),
+     * F = SR_FX_FRAC_BITS (Q32.32 for Q16.16): pi/2 * 2^(2F), rounded */
+    const int64_t half_pi_q32 = (int64_t)(1.5707963267948966 * (double)((int64_t)1 << (2 * SR_FX_FRAC_BITS)) + 0.5);
+    int64_t k = sr_fx_div64(a, SR_FX_HALF_PI);
+    int64_t r = ((int64_t)a * SR_FX_ONE - k * half_pi_q32) / SR_FX_ONE;
     sr_real x = (sr_real)r;
     switch ((int)(k & 3)) {
     case 0: return sr_fx_sin_kernel(x);
@@ -161,7 +167,22 @@ sr_real sr_fx_sin(sr_real a)
 
 sr_real sr_fx_cos(sr_real a)
 {
-    return sr_fx_sin(sr_fx_saturate((int64_t)a + 102944));
+    return sr_fx_sin(sr_fx_saturate((int64_t)a + SR_FX_HALF_PI));
+}
+
+int sr_real_op_within(char op, sr_real a, sr_real b, sr_real limit, sr_real *out)
+{
+    int64_t r;
+    switch (op) {
+    case '+': r = (int64_t)a + b; break;
+    case '-': r = (int64_t)a - b; break;
+    case '*': r = sr_fx_round16((int64_t)a * b); break;
+    default: r = sr_fx_div64((int64_t)a * SR_FX_ONE, b); break;
+    }
+    if (r > limit || r < -(int64_t)limit)
+        return -1;
+    *out = (sr_real)r;
+    return 0;
 }
 
 /* mant * 10^exp10 to Q16.16, rounded to nearest, in integers only: exact
@@ -182,17 +203,17 @@ int sr_real_from_decimal(uint64_t mant, int32_t exp10, sr_real *out)
         return 0;
     }
     if (exp10 >= 0) {
-        if (exp10 > 4)
+        if (exp10 > 4)              /* 10^5 is beyond the integer range */
             return -1;
         q = mant;
         for (i = 0; i < exp10; i++) {
-            if (q > 32767u)
+            if (q >= SR_FX_INT_LIMIT)
                 return -1;
             q *= 10u;
         }
-        if (q > 32767u)
+        if (q >= SR_FX_INT_LIMIT)
             return -1;
-        *out = (sr_real)(q << 16);
+        *out = (sr_real)(q << SR_FX_FRAC_BITS);
         return 0;
     }
     k = -exp10;
@@ -205,10 +226,10 @@ int sr_real_from_decimal(uint64_t mant, int32_t exp10, sr_real *out)
     p = pow10[k];
     q = mant / p;
     r = mant % p;
-    if (q > 32767u)
+    if (q >= SR_FX_INT_LIMIT)
         return -1;
-    /* 16 fraction bits by long division of r / p (r < p < 2^60) */
-    for (i = 0; i < 16; i++) {
+    /* the fraction bits by long division of r / p (r < p < 2^60) */
+    for (i = 0; i < SR_FX_FRAC_BITS; i++) {
         r <<= 1;
         frac <<= 1;
         if (r >= p) {
@@ -220,7 +241,7 @@ int sr_real_from_decimal(uint64_t mant, int32_t exp10, sr_real *out)
     r <<= 1;
     if (r >= p)
         frac++;
-    q = (q << 16) + frac;
+    q = (q << SR_FX_FRAC_BITS) + frac;
     if (q > (uint64_t)INT32_MAX)
         return -1;
     *out = (sr_real)q;

@@ -142,7 +142,22 @@ sr_real sr_cos(sr_real a)
 #endif
 
 #if !SR_FIXED
-#include "parse.h"
+#include "real.h"
+
+int sr_real_op_within(char op, sr_real a, sr_real b, sr_real limit, sr_real *out)
+{
+    sr_real r;
+    switch (op) {
+    case '+': r = a + b; break;
+    case '-': r = a - b; break;
+    case '*': r = a * b; break;
+    default: r = a / b; break;
+    }
+    if (!(r <= limit && r >= -limit))
+        return -1;
+    *out = r;
+    return 0;
+}
 
 /* mant * 10^exp10 in double, from exact powers of ten (10^0..10^22 are exact
  * doubles), then rounded once more to float. Only range matters here: the

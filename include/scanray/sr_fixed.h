@@ -24,16 +24,27 @@
 typedef int32_t sr_real;
 typedef int64_t sr_wide;            /* Q32.32 */
 
-#define SR_FX_ONE 65536
+/* The format: every constant that depends on it derives from these. */
+#define SR_FX_FRAC_BITS 16
+#define SR_FX_ONE (1 << SR_FX_FRAC_BITS)
+#define SR_FX_HALF (1 << (SR_FX_FRAC_BITS - 1))      /* 1/2: the rounding bias */
+#define SR_FX_INT_LIMIT (1 << (31 - SR_FX_FRAC_BITS))  /* 32768: |x| < it */
+/* The range a scene's values may take: half the format's, so the sum or
+ * difference of two of them never overflows (the parser refuses larger
+ * numbers; normalize.c then scales the scene to about 16 units). */
+#define SR_FX_SCENE_MAX 16383      /* a literal: messages quote it */
+#if SR_FX_SCENE_MAX != (1 << (30 - SR_FX_FRAC_BITS)) - 1
+#error "SR_FX_SCENE_MAX must be half the integer range of the format, minus 1"
+#endif
 #define SR_REAL_MAX ((sr_real)2147483647)
 #define SR_REAL_EPS ((sr_real)1)
 #define SR_REAL_NAME "fixed"
 
 /* A Q16.16 constant from a decimal literal, rounded to nearest, saturated
  * (a constant expression: no floating point reaches the object code). */
-#define SR_R(x) ((sr_real)((x) >= 32767.99998 ? 2147483647.0 \
-                         : (x) <= -32768.0 ? -2147483648.0 \
-                         : (x) * 65536.0 + ((x) >= 0 ? 0.5 : -0.5)))
+#define SR_R(x) ((sr_real)((x) >= (double)SR_FX_INT_LIMIT - 0.5 / SR_FX_ONE ? 2147483647.0 \
+                         : (x) <= -(double)SR_FX_INT_LIMIT ? -2147483648.0 \
+                         : (x) * (double)SR_FX_ONE + ((x) >= 0 ? 0.5 : -0.5)))
 
 #ifndef SR_FIXED_TRAP
 #define SR_FIXED_TRAP 0
@@ -55,7 +66,7 @@ static inline sr_real sr_fx_checked(int64_t v)
 
 /* round-to-nearest (ties up) shift of a Q32.32 product back to Q16.16;
  * GCC and Clang shift signed values arithmetically on every target */
-static inline int64_t sr_fx_round16(int64_t p) { return (p + 0x8000) >> 16; }
+static inline int64_t sr_fx_round16(int64_t p) { return (p + SR_FX_HALF) >> SR_FX_FRAC_BITS; }
 
 /* ---- the Q16.16 operations, libfixmath style ---------------------------- */
 static inline sr_real sr_fx_mul(sr_real a, sr_real b) { return sr_fx_checked(sr_fx_round16((int64_t)a * b)); }
@@ -102,10 +113,13 @@ static inline sr_real sr_sqrt(sr_real a) { return sr_fx_sqrt(a); }
 static inline sr_real sr_pow(sr_real base, sr_real e) { return sr_fx_pow(base, e); }
 static inline sr_real sr_sin(sr_real a) { return sr_fx_sin(a); }
 static inline sr_real sr_cos(sr_real a) { return sr_fx_cos(a); }
-static inline int32_t sr_floor_int(sr_real a) { return a >> 16; }
-static inline sr_real sr_from_u32_unit(uint32_t h) { return (sr_real)(h >> 16); }
+static inline int32_t sr_floor_int(sr_real a) { return a >> SR_FX_FRAC_BITS; }
+static inline sr_real sr_from_u32_unit(uint32_t h) { return (sr_real)(h >> (32 - SR_FX_FRAC_BITS)); }
 static inline sr_real sr_abs(sr_real a) { return a < 0 ? (a == INT32_MIN ? INT32_MAX : -a) : a; }
-static inline sr_real sr_from_q30(uint32_t q) { return (sr_real)((q + 0x2000u) >> 14); }
+static inline sr_real sr_from_q30(uint32_t q)
+{
+    return (sr_real)((q + (1u << (30 - SR_FX_FRAC_BITS - 1))) >> (30 - SR_FX_FRAC_BITS));
+}
 
 static inline sr_wide sr_wmul(sr_real a, sr_real b) { return (int64_t)a * b; }
 static inline sr_wide sr_wfrom(sr_real a) { return (int64_t)a * SR_FX_ONE; }
@@ -115,11 +129,12 @@ static inline sr_real sr_wsqrt(sr_wide w) { return sr_fx_wsqrt(w); }
 
 /* num / den for 0 <= num <= den, den > 0, any two Q32.32 values: a result in
  * [0, 1] that cannot overflow (ratios of distances, e.g. the fade). Both are
- * shifted right together until den < 2^46, so num * 2^16 fits in 64 bits;
+ * shifted right together until den < 2^46, so num * 2^16 fits in 64 bits
+ * (2^(62 - SR_FX_FRAC_BITS) in general);
  * the bits dropped are below 2^-30 of den, far under one Q16.16 step. */
 static inline sr_real sr_wratio(sr_wide num, sr_wide den)
 {
-    while (den >= ((int64_t)1 << 46)) {
+    while (den >= ((int64_t)1 << (62 - SR_FX_FRAC_BITS))) {
         num >>= 1;
         den >>= 1;
     }

@@ -23,7 +23,7 @@
 
 #include "sr_test.h"
 #include "vec.h"
-#include "parse.h"   /* sr_real_from_decimal */
+#include "real.h"    /* sr_real_from_decimal */
 
 /* ---- vectors ----------------------------------------------------------- */
 
