@@ -140,12 +140,20 @@ int sr_parse_arith(char op, sr_real a, sr_real b, sr_real *out);
 int sr_parse_colour(sr_parser *p, sr_value *out);        /* after 'color' or in its place */
 int sr_parse_bool_opt(sr_parser *p, int *out);           /* optional on/off/true/false/number */
 const sr_decl *sr_lookup(const sr_parser *p, const char *name, size_t len);
-/* the chain a name hashes to: one hash for lookup and insert */
-sr_decl **sr_decl_bucket(const sr_parser *p, const char *name, size_t len);
+/* the declaration of text[0..len) (name: the same, NUL-terminated), made
+ * if new (its value is the caller's to set); NULL if the block is full.
+ * Lookup and insert share one hash (parse_decl.c). */
+sr_decl *sr_decl_define(sr_parser *p, const char *text, size_t len, const char name[SR_MAX_IDENT + 1]);
 int sr_decl_table_init(sr_parser *p, size_t text_len);
 int sr_lookup_builtin_colour(const sr_parser *p, const char *name, size_t len, sr_value *out);
 int sr_is_known_keyword(const char *name, size_t len);
 int sr_is_unsupported_keyword(const char *name, size_t len);
+int sr_is_keyword(const char *name, size_t len);     /* either of the two */
+/* The word at the current token, if it is a keyword, refused: "unsupported
+ * keyword 'w" + unsupported_tail (a POV-Ray keyword scanray lacks) or
+ * "keyword 'w" + keyword_tail (one that does not belong here); -1 then.
+ * 0 (and no error) for any other name: the caller says what is wrong. */
+int sr_fail_keyword(sr_parser *p, const char *unsupported_tail, const char *keyword_tail);
 
 /* parse_material.c */
 void sr_default_finish(sr_finish *f);

@@ -36,7 +36,7 @@ int sr_decl_table_init(sr_parser *p, size_t text_len)
     return 0;
 }
 
-sr_decl **sr_decl_bucket(const sr_parser *p, const char *name, size_t len)
+static sr_decl **sr_decl_bucket(const sr_parser *p, const char *name, size_t len)
 {
     return &p->decls[sr_name_hash(name, len) & (p->ndecl_buckets - 1)];
 }
@@ -48,4 +48,19 @@ const sr_decl *sr_lookup(const sr_parser *p, const char *name, size_t len)
         if (sr_streq_n(name, len, d->name))
             return d;
     return 0;
+}
+
+sr_decl *sr_decl_define(sr_parser *p, const char *text, size_t len, const char name[SR_MAX_IDENT + 1])
+{
+    sr_decl *d = (sr_decl *)sr_lookup(p, text, len);
+    if (!d) {
+        sr_decl **bucket = sr_decl_bucket(p, text, len);
+        d = (sr_decl *)sr_arena_alloc(&p->ctx->arena, sizeof *d);
+        if (!d)
+            return 0;
+        sr_memcopy(d->name, name, sizeof d->name);
+        d->next = *bucket;
+        *bucket = d;
+    }
+    return d;
 }

@@ -266,16 +266,52 @@ static int sr_parse_identifier(sr_parser *p, sr_value *out)
         sr_next(p);
         return 0;
     }
+    SR_TRY(sr_fail_keyword(p, "'", "' cannot start an expression"));
     sr_sb_init(&sb, name, sizeof name);
     sr_sb_putn(&sb, p->tok.text, p->tok.len);
-    if (sr_is_unsupported_keyword(p->tok.text, p->tok.len))
-        return sr_fail(p, SR_ERR_UNSUPPORTED, "unsupported keyword '", name, "'");
-    if (sr_is_known_keyword(p->tok.text, p->tok.len))
-        return sr_fail(p, SR_ERR_SYNTAX, "keyword '", name, "' cannot start an expression");
     return sr_fail(p, SR_ERR_SYNTAX, "undeclared identifier '", name, "'");
 }
 
 static int sr_parse_primary_inner(sr_parser *p, sr_value *out);
+
+/* The words that start a primary other than a number, bracket or
+ * identifier, with what they are (the argument: the axis, the bool's
+ * value, the function, the rgb form's channels). */
+typedef enum sr_builtin {
+    SR_BI_NONE, SR_BI_AXIS, SR_BI_VERSION, SR_BI_PI, SR_BI_IMAGE_SIZE, SR_BI_BOOL,
+    SR_BI_FUNC1, SR_BI_FUNC2, SR_BI_RGB, SR_BI_COLOUR
+} sr_builtin;
+
+enum { SR_F_SQRT, SR_F_ABS, SR_F_SIN, SR_F_COS, SR_F_RADIANS, SR_F_POW, SR_F_MIN, SR_F_MAX };
+
+static sr_builtin sr_find_builtin(const char *text, size_t len, int *arg)
+{
+    static const struct {
+        const char *name;
+        unsigned char kind, arg;
+    } table[] = {
+        { "x", SR_BI_AXIS, 0 }, { "y", SR_BI_AXIS, 1 }, { "z", SR_BI_AXIS, 2 },
+        { "version", SR_BI_VERSION, 0 }, { "pi", SR_BI_PI, 0 },
+        { "image_width", SR_BI_IMAGE_SIZE, 0 }, { "image_height", SR_BI_IMAGE_SIZE, 1 },
+        { "true", SR_BI_BOOL, 1 }, { "on", SR_BI_BOOL, 1 }, { "yes", SR_BI_BOOL, 1 },
+        { "false", SR_BI_BOOL, 0 }, { "off", SR_BI_BOOL, 0 }, { "no", SR_BI_BOOL, 0 },
+        { "sqrt", SR_BI_FUNC1, SR_F_SQRT }, { "abs", SR_BI_FUNC1, SR_F_ABS },
+        { "sin", SR_BI_FUNC1, SR_F_SIN }, { "cos", SR_BI_FUNC1, SR_F_COS },
+        { "radians", SR_BI_FUNC1, SR_F_RADIANS },
+        { "pow", SR_BI_FUNC2, SR_F_POW }, { "min", SR_BI_FUNC2, SR_F_MIN },
+        { "max", SR_BI_FUNC2, SR_F_MAX },
+        { "rgb", SR_BI_RGB, 0 }, { "rgbf", SR_BI_RGB, 1 }, { "rgbt", SR_BI_RGB, 2 },
+        { "rgbft", SR_BI_RGB, 3 }, { "color", SR_BI_COLOUR, 0 }, { "colour", SR_BI_COLOUR, 0 },
+    };
+    size_t i;
+    for (i = 0; i < sizeof table / sizeof table[0]; i++)
+        if (sr_streq_n(text, len, table[i].name)) {
+            *arg = table[i].arg;
+            return (sr_builtin)table[i].kind;
+        }
+    *arg = 0;
+    return SR_BI_NONE;
+}
 
 /* Every primary counts toward the nesting limit: 'rgb rgb rgb ...' and
  * 'color color ...' recurse through here without a bracket. */
@@ -288,9 +324,18 @@ static int sr_parse_primary(sr_parser *p, sr_value *out)
     return rc;
 }
 
+/* inside rgb's expression a colour keyword is an error */
+static int sr_colour_allowed(sr_parser *p)
+{
+    if (p->numeric_only)
+        return sr_fail_token(p, "a numeric expression (a colour keyword starts a colour, not a term)");
+    return 0;
+}
+
 static int sr_parse_primary_inner(sr_parser *p, sr_value *out)
 {
     sr_token *t = &p->tok;
+    int arg;
     if (t->kind == SR_TOK_NUMBER) {
         sr_real x;
         if (t->overflow || sr_real_from_decimal(t->mant, t->exp10, &x) < 0 ||
@@ -317,86 +362,66 @@ static int sr_parse_primary_inner(sr_parser *p, sr_value *out)
     if (t->kind != SR_TOK_WORD)
         return sr_fail_token(p, "a number, vector or colour");
 
-    if (sr_is_word(p, "x") || sr_is_word(p, "y") || sr_is_word(p, "z")) {
-        int axis = t->text[0] - 'x';
+    switch (sr_find_builtin(t->text, t->len, &arg)) {
+    case SR_BI_NONE:
+        break;
+    case SR_BI_AXIS:
         sr_memzero(out, sizeof *out);
         out->kind = SR_V_VECTOR;
-        out->v[axis] = SR_R(1);
+        out->v[arg] = SR_R(1);
         sr_next(p);
         return 0;
-    }
-    if (sr_is_word(p, "version")) {
+    case SR_BI_VERSION:
         /* the language version in effect: 3.7 before any #version, as
          * POV-Ray (include files save it, set their own and restore it) */
         sr_value_float(out, sr_div(sr_from_int(sr_language_version(p)), SR_R(100)));
         sr_next(p);
         return 0;
-    }
-    if (sr_is_word(p, "pi")) {
+    case SR_BI_PI:
         sr_value_float(out, SR_PI);
         sr_next(p);
         return 0;
-    }
-    if (sr_is_word(p, "image_width") || sr_is_word(p, "image_height")) {
-        int w = t->text[6] == 'w';
-        sr_value_float(out, sr_from_int(w ? p->ctx->cfg.width : p->ctx->cfg.height));
+    case SR_BI_IMAGE_SIZE:
+        sr_value_float(out, sr_from_int(arg ? p->ctx->cfg.height : p->ctx->cfg.width));
         sr_next(p);
         return 0;
-    }
-    if (sr_is_word(p, "true") || sr_is_word(p, "on") || sr_is_word(p, "yes")) {
-        sr_value_float(out, SR_R(1));
+    case SR_BI_BOOL:
+        sr_value_float(out, sr_from_int(arg));
         sr_next(p);
         return 0;
-    }
-    if (sr_is_word(p, "false") || sr_is_word(p, "off") || sr_is_word(p, "no")) {
-        sr_value_float(out, SR_R(0));
-        sr_next(p);
-        return 0;
-    }
-    if (sr_is_word(p, "sqrt") || sr_is_word(p, "abs") || sr_is_word(p, "sin") ||
-        sr_is_word(p, "cos") || sr_is_word(p, "radians")) {
-        char f = t->text[0] == 'r' ? 'r' : (t->text[1] == 'q' ? 'q' : t->text[0]);
+    case SR_BI_FUNC1: {
         sr_real a;
         int line = t->line, col = t->col;
         sr_next(p);
         SR_TRY(sr_parse_args(p, &a, 1));
-        if (f == 'q' && a < 0)
+        if (arg == SR_F_SQRT && a < 0)
             return sr_fail_at(p, SR_ERR_RANGE, line, col, "sqrt of a negative number", "", "");
-        if (f == 'r' && sr_abs(a) > SR_R(1.0e6))
+        if ((arg == SR_F_RADIANS || arg == SR_F_SIN || arg == SR_F_COS) && sr_abs(a) > SR_R(1.0e6))
             return sr_fail_at(p, SR_ERR_RANGE, line, col, "angle out of range", "", "");
-        if ((f == 's' || f == 'c') && sr_abs(a) > SR_R(1.0e6))
-            return sr_fail_at(p, SR_ERR_RANGE, line, col, "angle out of range", "", "");
-        sr_value_float(out, f == 'q' ? sr_sqrt(a) : f == 'a' ? sr_abs(a) :
-                            f == 's' ? sr_sin(a) : f == 'c' ? sr_cos(a) : sr_mul(sr_div(a, SR_R(180)), SR_PI));
+        sr_value_float(out, arg == SR_F_SQRT ? sr_sqrt(a) : arg == SR_F_ABS ? sr_abs(a) :
+                            arg == SR_F_SIN ? sr_sin(a) : arg == SR_F_COS ? sr_cos(a)
+                                            : sr_mul(sr_div(a, SR_R(180)), SR_PI));
         return 0;
     }
-    if (sr_is_word(p, "pow") || sr_is_word(p, "min") || sr_is_word(p, "max")) {
-        char f = t->text[1];
+    case SR_BI_FUNC2: {
         sr_real a[2];
         int line = t->line, col = t->col;
         sr_next(p);
         SR_TRY(sr_parse_args(p, a, 2));
-        if (f == 'o') {
+        if (arg == SR_F_POW) {
             if (a[0] < 0)
                 return sr_fail_at(p, SR_ERR_UNSUPPORTED, line, col, "pow of a negative base", "", "");
             sr_value_float(out, sr_pow(a[0], a[1]));
             return sr_check_range(p, out, line, col);
         }
-        sr_value_float(out, f == 'i' ? sr_min(a[0], a[1]) : sr_max(a[0], a[1]));
+        sr_value_float(out, arg == SR_F_MIN ? sr_min(a[0], a[1]) : sr_max(a[0], a[1]));
         return 0;
     }
-    if (p->numeric_only && (sr_is_word(p, "rgb") || sr_is_word(p, "rgbf") || sr_is_word(p, "rgbt") ||
-                            sr_is_word(p, "rgbft") || sr_is_word(p, "color") || sr_is_word(p, "colour")))
-        return sr_fail_token(p, "a numeric expression (a colour keyword starts a colour, not a term)");
-    if (sr_is_word(p, "rgb"))
-        return sr_parse_rgb_form(p, out, 0, 0);
-    if (sr_is_word(p, "rgbf"))
-        return sr_parse_rgb_form(p, out, 1, 0);
-    if (sr_is_word(p, "rgbt"))
-        return sr_parse_rgb_form(p, out, 0, 1);
-    if (sr_is_word(p, "rgbft"))
-        return sr_parse_rgb_form(p, out, 1, 1);
-    if (sr_is_word(p, "color") || sr_is_word(p, "colour")) {
+    case SR_BI_RGB:       /* arg: bit 0 filter, bit 1 transmit */
+        SR_TRY(sr_colour_allowed(p));
+        return sr_parse_rgb_form(p, out, arg & 1, arg >> 1);
+    case SR_BI_COLOUR:
+        SR_TRY(sr_colour_allowed(p));
         sr_next(p);
         return sr_parse_colour(p, out);
     }

@@ -35,12 +35,9 @@ static int sr_unsupported_here(sr_parser *p, const char *block)
     sr_strbuf sb;
     if (p->tok.kind != SR_TOK_WORD)
         return sr_fail_token(p, "a keyword or '}'");
+    SR_TRY(sr_fail_keyword(p, block, block));
     sr_sb_init(&sb, name, sizeof name);
     sr_sb_putn(&sb, p->tok.text, p->tok.len);
-    if (sr_is_unsupported_keyword(p->tok.text, p->tok.len))
-        return sr_fail(p, SR_ERR_UNSUPPORTED, "unsupported keyword '", name, block);
-    if (sr_is_known_keyword(p->tok.text, p->tok.len))
-        return sr_fail(p, SR_ERR_SYNTAX, "keyword '", name, block);
     {
         /* not a keyword: an identifier that is undeclared or of the wrong kind */
         const sr_decl *d = sr_lookup(p, p->tok.text, p->tok.len);
@@ -75,8 +72,7 @@ int sr_parse_pigment_block(sr_parser *p, sr_real pigment[5])
             !sr_is_word(p, "rgb") && !sr_is_word(p, "rgbf") && !sr_is_word(p, "rgbt") &&
             !sr_is_word(p, "rgbft") && !sr_is_word(p, "red") && !sr_is_word(p, "green") &&
             !sr_is_word(p, "blue") && !sr_is_word(p, "filter") && !sr_is_word(p, "transmit") &&
-            (sr_is_unsupported_keyword(p->tok.text, p->tok.len) ||
-             sr_is_known_keyword(p->tok.text, p->tok.len)))
+            sr_is_keyword(p->tok.text, p->tok.len))
             return sr_unsupported_here(p, "' in a pigment (only plain colours are supported)");
         if (sr_is_word(p, "color") || sr_is_word(p, "colour"))
             sr_next(p);

@@ -21,12 +21,9 @@ static int sr_unsupported_word(sr_parser *p, const char *where)
         return sr_fail_lex(p);
     if (p->tok.kind != SR_TOK_WORD)
         return sr_fail_token(p, where);
+    SR_TRY(sr_fail_keyword(p, "'", "' is not allowed here"));
     sr_sb_init(&sb, name, sizeof name);
     sr_sb_putn(&sb, p->tok.text, p->tok.len);
-    if (sr_is_unsupported_keyword(p->tok.text, p->tok.len))
-        return sr_fail(p, SR_ERR_UNSUPPORTED, "unsupported keyword '", name, "'");
-    if (sr_is_known_keyword(p->tok.text, p->tok.len))
-        return sr_fail(p, SR_ERR_SYNTAX, "keyword '", name, "' is not allowed here");
     return sr_fail(p, SR_ERR_SYNTAX, "unknown keyword '", name, "'");
 }
 
@@ -43,7 +40,7 @@ static int sr_parse_declare(sr_parser *p)
     sr_next(p);                  /* #declare / #local */
     if (p->tok.kind != SR_TOK_WORD)
         return sr_fail_token(p, "an identifier after #declare");
-    if (sr_is_known_keyword(p->tok.text, p->tok.len) || sr_is_unsupported_keyword(p->tok.text, p->tok.len)) {
+    if (sr_is_keyword(p->tok.text, p->tok.len)) {
         SR_TRY(sr_copy_name(p, name));
         return sr_fail(p, SR_ERR_SYNTAX, "cannot #declare the keyword '", name, "'");
     }
@@ -82,16 +79,9 @@ static int sr_parse_declare(sr_parser *p)
         SR_TRY(sr_declare_semicolon(p));
     else
         sr_accept_punct(p, ';');
-    d = (sr_decl *)sr_lookup(p, ntext, nlen);
-    if (!d) {
-        sr_decl **bucket = sr_decl_bucket(p, ntext, nlen);
-        d = (sr_decl *)sr_arena_alloc(&p->ctx->arena, sizeof *d);
-        if (!d)
-            return sr_fail_at(p, SR_ERR_NOMEM, line, col, "memory block too small for the scene", "", "");
-        sr_memcopy(d->name, name, sizeof d->name);
-        d->next = *bucket;
-        *bucket = d;
-    }
+    d = sr_decl_define(p, ntext, nlen, name);
+    if (!d)
+        return sr_fail_at(p, SR_ERR_NOMEM, line, col, "memory block too small for the scene", "", "");
     d->value = v;
     return 0;
 }
@@ -683,6 +673,22 @@ static int sr_apply_scale(sr_parser *p, sr_object *o, sr_real s)
     }
 }
 
+/* An object's pigment { } or texture { } block over pig[5] (and, for a
+ * texture, its finish): the object takes the colour, which must be opaque. */
+static int sr_parse_object_colour(sr_parser *p, sr_obj_node *n, sr_real pig[5], int texture)
+{
+    sr_next(p);
+    if (texture)
+        SR_TRY(sr_parse_texture_block(p, pig, &n->mat.finish));
+    else
+        SR_TRY(sr_parse_pigment_block(p, pig));
+    n->mat.pigment = sr_rgb3(pig[0], pig[1], pig[2]);
+    if (pig[3] != 0 || pig[4] != 0)
+        return sr_fail_at(p, SR_ERR_UNSUPPORTED, p->item_line, p->item_col,
+                          "transparent pigments (filter, transmit) are not supported", "", "");
+    return 0;
+}
+
 static int sr_parse_object_modifiers(sr_parser *p, sr_obj_node *n)
 {
     while (!sr_is_punct(p, '}')) {
@@ -694,12 +700,7 @@ static int sr_parse_object_modifiers(sr_parser *p, sr_obj_node *n)
             pig[1] = n->mat.pigment.g;
             pig[2] = n->mat.pigment.b;
             pig[3] = pig[4] = 0;
-            sr_next(p);
-            SR_TRY(sr_parse_pigment_block(p, pig));
-            n->mat.pigment = sr_rgb3(pig[0], pig[1], pig[2]);
-            if (pig[3] != 0 || pig[4] != 0)
-                return sr_fail_at(p, SR_ERR_UNSUPPORTED, p->item_line, p->item_col,
-                                  "transparent pigments (filter, transmit) are not supported", "", "");
+            SR_TRY(sr_parse_object_colour(p, n, pig, 0));
         } else if (sr_is_word(p, "finish")) {
             sr_next(p);
             SR_TRY(sr_parse_finish_block(p, &n->mat.finish));
@@ -708,16 +709,11 @@ static int sr_parse_object_modifiers(sr_parser *p, sr_obj_node *n)
              * default texture (black pigment, default finish), laid over
              * what the object had; pigment and finish after it change that
              * top layer. Every layer is opaque (transparent pigments are
-             * refused below), so the top layer hides the ones under it:
-             * the object shows the last texture alone. */
+             * refused), so the top layer hides the ones under it: the
+             * object shows the last texture alone. */
             sr_real pig[5] = { 0, 0, 0, 0, 0 };
             sr_default_finish(&n->mat.finish);
-            sr_next(p);
-            SR_TRY(sr_parse_texture_block(p, pig, &n->mat.finish));
-            n->mat.pigment = sr_rgb3(pig[0], pig[1], pig[2]);
-            if (pig[3] != 0 || pig[4] != 0)
-                return sr_fail_at(p, SR_ERR_UNSUPPORTED, p->item_line, p->item_col,
-                                  "transparent pigments (filter, transmit) are not supported", "", "");
+            SR_TRY(sr_parse_object_colour(p, n, pig, 1));
         } else if (sr_is_word(p, "translate")) {
             sr_vec3 t;
             sr_next(p);

@@ -143,3 +143,21 @@ void sr_leave(sr_parser *p)
 {
     p->depth--;
 }
+
+int sr_is_keyword(const char *name, size_t len)
+{
+    return sr_is_unsupported_keyword(name, len) || sr_is_known_keyword(name, len);
+}
+
+int sr_fail_keyword(sr_parser *p, const char *unsupported_tail, const char *keyword_tail)
+{
+    char name[SR_MAX_IDENT + 1];
+    sr_strbuf sb;
+    sr_sb_init(&sb, name, sizeof name);
+    sr_sb_putn(&sb, p->tok.text, p->tok.len);
+    if (sr_is_unsupported_keyword(p->tok.text, p->tok.len))
+        return sr_fail(p, SR_ERR_UNSUPPORTED, "unsupported keyword '", name, unsupported_tail);
+    if (sr_is_known_keyword(p->tok.text, p->tok.len))
+        return sr_fail(p, SR_ERR_SYNTAX, "keyword '", name, keyword_tail);
+    return 0;
+}
