@@ -2,6 +2,7 @@
 #ifndef SR_PARSE_H
 #define SR_PARSE_H
 
+#include "camera.h"
 #include "lex.h"
 #include "real.h"
 #include "scene.h"
@@ -65,25 +66,6 @@ typedef struct sr_obj_node {
     sr_material mat;
 } sr_obj_node;
 
-/* The camera's vectors while they are built. */
-typedef struct sr_cam_basis {
-    sr_vec3 location, direction, up, right, sky;
-} sr_cam_basis;
-
-/* Camera items are applied in POV-Ray's fixed order at the end; below
- * language version 3.5, in file order as they are read (legacy). */
-typedef struct sr_camera_items {
-    int has_location, has_look_at, has_right, has_up, has_sky, has_direction, has_angle;
-    int has_focal_point;
-    sr_vec3 location, look_at, right, up, sky, direction, focal_point;
-    sr_real angle, aperture, confidence, variance;
-    int blur_samples;
-    int line, col;
-    int legacy;
-    sr_cam_basis legacy_basis;
-    sr_real legacy_focal_distance;   /* -1: none given */
-} sr_camera_items;
-
 typedef struct sr_parser {
     sr_context *ctx;
     sr_lexer lx;
@@ -97,7 +79,7 @@ typedef struct sr_parser {
     int colors_included;
     int numeric_only;        /* inside rgb's expression: no colour keywords */
     int have_camera;
-    sr_camera_items cam;
+    sr_camera_items cam;     /* recorded; camera.c builds the basis */
     sr_decl **decls;          /* ndecl_buckets chains (a power of two) */
     uint32_t ndecl_buckets;
     /* #version: POV-Ray's language version x 100; what it changes in the

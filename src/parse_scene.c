@@ -187,103 +187,32 @@ static int sr_parse_background(sr_parser *p)
 
 /* ---- camera ------------------------------------------------------------ */
 
-static void sr_camera_defaults(sr_cam_basis *b)
+/* camera.c's verdict on an item: its error (already in p->err) fails the parse */
+static int sr_camera_status(sr_parser *p, sr_status st)
 {
-    b->location = sr_v3(0, 0, 0);
-    b->direction = sr_v3(0, 0, SR_R(1));
-    b->up = sr_v3(0, SR_R(1), 0);
-    b->right = sr_v3(SR_R(1.33), 0, 0);     /* exactly 1.33, as POV-Ray */
-    b->sky = sr_v3(0, SR_R(1), 0);
+    if (st == SR_OK)
+        return 0;
+    p->failed = 1;
+    p->status = st;
+    return -1;
 }
 
-static int sr_camera_nonzero(sr_parser *p, const sr_cam_basis *b, int line, int col)
-{
-    if (!(sr_v3_len(b->right) > 0) || !(sr_v3_len(b->direction) > 0) || !(sr_v3_len(b->up) > 0))
-        return sr_fail_at(p, SR_ERR_RANGE, line, col, "camera right, up and direction must not be zero", "", "");
-    return 0;
-}
-
-/* angle a (> 0): |direction| = |right| / tan(a/2) / 2 */
-static int sr_camera_angle(sr_parser *p, sr_cam_basis *b, sr_real angle, int line, int col)
-{
-    sr_real half = sr_div(sr_mul(angle, SR_PI), SR_R(360));
-    sr_real t = sr_div(sr_sin(half), sr_cos(half));
-    SR_TRY(sr_camera_nonzero(p, b, line, col));
-    b->direction = sr_v3_scale(sr_v3_norm(b->direction), sr_sdiv(sr_v3_len(b->right), t) / 2);
-    return 0;
-}
-
-/* look_at: keep |D|, |U|, |R| and the handedness of (U x D).R (POV-Ray
- * counts 0 as left-handed); D^ = norm(look_at - location), R^ = norm(sky x D^),
- * U^ = D^ x R^. With sky along the view (a camera looking straight down
- * with the default sky), POV-Ray warns and keeps the right vector's
- * direction instead of sky x D^: the image then equals `sky z` for the
- * default right. */
-static int sr_camera_look_at(sr_parser *p, sr_cam_basis *b, sr_vec3 look_at, int line, int col)
-{
-    sr_vec3 dh, rh, uh, v;
-    sr_real lr, ld, lu, h;
-    SR_TRY(sr_camera_nonzero(p, b, line, col));
-    lr = sr_v3_len(b->right);
-    ld = sr_v3_len(b->direction);
-    lu = sr_v3_len(b->up);
-    h = sr_v3_dot(sr_v3_cross(b->up, b->direction), b->right) > 0 ? SR_R(1) : SR_R(-1);
-    v = sr_v3_sub(look_at, b->location);
-    if (!(sr_v3_len(v) > 0))
-        return sr_fail_at(p, SR_ERR_RANGE, line, col, "camera look_at equals its location", "", "");
-    dh = sr_v3_norm(v);
-    rh = sr_v3_cross(b->sky, dh);
-    if (!(sr_v3_len(rh) > sr_mul(SR_R(1e-6), sr_v3_len(b->sky)))) {
-        sr_warn(p->ctx, line, col, "camera location to look_at direction and sky direction should be "
-                                   "different: using the default/supplied right vector instead");
-        rh = b->right;
-        if (!(sr_v3_len(sr_v3_cross(sr_v3_norm(rh), dh)) > SR_R(1e-6)))
-            return sr_fail_at(p, SR_ERR_RANGE, line, col,
-                              "camera sky and right are both parallel to the view direction (set sky)", "", "");
-    }
-    rh = sr_v3_norm(rh);
-    uh = sr_v3_cross(dh, rh);
-    b->direction = sr_v3_scale(dh, ld);
-    b->right = sr_v3_scale(rh, sr_mul(h, lr));
-    b->up = sr_v3_scale(uh, lu);
-    return 0;
-}
-
-/* |cos| of the angle between a and b above 1e-3: POV-Ray warns (it tests
- * the dot products against 1e-10 in double; a relative bound suits both
- * maths here and only leaves out skews below 0.06 degrees). */
-static int sr_skewed(sr_vec3 a, sr_vec3 b)
-{
-    return sr_abs(sr_v3_dot(sr_v3_norm(a), sr_v3_norm(b))) > SR_R(1e-3);
-}
-
-/* One camera vector item: recorded, and in file order (language version
- * below 3.5) applied at once. */
-static int sr_camera_vector_item(sr_parser *p, int item, sr_vec3 v, int line, int col)
+/* One camera vector item: its last value for POV-Ray's fixed order, and
+ * (below 3.5) applied at once, as POV-Ray reads it. */
+static int sr_camera_vector_item(sr_parser *p, sr_cam_item item, sr_vec3 v, int line, int col)
 {
     sr_camera_items *c = &p->cam;
-    sr_cam_basis *b = &c->legacy_basis;
     switch (item) {
-    case 0: c->location = v; c->has_location = 1; break;
-    case 1: c->look_at = v; c->has_look_at = 1; break;
-    case 2: c->right = v; c->has_right = 1; break;
-    case 3: c->up = v; c->has_up = 1; break;
-    case 4: c->sky = v; c->has_sky = 1; break;
-    case 5: c->direction = v; c->has_direction = 1; break;
-    default: c->focal_point = v; c->has_focal_point = 1; break;
+    case SR_CAM_LOCATION: c->location = v; c->has_location = 1; break;
+    case SR_CAM_LOOK_AT: c->look_at = v; c->has_look_at = 1; break;
+    case SR_CAM_RIGHT: c->right = v; c->has_right = 1; break;
+    case SR_CAM_UP: c->up = v; c->has_up = 1; break;
+    case SR_CAM_SKY: c->sky = v; c->has_sky = 1; break;
+    case SR_CAM_DIRECTION: c->direction = v; c->has_direction = 1; break;
+    case SR_CAM_FOCAL_POINT: c->focal_point = v; c->has_focal_point = 1; break;
+    case SR_CAM_ANGLE: break;
     }
-    if (!c->legacy)
-        return 0;
-    switch (item) {
-    case 0: b->location = v; break;
-    case 1: return sr_camera_look_at(p, b, v, line, col);
-    case 2: b->right = v; break;
-    case 3: b->up = v; break;
-    case 4: b->sky = v; break;
-    case 5: b->direction = v; break;
-    default: c->legacy_focal_distance = sr_v3_len(sr_v3_sub(v, b->location)); break;
-    }
-    return 0;
+    return c->legacy ? sr_camera_status(p, sr_camera_apply(p->ctx, c, item, v, 0, line, col, p->err)) : 0;
 }
 
 static int sr_parse_blur_samples(sr_parser *p, int line, int col)
@@ -309,16 +238,12 @@ static int sr_parse_camera(sr_parser *p)
     if (p->have_camera)
         return sr_fail(p, SR_ERR_UNSUPPORTED, "more than one camera", "", "");
     p->have_camera = 1;
-    c->line = p->tok.line;
-    c->col = p->tok.col;
-    c->legacy = sr_language_version(p) < 350;
-    sr_camera_defaults(&c->legacy_basis);
-    c->legacy_focal_distance = -1;
+    sr_camera_items_begin(c, sr_language_version(p) < 350, p->tok.line, p->tok.col);
     sr_next(p);
     SR_TRY(sr_expect_punct(p, '{'));
     SR_TRY(sr_enter(p));
     while (!sr_is_punct(p, '}')) {
-        static const char *const vec_items[] = {
+        static const char *const vec_items[] = {     /* in sr_cam_item's order */
             "location", "look_at", "right", "up", "sky", "direction", "focal_point"
         };
         int line = p->tok.line, col = p->tok.col;
@@ -330,7 +255,7 @@ static int sr_parse_camera(sr_parser *p)
             sr_vec3 v;
             sr_next(p);
             SR_TRY(sr_parse_vector(p, &v));
-            SR_TRY(sr_camera_vector_item(p, (int)vi, v, line, col));
+            SR_TRY(sr_camera_vector_item(p, (sr_cam_item)vi, v, line, col));
         } else if (sr_is_word(p, "perspective")) {
             /* from 3.5 on the camera type comes before every other item */
             if (items && !c->legacy)
@@ -346,7 +271,8 @@ static int sr_parse_camera(sr_parser *p)
                 return sr_fail_at(p, SR_ERR_RANGE, line, col, "camera angle must be smaller than 180", "", "");
             c->has_angle = c->angle > 0;     /* angle 0 changes nothing */
             if (c->legacy && c->has_angle)
-                SR_TRY(sr_camera_angle(p, &c->legacy_basis, c->angle, line, col));
+                SR_TRY(sr_camera_status(p, sr_camera_apply(p->ctx, c, SR_CAM_ANGLE, sr_v3(0, 0, 0),
+                                                            c->angle, line, col, p->err)));
         } else if (sr_is_word(p, "aperture")) {
             sr_next(p);
             SR_TRY(sr_parse_float(p, &c->aperture));
@@ -375,60 +301,6 @@ static int sr_parse_camera(sr_parser *p)
     }
     sr_next(p);
     sr_leave(p);
-    return 0;
-}
-
-/* From 3.5 on POV-Ray applies camera items in a fixed order, whatever the
- * file's: right, direction, angle, up, sky, location, look_at. Below 3.5
- * they were applied as read (sr_camera_vector_item). */
-static int sr_build_camera(sr_parser *p)
-{
-    sr_camera_items *c = &p->cam;
-    sr_camera *cam = &p->ctx->cam;
-    sr_cam_basis b;
-    sr_real ld;
-    if (c->legacy) {
-        b = c->legacy_basis;
-    } else {
-        sr_camera_defaults(&b);
-        if (c->has_right) b.right = c->right;
-        if (c->has_direction) b.direction = c->direction;
-        if (c->has_up) b.up = c->up;
-        if (c->has_sky) b.sky = c->sky;
-        if (c->has_location) b.location = c->location;
-        if (c->has_angle)
-            SR_TRY(sr_camera_angle(p, &b, c->angle, c->line, c->col));
-        if (c->has_look_at)
-            SR_TRY(sr_camera_look_at(p, &b, c->look_at, c->line, c->col));
-    }
-    SR_TRY(sr_camera_nonzero(p, &b, c->line, c->col));
-    if (sr_skewed(b.right, b.up) || sr_skewed(b.right, b.direction) || sr_skewed(b.up, b.direction))
-        sr_warn(p->ctx, c->line, c->col,
-                "camera vectors are not perpendicular (making look_at the last statement may help)");
-    ld = sr_v3_len(b.direction);
-    cam->location = b.location;
-    cam->direction = b.direction;
-    cam->right = b.right;
-    cam->up = b.up;
-    cam->dir_unit = sr_v3_norm(b.direction);
-    cam->right_unit = sr_v3_norm(b.right);
-    cam->up_unit = sr_v3_norm(b.up);
-    cam->aperture = c->aperture;
-    cam->lens_radius = sr_div(c->aperture, SR_R(4));
-    cam->blur_samples = c->blur_samples;
-    if (c->legacy)
-        cam->focal_distance = c->legacy_focal_distance >= 0 ? c->legacy_focal_distance : ld;
-    else
-        cam->focal_distance = c->has_focal_point ? sr_v3_len(sr_v3_sub(c->focal_point, b.location)) : ld;
-    if (cam->aperture > 0 && cam->blur_samples > 1) {
-#if !SR_ENABLE_DOF
-        return sr_fail_at(p, SR_ERR_UNSUPPORTED, c->line, c->col,
-                          "focal blur was compiled out (SR_ENABLE_DOF=0)", "", "");
-#endif
-        if (!(cam->focal_distance > SR_R(1e-4)))
-            return sr_fail_at(p, SR_ERR_RANGE, c->line, c->col,
-                              "camera focal_point is at the camera location", "", "");
-    }
     return 0;
 }
 
@@ -869,8 +741,10 @@ sr_status sr_parse_scene(sr_context *ctx, const char *text, size_t len, const ch
             break;
         }
     }
+    /* the basis (camera.c) before the end-of-file checks: POV-Ray's camera
+     * warnings come while it parses */
     if (!p->failed)
-        sr_build_camera(p);      /* its warnings first, as POV-Ray's come while parsing */
+        sr_camera_status(p, sr_camera_build(ctx, &p->cam, err));
     if (!p->failed)
         sr_version_finish(p);
     if (!p->failed)

@@ -1,6 +1,6 @@
 /* test_camera.c - the perspective camera: POV-Ray's defaults, the order in
- * which camera items apply, look_at, sky, angle (src/parse_scene.c,
- * sr_build_camera) and the primary-ray mapping (src/camera.c,
+ * which camera items apply, look_at, sky, angle (src/camera.c,
+ * sr_camera_build) and the primary-ray mapping (src/camera.c,
  * sr_camera_ray), end to end through sr_render_line.
  *
  * Expected values come from POVRAY-NOTES.md ("Camera, reflection, ..."):
