@@ -1265,6 +1265,24 @@ static void test_legacy_camera_order(void **state)
     expect_err(V31 "camera { location <1,1,1>\n look_at <1,1,1> }", SR_ERR_RANGE, 4, 2, "look_at equals");
 }
 
+/* The camera basis is built in camera.c, where POV-Ray builds it: its
+ * warnings come before the end-of-file ones (#version, assumed_gamma), and
+ * below 3.5 an item's error is found as it is read, so it wins over a
+ * later one (both measured against the parser before the move). */
+static void test_camera_diagnostics_order(void **state)
+{
+    (void)state;
+    ok_warn("camera { location <0,5,0> look_at 0 }\nsphere { 0, 1 }", 3);
+    expect_warning(0, 1, 1, "sky direction should be different");
+    expect_warning(1, 1, 1, "assumed_gamma not specified");
+    expect_warning(2, 1, 1, "did not contain a #version directive");
+    expect_err(V31 "camera { location <0,5,0> look_at <0,5,0> }\nsphere { 0, 1 pigment { foo 1 } }",
+               SR_ERR_RANGE, 3, 27, "look_at equals its location");
+    /* from 3.5 on the basis is built at the end: the later error wins */
+    expect_err(V37 "camera { location <0,5,0> look_at <0,5,0> }\nsphere { 0, 1 pigment { foo 1 } }",
+               SR_ERR_SYNTAX, 4, 25, "undeclared identifier 'foo'");
+}
+
 static void test_layered_textures(void **state)
 {
     const sr_material *m;
@@ -1379,6 +1397,7 @@ int main(void)
         cmocka_unit_test(test_declare_semicolon),
         cmocka_unit_test(test_camera_rules),
         cmocka_unit_test(test_legacy_camera_order),
+        cmocka_unit_test(test_camera_diagnostics_order),
         cmocka_unit_test(test_layered_textures),
         cmocka_unit_test(test_many_declares),
         /* last: under SANITIZE=1 it aborts the program */
