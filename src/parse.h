@@ -2,20 +2,31 @@
 #ifndef SR_PARSE_H
 #define SR_PARSE_H
 
+#include "camera.h"
 #include "lex.h"
+#include "real.h"
 #include "scene.h"
+
+#define SR_PARSE_STR_(x) #x
+#define SR_PARSE_STR(x) SR_PARSE_STR_(x)
 
 /* Largest |value| a scene may hold. Float: beyond it squares and sums of
  * coordinates lose all meaning. Fixed point: half the Q16.16 range, so a
  * sum or difference of two values never overflows; the scene is then
  * scaled to about 16 units before rendering (normalize.c). */
 #if SR_FIXED
-#define SR_PARSE_VALUE_MAX SR_R(16383)
-#define SR_PARSE_RANGE_TEXT " (fixed point holds |x| <= 16383)"
+#define SR_PARSE_VALUE_MAX SR_R(SR_FX_SCENE_MAX)
+#define SR_PARSE_RANGE_TEXT " (fixed point holds |x| <= " SR_PARSE_STR(SR_FX_SCENE_MAX) ")"
 #else
 #define SR_PARSE_VALUE_MAX SR_R(1.0e15)
 #define SR_PARSE_RANGE_TEXT ""
 #endif
+
+/* Largest |n| of an integer argument (blur_samples, max_trace_level, ...),
+ * in both maths: the fixed-point scene range, kept in float too so that a
+ * scene's integer limits (and SR_MAX_BLUR_SAMPLES, sr_config.h) do not
+ * depend on the build. Values themselves are bounded by SR_PARSE_VALUE_MAX. */
+#define SR_PARSE_INT_MAX 16383
 
 /* The value of an expression or a #declare. */
 typedef enum sr_value_kind {
@@ -55,25 +66,6 @@ typedef struct sr_obj_node {
     sr_material mat;
 } sr_obj_node;
 
-/* The camera's vectors while they are built. */
-typedef struct sr_cam_basis {
-    sr_vec3 location, direction, up, right, sky;
-} sr_cam_basis;
-
-/* Camera items are applied in POV-Ray's fixed order at the end; below
- * language version 3.5, in file order as they are read (legacy). */
-typedef struct sr_camera_items {
-    int has_location, has_look_at, has_right, has_up, has_sky, has_direction, has_angle;
-    int has_focal_point;
-    sr_vec3 location, look_at, right, up, sky, direction, focal_point;
-    sr_real angle, aperture, confidence, variance;
-    int blur_samples;
-    int line, col;
-    int legacy;
-    sr_cam_basis legacy_basis;
-    sr_real legacy_focal_distance;   /* -1: none given */
-} sr_camera_items;
-
 typedef struct sr_parser {
     sr_context *ctx;
     sr_lexer lx;
@@ -87,7 +79,7 @@ typedef struct sr_parser {
     int colors_included;
     int numeric_only;        /* inside rgb's expression: no colour keywords */
     int have_camera;
-    sr_camera_items cam;
+    sr_camera_items cam;     /* recorded; camera.c builds the basis */
     sr_decl **decls;          /* ndecl_buckets chains (a power of two) */
     uint32_t ndecl_buckets;
     /* #version: POV-Ray's language version x 100; what it changes in the
@@ -130,12 +122,20 @@ int sr_parse_arith(char op, sr_real a, sr_real b, sr_real *out);
 int sr_parse_colour(sr_parser *p, sr_value *out);        /* after 'color' or in its place */
 int sr_parse_bool_opt(sr_parser *p, int *out);           /* optional on/off/true/false/number */
 const sr_decl *sr_lookup(const sr_parser *p, const char *name, size_t len);
-/* the chain a name hashes to: one hash for lookup and insert */
-sr_decl **sr_decl_bucket(const sr_parser *p, const char *name, size_t len);
+/* the declaration of text[0..len) (name: the same, NUL-terminated), made
+ * if new (its value is the caller's to set); NULL if the block is full.
+ * Lookup and insert share one hash (parse_decl.c). */
+sr_decl *sr_decl_define(sr_parser *p, const char *text, size_t len, const char name[SR_MAX_IDENT + 1]);
 int sr_decl_table_init(sr_parser *p, size_t text_len);
 int sr_lookup_builtin_colour(const sr_parser *p, const char *name, size_t len, sr_value *out);
 int sr_is_known_keyword(const char *name, size_t len);
 int sr_is_unsupported_keyword(const char *name, size_t len);
+int sr_is_keyword(const char *name, size_t len);     /* either of the two */
+/* The word at the current token, if it is a keyword, refused: "unsupported
+ * keyword 'w" + unsupported_tail (a POV-Ray keyword scanray lacks) or
+ * "keyword 'w" + keyword_tail (one that does not belong here); -1 then.
+ * 0 (and no error) for any other name: the caller says what is wrong. */
+int sr_fail_keyword(sr_parser *p, const char *unsupported_tail, const char *keyword_tail);
 
 /* parse_material.c */
 void sr_default_finish(sr_finish *f);
@@ -155,9 +155,5 @@ void sr_version_finish(sr_parser *p);            /* end of file: gamma, warnings
 int sr_declare_semicolon(sr_parser *p);
 
 /* parse_scene.c (statements) uses all of the above */
-
-/* number conversion, in real_float.c / real_fixed.c: mant * 10^exp10,
- * correctly rounded where the representation allows; -1 if out of range. */
-int sr_real_from_decimal(uint64_t mant, int32_t exp10, sr_real *out);
 
 #endif
