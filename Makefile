@@ -112,7 +112,6 @@ CORE_OBJS := $(patsubst src/%.c,$(BUILD)/core/obj/%.o,$(CORE_SRCS))
 LIB := $(BUILD)/libscanray.a
 FX_CORE_OBJS := $(patsubst src/%.c,$(BUILD)/core-fx/obj/%.o,$(FX_CORE_SRCS))
 FX_LIB := $(BUILD)/libscanray_fixed.a
-HOST_PORT_DEFS += -DSR_HAVE_FIXED_CORE=1
 CLI_SRCS := $(wildcard port/host/*.c) $(HOST_PORT_SRCS)
 CLI_OBJS := $(patsubst %.c,$(BUILD)/%.o,$(CLI_SRCS))
 CLI := $(BUILD)/scanray
@@ -202,6 +201,21 @@ $(BUILD)/tests/test_property_fx: tests/unit/test_property.c $(BUILD)/core-fx/sca
 	@$(if $(Q),echo "  TEST    $@")
 	$(Q)$(CC) $(CFLAGS) $(SR_HOST_CFLAGS) -DSR_FIXED=1 -DSR_FIXED_TRAP=$(FIXED_TRAP) -Isrc -o $@ $< \
 	    $(BUILD)/core-fx/scanray_fx.o.raw $(UNIT_LIBS) -lm
+
+# the sr_worker contract: worker_app.c built with other -D flags than the
+# core (as a careless application would be), against the public archive
+UNIT_SRCS := $(filter-out tests/unit/test_worker_layout.c,$(UNIT_SRCS))
+UNIT_BINS := $(filter-out $(BUILD)/tests/test_worker_layout,$(UNIT_BINS)) $(BUILD)/tests/test_worker_layout
+SR_WORKER_APPS := lights:-USR_MAX_LIGHTS:-DSR_MAX_LIGHTS=17 noarea:-USR_ENABLE_AREA_LIGHTS:-DSR_ENABLE_AREA_LIGHTS=0 \
+                  adaptive:-USR_MAX_ADAPTIVE_SIZE:-DSR_MAX_ADAPTIVE_SIZE=17
+$(BUILD)/tests/test_worker_layout: tests/unit/test_worker_layout.c tests/unit/worker_app.c tests/unit/worker_app.h \
+                                   $(LIB) $(wildcard include/scanray/*.h)
+	@mkdir -p $(dir $@)
+	@$(if $(Q),echo "  TEST    $@")
+	$(Q)$(foreach a,$(SR_WORKER_APPS),$(CC) $(CFLAGS) $(SR_HOST_CFLAGS) $(subst :, ,$(wordlist 2,3,$(subst :, ,$(a)))) \
+	    -DSR_APP=app_$(firstword $(subst :, ,$(a))) -c -o $@.$(firstword $(subst :, ,$(a))).o tests/unit/worker_app.c &&) true
+	$(Q)$(CC) $(CFLAGS) $(SR_HOST_CFLAGS) -o $@ $< $(foreach a,$(SR_WORKER_APPS),$@.$(firstword $(subst :, ,$(a))).o) \
+	    $(LIB) $(UNIT_LIBS)
 
 # sanitizer runtimes add their own symbols and data: the rules are checked
 # on the plain build

@@ -22,32 +22,6 @@ static sr_status sr_set_error(sr_error *err, sr_status st, const char *file, con
     return st;
 }
 
-/* The linear value where output byte b begins, for b = 1..255: the inverse
- * of the output curve at (b - 1/2)/255. */
-static void sr_build_encoding(sr_context *ctx)
-{
-    int b;
-    ctx->encode_threshold[0] = -SR_REAL_MAX;
-    for (b = 1; b < 256; b++) {
-        sr_real v = sr_div(sr_from_int(2 * b - 1), SR_R(510));
-        sr_real lin;
-        if (ctx->linear_output) {
-            /* POV-Ray with gamma correction off writes linear values
-             * whatever its File_Gamma says (measured) */
-            lin = v;
-        } else if (ctx->cfg.gamma_milli == 0) {
-            /* sRGB: v = 12.92 x below x = 0.0031308, else 1.055 x^(1/2.4) - 0.055 */
-            lin = v <= SR_R(0.04045) ? sr_div(v, SR_R(12.92))
-                                     : sr_pow(sr_div(v + SR_R(0.055), SR_R(1.055)), SR_R(2.4));
-        } else if (ctx->cfg.gamma_milli == 1000) {
-            lin = v;
-        } else {
-            lin = sr_pow(v, sr_div(sr_from_int((int32_t)ctx->cfg.gamma_milli), SR_R(1000)));
-        }
-        ctx->encode_threshold[b] = lin;
-    }
-}
-
 static sr_status sr_light_error(sr_error *err, sr_status st, const char *file, const sr_light *l,
                                 const char *msg)
 {
@@ -143,7 +117,7 @@ sr_status sr_scene_prepare(sr_context *ctx, sr_error *err)
         return st;
     ctx->plan.blur_samples = (ctx->cam.aperture > 0 && ctx->cam.blur_samples > 1) ? ctx->cam.blur_samples : 1;
     ctx->plan.max_trace_level = ctx->max_trace_level;
-    sr_build_encoding(ctx);
+    sr_encoding_build(&ctx->encoding, ctx->linear_output, ctx->cfg.gamma_milli);
     return SR_OK;
 }
 
@@ -181,11 +155,6 @@ sr_status sr_create(sr_context **out, void *mem, size_t mem_size, const sr_confi
     st = sr_parse_scene(ctx, text ? text : "", len, file, err);
     if (st == SR_OK)
         st = sr_scene_prepare(ctx, err);
-    if (st == SR_OK) {
-        ctx->line_buf = (uint8_t *)sr_arena_alloc(&ctx->arena, (size_t)cfg->width * 3u);
-        if (!ctx->line_buf)
-            st = SR_ERR_NOMEM;
-    }
     if (st == SR_ERR_NOMEM) {
         if (err) {
             sr_strbuf sb;
@@ -212,11 +181,6 @@ sr_status sr_create(sr_context **out, void *mem, size_t mem_size, const sr_confi
 size_t sr_memory_used(const sr_context *ctx)
 {
     return ctx ? ctx->arena.used : 0;
-}
-
-const sr_config *sr_context_config(const sr_context *ctx)
-{
-    return &ctx->cfg;
 }
 
 void sr_get_plan(const sr_context *ctx, sr_plan *plan)

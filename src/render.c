@@ -1,25 +1,10 @@
 /* render.c - a scanline: pixels -> samples -> trace -> encode. */
 #include "camera.h"
+#include "encode.h"
 #include "rng.h"
 #include "sample.h"
 #include "shade.h"
 #include "util.h"
-
-/* Output encoding: the byte is how many thresholds the clamped linear value
- * reaches (thresholds are the linear values where each byte begins, built at
- * init from the gamma curve), i.e. floor(255 * encode(clamp(c)) + 1/2). */
-static uint8_t sr_encode(const sr_context *ctx, sr_real c)
-{
-    int lo = 0, hi = 255;
-    while (lo < hi) {            /* largest b with threshold[b] <= c */
-        int mid = (lo + hi + 1) / 2;
-        if (ctx->encode_threshold[mid] <= c)
-            lo = mid;
-        else
-            hi = mid - 1;
-    }
-    return (uint8_t)lo;
-}
 
 static sr_rgb sr_pixel(const sr_context *ctx, sr_worker *w, int x, int y)
 {
@@ -67,45 +52,53 @@ static sr_rgb sr_pixel(const sr_context *ctx, sr_worker *w, int x, int y)
     return sr_trace(ctx, w, &r, &key);
 }
 
-void sr_worker_init(sr_worker *w)
+sr_status sr_worker_init_checked(sr_worker *w, size_t size, uint32_t layout)
 {
+    if (!w)
+        return SR_ERR_ARG;
+    if (size != sizeof *w || layout != SR_WORKER_LAYOUT) {
+        /* the caller's sr_worker is not the core's: write nothing past the
+         * first field, which every layout has at offset 0 */
+        w->layout = 0;
+        return SR_ERR_ARG;
+    }
     sr_memzero(w, sizeof *w);
+    w->layout = SR_WORKER_LAYOUT;
+    return SR_OK;
 }
 
 sr_status sr_render_line(const sr_context *ctx, sr_worker *w, int y, uint8_t *rgb)
 {
     int x;
-    if (!ctx || !w || !rgb || y < 0 || y >= ctx->cfg.height)
+    if (!ctx || !w || w->layout != SR_WORKER_LAYOUT || !rgb || y < 0 || y >= ctx->cfg.height)
         return SR_ERR_ARG;
     for (x = 0; x < ctx->cfg.width; x++) {
         sr_rgb c = sr_pixel(ctx, w, x, y);
-        rgb[3 * x + 0] = sr_encode(ctx, c.r);
-        rgb[3 * x + 1] = sr_encode(ctx, c.g);
-        rgb[3 * x + 2] = sr_encode(ctx, c.b);
+        rgb[3 * x + 0] = sr_encode(&ctx->encoding, c.r);
+        rgb[3 * x + 1] = sr_encode(&ctx->encoding, c.g);
+        rgb[3 * x + 2] = sr_encode(&ctx->encoding, c.b);
     }
     return SR_OK;
 }
 
-sr_status sr_render(sr_context *ctx, const sr_sink *sink, int y0, int y1, sr_stats *stats)
+sr_status sr_render(const sr_context *ctx, sr_worker *w, uint8_t *row, const sr_sink *sink,
+                    int y0, int y1)
 {
-    sr_worker w;   /* on the caller's stack: see sizeof(sr_worker) in the README */
     sr_status st = SR_OK;
     int y;
-    if (!ctx || !sink || y0 < 0 || y1 > ctx->cfg.height || y0 > y1)
+    if (!ctx || !w || w->layout != SR_WORKER_LAYOUT || !row || !sink ||
+        y0 < 0 || y1 > ctx->cfg.height || y0 > y1)
         return SR_ERR_ARG;
-    sr_worker_init(&w);
     if (sink->begin && sink->begin(sink->user, ctx->cfg.width, ctx->cfg.height, y0, y1))
         st = SR_ERR_ABORTED;
     for (y = y0; y < y1 && st == SR_OK; y++) {
-        st = sr_render_line(ctx, &w, y, ctx->line_buf);
-        if (st == SR_OK && sink->lines && sink->lines(sink->user, y, 1, ctx->line_buf))
+        st = sr_render_line(ctx, w, y, row);
+        if (st == SR_OK && sink->lines && sink->lines(sink->user, y, 1, row))
             st = SR_ERR_ABORTED;
         if (st == SR_OK && sink->progress)
             sink->progress(sink->user, y - y0 + 1, y1 - y0);
     }
     if (sink->end)
         sink->end(sink->user, st);
-    if (stats)
-        *stats = w.stats;
     return st;
 }

@@ -4,6 +4,7 @@
 
 #include "scanray/scanray.h"
 #include "arena.h"
+#include "encode.h"
 #include "vec.h"
 
 typedef struct sr_finish {
@@ -124,8 +125,7 @@ struct sr_context {
 
     int scale_log2;                  /* fixed point: the scene was scaled by 2^k */
     sr_plan plan;
-    sr_real encode_threshold[256];   /* linear value where byte b begins */
-    uint8_t *line_buf;               /* one row for sr_render */
+    sr_encoding encoding;            /* linear value -> output byte */
 };
 
 /* Built by the parser: everything but the precomputed parts. */

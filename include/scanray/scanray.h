@@ -10,7 +10,10 @@
  *     sr_config cfg = SR_CONFIG_DEFAULT;      // 320x240, sRGB output
  *     if (sr_create(&ctx, block, sizeof block, &cfg, text, len, "scene.pov", &err) != SR_OK)
  *         report(err.file, err.line, err.col, err.msg);
- *     sr_render(ctx, &sink, 0, cfg.height);   // sink.lines() gets RGB888 rows
+ *     static sr_worker w;                     // render state (~4.3 KB by default)
+ *     static uint8_t row[320 * 3];
+ *     sr_worker_init(&w);                     // SR_ERR_ARG: built with other SR_* than the core
+ *     sr_render(ctx, &w, row, &sink, 0, cfg.height);  // sink.lines() gets RGB888 rows
  */
 #ifndef SCANRAY_H
 #define SCANRAY_H
@@ -61,11 +64,21 @@ typedef struct sr_stats {
     uint64_t occluder_cache_hits; /* shadow rays answered by the last occluder */
 } sr_stats;
 
-/* Per-thread render state: counters and the last-occluder cache. Zero it
- * (sr_worker_init) before use; one per thread rendering lines at once.
- * The cache never changes a pixel, only how fast it is found. */
+/* Per-thread render state: counters and the last-occluder cache; one per
+ * thread rendering lines at once, owned by the caller (a static, a thread's
+ * stack, the heap). The cache never changes a pixel, only how fast it is
+ * found.
+ *
+ * Its size and layout follow SR_MAX_LIGHTS, SR_ENABLE_AREA_LIGHTS and
+ * SR_MAX_ADAPTIVE_SIZE, so a program must see the values the core was
+ * built with. sr_worker_init() checks that: it hands the core this
+ * translation unit's sizeof(sr_worker) and SR_WORKER_LAYOUT; on a mismatch
+ * it returns SR_ERR_ARG and leaves the worker unusable (sr_render_line and
+ * sr_render then refuse it with SR_ERR_ARG), never a silent overrun. */
 typedef struct sr_worker {
-    sr_stats stats;
+    uint32_t layout;    /* SR_WORKER_LAYOUT once sr_worker_init accepted it (first:
+                           at the same offset whatever the configuration) */
+    sr_stats stats;     /* work done since sr_worker_init */
     uint32_t last_occluder[SR_MAX_LIGHTS]; /* object index + 1, 0 = none */
     /* adaptive area lights: which grid points were traced at this shading
      * point, and their result (each grid point at most once per point) */
@@ -74,6 +87,14 @@ typedef struct sr_worker {
     uint8_t adaptive_lit[(SR_MAX_ADAPTIVE_SIZE * SR_MAX_ADAPTIVE_SIZE + 7) / 8];
 #endif
 } sr_worker;
+
+/* The configuration sr_worker's layout depends on, as this translation unit
+ * sees it: SR_MAX_LIGHTS (1..255) in bits 0-7; with area lights, bit 19 and
+ * SR_MAX_ADAPTIVE_SIZE (2..1025) in bits 8-18; a tag above (a zeroed
+ * worker never passes for an initialised one). */
+#define SR_WORKER_LAYOUT ((uint32_t)0x5A000000u | (uint32_t)(SR_MAX_LIGHTS) | \
+                          ((SR_ENABLE_AREA_LIGHTS) ? ((uint32_t)1u << 19) | \
+                                                     ((uint32_t)(SR_MAX_ADAPTIVE_SIZE) << 8) : 0u))
 
 /* The scanline sink, in the spirit of LVGL's flush callback. Any callback
  * may be NULL. A non-zero return from begin or lines aborts the render
@@ -99,17 +120,25 @@ sr_status sr_create(sr_context **out, void *mem, size_t mem_size,
 /* Bytes of the block the context actually uses: size your block from it. */
 size_t sr_memory_used(const sr_context *ctx);
 
-const sr_config *sr_context_config(const sr_context *ctx);
+/* Zero a worker before its first render and check that the caller was built
+ * with the core's configuration (see sr_worker): SR_OK, or SR_ERR_ARG
+ * when size or layout differ (or w is NULL). Call it as sr_worker_init(w);
+ * the _checked form is what the macro expands to. */
+sr_status sr_worker_init_checked(sr_worker *w, size_t size, uint32_t layout);
+#define sr_worker_init(w) sr_worker_init_checked((w), sizeof(sr_worker), SR_WORKER_LAYOUT)
 
-/* Render rows y0..y1-1 in order to the sink, with one internal worker.
- * Fills *stats (if not NULL) with the work done. */
-sr_status sr_render(sr_context *ctx, const sr_sink *sink, int y0, int y1, sr_stats *stats);
-
-/* Render one row into rgb (width*3 bytes). Reentrant: several threads may
- * render different rows of one context, each with its own worker. The bytes
- * depend only on the scene, the config and y. */
-void sr_worker_init(sr_worker *w);
+/* Render one row into rgb (width*3 bytes). Reentrant: the context is
+ * read-only after sr_create, so several threads may render different rows
+ * of one context, each with its own worker. The bytes depend only on the
+ * scene, the config and y. */
 sr_status sr_render_line(const sr_context *ctx, sr_worker *w, int y, uint8_t *rgb);
+
+/* Render rows y0..y1-1 in order to the sink with the caller's worker and
+ * row buffer (width*3 bytes, handed to sink->lines); w->stats counts the
+ * work (they add up over calls until sr_worker_init). Reentrant like
+ * sr_render_line: threads may render bands of one context at once. */
+sr_status sr_render(const sr_context *ctx, sr_worker *w, uint8_t *row, const sr_sink *sink,
+                    int y0, int y1);
 
 /* Effects the scene calls for, decided at sr_create (the effect plan). */
 typedef struct sr_plan {

@@ -1,7 +1,9 @@
 /* sr_config.h - compile-time switches of the scanray core, with their defaults.
  *
  * Override any of them with -D on the compiler line (the Makefile passes
- * SR_CONFIG_FLAGS) or by including your own header first. Impossible
+ * its SR_CONFIG_FLAGS to the core, the ports and the tests alike) or by
+ * including your own header first. A program must see the core's values:
+ * sr_worker_init() refuses a sr_worker laid out for others. Impossible
  * combinations stop the build with #error.
  */
 #ifndef SR_CONFIG_H

@@ -34,6 +34,7 @@
 extern const char sr_scene_text[], sr_scene_end[];
 
 static unsigned char sr_cm_block[SR_CM_BLOCK_SIZE] __attribute__((aligned(8)));
+static uint8_t sr_cm_row[SR_CM_WIDTH * 3];   /* the row sr_render hands to the sink */
 
 /* The sink: a PPM file on the host. */
 typedef struct sr_cm_ppm {
@@ -142,7 +143,7 @@ int main(void)
     sr_config cfg = SR_CONFIG_DEFAULT;
     sr_context *ctx;
     sr_error err;
-    sr_stats stats;
+    sr_worker worker;   /* on the stack, as the port's README measures it */
     sr_status st;
     sr_cm_ppm ppm = { -1, 0, 0 };
     sr_sink sink = { 0, sr_cm_ppm_begin, sr_cm_ppm_lines, sr_cm_ppm_end, 0 };
@@ -168,10 +169,14 @@ int main(void)
     }
     sr_semi_put_kv("memory_used", sr_memory_used(ctx));
 
+    if (sr_worker_init(&worker) != SR_OK) {
+        sr_semi_puts("scanray: sr_worker does not match the core's (build both with the same SR_* flags)\n");
+        return 1;
+    }
     sr_cycles_init();
     calib = sr_cycles_calibrate(SR_CM_CALIB_INSNS);
     t0 = sr_cycles_now();
-    st = sr_render(ctx, &sink, 0, cfg.height, &stats);
+    st = sr_render(ctx, &worker, sr_cm_row, &sink, 0, cfg.height);
     t1 = sr_cycles_now();
 
     sr_semi_puts("timer=");
@@ -180,10 +185,10 @@ int main(void)
     sr_semi_put_kv("calib_insns", SR_CM_CALIB_INSNS);
     sr_semi_put_kv("calib_ticks", calib);
     sr_semi_put_kv("render_ticks", t1 - t0);
-    sr_semi_put_kv("pixels", stats.pixels);
-    sr_semi_put_kv("primary_rays", stats.primary_rays);
-    sr_semi_put_kv("shadow_rays", stats.shadow_rays);
-    sr_semi_put_kv("reflection_rays", stats.reflection_rays);
+    sr_semi_put_kv("pixels", worker.stats.pixels);
+    sr_semi_put_kv("primary_rays", worker.stats.primary_rays);
+    sr_semi_put_kv("shadow_rays", worker.stats.shadow_rays);
+    sr_semi_put_kv("reflection_rays", worker.stats.reflection_rays);
     sr_semi_put_kv("stack_high_water", sr_cm_stack_high_water());
 
     if (st != SR_OK || ppm.failed) {

@@ -137,11 +137,7 @@ int sr_cli_parse_args(int argc, char **argv, sr_options *opt)
             sr_usage(stdout);
             return 1;
         } else if (!strcmp(a, "--version")) {
-#ifdef SR_HAVE_FIXED_CORE
             printf("scanray %s (float and fixed-point cores)\n", SR_VERSION_STRING);
-#else
-            printf("scanray %s (float core)\n", SR_VERSION_STRING);
-#endif
             return 1;
         } else if (!strcmp(a, "-W") || !strcmp(a, "-H")) {
             if (!(v = sr_need(argc, argv, &i)))

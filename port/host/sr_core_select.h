@@ -10,12 +10,13 @@ typedef struct sr_core {
     const char *name;     /* "float" or "fixed" */
     sr_status (*create)(sr_context **out, void *mem, size_t mem_size, const sr_config *cfg,
                         const char *text, size_t len, const char *file, sr_error *err);
+    /* sr_worker_init's checked form: call it with sizeof(sr_worker), SR_WORKER_LAYOUT */
+    sr_status (*worker_init)(sr_worker *w, size_t size, uint32_t layout);
     sr_status (*render_line)(const sr_context *ctx, sr_worker *w, int y, uint8_t *rgb);
     size_t (*memory_used)(const sr_context *ctx);
     void (*get_plan)(const sr_context *ctx, sr_plan *plan);
 } sr_core;
 
-/* NULL when fixed is asked for and not built. */
 const sr_core *sr_core_select(int fixed);
 
 #endif

@@ -11,6 +11,7 @@ sr_status sr_fx_create(sr_context **out, void *mem, size_t mem_size,
                        const sr_config *cfg, const char *text, size_t len,
                        const char *file, sr_error *err);
 size_t sr_fx_memory_used(const sr_context *ctx);
+sr_status sr_fx_worker_init_checked(sr_worker *w, size_t size, uint32_t layout);
 sr_status sr_fx_render_line(const sr_context *ctx, sr_worker *w, int y, uint8_t *rgb);
 void sr_fx_get_plan(const sr_context *ctx, sr_plan *plan);
 

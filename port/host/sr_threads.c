@@ -106,15 +106,19 @@ sr_status sr_render_threads(const sr_core *core, const sr_context *ctx, int widt
     p.status = SR_OK;
     pthread_mutex_init(&p.mu, NULL);
     pthread_cond_init(&p.cv, NULL);
-    for (i = 0; i < threads; i++) {
+    /* the selected core checks this program's sr_worker before any thread runs */
+    for (i = 0; i < threads; i++)
+        if (core->worker_init(&ta[i].worker, sizeof ta[i].worker, SR_WORKER_LAYOUT) != SR_OK)
+            p.status = SR_ERR_ARG;
+    for (i = 0; i < threads && p.status == SR_OK; i++) {
         ta[i].pool = &p;
-        sr_worker_init(&ta[i].worker);
         if (pthread_create(&ta[i].tid, NULL, sr_worker_main, &ta[i]) != 0)
             break;
         started++;
     }
     if (started == 0) {
-        p.status = SR_ERR_NOMEM;
+        if (p.status == SR_OK)
+            p.status = SR_ERR_NOMEM;
     } else {
         /* the calling thread writes rows in order */
         pthread_mutex_lock(&p.mu);

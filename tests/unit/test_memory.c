@@ -23,8 +23,8 @@
 static sr_test_block blk_a, blk_b, blk_c;
 
 /* A scene that exercises every allocation: declarations, an area light
- * (its weight tables), planes, enough bounded objects for a BVH, materials
- * and the render line. */
+ * (its weight tables), planes, enough bounded objects for a BVH and
+ * materials. */
 static const char *scene =
     "#version 3.7;\n"
     "global_settings { assumed_gamma 1.0 }\n"
@@ -203,9 +203,9 @@ static void test_block_reuse_after_failure(void **state)
     assert_string_equal(err.msg, "");
 }
 
-/* The render line lives in the block: a wider image needs 3 bytes more per
- * pixel (rounded to the 8-byte allocation unit), nothing else changes. */
-static void test_used_grows_with_width_only_by_the_line(void **state)
+/* The row sr_render fills is the caller's, not the block's: the block a
+ * scene needs does not depend on the image size. */
+static void test_used_does_not_depend_on_image_size(void **state)
 {
     sr_context *ctx = NULL;
     sr_error err;
@@ -218,7 +218,7 @@ static void test_used_grows_with_width_only_by_the_line(void **state)
     u2 = sr_memory_used(ctx);
     assert_int_equal(sr_create(&ctx, blk_a.bytes, sizeof blk_a.bytes, &c3, scene, strlen(scene), "m", &err), SR_OK);
     u3 = sr_memory_used(ctx);
-    assert_int_equal(u2 - u1, ((3 * 1001 + 7) & ~7u) - 96);
+    assert_int_equal(u2, u1);                       /* nor the width */
     assert_int_equal(u3, u1);                       /* the height costs nothing */
 }
 
@@ -347,7 +347,7 @@ int main(void)
         cmocka_unit_test(test_unaligned_block),
         cmocka_unit_test(test_every_smaller_block_fails_cleanly),
         cmocka_unit_test(test_block_reuse_after_failure),
-        cmocka_unit_test(test_used_grows_with_width_only_by_the_line),
+        cmocka_unit_test(test_used_does_not_depend_on_image_size),
         cmocka_unit_test(test_bad_arguments),
         cmocka_unit_test(test_two_contexts_side_by_side),
         cmocka_unit_test(test_context_does_not_keep_the_text),

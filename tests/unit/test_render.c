@@ -281,6 +281,20 @@ static sr_sink sink_of(rec *r)
     return s;
 }
 
+/* sr_render with a fresh worker and row buffer; *st (if not NULL) gets the
+ * worker's counters afterwards */
+static sr_status render_band(const sr_context *ctx, const sr_sink *s, int y0, int y1, sr_stats *st)
+{
+    static sr_worker w;
+    static uint8_t row[MAXW * 3];
+    sr_status rc;
+    assert_int_equal(sr_worker_init(&w), SR_OK);
+    rc = sr_render(ctx, &w, row, s, y0, y1);
+    if (st)
+        *st = w.stats;
+    return rc;
+}
+
 static void test_sink_gets_rows_in_order(void **state)
 {
     sr_context *ctx = ctx_of(scenes[0], MAXW, MAXH, 0);
@@ -293,7 +307,7 @@ static void test_sink_gets_rows_in_order(void **state)
         order[i] = i;
     render_in_order(ctx, img_a, order, 1);
     memset(&st, 0xff, sizeof st);
-    assert_int_equal(sr_render(ctx, &s, 0, MAXH, &st), SR_OK);
+    assert_int_equal(render_band(ctx, &s, 0, MAXH, &st), SR_OK);
     assert_true(r.order_ok);
     assert_int_equal(r.begins, 1);
     assert_int_equal(r.ends, 1);
@@ -320,7 +334,7 @@ static void test_sink_sub_range_and_empty_range(void **state)
         order[i] = i;
     render_in_order(ctx, img_a, order, 0);
     memset(img_b, 0, sizeof img_b);
-    assert_int_equal(sr_render(ctx, &s, 7, 12, &st), SR_OK);
+    assert_int_equal(render_band(ctx, &s, 7, 12, &st), SR_OK);
     assert_true(r.order_ok);
     assert_true(r.y0 == 7 && r.y1 == 12 && r.lines == 5 && r.ends == 1 && r.total == 5);
     assert_memory_equal(row_of(img_b, MAXW, 7), row_of(img_a, MAXW, 7), (size_t)MAXW * 3 * 5);
@@ -329,13 +343,13 @@ static void test_sink_sub_range_and_empty_range(void **state)
     /* y0 == y1: begin and end, no rows */
     r = rec_new(img_b);
     s = sink_of(&r);
-    assert_int_equal(sr_render(ctx, &s, 4, 4, &st), SR_OK);
+    assert_int_equal(render_band(ctx, &s, 4, 4, &st), SR_OK);
     assert_true(r.order_ok && r.begins == 1 && r.ends == 1 && r.lines == 0 && r.end_status == SR_OK);
     assert_int_equal(st.pixels, 0);
     /* the last row alone */
     r = rec_new(img_b);
     s = sink_of(&r);
-    assert_int_equal(sr_render(ctx, &s, MAXH - 1, MAXH, NULL), SR_OK);
+    assert_int_equal(render_band(ctx, &s, MAXH - 1, MAXH, NULL), SR_OK);
     assert_int_equal(r.lines, 1);
     assert_memory_equal(row_of(img_b, MAXW, MAXH - 1), row_of(img_a, MAXW, MAXH - 1), (size_t)MAXW * 3);
 }
@@ -349,7 +363,7 @@ static void test_sink_abort(void **state)
     (void)state;
     /* lines returns non-zero at row 5: aborted, nothing after it, end told */
     r.abort_at = 5;
-    assert_int_equal(sr_render(ctx, &s, 0, MAXH, &st), SR_ERR_ABORTED);
+    assert_int_equal(render_band(ctx, &s, 0, MAXH, &st), SR_ERR_ABORTED);
     assert_true(r.order_ok);
     assert_int_equal(r.lines, 6);
     assert_int_equal(r.ends, 1);
@@ -360,19 +374,19 @@ static void test_sink_abort(void **state)
     r = rec_new(img_b);
     r.abort_begin = 1;
     s = sink_of(&r);
-    assert_int_equal(sr_render(ctx, &s, 0, MAXH, &st), SR_ERR_ABORTED);
+    assert_int_equal(render_band(ctx, &s, 0, MAXH, &st), SR_ERR_ABORTED);
     assert_true(r.begins == 1 && r.lines == 0 && r.ends == 1 && r.end_status == SR_ERR_ABORTED);
     assert_int_equal(st.pixels, 0);
     /* aborting on the last row still reports the abort */
     r = rec_new(img_b);
     r.abort_at = MAXH - 1;
     s = sink_of(&r);
-    assert_int_equal(sr_render(ctx, &s, 0, MAXH, NULL), SR_ERR_ABORTED);
+    assert_int_equal(render_band(ctx, &s, 0, MAXH, NULL), SR_ERR_ABORTED);
     assert_true(r.lines == MAXH && r.ends == 1 && r.end_status == SR_ERR_ABORTED);
     /* the context renders normally afterwards */
     r = rec_new(img_b);
     s = sink_of(&r);
-    assert_int_equal(sr_render(ctx, &s, 0, MAXH, NULL), SR_OK);
+    assert_int_equal(render_band(ctx, &s, 0, MAXH, NULL), SR_OK);
     assert_int_equal(r.end_status, SR_OK);
 }
 
@@ -383,7 +397,7 @@ static void test_sink_null_callbacks(void **state)
     sr_stats st;
     (void)state;
     memset(&s, 0, sizeof s);
-    assert_int_equal(sr_render(ctx, &s, 0, 6, &st), SR_OK);
+    assert_int_equal(render_band(ctx, &s, 0, 6, &st), SR_OK);
     assert_int_equal(st.pixels, 48);
     assert_int_equal(st.primary_rays, 48 * 9);                /* blur_samples 9 */
 }
@@ -396,13 +410,20 @@ static void test_bad_render_arguments(void **state)
     sr_worker w;
     uint8_t row[8 * 3];
     (void)state;
-    assert_int_equal(sr_render(NULL, &s, 0, 6, NULL), SR_ERR_ARG);
-    assert_int_equal(sr_render(ctx, NULL, 0, 6, NULL), SR_ERR_ARG);
-    assert_int_equal(sr_render(ctx, &s, -1, 6, NULL), SR_ERR_ARG);
-    assert_int_equal(sr_render(ctx, &s, 0, 7, NULL), SR_ERR_ARG);
-    assert_int_equal(sr_render(ctx, &s, 4, 3, NULL), SR_ERR_ARG);
+    assert_int_equal(render_band(NULL, &s, 0, 6, NULL), SR_ERR_ARG);
+    assert_int_equal(render_band(ctx, NULL, 0, 6, NULL), SR_ERR_ARG);
+    assert_int_equal(render_band(ctx, &s, -1, 6, NULL), SR_ERR_ARG);
+    assert_int_equal(render_band(ctx, &s, 0, 7, NULL), SR_ERR_ARG);
+    assert_int_equal(render_band(ctx, &s, 4, 3, NULL), SR_ERR_ARG);
+    /* no worker, no row buffer, a worker sr_worker_init never accepted */
+    memset(&w, 0, sizeof w);
+    assert_int_equal(sr_render(ctx, NULL, row, &s, 0, 6), SR_ERR_ARG);
+    assert_int_equal(sr_render(ctx, &w, row, &s, 0, 6), SR_ERR_ARG);
+    assert_int_equal(sr_render_line(ctx, &w, 0, row), SR_ERR_ARG);
+    assert_int_equal(sr_worker_init(&w), SR_OK);
+    assert_int_equal(sr_render(ctx, &w, NULL, &s, 0, 6), SR_ERR_ARG);
     assert_int_equal(r.begins + r.lines + r.ends, 0);       /* nothing called */
-    sr_worker_init(&w);
+    assert_int_equal(sr_worker_init(NULL), SR_ERR_ARG);
     assert_int_equal(sr_render_line(ctx, &w, -1, row), SR_ERR_ARG);
     assert_int_equal(sr_render_line(ctx, &w, 6, row), SR_ERR_ARG);
     assert_int_equal(sr_render_line(ctx, &w, 0, NULL), SR_ERR_ARG);

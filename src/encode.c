@@ -1,0 +1,43 @@
+/* encode.c - output encoding: linear colour -> output byte. */
+#include "encode.h"
+
+/* The linear value where output byte b begins, for b = 1..255: the inverse
+ * of the output curve at (b - 1/2)/255. */
+void sr_encoding_build(sr_encoding *e, int linear, unsigned gamma_milli)
+{
+    int b;
+    e->threshold[0] = -SR_REAL_MAX;
+    for (b = 1; b < 256; b++) {
+        sr_real v = sr_div(sr_from_int(2 * b - 1), SR_R(510));
+        sr_real lin;
+        if (linear) {
+            /* POV-Ray with gamma correction off writes linear values
+             * whatever its File_Gamma says (measured) */
+            lin = v;
+        } else if (gamma_milli == 0) {
+            /* sRGB: v = 12.92 x below x = 0.0031308, else 1.055 x^(1/2.4) - 0.055 */
+            lin = v <= SR_R(0.04045) ? sr_div(v, SR_R(12.92))
+                                     : sr_pow(sr_div(v + SR_R(0.055), SR_R(1.055)), SR_R(2.4));
+        } else if (gamma_milli == 1000) {
+            lin = v;
+        } else {
+            lin = sr_pow(v, sr_div(sr_from_int((int32_t)gamma_milli), SR_R(1000)));
+        }
+        e->threshold[b] = lin;
+    }
+}
+
+/* The byte is how many thresholds the clamped linear value reaches (the
+ * thresholds rise with b), found by bisection. */
+uint8_t sr_encode(const sr_encoding *e, sr_real c)
+{
+    int lo = 0, hi = 255;
+    while (lo < hi) {            /* largest b with threshold[b] <= c */
+        int mid = (lo + hi + 1) / 2;
+        if (e->threshold[mid] <= c)
+            lo = mid;
+        else
+            hi = mid - 1;
+    }
+    return (uint8_t)lo;
+}
