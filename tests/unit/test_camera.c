@@ -3,7 +3,8 @@
  * sr_build_camera) and the primary-ray mapping (src/camera.c,
  * sr_camera_ray), end to end through sr_render_line.
  *
- * Expected values come from POVRAY-NOTES.md ("Camera, reflection, ..."):
+ * Expected values are POV-Ray 3.7's, measured (tests/parity/POVRAY-FACTS.md,
+ * "Camera"):
  *   defaults location 0, direction z, up y, right 1.33 x (exactly), sky y;
  *   items apply as right, direction, angle, up, sky, location, look_at;
  *   angle a: |D| = |R| / tan(a/2) / 2;

@@ -198,7 +198,8 @@ static void test_plane_hits(void **state)
 }
 
 /* POV-Ray normalises the normal and keeps the distance: plane { <0,2,0>, 1 }
- * is y = 1 (POVRAY-NOTES / parse_scene.c). */
+ * is y = 1, as POV-Ray renders it (tests/parity/POVRAY-FACTS.md, "Boxes and
+ * planes"). */
 static void test_plane_unnormalised_normal(void **state)
 {
     sr_object pl = obj_of("plane { <0,2,0>, 1 }");
@@ -801,17 +802,16 @@ static void test_scene_nearest_and_occluded_vs_brute_force(void **state)
     assert_true(occl > 200);
 }
 
-/* CORE BUG (src/bvh.c, sr_node_hit): the node test is not conservative for
- * a ray parallel to an axis whose origin lies exactly on the node's high
- * bound on that axis: inv_d is +1e20 for d = 0, so t2 = (hi - o) * inv_d =
- * 0, tmax becomes 0 < tmin and the whole subtree is culled - while
- * sr_object_intersect (origin on the slab boundary = inside, as
- * POVRAY-NOTES says) hits the box. So a scene with a BVH (8+ bounded
- * objects) renders differently from the same geometry with 7.
- * Input: 8 boxes <-1,2i,-1>,<1,2i+0.5,1>; ray o = (1, 0.25, -5), d = +z.
- * Got: sr_scene_nearest 0 (miss); sr_object_intersect(box 0) 1, t = 4.
- * (At x = -1, the low bound, both hit.) Expected: the same answer. */
-static void test_bvh_agrees_on_face_plane_rays_CORE_BUG(void **state)
+/* A ray parallel to an axis whose origin lies exactly on a box's face plane
+ * gets the same answer through the BVH as from the box alone: the origin on
+ * a slab boundary is inside the slab (POV-Ray: a parallel axis misses only
+ * when the origin is outside it; tests/parity/POVRAY-FACTS.md, "Boxes"),
+ * and the BVH's node test must not cull it (where inv_d = 1e20 for d = 0
+ * gives t = (hi - o) * inv_d = 0 at the high bound). 8 boxes
+ * <-1,2i,-1>,<1,2i+0.5,1> (a BVH); rays o = (x, 0.25, -5), d = +z, at the
+ * low bound x = -1 and the high bound x = 1: box 0 is hit, and
+ * sr_scene_nearest and sr_scene_occluded agree. */
+static void test_bvh_agrees_on_face_plane_rays(void **state)
 {
     static char text[4096];
     size_t n = 0;
@@ -883,7 +883,7 @@ int main(void)
         cmocka_unit_test(test_property_boxes),
         cmocka_unit_test(test_scene_nearest_and_occluded_vs_brute_force),
         cmocka_unit_test(test_scene_skip),
-        cmocka_unit_test(test_bvh_agrees_on_face_plane_rays_CORE_BUG),
+        cmocka_unit_test(test_bvh_agrees_on_face_plane_rays),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

@@ -1,9 +1,10 @@
 /* test_lens.c - focal blur: the thin-lens rays of src/camera.c
  * (sr_camera_lens_ray) and the blur plan.
  *
- * POVRAY-NOTES.md: the lens offset is (aperture/2) p with p in a disc of
- * radius 1/2, so the lens is a disc of radius aperture/4 around the camera
- * location in the right/up plane; the focal distance is
+ * POV-Ray 3.7, measured (tests/parity/POVRAY-FACTS.md, "Focal blur"): the
+ * lens offset is (aperture/2) p with p in a disc of radius 1/2, so the lens
+ * is a disc of radius aperture/4 around the camera location in the
+ * right/up plane; the focal distance is
  * |focal_point - location| (|direction| without focal_point) and the focal
  * surface is the plane perpendicular to the view direction at that
  * distance. Every lens ray of one image point meets the pinhole ray there.

@@ -3,15 +3,15 @@
  * circular, orient, jitter), the shadow-ray tolerances, and the light terms
  * end to end (an unoccluded area light renders as a point light).
  *
- * From POVRAY-NOTES.md ("Area lights"): sample (u, v) sits at
- * centre + axis1 (u/(n1-1) - 1/2) + axis2 (v/(n2-1) - 1/2); without
+ * POV-Ray 3.7, measured (tests/parity/POVRAY-FACTS.md, "Area lights"):
+ * sample (u, v) sits at centre + axis1 (u/(n1-1) - 1/2) + axis2 (v/(n2-1) - 1/2); without
  * `adaptive` every sample is traced and averaged by recursive quadrants
  * (uniform for n = 2^k, [1 2 1; 2 4 2; 1 2 1]/16 for 3x3); `adaptive N`
  * traces the 4 corners of a region, each grid point at most once, and
  * splits while the level is below N or adjacent corners differ by more than
- * 0.1 in |dR|+|dG|+|dB|; a shadow-ray occluder counts when
- * 1e-4 < t < distance - 1e-4, and the object the point lies on blocks
- * exactly when the ray heads into it and the sample lies outside it.
+ * 0.1 in |dR|+|dG|+|dB|. scanray's shadow-ray occluder counts when
+ * 1e-4 < t < distance - 1e-4 (src/geom.h; POVRAY-FACTS.md, "Shadow rays"),
+ * and the object the point lies on blocks exactly when the ray heads into it and the sample lies outside it.
  *
  * Every scene here has its light centre at (0,10,0) over the shading point
  * at the origin, axes 4x and 4z unless said otherwise; an occluder for one

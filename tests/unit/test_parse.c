@@ -4,7 +4,8 @@
  * path with its status, line:col and message.
  *
  * Values are checked in the context the parser builds (src/scene.h);
- * defaults are POV-Ray's (POVRAY-NOTES.md, "Finish" and "Camera").
+ * defaults are POV-Ray's (tests/parity/POVRAY-FACTS.md, "Finish defaults and
+ * shading" and "Camera").
  */
 #include <math.h>
 #include <setjmp.h>
@@ -713,16 +714,12 @@ static void test_every_keyword_is_known(void **state)
        "sphere { <abs(-1), sqrt(4)*sin(0)+cos(0), max(min(1,2),pow(1,2))>, radians(pi) + (true - false) * off }\n");
 }
 
-/* CORE BUG (minor; src/keywords.c, sr_unsupported): the list of POV-Ray
- * keywords outside the subset misses many POV-Ray 3.7 reserved words, so
- * valid POV-Ray reads as a typo: "sphere { 0, 1 no_image }" gives
- * SR_ERR_SYNTAX "unknown keyword 'no_image'" and "sphere { 0, vlength(x) }"
- * SR_ERR_SYNTAX "undeclared identifier 'vlength'" instead of
- * SR_ERR_UNSUPPORTED "unsupported keyword '...'". The words below are all
- * reserved in POV-Ray 3.7 (object modifiers, spotlight items, 3.7's srgb
- * colours, float/vector functions, built-in identifiers); each should be
- * known or known-unsupported. */
-static void test_povray_keywords_are_recognised_CORE_BUG(void **state)
+/* Every POV-Ray 3.7 reserved word below (object modifiers, spotlight
+ * items, 3.7's srgb colours, float/vector functions, built-in identifiers)
+ * is either in the subset or known to be outside it (src/keywords.c), so
+ * valid POV-Ray outside the subset is SR_ERR_UNSUPPORTED "unsupported
+ * keyword '...'", never a typo's SR_ERR_SYNTAX "unknown keyword". */
+static void test_povray_keywords_are_recognised(void **state)
 {
     static const char *const pov37[] = {
         "bounded_by", "double_illuminate", "no_image", "no_reflection", "no_radiosity", "inverse", "open",
@@ -790,16 +787,11 @@ static void test_unterminated_comment_and_string(void **state)
     expect_err("sphere { 0, 1 }\n  \"abc", SR_ERR_SYNTAX, 2, 3, "unterminated string");
 }
 
-/* CORE BUG (src/parse_util.c:31, sr_fail_token): an error token (the lexer's
- * SR_TOK_ERROR for an unterminated string or comment) reaching
- * sr_fail_token is reported as "expected ..., found ''" and the lexer's
- * message is lost. Callers that do not check for SR_TOK_ERROR first:
- * #include (parse_scene.c, sr_parse_directive), #declare's name
- * (sr_parse_declare) and the finish/texture blocks (parse_material.c,
- * sr_unsupported_here). Input: #include "colors.inc   (no closing quote)
- * Got: SR_ERR_SYNTAX 1:10 "expected a file name in quotes after #include,
- * found ''". Expected: the lexer's "unterminated string" (at 1:10). */
-static void test_lexer_errors_keep_their_message_CORE_BUG(void **state)
+/* A lexer error (an unterminated string or comment) met where the parser
+ * expects something else - #include's file name, #declare's name, inside
+ * finish { } and texture { } - keeps the lexer's message and position
+ * ("unterminated string" at its quote), not "expected ..., found ''". */
+static void test_lexer_errors_keep_their_message(void **state)
 {
     (void)state;
     expect_err("#include \"colors.inc\n", SR_ERR_SYNTAX, 1, 10, "unterminated string");
@@ -849,20 +841,13 @@ static void test_scale_and_transparency(void **state)
     expect_err("sphere { 0, 1 texture { pigment { rgbft <1,1,1,0,0.5> } } }", SR_ERR_UNSUPPORTED, 0, 0, "transparent");
 }
 
-/* CORE BUG (error positions): some errors are reported at whatever token
- * follows the construct, or with no position at all.
- * - src/parse_scene.c, sr_parse_object_modifiers, the two "transparent
- *   pigments ... are not supported" sr_fail calls: at the token after the
- *   pigment block. Input "sphere { 0, 1\n  pigment { color rgbf <1,0,0,0.5> }
- *   \n\n}": got 4:1, expected line 2 (the pigment, 2:3, or its colour).
- * - src/parse_scene.c, sr_xop ("or an error at the object's line", says its
- *   comment): sr_fail reports the token after the transform. Input
- *   "sphere { 0, 1e14\n  scale 1e14\n\n}": got 4:1, expected line 1 (the
- *   object) or 2 (the scale).
- * - src/context.c, sr_prepare_lights: "adaptive area_light larger than
- *   SR_MAX_ADAPTIVE_SIZE" carried line 0, col 0 (sr_light kept no line).
- *   Expected: the light's line. */
-static void test_error_positions_CORE_BUG(void **state)
+/* Errors found after a construct was read point into the construct, not at
+ * the token after it: a transparent pigment (as colour or in a texture) at
+ * its line 2, not 4:1; a scale that takes the object out of range at the
+ * object's line or the scale's; an adaptive area light larger than
+ * SR_MAX_ADAPTIVE_SIZE (found by sr_create's preparation, src/context.c)
+ * at the light's line. */
+static void test_late_error_positions(void **state)
 {
     (void)state;
     expect_err("sphere { 0, 1\n  pigment { color rgbf <1,0,0,0.5> }\n\n}", SR_ERR_UNSUPPORTED, 2, 0, "transparent");
@@ -874,15 +859,11 @@ static void test_error_positions_CORE_BUG(void **state)
                "SR_MAX_ADAPTIVE_SIZE");
 }
 
-/* CORE BUG (src/parse_material.c, sr_unsupported_here): inside finish { }
- * and texture { } any word that is not a keyword is reported as an
- * "unsupported keyword" (SR_ERR_UNSUPPORTED), so an undeclared identifier
- * or one of the wrong kind reads as a missing feature. pigment { } gets it
- * right ("undeclared identifier", SR_ERR_SYNTAX).
- * Input: "sphere { 0, 1 finish { Shiny } }" (Shiny never declared)
- * Got: SR_ERR_UNSUPPORTED 1:24 "unsupported keyword 'Shiny' in a finish".
- * Expected: SR_ERR_SYNTAX 1:24 "undeclared identifier 'Shiny'". */
-static void test_undeclared_identifier_in_finish_CORE_BUG(void **state)
+/* An undeclared identifier, or a declared one of the wrong kind, inside
+ * pigment { }, finish { } or texture { } is SR_ERR_SYNTAX naming it at its
+ * position ("undeclared identifier 'Shiny'" at 1:24), never "unsupported
+ * keyword" (SR_ERR_UNSUPPORTED, which would read as a missing feature). */
+static void test_undeclared_identifier_in_blocks(void **state)
 {
     (void)state;
     expect_err("sphere { 0, 1 pigment { Shiny } }", SR_ERR_SYNTAX, 1, 25, "undeclared identifier 'Shiny'");
@@ -943,14 +924,11 @@ static void test_deep_nesting(void **state)
     }
 }
 
-/* CORE BUG (src/parse_expr.c, sr_parse_rgb_form -> sr_parse_unary ->
- * sr_parse_primary -> sr_parse_rgb_form): "rgb" takes its operand through
- * sr_parse_unary, which only calls sr_enter for '-'/'+', so a chain
- * "rgb rgb rgb ... 1" recurses without the SR_MAX_NESTING guard: 100000 of
- * them overflow the stack (SIGSEGV on the host; on a board, a crash from a
- * scene file). Expected: SR_ERR_LIMIT "nested too deeply", as for '('.
- * Run in a child process so a crash fails this test, not the runner. */
-static void test_deep_rgb_chain_CORE_BUG(void **state)
+/* A chain of 100000 "rgb rgb rgb ... 1" fails cleanly with SR_ERR_SYNTAX
+ * "numeric expression" (rgb's operand may not hold another rgb, POV-Ray's
+ * parse error too) without deep recursion. Run in a child process, so a
+ * stack overflow fails this test, not the runner. */
+static void test_deep_rgb_chain(void **state)
 {
     pid_t pid;
     int status = 0;
@@ -982,17 +960,12 @@ static void test_deep_rgb_chain_CORE_BUG(void **state)
     }
 }
 
-/* CORE BUG (include/scanray/sr_real.h:32 sr_floor_int, used by
- * src/parse_expr.c sr_parse_int): the comment in sr_parse_int says |x| is
- * within the parse range so floor cannot overflow, but that range is
- * 1e15 and (int32_t)x is undefined beyond 2^31; for x = -1e10 x86 gives
- * INT_MIN and then i - 1 overflows (UBSan: "signed integer overflow"; a
- * SANITIZE=1 build aborts). The result happens to be the right error on
- * x86, so this test passes in a plain build and aborts the program under
- * SANITIZE=1 ("sr_real.h:35: runtime error: signed integer overflow:
- * -2147483648 - 1"); on ARM the conversion saturates and i + 1 overflows.
- * Expected: range-check x before converting. */
-static void test_huge_integer_arguments_CORE_BUG_UB(void **state)
+/* Integer arguments far beyond int32 (-1e10, 1e12, -3e9, 5e9) are
+ * SR_ERR_RANGE at their position. The value must be range-checked before
+ * it is converted ((int32_t)x beyond 2^31 is undefined behaviour): the
+ * SANITIZE=1 build (UBSan, -fno-sanitize-recover) runs this test too and
+ * aborts on such a conversion. */
+static void test_huge_integer_arguments(void **state)
 {
     (void)state;
     expect_err("camera { blur_samples -1e10 }", SR_ERR_RANGE, 1, 23, "blur_samples out of range");
@@ -1041,12 +1014,10 @@ static void test_garbage_input(void **state)
     assert_true(failures > 2500);
 }
 
-/* CORE BUG (minor; src/parse_scene.c, sr_parse_directive, the #include
- * branch): the file name is copied into err.msg byte for byte, so control
- * characters from the scene reach whoever prints the message (a terminal
- * escape here); sr_fail_token keeps messages printable, this path does
- * not. Input: #include "\x1b[2J" Got: msg with ESC. Expected: printable. */
-static void test_error_messages_are_printable_CORE_BUG(void **state)
+/* An error message that quotes the scene (#include's file name, here with
+ * ESC and BEL in it) holds printable ASCII only: a scene's control
+ * characters never reach the terminal that prints the message. */
+static void test_error_messages_are_printable(void **state)
 {
     size_t i;
     (void)state;
@@ -1358,22 +1329,22 @@ int main(void)
         cmocka_unit_test(test_orient_and_circular_rules),
         cmocka_unit_test(test_object_and_finish_keywords),
         cmocka_unit_test(test_every_keyword_is_known),
-        cmocka_unit_test(test_povray_keywords_are_recognised_CORE_BUG),
+        cmocka_unit_test(test_povray_keywords_are_recognised),
         cmocka_unit_test(test_unsupported_keyword_position),
         cmocka_unit_test(test_missing_braces),
         cmocka_unit_test(test_unterminated_comment_and_string),
-        cmocka_unit_test(test_lexer_errors_keep_their_message_CORE_BUG),
+        cmocka_unit_test(test_lexer_errors_keep_their_message),
         cmocka_unit_test(test_bad_characters),
         cmocka_unit_test(test_include_and_directives),
         cmocka_unit_test(test_scale_and_transparency),
-        cmocka_unit_test(test_error_positions_CORE_BUG),
-        cmocka_unit_test(test_undeclared_identifier_in_finish_CORE_BUG),
+        cmocka_unit_test(test_late_error_positions),
+        cmocka_unit_test(test_undeclared_identifier_in_blocks),
         cmocka_unit_test(test_object_geometry_errors),
         cmocka_unit_test(test_first_error_wins),
         cmocka_unit_test(test_deep_nesting),
-        cmocka_unit_test(test_deep_rgb_chain_CORE_BUG),
+        cmocka_unit_test(test_deep_rgb_chain),
         cmocka_unit_test(test_garbage_input),
-        cmocka_unit_test(test_error_messages_are_printable_CORE_BUG),
+        cmocka_unit_test(test_error_messages_are_printable),
         cmocka_unit_test(test_warning_channel),
         cmocka_unit_test(test_version_and_gamma),
         cmocka_unit_test(test_declare_semicolon),
@@ -1382,7 +1353,7 @@ int main(void)
         cmocka_unit_test(test_layered_textures),
         cmocka_unit_test(test_many_declares),
         /* last: under SANITIZE=1 it aborts the program */
-        cmocka_unit_test(test_huge_integer_arguments_CORE_BUG_UB),
+        cmocka_unit_test(test_huge_integer_arguments),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

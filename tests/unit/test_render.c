@@ -5,7 +5,9 @@
  * Determinism: a row's bytes depend only on the scene, the config and y -
  * not on the order rows are rendered in, nor on the worker (its counters and
  * last-occluder cache). The sink: begin, the rows in order, end (also after
- * an abort). Encoding and shading follow POVRAY-NOTES.md: byte =
+ * an abort). Encoding and shading follow POV-Ray 3.7 as measured
+ * (tests/parity/POVRAY-FACTS.md, "Output encoding", "Finish defaults and
+ * shading"): byte =
  * floor(255 clamp(c) + 1/2) linear, sRGB by default; colour = ambient *
  * pigment * ambient_light + sum of lights (diffuse (N.L)^brilliance, phong,
  * Blinn specular) + reflection * mirrored ray; nothing clamped until output.

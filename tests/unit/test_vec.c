@@ -246,15 +246,11 @@ static void test_pow_accuracy_small_integers(void **state)
         }
 }
 
-/* CORE BUG (src/real_float.c:101-113, sr_pow's integer fast path): the
- * comment says repeated squaring is "exact to the last bit", but each
- * squaring doubles the relative error, so b^n is off by up to ~n/4 ulp:
- * sr_pow(1.0002f, 1023) = 1.22701049 where pow() gives 1.2270507 (3.3e-5
- * relative, ~275 ulp); sr_pow(1.002f, 20) (the default Blinn exponent
- * 1/0.05) is 3.1e-7 off. The general exp2/log2 path it bypasses is within
- * the tolerance below (e.g. 0.99^40.5: 5.6e-8). Expected: integer
- * exponents no less accurate than the general path. */
-static void test_pow_accuracy_large_integers_CORE_BUG(void **state)
+/* Integer exponents up to 1023 (20 is the default Blinn exponent
+ * 1/0.05) are as accurate as the general exp2/log2 path (pow_tol): a plain
+ * repeated-squaring fast path is not, each squaring doubles the relative
+ * error (sr_pow(1.0002f, 1023) would be ~275 ulp off). */
+static void test_pow_accuracy_large_integers(void **state)
 {
     static const int ns[] = { 20, 40, 60, 61, 100, 255, 500, 1023 };
     size_t k;
@@ -363,7 +359,7 @@ int main(void)
         cmocka_unit_test(test_pow_special_values),
         cmocka_unit_test(test_pow_accuracy_general),
         cmocka_unit_test(test_pow_accuracy_small_integers),
-        cmocka_unit_test(test_pow_accuracy_large_integers_CORE_BUG),
+        cmocka_unit_test(test_pow_accuracy_large_integers),
         cmocka_unit_test(test_decimal_exact_values),
         cmocka_unit_test(test_decimal_range),
         cmocka_unit_test(test_decimal_random_vs_strtof),
