@@ -206,7 +206,7 @@ $(BUILD)/tests/test_property_fx: tests/unit/test_property.c $(BUILD)/core-fx/sca
 # core (as a careless application would be), against the public archive
 UNIT_SRCS := $(filter-out tests/unit/test_worker_layout.c,$(UNIT_SRCS))
 UNIT_BINS := $(filter-out $(BUILD)/tests/test_worker_layout,$(UNIT_BINS)) $(BUILD)/tests/test_worker_layout
-SR_WORKER_APPS := lights:-USR_MAX_LIGHTS:-DSR_MAX_LIGHTS=17 noarea:-USR_ENABLE_AREA_LIGHTS:-DSR_ENABLE_AREA_LIGHTS=0 \
+SR_WORKER_APPS := lights:-USR_MAX_LIGHTS:-DSR_MAX_LIGHTS=15 noarea:-USR_ENABLE_AREA_LIGHTS:-DSR_ENABLE_AREA_LIGHTS=0 \
                   adaptive:-USR_MAX_ADAPTIVE_SIZE:-DSR_MAX_ADAPTIVE_SIZE=17
 $(BUILD)/tests/test_worker_layout: tests/unit/test_worker_layout.c tests/unit/worker_app.c tests/unit/worker_app.h \
                                    $(LIB) $(wildcard include/scanray/*.h)

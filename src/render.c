@@ -57,8 +57,8 @@ sr_status sr_worker_init_checked(sr_worker *w, size_t size, uint32_t layout)
     if (!w)
         return SR_ERR_ARG;
     if (size != sizeof *w || layout != SR_WORKER_LAYOUT) {
-        /* the caller's sr_worker is not the core's: write nothing past the
-         * first field, which every layout has at offset 0 */
+        /* the caller's sr_worker is not the core's: write only the field
+         * every layout has at the same offset */
         w->layout = 0;
         return SR_ERR_ARG;
     }

@@ -73,12 +73,13 @@ typedef struct sr_stats {
  * SR_MAX_ADAPTIVE_SIZE, so a program must see the values the core was
  * built with. sr_worker_init() checks that: it hands the core this
  * translation unit's sizeof(sr_worker) and SR_WORKER_LAYOUT; on a mismatch
- * it returns SR_ERR_ARG and leaves the worker unusable (sr_render_line and
- * sr_render then refuse it with SR_ERR_ARG), never a silent overrun. */
+ * it returns SR_ERR_ARG and writes only w->layout (0: unusable; sr_render_line
+ * and sr_render then refuse the worker with SR_ERR_ARG), never an overrun. */
 typedef struct sr_worker {
-    uint32_t layout;    /* SR_WORKER_LAYOUT once sr_worker_init accepted it (first:
-                           at the same offset whatever the configuration) */
     sr_stats stats;     /* work done since sr_worker_init */
+    uint32_t layout;    /* SR_WORKER_LAYOUT once sr_worker_init accepted it; at
+                           the same offset in every configuration (sr_stats
+                           has a fixed size) */
     uint32_t last_occluder[SR_MAX_LIGHTS]; /* object index + 1, 0 = none */
     /* adaptive area lights: which grid points were traced at this shading
      * point, and their result (each grid point at most once per point) */

@@ -5,8 +5,8 @@
  * worker_app.c is built three times with other -D flags (Makefile) and
  * linked with the public archive, like an application. Asserted: the
  * core's sr_worker_init accepts this unit's worker and refuses each other
- * one with SR_ERR_ARG, writing nothing past its first field (not even the
- * 4 KB the core's own worker would take); sr_render_line and sr_render
+ * one with SR_ERR_ARG, writing nothing but w->layout (not the 4 KB the
+ * core's own worker takes); sr_render_line and sr_render
  * then refuse the worker, where without the check they would read and
  * write past a smaller one or shift every field of a same-sized one.
  */
@@ -63,12 +63,20 @@ static void check_refused(sr_app_result r)
     assert_int_equal(r.line, SR_ERR_ARG);
 }
 
-/* one light more: on a 64-bit host with the default limits sizeof stays the
- * same (the padding absorbs 4 bytes), only the layout stamp tells */
+struct align_u64 { char c; uint64_t u; };
+
+/* one light fewer: with the default limits and 8-byte aligned uint64_t
+ * (x86-64, ARM EABI) sizeof(sr_worker) stays the same (the padding absorbs
+ * the 4 bytes) while the fields after last_occluder move, so only the
+ * layout stamp tells */
 static void test_other_max_lights_refused(void **state)
 {
+    sr_app_result r = app_lights_try(make_ctx());
     (void)state;
-    check_refused(app_lights_try(make_ctx()));
+    if (SR_MAX_LIGHTS == 16 && SR_ENABLE_AREA_LIGHTS && SR_MAX_ADAPTIVE_SIZE == 129 &&
+        offsetof(struct align_u64, u) == 8)
+        assert_int_equal(r.size, sizeof(sr_worker));
+    check_refused(r);
 }
 
 /* no area lights: the app's worker is ~4 KB smaller than the core's */

@@ -3,6 +3,7 @@
  * SR_MAX_* / SR_ENABLE_* -D flags than the core, as a program built
  * carelessly against the library would be. It reports what the core's
  * sr_worker_init and sr_render_line make of its sr_worker. */
+#include <stddef.h>
 #include <string.h>
 
 #include "scanray/scanray.h"
@@ -14,7 +15,7 @@
 sr_app_result SR_APP_CAT(SR_APP, _try)(const sr_context *ctx)
 {
     /* the app's worker with a guard zone after it: the core must write
-     * neither past this program's sr_worker nor past its first field */
+     * nothing but w->layout, neither in this program's sr_worker nor after it */
     static struct {
         sr_worker w;
         unsigned char guard[SR_APP_GUARD];
@@ -28,8 +29,9 @@ sr_app_result SR_APP_CAT(SR_APP, _try)(const sr_context *ctx)
     r.layout = SR_WORKER_LAYOUT;
     r.init = sr_worker_init(&a.w);
     r.bytes_changed = 0;
-    for (i = sizeof a.w.layout; i < sizeof a; i++)
-        if (p[i] != 0xAB)
+    for (i = 0; i < sizeof a; i++)
+        if (p[i] != 0xAB && (i < offsetof(sr_worker, layout) ||
+                             i >= offsetof(sr_worker, layout) + sizeof a.w.layout))
             r.bytes_changed++;
     r.line = sr_render_line(ctx, &a.w, 0, row);
     return r;

@@ -14,11 +14,11 @@ typedef struct sr_app_result {
     size_t size;                /* the app's sizeof(sr_worker) */
     uint32_t layout;            /* the app's SR_WORKER_LAYOUT */
     sr_status init;             /* what sr_worker_init said */
-    size_t bytes_changed;       /* bytes written after w->layout, guard included */
+    size_t bytes_changed;       /* bytes written but w->layout, guard included */
     sr_status line;             /* sr_render_line with that worker */
 } sr_app_result;
 
-sr_app_result app_lights_try(const sr_context *ctx);    /* SR_MAX_LIGHTS=17 */
+sr_app_result app_lights_try(const sr_context *ctx);    /* SR_MAX_LIGHTS=15 */
 sr_app_result app_noarea_try(const sr_context *ctx);    /* SR_ENABLE_AREA_LIGHTS=0 */
 sr_app_result app_adaptive_try(const sr_context *ctx);  /* SR_MAX_ADAPTIVE_SIZE=17 */
 
