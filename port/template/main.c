@@ -40,6 +40,10 @@ extern const char sr_scene_text[], sr_scene_end[];
 
 static unsigned char sr_tpl_block[SR_TPL_BLOCK_SIZE] __attribute__((aligned(8)));
 static uint8_t sr_tpl_band[SR_TPL_BUFFERS][SR_TPL_BAND_ROWS * SR_TPL_WIDTH * SR_TPL_BPP];
+/* the row the core renders into (RGB888) before the band sink converts it,
+ * and the render's worker (counters, caches; about 4.3 KB by default) */
+static uint8_t sr_tpl_row[SR_TPL_WIDTH * 3];
+static sr_worker worker;
 
 static int sr_tpl_flush(void *user, int y, int rows, const uint8_t *band)
 {
@@ -123,7 +127,9 @@ int main(void)
     sr_tpl_put_kv("band_bytes", sizeof sr_tpl_band[0]);
 
     sr_band_sink_bind(&band, &sink);
-    st = sr_render(ctx, &sink, 0, cfg.height, 0);
+    st = sr_worker_init(&worker);   /* refuses a worker built with other SR_* flags */
+    if (st == SR_OK)
+        st = sr_render(ctx, &worker, sr_tpl_row, &sink, 0, cfg.height);
     sr_tpl_put_kv("bands", (unsigned long)band.bands);
     if (st != SR_OK || band.failed) {
         sr_board_puts("scanray: render failed: ");

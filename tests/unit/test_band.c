@@ -87,6 +87,16 @@ static int ref_lines(void *user, int y, int count, const uint8_t *rgb)
     return 0;
 }
 
+/* sr_render with a worker and a row of this test's own */
+static sr_status render_all(sr_context *ctx, const sr_sink *sink)
+{
+    static sr_worker w;
+    static uint8_t row[W * 3];
+    if (sr_worker_init(&w) != SR_OK)
+        return SR_ERR_ARG;
+    return sr_render(ctx, &w, row, sink, 0, H);
+}
+
 static void reference(sr_context *ctx, sr_band_convert_fn conv, int bpp, uint8_t *out)
 {
     ref_sink r;
@@ -95,7 +105,7 @@ static void reference(sr_context *ctx, sr_band_convert_fn conv, int bpp, uint8_t
     r.bpp = bpp;
     r.out = out;
     sink.user = &r;
-    assert_int_equal(sr_render(ctx, &sink, 0, H, NULL), SR_OK);
+    assert_int_equal(render_all(ctx, &sink), SR_OK);
 }
 
 static sr_status render_banded(sr_context *ctx, fake_display *d, uint8_t (*bufs)[MAX_BUF], int nbuf,
@@ -116,7 +126,7 @@ static sr_status render_banded(sr_context *ctx, fake_display *d, uint8_t (*bufs)
     band->user = d;
     d->bpp = bpp;
     sr_band_sink_bind(band, &sink);
-    return sr_render(ctx, &sink, 0, H, NULL);
+    return render_all(ctx, &sink);
 }
 
 static void test_bands_equal_rows(void **state)
