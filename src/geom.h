@@ -57,9 +57,32 @@ sr_vec3 sr_object_normal(const sr_object *o, const sr_hit *hit, sr_vec3 p);
 /* Axis-aligned bounds of a bounded object (sphere, box). */
 void sr_object_bounds(const sr_object *o, sr_vec3 *lo, sr_vec3 *hi);
 
-/* The scene: nearest hit (skip = an object known not to be hit, or -1),
- * and the any-hit shadow query. */
-int sr_scene_nearest(const sr_context *ctx, const sr_ray *r, int skip, sr_hit *hit);
-int sr_scene_occluded(const sr_context *ctx, const sr_ray *r, sr_real tmax, int skip, uint32_t *last_occluder);
+/* Any root of t^2 + 2bt + c = 0 (b = f.d) in (SR_SHADOW_TMIN, tmax): the
+ * sphere test of every shadow ray. f = origin - centre, c = |f|^2 - r^2;
+ * naive: use b^2 - c for the discriminant (shadow.c says when). */
+static SR_HOT_INLINE int sr_sphere_any_hit(sr_vec3 f, sr_wide c, sr_wide r2, int naive, sr_vec3 d, sr_real tmax)
+{
+    sr_real b = sr_v3_dot(f, d), h, t;
+    sr_wide disc;
+    if (b > 0 && c > 0)
+        return 0;                     /* outside, moving away */
+    if (naive) {
+        disc = sr_wmul(b, b) - c;
+    } else {
+        sr_vec3 perp = sr_v3_sub(f, sr_v3_scale(d, b));
+        disc = r2 - sr_v3_dotw(perp, perp);
+    }
+    if (disc < 0)
+        return 0;
+    h = sr_wsqrt(disc);
+    if (c > 0) {
+        /* outside: the near root in the stable form c / (h - b) */
+        t = sr_wdiv(c, h - b);
+        if (t > SR_SHADOW_TMIN)
+            return t < tmax;
+    }
+    t = h - b;                        /* the far root */
+    return t > SR_SHADOW_TMIN && t < tmax;
+}
 
 #endif

@@ -16,6 +16,7 @@
  * each sample's own N.L decides whether it shades (light.c).
  */
 #include "shade.h"
+#include "scene_query.h"
 
 #define SR_NDOTL_MIN SR_R(1e-10)
 

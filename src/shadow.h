@@ -6,7 +6,7 @@
 #ifndef SR_SHADOW_H
 #define SR_SHADOW_H
 
-#include "geom.h"
+#include "scene_query.h"
 
 typedef struct sr_caster {
     int32_t index;           /* into ctx->objects */
@@ -35,34 +35,6 @@ typedef struct sr_shadow_point {
     int n;
     sr_caster casters[SR_SHADOW_FLAT_MAX];
 } sr_shadow_point;
-
-/* Any root of t^2 + 2bt + c = 0 (b = f.d) in (SR_SHADOW_TMIN, tmax): the
- * sphere test of every shadow ray. f = origin - centre, c = |f|^2 - r^2;
- * naive: use b^2 - c for the discriminant (see shadow.c for when). */
-static SR_HOT_INLINE int sr_sphere_any_hit(sr_vec3 f, sr_wide c, sr_wide r2, int naive, sr_vec3 d, sr_real tmax)
-{
-    sr_real b = sr_v3_dot(f, d), h, t;
-    sr_wide disc;
-    if (b > 0 && c > 0)
-        return 0;                     /* outside, moving away */
-    if (naive) {
-        disc = sr_wmul(b, b) - c;
-    } else {
-        sr_vec3 perp = sr_v3_sub(f, sr_v3_scale(d, b));
-        disc = r2 - sr_v3_dotw(perp, perp);
-    }
-    if (disc < 0)
-        return 0;
-    h = sr_wsqrt(disc);
-    if (c > 0) {
-        /* outside: the near root in the stable form c / (h - b) */
-        t = sr_wdiv(c, h - b);
-        if (t > SR_SHADOW_TMIN)
-            return t < tmax;
-    }
-    t = h - b;                        /* the far root */
-    return t > SR_SHADOW_TMIN && t < tmax;
-}
 
 /* self may be NULL (no object at p). */
 void sr_shadow_point_init(sr_shadow_point *sp, const sr_context *ctx, sr_vec3 p, const sr_shadow_self *self);

@@ -14,6 +14,7 @@
 
 #include "sr_test.h"
 #include "geom.h"
+#include "scene_query.h"
 
 static sr_test_block blk;
 

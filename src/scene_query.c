@@ -1,0 +1,180 @@
+/* scene_query.c - the nearest hit and the any-hit shadow query over the
+ * whole scene. Both run the same walk: the planes, then the bounded
+ * objects, through the BVH if the scene has one, else as a flat list. */
+#include "scene_query.h"
+
+/* One query in flight. Nearest: tmax shrinks to the best hit so far, and
+ * the walk never stops early. Any-hit: the first blocker stops it. */
+typedef struct sr_query {
+    const sr_context *ctx;
+    const sr_ray *r;
+    sr_real tmin, tmax;
+    int skip;
+    int any;                 /* 1: any-hit (shadow), 0: nearest */
+    int found;               /* the object found, + 1; 0: none */
+    sr_hit hit;              /* nearest: the best hit so far */
+} sr_query;
+
+/* A sphere as a shadow caster, without per-point constants (shadow.c has
+ * the flat path with them). */
+static SR_HOT_INLINE int sr_sphere_blocks(const sr_object *o, const sr_ray *r, sr_real tmax)
+{
+    sr_vec3 f = sr_v3_sub(r->o, o->g.sphere.centre);
+    sr_wide r2 = sr_wmul(o->g.sphere.radius, o->g.sphere.radius);
+    return sr_sphere_any_hit(f, sr_v3_dotw(f, f) - r2, r2, 0, r->d, tmax);
+}
+
+static SR_HOT_INLINE int sr_blocks(const sr_context *ctx, int oi, const sr_ray *r, sr_real tmax)
+{
+    sr_hit h;
+    const sr_object *o = &ctx->objects[oi];
+    if (o->no_shadow)
+        return 0;
+    switch ((sr_obj_type)o->type) {
+    case SR_OBJ_SPHERE:
+        return sr_sphere_blocks(o, r, tmax);
+    case SR_OBJ_PLANE:
+    case SR_OBJ_BOX:
+        break;
+    }
+    return sr_object_intersect(o, r, SR_SHADOW_TMIN, tmax, &h);
+}
+
+/* Tests object oi; 1: the query is answered (a blocker was found). */
+static SR_HOT_INLINE int sr_query_object(sr_query *q, int oi)
+{
+    sr_hit h;
+    if (oi == q->skip)
+        return 0;
+    if (q->any) {
+        if (!sr_blocks(q->ctx, oi, q->r, q->tmax))
+            return 0;
+        q->found = oi + 1;
+        return 1;
+    }
+    if (sr_object_intersect(&q->ctx->objects[oi], q->r, q->tmin, q->tmax, &h)) {
+        q->tmax = h.t;
+        q->hit = h;
+        q->found = oi + 1;
+    }
+    return 0;
+}
+
+static SR_HOT_INLINE int sr_query_list(sr_query *q, const uint32_t *idx, int n)
+{
+    int i;
+    for (i = 0; i < n; i++)
+        if (sr_query_object(q, (int)idx[i]))
+            return 1;
+    return 0;
+}
+
+/* Narrow [tmin, tmax] to one slab of a node's box. An axis the ray runs
+ * parallel to is no constraint while the origin is inside the slab, its
+ * faces included (as in the box test: (hi - o) * 1/d would be 0 * big). */
+static SR_HOT_INLINE int sr_slab(sr_real lo, sr_real hi, sr_real o, sr_real d, sr_real inv, sr_real *tmin,
+                                 sr_real *tmax)
+{
+    sr_real t1, t2;
+    if (sr_abs(d) < SR_PARALLEL_EPS)
+        return o >= lo && o <= hi;
+    t1 = sr_smul(lo - o, inv);
+    t2 = sr_smul(hi - o, inv);
+    *tmin = sr_max(*tmin, sr_min(t1, t2));
+    *tmax = sr_min(*tmax, sr_max(t1, t2));
+    return *tmin <= *tmax;
+}
+
+static SR_HOT_INLINE int sr_node_hit(const sr_bvh_node *n, const sr_ray *r, sr_real tmin, sr_real tmax)
+{
+    return sr_slab(n->lo.x, n->hi.x, r->o.x, r->d.x, r->inv_d.x, &tmin, &tmax) &&
+           sr_slab(n->lo.y, n->hi.y, r->o.y, r->d.y, r->inv_d.y, &tmin, &tmax) &&
+           sr_slab(n->lo.z, n->hi.z, r->o.z, r->d.z, r->inv_d.z, &tmin, &tmax);
+}
+
+#define SR_BVH_STACK (SR_BVH_MAX_DEPTH + 2)
+
+/* Depth first over the nodes whose box the ray meets within [tmin, tmax].
+ * Nearest visits the child on the ray's near side first, so tmax shrinks
+ * early; any-hit visits the left child first (any order gives the same
+ * answer; this one keeps the last-occluder counts as they were). */
+static SR_HOT_INLINE int sr_query_bvh(sr_query *q)
+{
+    const sr_context *ctx = q->ctx;
+    uint32_t stack[SR_BVH_STACK];
+    int sp = 0;
+    stack[sp++] = 0;
+    while (sp > 0) {
+        const sr_bvh_node *n = &ctx->bvh[stack[--sp]];
+        uint32_t left, right;
+        if (!sr_node_hit(n, q->r, q->tmin, q->tmax))
+            continue;
+        if (n->count) {
+            if (sr_query_list(q, ctx->bvh_index + n->first, n->count))
+                return 1;
+            continue;
+        }
+        if (sp + 2 > SR_BVH_STACK)
+            continue;   /* cannot happen: depth is bounded at build */
+        left = (uint32_t)(n - ctx->bvh) + 1u;
+        right = n->first;
+        if (!q->any && (n->axis == 0 ? q->r->d.x : n->axis == 1 ? q->r->d.y : q->r->d.z) < 0) {
+            stack[sp++] = left;
+            stack[sp++] = right;
+        } else {
+            stack[sp++] = right;
+            stack[sp++] = left;
+        }
+    }
+    return 0;
+}
+
+static SR_HOT_INLINE void sr_query_scene(sr_query *q)
+{
+    if (sr_query_list(q, q->ctx->planes, q->ctx->nplanes))
+        return;
+    if (q->ctx->bvh)
+        sr_query_bvh(q);
+    else
+        sr_query_list(q, q->ctx->bounded, q->ctx->nbounded);
+}
+
+int sr_scene_nearest(const sr_context *ctx, const sr_ray *r, int skip, sr_hit *hit)
+{
+    sr_query q;
+    q.ctx = ctx;
+    q.r = r;
+    q.tmin = SR_RAY_TMIN;
+    q.tmax = SR_T_FAR;
+    q.skip = skip;
+    q.any = 0;
+    q.found = 0;
+    sr_query_scene(&q);
+    if (!q.found) {
+        hit->obj = -1;
+        return 0;
+    }
+    *hit = q.hit;
+    hit->obj = q.found - 1;
+    return 1;
+}
+
+int sr_scene_occluded(const sr_context *ctx, const sr_ray *r, sr_real tmax, int skip, uint32_t *last)
+{
+    sr_query q;
+    tmax = tmax - SR_SHADOW_TMIN;
+    if (*last && (int)(*last - 1) != skip && sr_blocks(ctx, (int)(*last - 1), r, tmax))
+        return 2;
+    q.ctx = ctx;
+    q.r = r;
+    q.tmin = SR_SHADOW_TMIN;
+    q.tmax = tmax;
+    q.skip = skip;
+    q.any = 1;
+    q.found = 0;
+    sr_query_scene(&q);
+    if (!q.found)
+        return 0;
+    *last = (uint32_t)q.found;
+    return 1;
+}
