@@ -79,8 +79,10 @@ endif
 # SR_CONFIG_FLAGS="-DSR_ENABLE_DOF=0 -DSR_MAX_LIGHTS=4"; passed to the core
 # and to everything that includes its headers, so sizes always agree.
 SR_CONFIG_FLAGS ?=
+# -Wswitch-enum: every switch over sr_obj_type names every type, so a new
+# object type is a list of compiler errors (README: "Adding an object type").
 SR_CORE_CFLAGS := -std=c99 -ffreestanding $(SR_FPFLAGS) $(SR_WARN) -Wdouble-promotion $(SR_CONFIG_FLAGS) \
-                  -Iinclude -Isrc $(SR_SANFLAGS)
+                  -Wswitch-enum -Iinclude -Isrc $(SR_SANFLAGS)
 # Ports and tests: hosted C99 with POSIX.
 SR_HOST_CFLAGS := -std=c99 -D_POSIX_C_SOURCE=200809L $(SR_FPFLAGS) $(SR_WARN) $(SR_CONFIG_FLAGS) \
                   -Iinclude $(SR_SANFLAGS)

@@ -93,10 +93,15 @@ static sr_status sr_prepare_objects(sr_context *ctx)
     int i, np = 0, nb = 0;
     for (i = 0; i < ctx->nobjects; i++) {
         sr_object *o = &ctx->objects[i];
-        if (o->type == SR_OBJ_SPHERE) {
+        switch ((sr_obj_type)o->type) {
+        case SR_OBJ_SPHERE:
             o->g.sphere.inv_radius = sr_div(SR_R(1), o->g.sphere.radius);
+            break;
+        case SR_OBJ_PLANE:
+        case SR_OBJ_BOX:
+            break;
         }
-        if (o->type == SR_OBJ_PLANE)
+        if (!sr_object_bounded(o))
             np++;
         else
             nb++;
@@ -113,7 +118,7 @@ static sr_status sr_prepare_objects(sr_context *ctx)
     if (!ctx->planes || !ctx->bounded)
         return SR_ERR_NOMEM;
     for (i = 0; i < ctx->nobjects; i++) {
-        if (ctx->objects[i].type == SR_OBJ_PLANE)
+        if (!sr_object_bounded(&ctx->objects[i]))
             ctx->planes[ctx->nplanes++] = (uint32_t)i;
         else
             ctx->bounded[ctx->nbounded++] = (uint32_t)i;
@@ -123,7 +128,7 @@ static sr_status sr_prepare_objects(sr_context *ctx)
     ctx->plan.objects = ctx->nobjects;
     ctx->needs_inv_d = ctx->bvh != 0;
     for (i = 0; i < ctx->nobjects; i++)
-        if (ctx->objects[i].type == SR_OBJ_BOX)
+        if (sr_object_needs_inv_d(&ctx->objects[i]))
             ctx->needs_inv_d = 1;
     return SR_OK;
 }

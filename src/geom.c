@@ -122,16 +122,17 @@ static int sr_box_intersect(const sr_object *o, const sr_ray *r, sr_real tmin, s
 
 int sr_object_intersect(const sr_object *o, const sr_ray *r, sr_real tmin, sr_real tmax, sr_hit *hit)
 {
-    switch (o->type) {
+    switch ((sr_obj_type)o->type) {
     case SR_OBJ_SPHERE: return sr_sphere_intersect(o, r, tmin, tmax, hit);
     case SR_OBJ_PLANE: return sr_plane_intersect(o, r, tmin, tmax, hit);
-    default: return sr_box_intersect(o, r, tmin, tmax, hit);
+    case SR_OBJ_BOX: return sr_box_intersect(o, r, tmin, tmax, hit);
     }
+    return 0;                /* not an object type: the parser makes none */
 }
 
 sr_vec3 sr_object_normal(const sr_object *o, const sr_hit *hit, sr_vec3 p)
 {
-    switch (o->type) {
+    switch ((sr_obj_type)o->type) {
     case SR_OBJ_SPHERE:
 #if SR_FIXED
         /* divided, not times 1/r: 1/r of a sky sphere of radius 1000 keeps
@@ -142,7 +143,7 @@ sr_vec3 sr_object_normal(const sr_object *o, const sr_hit *hit, sr_vec3 p)
 #endif
     case SR_OBJ_PLANE:
         return o->g.plane.normal;
-    default: {
+    case SR_OBJ_BOX: {
         sr_vec3 n = sr_v3(0, 0, 0);
         sr_real s = (hit->face & 1) ? SR_R(1) : SR_R(-1);
         if (hit->face < 2) n.x = s;
@@ -151,17 +152,26 @@ sr_vec3 sr_object_normal(const sr_object *o, const sr_hit *hit, sr_vec3 p)
         return n;
     }
     }
+    return sr_v3(0, 0, 0);   /* not an object type: the parser makes none */
 }
 
 void sr_object_bounds(const sr_object *o, sr_vec3 *lo, sr_vec3 *hi)
 {
-    if (o->type == SR_OBJ_SPHERE) {
+    switch ((sr_obj_type)o->type) {
+    case SR_OBJ_SPHERE: {
         sr_real r = o->g.sphere.radius;
         sr_vec3 rr = sr_v3(r, r, r);
         *lo = sr_v3_sub(o->g.sphere.centre, rr);
         *hi = sr_v3_add(o->g.sphere.centre, rr);
-    } else {
+        return;
+    }
+    case SR_OBJ_BOX:
         *lo = o->g.box.lo;
         *hi = o->g.box.hi;
+        return;
+    case SR_OBJ_PLANE:       /* unbounded: never in the BVH (context.c) */
+        break;
     }
+    *lo = sr_v3(-SR_REAL_MAX, -SR_REAL_MAX, -SR_REAL_MAX);
+    *hi = sr_v3(SR_REAL_MAX, SR_REAL_MAX, SR_REAL_MAX);
 }

@@ -48,13 +48,52 @@ typedef struct sr_hit {
 
 void sr_ray_init(sr_ray *r, sr_vec3 o, sr_vec3 d);
 
+/* What the rest of the tracer asks of an object's type. Each answer is an
+ * exhaustive switch (the core builds with -Wswitch-enum): a new type is a
+ * compiler error here, never a silent box (README: "Adding an object type"). */
+
+/* Finite: it has bounds (sr_object_bounds), goes into the BVH and sets the
+ * scene's scale; unbounded objects (planes) are always tested. */
+static inline int sr_object_bounded(const sr_object *o)
+{
+    switch ((sr_obj_type)o->type) {
+    case SR_OBJ_SPHERE: return 1;
+    case SR_OBJ_BOX: return 1;
+    case SR_OBJ_PLANE: return 0;
+    }
+    return 0;
+}
+
+/* A convex solid: a ray leaving its surface outward never meets it again,
+ * and a point on it can be seen from its inside (shade.c, shadow.c). */
+static inline int sr_object_convex_solid(const sr_object *o)
+{
+    switch ((sr_obj_type)o->type) {
+    case SR_OBJ_SPHERE: return 1;
+    case SR_OBJ_BOX: return 1;
+    case SR_OBJ_PLANE: return 0;
+    }
+    return 0;
+}
+
+/* Its intersection test uses the ray's 1/d (sr_ray_init computes it). */
+static inline int sr_object_needs_inv_d(const sr_object *o)
+{
+    switch ((sr_obj_type)o->type) {
+    case SR_OBJ_BOX: return 1;
+    case SR_OBJ_SPHERE: return 0;
+    case SR_OBJ_PLANE: return 0;
+    }
+    return 0;
+}
+
 /* Nearest hit of one object with tmin <= t < tmax; 1 if found. */
 int sr_object_intersect(const sr_object *o, const sr_ray *r, sr_real tmin, sr_real tmax, sr_hit *hit);
 
 /* Outward surface normal at p (before turning it toward the viewer). */
 sr_vec3 sr_object_normal(const sr_object *o, const sr_hit *hit, sr_vec3 p);
 
-/* Axis-aligned bounds of a bounded object (sphere, box). */
+/* Axis-aligned bounds of a bounded object (sphere, box); a plane: all space. */
 void sr_object_bounds(const sr_object *o, sr_vec3 *lo, sr_vec3 *hi);
 
 /* Any root of t^2 + 2bt + c = 0 (b = f.d) in (SR_SHADOW_TMIN, tmax): the

@@ -45,17 +45,23 @@ static int64_t sr_max64(int64_t a, int64_t b) { return a > b ? a : b; }
  * speckles); at 16 units it does not. */
 static int sr_far_surface(const sr_object *o)
 {
-    return o->type == SR_OBJ_PLANE;
+    switch ((sr_obj_type)o->type) {
+    case SR_OBJ_PLANE: return 1;
+    case SR_OBJ_SPHERE:
+    case SR_OBJ_BOX: return 0;
+    }
+    return 0;
 }
 
 /* How far from the origin an object reaches, per coordinate. */
 static int64_t sr_object_reach(const sr_object *o)
 {
-    if (o->type == SR_OBJ_SPHERE)
-        return sr_absmax3(o->g.sphere.centre) + o->g.sphere.radius;
-    if (o->type == SR_OBJ_PLANE)
-        return sr_abs(o->g.plane.dist);
-    return sr_max64(sr_absmax3(o->g.box.lo), sr_absmax3(o->g.box.hi));
+    switch ((sr_obj_type)o->type) {
+    case SR_OBJ_SPHERE: return sr_absmax3(o->g.sphere.centre) + o->g.sphere.radius;
+    case SR_OBJ_PLANE: return sr_abs(o->g.plane.dist);
+    case SR_OBJ_BOX: return sr_max64(sr_absmax3(o->g.box.lo), sr_absmax3(o->g.box.hi));
+    }
+    return 0;
 }
 
 /* The largest coordinate or length of the scene's geometry but its
@@ -176,17 +182,21 @@ sr_status sr_scene_normalize(sr_context *ctx, sr_error *err)
     ctx->cam.lens_radius = sr_shift(ctx->cam.lens_radius, k);
     for (i = 0; i < ctx->nobjects; i++) {
         sr_object *o = &ctx->objects[i];
-        if (o->type == SR_OBJ_SPHERE) {
+        switch ((sr_obj_type)o->type) {
+        case SR_OBJ_SPHERE:
             o->g.sphere.centre = sr_shift3(o->g.sphere.centre, k);
             o->g.sphere.radius = sr_shift(o->g.sphere.radius, k);
             if (o->g.sphere.radius <= 0)
                 return sr_normalize_error(err, o->line, 1,
                                           "sphere radius too small to represent at this scene's size (fixed point)");
-        } else if (o->type == SR_OBJ_PLANE) {
+            break;
+        case SR_OBJ_PLANE:
             o->g.plane.dist = sr_shift(o->g.plane.dist, k);
-        } else {
+            break;
+        case SR_OBJ_BOX:
             o->g.box.lo = sr_shift3(o->g.box.lo, k);
             o->g.box.hi = sr_shift3(o->g.box.hi, k);
+            break;
         }
     }
     for (i = 0; i < ctx->nlights; i++) {

@@ -642,7 +642,7 @@ static void sr_sort2(sr_real *a, sr_real *b)
 
 static int sr_apply_translate(sr_parser *p, sr_object *o, sr_vec3 t)
 {
-    switch (o->type) {
+    switch ((sr_obj_type)o->type) {
     case SR_OBJ_SPHERE:
         return sr_v3_op(p, &o->g.sphere.centre, '+', t);
     case SR_OBJ_PLANE: {
@@ -654,16 +654,17 @@ static int sr_apply_translate(sr_parser *p, sr_object *o, sr_vec3 t)
         SR_TRY(sr_xop(p, &d, '+', n.z));
         return sr_xop(p, &o->g.plane.dist, '+', d);
     }
-    default:
+    case SR_OBJ_BOX:
         SR_TRY(sr_v3_op(p, &o->g.box.lo, '+', t));
         return sr_v3_op(p, &o->g.box.hi, '+', t);
     }
+    return 0;
 }
 
 static int sr_apply_scale(sr_parser *p, sr_object *o, sr_real s)
 {
     sr_vec3 sv = sr_v3(s, s, s);
-    switch (o->type) {
+    switch ((sr_obj_type)o->type) {
     case SR_OBJ_SPHERE:
         SR_TRY(sr_v3_op(p, &o->g.sphere.centre, '*', sv));
         SR_TRY(sr_xop(p, &o->g.sphere.radius, '*', sr_abs(s)));
@@ -673,7 +674,7 @@ static int sr_apply_scale(sr_parser *p, sr_object *o, sr_real s)
     case SR_OBJ_PLANE:
         /* n.p = d and p' = s p give n.p' = s d, for either sign of s */
         return sr_xop(p, &o->g.plane.dist, '*', s);
-    default:
+    case SR_OBJ_BOX:
         SR_TRY(sr_v3_op(p, &o->g.box.lo, '*', sv));
         SR_TRY(sr_v3_op(p, &o->g.box.hi, '*', sv));
         sr_sort2(&o->g.box.lo.x, &o->g.box.hi.x);
@@ -681,6 +682,7 @@ static int sr_apply_scale(sr_parser *p, sr_object *o, sr_real s)
         sr_sort2(&o->g.box.lo.z, &o->g.box.hi.z);
         return 0;
     }
+    return 0;
 }
 
 static int sr_parse_object_modifiers(sr_parser *p, sr_obj_node *n)
@@ -754,13 +756,15 @@ static int sr_parse_object(sr_parser *p, sr_obj_type type)
     sr_next(p);
     SR_TRY(sr_expect_punct(p, '{'));
     SR_TRY(sr_enter(p));
-    if (type == SR_OBJ_SPHERE) {
+    switch (type) {
+    case SR_OBJ_SPHERE:
         SR_TRY(sr_parse_vector(p, &n->obj.g.sphere.centre));
         SR_TRY(sr_expect_punct(p, ','));
         SR_TRY(sr_parse_float(p, &n->obj.g.sphere.radius));
         if (!(n->obj.g.sphere.radius > 0))
             return sr_fail_at(p, SR_ERR_RANGE, line, col, "sphere radius must be positive", "", "");
-    } else if (type == SR_OBJ_PLANE) {
+        break;
+    case SR_OBJ_PLANE: {
         sr_vec3 nv;
         sr_real d, len;
         SR_TRY(sr_parse_vector(p, &nv));
@@ -773,7 +777,9 @@ static int sr_parse_object(sr_parser *p, sr_obj_type type)
          * plane { <0,2,0>, 1 } is the plane y = 1 (measured) */
         n->obj.g.plane.normal = sr_v3_norm(nv);
         n->obj.g.plane.dist = d;
-    } else {
+        break;
+    }
+    case SR_OBJ_BOX: {
         sr_vec3 a, b;
         SR_TRY(sr_parse_vector(p, &a));
         SR_TRY(sr_expect_punct(p, ','));
@@ -783,6 +789,8 @@ static int sr_parse_object(sr_parser *p, sr_obj_type type)
         sr_sort2(&a.z, &b.z);
         n->obj.g.box.lo = a;
         n->obj.g.box.hi = b;
+        break;
+    }
     }
     SR_TRY(sr_parse_object_modifiers(p, n));
     sr_next(p);

@@ -186,7 +186,8 @@ sr_rgb sr_trace(const sr_context *ctx, sr_worker *w, const sr_ray *primary, cons
             hit.t = SR_FAR_SHADE;
 #endif
         p = sr_v3_madd(r.o, r.d, hit.t);
-        if (o->type == SR_OBJ_BOX) {
+        switch ((sr_obj_type)o->type) {
+        case SR_OBJ_BOX: {
             /* exactly on the face: N.L then sees no rounding across it (a
              * light in the face's plane lights it in neither maths, as in
              * POV-Ray, whose doubles leave N.L below 1e-10) */
@@ -198,6 +199,11 @@ sr_rgb sr_trace(const sr_context *ctx, sr_worker *w, const sr_ray *primary, cons
                 p.y = face[1];
             else
                 p.z = face[2];
+            break;
+        }
+        case SR_OBJ_SPHERE:
+        case SR_OBJ_PLANE:
+            break;
         }
 #if SR_FIXED
         far = far || sr_max(sr_abs(p.x), sr_max(sr_abs(p.y), sr_abs(p.z))) > SR_ORIGIN_MAX;
@@ -212,9 +218,9 @@ sr_rgb sr_trace(const sr_context *ctx, sr_worker *w, const sr_ray *primary, cons
          * intersect the surface p lies on; shadow.c decides exactly whether
          * it blocks (a sample below the tangent plane, the inside of a
          * sphere or box), without an epsilon. */
-        skip = (outside || o->type == SR_OBJ_PLANE) ? hit.obj : -1;
+        skip = (outside || !sr_object_convex_solid(o)) ? hit.obj : -1;
         self.obj = hit.obj;
-        self.inside = !outside && o->type != SR_OBJ_PLANE;
+        self.inside = !outside && sr_object_convex_solid(o);
         self.n = n;
         total = sr_rgb_add(total, sr_rgb_mul(weight, sr_shade_point(ctx, w, &r, &hit, p, n, &self, &k)));
 #if SR_ENABLE_REFLECTION

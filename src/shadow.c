@@ -81,28 +81,37 @@ void sr_shadow_point_init(sr_shadow_point *sp, const sr_context *ctx, sr_vec3 p,
         c = &sp->casters[sp->n++];
         c->index = i;
         c->type = o->type;
-        if (o->type == SR_OBJ_SPHERE) {
+        switch ((sr_obj_type)o->type) {
+        case SR_OBJ_SPHERE:
             c->f = sr_v3_sub(p, o->g.sphere.centre);
             c->r2 = sr_wmul(o->g.sphere.radius, o->g.sphere.radius);
             c->c = sr_v3_dotw(c->f, c->f) - c->r2;
             c->naive = c->c < c->r2 * SR_NAIVE_RATIO;
-        } else if (o->type == SR_OBJ_PLANE) {
+            break;
+        case SR_OBJ_PLANE:
             c->num = o->g.plane.dist - sr_v3_dot(o->g.plane.normal, p);
+            break;
+        case SR_OBJ_BOX:     /* no per-point constants: sr_object_intersect */
+            break;
         }
     }
 }
 
 static SR_HOT_INLINE int sr_caster_blocks(const sr_caster *c, const sr_context *ctx, const sr_ray *r, sr_real tmax)
 {
-    if (c->type == SR_OBJ_SPHERE)
+    switch ((sr_obj_type)c->type) {
+    case SR_OBJ_SPHERE:
         return sr_sphere_any_hit(c->f, c->c, c->r2, c->naive, r->d, tmax);
-    if (c->type == SR_OBJ_PLANE) {
+    case SR_OBJ_PLANE: {
         sr_real den = sr_v3_dot(ctx->objects[c->index].g.plane.normal, r->d);
         if (sr_abs(den) < SR_PARALLEL_EPS)
             return 0;
         if (den < 0)
             return c->num < sr_smul(SR_SHADOW_TMIN, den) && c->num > sr_smul(tmax, den);
         return c->num > sr_smul(SR_SHADOW_TMIN, den) && c->num < sr_smul(tmax, den);
+    }
+    case SR_OBJ_BOX:
+        break;
     }
     {
         sr_hit h;
@@ -119,7 +128,7 @@ static SR_HOT_INLINE int sr_self_blocks(const sr_shadow_point *sp, const sr_cont
     if (sp->self.obj < 0)
         return 0;
     o = &ctx->objects[sp->self.obj];
-    if (o->type == SR_OBJ_PLANE || o->no_shadow)
+    if (!sr_object_convex_solid(o) || o->no_shadow)
         return 0;
     nd = sr_v3_dot(sp->self.n, r->d);
     if (sp->self.inside ? !(nd > 0) : !(nd < 0))
@@ -128,15 +137,21 @@ static SR_HOT_INLINE int sr_self_blocks(const sr_shadow_point *sp, const sr_cont
      * O's surface it is where the ray leaves, which POV-Ray's dist - 1e-3
      * bound does not count). No squares of a far sample's offsets: they
      * could overflow fixed point. */
-    if (o->type == SR_OBJ_SPHERE) {
+    switch ((sr_obj_type)o->type) {
+    case SR_OBJ_SPHERE: {
         sr_vec3 f = sr_v3_sub(s, o->g.sphere.centre);
         sr_real rad = o->g.sphere.radius;
         if (sr_abs(f.x) > rad || sr_abs(f.y) > rad || sr_abs(f.z) > rad)
             return 1;
         return sr_v3_dotw(f, f) > sr_wmul(rad, rad);
     }
-    return s.x < o->g.box.lo.x || s.x > o->g.box.hi.x || s.y < o->g.box.lo.y || s.y > o->g.box.hi.y ||
-           s.z < o->g.box.lo.z || s.z > o->g.box.hi.z;
+    case SR_OBJ_BOX:
+        return s.x < o->g.box.lo.x || s.x > o->g.box.hi.x || s.y < o->g.box.lo.y || s.y > o->g.box.hi.y ||
+               s.z < o->g.box.lo.z || s.z > o->g.box.hi.z;
+    case SR_OBJ_PLANE:       /* not a convex solid: returned above */
+        break;
+    }
+    return 0;
 }
 
 int sr_shadow_blocked(const sr_shadow_point *sp, const sr_context *ctx, const sr_ray *r, sr_vec3 s,
