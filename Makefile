@@ -245,6 +245,13 @@ check-parity-gen: $(CLI) $(PSNR)
 
 check: all check-core-rules check-unit check-cli check-fixed check-parity check-parity-gen
 
+# a new sr_obj_type value is a list of compiler errors, and README's
+# "Adding an object type" is that list (tests/object_types.sh)
+.PHONY: check-object-types
+check-object-types:
+	$(Q)tests/object_types.sh $(CC)
+check: check-object-types
+
 # every SR_ENABLE_* combination built with -Werror and compared with the
 # full build scene by scene (CI runs it; about 7 builds)
 check-variants: $(CLI)
