@@ -10,10 +10,11 @@
  * hit, or -1); 1 if found, else hit->obj = -1. */
 int sr_scene_nearest(const sr_context *ctx, const sr_ray *r, int skip, sr_hit *hit);
 
-/* Is any shadow-casting object hit with SR_SHADOW_TMIN < t < tmax -
- * SR_SHADOW_TMIN? 0: no; 1: yes (*last_occluder = its index + 1); 2: yes,
- * by *last_occluder, which is tried first: with the same test as the full
- * search, so the answer never depends on what was rendered before. */
+/* Does a shadow-casting object (not no_shadow, not skip) cross the ray
+ * between SR_SHADOW_TMIN and tmax - SR_SHADOW_TMIN (geom.h)? 0: no; 1: yes
+ * (*last_occluder = its index + 1); 2: yes, by *last_occluder, which is
+ * tried first with the same test as the full search, so the answer never
+ * depends on what was rendered before. */
 int sr_scene_occluded(const sr_context *ctx, const sr_ray *r, sr_real tmax, int skip, uint32_t *last_occluder);
 
 #endif

@@ -47,6 +47,7 @@
  *   therefore exact for point lights.
  */
 #include "shadow.h"
+#include "scene_query.h"
 
 /* |f|^2 below this times r^2: b^2 - c loses at most ~1e-7 * 1e4 = 1e-3 of
  * the discriminant's magnitude, far below a pixel's worth. In fixed point

@@ -6,7 +6,7 @@
 #ifndef SR_SHADOW_H
 #define SR_SHADOW_H
 
-#include "scene_query.h"
+#include "geom.h"
 
 typedef struct sr_caster {
     int32_t index;           /* into ctx->objects */
