@@ -80,8 +80,10 @@ endif
 # SR_CONFIG_FLAGS="-DSR_ENABLE_DOF=0 -DSR_MAX_LIGHTS=4"; passed to the core
 # and to everything that includes its headers, so sizes always agree.
 SR_CONFIG_FLAGS ?=
+# -Wswitch-enum: every switch over sr_obj_type names every type, so a new
+# object type is a list of compiler errors (README: "Adding an object type").
 SR_CORE_CFLAGS := -std=c99 -ffreestanding $(SR_FPFLAGS) $(SR_WARN) -Wdouble-promotion $(SR_CONFIG_FLAGS) \
-                  -Iinclude -Isrc $(SR_SANFLAGS)
+                  -Wswitch-enum -Iinclude -Isrc $(SR_SANFLAGS)
 # Ports and tests: hosted C99 with POSIX.
 SR_HOST_CFLAGS := -std=c99 -D_POSIX_C_SOURCE=200809L $(SR_FPFLAGS) $(SR_WARN) $(SR_CONFIG_FLAGS) \
                   -Iinclude $(SR_SANFLAGS)
@@ -286,6 +288,13 @@ check-ports-optional: $(CLI)
 	$(Q)RUN_TARGET="$(RUN_TARGET)" tests/ports/optional.sh $(CLI) $(O)/ports-nofb/$(PORT)/scanray \
 	    $(O)/ports-noleds/$(PORT)/scanray $(BUILD)/ports-tests
 check: check-ports-optional
+
+# a new sr_obj_type value is a list of compiler errors, and README's
+# "Adding an object type" is that list (tests/object_types.sh)
+.PHONY: check-object-types
+check-object-types:
+	$(Q)tests/object_types.sh $(CC)
+check: check-object-types
 
 # every SR_ENABLE_* combination built with -Werror and compared with the
 # full build scene by scene (CI runs it; about 7 builds)

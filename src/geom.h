@@ -48,18 +48,80 @@ typedef struct sr_hit {
 
 void sr_ray_init(sr_ray *r, sr_vec3 o, sr_vec3 d);
 
+/* What the rest of the tracer asks of an object's type. Each answer is an
+ * exhaustive switch (the core builds with -Wswitch-enum): a new type is a
+ * compiler error here, never a silent box (README: "Adding an object type"). */
+
+/* Finite: it has bounds (sr_object_bounds), goes into the BVH and sets the
+ * scene's scale; unbounded objects (planes) are always tested. */
+static inline int sr_object_bounded(const sr_object *o)
+{
+    switch ((sr_obj_type)o->type) {
+    case SR_OBJ_SPHERE: return 1;
+    case SR_OBJ_BOX: return 1;
+    case SR_OBJ_PLANE: return 0;
+    }
+    return 0;
+}
+
+/* A convex solid: a ray leaving its surface outward never meets it again,
+ * and a point on it can be seen from its inside (shade.c, shadow.c). */
+static inline int sr_object_convex_solid(const sr_object *o)
+{
+    switch ((sr_obj_type)o->type) {
+    case SR_OBJ_SPHERE: return 1;
+    case SR_OBJ_BOX: return 1;
+    case SR_OBJ_PLANE: return 0;
+    }
+    return 0;
+}
+
+/* Its intersection test uses the ray's 1/d (sr_ray_init computes it). */
+static inline int sr_object_needs_inv_d(const sr_object *o)
+{
+    switch ((sr_obj_type)o->type) {
+    case SR_OBJ_BOX: return 1;
+    case SR_OBJ_SPHERE: return 0;
+    case SR_OBJ_PLANE: return 0;
+    }
+    return 0;
+}
+
 /* Nearest hit of one object with tmin <= t < tmax; 1 if found. */
 int sr_object_intersect(const sr_object *o, const sr_ray *r, sr_real tmin, sr_real tmax, sr_hit *hit);
 
 /* Outward surface normal at p (before turning it toward the viewer). */
 sr_vec3 sr_object_normal(const sr_object *o, const sr_hit *hit, sr_vec3 p);
 
-/* Axis-aligned bounds of a bounded object (sphere, box). */
+/* Axis-aligned bounds of a bounded object (sphere, box); a plane: all space. */
 void sr_object_bounds(const sr_object *o, sr_vec3 *lo, sr_vec3 *hi);
 
-/* The scene: nearest hit (skip = an object known not to be hit, or -1),
- * and the any-hit shadow query. */
-int sr_scene_nearest(const sr_context *ctx, const sr_ray *r, int skip, sr_hit *hit);
-int sr_scene_occluded(const sr_context *ctx, const sr_ray *r, sr_real tmax, int skip, uint32_t *last_occluder);
+/* Any root of t^2 + 2bt + c = 0 (b = f.d) in (SR_SHADOW_TMIN, tmax): the
+ * sphere test of every shadow ray. f = origin - centre, c = |f|^2 - r^2;
+ * naive: use b^2 - c for the discriminant (shadow.c says when). */
+static SR_HOT_INLINE int sr_sphere_any_hit(sr_vec3 f, sr_wide c, sr_wide r2, int naive, sr_vec3 d, sr_real tmax)
+{
+    sr_real b = sr_v3_dot(f, d), h, t;
+    sr_wide disc;
+    if (b > 0 && c > 0)
+        return 0;                     /* outside, moving away */
+    if (naive) {
+        disc = sr_wmul(b, b) - c;
+    } else {
+        sr_vec3 perp = sr_v3_sub(f, sr_v3_scale(d, b));
+        disc = r2 - sr_v3_dotw(perp, perp);
+    }
+    if (disc < 0)
+        return 0;
+    h = sr_wsqrt(disc);
+    if (c > 0) {
+        /* outside: the near root in the stable form c / (h - b) */
+        t = sr_wdiv(c, h - b);
+        if (t > SR_SHADOW_TMIN)
+            return t < tmax;
+    }
+    t = h - b;                        /* the far root */
+    return t > SR_SHADOW_TMIN && t < tmax;
+}
 
 #endif
