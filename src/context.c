@@ -1,5 +1,6 @@
 /* context.c - sr_create: the memory block, the parse, the precomputation
  * and the effect plan. Nothing is allocated after it returns. */
+#include "blur.h"
 #include "bvh.h"
 #include "fixed_range.h"
 #include "light.h"
@@ -142,6 +143,7 @@ sr_status sr_scene_prepare(sr_context *ctx, sr_error *err)
     if (st != SR_OK)
         return st;
     ctx->plan.blur_samples = (ctx->cam.aperture > 0 && ctx->cam.blur_samples > 1) ? ctx->cam.blur_samples : 1;
+    sr_blur_prepare(&ctx->cam);
     ctx->plan.max_trace_level = ctx->max_trace_level;
     sr_build_encoding(ctx);
     return SR_OK;

@@ -67,7 +67,7 @@ typedef struct sr_camera_items {
     int has_focal_point;
     sr_vec3 location, look_at, right, up, sky, direction, focal_point;
     sr_real angle, aperture, confidence, variance;
-    int blur_samples;
+    int blur_samples, blur_min;
     int line, col;
     int legacy;
     sr_cam_basis legacy_basis;

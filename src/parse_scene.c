@@ -306,6 +306,7 @@ static int sr_parse_blur_samples(sr_parser *p, int line, int col)
         if (n > max)
             return sr_fail_at(p, SR_ERR_RANGE, line, col,
                               "focal blur samples minimum must not be larger than maximum", "", "");
+        p->cam.blur_min = n;
         n = max;
     }
     p->cam.blur_samples = n;
@@ -324,6 +325,9 @@ static int sr_parse_camera(sr_parser *p)
     c->legacy = sr_language_version(p) < 350;
     sr_camera_defaults(&c->legacy_basis);
     c->legacy_focal_distance = -1;
+    c->confidence = SR_R(0.9);       /* POV-Ray's defaults */
+    c->variance = SR_R(0.0001);
+    c->blur_min = 0;
     sr_next(p);
     SR_TRY(sr_expect_punct(p, '{'));
     SR_TRY(sr_enter(p));
@@ -365,8 +369,8 @@ static int sr_parse_camera(sr_parser *p)
         } else if (sr_is_word(p, "blur_samples")) {
             SR_TRY(sr_parse_blur_samples(p, line, col));
         } else if (sr_is_word(p, "confidence") || sr_is_word(p, "variance")) {
-            /* parsed and checked as POV-Ray does; scanray's blur takes
-             * exactly blur_samples samples */
+            /* parsed and checked as POV-Ray does: the adaptive stop of
+             * focal blur (blur.c) */
             int conf = p->tok.text[0] == 'c';
             sr_real x;
             sr_next(p);
@@ -426,6 +430,9 @@ static int sr_build_camera(sr_parser *p)
     cam->aperture = c->aperture;
     cam->lens_radius = sr_div(c->aperture, SR_R(4));
     cam->blur_samples = c->blur_samples;
+    cam->blur_min = c->blur_min;
+    cam->confidence = c->confidence;
+    cam->variance = c->variance;
     if (c->legacy)
         cam->focal_distance = c->legacy_focal_distance >= 0 ? c->legacy_focal_distance : ld;
     else

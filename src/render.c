@@ -1,4 +1,5 @@
 /* render.c - a scanline: pixels -> samples -> trace -> encode. */
+#include "blur.h"
 #include "camera.h"
 #include "rng.h"
 #include "sample.h"
@@ -21,6 +22,73 @@ static uint8_t sr_encode(const sr_context *ctx, sr_real c)
     return (uint8_t)lo;
 }
 
+#if SR_ENABLE_DOF
+/* A focal-blur pixel: samples in POV-Ray's batches until its adaptive stop
+ * (blur.c) or blur_samples. With variance 0 it never stops early, and takes
+ * Hammersley lens points stratified over exactly blur_samples; otherwise
+ * any prefix must cover the lens, so the points are progressive (Halton:
+ * bases 2, 3 on the lens, 5, 7 in the pixel). Both under per-pixel
+ * Cranley-Patterson shifts: a pixel's samples and count depend only on the
+ * pixel. */
+static sr_rgb sr_pixel_blur(const sr_context *ctx, sr_worker *w, int x, int y)
+{
+    const sr_config *cfg = &ctx->cfg;
+    const sr_camera *cam = &ctx->cam;
+    int n = ctx->plan.blur_samples, k = 0, level = 0;
+    int adaptive = cam->variance > 0;
+    sr_sample_key key;
+    sr_ray r;
+    sr_blur_stat st;
+    /* the sum of up to SR_MAX_BLUR_SAMPLES colours leaves Q16.16's
+     * range (4000 samples of 10): kept in sr_acc, the mean fits again */
+    sr_acc sum_r = 0, sum_g = 0, sum_b = 0;
+    uint32_t lens_u, lens_v, sub_u, sub_v;
+    key.x = (uint32_t)x;
+    key.y = (uint32_t)y;
+    key.sample = 0;
+    key.level = 0;
+    lens_u = sr_hash4(key.x, key.y, 0, SR_RNG_LENS);
+    lens_v = sr_hash4(key.x, key.y, 1, SR_RNG_LENS);
+    sub_u = sr_hash4(key.x, key.y, 0, SR_RNG_SUBPIXEL);
+    sub_v = sr_hash4(key.x, key.y, 1, SR_RNG_SUBPIXEL);
+    sr_memzero(&st, sizeof st);
+    do {
+        int batch = sr_blur_batch(cam, level++), i;
+        for (i = 0; i < batch && k < n; i++, k++) {
+            uint32_t uk, vk, pu, pv;
+            sr_real lu, lv, px, py;
+            if (adaptive) {
+                uk = sr_radical_inverse2((uint32_t)k);
+                vk = sr_radical_inverse3((uint32_t)k);
+                pu = sr_blur_radical((uint32_t)k, 5u);
+                pv = sr_blur_radical((uint32_t)k, 7u);
+            } else {
+                uk = (uint32_t)(((uint64_t)(2u * (uint32_t)k + 1u) << 31) / (uint32_t)n);
+                vk = sr_radical_inverse2((uint32_t)k);
+                pu = sr_radical_inverse2((uint32_t)k + 1u);
+                pv = sr_radical_inverse3((uint32_t)k + 1u);
+            }
+            lu = sr_from_u32_unit(uk + lens_u) - SR_R(0.5);
+            lv = sr_from_u32_unit(vk + lens_v) - SR_R(0.5);
+            px = sr_from_int(x) + sr_from_u32_unit(pu + sub_u);
+            py = sr_from_int(y) + sr_from_u32_unit(pv + sub_v);
+            key.sample = (uint32_t)k;
+            sr_camera_lens_ray(cam, cfg, px, py, lu, lv, &r);
+            {
+                sr_rgb c = sr_trace(ctx, w, &r, &key);
+                sum_r = sr_acc_add(sum_r, c.r);
+                sum_g = sr_acc_add(sum_g, c.g);
+                sum_b = sr_acc_add(sum_b, c.b);
+                if (adaptive)
+                    sr_blur_stat_add(&st, c);
+            }
+        }
+    } while (k < n && !(adaptive && sr_blur_done(cam, &st, k)));
+    w->stats.primary_rays += (uint64_t)k;
+    return sr_rgb3(sr_acc_mean(sum_r, k), sr_acc_mean(sum_g, k), sr_acc_mean(sum_b, k));
+}
+#endif
+
 static sr_rgb sr_pixel(const sr_context *ctx, sr_worker *w, int x, int y)
 {
     const sr_config *cfg = &ctx->cfg;
@@ -32,35 +100,8 @@ static sr_rgb sr_pixel(const sr_context *ctx, sr_worker *w, int x, int y)
     key.level = 0;
     w->stats.pixels++;
 #if SR_ENABLE_DOF
-    if (ctx->plan.blur_samples > 1) {
-        int n = ctx->plan.blur_samples, k;
-        /* the sum of up to SR_MAX_BLUR_SAMPLES colours leaves Q16.16's
-         * range (4000 samples of 10): kept in sr_acc, the mean fits again */
-        sr_acc sum_r = 0, sum_g = 0, sum_b = 0;
-        /* Per-pixel Cranley-Patterson shifts of two low-discrepancy point
-         * sets: Hammersley on the lens, (base 2, base 3) in the pixel. */
-        uint32_t lens_u = sr_hash4(key.x, key.y, 0, SR_RNG_LENS);
-        uint32_t lens_v = sr_hash4(key.x, key.y, 1, SR_RNG_LENS);
-        uint32_t sub_u = sr_hash4(key.x, key.y, 0, SR_RNG_SUBPIXEL);
-        uint32_t sub_v = sr_hash4(key.x, key.y, 1, SR_RNG_SUBPIXEL);
-        for (k = 0; k < n; k++) {
-            uint32_t uk = (uint32_t)(((uint64_t)(2u * (uint32_t)k + 1u) << 31) / (uint32_t)n);
-            sr_real lu = sr_from_u32_unit(uk + lens_u) - SR_R(0.5);
-            sr_real lv = sr_from_u32_unit(sr_radical_inverse2((uint32_t)k) + lens_v) - SR_R(0.5);
-            sr_real px = sr_from_int(x) + sr_from_u32_unit(sr_radical_inverse2((uint32_t)k + 1u) + sub_u);
-            sr_real py = sr_from_int(y) + sr_from_u32_unit(sr_radical_inverse3((uint32_t)k + 1u) + sub_v);
-            key.sample = (uint32_t)k;
-            sr_camera_lens_ray(&ctx->cam, cfg, px, py, lu, lv, &r);
-            {
-                sr_rgb c = sr_trace(ctx, w, &r, &key);
-                sum_r = sr_acc_add(sum_r, c.r);
-                sum_g = sr_acc_add(sum_g, c.g);
-                sum_b = sr_acc_add(sum_b, c.b);
-            }
-        }
-        w->stats.primary_rays += (uint64_t)n;
-        return sr_rgb3(sr_acc_mean(sum_r, n), sr_acc_mean(sum_g, n), sr_acc_mean(sum_b, n));
-    }
+    if (ctx->plan.blur_samples > 1)
+        return sr_pixel_blur(ctx, w, x, y);
 #endif
     sr_camera_ray(&ctx->cam, cfg, sr_from_int(x) + SR_R(0.5), sr_from_int(y) + SR_R(0.5), &r);
     w->stats.primary_rays++;

@@ -79,6 +79,9 @@ typedef struct sr_camera {
     sr_vec3 right_unit, up_unit, dir_unit;
     sr_real aperture, focal_distance;
     int blur_samples;
+    int blur_min;            /* blur_samples min, max: the minimum (POV-Ray default 0) */
+    sr_real confidence, variance;   /* the adaptive stop (blur.c) */
+    sr_real blur_z, blur_chi_last;  /* its chi-square constants (sr_blur_prepare) */
     sr_real lens_radius;     /* aperture / 4: POV-Ray's lens diameter is aperture/2 */
 } sr_camera;
 
