@@ -127,10 +127,11 @@ static uint64_t sr_blur_bound(const sr_camera *cam, int n)
 #if SR_FIXED
     {
         /* Q16 x Q16 = Q32, at most 2^16 x 2^18; Q32 n^3 >> 8 = Q24 */
-        uint64_t t = (uint64_t)cam->variance * (uint64_t)(ratio > 0 ? ratio : 0);
-        if (t != 0 && t > (SR_BLUR_BOUND_CAP << 8) / n3)
+        uint64_t t = (uint64_t)cam->variance * (uint64_t)(ratio > 0 ? ratio : 0), b;
+        if (t > UINT64_MAX / n3)
             return SR_BLUR_BOUND_CAP;
-        return (t * n3) >> 8;
+        b = (t * n3) >> 8;
+        return b < SR_BLUR_BOUND_CAP ? b : SR_BLUR_BOUND_CAP;
     }
 #else
     {
