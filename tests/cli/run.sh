@@ -642,7 +642,8 @@ c_stats_threads_and_bands() {
     expect_rc 0 "$d/c.err" || return 1
     a=$(stat_of "$d/c.err" pixels)
     b=$(stat_of "$d/c.err" primary_rays)
-    (( a == 640 && b == 24 * 640 )) || { fail_ "--lines 10:20 at width 64: pixels=$a primary_rays=$b, expected 640 and $((24 * 640))"; return 1; }
+    # dof_near stops adaptively (blur.c): between its first batch (7) and 24 per pixel
+    (( a == 640 && b >= 7 * 640 && b <= 24 * 640 )) || { fail_ "--lines 10:20 at width 64: pixels=$a primary_rays=$b, expected 640 and $((7 * 640))..$((24 * 640))"; return 1; }
 }
 
 # stats SCENE: run it at 64x48 with --stats; sets pixels primary shadow refl
@@ -684,6 +685,50 @@ c_stats_blur_samples_1() {
     stats "$1" "$S/blur_s1.pov" || return 1
     expect_eq primary_rays "$primary" "$pixels"
 }
+# ---- adaptive focal blur (confidence, variance: POV-Ray's stop, src/blur.c)
+# blur_samples 24: POV-Ray's batches 7, 6, 6, then 4; the pixel stops after a
+# batch once its variance test passes, so 7..24 rays a pixel.
+c_stats_blur_adaptive_range() {
+    local d=$1 sc
+    for sc in dof_near dof_far; do
+        stats "$d" "$scenes/$sc.pov" || return 1
+        (( primary >= 7 * pixels && primary <= 24 * pixels )) ||
+            { fail_ "$sc: primary_rays=$primary, expected $((7 * pixels))..$((24 * pixels))"; return 1; }
+        # and it does stop early somewhere, and does not everywhere
+        (( primary < 24 * pixels && primary > 7 * pixels )) ||
+            { fail_ "$sc: primary_rays=$primary: no pixel adapted"; return 1; }
+    done
+    why="dof_far primary_rays=$primary of $((24 * pixels))"
+}
+c_stats_blur_variance_0() {
+    cam='camera { location <0, 2, -6> look_at <0, 0.5, 0> aperture 0.5 blur_samples 24 variance 0 focal_point <0, 0.5, 0> }' \
+        stats_scene blur_var0 "$key_light"
+    stats "$1" "$S/blur_var0.pov" || return 1
+    expect_eq primary_rays "$primary" "$((24 * pixels))"
+}
+c_stats_blur_minimum() {
+    # blur_samples 20, 30: never below 20 (batches 7, 6, 6, 4: the first test at 23)
+    cam='camera { location <0, 2, -6> look_at <0, 0.5, 0> aperture 0.5 blur_samples 20, 30 focal_point <0, 0.5, 0> }' \
+        stats_scene blur_min "$key_light"
+    stats "$1" "$S/blur_min.pov" || return 1
+    (( primary >= 23 * pixels && primary <= 30 * pixels )) ||
+        { fail_ "primary_rays=$primary, expected $((23 * pixels))..$((30 * pixels))"; return 1; }
+    why="primary_rays=$primary"
+}
+c_det_blur_adaptive_threads() {
+    local d=$1 sc j a b
+    for sc in dof_near dof_far; do
+        for j in 1 2; do
+            sr "$d/$sc-j$j.ppm" "$d/$sc-j$j.err" -q --stats -W 80 -H 60 -j "$j" "$scenes/$sc.pov"
+            expect_rc 0 "$d/$sc-j$j.err" || return 1
+        done
+        expect_same "$d/$sc-j1.ppm" "$d/$sc-j2.ppm" "$sc -j 1 vs -j 2" || return 1
+        a=$(stat_of "$d/$sc-j1.err" primary_rays)
+        b=$(stat_of "$d/$sc-j2.err" primary_rays)
+        [[ -n "$a" && "$a" == "$b" ]] || { fail_ "$sc: primary_rays=$a with -j 1, $b with -j 2"; return 1; }
+    done
+}
+
 c_stats_no_reflection() {
     local d=$1
     stats_scene norefl "$key_light" 'sphere { <-2.5, 0.5, -1>, 0.5 finish { reflection 0 phong 1 } }'
