@@ -203,6 +203,14 @@ $(BUILD)/tests/test_property_fx: tests/unit/test_property.c $(BUILD)/core-fx/sca
 	$(Q)$(CC) $(CFLAGS) $(SR_HOST_CFLAGS) -DSR_FIXED=1 -DSR_FIXED_TRAP=$(FIXED_TRAP) -Isrc -o $@ $< \
 	    $(BUILD)/core-fx/scanray_fx.o.raw $(UNIT_LIBS) -lm
 
+# the adaptive focal-blur test once more against the fixed core
+UNIT_BINS += $(BUILD)/tests/test_blur_fx
+$(BUILD)/tests/test_blur_fx: tests/unit/test_blur.c $(BUILD)/core-fx/scanray_fx.o $(wildcard tests/unit/*.h)
+	@mkdir -p $(dir $@)
+	@$(if $(Q),echo "  TEST    $@")
+	$(Q)$(CC) $(CFLAGS) $(SR_HOST_CFLAGS) -DSR_FIXED=1 -DSR_FIXED_TRAP=$(FIXED_TRAP) -Isrc -o $@ $< \
+	    $(BUILD)/core-fx/scanray_fx.o.raw $(UNIT_LIBS) -lm
+
 # sanitizer runtimes add their own symbols and data: the rules are checked
 # on the plain build
 # the fixed-point operations, always in their trapping form

@@ -7,7 +7,8 @@
  * channel's (S2/n - (S1/n)^2)/n < variance * chi2inv(n) / chi2inv(N - 1),
  * chi2inv(k) the quantile with upper tail `confidence`. The quantiles below
  * are the exact ones (standard chi-square tables, lower tail 0.1), not our
- * approximation.
+ * approximation. Built twice: test_blur (float core) and test_blur_fx
+ * (fixed), whose decisions must agree with the same tolerance.
  */
 #include <setjmp.h>
 #include <stdarg.h>
@@ -19,6 +20,12 @@
 #include "blur.h"
 
 static sr_test_block blk;
+
+#if SR_FIXED
+static double to_d(sr_real a) { return (double)a / 65536.0; }
+#else
+static double to_d(sr_real a) { return (double)a; }
+#endif
 
 static const char *cam24 =
     "camera { location <0,0,-5> look_at <0,0,0> aperture 1 blur_samples 24 variance 1/1024 focal_point <0,0,3> }";
@@ -72,8 +79,8 @@ static void test_threshold_is_povrays(void **state)
     const double chis[3] = { chi7, chi13, chi19 };
     int i;
     (void)state;
-    SR_ASSERT_NEAR(c->confidence, 0.9, 1e-4);
-    SR_ASSERT_NEAR(c->variance, 1.0 / 1024, 1e-9);
+    SR_ASSERT_NEAR(to_d(c->confidence), 0.9, 2e-5);
+    SR_ASSERT_NEAR(to_d(c->variance), 1.0 / 1024, 1e-9);   /* exact in Q16.16 too */
     for (i = 0; i < 3; i++) {
         double b = bound_of(1.0 / 1024, chis[i], chi23, ns[i]);
         stat_with_d(&s, (uint64_t)(b * 0.97) / (uint64_t)ns[i] * (uint64_t)ns[i], ns[i]);
@@ -209,5 +216,5 @@ int main(void)
         cmocka_unit_test(test_render_edges_take_more),
         cmocka_unit_test(test_radical),
     };
-    return cmocka_run_group_tests(tests, NULL, NULL);
+    return cmocka_run_group_tests_name(SR_FIXED ? "blur (fixed)" : "blur (float)", tests, NULL, NULL);
 }
