@@ -21,6 +21,10 @@
  * the normal quantile of 1 - confidence (Abramowitz-Stegun 26.2.23): within
  * 0.5% of the exact quantile for k >= 4, and tests only happen from n = 4
  * (the first batch) with n < blur_samples, so k >= 4 on both sides.
+ * In fixed point `variance` is read in Q16.16 like every number (1/10000
+ * becomes 7/65536, 7% more), so the fixed build may stop a pixel a batch
+ * earlier than the float one: deterministic all the same (dof_near at
+ * 320x240: 11.18 vs 11.24 rays a pixel, fixed vs float 65.6 dB).
  */
 #include "blur.h"
 
