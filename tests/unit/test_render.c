@@ -385,7 +385,18 @@ static void test_sink_null_callbacks(void **state)
     memset(&s, 0, sizeof s);
     assert_int_equal(sr_render(ctx, &s, 0, 6, &st), SR_OK);
     assert_int_equal(st.pixels, 48);
-    assert_int_equal(st.primary_rays, 48 * 9);                /* blur_samples 9 */
+    {
+        /* blur_samples 9 stops adaptively (blur.c): the same count as the
+         * rows rendered one by one, between the first batch (7) and 9 */
+        sr_worker w;
+        uint8_t row[8 * 3];
+        int y;
+        sr_worker_init(&w);
+        for (y = 0; y < 6; y++)
+            assert_int_equal(sr_render_line(ctx, &w, y, row), SR_OK);
+        assert_int_equal(st.primary_rays, w.stats.primary_rays);
+        assert_in_range(st.primary_rays, 48 * 7, 48 * 9);
+    }
 }
 
 static void test_bad_render_arguments(void **state)
