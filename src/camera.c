@@ -110,6 +110,9 @@ void sr_camera_items_begin(sr_camera_items *c, int legacy, int line, int col)
     c->col = col;
     sr_camera_defaults(&c->legacy_basis);
     c->legacy_focal_distance = -1;
+    c->confidence = SR_R(0.9);       /* POV-Ray's defaults for the blur's stop */
+    c->variance = SR_R(0.0001);
+    c->blur_min = 0;
 }
 
 sr_status sr_camera_apply(const sr_context *ctx, sr_camera_items *c, sr_cam_item item, sr_vec3 v,
@@ -166,6 +169,9 @@ sr_status sr_camera_build(sr_context *ctx, const sr_camera_items *c, sr_error *e
     cam->aperture = c->aperture;
     cam->lens_radius = sr_div(c->aperture, SR_R(4));
     cam->blur_samples = c->blur_samples;
+    cam->blur_min = c->blur_min;
+    cam->confidence = c->confidence;
+    cam->variance = c->variance;
     if (c->legacy)
         cam->focal_distance = c->legacy_focal_distance >= 0 ? c->legacy_focal_distance : ld;
     else

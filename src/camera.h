@@ -26,7 +26,7 @@ typedef struct sr_camera_items {
     int has_focal_point;
     sr_vec3 location, look_at, right, up, sky, direction, focal_point;
     sr_real angle, aperture, confidence, variance;
-    int blur_samples;
+    int blur_samples, blur_min;   /* blur_samples [min,] max */
     int line, col;           /* of the camera keyword; 0, 0 without a camera */
     int legacy;
     sr_cam_basis legacy_basis;

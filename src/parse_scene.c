@@ -225,6 +225,7 @@ static int sr_parse_blur_samples(sr_parser *p, int line, int col)
         if (n > max)
             return sr_fail_at(p, SR_ERR_RANGE, line, col,
                               "focal blur samples minimum must not be larger than maximum", "", "");
+        p->cam.blur_min = n;
         n = max;
     }
     p->cam.blur_samples = n;
@@ -281,8 +282,8 @@ static int sr_parse_camera(sr_parser *p)
         } else if (sr_is_word(p, "blur_samples")) {
             SR_TRY(sr_parse_blur_samples(p, line, col));
         } else if (sr_is_word(p, "confidence") || sr_is_word(p, "variance")) {
-            /* parsed and checked as POV-Ray does; scanray's blur takes
-             * exactly blur_samples samples */
+            /* parsed and checked as POV-Ray does: the adaptive stop of
+             * focal blur (blur.c) */
             int conf = p->tok.text[0] == 'c';
             sr_real x;
             sr_next(p);
