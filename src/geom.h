@@ -32,15 +32,27 @@ typedef struct sr_hit {
 #if SR_FIXED
 #define SR_PARALLEL_EPS SR_REAL_EPS
 #define SR_T_FAR SR_REAL_MAX
-/* Hit points: the scene spans |x| < 16, its planes |x| <= SR_ORIGIN_MAX
- * (normalize.c); a plane can be hit much farther (the horizon). A
- * reflection chain continues only from points
- * within SR_ORIGIN_MAX, from where every bounded object is nearer than
- * 2 x 2048 x sqrt(3) < SR_FAR_SHADE; a hit beyond SR_FAR_SHADE (only a
- * plane) is shaded at that distance along the ray (see shade.c). So
- * |origin| + SR_FAR_SHADE <= 10240 and no position overflows. */
+/* Hit points: the scene's bounded objects lie within 16 units per
+ * coordinate, its planes within SR_ORIGIN_MAX (normalize.c); a plane can be
+ * hit much farther (the horizon). Every ray starts within SR_HIT_MAX per
+ * coordinate (the camera within 16; a reflected or shadow ray at a hit
+ * point). The range argument, per coordinate, from an origin o:
+ *   - a bounded object's hit lies on the object (within 16 + rounding);
+ *     on the way, t <= |o - c| + r <= sqrt(3) (SR_HIT_MAX + 16) < 17800 and
+ *     |o| + t < 28100 < 32768;
+ *   - a plane hit past sr_far_t(o) = min(SR_FAR_SHADE, SR_HIT_MAX - |o| - 1)
+ *     is shaded at that distance along the ray and ends the chain (it
+ *     reflects the background; see shade.c), nearer ones are exact;
+ * so every hit point is within SR_HIT_MAX (|d| <= 1 + 2^-16 adds under a
+ * unit), and a reflection chain goes on from any of them, as far as
+ * float's. From an origin within 10240: o - c, o - lo, n.o and the squared
+ * lengths stay in range (|o - c| < 17800: its square < 2^63 in Q32.32),
+ * and every light-to-point vector is below 16384 + 10240 (normalize.c).
+ * Origins within SR_ORIGIN_MAX (every camera ray and the first bounces of
+ * a scene of 16 units) keep SR_FAR_SHADE: nothing there changes. */
 #define SR_FAR_SHADE SR_R(8192)
 #define SR_ORIGIN_MAX SR_R(2048)
+#define SR_HIT_MAX SR_R(10240)
 #else
 #define SR_PARALLEL_EPS SR_R(1e-10)
 #define SR_T_FAR SR_REAL_MAX

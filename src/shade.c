@@ -19,6 +19,17 @@
 
 #define SR_NDOTL_MIN SR_R(1e-10)
 
+#if SR_FIXED
+/* How far a ray from o may hit a plane and stay within SR_HIT_MAX (geom.h):
+ * SR_FAR_SHADE from within SR_ORIGIN_MAX, less from farther out. */
+static sr_real sr_far_t(sr_vec3 o)
+{
+    sr_real m = sr_max(sr_abs(o.x), sr_max(sr_abs(o.y), sr_abs(o.z)));
+    sr_real left = SR_HIT_MAX - SR_R(1) - m;
+    return left < SR_FAR_SHADE ? (left > 0 ? left : 0) : SR_FAR_SHADE;
+}
+#endif
+
 /* The light's contribution at a point, before visibility. */
 static sr_rgb sr_light_terms(const sr_material *m, const sr_light *l, sr_vec3 n, sr_vec3 view_d,
                              sr_vec3 refl_d, sr_vec3 ldir, sr_real ndotl)
@@ -174,15 +185,18 @@ sr_rgb sr_trace(const sr_context *ctx, sr_worker *w, const sr_ray *primary, cons
         o = &ctx->objects[hit.obj];
         m = &ctx->materials[o->material];
 #if SR_FIXED
-        /* Origins are within SR_ORIGIN_MAX of the scene's centre, where every
-         * bounded object is nearer than SR_FAR_SHADE: a hit farther is on a
-         * plane near the horizon (float finds it at 10^6). It is shaded at
-         * SR_FAR_SHADE along the ray (the light there comes at the same
-         * grazing angle) and, being too far to start a ray from, reflects the
-         * background. */
-        far = hit.t > SR_FAR_SHADE;
-        if (far)
-            hit.t = SR_FAR_SHADE;
+        /* A plane hit past the ray's far distance (geom.h: a plane near the
+         * horizon, which float finds at 10^6, or one a grazing chain of
+         * mirrors reaches after many bounces) is shaded at that distance
+         * along the ray (the light there comes at the same grazing angle)
+         * and, being too far to start a ray from, reflects the background.
+         * Every other hit point is within SR_HIT_MAX: the chain goes on. */
+        {
+            sr_real far_t = sr_far_t(r.o);
+            far = o->type == SR_OBJ_PLANE && hit.t > far_t;
+            if (far)
+                hit.t = far_t;
+        }
 #endif
         p = sr_v3_madd(r.o, r.d, hit.t);
         if (o->type == SR_OBJ_BOX) {
@@ -198,9 +212,6 @@ sr_rgb sr_trace(const sr_context *ctx, sr_worker *w, const sr_ray *primary, cons
             else
                 p.z = face[2];
         }
-#if SR_FIXED
-        far = far || sr_max(sr_abs(p.x), sr_max(sr_abs(p.y), sr_abs(p.z))) > SR_ORIGIN_MAX;
-#endif
         n = sr_object_normal(o, &hit, p);
         outside = sr_v3_dot(n, r.d) <= 0;
         if (!outside)

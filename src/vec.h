@@ -52,10 +52,31 @@ static inline sr_vec3 sr_v3_div(sr_vec3 a, sr_real s)
 }
 
 /* Unit vector along a; a zero vector stays zero (callers that cannot
- * accept that check the length first). */
+ * accept that check the length first). Fixed point: a short vector is
+ * first doubled (exact: the direction does not change) until its largest
+ * component reaches 2^13 units, so its length keeps ~30 bits; divided by a
+ * length of a few raw steps the result was up to 0.1 % too long (the
+ * camera basis of a scene modelled at scale 0.001, built before the
+ * load-time scaling, zoomed by that much). The largest component stays
+ * below 2^14 units: squares sum to under 3 x 2^60 in Q32.32, the length is
+ * under 2^31 raw, and a component x 2^16 fits in 64 bits (sr_div). */
 static inline sr_vec3 sr_v3_norm(sr_vec3 a)
 {
-    sr_real l = sr_v3_len(a);
+    sr_real l;
+#if SR_FIXED
+    sr_real m = sr_max(sr_abs(a.x), sr_max(sr_abs(a.y), sr_abs(a.z)));
+    if (m > 0 && m < ((sr_real)1 << 29)) {
+        while (m < ((sr_real)1 << 21)) {
+            m <<= 8;
+            a = sr_v3(a.x * 256, a.y * 256, a.z * 256);
+        }
+        while (m < ((sr_real)1 << 29)) {
+            m <<= 1;
+            a = sr_v3(a.x * 2, a.y * 2, a.z * 2);
+        }
+    }
+#endif
+    l = sr_v3_len(a);
     return l > 0 ? sr_v3_div(a, l) : a;
 }
 
