@@ -228,6 +228,12 @@ fi
 # a floor 1000 units under a 2-unit scene (was 21 dB: the scene shrunk,
 # the floor near the horizon missed)
 fixed_case range-far-floor far_floor.pov 45 -W 160 -H 120
+# a mirror corridor: reflection chains run far past the scene (they
+# stopped at 2048 units and reflected the background: 36.4 dB)
+fixed_case range-mirror-corridor mirror_corridor.pov 40 -W 160 -H 120
+# a scene at scale 2^-10 with exact coordinates: the camera basis built
+# from tiny vectors was 0.1 % long (43.6 dB)
+fixed_case range-tiny-exact tiny_exact.pov 45 -W 160 -H 120
 # three lights of rgb 3000 on a white phong sphere: the shading sum cannot
 # be represented: refused at load naming the sphere; float renders it
 render range-bright-sum.float float "$here/scenes/bright_sum.pov" -W 40 -H 30 && ok "range-bright-sum-float-renders" \
