@@ -209,6 +209,8 @@ class Gen:
                 n1, n2 = self.r.randint(1, 6), self.r.randint(1, 6)
                 circ = self.chance(0.25)
                 if circ:
+                    # circular needs 2+ points per axis (POV-Ray refuses 1)
+                    n1 = max(2, n1)
                     n2 = n1
                 items.append("area_light %s, %s, %d, %d" % (vec([a, 0, 0]), vec([0, 0, b]), n1, n2))
                 if self.chance(0.3):
