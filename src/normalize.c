@@ -78,6 +78,18 @@ static int64_t sr_geometry_extent(const sr_context *ctx)
     return e;
 }
 
+/* How far the camera and the bounded objects reach: how small the scene
+ * is (the focal distance, |direction| = 1 by default, says nothing of it). */
+static int64_t sr_placed_extent(const sr_context *ctx)
+{
+    int64_t e = sr_absmax3(ctx->cam.location);
+    int i;
+    for (i = 0; i < ctx->nobjects; i++)
+        if (!sr_far_surface(&ctx->objects[i]))
+            e = sr_max64(e, sr_object_reach(&ctx->objects[i]));
+    return e;
+}
+
 static int64_t sr_shift64(int64_t x, int k) { return k >= 0 ? x << k : x >> -k; }
 
 /* How far from the origin a light's samples reach, per coordinate: the
@@ -169,6 +181,16 @@ sr_status sr_scene_normalize(sr_context *ctx, sr_error *err)
         if (st != SR_OK)
             return st;
     }
+    /* A scene under 1/64 unit across (camera and objects): a value the
+     * parser rounded there (real.h, sr_real_op_lossy) is off by over 1/2048
+     * of itself, a fraction of a pixel at the scene's scale, before any
+     * scaling can help, and silhouettes move (the balls at 0.001 were 39 dB
+     * from float). Refused where it happened; a tiny scene of exact values
+     * (multiples of 2^-16) is not. */
+    if (ctx->lossy_line && sr_placed_extent(ctx) < SR_FX_SMALL)
+        return sr_normalize_error(err, ctx->lossy_line, ctx->lossy_col,
+                                  "value rounded in a scene too small for fixed point (under 1/64 "
+                                  "unit across, steps of 1/65536): scale the scene up or use float");
     ctx->scale_log2 = k;
     for (i = 0; i < ctx->nlights; i++) {
         sr_light *l = &ctx->lights[i];

@@ -88,6 +88,10 @@ static int sr_binary(sr_parser *p, sr_value *a, sr_value *b, char op, int line, 
                 continue;
             return sr_fail_at(p, SR_ERR_RANGE, line, col, "division by zero", "", "");
         }
+        if (!p->ctx->lossy_line && sr_real_op_lossy(op, a->v[i], b->v[i])) {
+            p->ctx->lossy_line = line;    /* judged at load (normalize.c) */
+            p->ctx->lossy_col = col;
+        }
         if (sr_parse_arith(op, a->v[i], b->v[i], &a->v[i]) < 0)
             return sr_fail_at(p, SR_ERR_RANGE, line, col, "value out of range", SR_PARSE_RANGE_TEXT, "");
     }

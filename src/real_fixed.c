@@ -185,6 +185,24 @@ int sr_real_op_within(char op, sr_real a, sr_real b, sr_real limit, sr_real *out
     return 0;
 }
 
+int sr_real_op_lossy(char op, sr_real a, sr_real b)
+{
+    int64_t num, den;
+    if (op == '*') {
+        num = (int64_t)a * b;
+        den = SR_FX_ONE;
+    } else if (op == '/' && b != 0) {
+        num = (int64_t)a * SR_FX_ONE;
+        den = b;
+    } else {
+        return 0;
+    }
+    if (num % den == 0)
+        return 0;                     /* exact */
+    num = num / den;                  /* |result| in steps, truncated */
+    return num < SR_FX_SMALL && num > -SR_FX_SMALL;
+}
+
 /* mant * 10^exp10 to Q16.16, rounded to nearest, in integers only: exact
  * and the same on every architecture. -1 when |value| >= 32768. */
 int sr_real_from_decimal(uint64_t mant, int32_t exp10, sr_real *out)

@@ -144,6 +144,14 @@ sr_real sr_cos(sr_real a)
 #if !SR_FIXED
 #include "real.h"
 
+int sr_real_op_lossy(char op, sr_real a, sr_real b)
+{
+    (void)op;
+    (void)a;
+    (void)b;
+    return 0;                         /* float keeps its relative precision */
+}
+
 int sr_real_op_within(char op, sr_real a, sr_real b, sr_real limit, sr_real *out)
 {
     sr_real r;

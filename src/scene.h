@@ -127,6 +127,8 @@ struct sr_context {
     int nlights;
 
     int scale_log2;                  /* fixed point: the scene was scaled by 2^k */
+    int lossy_line, lossy_col;       /* fixed point: the first small value a '*' or '/'
+                                        rounded (real.h), 0 if none */
     sr_plan plan;
     sr_encoding encoding;            /* linear value -> output byte */
 };

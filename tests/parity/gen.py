@@ -93,8 +93,12 @@ box {{ <0.4, 0, -0.6>, <1.8, 1.2, 0.8> {box_pigment} {box_finish} {box_extra} }}
 
 class Variant:
     def __init__(self, name, note, expect="match", min_db=MIN_DEFAULT, text=None, converged=False,
-                 pov_error=False, **slots):
+                 pov_error=False, fixed="match", **slots):
         self.name = name
+        # "match": fixed point renders it within MIN_FIXED of float; "refuse":
+        # the fixed core must refuse it at load (exit 2, FILE:LINE:COL, no
+        # image) because Q16.16 cannot hold it faithfully (README, fixed point)
+        self.fixed = fixed
         self.pov_error = pov_error   # a refusal POV-Ray shares: checked to fail there too
         self.note = note
         self.expect = expect
@@ -302,8 +306,10 @@ def variants():
     add(Variant("obj_many_bvh", "12 more spheres: the BVH", objects=MANY))
     add(Variant("obj_intersecting", "a sphere cutting into the box",
                 objects="sphere { <0.6, 1.1, -0.4>, 0.5 pigment { color rgb <0.9, 0.9, 0.3> } finish { phong 0.7 } }"))
+    # Q16.16 rounds 0.8 * 0.001 to 52 steps of 2^-16: fixed point refuses the
+    # scene (it rendered 39 dB from float); float matches POV-Ray
     add(Variant("obj_tiny_scene", "the whole scene at scale 0.001 (issue 8.8: contact shadows)", min_db=50.0,
-                text=tiny_scene()))
+                text=tiny_scene(), fixed="refuse"))
 
     # ---- colours ---------------------------------------------------------
     col = lambda c: dict(ball_pigment="pigment { %s }" % c)
@@ -558,6 +564,12 @@ class Runner:
         fx_ppm = os.path.join(self.out, v.name + ".fixed.ppm")
         rc, err = self.scanray_run(scene, fx_ppm, ["--math", "fixed"])
         name = v.name + ".fixed"
+        if v.fixed == "refuse":
+            where = re.search(re.escape(os.path.basename(scene)) + r":[1-9][0-9]*:[1-9][0-9]*: ", err)
+            ok = rc == 2 and where is not None and not os.path.exists(fx_ppm)
+            log.append("scanray %s: exit %d; %s" % (name, rc, err.strip().replace("\n", " | ")))
+            return "gen: %s %s (expected refusal in fixed point) %s" % (
+                name, "refused" if rc == 2 else "exit %d" % rc, "PASS" if ok else "FAIL"), ok
         if rc != 0:
             log.append("scanray %s: exit %d; %s" % (name, rc, err.strip().replace("\n", " | ")))
             return "gen: %s psnr=error (min %g) FAIL  [scanray --math fixed exit %d: %s]" % (
