@@ -871,32 +871,50 @@ twin_scene() {
 }
 # inside_twins DIR KIND S: camera and a point light (then an area light whose
 # samples all lie inside) within a sphere or box of size S: never shadowed
-# by it, so lit == shadowless, byte for byte
+# by it, so lit == shadowless, byte for byte. The factors are multiples of
+# 1/64, so at S = 2^-10 every value is exact in fixed point (a tiny scene of
+# rounded values is refused there: inside_tiny_refused)
 inside_twins() {
     local d=$1 kind=$2 s=$3 obj
     if [[ $kind == sphere ]]; then
         obj="sphere { 0, $s pigment { color rgb 1 } FIN }"
     else
-        obj="box { <-$s, -0.6 * $s, -0.8 * $s>, <$s, 0.7 * $s, $s> pigment { color rgb 1 } FIN }"
+        obj="box { <-$s, -0.59375 * $s, -0.796875 * $s>, <$s, 0.703125 * $s, $s> pigment { color rgb 1 } FIN }"
     fi
-    local cam="camera { location <0, 0, -0.5 * $s> look_at <0.3 * $s, -0.1 * $s, $s> }"
-    twin_scene "$d" "$obj" "$cam" "<0.3 * $s, 0.5 * $s, -0.2 * $s>" || { why="$kind $s: $why"; return 1; }
+    local cam="camera { location <0, 0, -0.5 * $s> look_at <0.296875 * $s, -0.09375 * $s, $s> }"
+    local lp="<0.296875 * $s, 0.5 * $s, -0.203125 * $s>"
+    twin_scene "$d" "$obj" "$cam" "$lp" || { why="$kind $s: $why"; return 1; }
     expect_same "$d/lit.ppm" "$d/shadowless.ppm" "inside a $kind of size $s, point light" || return 1
-    twin_scene "$d" "$obj" "$cam" "<0.3 * $s, 0.5 * $s, -0.2 * $s>" \
-        "area_light <0.4 * $s, 0, 0>, <0, 0, 0.4 * $s>, 4, 4" || { why="$kind $s area: $why"; return 1; }
+    twin_scene "$d" "$obj" "$cam" "$lp" \
+        "area_light <0.40625 * $s, 0, 0>, <0, 0, 0.40625 * $s>, 4, 4" || { why="$kind $s area: $why"; return 1; }
     expect_same "$d/lit.ppm" "$d/shadowless.ppm" "inside a $kind of size $s, area light" || return 1
+}
+# fixed point: the same room at size 0.001, where 0.296875 * 0.001 is rounded
+# to a few steps of 2^-16, is refused at load at that value's line:col
+inside_tiny_refused() {
+    local d=$1 kind=$2
+    rm -f "$d"/*.ppm
+    inside_twins "$d" "$kind" 0.001 && { fail_ "fixed point rendered a rounded 0.001 scene"; return 1; }
+    grep -qE "lit\.pov:[1-9][0-9]*:[1-9][0-9]*: value rounded in a scene too small for fixed point" "$d/err" ||
+        { fail_ "not the tiny-scene refusal: $(first_line "$d/err")"; return 1; }
+    [[ ! -s "$d/lit.ppm" ]] || { fail_ "a refused render wrote its image"; return 1; }
 }
 # (before this rule, float showed 287 acne pixels of 19,200 inside a sphere of
 # radius 8,000 and 3,944 at 16,000; 705 and 1,039 of 6,912 inside such a box)
 # (float accepts values up to 1e15, fixed point up to 16383)
-inside_scales() { echo 10 1000 8000 16000 0.001; (( ${#math[@]} )) || echo 1e6 1e12; }
+inside_scales() {
+    echo 10 1000 8000 16000 0.0009765625
+    if (( ${#math[@]} )); then :; else echo 0.001 1e6 1e12; fi
+}
 c_twin_inside_sphere() {
     local s
     for s in $(inside_scales); do inside_twins "$1" sphere "$s" || return 1; done
+    if (( ${#math[@]} )); then inside_tiny_refused "$1" sphere || return 1; fi
 }
 c_twin_inside_box() {
     local s
     for s in $(inside_scales); do inside_twins "$1" box "$s" || return 1; done
+    if (( ${#math[@]} )); then inside_tiny_refused "$1" box || return 1; fi
 }
 # the grazing twins of twin_case with the whole scene scaled by 0.001
 c_twin_tiny() {
