@@ -34,7 +34,7 @@
 
 typedef uint64_t sr_bound;                     /* a bound on |x|, in 2^-16 */
 #define SR_BOUND_CAP ((sr_bound)1 << 40)       /* "far too big": no overflow below */
-#define SR_COLOUR_LIMIT ((sr_bound)16384 << 16)
+#define SR_COLOUR_LIMIT ((sr_bound)(SR_FX_INT_LIMIT / 2) << SR_FX_FRAC_BITS)   /* 16384 */
 
 static sr_bound sr_b(sr_real x) { return x < 0 ? (sr_bound)(-(int64_t)x) : (sr_bound)x; }
 static sr_bound sr_b_min(sr_bound a, sr_bound b) { return a < b ? a : b; }
@@ -45,7 +45,7 @@ static sr_bound sr_b_mul(sr_bound a, sr_bound b)
 {
     if (a >= ((sr_bound)1 << 31) || b >= ((sr_bound)1 << 31))
         return SR_BOUND_CAP;
-    return sr_b_min(((a * b) >> 16) + 1, SR_BOUND_CAP);
+    return sr_b_min(((a * b) >> SR_FX_FRAC_BITS) + 1, SR_BOUND_CAP);
 }
 
 /* the largest intermediate bound met so far, and where it came from */
@@ -66,16 +66,16 @@ static sr_bound sr_note(sr_worst *w, sr_bound v, int line, int col, const char *
     return v;
 }
 
-#define SR_K ((sr_bound)2 << 16)
+#define SR_K ((sr_bound)2 << SR_FX_FRAC_BITS)
 
 sr_status sr_check_colour_range(const sr_context *ctx, sr_error *err)
 {
     sr_worst w = { 0, 0, 0, 0 };
-    sr_bound lights[SR_MAX_LIGHTS], s_max = 0, refl = 0, chain = 0, weight = (sr_bound)1 << 16;
+    sr_bound lights[SR_MAX_LIGHTS], s_max = 0, refl = 0, chain = 0, weight = (sr_bound)1 << SR_FX_FRAC_BITS;
     int i, li, level, levels = 1;
     for (li = 0; li < ctx->nlights; li++) {
         const sr_light *l = &ctx->lights[li];
-        lights[li] = sr_note(&w, sr_b_mul(sr_b_rgb(l->colour), (sr_bound)(l->fades ? 2 : 1) << 16),
+        lights[li] = sr_note(&w, sr_b_mul(sr_b_rgb(l->colour), (sr_bound)(l->fades ? 2 : 1) << SR_FX_FRAC_BITS),
                              l->line, l->col, "light colour x fade");
     }
     for (i = 0; i < ctx->nobjects; i++) {
@@ -131,7 +131,7 @@ sr_status sr_check_colour_range(const sr_context *ctx, sr_error *err)
         sr_sb_puts(&sb, "colours too bright for fixed point: ");
         sr_sb_puts(&sb, w.what);
         sr_sb_puts(&sb, " can reach ");
-        sr_sb_putint(&sb, w.value >= SR_BOUND_CAP ? 16777216L : (long)(w.value >> 16));
+        sr_sb_putint(&sb, w.value >= SR_BOUND_CAP ? 16777216L : (long)(w.value >> SR_FX_FRAC_BITS));
         sr_sb_puts(&sb, w.value >= SR_BOUND_CAP ? "+" : "");
         sr_sb_puts(&sb, " (fixed point holds < 16384; the float build renders it)");
     }
