@@ -67,7 +67,8 @@ static sr_real sr_blur_normal_upper(sr_real q)
 /* chi2inv(k) from z (Wilson-Hilferty); 0 where the cube's base is negative */
 static sr_real sr_blur_chi2inv(int k, sr_real z)
 {
-    sr_real u = sr_div(SR_R(2), sr_from_int(9 * k));
+    /* 2/(9k) as (2/9)/k: 9k leaves Q16.16's integer range from k = 3641 */
+    sr_real u = sr_div(SR_R(2.0 / 9.0), sr_from_int(k));
     sr_real b = SR_R(1) - u + sr_mul(z, sr_sqrt(u));
     if (b <= 0)
         return SR_R(0);
