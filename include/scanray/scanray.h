@@ -141,6 +141,24 @@ sr_status sr_render_line(const sr_context *ctx, sr_worker *w, int y, uint8_t *rg
 sr_status sr_render(const sr_context *ctx, sr_worker *w, uint8_t *row, const sr_sink *sink,
                     int y0, int y1);
 
+/* Row order (order.c). TOP_DOWN is the stream order of a file. INTERLACED
+ * is for displays on slow boards: rows 0, 8, 16, ... of the band first, then
+ * 4, 12, ..., then 2, 6, ..., then the odd rows (PNG's Adam7 row passes),
+ * so the whole picture shows coarsely after an eighth of the frame. Every
+ * row comes exactly once with the bytes of a top-down render. */
+typedef enum sr_order { SR_ORDER_TOP_DOWN = 0, SR_ORDER_INTERLACED = 1 } sr_order;
+
+/* The i-th row (0 <= i < y1 - y0) the order renders, or -1 outside. */
+int sr_order_row(sr_order order, int y0, int y1, int i);
+/* How many rows from that row (>= 1, within the band) it may stand for
+ * on a display until a later pass draws them: 8, 4, 2 or 1 interlaced,
+ * 1 top-down; 0 outside. Replicating it there gives the coarse preview. */
+int sr_order_span(sr_order order, int y0, int y1, int i);
+/* sr_render with rows in `order`: sink->lines gets one row at a time, and
+ * sink->progress counts rows delivered. TOP_DOWN is exactly sr_render. */
+sr_status sr_render_ordered(const sr_context *ctx, sr_worker *w, uint8_t *row, const sr_sink *sink,
+                            int y0, int y1, sr_order order);
+
 /* Effects the scene calls for, decided at sr_create (the effect plan). */
 typedef struct sr_plan {
     int lights, area_lights, shadow_lights;

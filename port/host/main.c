@@ -40,6 +40,8 @@ typedef struct sr_run {
     sr_leds *leds;
 #endif
     int rows_done;
+    uint8_t *frame;           /* --order interlaced with a file: rows y0..y1-1 kept
+                                 until the render ends, then streamed top-down */
 } sr_run;
 
 static char *sr_read_file(const char *path, size_t *len)
@@ -102,13 +104,12 @@ static size_t sr_row_bytes(const sr_options *o)
     }
 }
 
-/* One finished row, in order: convert, stream, show, blink. */
-static int sr_emit_row(void *user, int y, const uint8_t *rgb, uint64_t rays)
+/* One row of the file, in top-down order: convert and write it. */
+static int sr_stream_row(sr_run *run, int y, const uint8_t *rgb)
 {
-    sr_run *run = user;
     const sr_options *o = &run->opt;
     sr_dither d = o->dither ? SR_DITHER_BAYER4 : SR_DITHER_NONE;
-    if (run->streaming) {
+    {
         const void *row = rgb;
         if (o->format == SR_FMT_RGB565) {
             sr_pixfmt_rgb565be(rgb, o->width, y, d, run->conv);
@@ -126,9 +127,28 @@ static int sr_emit_row(void *user, int y, const uint8_t *rgb, uint64_t rays)
         } else if (sr_output_write(&run->out, row, sr_row_bytes(o)) != 0)
             return -1;
     }
+    return 0;
+}
+
+/* One finished row, in the render order: stream (or keep it for the file),
+ * show (on the framebuffer, standing for the `span` rows from y that later
+ * passes of an interlaced order draw), blink. */
+static int sr_emit_row(void *user, int y, int span, const uint8_t *rgb, uint64_t rays)
+{
+    sr_run *run = user;
+    const sr_options *o = &run->opt;
+    if (run->frame)
+        memcpy(run->frame + (size_t)(y - o->y0) * (size_t)o->width * 3u, rgb, (size_t)o->width * 3u);
+    else if (run->streaming && sr_stream_row(run, y, rgb) != 0)
+        return -1;
 #ifdef SR_HAVE_FB
-    if (run->fb)
-        sr_fb_write_lines(run->fb, y, 1, rgb);
+    if (run->fb) {
+        int k;
+        for (k = 0; k < span; k++)
+            sr_fb_write_lines(run->fb, y + k, 1, rgb);
+    }
+#else
+    (void)span;
 #endif
     run->rows_done++;
 #ifdef SR_HAVE_LEDS
@@ -203,6 +223,7 @@ static int sr_finish(sr_run *run, int code)
 #endif
     sr_output_close(&run->out, 0, NULL, 0);   /* discards a temporary; no-op once closed */
     free(run->conv);
+    free(run->frame);
     return code;
 }
 
@@ -396,7 +417,21 @@ int main(int argc, char **argv)
         threads = run.opt.y1 - run.opt.y0;
     sr_progress_init(&run.progress, !run.opt.quiet && isatty(STDERR_FILENO), run.opt.y1 - run.opt.y0);
     t0 = sr_now();
-    st = sr_render_threads(core, ctx, cfg.width, threads, run.opt.y0, run.opt.y1, sr_emit_row, &run, &stats);
+    if (run.streaming && run.opt.order != SR_ORDER_TOP_DOWN &&
+        !(run.frame = malloc((size_t)(run.opt.y1 - run.opt.y0) * (size_t)cfg.width * 3u))) {
+        fprintf(stderr, "scanray: --order %s: no memory to hold the frame for the file (%d rows)\n",
+                "interlaced", run.opt.y1 - run.opt.y0);
+        free(block);
+        return sr_finish(&run, SR_EXIT_RENDER);
+    }
+    st = sr_render_threads(core, ctx, cfg.width, threads, run.opt.y0, run.opt.y1, run.opt.order,
+                           sr_emit_row, &run, &stats);
+    if (run.frame && st == SR_OK) {       /* the file gets its rows top-down */
+        int y;
+        for (y = run.opt.y0; y < run.opt.y1 && st == SR_OK; y++)
+            if (sr_stream_row(&run, y, run.frame + (size_t)(y - run.opt.y0) * (size_t)cfg.width * 3u) != 0)
+                st = SR_ERR_ABORTED;
+    }
     sr_progress_finish(&run.progress);
     if (run.opt.stats)
         sr_print_stats(ctx, &stats, core, sr_now() - t0, threads, block_size);

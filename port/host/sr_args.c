@@ -27,6 +27,9 @@ static void sr_usage(FILE *f)
           "                      the full image (the first band carries the header)\n"
           "  --math fixed|float  the core's arithmetic (default float)\n"
           "  --fb DEV            also show the image on a Linux framebuffer\n"
+          "  --order O           top-down (default) or interlaced: every 8th row\n"
+          "                      first, so --fb shows the whole picture coarsely\n"
+          "                      early; files keep top-down order, same bytes\n"
           "  --leds SPEC         status LEDs: CHIP:busy=N,done=N,error=N or sim[:FILE]\n"
           "  --mem BYTES         memory block for the core (default: automatic)\n"
           "  --stats             print the effect counters (name=value) on stderr\n"
@@ -199,6 +202,12 @@ int sr_cli_parse_args(int argc, char **argv, sr_options *opt)
         } else if (!strcmp(a, "--fb")) {
             if (!(opt->fb_dev = sr_need(argc, argv, &i)))
                 return sr_bad("missing device after", a);
+        } else if (!strcmp(a, "--order")) {
+            if (!(v = sr_need(argc, argv, &i)))
+                return sr_bad("missing top-down|interlaced after", a);
+            if (!strcmp(v, "top-down")) opt->order = SR_ORDER_TOP_DOWN;
+            else if (!strcmp(v, "interlaced")) opt->order = SR_ORDER_INTERLACED;
+            else return sr_bad("--order takes top-down or interlaced, not", v);
         } else if (!strcmp(a, "--leds")) {
             if (!(opt->leds_spec = sr_need(argc, argv, &i)))
                 return sr_bad("missing LED spec after", a);

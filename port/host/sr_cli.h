@@ -40,6 +40,7 @@ typedef struct sr_options {
     const char *leds_spec;    /* --leds */
     size_t mem_bytes;         /* --mem: size of the core's block (0: automatic) */
     int force;                /* --force: replace a read-only output file */
+    sr_order order;           /* --order: the rows' render order (files keep theirs) */
 } sr_options;
 
 /* Returns 0 to go on, 1 when --help/--version printed, or
@@ -121,13 +122,15 @@ void sr_progress_update(sr_progress *p, int done, uint64_t rays);
 void sr_progress_finish(sr_progress *p);
 double sr_now(void);
 
-/* Multi-threaded rendering of rows y0..y1-1, delivered in order to `emit`.
- * Each worker renders whole scanlines; the bytes do not depend on the
- * thread count. Returns SR_OK, or the first error (emit returning non-zero
+/* Multi-threaded rendering of rows y0..y1-1, delivered to `emit` in the
+ * row order `order` (sr_order_row); span is sr_order_span, the rows a
+ * display may fill with this one until later passes draw them. Each worker
+ * renders whole scanlines; the bytes do not depend on the thread count or
+ * the order. Returns SR_OK, or the first error (emit returning non-zero
  * gives SR_ERR_ABORTED). */
-typedef int (*sr_emit_fn)(void *user, int y, const uint8_t *rgb, uint64_t rays_so_far);
+typedef int (*sr_emit_fn)(void *user, int y, int span, const uint8_t *rgb, uint64_t rays_so_far);
 sr_status sr_render_threads(const sr_core *core, const sr_context *ctx, int width,
-                            int threads, int y0, int y1,
+                            int threads, int y0, int y1, sr_order order,
                             sr_emit_fn emit, void *user, sr_stats *stats);
 
 #endif

@@ -1,6 +1,8 @@
 /* sr_threads.c - rows rendered by N threads, delivered in order.
  *
- * Workers take the next row number from a shared counter and render it
+ * Rows go in the row order asked for (sr_order: top-down, or interlaced for
+ * a display); below, "index" counts rows in that order and y is the row
+ * it names. Workers take the next index from a shared counter and render it
  * into a slot of a ring of rows; the calling thread hands finished rows to
  * `emit` strictly in order. A worker waits while its row is more than a
  * ring ahead of the writer, so memory stays bounded and the first row goes
@@ -17,10 +19,11 @@ typedef struct sr_pool {
     const sr_core *core;
     const sr_context *ctx;
     int y0, y1, width;
+    sr_order order;
     int ring;                 /* slots */
     uint8_t *rows;            /* ring * width * 3 */
-    int *ready;               /* slot holds row ready[slot] (or -1) */
-    int next_row;             /* next row to hand to a worker */
+    int *ready;               /* slot holds the row of index ready[slot] (or -1) */
+    int next_index;           /* next index to hand to a worker */
     int written;              /* rows emitted so far */
     int stop;
     uint64_t rays;            /* all rays so far, for the progress display */
@@ -40,27 +43,28 @@ static void *sr_worker_main(void *arg)
     sr_thread_arg *ta = arg;
     sr_pool *p = ta->pool;
     for (;;) {
-        int y, slot;
+        int i, y, slot;
         sr_status st;
         uint64_t before = ta->worker.stats.primary_rays + ta->worker.stats.shadow_rays +
                           ta->worker.stats.reflection_rays;
         pthread_mutex_lock(&p->mu);
-        while (!p->stop && p->next_row < p->y1 && p->next_row - p->y0 >= p->written + p->ring)
+        while (!p->stop && p->next_index < p->y1 - p->y0 && p->next_index >= p->written + p->ring)
             pthread_cond_wait(&p->cv, &p->mu);
-        if (p->stop || p->next_row >= p->y1) {
+        if (p->stop || p->next_index >= p->y1 - p->y0) {
             pthread_mutex_unlock(&p->mu);
             return NULL;
         }
-        y = p->next_row++;
+        i = p->next_index++;
         pthread_mutex_unlock(&p->mu);
-        slot = (y - p->y0) % p->ring;
+        y = sr_order_row(p->order, p->y0, p->y1, i);
+        slot = i % p->ring;
         st = p->core->render_line(p->ctx, &ta->worker, y, p->rows + (size_t)slot * (size_t)p->width * 3u);
         pthread_mutex_lock(&p->mu);
         if (st != SR_OK && p->status == SR_OK) {
             p->status = st;
             p->stop = 1;
         }
-        p->ready[slot] = y;
+        p->ready[slot] = i;
         p->rays += ta->worker.stats.primary_rays + ta->worker.stats.shadow_rays +
                    ta->worker.stats.reflection_rays - before;
         pthread_cond_broadcast(&p->cv);
@@ -78,7 +82,7 @@ static void sr_add_stats(sr_stats *a, const sr_stats *b)
 }
 
 sr_status sr_render_threads(const sr_core *core, const sr_context *ctx, int width, int threads, int y0, int y1,
-                            sr_emit_fn emit, void *user, sr_stats *stats)
+                            sr_order order, sr_emit_fn emit, void *user, sr_stats *stats)
 {
     sr_pool p;
     sr_thread_arg *ta;
@@ -90,6 +94,7 @@ sr_status sr_render_threads(const sr_core *core, const sr_context *ctx, int widt
     p.y0 = y0;
     p.y1 = y1;
     p.width = width;
+    p.order = order;
     p.ring = threads * 4;
     p.rows = malloc((size_t)p.ring * (size_t)p.width * 3u);
     p.ready = malloc(sizeof(int) * (size_t)p.ring);
@@ -102,7 +107,7 @@ sr_status sr_render_threads(const sr_core *core, const sr_context *ctx, int widt
     }
     for (i = 0; i < p.ring; i++)
         p.ready[i] = -1;
-    p.next_row = y0;
+    p.next_index = 0;
     p.status = SR_OK;
     pthread_mutex_init(&p.mu, NULL);
     pthread_cond_init(&p.cv, NULL);
@@ -123,16 +128,17 @@ sr_status sr_render_threads(const sr_core *core, const sr_context *ctx, int widt
         /* the calling thread writes rows in order */
         pthread_mutex_lock(&p.mu);
         while (p.written < y1 - y0 && p.status == SR_OK) {
-            int y = y0 + p.written;
+            int y = sr_order_row(order, y0, y1, p.written);
+            int span = sr_order_span(order, y0, y1, p.written);
             int slot = p.written % p.ring;
-            if (p.ready[slot] != y) {
+            if (p.ready[slot] != p.written) {
                 pthread_cond_wait(&p.cv, &p.mu);
                 continue;
             }
             {
                 uint64_t rays = p.rays;
                 pthread_mutex_unlock(&p.mu);
-                i = emit(user, y, p.rows + (size_t)slot * (size_t)p.width * 3u, rays);
+                i = emit(user, y, span, p.rows + (size_t)slot * (size_t)p.width * 3u, rays);
             }
             pthread_mutex_lock(&p.mu);
             if (i != 0) {

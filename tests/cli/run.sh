@@ -599,6 +599,25 @@ c_det_lines_bands()        { bands_case "$1" 1; }
 c_det_lines_bands_j3()     { bands_case "$1" 3; }
 c_det_lines_bands_rgb565() { bands_case "$1" 2 --format rgb565; }   # dither keyed on the image row
 
+# ---- row order (--order interlaced: for displays; files keep their order and bytes)
+
+order_case() {     # DIR JOBS [OPTIONS...]: --order interlaced gives the top-down bytes
+    local d=$1 j=$2
+    shift 2
+    sr "$d/top" "$d/err" -q -W 40 -H 77 -j "$j" "$@" "$scenes/dof_near.pov"
+    expect_rc 0 "$d/err" || return 1
+    sr "$d/inter" "$d/err" -q -W 40 -H 77 -j "$j" --order interlaced "$@" "$scenes/dof_near.pov"
+    expect_rc 0 "$d/err" || return 1
+    expect_same "$d/top" "$d/inter" "--order interlaced vs top-down" || return 1
+}
+c_order_interlaced_ppm()        { order_case "$1" 1; }
+c_order_interlaced_j3()         { order_case "$1" 3; }
+c_order_interlaced_rgb565_band() { order_case "$1" 2 --format rgb565 --lines 9:70; }
+c_order_interlaced_fixed()      { order_case "$1" 2 --math fixed --format gray8; }
+c_order_top_down_named()        { order_case "$1" 2 --order top-down; }
+c_usage_order_bogus()           { usage_case "$1" "zigzag" --order zigzag "$balls"; }
+c_usage_order_missing()         { usage_case "$1" "--order" "$balls" --order; }
+
 # ---- effect counters
 
 # Scenes for the effect counters: one fixed geometry, the light varies.

@@ -249,6 +249,16 @@ cli_cases() {
         rc=$?
         if [ $rc -eq 0 ]; then fbcheck cli_fb32_panned /tmp/cli32.ppm
         else fail "cli_fb32_panned: scanray exit $rc: $(oneline /tmp/err.txt)"; fi
+        # interlaced order: every 8th row first (each standing for the rows
+        # below it until they come); the finished screen and the file are the
+        # top-down ones
+        $SCANRAY --fb /dev/fb0 --order interlaced -o /tmp/clii.ppm /scenes/good.pov 2> /tmp/err.txt
+        rc=$?
+        if [ $rc -eq 0 ]; then
+            fbcheck cli_fb32_interlaced /tmp/clii.ppm
+            cmp -s /tmp/clii.ppm /tmp/cli32.ppm
+            check cli_interlaced_same_file $? "--order interlaced wrote a different PPM"
+        else fail "cli_fb32_interlaced: scanray exit $rc: $(oneline /tmp/err.txt)"; fi
     fi
 
     trace_start
