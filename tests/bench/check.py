@@ -65,10 +65,19 @@ def main(argv):
           "largest deviation from n^2 x shadow_rays(n=1): %.2f %%" % (100 * worst))
     bad = []
     for r in rows:
+        if r["section"] == "dof":       # adaptive blur: checked just below
+            continue
         want = r["width"] * r["height"] * (float(r["value"]) if r["knob"] == "blur_samples" else 1)
         if r["primary_rays"] is not None and r["primary_rays"] != want:
             bad.append("%s: %d != %d" % (name(r), r["primary_rays"], want))
     check("primary_rays = pixels x samples", not bad and any(r["primary_rays"] for r in rows), "; ".join(bad[:3]))
+    # focal blur at its own settings stops each pixel early: between 1 and
+    # blur_samples (24) primary rays per pixel, and POV-Ray's count beside it
+    dof = [r for r in rows if r["section"] == "dof"]
+    bad = ["%s: %s per pixel" % (name(r), r["primary_rays"] and r["primary_rays"] / r["pixels"])
+           for r in dof if not (r["primary_rays"] and r["pixels"] and
+                                r["pixels"] < r["primary_rays"] < 24 * r["pixels"])]
+    check("dof: 1 < primary rays per pixel < 24", len(dof) == 2 and not bad, "; ".join(bad))
     bad = [name(r) for r in rows if r["reflection_rays"] not in (None, 0)]
     check("reflection_rays = 0 (no mirrors)", not bad, ", ".join(bad))
     for knob in ("grid", "blur_samples"):

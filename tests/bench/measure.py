@@ -32,13 +32,15 @@ MODES = {
                  grid=[1, 2, 4, 8, 16, 32], adaptive=[17, 33], blur=[1, 4, 16, 64, 256],
                  sizes=[(80, 60), (160, 120), (320, 240), (640, 480)], ai_grid=16,
                  bvh=[8, 32, 128, 528], bvh_size=(640, 480),
-                 ttfl_size=(640, 480), ttfl_runs=5, conv_grid=64, conv_blur=1024),
+                 ttfl_size=(640, 480), ttfl_runs=5, conv_grid=64, conv_blur=1024,
+                 dof_size=(640, 480), dof_runs=5),
     "quick": dict(size=(80, 60), adaptive_size=(80, 60), blur_size=(80, 60),
                   runs_sr=3, runs_pov=3, size_runs=3,
                   grid=[1, 4, 16], adaptive=[17], blur=[1, 4, 16],
                   sizes=[(40, 30), (80, 60)], ai_grid=4,
                   bvh=[8, 528], bvh_size=(160, 120),
-                  ttfl_size=(160, 120), ttfl_runs=3, conv_grid=64, conv_blur=512),
+                  ttfl_size=(160, 120), ttfl_runs=3, conv_grid=64, conv_blur=512,
+                  dof_size=(160, 120), dof_runs=3),
 }
 
 FIELDS = ["section", "knob", "value", "scene", "width", "height", "threads", "ref",
@@ -47,7 +49,7 @@ FIELDS = ["section", "knob", "value", "scene", "width", "height", "threads", "re
           "pov_runs", "pov_wall_med", "pov_wall_min", "pov_wall_max", "pov_trace_med",
           "pov_shadow_tests", "pov_rmse", "pov_psnr", "sr_vs_pov_psnr",
           "first_row_med", "first_row_min", "first_row_max", "other_cores",
-          "sr_times", "pov_times", "note"]
+          "sr_times", "pov_times", "pov_rays", "pixels", "note"]
 
 
 def run(cmd):
@@ -269,6 +271,8 @@ class Bench:
                     it["trace"].append(float(tr.group(1)))
                     sh = re.search(r"Shadow Ray Tests:\s+([0-9]+)", p.stderr)
                     it["pov_shadow"] = sh and int(sh.group(1))
+                    rays = re.search(r"^Rays:\s+([0-9]+)", p.stderr, re.M)
+                    it["pov_rays"] = rays and int(rays.group(1))
         busy = other_cores(t0)
         for it in items:
             self.row(section, it, ref, ref_label, busy)
@@ -285,13 +289,13 @@ class Bench:
                  threads=it["threads"] or "default", ref=ref_label if ref else "",
                  sr_runs=len(it["sr"]), sr_rmse=sr_e[1], sr_psnr=sr_e[0],
                  pov_runs=len(it["povt"]), pov_rmse=pov_e[1], pov_psnr=pov_e[0],
-                 pov_shadow_tests=it.get("pov_shadow"), other_cores=busy,
+                 pov_shadow_tests=it.get("pov_shadow"), pov_rays=it.get("pov_rays"), other_cores=busy,
                  sr_vs_pov_psnr=self.compare(it["sr_img"], it["pov_img"])[0] if sr_ok and pov_ok else None,
                  sr_times=" ".join("%.5f" % t for t in it["sr"]),
                  pov_times=" ".join("%.5f" % t for t in it["povt"]),
                  note="; ".join(x for x in (it.get("note", ""), it["sr_err"] and "scanray: " + it["sr_err"],
                                             it["pov_err"] and "povray: " + it["pov_err"]) if x))
-        for k in ("primary_rays", "shadow_rays", "reflection_rays", "objects"):
+        for k in ("primary_rays", "shadow_rays", "reflection_rays", "objects", "pixels"):
             r[k] = int(st[k]) if k in st else None
         for who, ts in (("sr", it["sr"]), ("pov", it["povt"])):
             if ts:
@@ -353,6 +357,12 @@ class Bench:
                  pov=False) for k, a in (("full_grid", None), ("adaptive", 1))], runs_sr=1)
         self.rows[-1]["sr_psnr"], self.rows[-1]["sr_rmse"] = self.compare(ad["sr_img"], full["sr_img"])
         self.rows[-1]["ref"] = "its full grid"
+        # focal blur at the scenes' own settings (adaptive: confidence 0.9,
+        # variance 1/10000): time and samples per pixel beside POV-Ray's
+        dw, dh = c["dof_size"]
+        self.measure("dof", [dict(knob="own_settings", value=sc, scene=os.path.join(SCENES, sc + ".pov"),
+                                  w=dw, h=dh, note="blur_samples 24, adaptive stop")
+                             for sc in ("dof_near", "dof_far")], runs_sr=c["dof_runs"], runs_pov=c["dof_runs"])
         self.first_rows()
         return dict(refs=self.refs, pov_failures=self.pov_failures,
                     imagemagick=self.imagemagick(ref_soft),

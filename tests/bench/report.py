@@ -95,6 +95,16 @@ def headlines(rows, meta, cm):
                     "**%s fewer** (%s vs %s); **%s dB**" % (
                         times(div(v(full[0], "shadow_rays"), v(ad[0], "shadow_rays"))),
                         cnt(v(ad[0], "shadow_rays")), cnt(v(full[0], "shadow_rays")), db(v(ad[0], "sr_psnr")))))
+    for r in pick("dof", "own_settings"):
+        px = v(r, "pixels")
+        out.append(("focal blur: %s %sx%s at its own settings (24 samples, adaptive stop), POV-Ray +WT1 ÷ "
+                    "scanray -j 1, wall medians (goal ≥ 5×, aim 10×); primary rays per pixel scanray vs "
+                    "POV-Ray; PSNR vs POV-Ray (goal ≥ 40 dB)" % (r["value"], r["width"], r["height"]),
+                    "**%s** (%s s vs %s s); %s vs %s; %s dB" % (
+                        times(div(v(r, "pov_wall_med"), v(r, "sr_wall_med"))), spread(r, "pov"), spread(r, "sr"),
+                        "%.2f" % div(v(r, "primary_rays"), px) if px else "n/a",
+                        "%.2f" % div(v(r, "pov_rays"), px) if px and v(r, "pov_rays") else "n/a",
+                        db(v(r, "sr_vs_pov_psnr")))))
     bvh = pick("bvh", "spheres")
     if len(bvh) > 1:
         out.append(("BVH: many_spheres %s → %s spheres: wall time ratio (goal: far slower than the objects)"
