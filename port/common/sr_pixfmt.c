@@ -213,3 +213,31 @@ void sr_pixfmt_gray8(const uint8_t *rgb, int width, int y, sr_dither dither,
         dst[x] = (uint8_t)((l + t) >> 8);
     }
 }
+
+size_t sr_pixfmt_gray4_bytes(int width)
+{
+    return width < 1 ? 0u : ((size_t)width + 1u) / 2u;
+}
+
+void sr_pixfmt_gray4(const uint8_t *rgb, int width, int y, sr_dither dither,
+                     uint8_t *dst)
+{
+    int x;
+
+    for (x = 0; x < width; x++, rgb += 3) {
+        /* luma in 8.8 as gray8: 0 .. 65280 (= 255 * 256) */
+        uint32_t l = 77u * rgb[0] + 150u * rgb[1] + 29u * rgb[2];
+        /* l * 15 / 65280 is the exact level; a threshold in 0 .. 65279
+         * added before the floor dithers (rank r: (2r + 1) / 32 of a
+         * step, as sr_pixfmt_quantize), half a step rounds. The sum
+         * stays below 16 * 65280, so white gives 15. */
+        uint32_t t = (dither == SR_DITHER_NONE)
+                         ? 32640u
+                         : (2u * sr_bayer4[(unsigned)y & 3u][(unsigned)x & 3u] + 1u) * 65280u / 32u;
+        unsigned level = (unsigned)((l * 15u + t) / 65280u);
+        if (x & 1)
+            dst[x >> 1] = (uint8_t)(dst[x >> 1] | level);
+        else
+            dst[x >> 1] = (uint8_t)(level << 4);
+    }
+}

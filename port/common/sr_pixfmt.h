@@ -13,6 +13,7 @@
 #ifndef SR_PIXFMT_H
 #define SR_PIXFMT_H
 
+#include <stddef.h>
 #include <stdint.h>
 
 /* How to reduce 8-bit channels to fewer bits. */
@@ -85,5 +86,13 @@ void sr_pixfmt_rgb565le(const uint8_t *rgb, int width, int y, sr_dither dither,
  * fraction is dithered away or rounded. */
 void sr_pixfmt_gray8(const uint8_t *rgb, int width, int y, sr_dither dither,
                      uint8_t *dst);
+/* 4-bit grey, two pixels a byte, the left (even x) pixel in the high
+ * nibble: what SSD0323-class OLED controllers take (16 grey levels).
+ * dst: (width + 1) / 2 bytes; an odd width leaves the last low nibble 0.
+ * Level = luma (gray8's weights, in 8.8) * 15 / 65280, dithered with the
+ * 4x4 Bayer thresholds or rounded; 0 -> 0 and white -> 15 either way. */
+void sr_pixfmt_gray4(const uint8_t *rgb, int width, int y, sr_dither dither,
+                     uint8_t *dst);
+size_t sr_pixfmt_gray4_bytes(int width);   /* (width + 1) / 2; 0 for width < 1 */
 
 #endif

@@ -98,6 +98,7 @@ static size_t sr_row_bytes(const sr_options *o)
     case SR_FMT_RGB565:
     case SR_FMT_RGB565LE: return (size_t)o->width * 2u;
     case SR_FMT_GRAY8: return (size_t)o->width;
+    case SR_FMT_GRAY4: return sr_pixfmt_gray4_bytes(o->width);
     default: return (size_t)o->width * 3u;
     }
 }
@@ -118,6 +119,9 @@ static int sr_emit_row(void *user, int y, const uint8_t *rgb, uint64_t rays)
             row = run->conv;
         } else if (o->format == SR_FMT_GRAY8) {
             sr_pixfmt_gray8(rgb, o->width, y, d, run->conv);
+            row = run->conv;
+        } else if (o->format == SR_FMT_GRAY4) {
+            sr_pixfmt_gray4(rgb, o->width, y, d, run->conv);
             row = run->conv;
         }
         if (o->format == SR_FMT_PNG) {

@@ -19,7 +19,10 @@ static void sr_usage(FILE *f)
           "  --force             replace a read-only output file\n"
           "  --format F          ppm (default), png, rgb565 (big-endian, SPI panels),\n"
           "                      rgb565le, gray8: raw row streams after the first\n"
-          "  --no-dither         round instead of ordered dithering (565, gray8, fb)\n"
+          "                      gray4: raw rows, 2 pixels a byte, left pixel in\n"
+          "                      the high nibble (SSD0323 OLEDs)\n"
+          "  --no-dither         round instead of ordered dithering (565, gray8,\n"
+          "                      gray4, fb)\n"
           "  --gamma G           output gamma; default: sRGB as POV-Ray 3.7 writes;\n"
           "                      1.0 = linear\n"
           "  -j N                threads (default: all cores); same bytes for any N\n"
@@ -162,7 +165,8 @@ int sr_cli_parse_args(int argc, char **argv, sr_options *opt)
             else if (!strcmp(v, "rgb565")) opt->format = SR_FMT_RGB565;
             else if (!strcmp(v, "rgb565le")) opt->format = SR_FMT_RGB565LE;
             else if (!strcmp(v, "gray8")) opt->format = SR_FMT_GRAY8;
-            else return sr_bad("unknown format (ppm, png, rgb565, rgb565le, gray8):", v);
+            else if (!strcmp(v, "gray4")) opt->format = SR_FMT_GRAY4;
+            else return sr_bad("unknown format (ppm, png, rgb565, rgb565le, gray8, gray4):", v);
         } else if (!strcmp(a, "--no-dither")) {
             opt->dither = 0;
         } else if (!strcmp(a, "--gamma")) {

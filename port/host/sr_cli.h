@@ -21,6 +21,7 @@ typedef enum sr_out_format {
     SR_FMT_RGB565,    /* raw, big-endian: SPI panels (ST7789, ILI9341) */
     SR_FMT_RGB565LE,
     SR_FMT_GRAY8,
+    SR_FMT_GRAY4,     /* 4-bit grey, 2 pixels a byte, left in the high nibble (SSD0323) */
     SR_FMT_PNG        /* 8-bit RGB through libpng (sr_png.h) */
 } sr_out_format;
 
@@ -33,7 +34,7 @@ typedef struct sr_options {
     int threads;              /* -j; 0 = all cores */
     int stats, quiet;
     int fixed;                /* --math fixed */
-    int dither;               /* for 565 and gray8 */
+    int dither;               /* for 565, gray8 and gray4 */
     sr_out_format format;
     int format_given;         /* --format was on the command line */
     const char *fb_dev;       /* --fb */

@@ -5,6 +5,7 @@
     helpers.py swapped A B           B is A with every 16-bit word byte-swapped
     helpers.py rgb565 PPM RAW        RAW (big-endian 565, no dither) rounds PPM's pixels
     helpers.py gray8 PPM RAW         each RAW byte lies within the pixel's min..max channel
+    helpers.py gray4 PPM RAW D       RAW is PPM's luma in 16 levels, 2 a byte (D=1: dithered)
     helpers.py psnr A B              PSNR of two PPMs in dB, all channels ("inf": equal)
     helpers.py pty CMD...            run CMD with stdout on a pseudo-terminal; prints
                                      "RC BYTES_ON_TTY", CMD's stderr goes to our stderr
@@ -89,6 +90,32 @@ def cmd_gray8(ppm, raw):
     for i, p in enumerate(px):
         if not (min(p) - 1 <= data[i] <= max(p) + 1):
             return "pixel %d (%d,%d): rgb %s became gray %d" % (i, i % w, i // w, p, data[i])
+    return "ok"
+
+
+def cmd_gray4(ppm, raw, dithered):
+    """RAW is gray4 of PPM: (w+1)//2 bytes a row, the left pixel in the high
+    nibble; each level is the pixel's luma (77r+150g+29b, 8.8) times 15/65280,
+    rounded (dithered=0) or its floor or ceiling (dithered=1); odd widths pad
+    the last low nibble with 0."""
+    w, h, px = read_ppm_pixels(ppm)
+    data = open(raw, "rb").read()
+    rb = (w + 1) // 2
+    if len(data) != rb * h:
+        return "size %d, expected %d" % (len(data), rb * h)
+    for i, p in enumerate(px):
+        x, y = i % w, i // w
+        b = data[y * rb + x // 2]
+        got = (b & 15) if x & 1 else (b >> 4)
+        num = (77 * p[0] + 150 * p[1] + 29 * p[2]) * 15
+        lo, hi = num // 65280, -(-num // 65280)
+        want = (lo, hi) if dithered == "1" else ((num + 32640) // 65280,)
+        if got not in want:
+            return "pixel (%d,%d): rgb %s became level %d, expected %s" % (x, y, p, got, want)
+    if w & 1:
+        for y in range(h):
+            if data[y * rb + rb - 1] & 15:
+                return "row %d: the pad nibble is not 0" % y
     return "ok"
 
 
@@ -207,6 +234,8 @@ def main(argv):
         print(cmd_rgb565(*args))
     elif cmd == "gray8":
         print(cmd_gray8(*args))
+    elif cmd == "gray4":
+        print(cmd_gray4(*args))
     elif cmd == "pty":
         print(cmd_pty(args))
     elif cmd == "stream":

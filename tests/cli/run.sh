@@ -1007,6 +1007,25 @@ c_fmt_gray8() {
     [[ "$r" == ok ]] || { fail_ "$r"; return 1; }
 }
 
+# ---- --format gray4 (the SSD0323 OLED's 4-bit grey; port/lm3s6965evb)
+# An odd width (63) checks the padded last nibble; the levels are checked
+# against the PPM by helpers.py's own luma arithmetic, rounded and dithered.
+c_fmt_gray4() {
+    local d=$1 r
+    sr "$d/ppm" "$d/err" -q -W 63 -H 20 "$scenes/spec_box.pov"
+    expect_rc 0 "$d/err" || return 1
+    sr "$d/g" "$d/err" -q -W 63 -H 20 --format gray4 --no-dither "$scenes/spec_box.pov"
+    expect_rc 0 "$d/err" || return 1
+    r=$("$python" "$helpers" gray4 "$d/ppm" "$d/g" 0)
+    [[ "$r" == ok ]] || { fail_ "rounded: $r"; return 1; }
+    sr "$d/gd" "$d/err" -q -W 63 -H 20 --format gray4 "$scenes/spec_box.pov"
+    expect_rc 0 "$d/err" || return 1
+    r=$("$python" "$helpers" gray4 "$d/ppm" "$d/gd" 1)
+    [[ "$r" == ok ]] || { fail_ "dithered: $r"; return 1; }
+    cmp -s "$d/g" "$d/gd" && { fail_ "the dithered gray4 equals the rounded one"; return 1; }
+    return 0
+}
+
 # ---- PNG output (port/host/sr_png.c, libpng)
 # Decoded by tests/cli/png_decode.py (Python's zlib, nothing shared with
 # libpng) and, where netpbm is installed, by pngtopnm too; both must give the

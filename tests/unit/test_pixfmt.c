@@ -151,6 +151,47 @@ static void test_gray8(void **state)
     assert_int_equal(o[1], 0);
 }
 
+/* gray4: two pixels a byte, left in the high nibble; the levels follow
+ * luma * 15 / 65280 (rounded, or floored after the Bayer threshold) */
+static void test_gray4(void **state)
+{
+    uint8_t rgb[16 * 3], o[8];
+    unsigned x, y, sum;
+    (void)state;
+    memcpy(rgb, white, 3); memcpy(rgb + 3, black, 3); memcpy(rgb + 6, red, 3);
+    memcpy(rgb + 9, green, 3); memcpy(rgb + 12, blue, 3);
+    memset(o, 0xAA, sizeof o);
+    sr_pixfmt_gray4(rgb, 5, 0, SR_DITHER_NONE, o);
+    assert_int_equal(o[0], 0xF0);              /* white, black */
+    /* red: 77*255*15 / 65280 = 4.51 -> 5; green 150*255*15/65280 = 8.79 -> 9;
+     * blue 29*255*15/65280 = 1.70 -> 2 (low nibble of o[2] stays 0) */
+    assert_int_equal(o[1], 0x59);
+    assert_int_equal(o[2], 0x20);
+    assert_int_equal(o[3], 0xAA);              /* (5 + 1) / 2 = 3 bytes written */
+    assert_int_equal(sr_pixfmt_gray4_bytes(5), 3);
+    assert_int_equal(sr_pixfmt_gray4_bytes(128), 64);
+    assert_int_equal(sr_pixfmt_gray4_bytes(0), 0);
+    /* dithered: black and white stay at the ends for every (x, y) */
+    for (y = 0; y < 4; y++) {
+        sr_pixfmt_gray4(rgb, 2, (int)y, SR_DITHER_BAYER4, o);
+        assert_int_equal(o[0], 0xF0);
+    }
+    /* a flat mid grey 128 (level 7.53) dithers to 7s and 8s whose mean over
+     * the 4x4 tile is the exact level: 16 * 7.53 = 120.5, so 120 or 121 */
+    for (x = 0; x < 16; x++)
+        rgb[3 * x] = rgb[3 * x + 1] = rgb[3 * x + 2] = 128;
+    sum = 0;
+    for (y = 0; y < 4; y++) {
+        sr_pixfmt_gray4(rgb, 4, (int)y, SR_DITHER_BAYER4, o);
+        for (x = 0; x < 2; x++) {
+            assert_true((o[x] >> 4) == 7 || (o[x] >> 4) == 8);
+            assert_true((o[x] & 15) == 7 || (o[x] & 15) == 8);
+            sum += (o[x] >> 4) + (o[x] & 15u);
+        }
+    }
+    assert_true(sum == 120 || sum == 121);
+}
+
 static void test_fb_layouts(void **state)
 {
     const uint8_t c[3] = { 0x12, 0x34, 0x56 };
@@ -240,6 +281,7 @@ int main(void)
         cmocka_unit_test(test_rgb565be),
         cmocka_unit_test(test_rgb565le),
         cmocka_unit_test(test_gray8),
+        cmocka_unit_test(test_gray4),
         cmocka_unit_test(test_fb_layouts),
         cmocka_unit_test(test_byte_orders),
         cmocka_unit_test(test_check_rejects),
