@@ -1,5 +1,5 @@
 #!/bin/sh
-# port/cortex-m/cycles.sh FIXED_ELF SOFTFLOAT_ELF [M4F_ELF] - instructions
+# port/cortex-m/cycles.sh FIXED_ELF [SOFTFLOAT_ELF [M4F_ELF]] - instructions
 # per pixel of sr_render, under QEMU with -icount shift=0.
 #
 # QEMU models no DWT cycle counter (its registers read as zero), so the
@@ -42,7 +42,7 @@ per_pixel() {
 }
 
 per_pixel fixed "$1"; out="cycles_per_pixel_fixed=$cpp"
-per_pixel softfloat "$2"; out="$out cycles_per_pixel_softfloat=$cpp"
+if [ $# -ge 2 ]; then per_pixel softfloat "$2"; out="$out cycles_per_pixel_softfloat=$cpp"; fi
 if [ $# -ge 3 ]; then per_pixel m4f "$3"; out="$out cycles_per_pixel_m4f=$cpp"; fi
 echo "$out"
 exit $status
