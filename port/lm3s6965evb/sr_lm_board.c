@@ -32,7 +32,8 @@ void sr_lm_board_init(void)
     SR_GPIO_DATA(SR_GPIO_F, SR_PIN_LED) = 0;
 
     /* SSI0: disabled while configured; SSIClk = SysClk / (CPSDVSR * (1 + SCR))
-     * = 8 MHz / (2 * 4) */
+     * = 12 MHz / (2 * 4) = 1.5 MHz on the internal oscillator the chip runs
+     * on out of reset (this port leaves the clock as reset sets it) */
     SR_SSI0_CR1 = 0;
     SR_SSI0_CPSR = 2;
     SR_SSI0_CR0 = SR_SSI_CR0_SCR(3) | SR_SSI_CR0_SPO | SR_SSI_CR0_DSS8;

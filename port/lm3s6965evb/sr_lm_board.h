@@ -9,7 +9,8 @@
  * make PC7 (OLED D/C), PD0 (SD chip select, driven high: deselected) and
  * PF0 (LED, off) outputs, and start SSI0 as an SPI master: mode 2 (clock
  * idles high, data taken on the first edge), 8-bit frames, system clock / 8
- * (1 MHz from the 8 MHz crystal the chip runs on after reset). */
+ * (1.5 MHz from the 12 MHz internal oscillator the chip runs on after
+ * reset; the SSD0323 takes up to 4 MHz). */
 void sr_lm_board_init(void);
 
 /* The status LED (PF0): 1 on, 0 off. */
