@@ -66,6 +66,19 @@ typedef struct sr_obj_node {
     sr_material mat;
 } sr_obj_node;
 
+#if SR_ENABLE_DIRECTIVES
+/* An open #if, #while, #for or #switch (parse_flow.c). */
+enum { SR_FLOW_IF, SR_FLOW_WHILE, SR_FLOW_FOR, SR_FLOW_SWITCH };
+typedef struct sr_flow_frame {
+    unsigned char kind;
+    int line, col;           /* of the directive, for its errors */
+    sr_lexer back;           /* WHILE: just after '#while'; FOR: just after its ')' */
+    sr_decl *var;            /* FOR: the loop variable */
+    sr_real start, end, step, current;   /* FOR; SWITCH: start is the value */
+    int32_t k;               /* FOR: passes so far (current = start + k * step) */
+} sr_flow_frame;
+#endif
+
 typedef struct sr_parser {
     sr_context *ctx;
     sr_lexer lx;
@@ -91,6 +104,13 @@ typedef struct sr_parser {
     int has_assumed_gamma;
     sr_obj_node *obj_head, *obj_tail;
     int nobjects;
+#if SR_ENABLE_DIRECTIVES
+    sr_flow_frame flow[SR_MAX_FLOW_DEPTH];
+    int nflow;
+    int flow_busy;           /* reading a directive's own parameters */
+    uint32_t flow_tokens;    /* tokens read, kept or skipped: <= SR_MAX_PARSE_TOKENS */
+    uint32_t flow_passes;    /* loop passes: <= SR_MAX_LOOP_PASSES */
+#endif
 } sr_parser;
 
 /* Error reporting: the first error wins; every parse function returns -1
@@ -114,6 +134,11 @@ void sr_leave(sr_parser *p);
 
 /* parse_expr.c */
 int sr_parse_expression(sr_parser *p, sr_value *out);
+/* with comparisons, & | ! and c ? a : b: inside ( ) and directive conditions */
+int sr_parse_full_expression(sr_parser *p, sr_value *out);
+/* a string: "text", concat(...), str(F, L, P); into buf (cut to cap - 1).
+ * It ends a directive: its last token stays current (nothing after it is read). */
+int sr_parse_string(sr_parser *p, char *buf, size_t cap);
 int sr_parse_float(sr_parser *p, sr_real *out);
 int sr_parse_int(sr_parser *p, int lo, int hi, const char *what, int *out);
 int sr_parse_vector(sr_parser *p, sr_vec3 *out);
@@ -127,6 +152,7 @@ const sr_decl *sr_lookup(const sr_parser *p, const char *name, size_t len);
  * Lookup and insert share one hash (parse_decl.c). */
 sr_decl *sr_decl_define(sr_parser *p, const char *text, size_t len, const char name[SR_MAX_IDENT + 1]);
 int sr_decl_table_init(sr_parser *p, size_t text_len);
+int sr_decl_undef(sr_parser *p, const char *name, size_t len);   /* 1 if it was declared */
 int sr_lookup_builtin_colour(const sr_parser *p, const char *name, size_t len, sr_value *out);
 int sr_is_known_keyword(const char *name, size_t len);
 int sr_is_unsupported_keyword(const char *name, size_t len);

@@ -64,3 +64,14 @@ sr_decl *sr_decl_define(sr_parser *p, const char *text, size_t len, const char n
     }
     return d;
 }
+
+int sr_decl_undef(sr_parser *p, const char *name, size_t len)
+{
+    sr_decl **link;
+    for (link = sr_decl_bucket(p, name, len); *link; link = &(*link)->next)
+        if (sr_streq_n(name, len, (*link)->name)) {
+            *link = (*link)->next;     /* its bytes stay in the block until the parse ends */
+            return 1;
+        }
+    return 0;
+}

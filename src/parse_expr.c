@@ -1,9 +1,12 @@
 /* parse_expr.c - numeric, vector and colour expressions.
  *
+ *   full    := logical ['?' full ':' full]              (SR_ENABLE_DIRECTIVES)
+ *   logical := rel (('&' | '|') rel)*
+ *   rel     := expr (('<' | '<=' | '=' | '!=' | '>=' | '>') expr)*
  *   expr    := term  (('+' | '-') term)*
  *   term    := unary (('*' | '/') unary)*
- *   unary   := ('-' | '+') unary | primary
- *   primary := number | '(' expr ')' | '<' expr (',' expr){1,4} '>'
+ *   unary   := ('-' | '+' | '!') unary | primary
+ *   primary := number | '(' full ')' | '<' expr (',' expr){1,4} '>'
  *            | x | y | z | pi | image_width | image_height | true | false | on | off
  *            | sqrt '(' expr ')' | abs | sin | cos | radians | pow '(' expr ',' expr ')'
  *            | min/max '(' expr ',' expr ')'
@@ -11,7 +14,9 @@
  *            | identifier
  *
  * A float combined with a vector or colour is promoted to all components,
- * as POV-Ray does. Recursion is bounded by the nesting guard.
+ * as POV-Ray does. Recursion is bounded by the nesting guard. As in
+ * POV-Ray, comparisons need parentheses (or a directive's condition): in
+ * <a, b > c> the '>' closes the vector.
  */
 #include "parse.h"
 #include "colors_inc.h"
@@ -356,7 +361,7 @@ static int sr_parse_primary_inner(sr_parser *p, sr_value *out)
     }
     if (sr_is_punct(p, '(')) {
         sr_next(p);
-        SR_TRY(sr_parse_expression(p, out));
+        SR_TRY(sr_parse_full_expression(p, out));
         return sr_expect_punct(p, ')');
     }
     if (sr_is_punct(p, '<'))
@@ -434,6 +439,21 @@ static int sr_parse_primary_inner(sr_parser *p, sr_value *out)
 
 static int sr_parse_unary(sr_parser *p, sr_value *out)
 {
+#if SR_ENABLE_DIRECTIVES
+    if (sr_is_punct(p, '!')) {
+        int line = p->tok.line, col = p->tok.col;
+        int rc;
+        sr_next(p);
+        SR_TRY(sr_enter(p));
+        rc = sr_parse_unary(p, out);
+        sr_leave(p);
+        SR_TRY(rc);
+        if (out->kind != SR_V_FLOAT)
+            return sr_fail_at(p, SR_ERR_SYNTAX, line, col, "'!' takes a number", "", "");
+        sr_value_float(out, sr_abs(out->v[0]) > SR_R(1.0e-10) ? SR_R(0) : SR_R(1));
+        return 0;
+    }
+#endif
     if (sr_is_punct(p, '-') || sr_is_punct(p, '+')) {
         int neg = p->tok.text[0] == '-';
         int line = p->tok.line, col = p->tok.col;
@@ -517,3 +537,248 @@ int sr_parse_bool_opt(sr_parser *p, int *out)
     *out = 1;
     return 0;
 }
+
+#if SR_ENABLE_DIRECTIVES
+/* ---- comparisons, logic and the conditional (POV-Ray's Parse_Express) ---- */
+
+#define SR_EXPR_EPSILON SR_R(1.0e-10)   /* POV-Ray's EPSILON: 0 in fixed point */
+
+static int sr_truth(sr_real x)
+{
+    return sr_abs(x) > SR_EXPR_EPSILON;
+}
+
+static int sr_parse_float_operand(sr_parser *p, int (*operand)(sr_parser *, sr_value *), sr_real *out,
+                                  const char *what)
+{
+    sr_value v;
+    int line = p->tok.line, col = p->tok.col;
+    SR_TRY(operand(p, &v));
+    if (v.kind != SR_V_FLOAT)
+        return sr_fail_at(p, SR_ERR_UNSUPPORTED, line, col, what, " of vectors or colours is not supported", "");
+    *out = v.v[0];
+    return 0;
+}
+
+/* expr (op expr)*: '<' '<=' '=' '!=' '>=' '>'. Equality within EPSILON. */
+static int sr_parse_rel(sr_parser *p, sr_value *out)
+{
+    int line = p->tok.line, col = p->tok.col;
+    SR_TRY(sr_parse_expression(p, out));
+    for (;;) {
+        char op;
+        sr_real a, b = SR_R(0);
+        int r;
+        if (sr_is_punct(p, '<') || sr_is_punct(p, '>') || sr_is_punct(p, '=')) {
+            op = p->tok.text[0];
+            sr_next(p);
+            if (op != '=' && sr_is_punct(p, '=')) {
+                op = op == '<' ? 'l' : 'g';
+                sr_next(p);
+            }
+        } else if (sr_is_punct(p, '!')) {
+            sr_next(p);
+            if (!sr_is_punct(p, '='))
+                return sr_fail_token(p, "'=' after '!' (a comparison)");
+            op = 'n';
+            sr_next(p);
+        } else {
+            return 0;
+        }
+        if (out->kind != SR_V_FLOAT)
+            return sr_fail_at(p, SR_ERR_UNSUPPORTED, line, col,
+                              "comparison of vectors or colours is not supported", "", "");
+        a = out->v[0];
+        SR_TRY(sr_parse_float_operand(p, sr_parse_expression, &b, "comparison"));
+        switch (op) {
+        case '<': r = a < b; break;
+        case '>': r = a > b; break;
+        case 'l': r = a <= b || !sr_truth(a - b); break;
+        case 'g': r = a >= b || !sr_truth(a - b); break;
+        case '=': r = a == b || !sr_truth(a - b); break;
+        default: r = a != b && sr_truth(a - b); break;
+        }
+        sr_value_float(out, r ? SR_R(1) : SR_R(0));
+    }
+}
+
+/* rel (('&' | '|') rel)*, left to right at one level, as POV-Ray. */
+static int sr_parse_logical(sr_parser *p, sr_value *out)
+{
+    int line = p->tok.line, col = p->tok.col;
+    SR_TRY(sr_parse_rel(p, out));
+    while (sr_is_punct(p, '&') || sr_is_punct(p, '|')) {
+        char op = p->tok.text[0];
+        sr_real b = SR_R(0);
+        if (out->kind != SR_V_FLOAT)
+            return sr_fail_at(p, SR_ERR_UNSUPPORTED, line, col, "'&' and '|' take numbers", "", "");
+        sr_next(p);
+        SR_TRY(sr_parse_float_operand(p, sr_parse_rel, &b, "'&' or '|'"));
+        sr_value_float(out, (op == '&' ? sr_truth(out->v[0]) && sr_truth(b)
+                                       : sr_truth(out->v[0]) || sr_truth(b)) ? SR_R(1) : SR_R(0));
+    }
+    return 0;
+}
+
+int sr_parse_full_expression(sr_parser *p, sr_value *out)
+{
+    int line = p->tok.line, col = p->tok.col;
+    sr_value a, b;
+    int rc;
+    SR_TRY(sr_parse_logical(p, out));
+    if (!sr_is_punct(p, '?'))
+        return 0;
+    if (out->kind != SR_V_FLOAT)
+        return sr_fail_at(p, SR_ERR_SYNTAX, line, col, "the condition before '?' must be a number", "", "");
+    sr_next(p);
+    SR_TRY(sr_enter(p));
+    rc = sr_parse_full_expression(p, &a);
+    if (rc == 0)
+        rc = sr_expect_punct(p, ':');
+    if (rc == 0)
+        rc = sr_parse_full_expression(p, &b);
+    sr_leave(p);
+    SR_TRY(rc);
+    *out = sr_truth(out->v[0]) ? a : b;
+    return 0;
+}
+
+/* ---- strings: "text", concat(S, ...), str(F, L, P) ---------------------- */
+
+/* F with P decimals (0..16; -1: as many as it needs up to 6), at least |L|
+ * characters: padded with spaces, or with zeros after the sign when L < 0
+ * (POV-Ray's str). */
+static int sr_format_number(sr_parser *p, sr_strbuf *sb, sr_real f, int width, int prec, int line, int col)
+{
+    char digits[48];
+    int n = 0, neg = f < 0, i, zero_pad = width < 0, trim = prec < 0;
+    int32_t ip;
+    sr_real frac;
+    if (neg)
+        f = -f;
+    if (!(f < SR_R(2.0e9)))
+        return sr_fail_at(p, SR_ERR_RANGE, line, col, "str: the number is too large to print", "", "");
+    if (trim)
+        prec = 6;
+    if (prec > 16)
+        prec = 16;
+    {   /* round at the last decimal */
+        sr_real half = SR_R(0.5);
+        for (i = 0; i < prec; i++)
+            half = sr_div(half, SR_R(10));
+        f = f + half;
+    }
+    ip = sr_floor_int(f);
+    frac = f - sr_from_int(ip);
+    do {
+        digits[n++] = (char)('0' + ip % 10);
+        ip /= 10;
+    } while (ip > 0 && n < 12);
+    {
+        char out[48];
+        int m = 0, len;
+        if (neg)
+            out[m++] = '-';
+        for (i = n - 1; i >= 0; i--)
+            out[m++] = digits[i];
+        if (prec > 0) {
+            int last = m;
+            out[m++] = '.';
+            for (i = 0; i < prec; i++) {
+                int32_t d;
+                frac = sr_mul(frac, SR_R(10));
+                d = sr_floor_int(frac);
+                if (d > 9)
+                    d = 9;
+                if (d < 0)
+                    d = 0;
+                frac = frac - sr_from_int(d);
+                out[m++] = (char)('0' + d);
+            }
+            if (trim) {
+                while (m > last + 1 && out[m - 1] == '0')
+                    m--;
+                if (m == last + 1)
+                    m = last;
+            }
+        }
+        len = m;
+        if (width < 0)
+            width = -width;
+        for (; len < width && len < 40; len++) {
+            if (zero_pad) {
+                int at = neg ? 1 : 0;
+                int k;
+                for (k = m; k > at; k--)
+                    out[k] = out[k - 1];
+                out[at] = '0';
+                m++;
+            } else {
+                sr_sb_puts(sb, " ");
+            }
+        }
+        sr_sb_putn(sb, out, (size_t)m);
+    }
+    return 0;
+}
+
+/* `last`: the string ends a directive, so its final token (the string or
+ * the ')') stays current and nothing after it is read. */
+static int sr_close_string(sr_parser *p, int last)
+{
+    if (!last)
+        return sr_expect_punct(p, ')');
+    return sr_is_punct(p, ')') ? 0 : sr_fail_token(p, "')'");
+}
+
+static int sr_parse_string_into(sr_parser *p, sr_strbuf *sb, int last)
+{
+    int line = p->tok.line, col = p->tok.col;
+    SR_TRY(sr_enter(p));
+    if (p->tok.kind == SR_TOK_STRING) {
+        sr_sb_putn(sb, p->tok.text, p->tok.len);
+        if (!last)
+            sr_next(p);
+    } else if (sr_is_word(p, "concat")) {
+        sr_next(p);
+        SR_TRY(sr_expect_punct(p, '('));
+        for (;;) {
+            SR_TRY(sr_parse_string_into(p, sb, 0));
+            if (!sr_accept_punct(p, ','))
+                break;
+        }
+        SR_TRY(sr_close_string(p, last));
+    } else if (sr_is_word(p, "str")) {
+        sr_real f;
+        int width, prec;
+        sr_next(p);
+        SR_TRY(sr_expect_punct(p, '('));
+        SR_TRY(sr_parse_float(p, &f));
+        SR_TRY(sr_expect_punct(p, ','));
+        SR_TRY(sr_parse_int(p, -40, 40, "str: length", &width));
+        SR_TRY(sr_expect_punct(p, ','));
+        SR_TRY(sr_parse_int(p, -1, 16, "str: precision", &prec));
+        SR_TRY(sr_close_string(p, last));
+        SR_TRY(sr_format_number(p, sb, f, width, prec, line, col));
+    } else {
+        return sr_fail_token(p, "a string (\"...\", concat or str)");
+    }
+    sr_leave(p);
+    return 0;
+}
+
+int sr_parse_string(sr_parser *p, char *buf, size_t cap)
+{
+    sr_strbuf sb;
+    sr_sb_init(&sb, buf, cap);
+    return sr_parse_string_into(p, &sb, 1);
+}
+
+#else
+
+int sr_parse_full_expression(sr_parser *p, sr_value *out)
+{
+    return sr_parse_expression(p, out);
+}
+
+#endif

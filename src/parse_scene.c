@@ -75,14 +75,16 @@ static int sr_parse_declare(sr_parser *p)
     } else {
         SR_TRY(sr_parse_expression(p, &v));
     }
-    if (v.kind == SR_V_FLOAT || v.kind == SR_V_VECTOR || v.kind == SR_V_COLOUR)
-        SR_TRY(sr_declare_semicolon(p));
-    else
-        sr_accept_punct(p, ';');
+    /* defined before the ';' is passed: reading past it may run a
+     * directive (#end of a loop, #if) that uses the name (parse_flow.c) */
     d = sr_decl_define(p, ntext, nlen, name);
     if (!d)
         return sr_fail_at(p, SR_ERR_NOMEM, line, col, "memory block too small for the scene", "", "");
     d->value = v;
+    if (v.kind == SR_V_FLOAT || v.kind == SR_V_VECTOR || v.kind == SR_V_COLOUR)
+        SR_TRY(sr_declare_semicolon(p));
+    else
+        sr_accept_punct(p, ';');
     return 0;
 }
 
@@ -115,6 +117,18 @@ static int sr_parse_directive(sr_parser *p)
     }
     sr_sb_init(&sb, name, sizeof name);
     sr_sb_putn(&sb, p->tok.text, p->tok.len > SR_MAX_IDENT ? SR_MAX_IDENT : p->tok.len);
+#if !SR_ENABLE_DIRECTIVES
+    {
+        static const char *const flow[] = { "if", "ifdef", "ifndef", "else", "elseif", "end", "while", "for",
+                                            "switch", "case", "range", "break", "undef", "debug", "warning",
+                                            "error" };
+        size_t i;
+        for (i = 0; i < sizeof flow / sizeof flow[0]; i++)
+            if (sr_streq_n(p->tok.text, p->tok.len, flow[i]))
+                return sr_fail(p, SR_ERR_UNSUPPORTED, "directive '#", name,
+                               "' was compiled out (SR_ENABLE_DIRECTIVES=0)");
+    }
+#endif
     return sr_fail(p, SR_ERR_UNSUPPORTED, "unsupported directive '#", name, "'");
 }
 

@@ -74,11 +74,6 @@ int sr_fail_lex(sr_parser *p)
     return sr_fail(p, SR_ERR_SYNTAX, msg, 0, 0);
 }
 
-void sr_next(sr_parser *p)
-{
-    sr_lex_next(&p->lx, &p->tok);
-}
-
 int sr_is_punct(const sr_parser *p, char c)
 {
     return p->tok.kind == SR_TOK_PUNCT && p->tok.text[0] == c;

@@ -26,6 +26,10 @@
 #ifndef SR_ENABLE_REFLECTION
 #define SR_ENABLE_REFLECTION 1    /* finish { reflection } */
 #endif
+#ifndef SR_ENABLE_DIRECTIVES
+#define SR_ENABLE_DIRECTIVES 1    /* #if #while #for #switch #undef #debug ..., and
+                                     comparisons and & | ! ?: in expressions */
+#endif
 
 /* Limits. Each bounds a loop, a recursion or a table. */
 #ifndef SR_MAX_LIGHTS
@@ -57,6 +61,16 @@
 #ifndef SR_MAX_IMAGE_SIZE
 #define SR_MAX_IMAGE_SIZE 16384   /* width and height, each */
 #endif
+#ifndef SR_MAX_FLOW_DEPTH
+#define SR_MAX_FLOW_DEPTH 16      /* #if / #while / #for / #switch open at once */
+#endif
+#ifndef SR_MAX_PARSE_TOKENS
+#define SR_MAX_PARSE_TOKENS 10000000   /* tokens a scene may take to read, loops
+                                          included: bounds the parse's work */
+#endif
+#ifndef SR_MAX_LOOP_PASSES
+#define SR_MAX_LOOP_PASSES 1000000     /* #while / #for passes in one scene */
+#endif
 #ifndef SR_MAX_IDENT
 #define SR_MAX_IDENT 40           /* characters of an identifier (POV-Ray: 40) */
 #endif
@@ -78,6 +92,15 @@
 #endif
 #if SR_MAX_BLUR_SAMPLES < 1 || SR_MAX_BLUR_SAMPLES > 16383
 #error "SR_MAX_BLUR_SAMPLES must be in 1..16383 (the parser reads integers up to 16383)"
+#endif
+#if SR_MAX_FLOW_DEPTH < 1 || SR_MAX_FLOW_DEPTH > 256
+#error "SR_MAX_FLOW_DEPTH must be in 1..256"
+#endif
+#if SR_MAX_PARSE_TOKENS < 1000 || SR_MAX_PARSE_TOKENS > 2000000000
+#error "SR_MAX_PARSE_TOKENS must be in 1000..2000000000"
+#endif
+#if SR_MAX_LOOP_PASSES < 1 || SR_MAX_LOOP_PASSES > 100000000
+#error "SR_MAX_LOOP_PASSES must be in 1..100000000"
 #endif
 #if SR_MAX_NESTING < 4 || SR_MAX_NESTING > 1024
 #error "SR_MAX_NESTING must be in 4..1024 (it bounds the parser's recursion)"

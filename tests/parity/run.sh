@@ -256,5 +256,15 @@ for scene in "$here"/parser/*.pov; do
     check "$name" "$scene" "$scene" $MIN_PARSER
 done
 
+# ---- directives: #if/#while/#for/#switch, comparisons and logic, one scene
+# per group in tests/parity/directives, each >= 60 dB (issue 14's bar). Names
+# are directives_<file>.
+MIN_DIRECTIVES=60
+for scene in "$here"/directives/*.pov; do
+    name=directives_$(basename "$scene" .pov)
+    wanted "$name" || continue
+    check "$name" "$scene" "$scene" $MIN_DIRECTIVES
+done
+
 echo "$passed passed, $failed failed"
 (( failed == 0 ))

@@ -1,0 +1,284 @@
+/* test_flow.c - POV-Ray's control directives (src/parse_flow.c) and the
+ * comparison / logic / conditional operators (src/parse_expr.c): what each
+ * builds, counted in the scene the parser leaves (objects, declared values),
+ * every error with its status, line:col and message, the work bounds
+ * (loop passes, tokens, nesting) and random directive soup that must end in
+ * a clean result or a clean error.
+ */
+#include <setjmp.h>
+#include <stdarg.h>
+#include <stddef.h>
+#include <stdlib.h>
+
+#include <cmocka.h>
+
+#include "sr_test.h"
+#include "parse.h"
+
+#define W 32
+#define H 24
+
+static sr_test_block blk;
+static sr_error err;
+static sr_context *ctx;
+static char text[1 << 16];
+static char warnings[2048];
+static int nwarnings;
+
+static void record_warning(void *user, const sr_error *w)
+{
+    size_t n = strlen(warnings);
+    (void)user;
+    nwarnings++;
+    snprintf(warnings + n, sizeof warnings - n, "%d:%d:%s|", w->line, w->col, w->msg);
+}
+
+static sr_status run(const char *src)
+{
+    sr_config cfg = SR_CONFIG_DEFAULT;
+    cfg.width = W;
+    cfg.height = H;
+    cfg.gamma_milli = 1000u;
+    cfg.warn = record_warning;
+    warnings[0] = '\0';
+    nwarnings = 0;
+    memset(&err, 0, sizeof err);
+    return sr_create(&ctx, blk.bytes, sizeof blk.bytes, &cfg, src, strlen(src), "test.pov", &err);
+}
+
+/* objects the scene makes (a camera is implied) */
+static int objects(const char *src)
+{
+    sr_status st = run(src);
+    if (st != SR_OK) {
+        print_error("unexpected %s at %d:%d: %s\nscene: %s\n", sr_strerror(st), err.line, err.col, err.msg, src);
+        fail();
+    }
+    return ctx->nobjects;
+}
+
+static void expect_err(const char *src, sr_status st, int line, int col, const char *msg)
+{
+    sr_status got = run(src);
+    if (got != st || err.line != line || err.col != col || !strstr(err.msg, msg)) {
+        print_error("scene: %s\n  got %s at %d:%d: \"%s\"\n  expected %s at %d:%d: \"...%s...\"\n", src,
+                    sr_strerror(got), err.line, err.col, got == SR_OK ? "" : err.msg, sr_strerror(st), line, col,
+                    msg);
+        fail();
+    }
+}
+
+#define S "sphere { 0, 1 }\n"
+
+static void test_while_and_for(void **state)
+{
+    (void)state;
+    assert_int_equal(objects("#declare I = 0;\n#while (I < 7) " S " #declare I = I + 1;\n#end"), 7);
+    assert_int_equal(objects("#declare I = 0; #while (I) " S " #end"), 0);
+    assert_int_equal(objects("#for (I, 1, 5) " S " #end"), 5);
+    assert_int_equal(objects("#for (I, 1, 5, 2) " S " #end"), 3);        /* 1 3 5 */
+    assert_int_equal(objects("#for (I, 0, 1, 0.1) " S " #end"), 11);     /* as POV-Ray */
+    assert_int_equal(objects("#for (I, 0, 1, 0.3) " S " #end"), 4);      /* 0 .3 .6 .9 */
+    assert_int_equal(objects("#for (I, 3, 1, -1) " S " #end"), 3);
+    assert_int_equal(objects("#for (I, 5, 1) " S " #end"), 0);
+    assert_int_equal(objects("#for (I, 1, 3) #for (J, 1, 4) " S " #end #end"), 12);
+    /* the loop variable is a declared float: usable in the body and after */
+    assert_int_equal(objects("#for (I, 0, 2) sphere { <I, 0, 0>, 0.5 } #end #if (I = 3) " S " #end"), 4);
+    /* the body may change the counter: POV-Ray adds the step to what it holds */
+    assert_int_equal(objects("#for (I, 0, 10) " S " #declare I = I + 4; #end"), 3);   /* 0, 5, 10 */
+    /* a sum built by a loop, used after it */
+    {
+        sr_status st = run("#declare Sum = 0; #for (I, 1, 4) #declare Sum = Sum + I; #end\n"
+                           "sphere { <Sum, 0, 0>, 1 }");
+        assert_int_equal(st, SR_OK);
+        assert_true(ctx->objects[0].g.sphere.centre.x == SR_R(10));
+    }
+}
+
+static void test_if_family(void **state)
+{
+    (void)state;
+    assert_int_equal(objects("#if (1) " S " #end"), 1);
+    assert_int_equal(objects("#if (0) " S " #end"), 0);
+    assert_int_equal(objects("#if (0) " S " #else " S S " #end"), 2);
+    assert_int_equal(objects("#if (0) " S " #elseif (0) " S S " #elseif (1) " S S S " #else " S " #end"), 3);
+    assert_int_equal(objects("#if (1) " S " #elseif (1) " S S " #else " S S S " #end"), 1);
+    assert_int_equal(objects("#if (0) #if (1) " S " #end #while (1) #end " S " #else " S S " #end"), 2);
+    assert_int_equal(objects("#declare A = 1; #ifdef (A) " S " #end #ifndef (A) " S S " #end"), 1);
+    assert_int_equal(objects("#ifdef (B) " S " #else " S S " #end"), 2);
+    assert_int_equal(objects("#declare A = 1; #undef A #ifdef (A) " S " #end"), 0);
+    /* a directive inside an object */
+    assert_int_equal(objects("sphere { 0, 1 #if (0) pigment { rgb 1 } #end }"), 1);
+    /* #undef of an unknown name warns, as POV-Ray */
+    assert_int_equal(objects("#undef Nothing " S), 1);
+    SR_ASSERT_CONTAINS(warnings, "1:1:attempt to #undef an unknown identifier|");
+}
+
+static void test_switch(void **state)
+{
+    (void)state;
+    assert_int_equal(objects("#switch (2) #case (1) " S " #break #case (2) " S S " #break #else " S " #end"), 2);
+    /* no #break: a running case falls through the next #case and #else */
+    assert_int_equal(objects("#switch (1) #case (1) " S " #case (2) " S " #else " S " #end"), 3);
+    assert_int_equal(objects("#switch (5) #case (1) " S " #range (4, 6) " S S " #break #else " S " #end"), 2);
+    assert_int_equal(objects("#switch (9) #case (1) " S " #else " S S S " #end"), 3);
+    assert_int_equal(objects("#switch (9) #case (1) " S " #end"), 0);
+    /* #break leaves the innermost loop too, through open #ifs */
+    assert_int_equal(objects("#for (I, 1, 10) " S " #if (I = 3) #break #end #end"), 3);
+    assert_int_equal(objects("#declare I = 0; #while (1) #declare I = I + 1; #if (I > 4) #break #end " S " #end"), 4);
+}
+
+static void test_operators(void **state)
+{
+    static const struct {
+        const char *cond;
+        int truth;
+    } cases[] = {
+        { "1 < 2", 1 }, { "2 < 1", 0 }, { "1 <= 1", 1 }, { "2 <= 1", 0 }, { "1 = 1", 1 },
+        { "1 = 2", 0 }, { "1 != 2", 1 }, { "1 != 1", 0 }, { "2 >= 2", 1 }, { "1 >= 2", 0 },
+        { "2 > 1", 1 }, { "1 > 1", 0 }, { "1 & 0", 0 }, { "1 & 2", 1 }, { "0 | 0", 0 },
+        { "0 | 3", 1 }, { "!0", 1 }, { "!5", 0 }, { "!(1 < 2)", 0 }, { "1 + 1 = 2", 1 },
+        { "2 * 3 > 5 & 1 < 2", 1 }, { "(1 ? 0 : 1)", 0 }, { "(0 ? 0 : 7) = 7", 1 },
+        { "1 < 2 < 3", 1 },        /* (1 < 2) < 3 */
+        { "-1 < -0.5", 1 }, { "0.1 + 0.2 = 0.3", 1 },
+    };
+    size_t i;
+    (void)state;
+    for (i = 0; i < sizeof cases / sizeof cases[0]; i++) {
+        snprintf(text, sizeof text, "#if (%s) " S " #end", cases[i].cond);
+        if (objects(text) != cases[i].truth) {
+            print_error("#if (%s) should be %s\n", cases[i].cond, cases[i].truth ? "true" : "false");
+            fail();
+        }
+    }
+    /* comparisons need brackets outside conditions: the vector's '>' closes it */
+    assert_int_equal(run("#declare V = <1, 2, (3 > 2)>; sphere { V, 1 }"), SR_OK);
+    assert_true(ctx->objects[0].g.sphere.centre.z == SR_R(1));
+    assert_int_equal(run("#declare F = (2 < 3) + (4 = 4); sphere { <F, 0, 0>, 1 }"), SR_OK);
+    assert_true(ctx->objects[0].g.sphere.centre.x == SR_R(2));
+    assert_int_equal(run("sphere { <(1 ? 5 : 6), 0, 0>, 1 }"), SR_OK);
+    assert_true(ctx->objects[0].g.sphere.centre.x == SR_R(5));
+}
+
+static void test_messages(void **state)
+{
+    (void)state;
+    assert_int_equal(objects("#warning \"careful\"\n  #debug concat(\"n=\", str(12.5, 0, 1), \"!\") " S), 1);
+    SR_ASSERT_CONTAINS(warnings, "1:1:careful|");
+    SR_ASSERT_CONTAINS(warnings, "2:3:#debug: n=12.5!|");
+    assert_int_equal(objects("#debug str(-3, -5, 0) #debug str(2.25, 6, -1) #debug str(7, 0, 2)"), 0);
+    SR_ASSERT_CONTAINS(warnings, "#debug: -0003|");
+    SR_ASSERT_CONTAINS(warnings, "#debug:   2.25|");
+    SR_ASSERT_CONTAINS(warnings, "#debug: 7.00|");
+    expect_err(S "#error concat(\"stop \", str(3, 0, 0))", SR_ERR_SYNTAX, 2, 1, "parse halted by #error: stop 3");
+}
+
+static void test_errors(void **state)
+{
+    (void)state;
+    expect_err(S "#end", SR_ERR_SYNTAX, 2, 1, "#end without #if");
+    expect_err("#else " S, SR_ERR_SYNTAX, 1, 1, "#else without #if");
+    expect_err("#while (1) " S, SR_ERR_SYNTAX, 1, 1, "#while has no matching #end");
+    expect_err("\n  #if (1) " S, SR_ERR_SYNTAX, 2, 3, "#if has no matching #end");
+    expect_err("#if (0) " S, SR_ERR_SYNTAX, 1, 1, "#if has no matching #end");
+    expect_err("#for (I, 1, 2) " S, SR_ERR_SYNTAX, 1, 1, "#for has no matching #end");
+    expect_err("#for (I, 1, 5, 0) #end", SR_ERR_RANGE, 1, 1, "the step must not be 0");
+    expect_err("#for (I, 1, 5) #declare I = <1, 2, 3>; #end", SR_ERR_SYNTAX, 1, 1, "must stay a number");
+    expect_err("#for (sphere, 1, 5) #end", SR_ERR_SYNTAX, 1, 7, "loop variable");
+    expect_err("#if 1 " S " #end", SR_ERR_SYNTAX, 1, 5, "'(' after #if");
+    expect_err("#if (1 " S " #end", SR_ERR_SYNTAX, 1, 8, "')'");
+    expect_err("#if (<1, 2, 3>) #end", SR_ERR_SYNTAX, 1, 6, "expected a number");
+    expect_err("#if (1 #if (1) #end) #end", SR_ERR_SYNTAX, 1, 8, "#if inside another directive");
+    expect_err("#break", SR_ERR_SYNTAX, 1, 1, "#break outside");
+    expect_err("#if (1) #break #end", SR_ERR_SYNTAX, 1, 9, "#break outside");
+    expect_err("#switch (1) " S " #end", SR_ERR_SYNTAX, 1, 13, "#switch not followed by #case");
+    expect_err("#case (1) " S, SR_ERR_SYNTAX, 1, 1, "#case without #switch");
+    expect_err("#if (1 < <1, 2, 3>) #end", SR_ERR_UNSUPPORTED, 1, 10, "comparison");
+    expect_err("#if (1 ! 2) #end", SR_ERR_SYNTAX, 1, 10, "'=' after '!'");
+    expect_err("#macro M() #end", SR_ERR_UNSUPPORTED, 1, 1, "#macro");
+    expect_err("#debug 5", SR_ERR_SYNTAX, 1, 8, "a string");
+    expect_err("#undef 5", SR_ERR_SYNTAX, 1, 8, "an identifier after #undef");
+    expect_err("#if (1) /* never closed", SR_ERR_SYNTAX, 1, 24, "unterminated /* comment");
+    expect_err("#if (0) /* never closed", SR_ERR_SYNTAX, 1, 24, "unterminated /* comment");
+    /* an error inside a loop stops at the first pass */
+    expect_err("#for (I, 1, 100) sphere { 0, I - 3 } #end", SR_ERR_RANGE, 1, 18, "radius");
+}
+
+/* Work bounds: each a clear error, quickly. */
+static void test_bounds(void **state)
+{
+    int i;
+    char *q = text;
+    (void)state;
+    expect_err("\n#while (1)\n#end", SR_ERR_LIMIT, 2, 1, "SR_MAX_LOOP_PASSES");
+    expect_err("#declare I = 0;\n #for (J, 0, 1e9) #declare I = I + 1; #end", SR_ERR_LIMIT, 2, 2,
+               "SR_MAX_LOOP_PASSES");
+    /* a loop whose body is long: the token budget ends it */
+    q += sprintf(q, "#while (1)\n");
+    for (i = 0; i < 300; i++)
+        q += sprintf(q, "#declare A = %d;\n", i);
+    sprintf(q, "#end\n");
+    assert_int_equal(run(text), SR_ERR_LIMIT);
+    SR_ASSERT_CONTAINS(err.msg, "SR_MAX_PARSE_TOKENS");
+    /* nesting deeper than the frame table */
+    q = text;
+    for (i = 0; i <= SR_MAX_FLOW_DEPTH; i++)
+        q += sprintf(q, "#if (1) ");
+    for (i = 0; i <= SR_MAX_FLOW_DEPTH; i++)
+        q += sprintf(q, "#end ");
+    assert_int_equal(run(text), SR_ERR_LIMIT);
+    SR_ASSERT_CONTAINS(err.msg, "nested too deeply");
+    /* skipped nesting is not bounded by the table: it is only counted */
+    q = text;
+    q += sprintf(q, "#if (0) ");
+    for (i = 0; i < 1000; i++)
+        q += sprintf(q, "#if (1) ");
+    for (i = 0; i < 1001; i++)
+        q += sprintf(q, "#end ");
+    sprintf(q, S);
+    assert_int_equal(objects(text), 1);
+}
+
+/* Random directive soup: any mix of directives, conditions and statements
+ * ends in SR_OK or an error with a message and a position, never a crash
+ * (this file also runs under ASan and UBSan). */
+static void test_random_soup(void **state)
+{
+    static const char *parts[] = {
+        "#if (1) ", "#if (0) ", "#else ", "#elseif (1) ", "#end ", "#while (N < 3) ", "#declare N = N + 1; ",
+        "#for (K, 0, 2) ", "#switch (N) ", "#case (1) ", "#range (0, 2) ", "#break ", "#ifdef (N) ",
+        "#ifndef (Q) ", "#undef N ", "#declare N = 0; ", S, "#debug \"x\" ", "(", ")", "1 < ", "& ", "| ",
+        "! ", "? ", ": ", "#", "#for (K, 5, 1, -1) ", "#error \"e\" ", "\"s\" ",
+    };
+    sr_test_rng rng = { 12345 };
+    int round;
+    (void)state;
+    for (round = 0; round < 3000; round++) {
+        char *q = text;
+        int n = 1 + (int)(sr_test_next(&rng) % 24), i;
+        q += sprintf(q, "#declare N = 0;\n");
+        for (i = 0; i < n; i++)
+            q += sprintf(q, "%s", parts[sr_test_next(&rng) % (sizeof parts / sizeof parts[0])]);
+        if (run(text) != SR_OK) {
+            if (!(err.msg[0] && err.line >= 0 && err.status != SR_OK)) {
+                print_error("bad error for: %s\n", text);
+                fail();
+            }
+        }
+    }
+}
+
+int main(void)
+{
+    const struct CMUnitTest tests[] = {
+        cmocka_unit_test(test_while_and_for),
+        cmocka_unit_test(test_if_family),
+        cmocka_unit_test(test_switch),
+        cmocka_unit_test(test_operators),
+        cmocka_unit_test(test_messages),
+        cmocka_unit_test(test_errors),
+        cmocka_unit_test(test_bounds),
+        cmocka_unit_test(test_random_soup),
+    };
+    return cmocka_run_group_tests(tests, NULL, NULL);
+}
