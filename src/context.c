@@ -124,7 +124,7 @@ sr_status sr_scene_prepare(sr_context *ctx, sr_error *err)
     ctx->plan.blur_samples = (ctx->cam.aperture > 0 && ctx->cam.blur_samples > 1) ? ctx->cam.blur_samples : 1;
     sr_blur_prepare(&ctx->cam);
     ctx->plan.max_trace_level = ctx->max_trace_level;
-    sr_encoding_build(&ctx->encoding, ctx->linear_output, ctx->cfg.gamma_milli);
+    sr_encoding_build(&ctx->encoding, ctx->linear_output, ctx->cfg.gamma_milli, ctx->assumed_gamma);
     return SR_OK;
 }
 

@@ -3,9 +3,11 @@
 
 /* The linear value where output byte b begins, for b = 1..255: the inverse
  * of the output curve at (b - 1/2)/255. */
-void sr_encoding_build(sr_encoding *e, int linear, unsigned gamma_milli)
+void sr_encoding_build(sr_encoding *e, int linear, unsigned gamma_milli, sr_real assumed_gamma)
 {
     int b;
+    int working = !linear && assumed_gamma > 0 && assumed_gamma != SR_R(1);
+    sr_real inv_g = working ? sr_div(SR_R(1), assumed_gamma) : SR_R(1);
     e->threshold[0] = -SR_REAL_MAX;
     for (b = 1; b < 256; b++) {
         sr_real v = sr_div(sr_from_int(2 * b - 1), SR_R(510));
@@ -23,6 +25,10 @@ void sr_encoding_build(sr_encoding *e, int linear, unsigned gamma_milli)
         } else {
             lin = sr_pow(v, sr_div(sr_from_int((int32_t)gamma_milli), SR_R(1000)));
         }
+        /* assumed_gamma G: the value v whose light v^G is that threshold
+         * (POV-Ray 3.7: #version 3.6 and 3.7 scenes alike, measured) */
+        if (working)
+            lin = sr_pow(lin, inv_g);
         e->threshold[b] = lin;
     }
 }

@@ -146,9 +146,11 @@ static int sr_parse_global_settings(sr_parser *p)
             sr_real g;
             sr_next(p);
             SR_TRY(sr_parse_float(p, &g));
-            if (g != SR_R(1))
-                return sr_fail_at(p, SR_ERR_UNSUPPORTED, line, col,
-                                  "assumed_gamma other than 1.0 is not supported", "", "");
+            /* POV-Ray 3.7: the scene's working gamma; its output is the
+             * rendered value to the power g, then the file's encoding */
+            if (!(g >= SR_R(0.1) && g <= SR_R(10)))
+                return sr_fail_at(p, SR_ERR_RANGE, line, col, "assumed_gamma must be in 0.1..10", "", "");
+            ctx->assumed_gamma = g;
             p->has_assumed_gamma = 1;
         } else if (sr_is_word(p, "ambient_light")) {
             sr_value c;

@@ -104,6 +104,7 @@ struct sr_context {
     sr_config cfg;
     const char *file;        /* the name given to sr_create, for warnings */
     int linear_output;       /* the scene turned gamma correction off (#version) */
+    sr_real assumed_gamma;   /* global_settings' assumed_gamma; 0 = 1.0 (encode.c) */
     sr_camera cam;
     sr_rgb background;
     sr_rgb ambient_light;

@@ -8,3 +8,9 @@ bench: $(CLI) $(PSNR)
 	tests/bench/run.sh --build-root $(O) $(CLI) $(PSNR) $(O)/bench
 bench-quick: $(CLI) $(PSNR)
 	tests/bench/run.sh --quick --build-root $(O) $(CLI) $(PSNR) $(O)/bench-quick
+
+# POV-Ray's sample scenes (Debian package povray-examples): how many load and
+# how many render within 40 dB of POV-Ray; writes $(O)/examples/REACH.md.
+.PHONY: examples
+examples: $(CLI) $(PSNR)
+	python3 tests/examples/reach.py $(CLI) $(PSNR) $(O)/examples

@@ -381,8 +381,12 @@ def variants():
     add(Variant("dir_version_35_no_gamma", "#version 3.5, no assumed_gamma: gamma off in POV-Ray (issue 8.5)",
                 header="#version 3.5;\n"))
     add(Variant("dir_no_version_gamma", "no #version, assumed_gamma 1.0", header="global_settings { assumed_gamma 1.0 }\n"))
-    add(Variant("dir_assumed_gamma_22", "assumed_gamma 2.2: refused", expect="refuse",
+    add(Variant("dir_assumed_gamma_22", "assumed_gamma 2.2: POV-Ray 3.7 writes v^2.2, encoded",
                 header="#version 3.7;\nglobal_settings { assumed_gamma 2.2 }\n"))
+    add(Variant("dir_assumed_gamma_18_v36", "#version 3.6, assumed_gamma 1.8 (the 3.6-era Mac convention)",
+                header="#version 3.6;\nglobal_settings { assumed_gamma 1.8 }\n"))
+    add(Variant("dir_assumed_gamma_0", "assumed_gamma 0: refused (outside 0.1..10)", expect="refuse",
+                header="#version 3.7;\nglobal_settings { assumed_gamma 0 }\n"))
     add(Variant("dir_comments", "// and nested /* /* */ */ comments",
                 decl="/* a block /* nested */ comment */\n// a line comment\n",
                 ball_extra="/* inline */ // to the end\n"))

@@ -424,7 +424,8 @@ static void test_global_settings_and_background(void **state)
     ASSERT_RGB(ctx->background, 1, 1, 1, 0);
     ok("global_settings { max_trace_level 2.6 }");          /* integers are rounded */
     assert_int_equal(ctx->max_trace_level, 3);
-    expect_err("global_settings { assumed_gamma 2.2 }", SR_ERR_UNSUPPORTED, 1, 19, "assumed_gamma");
+    expect_err("global_settings { assumed_gamma 0 }", SR_ERR_RANGE, 1, 19, "assumed_gamma must be in 0.1..10");
+    expect_err("global_settings { assumed_gamma 11 }", SR_ERR_RANGE, 1, 19, "assumed_gamma must be in 0.1..10");
     /* POV-Ray traces max_trace_level 0 or below as 1 (measured) and caps
      * it at 256 with a warning (test_warnings) */
     ok("global_settings { max_trace_level 0 }");
