@@ -819,8 +819,12 @@ static void test_include_and_directives(void **state)
     expect_err("#include \"colors.inc\"\n#include \"textures.inc\"", SR_ERR_UNSUPPORTED, 2, 10, "textures.inc");
     expect_err("#include colors.inc", SR_ERR_SYNTAX, 1, 10, "a file name in quotes");
     expect_err("\n  #macro Foo() #end", SR_ERR_UNSUPPORTED, 2, 3, "unsupported directive '#macro'");
-    expect_err("#if (1) #end", SR_ERR_UNSUPPORTED, 1, 1, "unsupported directive '#if'");
-    expect_err("#while (0) #end", SR_ERR_UNSUPPORTED, 1, 1, "unsupported directive '#while'");
+#if SR_ENABLE_DIRECTIVES
+    ok("#if (1) #end #while (0) #end");      /* tests/unit/test_flow.c has the rest */
+#else
+    expect_err("#if (1) #end", SR_ERR_UNSUPPORTED, 1, 1, "'#if' was compiled out (SR_ENABLE_DIRECTIVES=0)");
+    expect_err("#while (0) #end", SR_ERR_UNSUPPORTED, 1, 1, "'#while' was compiled out");
+#endif
     expect_err("#default { finish { ambient 0 } }", SR_ERR_UNSUPPORTED, 1, 1, "unsupported directive '#default'");
     expect_err("#{", SR_ERR_UNSUPPORTED, 1, 1, "unsupported directive '#'");
     expect_err("# 42", SR_ERR_UNSUPPORTED, 1, 1, "unsupported directive '#42'");
