@@ -186,7 +186,7 @@ void sr_lex_next(sr_lexer *lx, sr_token *t)
         return;
     } else if (c == '{' || c == '}' || c == '<' || c == '>' || c == '(' || c == ')' ||
                c == ',' || c == ';' || c == '+' || c == '-' || c == '*' || c == '/' || c == '=' ||
-               c == '!' || c == '&' || c == '|' || c == '?' || c == ':') {
+               c == '!' || c == '&' || c == '|' || c == '?' || c == ':' || c == '.') {
         t->kind = SR_TOK_PUNCT;
         sr_advance(lx);
     } else {

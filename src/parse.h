@@ -79,6 +79,13 @@ typedef struct sr_flow_frame {
 } sr_flow_frame;
 #endif
 
+/* A file whose #include is being read: where its parent resumes. */
+typedef struct sr_include_frame {
+    sr_lexer lx;             /* the parent's lexer, just after the file name */
+    const char *file;        /* the parent's name */
+    int nflow;               /* directives open when the include began */
+} sr_include_frame;
+
 typedef struct sr_parser {
     sr_context *ctx;
     sr_lexer lx;
@@ -104,6 +111,8 @@ typedef struct sr_parser {
     int has_assumed_gamma;
     sr_obj_node *obj_head, *obj_tail;
     int nobjects;
+    sr_include_frame inc[SR_MAX_INCLUDE_DEPTH];
+    int ninc;
 #if SR_ENABLE_DIRECTIVES
     sr_flow_frame flow[SR_MAX_FLOW_DEPTH];
     int nflow;
@@ -122,6 +131,9 @@ int sr_fail_lex(sr_parser *p);                       /* the scanner's error */
 #define SR_TRY(expr) do { if ((expr) < 0) return -1; } while (0)
 
 void sr_next(sr_parser *p);
+/* at the end of an included file: back to its parent (1), or 0 at the end
+ * of the scene itself (parse_scene.c) */
+int sr_include_pop(sr_parser *p);
 int sr_is_punct(const sr_parser *p, char c);
 int sr_is_word(const sr_parser *p, const char *w);
 int sr_expect_punct(sr_parser *p, char c);

@@ -6,12 +6,12 @@
  *   expr    := term  (('+' | '-') term)*
  *   term    := unary (('*' | '/') unary)*
  *   unary   := ('-' | '+' | '!') unary | primary
- *   primary := number | '(' full ')' | '<' expr (',' expr){1,4} '>'
+ *   primary := (number | '(' full ')' | '<' expr (',' expr){1,4} '>'
  *            | x | y | z | pi | image_width | image_height | true | false | on | off
  *            | sqrt '(' expr ')' | abs | sin | cos | radians | pow '(' expr ',' expr ')'
  *            | min/max '(' expr ',' expr ')'
  *            | rgb expr | rgbf expr | rgbt expr | rgbft expr | color colour-body
- *            | identifier
+ *            | identifier) ('.' component)*        (V.x, C.red, ...)
  *
  * A float combined with a vector or colour is promoted to all components,
  * as POV-Ray does. Recursion is bounded by the nesting guard. As in
@@ -322,6 +322,35 @@ static sr_builtin sr_find_builtin(const char *text, size_t len, int *arg)
     return SR_BI_NONE;
 }
 
+/* V.x, C.red, ...: one component of a vector or colour, as POV-Ray's dot
+ * operator (x/u/red, y/v/green, z/blue, filter/t, transmit). */
+static int sr_parse_member(sr_parser *p, sr_value *out)
+{
+    static const struct {
+        const char *name;
+        unsigned char index;
+    } members[] = {
+        { "x", 0 }, { "u", 0 }, { "red", 0 }, { "y", 1 }, { "v", 1 }, { "green", 1 }, { "z", 2 },
+        { "blue", 2 }, { "filter", 3 }, { "t", 3 }, { "transmit", 4 },
+    };
+    size_t i;
+    int line = p->tok.line, col = p->tok.col;
+    sr_next(p);                  /* '.' */
+    if (p->tok.kind == SR_TOK_WORD)
+        for (i = 0; i < sizeof members / sizeof members[0]; i++)
+            if (sr_streq_n(p->tok.text, p->tok.len, members[i].name)) {
+                int k = members[i].index;
+                if (out->kind == SR_V_PIGMENT || out->kind == SR_V_FINISH || out->kind == SR_V_TEXTURE)
+                    return sr_fail_at(p, SR_ERR_SYNTAX, line, col, "'.' needs a vector or colour", "", "");
+                if (out->kind == SR_V_VECTOR && k > 2)
+                    return sr_fail_at(p, SR_ERR_SYNTAX, line, col, "a vector has no such component", "", "");
+                sr_value_float(out, out->kind == SR_V_FLOAT ? out->v[0] : out->v[k]);
+                sr_next(p);
+                return 0;
+            }
+    return sr_fail_token(p, "a component after '.' (x y z, red green blue filter transmit)");
+}
+
 /* Every primary counts toward the nesting limit: 'rgb rgb rgb ...' and
  * 'color color ...' recurse through here without a bracket. */
 static int sr_parse_primary(sr_parser *p, sr_value *out)
@@ -329,6 +358,8 @@ static int sr_parse_primary(sr_parser *p, sr_value *out)
     int rc;
     SR_TRY(sr_enter(p));
     rc = sr_parse_primary_inner(p, out);
+    while (rc == 0 && sr_is_punct(p, '.'))
+        rc = sr_parse_member(p, out);
     sr_leave(p);
     return rc;
 }

@@ -362,11 +362,18 @@ static int sr_flow_switch(sr_parser *p, int line, int col)
     return 0;
 }
 
+/* Directives opened in the file being read (frames at or above this
+ * index); an included file cannot close its parent's. */
+static int sr_flow_base(const sr_parser *p)
+{
+    return p->ninc ? p->inc[p->ninc - 1].nflow : 0;
+}
+
 /* #end of the innermost open directive */
 static int sr_flow_end(sr_parser *p, int line, int col)
 {
     sr_flow_frame *f;
-    if (p->nflow == 0)
+    if (p->nflow <= sr_flow_base(p))
         return sr_fail_at(p, SR_ERR_SYNTAX, line, col, "#end without #if, #while, #for or #switch", "", "");
     f = &p->flow[p->nflow - 1];
     if (f->kind == SR_FLOW_WHILE) {
@@ -410,10 +417,10 @@ static int sr_flow_end(sr_parser *p, int line, int col)
 /* #break: leave the innermost #switch, #while or #for. */
 static int sr_flow_break(sr_parser *p, int line, int col)
 {
-    int n = p->nflow;
-    while (n > 0 && p->flow[n - 1].kind == SR_FLOW_IF)
+    int n = p->nflow, base = sr_flow_base(p);
+    while (n > base && p->flow[n - 1].kind == SR_FLOW_IF)
         n--;
-    if (n == 0)
+    if (n == base)
         return sr_fail_at(p, SR_ERR_SYNTAX, line, col, "#break outside #switch, #while or #for", "", "");
     if (sr_flow_skip(p, p->nflow - n + 1, 0, "#break's block", line, col) == SR_D_NONE)
         return -1;
@@ -448,7 +455,7 @@ static int sr_flow_undef(sr_parser *p)
 static int sr_flow_directive(sr_parser *p, sr_dir d)
 {
     int line = p->tok.line, col = p->tok.col;
-    sr_flow_frame *top = p->nflow ? &p->flow[p->nflow - 1] : 0;
+    sr_flow_frame *top = p->nflow > sr_flow_base(p) ? &p->flow[p->nflow - 1] : 0;
     switch (d) {
     case SR_D_IF: {
         sr_real v;
@@ -519,13 +526,17 @@ void sr_next(sr_parser *p)
         sr_lex_next(&p->lx, &p->tok);
         if (sr_flow_count_token(p) < 0)
             return;
-        if (p->tok.kind == SR_TOK_EOF && p->nflow > 0 && !p->failed) {
+        if (p->tok.kind == SR_TOK_EOF && !p->failed &&
+            p->nflow > (p->ninc ? p->inc[p->ninc - 1].nflow : 0)) {
+            /* a directive must end in the file where it began (POV-Ray) */
             const sr_flow_frame *f = &p->flow[p->nflow - 1];
             sr_flow_fail(p, SR_ERR_SYNTAX, f->line, f->col,
                          f->kind == SR_FLOW_WHILE ? "#while" : f->kind == SR_FLOW_FOR ? "#for" :
                          f->kind == SR_FLOW_SWITCH ? "#switch" : "#if", " has no matching #end", "");
             return;
         }
+        if (p->tok.kind == SR_TOK_EOF && !p->failed && sr_include_pop(p))
+            continue;            /* the end of an included file: its parent goes on */
         d = sr_dir_of(&p->tok);
         if (d == SR_D_NONE)
             return;              /* #declare, #include, #version: the statement layer's */
@@ -552,7 +563,21 @@ void sr_next(sr_parser *p)
 
 void sr_next(sr_parser *p)
 {
-    sr_lex_next(&p->lx, &p->tok);
+    do
+        sr_lex_next(&p->lx, &p->tok);
+    while (p->tok.kind == SR_TOK_EOF && !p->failed && sr_include_pop(p));
 }
 
 #endif
+
+int sr_include_pop(sr_parser *p)
+{
+    sr_include_frame *f;
+    if (p->ninc == 0)
+        return 0;
+    f = &p->inc[--p->ninc];
+    p->lx = f->lx;
+    p->file = f->file;
+    p->ctx->file = f->file;
+    return 1;
+}

@@ -88,6 +88,50 @@ static int sr_parse_declare(sr_parser *p)
     return 0;
 }
 
+/* #include "NAME" (not colors.inc): the caller's sr_config.include reads
+ * it; its tokens come next, then the parent's after the name. */
+static int sr_include_push(sr_parser *p)
+{
+    const sr_config *cfg = &p->ctx->cfg;
+    char name[128], msg[96];
+    const char *text = 0, *path = 0;
+    size_t len = 0;
+    sr_strbuf sb;
+    sr_include_frame *f;
+    sr_sb_init(&sb, name, sizeof name);
+    sr_put_printable(&sb, p->tok.text, p->tok.len > sizeof name - 1 ? sizeof name - 1 : p->tok.len);
+    if (!cfg->include)
+        return sr_fail(p, SR_ERR_UNSUPPORTED, "cannot include \"", name, "\": only \"colors.inc\" is built in");
+    if (p->tok.len >= sizeof name || p->tok.len == 0)
+        return sr_fail(p, SR_ERR_SYNTAX, "cannot include \"", name, "\": not a file name");
+    if (p->ninc >= SR_MAX_INCLUDE_DEPTH)
+        return sr_fail(p, SR_ERR_LIMIT, "cannot include \"", name,
+                       "\": includes nested too deeply (more than " SR_PARSE_STR(SR_MAX_INCLUDE_DEPTH) ")");
+    msg[0] = '\0';
+    if (cfg->include(cfg->include_user, name, p->file, &text, &len, &path, msg, sizeof msg) != 0 ||
+        (!text && len) || !path) {
+        char tail[sizeof msg + 4];
+        msg[sizeof msg - 1] = '\0';
+        sr_sb_init(&sb, tail, sizeof tail);
+        sr_sb_puts(&sb, "\": ");
+        sr_sb_puts(&sb, msg[0] ? msg : "not found");
+        return sr_fail(p, SR_ERR_IO, "cannot include \"", name, tail);
+    }
+    f = &p->inc[p->ninc++];
+    f->lx = p->lx;
+    f->file = p->file;
+#if SR_ENABLE_DIRECTIVES
+    f->nflow = p->nflow;
+#else
+    f->nflow = 0;
+#endif
+    p->file = path;
+    p->ctx->file = path;          /* warnings name the file they are in */
+    sr_lex_init(&p->lx, text ? text : "", len);
+    sr_next(p);
+    return 0;
+}
+
 static int sr_parse_directive(sr_parser *p)
 {
     char name[SR_MAX_IDENT + 1];
@@ -103,13 +147,8 @@ static int sr_parse_directive(sr_parser *p)
         sr_next(p);
         if (p->tok.kind != SR_TOK_STRING)
             return sr_fail_token(p, "a file name in quotes after #include");
-        if (!sr_streq_n(p->tok.text, p->tok.len, "colors.inc")) {
-            char file[64];
-            sr_sb_init(&sb, file, sizeof file);
-            sr_put_printable(&sb, p->tok.text, p->tok.len > 48 ? 48 : p->tok.len);
-            return sr_fail(p, SR_ERR_UNSUPPORTED, "cannot include \"", file,
-                           "\": only \"colors.inc\" is built in");
-        }
+        if (!sr_streq_n(p->tok.text, p->tok.len, "colors.inc"))
+            return sr_include_push(p);
         p->colors_included = 1;
         sr_version_colors_inc(p, line, col);
         sr_next(p);

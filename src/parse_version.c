@@ -52,8 +52,7 @@ int sr_parse_version(sr_parser *p)
         return sr_fail_at(p, SR_ERR_UNSUPPORTED, line, col, "the scene requires POV-Ray version ", num,
                           " or later (scanray reads POV-Ray 3.7's language)");
     }
-    if (!sr_accept_punct(p, ';'))
-        sr_semicolon_warning(p);
+    /* set before the ';' is passed: a directive after it may read `version` */
     if (!p->first_version_line) {
         p->first_version_line = line;
         p->first_version_col = col;
@@ -61,6 +60,8 @@ int sr_parse_version(sr_parser *p)
     p->version = (int)v100;
     p->version_line = line;
     p->version_col = col;
+    if (!sr_accept_punct(p, ';'))
+        sr_semicolon_warning(p);
     return 0;
 }
 

@@ -41,6 +41,15 @@ typedef struct sr_error {
  * the call. May be NULL: warnings are then dropped. */
 typedef void (*sr_warn_fn)(void *user, const sr_error *w);
 
+/* #include "NAME" of any file but colors.inc (which is built in): the
+ * caller finds and reads it, so the core opens no files. `from` is the
+ * including file's name as the core knows it. Return 0 with *text, *len
+ * (valid until sr_create returns) and *path (the file's name for messages
+ * and for its own includes; valid as long as the caller reads errors), or
+ * non-zero with why in msg (NUL-terminated, at most msg_size bytes). */
+typedef int (*sr_include_fn)(void *user, const char *name, const char *from, const char **text,
+                             size_t *len, const char **path, char *msg, size_t msg_size);
+
 /* What a render needs to know besides the scene. */
 typedef struct sr_config {
     int width, height;     /* image size in pixels, 1..SR_MAX_IMAGE_SIZE */
@@ -51,9 +60,11 @@ typedef struct sr_config {
                               this says, as in POV-Ray */
     sr_warn_fn warn;       /* NULL: no warnings */
     void *warn_user;       /* passed to warn */
+    sr_include_fn include; /* NULL: only "colors.inc" can be included */
+    void *include_user;    /* passed to include */
 } sr_config;
 
-#define SR_CONFIG_DEFAULT { 320, 240, 0u, 0, 0 }
+#define SR_CONFIG_DEFAULT { 320, 240, 0u, 0, 0, 0, 0 }
 
 /* Counters of the work done: the effect plan made visible. */
 typedef struct sr_stats {

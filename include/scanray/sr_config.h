@@ -71,6 +71,9 @@
 #ifndef SR_MAX_LOOP_PASSES
 #define SR_MAX_LOOP_PASSES 1000000     /* #while / #for passes in one scene */
 #endif
+#ifndef SR_MAX_INCLUDE_DEPTH
+#define SR_MAX_INCLUDE_DEPTH 8    /* #include files open at once */
+#endif
 #ifndef SR_MAX_IDENT
 #define SR_MAX_IDENT 40           /* characters of an identifier (POV-Ray: 40) */
 #endif
@@ -101,6 +104,9 @@
 #endif
 #if SR_MAX_LOOP_PASSES < 1 || SR_MAX_LOOP_PASSES > 100000000
 #error "SR_MAX_LOOP_PASSES must be in 1..100000000"
+#endif
+#if SR_MAX_INCLUDE_DEPTH < 1 || SR_MAX_INCLUDE_DEPTH > 64
+#error "SR_MAX_INCLUDE_DEPTH must be in 1..64"
 #endif
 #if SR_MAX_NESTING < 4 || SR_MAX_NESTING > 1024
 #error "SR_MAX_NESTING must be in 4..1024 (it bounds the parser's recursion)"

@@ -40,6 +40,7 @@ typedef struct sr_run {
     sr_leds *leds;
 #endif
     int rows_done;
+    sr_includes includes;     /* #include files, kept until the end (errors name them) */
     uint8_t *frame;           /* --order interlaced with a file: rows y0..y1-1 kept
                                  until the render ends, then streamed top-down */
 } sr_run;
@@ -224,6 +225,7 @@ static int sr_finish(sr_run *run, int code)
     sr_output_close(&run->out, 0, NULL, 0);   /* discards a temporary; no-op once closed */
     free(run->conv);
     free(run->frame);
+    sr_includes_free(&run->includes);
     return code;
 }
 
@@ -359,14 +361,20 @@ int main(int argc, char **argv)
     cfg.gamma_milli = run.opt.gamma_milli;
     cfg.warn = sr_print_warning;
     cfg.warn_user = NULL;
+    run.includes.scene = run.opt.scene;
+    run.includes.dirs = run.opt.include_dirs;
+    run.includes.ndirs = run.opt.ninclude_dirs;
+    cfg.include = sr_include_read;
+    cfg.include_user = &run.includes;
     st = sr_create_in_block(core, &ctx, &block, run.opt.mem_bytes, &cfg, text, len, run.opt.scene,
                             &err, &block_size);
     free(text);
     if (st != SR_OK) {
+        const char *where = err.file ? err.file : run.opt.scene;   /* an #include file's own name */
         if (err.line > 0)
-            fprintf(stderr, "scanray: %s:%d:%d: %s\n", run.opt.scene, err.line, err.col, err.msg);
+            fprintf(stderr, "scanray: %s:%d:%d: %s\n", where, err.line, err.col, err.msg);
         else
-            fprintf(stderr, "scanray: %s: %s\n", run.opt.scene, err.msg[0] ? err.msg : sr_strerror(st));
+            fprintf(stderr, "scanray: %s: %s\n", where, err.msg[0] ? err.msg : sr_strerror(st));
         return sr_finish(&run, st == SR_ERR_NOMEM ? SR_EXIT_RENDER : SR_EXIT_USAGE);
     }
 

@@ -26,6 +26,8 @@ static void sr_usage(FILE *f)
           "  --lines Y0:Y1       render rows Y0..Y1-1 only; bands concatenate to\n"
           "                      the full image (the first band carries the header)\n"
           "  --math fixed|float  the core's arithmetic (default float)\n"
+          "  -L DIR              also look for #include files in DIR (after the\n"
+          "                      scene's folder; POV-Ray's include folder last)\n"
           "  --fb DEV            also show the image on a Linux framebuffer\n"
           "  --order O           top-down (default) or interlaced: every 8th row\n"
           "                      first, so --fb shows the whole picture coarsely\n"
@@ -202,6 +204,12 @@ int sr_cli_parse_args(int argc, char **argv, sr_options *opt)
         } else if (!strcmp(a, "--fb")) {
             if (!(opt->fb_dev = sr_need(argc, argv, &i)))
                 return sr_bad("missing device after", a);
+        } else if (!strcmp(a, "-L")) {
+            if (!(v = sr_need(argc, argv, &i)))
+                return sr_bad("missing folder after", a);
+            if (opt->ninclude_dirs == SR_CLI_MAX_INCLUDE_DIRS)
+                return sr_bad("too many -L folders (at most 16), at", v);
+            opt->include_dirs[opt->ninclude_dirs++] = v;
         } else if (!strcmp(a, "--order")) {
             if (!(v = sr_need(argc, argv, &i)))
                 return sr_bad("missing top-down|interlaced after", a);

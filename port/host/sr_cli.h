@@ -24,6 +24,8 @@ typedef enum sr_out_format {
     SR_FMT_PNG        /* 8-bit RGB through libpng (sr_png.h) */
 } sr_out_format;
 
+#define SR_CLI_MAX_INCLUDE_DIRS 16
+
 typedef struct sr_options {
     const char *scene;        /* path, or "-" for stdin */
     const char *output;       /* path, "-" or NULL: stdout */
@@ -41,7 +43,23 @@ typedef struct sr_options {
     size_t mem_bytes;         /* --mem: size of the core's block (0: automatic) */
     int force;                /* --force: replace a read-only output file */
     sr_order order;           /* --order: the rows' render order (files keep theirs) */
+    const char *include_dirs[SR_CLI_MAX_INCLUDE_DIRS];   /* -L DIR, in order */
+    int ninclude_dirs;
 } sr_options;
+
+/* #include through sr_config.include (sr_include.c): the including file's
+ * folder, the scene's, -L DIRs, POV-Ray's include folder; files read once,
+ * kept until freed. */
+struct sr_inc_file;
+typedef struct sr_includes {
+    const char *scene;        /* the scene's path ("-": stdin) */
+    const char *const *dirs;
+    int ndirs;
+    struct sr_inc_file *files;
+} sr_includes;
+int sr_include_read(void *user, const char *name, const char *from, const char **text, size_t *len,
+                    const char **path, char *msg, size_t msg_size);
+void sr_includes_free(sr_includes *inc);
 
 /* Returns 0 to go on, 1 when --help/--version printed, or
  * SR_EXIT_USAGE after printing the error. */

@@ -599,6 +599,55 @@ c_det_lines_bands()        { bands_case "$1" 1; }
 c_det_lines_bands_j3()     { bands_case "$1" 3; }
 c_det_lines_bands_rgb565() { bands_case "$1" 2 --format rgb565; }   # dither keyed on the image row
 
+# ---- #include: the scene's folder, -L folders, POV-Ray's include folder
+
+include_tree() {   # DIR: a scene in DIR/scene that includes parts.inc (in DIR/lib) and its own local.inc
+    local d=$1
+    mkdir -p "$d/scene" "$d/lib"
+    printf '#declare Ball_R = 0.7;\n#include "local.inc"\n' > "$d/lib/parts.inc"
+    printf 'sphere { <0, Ball_R, 0>, Ball_R pigment { rgb <1, 0.4, 0.2> } }\n' > "$d/scene/local.inc"
+    printf '#version 3.7;\nglobal_settings { assumed_gamma 1.0 }\ncamera { location <0, 2, -5> look_at <0, 0.5, 0> }\nlight_source { <3, 6, -4> rgb 1 }\nplane { y, 0 pigment { rgb 0.8 } }\n#include "parts.inc"\n' > "$d/scene/main.pov"
+    printf '#version 3.7;\nglobal_settings { assumed_gamma 1.0 }\ncamera { location <0, 2, -5> look_at <0, 0.5, 0> }\nlight_source { <3, 6, -4> rgb 1 }\nplane { y, 0 pigment { rgb 0.8 } }\n#declare Ball_R = 0.7;\nsphere { <0, Ball_R, 0>, Ball_R pigment { rgb <1, 0.4, 0.2> } }\n' > "$d/inline.pov"
+}
+c_include_search_path() {     # -L finds parts.inc; parts.inc's own include is found by the scene's folder
+    local d=$1
+    include_tree "$d"
+    sr "$d/inc.ppm" "$d/err" -q -W 64 -H 48 -L "$d/lib" "$d/scene/main.pov"
+    expect_rc 0 "$d/err" || return 1
+    sr "$d/inline.ppm" "$d/err" -q -W 64 -H 48 "$d/inline.pov"
+    expect_rc 0 "$d/err" || return 1
+    expect_same "$d/inc.ppm" "$d/inline.ppm" "the included scene vs the same text inline" || return 1
+}
+c_include_not_found() {       # without -L: the include's line:col, what was searched; no output file
+    local d=$1
+    include_tree "$d"
+    sr "$d/out" "$d/err" -q -W 64 -H 48 -o "$d/none.ppm" "$d/scene/main.pov"
+    expect_rc 2 "$d/err" || return 1
+    grep -qE "main\.pov:6:10: cannot include \"parts\.inc\": not found" "$d/err" ||
+        { fail_ "no line:col or reason: $(first_line "$d/err")"; return 1; }
+    [[ ! -e "$d/none.ppm" ]] || { fail_ "an output file was written"; return 1; }
+    why=$(first_line "$d/err")
+}
+c_include_error_names_file() {   # an error inside an included file names that file
+    local d=$1
+    include_tree "$d"
+    printf '\n  sphere { 0, -1 }\n' > "$d/lib/parts.inc"
+    sr "$d/out" "$d/err" -q -W 64 -H 48 -L "$d/lib" "$d/scene/main.pov"
+    expect_rc 2 "$d/err" || return 1
+    grep -qE "lib/parts\.inc:2:3: .*radius" "$d/err" || { fail_ "$(first_line "$d/err")"; return 1; }
+    why=$(first_line "$d/err")
+}
+c_include_self_bounded() {    # a file that includes itself: a clear limit, quickly
+    local d=$1
+    printf '#include "self.inc"\n' > "$d/self.inc"
+    printf '#include "self.inc"\n' > "$d/loop.pov"
+    sr "$d/out" "$d/err" -q -W 16 -H 16 "$d/loop.pov"
+    expect_rc 2 "$d/err" || return 1
+    grep -qF "nested too deeply" "$d/err" || { fail_ "$(first_line "$d/err")"; return 1; }
+    why=$(first_line "$d/err")
+}
+c_usage_include_dir_missing() { usage_case "$1" "-L" "$balls" -L; }
+
 # ---- row order (--order interlaced: for displays; files keep their order and bytes)
 
 order_case() {     # DIR JOBS [OPTIONS...]: --order interlaced gives the top-down bytes

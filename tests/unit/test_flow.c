@@ -2,8 +2,8 @@
  * comparison / logic / conditional operators (src/parse_expr.c): what each
  * builds, counted in the scene the parser leaves (objects, declared values),
  * every error with its status, line:col and message, the work bounds
- * (loop passes, tokens, nesting) and random directive soup that must end in
- * a clean result or a clean error.
+ * (loop passes, tokens, nesting), random directive soup that must end in a
+ * clean result or a clean error, and #include through sr_config.include.
  */
 #include <setjmp.h>
 #include <stdarg.h>
@@ -33,6 +33,39 @@ static void record_warning(void *user, const sr_error *w)
     snprintf(warnings + n, sizeof warnings - n, "%d:%d:%s|", w->line, w->col, w->msg);
 }
 
+/* In-memory include files: name -> text. */
+static const struct {
+    const char *name, *text;
+} files[] = {
+    { "a.inc", "#declare A = 3;\n#include \"b.inc\"\nsphere { 0, A }\n" },
+    { "b.inc", "#declare B = A + 1; sphere { 0, B }" },
+    { "self.inc", "#include \"self.inc\"" },
+    { "bad.inc", "\n\n  sphere { 0, -1 }" },
+    { "open_if.inc", "#if (1) sphere { 0, 1 }" },
+    { "end.inc", "#end" },
+    { "ball.inc", "sphere { 0, 1 }" },
+};
+static int include_calls;
+static int use_includes = 1;
+
+static int serve(void *user, const char *name, const char *from, const char **txt, size_t *len,
+                 const char **path, char *msg, size_t msg_size)
+{
+    size_t i;
+    (void)user;
+    (void)from;
+    include_calls++;
+    for (i = 0; i < sizeof files / sizeof files[0]; i++)
+        if (!strcmp(name, files[i].name)) {
+            *txt = files[i].text;
+            *len = strlen(files[i].text);
+            *path = files[i].name;
+            return 0;
+        }
+    snprintf(msg, msg_size, "no such test file");
+    return -1;
+}
+
 static sr_status run(const char *src)
 {
     sr_config cfg = SR_CONFIG_DEFAULT;
@@ -40,6 +73,7 @@ static sr_status run(const char *src)
     cfg.height = H;
     cfg.gamma_milli = 1000u;
     cfg.warn = record_warning;
+    cfg.include = use_includes ? serve : NULL;
     warnings[0] = '\0';
     nwarnings = 0;
     memset(&err, 0, sizeof err);
@@ -158,6 +192,17 @@ static void test_operators(void **state)
     assert_true(ctx->objects[0].g.sphere.centre.x == SR_R(2));
     assert_int_equal(run("sphere { <(1 ? 5 : 6), 0, 0>, 1 }"), SR_OK);
     assert_true(ctx->objects[0].g.sphere.centre.x == SR_R(5));
+    /* the dot operator */
+    assert_int_equal(run("#declare V = <1, 2, 3>; #declare C = rgbft <0.25, 0.5, 0.75, 0, 0>;\n"
+                         "sphere { <V.z, V.y + C.green, (C.red + C.blue) * 4>, V.x }"), SR_OK);
+    assert_true(ctx->objects[0].g.sphere.centre.x == SR_R(3));
+    assert_true(ctx->objects[0].g.sphere.centre.y == SR_R(2.5));
+    assert_true(ctx->objects[0].g.sphere.centre.z == SR_R(4));
+    assert_true(ctx->objects[0].g.sphere.radius == SR_R(1));
+    assert_int_equal(run("sphere { <1, 2, 3>.y, 1 }"), SR_OK);
+    assert_true(ctx->objects[0].g.sphere.centre.x == SR_R(2));
+    expect_err("#declare V = <1, 2, 3>; sphere { 0, V.filter }", SR_ERR_SYNTAX, 1, 38, "no such component");
+    expect_err("#declare V = <1, 2, 3>; sphere { 0, V.w }", SR_ERR_SYNTAX, 1, 39, "a component after '.'");
 }
 
 static void test_messages(void **state)
@@ -268,6 +313,36 @@ static void test_random_soup(void **state)
     }
 }
 
+static void test_includes(void **state)
+{
+    (void)state;
+    assert_int_equal(objects("#include \"a.inc\"\nsphere { 0, B }"), 3);
+    assert_true(ctx->objects[0].g.sphere.radius == SR_R(4));
+    assert_true(ctx->objects[1].g.sphere.radius == SR_R(3));
+    /* errors name the file they are in */
+    expect_err("#include \"bad.inc\"", SR_ERR_RANGE, 3, 3, "radius");
+    assert_string_equal(err.file, "bad.inc");
+    expect_err("sphere { 0, 1 }\n#include \"nope.inc\"", SR_ERR_IO, 2, 10,
+               "cannot include \"nope.inc\": no such test file");
+    assert_string_equal(err.file, "test.pov");
+    expect_err("#include \"self.inc\"", SR_ERR_LIMIT, 1, 10, "nested too deeply (more than");
+    /* a directive must end in the file where it began */
+    expect_err("#include \"open_if.inc\" #end", SR_ERR_SYNTAX, 1, 1, "#if has no matching #end");
+    assert_string_equal(err.file, "open_if.inc");
+    expect_err("#if (1) #include \"end.inc\"", SR_ERR_SYNTAX, 1, 1, "#end without");
+    /* an include inside a loop is read each pass */
+    include_calls = 0;
+    assert_int_equal(objects("#for (I, 1, 4) #include \"ball.inc\" #end"), 4);
+    assert_int_equal(include_calls, 4);
+    /* colors.inc stays built in; without a callback nothing else can be included */
+    include_calls = 0;
+    assert_int_equal(objects("#include \"colors.inc\" sphere { 0, 1 pigment { Red } }"), 1);
+    assert_int_equal(include_calls, 0);
+    use_includes = 0;
+    expect_err("#include \"a.inc\"", SR_ERR_UNSUPPORTED, 1, 10, "only \"colors.inc\" is built in");
+    use_includes = 1;
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -279,6 +354,7 @@ int main(void)
         cmocka_unit_test(test_errors),
         cmocka_unit_test(test_bounds),
         cmocka_unit_test(test_random_soup),
+        cmocka_unit_test(test_includes),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

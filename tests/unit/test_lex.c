@@ -231,7 +231,7 @@ static void test_bad_characters(void **state)
 {
     sr_lexer lx;
     sr_token t;
-    static const char *bad[] = { "@", "$", "`", "~", "[", "]", "\\", "%", "^", ".",
+    static const char *bad[] = { "@", "$", "`", "~", "[", "]", "\\", "%", "^",
                                  "'", "\x01", "\x7f", "\xc3\xa9", "\xff" };
     size_t i;
     (void)state;
