@@ -44,11 +44,27 @@ typedef struct sr_value {
     sr_finish finish;        /* FINISH, TEXTURE */
 } sr_value;
 
+struct sr_macro;
+
 typedef struct sr_decl {
     struct sr_decl *next;
     char name[SR_MAX_IDENT + 1];
     sr_value value;
+    struct sr_macro *macro;       /* a #macro's name: its body (parse_flow.c) */
+    int scope;                    /* 0: global; n: a local of the n-th open macro call */
+    struct sr_decl *scope_next;   /* the other locals of that call */
 } sr_decl;
+
+#if SR_ENABLE_DIRECTIVES
+/* #macro NAME(P1, ..., Pn): where its body starts, in which file. */
+typedef struct sr_macro {
+    sr_lexer body;                /* just after the parameter list's ')' */
+    const char *file;
+    int nparams;
+    const char *param[SR_MAX_MACRO_PARAMS];   /* into the scene text */
+    unsigned char param_len[SR_MAX_MACRO_PARAMS];
+} sr_macro;
+#endif
 
 /* The #declare table: chained hashing, with buckets allocated once from the
  * block at the start of the parse, sized from the scene's length (a declare
@@ -68,11 +84,14 @@ typedef struct sr_obj_node {
 
 #if SR_ENABLE_DIRECTIVES
 /* An open #if, #while, #for or #switch (parse_flow.c). */
-enum { SR_FLOW_IF, SR_FLOW_WHILE, SR_FLOW_FOR, SR_FLOW_SWITCH };
+enum { SR_FLOW_IF, SR_FLOW_WHILE, SR_FLOW_FOR, SR_FLOW_SWITCH, SR_FLOW_MACRO };
 typedef struct sr_flow_frame {
     unsigned char kind;
     int line, col;           /* of the directive, for its errors */
-    sr_lexer back;           /* WHILE: just after '#while'; FOR: just after its ')' */
+    sr_lexer back;           /* WHILE: just after '#while'; FOR: just after its ')';
+                                MACRO: the caller, just after the call's ')' */
+    const char *file;        /* MACRO: the caller's file */
+    sr_decl *locals;         /* MACRO: the caller's own locals (restored on return) */
     sr_decl *var;            /* FOR: the loop variable */
     sr_real start, end, step, current;   /* FOR; SWITCH: start is the value */
     int32_t k;               /* FOR: passes so far (current = start + k * step) */
@@ -119,6 +138,9 @@ typedef struct sr_parser {
     int flow_busy;           /* reading a directive's own parameters */
     uint32_t flow_tokens;    /* tokens read, kept or skipped: <= SR_MAX_PARSE_TOKENS */
     uint32_t flow_passes;    /* loop passes: <= SR_MAX_LOOP_PASSES */
+    int scope;               /* macro calls open (0: the file's own level) */
+    sr_decl *locals;         /* the innermost call's parameters and #locals */
+    int name_next;           /* the next word is a name (#declare X, #ifdef (X)): no call */
 #endif
 } sr_parser;
 
@@ -163,6 +185,14 @@ const sr_decl *sr_lookup(const sr_parser *p, const char *name, size_t len);
  * if new (its value is the caller's to set); NULL if the block is full.
  * Lookup and insert share one hash (parse_decl.c). */
 sr_decl *sr_decl_define(sr_parser *p, const char *text, size_t len, const char name[SR_MAX_IDENT + 1]);
+/* #local inside a macro call: the call's own entry (made if new, shadowing
+ * any outer one); outside a call the same as sr_decl_define */
+sr_decl *sr_decl_define_local(sr_parser *p, const char *text, size_t len, const char name[SR_MAX_IDENT + 1]);
+/* a new entry not yet in the table (a macro argument being read), and linking it */
+sr_decl *sr_decl_new(sr_parser *p, const char *text, size_t len);
+void sr_decl_link_local(sr_parser *p, sr_decl *d);
+/* a call returns: its locals leave the table */
+void sr_decl_drop_locals(sr_parser *p);
 int sr_decl_table_init(sr_parser *p, size_t text_len);
 int sr_decl_undef(sr_parser *p, const char *name, size_t len);   /* 1 if it was declared */
 int sr_lookup_builtin_colour(const sr_parser *p, const char *name, size_t len, sr_value *out);

@@ -50,20 +50,86 @@ const sr_decl *sr_lookup(const sr_parser *p, const char *name, size_t len)
     return 0;
 }
 
-sr_decl *sr_decl_define(sr_parser *p, const char *text, size_t len, const char name[SR_MAX_IDENT + 1])
+/* Chains hold a name's entries innermost first: a macro call's locals at
+ * the head, globals after them. */
+static sr_decl *sr_decl_alloc(sr_parser *p, const char *text, size_t len)
 {
-    sr_decl *d = (sr_decl *)sr_lookup(p, text, len);
-    if (!d) {
-        sr_decl **bucket = sr_decl_bucket(p, text, len);
-        d = (sr_decl *)sr_arena_alloc(&p->ctx->arena, sizeof *d);
-        if (!d)
-            return 0;
-        sr_memcopy(d->name, name, sizeof d->name);
-        d->next = *bucket;
-        *bucket = d;
-    }
+    sr_decl *d = (sr_decl *)sr_arena_alloc(&p->ctx->arena, sizeof *d);
+    sr_strbuf sb;
+    if (!d)
+        return 0;
+    sr_memzero(d, sizeof *d);
+    sr_sb_init(&sb, d->name, sizeof d->name);
+    sr_sb_putn(&sb, text, len);
     return d;
 }
+
+/* #declare: the global entry (inside a macro call too, as POV-Ray). */
+sr_decl *sr_decl_define(sr_parser *p, const char *text, size_t len, const char name[SR_MAX_IDENT + 1])
+{
+    sr_decl **link = sr_decl_bucket(p, text, len), *d;
+    (void)name;
+    for (; *link; link = &(*link)->next)
+        if ((*link)->scope == 0 && sr_streq_n(text, len, (*link)->name))
+            return *link;
+    d = sr_decl_alloc(p, text, len);
+    if (!d)
+        return 0;
+    *link = d;                    /* after any locals of the same name */
+    return d;
+}
+
+#if SR_ENABLE_DIRECTIVES
+sr_decl *sr_decl_new(sr_parser *p, const char *text, size_t len)
+{
+    sr_decl *d = sr_decl_alloc(p, text, len);
+    if (d)
+        d->scope = p->scope;
+    return d;
+}
+
+void sr_decl_link_local(sr_parser *p, sr_decl *d)
+{
+    sr_decl **bucket = sr_decl_bucket(p, d->name, sr_strlen(d->name));
+    d->next = *bucket;
+    *bucket = d;
+    d->scope_next = p->locals;
+    p->locals = d;
+}
+
+sr_decl *sr_decl_define_local(sr_parser *p, const char *text, size_t len, const char name[SR_MAX_IDENT + 1])
+{
+    sr_decl *d;
+    if (p->scope == 0)
+        return sr_decl_define(p, text, len, name);
+    for (d = *sr_decl_bucket(p, text, len); d; d = d->next)
+        if (d->scope == p->scope && sr_streq_n(text, len, d->name))
+            return d;
+    d = sr_decl_new(p, text, len);
+    if (d)
+        sr_decl_link_local(p, d);
+    return d;
+}
+
+void sr_decl_drop_locals(sr_parser *p)
+{
+    sr_decl *d;
+    for (d = p->locals; d; d = d->scope_next) {
+        sr_decl **link = sr_decl_bucket(p, d->name, sr_strlen(d->name));
+        for (; *link; link = &(*link)->next)
+            if (*link == d) {
+                *link = d->next;
+                break;
+            }
+    }
+    p->locals = 0;
+}
+#else
+sr_decl *sr_decl_define_local(sr_parser *p, const char *text, size_t len, const char name[SR_MAX_IDENT + 1])
+{
+    return sr_decl_define(p, text, len, name);
+}
+#endif
 
 int sr_decl_undef(sr_parser *p, const char *name, size_t len)
 {

@@ -4,6 +4,7 @@
  *   #while (C) ... #end         #for (Name, Start, End [, Step]) ... #end
  *   #switch (V) #case (A) ... [#break] #range (Lo, Hi) ... #else ... #end
  *   #undef Name   #debug "..."   #warning "..."   #error "..."
+ *   #macro Name(P1, ..., Pn) ... #end      and its calls Name(A1, ..., An)
  *
  * As in POV-Ray these work at the token level: sr_next() handles them
  * wherever they appear (between statements or inside an object) and hands
@@ -163,7 +164,7 @@ static sr_dir sr_flow_skip(sr_parser *p, int ends, unsigned stop, const char *wh
  * tokens after it are read (or skipped) from there. */
 static int sr_flow_open(sr_parser *p, const char *dir)
 {
-    char what[24];
+    char what[48];
     sr_strbuf sb;
     sr_next(p);
     if (sr_is_punct(p, '(')) {
@@ -210,6 +211,7 @@ static int sr_flow_true(sr_real v)
 /* (Name): is it declared? */
 static int sr_flow_ifdef(sr_parser *p, int *defined)
 {
+    p->name_next = 1;
     SR_TRY(sr_flow_open(p, "#ifdef"));
     if (p->tok.kind != SR_TOK_WORD)
         return sr_fail_token(p, "an identifier");
@@ -274,6 +276,7 @@ static int sr_flow_for(sr_parser *p, int line, int col)
     sr_decl *d;
     sr_flow_frame *f;
     sr_strbuf sb;
+    p->name_next = 1;
     SR_TRY(sr_flow_open(p, "#for"));
     if (p->tok.kind != SR_TOK_WORD || sr_is_keyword(p->tok.text, p->tok.len))
         return sr_fail_token(p, "the loop variable's name after #for (");
@@ -295,9 +298,11 @@ static int sr_flow_for(sr_parser *p, int line, int col)
     SR_TRY(sr_flow_close(p));
     if (step == 0)
         return sr_fail_at(p, SR_ERR_RANGE, line, col, "#for: the step must not be 0", "", "");
-    d = sr_decl_define(p, ntext, nlen, name);
+    d = sr_decl_define_local(p, ntext, nlen, name);
     if (!d)
         return sr_fail_at(p, SR_ERR_NOMEM, line, col, "memory block too small for the scene", "", "");
+    if (d->macro)
+        return sr_fail_at(p, SR_ERR_SYNTAX, line, col, "#for: '", name, "' names a #macro");
     sr_memzero(&d->value, sizeof d->value);
     d->value.kind = SR_V_FLOAT;
     d->value.v[0] = start;
@@ -366,13 +371,33 @@ static int sr_flow_switch(sr_parser *p, int line, int col)
  * index); an included file cannot close its parent's. */
 static int sr_flow_base(const sr_parser *p)
 {
-    return p->ninc ? p->inc[p->ninc - 1].nflow : 0;
+    int base = p->ninc ? p->inc[p->ninc - 1].nflow : 0, i;
+    for (i = p->nflow - 1; i >= base; i--)
+        if (p->flow[i].kind == SR_FLOW_MACRO)
+            return i + 1;        /* a macro's body closes only its own */
+    return base;
+}
+
+/* The macro's #end: its locals go, the caller goes on after its ')'. */
+static void sr_flow_return(sr_parser *p, sr_flow_frame *f)
+{
+    sr_decl_drop_locals(p);
+    p->locals = f->locals;
+    p->scope--;
+    p->lx = f->back;
+    p->file = f->file;
+    p->ctx->file = f->file;
+    p->nflow--;
 }
 
 /* #end of the innermost open directive */
 static int sr_flow_end(sr_parser *p, int line, int col)
 {
     sr_flow_frame *f;
+    if (p->nflow > 0 && p->flow[p->nflow - 1].kind == SR_FLOW_MACRO) {
+        sr_flow_return(p, &p->flow[p->nflow - 1]);
+        return 0;
+    }
     if (p->nflow <= sr_flow_base(p))
         return sr_fail_at(p, SR_ERR_SYNTAX, line, col, "#end without #if, #while, #for or #switch", "", "");
     f = &p->flow[p->nflow - 1];
@@ -444,11 +469,100 @@ static int sr_flow_message(sr_parser *p, sr_dir d, int line, int col)
 static int sr_flow_undef(sr_parser *p)
 {
     int line = p->tok.line, col = p->tok.col;
+    p->name_next = 1;
     sr_next(p);
     if (p->tok.kind != SR_TOK_WORD)
         return sr_fail_token(p, "an identifier after #undef");
     if (!sr_decl_undef(p, p->tok.text, p->tok.len))
         sr_warn(p->ctx, line, col, "attempt to #undef an unknown identifier");
+    return 0;
+}
+
+/* #macro NAME(P1, ..., Pn) BODY #end: remembered, the body skipped. */
+static int sr_flow_macro(sr_parser *p, int line, int col)
+{
+    char name[SR_MAX_IDENT + 1];
+    sr_strbuf sb;
+    sr_macro *m;
+    sr_decl *d;
+    const char *ntext;
+    size_t nlen;
+    if (p->scope > 0)
+        return sr_fail_at(p, SR_ERR_UNSUPPORTED, line, col, "a #macro inside a macro's body is not supported",
+                          "", "");
+    p->name_next = 1;
+    sr_next(p);
+    if (p->tok.kind != SR_TOK_WORD || sr_is_keyword(p->tok.text, p->tok.len))
+        return sr_fail_token(p, "the macro's name after #macro");
+    if (p->tok.len > SR_MAX_IDENT)
+        return sr_fail(p, SR_ERR_LIMIT, "identifier longer than " SR_PARSE_STR(SR_MAX_IDENT) " characters", "", "");
+    ntext = p->tok.text;
+    nlen = p->tok.len;
+    sr_sb_init(&sb, name, sizeof name);
+    sr_sb_putn(&sb, ntext, nlen);
+    m = (sr_macro *)sr_arena_alloc(&p->ctx->arena, sizeof *m);
+    if (!m)
+        return sr_fail_at(p, SR_ERR_NOMEM, line, col, "memory block too small for the scene", "", "");
+    sr_memzero(m, sizeof *m);
+    SR_TRY(sr_flow_open(p, "the macro's name"));
+    while (!sr_is_punct(p, ')')) {
+        if (m->nparams && !sr_is_punct(p, ','))
+            return sr_fail_token(p, "',' or ')' in the macro's parameters");
+        if (m->nparams)
+            sr_next(p);
+        if (p->tok.kind != SR_TOK_WORD || sr_is_keyword(p->tok.text, p->tok.len) || p->tok.len > SR_MAX_IDENT)
+            return sr_fail_token(p, "a parameter name");
+        if (m->nparams == SR_MAX_MACRO_PARAMS)
+            return sr_fail(p, SR_ERR_LIMIT, "more than " SR_PARSE_STR(SR_MAX_MACRO_PARAMS) " macro parameters",
+                           "", "");
+        m->param[m->nparams] = p->tok.text;
+        m->param_len[m->nparams++] = (unsigned char)p->tok.len;
+        sr_next(p);
+    }
+    m->body = p->lx;             /* just after ')' */
+    m->file = p->file;
+    d = sr_decl_define(p, ntext, nlen, name);
+    if (!d)
+        return sr_fail_at(p, SR_ERR_NOMEM, line, col, "memory block too small for the scene", "", "");
+    d->macro = m;
+    return sr_flow_skip(p, 1, 0, "#macro", line, col) == SR_D_NONE ? -1 : 0;
+}
+
+/* NAME(A1, ..., An): the arguments become the call's locals, the tokens of
+ * the body come next, and its #end brings the caller back after ')'. */
+static int sr_flow_call(sr_parser *p, const sr_decl *md)
+{
+    const sr_macro *m = md->macro;
+    sr_decl *args[SR_MAX_MACRO_PARAMS];
+    sr_flow_frame *f;
+    int line = p->tok.line, col = p->tok.col, i;
+    SR_TRY(sr_flow_open(p, "a macro's name"));
+    for (i = 0; i < m->nparams; i++) {
+        if (sr_is_punct(p, ')'))
+            break;
+        if (i)
+            SR_TRY(sr_expect_punct(p, ','));
+        p->scope++;              /* the argument is read in the caller's scope, stored for the call's */
+        args[i] = sr_decl_new(p, m->param[i], m->param_len[i]);
+        p->scope--;
+        if (!args[i])
+            return sr_fail_at(p, SR_ERR_NOMEM, line, col, "memory block too small for the scene", "", "");
+        SR_TRY(sr_parse_full_expression(p, &args[i]->value));
+    }
+    if (i != m->nparams || !sr_is_punct(p, ')'))
+        return sr_fail_at(p, SR_ERR_SYNTAX, line, col, "macro '", md->name,
+                          i != m->nparams ? "' called with too few arguments" : "' called with too many arguments");
+    SR_TRY(sr_flow_push(p, SR_FLOW_MACRO, line, col, &f));
+    f->back = p->lx;             /* just after the call's ')' */
+    f->file = p->file;
+    f->locals = p->locals;
+    p->locals = 0;
+    p->scope++;
+    for (i = 0; i < m->nparams; i++)
+        sr_decl_link_local(p, args[i]);
+    p->lx = m->body;
+    p->file = m->file;
+    p->ctx->file = m->file;
     return 0;
 }
 
@@ -512,7 +626,7 @@ static int sr_flow_directive(sr_parser *p, sr_dir d)
     case SR_D_ERROR:
         return sr_flow_message(p, d, line, col);
     case SR_D_MACRO:
-        return sr_fail_at(p, SR_ERR_UNSUPPORTED, line, col, "unsupported directive '#macro'", "", "");
+        return sr_flow_macro(p, line, col);
     case SR_D_NONE:
         break;
     }
@@ -537,6 +651,26 @@ void sr_next(sr_parser *p)
         }
         if (p->tok.kind == SR_TOK_EOF && !p->failed && sr_include_pop(p))
             continue;            /* the end of an included file: its parent goes on */
+        if (p->tok.kind == SR_TOK_WORD) {
+            const sr_decl *md;
+            int name = p->name_next;
+            p->name_next = 0;
+            if (name || p->failed || !(md = sr_lookup(p, p->tok.text, p->tok.len)) || !md->macro)
+                return;
+            if (p->flow_busy) {
+                sr_flow_fail(p, SR_ERR_UNSUPPORTED, p->tok.line, p->tok.col, "a macro call inside a directive's "
+                             "parameters or another call's arguments is not supported", "", "");
+                return;
+            }
+            p->flow_busy = 1;
+            if (sr_flow_call(p, md) < 0 || p->failed) {
+                p->flow_busy = 0;
+                sr_flow_halt(p);
+                return;
+            }
+            p->flow_busy = 0;
+            continue;
+        }
         d = sr_dir_of(&p->tok);
         if (d == SR_D_NONE)
             return;              /* #declare, #include, #version: the statement layer's */

@@ -37,6 +37,10 @@ static int sr_parse_declare(sr_parser *p)
     const char *ntext;
     size_t nlen;
     int line, col;
+    int local = sr_streq_n(p->tok.text, p->tok.len, "local");
+#if SR_ENABLE_DIRECTIVES
+    p->name_next = 1;            /* the name, even a macro's, is not a call here */
+#endif
     sr_next(p);                  /* #declare / #local */
     if (p->tok.kind != SR_TOK_WORD)
         return sr_fail_token(p, "an identifier after #declare");
@@ -77,9 +81,11 @@ static int sr_parse_declare(sr_parser *p)
     }
     /* defined before the ';' is passed: reading past it may run a
      * directive (#end of a loop, #if) that uses the name (parse_flow.c) */
-    d = sr_decl_define(p, ntext, nlen, name);
+    d = local ? sr_decl_define_local(p, ntext, nlen, name) : sr_decl_define(p, ntext, nlen, name);
     if (!d)
         return sr_fail_at(p, SR_ERR_NOMEM, line, col, "memory block too small for the scene", "", "");
+    if (d->macro)
+        return sr_fail_at(p, SR_ERR_SYNTAX, line, col, "cannot #declare '", name, "': it names a #macro");
     d->value = v;
     if (v.kind == SR_V_FLOAT || v.kind == SR_V_VECTOR || v.kind == SR_V_COLOUR)
         SR_TRY(sr_declare_semicolon(p));

@@ -62,7 +62,8 @@
 #define SR_MAX_IMAGE_SIZE 16384   /* width and height, each */
 #endif
 #ifndef SR_MAX_FLOW_DEPTH
-#define SR_MAX_FLOW_DEPTH 16      /* #if / #while / #for / #switch open at once */
+#define SR_MAX_FLOW_DEPTH 16      /* #if / #while / #for / #switch / macro calls open
+                                     at once (so macros recurse at most this deep) */
 #endif
 #ifndef SR_MAX_PARSE_TOKENS
 #define SR_MAX_PARSE_TOKENS 10000000   /* tokens a scene may take to read, loops
@@ -70,6 +71,9 @@
 #endif
 #ifndef SR_MAX_LOOP_PASSES
 #define SR_MAX_LOOP_PASSES 1000000     /* #while / #for passes in one scene */
+#endif
+#ifndef SR_MAX_MACRO_PARAMS
+#define SR_MAX_MACRO_PARAMS 16    /* parameters of a #macro */
 #endif
 #ifndef SR_MAX_INCLUDE_DEPTH
 #define SR_MAX_INCLUDE_DEPTH 8    /* #include files open at once */
@@ -104,6 +108,9 @@
 #endif
 #if SR_MAX_LOOP_PASSES < 1 || SR_MAX_LOOP_PASSES > 100000000
 #error "SR_MAX_LOOP_PASSES must be in 1..100000000"
+#endif
+#if SR_MAX_MACRO_PARAMS < 1 || SR_MAX_MACRO_PARAMS > 64
+#error "SR_MAX_MACRO_PARAMS must be in 1..64"
 #endif
 #if SR_MAX_INCLUDE_DEPTH < 1 || SR_MAX_INCLUDE_DEPTH > 64
 #error "SR_MAX_INCLUDE_DEPTH must be in 1..64"

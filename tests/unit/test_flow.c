@@ -44,6 +44,7 @@ static const struct {
     { "open_if.inc", "#if (1) sphere { 0, 1 }" },
     { "end.inc", "#end" },
     { "ball.inc", "sphere { 0, 1 }" },
+    { "macros.inc", "#macro Two() sphere { 0, 1 } sphere { 0, 2 } #end" },
 };
 static int include_calls;
 static int use_includes = 1;
@@ -240,7 +241,6 @@ static void test_errors(void **state)
     expect_err("#case (1) " S, SR_ERR_SYNTAX, 1, 1, "#case without #switch");
     expect_err("#if (1 < <1, 2, 3>) #end", SR_ERR_UNSUPPORTED, 1, 10, "comparison");
     expect_err("#if (1 ! 2) #end", SR_ERR_SYNTAX, 1, 10, "'=' after '!'");
-    expect_err("#macro M() #end", SR_ERR_UNSUPPORTED, 1, 1, "#macro");
     expect_err("#debug 5", SR_ERR_SYNTAX, 1, 8, "a string");
     expect_err("#undef 5", SR_ERR_SYNTAX, 1, 8, "an identifier after #undef");
     expect_err("#if (1) /* never closed", SR_ERR_SYNTAX, 1, 24, "unterminated /* comment");
@@ -313,6 +313,43 @@ static void test_random_soup(void **state)
     }
 }
 
+static void test_macros(void **state)
+{
+    (void)state;
+    assert_int_equal(objects("#macro Ball(R) sphere { 0, R } #end Ball(1) Ball(2)"), 2);
+    assert_true(ctx->objects[1].g.sphere.radius == SR_R(2));
+    /* a macro as an expression; arguments read in the caller's scope */
+    assert_int_equal(run("#macro Sq(X) (X * X) #end #declare A = 3; #declare B = Sq(A + 1); sphere { 0, B }"),
+                     SR_OK);
+    assert_true(ctx->objects[0].g.sphere.radius == SR_R(16));
+    /* recursion, bounded by the frame table */
+    assert_int_equal(run("#macro F(N) #if (N <= 1) 1 #else N * F(N - 1) #end #end sphere { 0, F(5) }"), SR_OK);
+    assert_true(ctx->objects[0].g.sphere.radius == SR_R(120));
+    expect_err("#macro F(N) F(N + 1) #end\nF(1)", SR_ERR_LIMIT, 1, 13, "nested too deeply");
+    /* #local stays in the call, a parameter shadows a global, #declare is global */
+    assert_int_equal(run("#declare X = 5; #declare Y = 1;\n"
+                         "#macro M(X) #local Z = X * 2; #declare Y = Z + X; #end\n"
+                         "M(1) sphere { <X, Y, 0>, 1 } #ifdef (Z) sphere { 0, 9 } #end"), SR_OK);
+    assert_int_equal(ctx->nobjects, 1);
+    assert_true(ctx->objects[0].g.sphere.centre.x == SR_R(5));
+    assert_true(ctx->objects[0].g.sphere.centre.y == SR_R(3));
+    /* loops and conditions inside a body; a #for counter local to the call */
+    assert_int_equal(objects("#macro Row(N) #for (I, 1, N) sphere { <I, 0, 0>, 0.4 } #end #end Row(3) Row(2)"), 5);
+    /* the body runs from its file: a macro from an include, called in the scene */
+    assert_int_equal(objects("#include \"macros.inc\" Two() Two()"), 4);
+    /* errors */
+    expect_err("#macro M(A) #end\nM(1, 2)", SR_ERR_SYNTAX, 2, 1, "called with too many arguments");
+    expect_err("#macro M(A, B) #end\nM(1)", SR_ERR_SYNTAX, 2, 1, "called with too few arguments");
+    expect_err("#macro M(A) #end\nM", SR_ERR_SYNTAX, 2, 2, "'(' after a macro's name");
+    expect_err("#macro M(A) sphere { 0, 1 }", SR_ERR_SYNTAX, 1, 1, "#macro has no matching #end");
+    expect_err("#macro M() 1 #end #if (M()) #end", SR_ERR_UNSUPPORTED, 1, 24, "macro call inside");
+    expect_err("#macro M() #end #declare M = 1;", SR_ERR_SYNTAX, 1, 26, "names a #macro");
+    expect_err("#macro M() #end\n#macro N() #if (1) #end #end\n#macro O() #end #end", SR_ERR_SYNTAX, 3, 17,
+               "#end without");
+    /* a macro's body cannot close a directive of its caller */
+    expect_err("#macro E() #end #end\n#if (1) E() ", SR_ERR_SYNTAX, 1, 17, "#end without");
+}
+
 static void test_includes(void **state)
 {
     (void)state;
@@ -355,6 +392,7 @@ int main(void)
         cmocka_unit_test(test_bounds),
         cmocka_unit_test(test_random_soup),
         cmocka_unit_test(test_includes),
+        cmocka_unit_test(test_macros),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
