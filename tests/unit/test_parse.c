@@ -818,7 +818,7 @@ static void test_include_and_directives(void **state)
     expect_err("#include \"shapes.inc\"", SR_ERR_UNSUPPORTED, 1, 10, "cannot include \"shapes.inc\"");
     expect_err("#include \"colors.inc\"\n#include \"textures.inc\"", SR_ERR_UNSUPPORTED, 2, 10, "textures.inc");
     expect_err("#include colors.inc", SR_ERR_SYNTAX, 1, 10, "a file name in quotes");
-    expect_err("\n  #macro Foo() #end", SR_ERR_UNSUPPORTED, 2, 3, "unsupported directive '#macro'");
+    expect_err("\n  #fopen F \"x\" read", SR_ERR_UNSUPPORTED, 2, 3, "unsupported directive '#fopen'");
 #if SR_ENABLE_DIRECTIVES
     ok("#if (1) #end #while (0) #end");      /* tests/unit/test_flow.c has the rest */
 #else
