@@ -37,6 +37,10 @@ static int sr_parse_declare(sr_parser *p)
     const char *ntext;
     size_t nlen;
     int line, col;
+    int local = sr_streq_n(p->tok.text, p->tok.len, "local");
+#if SR_ENABLE_DIRECTIVES
+    p->name_next = 1;            /* the name, even a macro's, is not a call here */
+#endif
     sr_next(p);                  /* #declare / #local */
     if (p->tok.kind != SR_TOK_WORD)
         return sr_fail_token(p, "an identifier after #declare");
@@ -75,14 +79,62 @@ static int sr_parse_declare(sr_parser *p)
     } else {
         SR_TRY(sr_parse_expression(p, &v));
     }
+    /* defined before the ';' is passed: reading past it may run a
+     * directive (#end of a loop, #if) that uses the name (parse_flow.c) */
+    d = local ? sr_decl_define_local(p, ntext, nlen, name) : sr_decl_define(p, ntext, nlen, name);
+    if (!d)
+        return sr_fail_at(p, SR_ERR_NOMEM, line, col, "memory block too small for the scene", "", "");
+    if (d->macro)
+        return sr_fail_at(p, SR_ERR_SYNTAX, line, col, "cannot #declare '", name, "': it names a #macro");
+    d->value = v;
     if (v.kind == SR_V_FLOAT || v.kind == SR_V_VECTOR || v.kind == SR_V_COLOUR)
         SR_TRY(sr_declare_semicolon(p));
     else
         sr_accept_punct(p, ';');
-    d = sr_decl_define(p, ntext, nlen, name);
-    if (!d)
-        return sr_fail_at(p, SR_ERR_NOMEM, line, col, "memory block too small for the scene", "", "");
-    d->value = v;
+    return 0;
+}
+
+/* #include "NAME" (not colors.inc): the caller's sr_config.include reads
+ * it; its tokens come next, then the parent's after the name. */
+static int sr_include_push(sr_parser *p)
+{
+    const sr_config *cfg = &p->ctx->cfg;
+    char name[128], msg[96];
+    const char *text = 0, *path = 0;
+    size_t len = 0;
+    sr_strbuf sb;
+    sr_include_frame *f;
+    sr_sb_init(&sb, name, sizeof name);
+    sr_put_printable(&sb, p->tok.text, p->tok.len > sizeof name - 1 ? sizeof name - 1 : p->tok.len);
+    if (!cfg->include)
+        return sr_fail(p, SR_ERR_UNSUPPORTED, "cannot include \"", name, "\": only \"colors.inc\" is built in");
+    if (p->tok.len >= sizeof name || p->tok.len == 0)
+        return sr_fail(p, SR_ERR_SYNTAX, "cannot include \"", name, "\": not a file name");
+    if (p->ninc >= SR_MAX_INCLUDE_DEPTH)
+        return sr_fail(p, SR_ERR_LIMIT, "cannot include \"", name,
+                       "\": includes nested too deeply (more than " SR_PARSE_STR(SR_MAX_INCLUDE_DEPTH) ")");
+    msg[0] = '\0';
+    if (cfg->include(cfg->include_user, name, p->file, &text, &len, &path, msg, sizeof msg) != 0 ||
+        (!text && len) || !path) {
+        char tail[sizeof msg + 4];
+        msg[sizeof msg - 1] = '\0';
+        sr_sb_init(&sb, tail, sizeof tail);
+        sr_sb_puts(&sb, "\": ");
+        sr_sb_puts(&sb, msg[0] ? msg : "not found");
+        return sr_fail(p, SR_ERR_IO, "cannot include \"", name, tail);
+    }
+    f = &p->inc[p->ninc++];
+    f->lx = p->lx;
+    f->file = p->file;
+#if SR_ENABLE_DIRECTIVES
+    f->nflow = p->nflow;
+#else
+    f->nflow = 0;
+#endif
+    p->file = path;
+    p->ctx->file = path;          /* warnings name the file they are in */
+    sr_lex_init(&p->lx, text ? text : "", len);
+    sr_next(p);
     return 0;
 }
 
@@ -101,13 +153,8 @@ static int sr_parse_directive(sr_parser *p)
         sr_next(p);
         if (p->tok.kind != SR_TOK_STRING)
             return sr_fail_token(p, "a file name in quotes after #include");
-        if (!sr_streq_n(p->tok.text, p->tok.len, "colors.inc")) {
-            char file[64];
-            sr_sb_init(&sb, file, sizeof file);
-            sr_put_printable(&sb, p->tok.text, p->tok.len > 48 ? 48 : p->tok.len);
-            return sr_fail(p, SR_ERR_UNSUPPORTED, "cannot include \"", file,
-                           "\": only \"colors.inc\" is built in");
-        }
+        if (!sr_streq_n(p->tok.text, p->tok.len, "colors.inc"))
+            return sr_include_push(p);
         p->colors_included = 1;
         sr_version_colors_inc(p, line, col);
         sr_next(p);
@@ -115,6 +162,18 @@ static int sr_parse_directive(sr_parser *p)
     }
     sr_sb_init(&sb, name, sizeof name);
     sr_sb_putn(&sb, p->tok.text, p->tok.len > SR_MAX_IDENT ? SR_MAX_IDENT : p->tok.len);
+#if !SR_ENABLE_DIRECTIVES
+    {
+        static const char *const flow[] = { "if", "ifdef", "ifndef", "else", "elseif", "end", "while", "for",
+                                            "switch", "case", "range", "break", "undef", "debug", "warning",
+                                            "error" };
+        size_t i;
+        for (i = 0; i < sizeof flow / sizeof flow[0]; i++)
+            if (sr_streq_n(p->tok.text, p->tok.len, flow[i]))
+                return sr_fail(p, SR_ERR_UNSUPPORTED, "directive '#", name,
+                               "' was compiled out (SR_ENABLE_DIRECTIVES=0)");
+    }
+#endif
     return sr_fail(p, SR_ERR_UNSUPPORTED, "unsupported directive '#", name, "'");
 }
 
@@ -132,9 +191,11 @@ static int sr_parse_global_settings(sr_parser *p)
             sr_real g;
             sr_next(p);
             SR_TRY(sr_parse_float(p, &g));
-            if (g != SR_R(1))
-                return sr_fail_at(p, SR_ERR_UNSUPPORTED, line, col,
-                                  "assumed_gamma other than 1.0 is not supported", "", "");
+            /* POV-Ray 3.7: the scene's working gamma; its output is the
+             * rendered value to the power g, then the file's encoding */
+            if (!(g >= SR_R(0.1) && g <= SR_R(10)))
+                return sr_fail_at(p, SR_ERR_RANGE, line, col, "assumed_gamma must be in 0.1..10", "", "");
+            ctx->assumed_gamma = g;
             p->has_assumed_gamma = 1;
         } else if (sr_is_word(p, "ambient_light")) {
             sr_value c;

@@ -137,8 +137,10 @@ static void test_empty_file_is_ok(void **state)
     static const char *empties[] = { "", "   \n\t\n", "// just a comment\n", "/* a /* nested */ one */",
                                      "#version 3.7;", "global_settings { assumed_gamma 1.0 }" };
     size_t i;
-    sr_config cfg = { W, H, 0u, 0, 0 };
+    sr_config cfg = SR_CONFIG_DEFAULT;
     (void)state;
+    cfg.width = W;
+    cfg.height = H;
     for (i = 0; i < sizeof empties / sizeof empties[0]; i++) {
         ok(empties[i]);
         assert_int_equal(ctx->nobjects, 0);
@@ -424,7 +426,8 @@ static void test_global_settings_and_background(void **state)
     ASSERT_RGB(ctx->background, 1, 1, 1, 0);
     ok("global_settings { max_trace_level 2.6 }");          /* integers are rounded */
     assert_int_equal(ctx->max_trace_level, 3);
-    expect_err("global_settings { assumed_gamma 2.2 }", SR_ERR_UNSUPPORTED, 1, 19, "assumed_gamma");
+    expect_err("global_settings { assumed_gamma 0 }", SR_ERR_RANGE, 1, 19, "assumed_gamma must be in 0.1..10");
+    expect_err("global_settings { assumed_gamma 11 }", SR_ERR_RANGE, 1, 19, "assumed_gamma must be in 0.1..10");
     /* POV-Ray traces max_trace_level 0 or below as 1 (measured) and caps
      * it at 256 with a warning (test_warnings) */
     ok("global_settings { max_trace_level 0 }");
@@ -817,9 +820,13 @@ static void test_include_and_directives(void **state)
     expect_err("#include \"shapes.inc\"", SR_ERR_UNSUPPORTED, 1, 10, "cannot include \"shapes.inc\"");
     expect_err("#include \"colors.inc\"\n#include \"textures.inc\"", SR_ERR_UNSUPPORTED, 2, 10, "textures.inc");
     expect_err("#include colors.inc", SR_ERR_SYNTAX, 1, 10, "a file name in quotes");
-    expect_err("\n  #macro Foo() #end", SR_ERR_UNSUPPORTED, 2, 3, "unsupported directive '#macro'");
-    expect_err("#if (1) #end", SR_ERR_UNSUPPORTED, 1, 1, "unsupported directive '#if'");
-    expect_err("#while (0) #end", SR_ERR_UNSUPPORTED, 1, 1, "unsupported directive '#while'");
+    expect_err("\n  #fopen F \"x\" read", SR_ERR_UNSUPPORTED, 2, 3, "unsupported directive '#fopen'");
+#if SR_ENABLE_DIRECTIVES
+    ok("#if (1) #end #while (0) #end");      /* tests/unit/test_flow.c has the rest */
+#else
+    expect_err("#if (1) #end", SR_ERR_UNSUPPORTED, 1, 1, "'#if' was compiled out (SR_ENABLE_DIRECTIVES=0)");
+    expect_err("#while (0) #end", SR_ERR_UNSUPPORTED, 1, 1, "'#while' was compiled out");
+#endif
     expect_err("#default { finish { ambient 0 } }", SR_ERR_UNSUPPORTED, 1, 1, "unsupported directive '#default'");
     expect_err("#{", SR_ERR_UNSUPPORTED, 1, 1, "unsupported directive '#'");
     expect_err("# 42", SR_ERR_UNSUPPORTED, 1, 1, "unsupported directive '#42'");
@@ -938,11 +945,14 @@ static void test_deep_rgb_chain(void **state)
     assert_true(pid >= 0);
     if (pid == 0) {
         size_t n = (size_t)snprintf(text, sizeof text, "background { ");
-        sr_config cfg = { W, H, 1000u, 0, 0 };
+        sr_config cfg = SR_CONFIG_DEFAULT;
         sr_context *c = NULL;
         sr_error e;
         sr_status st;
         int i;
+        cfg.width = W;
+        cfg.height = H;
+        cfg.gamma_milli = 1000u;
         for (i = 0; i < 100000; i++) {
             memcpy(text + n, "rgb ", 4);
             n += 4;
