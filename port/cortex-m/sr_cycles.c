@@ -30,8 +30,9 @@ void sr_cm_systick(void)
 
 static void sr_cyc_spin(uint32_t n)
 {
-    /* exactly 2 instructions an iteration: subs, bne */
-    __asm__ volatile("1: subs %0, %0, #1\n\tbne 1b" : "+r"(n) :: "cc");
+    /* exactly 2 instructions an iteration: subs, bne (unified syntax: GCC
+     * wraps Thumb-1 inline asm in .syntax divided, port/microbit's M0) */
+    __asm__ volatile(".syntax unified\n1: subs %0, %0, #1\n\tbne 1b" : "+r"(n) :: "cc");
 }
 
 /* Is there a DWT with a cycle counter, and does it count? */
