@@ -1,7 +1,12 @@
-/* sr_semihost.c - ARM semihosting calls, without newlib.
+/* sr_semihost.c - ARM and RISC-V semihosting calls, without newlib.
  *
- * A call is r0 = operation, r1 = pointer to its argument block, then
- * `bkpt 0xab` (Thumb: the M-profile encoding); the result comes back in r0.
+ * ARM (M-profile): r0 = operation, r1 = pointer to its argument block, then
+ * `bkpt 0xab` (the Thumb encoding); the result comes back in r0.
+ * RISC-V (the RISC-V semihosting spec, QEMU >= 7.0): a0 and a1 the same,
+ * then the uncompressed sequence `slli x0,x0,0x1f; ebreak; srai x0,x0,7`
+ * (the two no-ops around ebreak mark it as a semihosting call; they must
+ * not straddle a page, hence the alignment); the result in a0. The
+ * operations and their argument blocks are ARM's on both.
  */
 #include "sr_semihost.h"
 
@@ -13,6 +18,17 @@
 #define SYS_EXIT_EXTENDED  0x20
 #define ADP_STOPPED_APPLICATION_EXIT 0x20026u
 
+#if defined(__riscv)
+static int sr_semi_call(int op, const void *arg)
+{
+    register int a0 __asm__("a0") = op;
+    register const void *a1 __asm__("a1") = arg;
+    __asm__ volatile(".option push\n\t.option norvc\n\t.balign 16\n\t"
+                     "slli x0, x0, 0x1f\n\tebreak\n\tsrai x0, x0, 7\n\t.option pop"
+                     : "+r"(a0) : "r"(a1) : "memory");
+    return a0;
+}
+#else
 static int sr_semi_call(int op, const void *arg)
 {
     register int r0 __asm__("r0") = op;
@@ -20,6 +36,7 @@ static int sr_semi_call(int op, const void *arg)
     __asm__ volatile("bkpt 0xab" : "+r"(r0) : "r"(r1) : "memory");
     return r0;
 }
+#endif
 
 static size_t sr_strlen(const char *s)
 {

@@ -1,8 +1,9 @@
-/* sr_semihost.h - ARM semihosting (bkpt 0xab on M-profile), only the calls
- * the bare-metal ARM ports need: files, the console and exit with a status.
+/* sr_semihost.h - ARM semihosting (bkpt 0xab on M-profile) and RISC-V
+ * semihosting (ebreak between two marker no-ops), only the calls the
+ * bare-metal ports need: files, the console and exit with a status.
  *
  * The debugger or QEMU (-semihosting-config enable=on,target=native) serves
- * the calls; without one, bkpt 0xab faults. Paths are relative to the
+ * the calls; without one, bkpt 0xab (ebreak) faults. Paths are relative to the
  * directory QEMU runs in.
  */
 #ifndef SR_SEMIHOST_H

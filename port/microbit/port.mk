@@ -55,7 +55,7 @@ SR_MB_HOST_PSNR := $(O)/host/sr_psnr
 SR_MB_ENV = SR_BM_QEMU="$(QEMU_SYSTEM_ARM) -M microbit" SR_BM_TIMEOUT=$(SR_MB_TIMEOUT) \
             NM="$(SR_MB_CROSS)nm" SIZE="$(SR_MB_CROSS)size" \
             SR_BM_W=$(SR_MB_W) SR_BM_H=$(SR_MB_H) SR_BM_SCENE=$(SR_MB_SCENE) \
-            SR_BM_BOARD=microbit SR_BM_CPU="Cortex-M0 (nRF51822)" SR_BM_CLOCK_HZ=16000000
+            SR_BM_BOARD=microbit SR_BM_CPU=Cortex-M0/nRF51822 SR_BM_CLOCK_HZ=16000000
 
 .PHONY: all check size cycles run host-tools
 all: $(SR_MB_ELF)
