@@ -99,6 +99,7 @@ def main(argv):
     skipped = open(skipped).read() if os.path.exists(skipped) else ""
     if "Cortex-M" not in skipped:
         cortex_m(out)
+        boards(out)
     check("plot written", os.path.exists(os.path.join(rdir, "accuracy_vs_time.png")) or "the plot" in skipped)
     print("%d passed, %d failed" % (sum(results), len(results) - sum(results)))
     return 0 if all(results) else 1
@@ -132,6 +133,50 @@ def cortex_m(out):
                                  or fs[0]["flash_delta"] != 0 else []) +
                ["%s grows the flash" % r["compiled_out"] for r in fs if r["flash_delta"] > 0] +
                (["full flash differs from make size"] if fs and fs[0]["flash"] != imgs["scanray"]["flash"] else []))
+
+
+def boards(out):
+    """boards.py's table: every port's targets ran (or, off CI, a tool is
+    missing and named), and each row's figures hang together."""
+    try:
+        with open(os.path.join(out, "boards.csv"), newline="") as f:
+            rows = [{k: num(v) if k in ("flash", "data", "bss", "stack_hw", "stack", "ram", "block", "used",
+                                        "instructions_per_pixel", "pixels", "clock_hz", "frame_s_320x240")
+                     else v for k, v in r.items()} for r in csv.DictReader(f)]
+        with open(os.path.join(out, "boards.json")) as f:
+            bj = json.load(f)
+    except (OSError, ValueError) as e:
+        check("boards: results parse", False, str(e))
+        return
+    check("boards: ports found (cortex-m among them)", "cortex-m" in bj["ports"], " ".join(bj["ports"]))
+    for name, t in sorted(bj["targets"].items()):
+        if t["status"] != 0 and t["missing"] and os.environ.get("CI") != "true":
+            print("bench: *** boards: make PORT=%s %s: SKIPPED — install the Debian package %s ***"
+                  % (t["port"], t["target"], t["missing"]))
+            continue
+        check("boards: make PORT=%s %s exits 0" % (t["port"], t["target"]), t["status"] == 0,
+              "; ".join(t["errors"])[:300])
+    for r in rows:
+        bad = []
+        if not (r["flash"] or 0) > 0:
+            bad.append("flash")
+        if r["stack_hw"] is None or not 0 < r["stack_hw"] <= r["stack"]:
+            bad.append("stack high-water not in (0, reserved]")
+        elif r["ram"] != r["data"] + r["bss"] + r["stack_hw"]:
+            bad.append("ram != data + bss + stack_hw")
+        if r["used"] is None or not 0 < r["used"] <= r["block"] <= r["bss"]:
+            bad.append("not 0 < used <= block <= bss")
+        if not (r["instructions_per_pixel"] or 0) > 0 or not (r["pixels"] or 0) > 0:
+            bad.append("no instructions per pixel")
+        if r["math"] not in ("fixed", "float"):
+            bad.append("math unknown")
+        if r["port"] in ("microbit", "hifive1") and (r["math"] != "fixed" or r["pixels"] != 320 * 240):
+            bad.append("not the fixed-point image at 320x240")
+        if r["frame_s_320x240"] is None or not r["clock_hz"]:
+            bad.append("no clock, no frame time")
+        elif abs(r["frame_s_320x240"] - r["instructions_per_pixel"] * 320 * 240 / r["clock_hz"]) > 0.01:
+            bad.append("frame time != instructions/pixel x 76800 / clock")
+        check("boards: %s %s figures hang together" % (r["port"], r["image"]), not bad, "; ".join(bad))
 
 
 if __name__ == "__main__":

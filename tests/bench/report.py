@@ -4,7 +4,7 @@
     python3 tests/bench/report.py OUTDIR REPORT_DIR
 
 Reads OUTDIR/results.csv, meta.json and (when the Cortex-M section ran)
-cortex_m.csv / cortex_m.json; writes REPORT_DIR/REPORT.md (the fixed text of
+cortex_m.csv / cortex_m.json and boards.csv / boards.json; writes REPORT_DIR/REPORT.md (the fixed text of
 REPORT.md.in with the generated tables in its $$placeholders) and, through
 gnuplot and plot.gp, REPORT_DIR/accuracy_vs_time.png.
 """
@@ -166,6 +166,35 @@ def cortex_m(cm, cmj):
     return config, images, features
 
 
+def frame(x):
+    return "n/a" if x is None else "%.2f s" % x if x < 100 else "%.0f s (%.1f min)" % (x, x / 60)
+
+
+def boards(bd, bdj):
+    """The board table (boards.csv) and a line per port target that did not run."""
+    if not bdj:
+        return "(not measured: see the run table)"
+    rows = []
+    for r in bd:
+        n = {k: num(r[k]) for k in r}
+        rows.append([r["board"], r["cpu"], "`%s.elf` (`PORT=%s`)" % (r["image"], r["port"]), r["math"], r["parser"],
+                     "**%s**" % cnt(n["flash"]),
+                     "**%s** (%s + %s + %s)" % (cnt(n["ram"]), cnt(n["data"]), cnt(n["bss"]), cnt(n["stack_hw"])),
+                     "**%s** (over %s px)" % (cnt(n["instructions_per_pixel"]), cnt(n["pixels"])), r["clock_note"],
+                     "**%s**" % frame(n["frame_s_320x240"])])
+    text = table(["board", "CPU", "image", "math", "parser", "flash", "RAM: data + bss + stack high-water",
+                  "instructions/pixel", "clock used", "frame %dx%d at that clock" % (bdj["width"], bdj["height"])],
+                 rows, right=range(5, 8))
+    notes = []
+    for t in bdj["targets"].values():
+        if t["status"] != 0:
+            notes.append("- `make PORT=%s %s` exit %d%s: %s" % (
+                t["port"], t["target"], t["status"],
+                " (install the Debian package %s)" % t["missing"] if t["missing"] else "",
+                "; ".join(t["errors"])[:200]))
+    return text + ("\n\nNot measured:\n" + "\n".join(notes) if notes else "")
+
+
 def main(argv):
     if len(argv) != 2:
         print("usage: report.py OUTDIR REPORT_DIR", file=sys.stderr)
@@ -179,6 +208,7 @@ def main(argv):
             return read(f)
     rows, meta = load("results.csv", lambda f: list(csv.DictReader(f))), load("meta.json", json.load)
     cm, cmj = load("cortex_m.csv", lambda f: list(csv.DictReader(f)), []), load("cortex_m.json", json.load)
+    bd, bdj = load("boards.csv", lambda f: list(csv.DictReader(f)), []), load("boards.json", json.load)
     run = table(["run", ""], [
         ("date, duration", "%s, %.1f min (%s run); tree %s" % (meta["start"], meta["minutes"], meta["mode"],
                                                                 meta["tree"])),
@@ -201,7 +231,7 @@ def main(argv):
     with open(os.path.join(HERE, "REPORT.md.in")) as f:
         text = string.Template(f.read()).substitute(
             run=run, headlines=headlines(rows, meta, cm), rows=all_rows(rows),
-            cortex_m_config=cm_config, cortex_m=cm_images, features=features,
+            cortex_m_config=cm_config, cortex_m=cm_images, features=features, boards=boards(bd, bdj),
             crosschecks="\n".join(crosschecks))
     with open(os.path.join(rdir, "REPORT.md.tmp"), "w") as f:
         f.write(text)

@@ -3,7 +3,7 @@
 #
 # usage: tests/bench/run.sh [--quick] [--report-dir DIR] [--build-root O] SCANRAY PSNR OUTDIR
 #
-# Runs cortex_m.py (-> OUTDIR/cortex_m.csv), measure.py (-> OUTDIR/results.csv),
+# Runs cortex_m.py (-> OUTDIR/cortex_m.csv), boards.py (-> OUTDIR/boards.csv), measure.py (-> OUTDIR/results.csv),
 # report.py (-> REPORT.md and accuracy_vs_time.png in DIR: tests/bench/, or
 # OUTDIR with --quick) and check.py (the numbers are sane; never a timing
 # threshold). Last line "N passed, M failed"; exit 1 if any failed, 2 on a
@@ -31,7 +31,7 @@ fi
 out=$3
 [[ -n $report_dir ]] || { (( ${#quick[@]} )) && report_dir=$out || report_dir=$here; }
 mkdir -p "$out/bin" "$report_dir" || exit 2
-rm -f "$out"/{results.csv,meta.json,cortex_m.csv,cortex_m.json,skipped.txt}
+rm -f "$out"/{results.csv,meta.json,cortex_m.csv,cortex_m.json,boards.csv,boards.json,skipped.txt}
 
 fail() { echo "bench: $1"; echo "0 passed, 1 failed"; exit 1; }
 # missing TOOL PACKAGE WHAT: fail under CI, else note WHAT as skipped
@@ -56,6 +56,9 @@ missing "${CROSS_COMPILE:-arm-none-eabi-}gcc" gcc-arm-none-eabi "Cortex-M sectio
 cp "$1" "$out/bin/scanray" && cp "$2" "$out/bin/sr_psnr" || exit 2
 if [[ -n $cm ]]; then
     python3 "$here/cortex_m.py" "${quick[@]}" "$build_root" "$out" || fail "cortex_m.py failed"
+    # the board table: every port with size and cycles targets (a port whose
+    # tools are missing is named in it; check.py fails on it under CI)
+    python3 "$here/boards.py" "$build_root" "$out" || fail "boards.py failed"
 fi
 python3 "$here/measure.py" "${quick[@]}" "${povray[@]}" "$out/bin/scanray" "$out/bin/sr_psnr" "$out" \
     || fail "measure.py failed"
