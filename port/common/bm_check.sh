@@ -8,7 +8,9 @@
 #   its stack high-water mark stays under the reserved stack;
 #   FAULT_ELF (faults on purpose) reports the fault and exits 3.
 # Last line: "N passed, M failed"; exit status 1 if any failed.
-# Environment: SR_BM_W, SR_BM_H, SR_BM_SCENE, and bm_lib.sh's.
+# Without the QEMU of SR_BM_QEMU: a failure when CI=true, else skipped with
+# a message naming the Debian package SR_BM_QEMU_PKG.
+# Environment: SR_BM_W, SR_BM_H, SR_BM_SCENE, SR_BM_QEMU_PKG, and bm_lib.sh's.
 set -u
 . "$(dirname "$0")/bm_lib.sh"
 board=$1 cli=$2 psnr=$3 elf=$4 fault=${5:-}
@@ -16,6 +18,17 @@ W=${SR_BM_W:-320} H=${SR_BM_H:-240} scene=${SR_BM_SCENE:-scenes/soft_2x2.pov}
 pass=0 fail=0
 ok()  { echo "$board: PASS: $*"; pass=$((pass + 1)); }
 bad() { echo "$board: FAIL: $*"; fail=$((fail + 1)); }
+# no QEMU: a failure under CI, else skipped with the package to install
+qemu=${SR_BM_QEMU%% *}
+if ! command -v "$qemu" >/dev/null 2>&1; then
+    if [ "${CI:-}" = true ]; then
+        bad "$qemu not found: install the Debian package ${SR_BM_QEMU_PKG:-qemu-system}"
+        echo "$pass passed, $fail failed"
+        exit 1
+    fi
+    echo "$board: SKIPPED: $qemu not found: install the Debian package ${SR_BM_QEMU_PKG:-qemu-system}"
+    exit 0
+fi
 tmp=$(mktemp -d "${TMPDIR:-/tmp}/scanray-bm.XXXXXX") || exit 2
 
 u=$("${NM:-nm}" -u "$elf")

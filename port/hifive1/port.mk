@@ -49,10 +49,14 @@ include port/common/bare.mk
 
 SR_HF_ELF := $(BUILD)/scanray.elf
 $(eval $(call SR_BM_IMAGE,rv32,$(SR_HF_ELF),$(SR_HF_CC),$(SR_HF_CPU),$(SR_HF_MATH),src/real_fixed.c,$(SR_HF_SRCS),$(SR_HF)/fe310.ld,$(SR_HF_DEFS)))
+# an image that traps on purpose (an illegal instruction in its main), to
+# check the trap report
+SR_HF_ELF_FAULT := $(BUILD)/test/scanray-fault.elf
+$(eval $(call SR_BM_IMAGE,fault,$(SR_HF_ELF_FAULT),$(SR_HF_CC),$(SR_HF_CPU),$(SR_HF_MATH),,$(filter-out port/cortex-m/main.c,$(SR_HF_SRCS)) $(SR_HF)/sr_rv_fault.c,$(SR_HF)/fe310.ld,$(SR_HF_DEFS)))
 
 SR_HF_HOST_CLI := $(O)/host/scanray
 SR_HF_HOST_PSNR := $(O)/host/sr_psnr
-SR_HF_ENV = SR_BM_QEMU="$(QEMU_SYSTEM_RISCV32) -M sifive_e" SR_BM_TIMEOUT=$(SR_HF_TIMEOUT) \
+SR_HF_ENV = SR_BM_QEMU="$(QEMU_SYSTEM_RISCV32) -M sifive_e" SR_BM_QEMU_PKG=qemu-system-misc SR_BM_TIMEOUT=$(SR_HF_TIMEOUT) \
             NM="$(SR_HF_CROSS)nm" SIZE="$(SR_HF_CROSS)size" \
             SR_BM_W=$(SR_HF_W) SR_BM_H=$(SR_HF_H) SR_BM_SCENE=$(SR_HF_SCENE) \
             SR_BM_BOARD=hifive1 SR_BM_CPU=RV32IMAC/FE310 SR_BM_CLOCK_HZ=320000000
@@ -64,8 +68,9 @@ host-tools:
 	$(Q)$(MAKE) --no-print-directory PORT=host O=$(O) CROSS_COMPILE= CC=$(HOSTCC) \
 	    $(SR_HF_HOST_CLI) $(SR_HF_HOST_PSNR)
 
-check: $(SR_HF_ELF) host-tools
-	$(Q)$(SR_HF_ENV) port/common/bm_check.sh hifive1 $(SR_HF_HOST_CLI) $(SR_HF_HOST_PSNR) $(SR_HF_ELF)
+check: $(SR_HF_ELF) $(SR_HF_ELF_FAULT) host-tools
+	$(Q)$(SR_HF_ENV) port/common/bm_check.sh hifive1 $(SR_HF_HOST_CLI) $(SR_HF_HOST_PSNR) $(SR_HF_ELF) \
+	    $(SR_HF_ELF_FAULT)
 
 size: $(SR_HF_ELF)
 	$(Q)$(SR_HF_ENV) port/common/bm_size.sh $(SR_HF_ELF)

@@ -52,7 +52,7 @@ $(eval $(call SR_BM_IMAGE,fault,$(SR_MB_ELF_FAULT),$(SR_MB_CC),$(SR_MB_CPU),$(SR
 
 SR_MB_HOST_CLI := $(O)/host/scanray
 SR_MB_HOST_PSNR := $(O)/host/sr_psnr
-SR_MB_ENV = SR_BM_QEMU="$(QEMU_SYSTEM_ARM) -M microbit" SR_BM_TIMEOUT=$(SR_MB_TIMEOUT) \
+SR_MB_ENV = SR_BM_QEMU="$(QEMU_SYSTEM_ARM) -M microbit" SR_BM_QEMU_PKG=qemu-system-arm SR_BM_TIMEOUT=$(SR_MB_TIMEOUT) \
             NM="$(SR_MB_CROSS)nm" SIZE="$(SR_MB_CROSS)size" \
             SR_BM_W=$(SR_MB_W) SR_BM_H=$(SR_MB_H) SR_BM_SCENE=$(SR_MB_SCENE) \
             SR_BM_BOARD=microbit SR_BM_CPU=Cortex-M0/nRF51822 SR_BM_CLOCK_HZ=16000000
