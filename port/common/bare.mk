@@ -69,3 +69,14 @@ $(2): $$(SR_BM_OBJS_$(1)) $(8) $(BUILD)/$(1)/link.flags
 
 -include $$(SR_BM_OBJS_$(1):.o=.d)
 endef
+
+# $(call SR_BM_RELINK,variant,image,cc,cpu flags,linker script,stack bytes):
+# the objects of an SR_BM_IMAGE variant linked again with another stack
+# size (check's stack-overflow image: link only, no second core build)
+define SR_BM_RELINK
+SR_BM_RELINK_FLAGS_$(2) := -nostdlib -Wl,--gc-sections -Wl,--defsym,__stack_size=$(6) -Wl,-T,$(5)
+$(2): $$(SR_BM_OBJS_$(1)) $(5) $(BUILD)/$(1)/link.flags
+	@mkdir -p $$(dir $$@)
+	@$$(if $$(Q),echo "  LD      $$@")
+	$$(Q)$(3) $(4) $$(CFLAGS) $$(SR_BM_RELINK_FLAGS_$(2)) -o $$@ $$(SR_BM_OBJS_$(1)) -lgcc
+endef

@@ -1,19 +1,21 @@
 #!/bin/sh
-# port/common/bm_check.sh BOARD HOST_CLI SR_PSNR FIXED_ELF [FAULT_ELF] - a
+# port/common/bm_check.sh BOARD HOST_CLI SR_PSNR FIXED_ELF [FAULT_ELF [OVERFLOW_ELF]] - a
 # bare-metal board's `make check`:
 #   the image has no undefined symbols and links no soft-float helpers
 #   (it is the fixed-point core);
 #   it runs under QEMU, exits 0 and writes scanray.ppm with the P6 header of
 #   SR_BM_W x SR_BM_H, equal byte for byte to `scanray --math fixed`;
 #   its stack high-water mark stays under the reserved stack;
-#   FAULT_ELF (faults on purpose) reports the fault and exits 3.
+#   FAULT_ELF (faults on purpose) reports the fault and exits 3;
+#   OVERFLOW_ELF (FIXED_ELF with too small a stack) says the stack
+#   overflowed and exits 3 (not a hang, not a wrong image).
 # Last line: "N passed, M failed"; exit status 1 if any failed.
 # Without the QEMU of SR_BM_QEMU: a failure when CI=true, else skipped with
 # a message naming the Debian package SR_BM_QEMU_PKG.
 # Environment: SR_BM_W, SR_BM_H, SR_BM_SCENE, SR_BM_QEMU_PKG, and bm_lib.sh's.
 set -u
 . "$(dirname "$0")/bm_lib.sh"
-board=$1 cli=$2 psnr=$3 elf=$4 fault=${5:-}
+board=$1 cli=$2 psnr=$3 elf=$4 fault=${5:-} overflow=${6:-}
 W=${SR_BM_W:-320} H=${SR_BM_H:-240} scene=${SR_BM_SCENE:-scenes/soft_2x2.pov}
 pass=0 fail=0
 ok()  { echo "$board: PASS: $*"; pass=$((pass + 1)); }
@@ -77,6 +79,16 @@ if [ -n "$fault" ]; then
         ok "a fault reports through semihosting and exits 3: $(head -n 1 "$tmp/fault/stderr.txt")"
     else
         bad "fault image: status $st (want 3), stderr: $(head -n 2 "$tmp/fault/stderr.txt")"
+    fi
+fi
+
+if [ -n "$overflow" ]; then
+    sr_bm_run "$overflow" "$tmp/overflow"
+    st=$?
+    if [ $st -eq 3 ] && grep -q 'the stack overflowed' "$tmp/overflow/stderr.txt"; then
+        ok "too small a stack ($(sr_bm_sections "$overflow" | awk '{print $4}') bytes) is reported and exits 3: $(grep -v = "$tmp/overflow/stderr.txt" | tr '\n' ' ')"
+    else
+        bad "overflow image: status $st (want 3 and 'the stack overflowed'), stderr: $(grep -v = "$tmp/overflow/stderr.txt" | head -n 2)"
     fi
 fi
 

@@ -54,6 +54,11 @@ $(eval $(call SR_BM_IMAGE,rv32,$(SR_HF_ELF),$(SR_HF_CC),$(SR_HF_CPU),$(SR_HF_MAT
 SR_HF_ELF_FAULT := $(BUILD)/test/scanray-fault.elf
 $(eval $(call SR_BM_IMAGE,fault,$(SR_HF_ELF_FAULT),$(SR_HF_CC),$(SR_HF_CPU),$(SR_HF_MATH),,$(filter-out port/cortex-m/main.c,$(SR_HF_SRCS)) $(SR_HF)/sr_rv_fault.c,$(SR_HF)/fe310.ld,$(SR_HF_DEFS)))
 
+# the same objects with a 6 KB stack, under the ~7 KB the render needs:
+# check's stack-overflow image
+SR_HF_ELF_OVERFLOW := $(BUILD)/test/scanray-overflow.elf
+$(eval $(call SR_BM_RELINK,rv32,$(SR_HF_ELF_OVERFLOW),$(SR_HF_CC),$(SR_HF_CPU),$(SR_HF)/fe310.ld,6144))
+
 SR_HF_HOST_CLI := $(O)/host/scanray
 SR_HF_HOST_PSNR := $(O)/host/sr_psnr
 SR_HF_ENV = SR_BM_QEMU="$(QEMU_SYSTEM_RISCV32) -M sifive_e" SR_BM_QEMU_PKG=qemu-system-misc SR_BM_TIMEOUT=$(SR_HF_TIMEOUT) \
@@ -68,9 +73,9 @@ host-tools:
 	$(Q)$(MAKE) --no-print-directory PORT=host O=$(O) CROSS_COMPILE= CC=$(HOSTCC) \
 	    $(SR_HF_HOST_CLI) $(SR_HF_HOST_PSNR)
 
-check: $(SR_HF_ELF) $(SR_HF_ELF_FAULT) host-tools
+check: $(SR_HF_ELF) $(SR_HF_ELF_FAULT) $(SR_HF_ELF_OVERFLOW) host-tools
 	$(Q)$(SR_HF_ENV) port/common/bm_check.sh hifive1 $(SR_HF_HOST_CLI) $(SR_HF_HOST_PSNR) $(SR_HF_ELF) \
-	    $(SR_HF_ELF_FAULT)
+	    $(SR_HF_ELF_FAULT) $(SR_HF_ELF_OVERFLOW)
 
 size: $(SR_HF_ELF)
 	$(Q)$(SR_HF_ENV) port/common/bm_size.sh $(SR_HF_ELF)

@@ -18,6 +18,7 @@ void sr_rv_start(void)
 
 void sr_rv_trap_report(void)
 {
+    extern uint32_t __stack_bottom[];
     uint32_t cause, epc, tval;
     SR_RV_CSRR("mcause", cause);
     SR_RV_CSRR("mepc", epc);
@@ -29,7 +30,11 @@ void sr_rv_trap_report(void)
     sr_semi_puts(" mtval=");
     sr_semi_put_hex(tval);
     sr_semi_puts("\n");
-    if (sr_cm_stack_high_water() >= sr_cm_stack_size())
+    /* a load or store access fault (mcause 5, 7) just under the stack,
+     * which starts at the bottom of RAM: the stack overflowed */
+    if (((cause == 5u || cause == 7u) && tval < (uint32_t)(uintptr_t)__stack_bottom &&
+         (uint32_t)(uintptr_t)__stack_bottom - tval <= 4096u) ||
+        sr_cm_stack_high_water() >= sr_cm_stack_size())
         sr_semi_puts("scanray: fault: the stack overflowed (raise SR_HF_STACK)\n");
     sr_semi_exit(3);
 }

@@ -4,7 +4,8 @@
  *   0x20000000 .. 0x20003fff  SRAM, 16 KB     stack (first), .data, .bss
  *
  * The stack comes first in RAM and grows down toward 0x20000000: an
- * overflow leaves RAM (a bus fault on QEMU's nRF51) instead of overwriting
+ * overflow leaves RAM (a HardFault on QEMU's nRF51: with SR_MB_STACK=4096 the
+ * image reports "the stack overflowed" and exits 3) instead of overwriting
  * .data/.bss. Its size is __stack_size (port.mk passes
  * -Wl,--defsym,__stack_size=N before -T, from SR_MB_STACK).
  */

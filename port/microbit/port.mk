@@ -50,6 +50,11 @@ SR_MB_ELF_FAULT := $(BUILD)/test/scanray-fault.elf
 $(eval $(call SR_BM_IMAGE,m0,$(SR_MB_ELF),$(SR_MB_CC),$(SR_MB_CPU),$(SR_MB_MATH),src/real_fixed.c,$(SR_MB_SRCS),$(SR_MB)/nrf51.ld,$(SR_MB_DEFS)))
 $(eval $(call SR_BM_IMAGE,fault,$(SR_MB_ELF_FAULT),$(SR_MB_CC),$(SR_MB_CPU),$(SR_MB_MATH),src/real_fixed.c,$(SR_MB_SRCS),$(SR_MB)/nrf51.ld,$(SR_MB_DEFS) -DSR_CM_FAULT_TEST=1))
 
+# the same objects with a 6 KB stack, under the ~7 KB the render needs:
+# check's stack-overflow image
+SR_MB_ELF_OVERFLOW := $(BUILD)/test/scanray-overflow.elf
+$(eval $(call SR_BM_RELINK,m0,$(SR_MB_ELF_OVERFLOW),$(SR_MB_CC),$(SR_MB_CPU),$(SR_MB)/nrf51.ld,6144))
+
 SR_MB_HOST_CLI := $(O)/host/scanray
 SR_MB_HOST_PSNR := $(O)/host/sr_psnr
 SR_MB_ENV = SR_BM_QEMU="$(QEMU_SYSTEM_ARM) -M microbit" SR_BM_QEMU_PKG=qemu-system-arm SR_BM_TIMEOUT=$(SR_MB_TIMEOUT) \
@@ -64,9 +69,9 @@ host-tools:
 	$(Q)$(MAKE) --no-print-directory PORT=host O=$(O) CROSS_COMPILE= CC=$(HOSTCC) \
 	    $(SR_MB_HOST_CLI) $(SR_MB_HOST_PSNR)
 
-check: $(SR_MB_ELF) $(SR_MB_ELF_FAULT) host-tools
+check: $(SR_MB_ELF) $(SR_MB_ELF_FAULT) $(SR_MB_ELF_OVERFLOW) host-tools
 	$(Q)$(SR_MB_ENV) port/common/bm_check.sh microbit $(SR_MB_HOST_CLI) $(SR_MB_HOST_PSNR) \
-	    $(SR_MB_ELF) $(SR_MB_ELF_FAULT)
+	    $(SR_MB_ELF) $(SR_MB_ELF_FAULT) $(SR_MB_ELF_OVERFLOW)
 
 size: $(SR_MB_ELF)
 	$(Q)$(SR_MB_ENV) port/common/bm_size.sh $(SR_MB_ELF)

@@ -71,20 +71,25 @@ __attribute__((naked)) void sr_mb_hardfault(void)
 
 void sr_mb_fault_report(const uint32_t *frame, uint32_t exc_return)
 {
+    extern uint32_t __stack_bottom[];
     uint32_t ipsr;
     __asm__ volatile("mrs %0, ipsr" : "=r"(ipsr));
     sr_semi_puts("scanray: fault: exception ");
     sr_semi_put_u64(ipsr & 0x3fu);
-    sr_semi_puts(" pc=");
-    sr_semi_put_hex(frame[6]);
-    sr_semi_puts(" lr=");
-    sr_semi_put_hex(frame[5]);
+    /* a frame below the stack is below RAM: reading it would fault again
+     * (a lockup on v6-M), so its PC and LR are not shown */
+    if (frame >= __stack_bottom) {
+        sr_semi_puts(" pc=");
+        sr_semi_put_hex(frame[6]);
+        sr_semi_puts(" lr=");
+        sr_semi_put_hex(frame[5]);
+    }
     sr_semi_puts(" sp=");
     sr_semi_put_hex((uint32_t)(uintptr_t)frame);
     sr_semi_puts(" exc_return=");
     sr_semi_put_hex(exc_return);
     sr_semi_puts("\n");
-    if (sr_cm_stack_high_water() >= sr_cm_stack_size())
+    if (frame < __stack_bottom || sr_cm_stack_high_water() >= sr_cm_stack_size())
         sr_semi_puts("scanray: fault: the stack overflowed (raise SR_MB_STACK)\n");
     sr_semi_exit(3);
 }
