@@ -135,9 +135,40 @@ def cortex_m(out):
                (["full flash differs from make size"] if fs and fs[0]["flash"] != imgs["scanray"]["flash"] else []))
 
 
+def boards_conventions():
+    """boards.py's parse on the output shapes other ports print: cortex-m's
+    cycles names, an image that reports its clock, a compiled-scene image,
+    a port whose cycles lines match its size rows only by order."""
+    sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+    import boards as bd
+    row = "%-42s 1000 4 900 500 600 1404 800 700 100\n"
+    cm = bd.parse("cortex-m", "".join(row % ("build/cortex-m/%s.elf" % n) for n in
+                                      ("scanray", "scanray-m4f", "scanray-compiled")),
+                  "fixed: timer=systick pixels=76800 math_fixed=1 instructions_per_pixel=6000\n"
+                  "m4f: timer=systick pixels=76800 math_fixed=0 instructions_per_pixel=2000\n"
+                  "compiled: timer=systick pixels=76800 math_fixed=1 instructions_per_pixel=5900\n")
+    by = {r["image"]: r for r in cm}
+    check("boards: cortex-m output parsed (names, clocks, parser)",
+          len(cm) == 3 and by["scanray"]["instructions_per_pixel"] == 6000 and by["scanray"]["clock_hz"] == 72e6
+          and by["scanray-m4f"]["clock_hz"] == 168e6 and by["scanray-m4f"]["math"] == "float"
+          and by["scanray-compiled"]["parser"].startswith("no") and by["scanray"]["parser"] == "yes"
+          and by["scanray-compiled"]["instructions_per_pixel"] == 5900
+          and abs(by["scanray"]["frame_s_320x240"] - 6000 * 76800 / 72e6) < 0.001, repr(cm)[:300])
+    st = bd.parse("stm32vldiscovery", row % "build/stm32vldiscovery/scanray-f100.elf",
+                  "fixed: timer=systick pixels=76800 math_fixed=1 instructions_per_pixel=6500\n")
+    mb = bd.parse("microbit", row % "build/microbit/scanray.elf",
+                  "scanray: timer=systick pixels=76800 math_fixed=1 instructions_per_pixel=26000 "
+                  "image=build/microbit/scanray.elf board=microbit cpu=Cortex-M0/nRF51822 clock_hz=16000000\n")
+    check("boards: a row matched by order takes its port's clock; a reported clock wins",
+          len(st) == 1 and st[0]["instructions_per_pixel"] == 6500 and st[0]["clock_hz"] == 24e6 and
+          len(mb) == 1 and mb[0]["clock_hz"] == 16e6 and mb[0]["cpu"] == "Cortex-M0/nRF51822" and
+          mb[0]["frame_s_320x240"] == 124.8, repr(st + mb)[:300])
+
+
 def boards(out):
     """boards.py's table: every port's targets ran (or, off CI, a tool is
     missing and named), and each row's figures hang together."""
+    boards_conventions()
     try:
         with open(os.path.join(out, "boards.csv"), newline="") as f:
             rows = [{k: num(v) if k in ("flash", "data", "bss", "stack_hw", "stack", "ram", "block", "used",
