@@ -108,6 +108,7 @@ def main(argv):
     skipped = open(skipped).read() if os.path.exists(skipped) else ""
     if "Cortex-M" not in skipped:
         cortex_m(out)
+        boards(out)
     check("plot written", os.path.exists(os.path.join(rdir, "accuracy_vs_time.png")) or "the plot" in skipped)
     print("%d passed, %d failed" % (sum(results), len(results) - sum(results)))
     return 0 if all(results) else 1
@@ -141,6 +142,81 @@ def cortex_m(out):
                                  or fs[0]["flash_delta"] != 0 else []) +
                ["%s grows the flash" % r["compiled_out"] for r in fs if r["flash_delta"] > 0] +
                (["full flash differs from make size"] if fs and fs[0]["flash"] != imgs["scanray"]["flash"] else []))
+
+
+def boards_conventions():
+    """boards.py's parse on the output shapes other ports print: cortex-m's
+    cycles names, an image that reports its clock, a compiled-scene image,
+    a port whose cycles lines match its size rows only by order."""
+    sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+    import boards as bd
+    row = "%-42s 1000 4 900 500 600 1404 800 700 100\n"
+    cm = bd.parse("cortex-m", "".join(row % ("build/cortex-m/%s.elf" % n) for n in
+                                      ("scanray", "scanray-m4f", "scanray-compiled")),
+                  "fixed: timer=systick pixels=76800 math_fixed=1 instructions_per_pixel=6000\n"
+                  "m4f: timer=systick pixels=76800 math_fixed=0 instructions_per_pixel=2000\n"
+                  "compiled: timer=systick pixels=76800 math_fixed=1 instructions_per_pixel=5900\n")
+    by = {r["image"]: r for r in cm}
+    check("boards: cortex-m output parsed (names, clocks, parser)",
+          len(cm) == 3 and by["scanray"]["instructions_per_pixel"] == 6000 and by["scanray"]["clock_hz"] == 72e6
+          and by["scanray-m4f"]["clock_hz"] == 168e6 and by["scanray-m4f"]["math"] == "float"
+          and by["scanray-compiled"]["parser"].startswith("no") and by["scanray"]["parser"] == "yes"
+          and by["scanray-compiled"]["instructions_per_pixel"] == 5900
+          and abs(by["scanray"]["frame_s_320x240"] - 6000 * 76800 / 72e6) < 0.001, repr(cm)[:300])
+    st = bd.parse("stm32vldiscovery", row % "build/stm32vldiscovery/scanray-f100.elf",
+                  "fixed: timer=systick pixels=76800 math_fixed=1 instructions_per_pixel=6500\n")
+    mb = bd.parse("microbit", row % "build/microbit/scanray.elf",
+                  "scanray: timer=systick pixels=76800 math_fixed=1 instructions_per_pixel=26000 "
+                  "image=build/microbit/scanray.elf board=microbit cpu=Cortex-M0/nRF51822 clock_hz=16000000\n")
+    check("boards: a row matched by order takes its port's clock; a reported clock wins",
+          len(st) == 1 and st[0]["instructions_per_pixel"] == 6500 and st[0]["clock_hz"] == 24e6 and
+          len(mb) == 1 and mb[0]["clock_hz"] == 16e6 and mb[0]["cpu"] == "Cortex-M0/nRF51822" and
+          mb[0]["frame_s_320x240"] == 124.8, repr(st + mb)[:300])
+
+
+def boards(out):
+    """boards.py's table: every port's targets ran (or, off CI, a tool is
+    missing and named), and each row's figures hang together."""
+    boards_conventions()
+    try:
+        with open(os.path.join(out, "boards.csv"), newline="") as f:
+            rows = [{k: num(v) if k in ("flash", "data", "bss", "stack_hw", "stack", "ram", "block", "used",
+                                        "instructions_per_pixel", "pixels", "clock_hz", "frame_s_320x240")
+                     else v for k, v in r.items()} for r in csv.DictReader(f)]
+        with open(os.path.join(out, "boards.json")) as f:
+            bj = json.load(f)
+    except (OSError, ValueError) as e:
+        check("boards: results parse", False, str(e))
+        return
+    check("boards: ports found (cortex-m among them)", "cortex-m" in bj["ports"], " ".join(bj["ports"]))
+    for name, t in sorted(bj["targets"].items()):
+        if t["status"] != 0 and t["missing"] and os.environ.get("CI") != "true":
+            print("bench: *** boards: make PORT=%s %s: SKIPPED — install the Debian package %s ***"
+                  % (t["port"], t["target"], t["missing"]))
+            continue
+        check("boards: make PORT=%s %s exits 0" % (t["port"], t["target"]), t["status"] == 0,
+              "; ".join(t["errors"])[:300])
+    for r in rows:
+        bad = []
+        if not (r["flash"] or 0) > 0:
+            bad.append("flash")
+        if r["stack_hw"] is None or not 0 < r["stack_hw"] <= r["stack"]:
+            bad.append("stack high-water not in (0, reserved]")
+        elif r["ram"] != r["data"] + r["bss"] + r["stack_hw"]:
+            bad.append("ram != data + bss + stack_hw")
+        if r["used"] is None or not 0 < r["used"] <= r["block"] <= r["bss"]:
+            bad.append("not 0 < used <= block <= bss")
+        if not (r["instructions_per_pixel"] or 0) > 0 or not (r["pixels"] or 0) > 0:
+            bad.append("no instructions per pixel")
+        if r["math"] not in ("fixed", "float"):
+            bad.append("math unknown")
+        if r["port"] in ("microbit", "hifive1") and (r["math"] != "fixed" or r["pixels"] != 320 * 240):
+            bad.append("not the fixed-point image at 320x240")
+        if r["frame_s_320x240"] is None or not r["clock_hz"]:
+            bad.append("no clock, no frame time")
+        elif abs(r["frame_s_320x240"] - r["instructions_per_pixel"] * 320 * 240 / r["clock_hz"]) > 0.01:
+            bad.append("frame time != instructions/pixel x 76800 / clock")
+        check("boards: %s %s figures hang together" % (r["port"], r["image"]), not bad, "; ".join(bad))
 
 
 if __name__ == "__main__":
