@@ -328,10 +328,13 @@ check-vm:
 FUZZ_CC ?= clang
 FUZZ_SECONDS ?= 60
 FUZZ_BIN := $(O)/fuzz/fuzz_parse
+# the parse-work bounds scaled down for the fuzzer, so an endless #while
+# ends in milliseconds under ASan (the bounds' own tests: tests/unit/test_flow.c)
+SR_FUZZ_LIMITS := -DSR_MAX_PARSE_TOKENS=200000 -DSR_MAX_LOOP_PASSES=20000
 $(FUZZ_BIN): tests/fuzz/fuzz_parse.c $(CORE_SRCS) $(wildcard include/scanray/*.h src/*.h)
 	@mkdir -p $(dir $@)
 	$(Q)$(FUZZ_CC) -std=c99 -g -O1 -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=all \
-	    -Iinclude -Isrc -o $@ tests/fuzz/fuzz_parse.c $(CORE_SRCS)
+	    $(SR_FUZZ_LIMITS) -Iinclude -Isrc -o $@ tests/fuzz/fuzz_parse.c $(CORE_SRCS)
 
 # every input the fuzzer ever crashed on stays as a regression test
 check-fuzz-regressions: $(FUZZ_BIN)

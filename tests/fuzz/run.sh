@@ -9,7 +9,7 @@ work=$2
 seconds=$3
 here=$(cd "$(dirname "$0")" && pwd)
 mkdir -p "$work/corpus" "$work/crashes"
-cp "$here"/../../scenes/*.pov "$here"/regressions/* "$work/corpus/" 2>/dev/null
+cp "$here"/../../scenes/*.pov "$here"/../parity/directives/*.pov "$here"/regressions/* "$work/corpus/" 2>/dev/null
 "$fuzzer" -max_total_time="$seconds" -max_len=8192 -timeout=10 -rss_limit_mb=2048 \
     -artifact_prefix="$work/crashes/" -print_final_stats=1 "$work/corpus" >"$work/fuzz.log" 2>&1
 rc=$?
