@@ -390,8 +390,8 @@ def variants():
     add(Variant("dir_comments", "// and nested /* /* */ */ comments",
                 decl="/* a block /* nested */ comment */\n// a line comment\n",
                 ball_extra="/* inline */ // to the end\n"))
-    add(Variant("dir_include_other", "an include other than colors.inc: refused", expect="refuse",
-                decl='#include "textures.inc"\n'))
+    add(Variant("dir_include_missing", "an include that is nowhere on the search path: refused at its line:col",
+                expect="refuse", decl='#include "no_such_file_anywhere.inc"\n'))
 
     # ---- textures ------------------------------------------------------------
     add(Variant("tex_block", "texture { pigment finish }",
