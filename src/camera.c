@@ -135,6 +135,14 @@ sr_status sr_camera_apply(const sr_context *ctx, sr_camera_items *c, sr_cam_item
 /* From 3.5 on POV-Ray applies camera items in a fixed order, whatever the
  * file's: right, direction, angle, up, sky, location, look_at. Below 3.5
  * they were applied as read (sr_camera_apply). */
+void sr_camera_derive(sr_camera *cam)
+{
+    cam->dir_unit = sr_v3_norm(cam->direction);
+    cam->right_unit = sr_v3_norm(cam->right);
+    cam->up_unit = sr_v3_norm(cam->up);
+    cam->lens_radius = sr_div(cam->aperture, SR_R(4));
+}
+
 sr_status sr_camera_build(sr_context *ctx, const sr_camera_items *c, sr_error *err)
 {
     sr_camera *cam = &ctx->cam;
@@ -163,11 +171,8 @@ sr_status sr_camera_build(sr_context *ctx, const sr_camera_items *c, sr_error *e
     cam->direction = b.direction;
     cam->right = b.right;
     cam->up = b.up;
-    cam->dir_unit = sr_v3_norm(b.direction);
-    cam->right_unit = sr_v3_norm(b.right);
-    cam->up_unit = sr_v3_norm(b.up);
     cam->aperture = c->aperture;
-    cam->lens_radius = sr_div(c->aperture, SR_R(4));
+    sr_camera_derive(cam);
     cam->blur_samples = c->blur_samples;
     cam->blur_min = c->blur_min;
     cam->confidence = c->confidence;

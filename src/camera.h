@@ -46,6 +46,10 @@ sr_status sr_camera_apply(const sr_context *ctx, sr_camera_items *c, sr_cam_item
  * and errors at the camera's line:col; fills ctx->cam. */
 sr_status sr_camera_build(sr_context *ctx, const sr_camera_items *items, sr_error *err);
 
+/* The unit vectors and the lens radius from location, direction, right,
+ * up and aperture (the parse and a compiled scene's load share it). */
+void sr_camera_derive(sr_camera *cam);
+
 /* The pinhole ray through image point (px, py) in pixels: px in [0, W),
  * py in [0, H), y down. Pixel (x, y)'s centre is (x + 1/2, y + 1/2). */
 void sr_camera_ray(const sr_camera *cam, const sr_config *cfg, sr_real px, sr_real py, sr_ray *r);

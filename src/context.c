@@ -6,6 +6,7 @@
 #include "light.h"
 #include "normalize.h"
 #include "parse.h"
+#include "scene_blob.h"
 #include "util.h"
 
 static sr_status sr_set_error(sr_error *err, sr_status st, const char *file, const char *a, const char *b)
@@ -128,12 +129,13 @@ sr_status sr_scene_prepare(sr_context *ctx, sr_error *err)
     return SR_OK;
 }
 
-sr_status sr_create(sr_context **out, void *mem, size_t mem_size, const sr_config *cfg,
-                    const char *text, size_t len, const char *file, sr_error *err)
+/* The checks and the context every path starts with: *ctx in the block,
+ * with the parser's defaults. */
+static sr_status sr_context_begin(sr_context **out, void *mem, size_t mem_size, const sr_config *cfg,
+                                  const void *input, size_t len, const char *file, sr_error *err)
 {
     sr_arena arena;
     sr_context *ctx;
-    sr_status st;
     if (err) {
         err->status = SR_OK;
         err->file = file;
@@ -143,7 +145,7 @@ sr_status sr_create(sr_context **out, void *mem, size_t mem_size, const sr_confi
     if (!out)
         return sr_set_error(err, SR_ERR_ARG, file, "no place for the context (out is NULL)", 0);
     *out = 0;
-    if (!mem || !cfg || (!text && len))
+    if (!mem || !cfg || (!input && len))
         return sr_set_error(err, SR_ERR_ARG, file, "NULL memory block, config or text", 0);
     if (cfg->width < 1 || cfg->height < 1 || cfg->width > SR_MAX_IMAGE_SIZE || cfg->height > SR_MAX_IMAGE_SIZE)
         return sr_set_error(err, SR_ERR_ARG, file, "image size out of range (1..SR_MAX_IMAGE_SIZE)", 0);
@@ -159,7 +161,17 @@ sr_status sr_create(sr_context **out, void *mem, size_t mem_size, const sr_confi
     ctx->ambient_light = sr_rgb3(SR_R(1), SR_R(1), SR_R(1));
     ctx->max_trace_level = 5;
     ctx->adc_bailout = SR_R(0.0039215686);   /* 1/255 */
-    st = sr_parse_scene(ctx, text ? text : "", len, file, err);
+    *out = ctx;
+    return SR_OK;
+}
+
+/* After the scene is in ctx (st: how that went): the precomputation, the
+ * memory message, the seal. */
+static sr_status sr_context_finish(sr_context **out, sr_status st, size_t mem_size, const char *file,
+                                   sr_error *err)
+{
+    sr_context *ctx = *out;
+    *out = 0;
     if (st == SR_OK)
         st = sr_scene_prepare(ctx, err);
     if (st == SR_ERR_NOMEM) {
@@ -183,6 +195,93 @@ sr_status sr_create(sr_context **out, void *mem, size_t mem_size, const sr_confi
     ctx->arena.sealed = 1;
     *out = ctx;
     return SR_OK;
+}
+
+#if SR_ENABLE_PARSER
+#define sr_parse_or_refuse(ctx, text, len, file, err) sr_parse_scene(ctx, text, len, file, err)
+#else
+#define sr_parse_or_refuse(ctx, text, len, file, err) \
+    sr_set_error(err, SR_ERR_UNSUPPORTED, file, "the scene parser was compiled out (SR_ENABLE_PARSER=0): " \
+                 "load a compiled scene (scanray --compile) with sr_create_from_blob", 0)
+#endif
+
+sr_status sr_create(sr_context **out, void *mem, size_t mem_size, const sr_config *cfg,
+                    const char *text, size_t len, const char *file, sr_error *err)
+{
+    sr_status st = sr_context_begin(out, mem, mem_size, cfg, text, len, file, err);
+    if (st != SR_OK)
+        return st;
+    st = sr_parse_or_refuse(*out, text ? text : "", len, file, err);
+    return sr_context_finish(out, st, mem_size, file, err);
+}
+
+sr_status sr_create_from_blob(sr_context **out, void *mem, size_t mem_size, const sr_config *cfg,
+                              const void *blob, size_t len, const char *file, sr_error *err)
+{
+    const unsigned char *b = (const unsigned char *)blob;
+    size_t sec_off = 0, sec_len = 0;
+    int math = 0;
+    sr_status st = sr_context_begin(out, mem, mem_size, cfg, blob, len, file, err);
+    if (st != SR_OK)
+        return st;
+    st = sr_blob_check(b ? b : (const unsigned char *)"", len, &sec_off, &sec_len, &math, err);
+    if (st == SR_OK)
+        st = sr_blob_read(*out, b, sec_off, sec_len, math, err);
+    return sr_context_finish(out, st, mem_size, file, err);
+}
+
+int sr_blob_probe(const void *data, size_t len)
+{
+    const unsigned char *b = (const unsigned char *)data;
+    return b && len >= 4 && b[0] == 'S' && b[1] == 'R' && b[2] == 'B' && b[3] == 'L';
+}
+
+sr_status sr_compile(void *mem, size_t mem_size, const sr_config *cfg, const char *text, size_t len,
+                     const char *file, const void *prev, size_t prev_len,
+                     const unsigned char **blob, size_t *blob_len, sr_error *err)
+{
+    sr_context *ctx;
+    unsigned char *section, *joined;
+    size_t n, off, plen;
+    int math;
+    sr_status st;
+    if (blob)
+        *blob = 0;
+    if (blob_len)
+        *blob_len = 0;
+    st = sr_context_begin(&ctx, mem, mem_size, cfg, text, len, file, err);
+    if (st != SR_OK)
+        return st;
+    if (!blob || !blob_len || (!prev && prev_len))
+        return sr_set_error(err, SR_ERR_ARG, file, "NULL blob, blob_len or prev", 0);
+    if (prev_len) {
+        sr_error perr;
+        st = sr_blob_check((const unsigned char *)prev, prev_len, &off, &plen, &math, &perr);
+        if (st != SR_OK || math == SR_FIXED)
+            return sr_set_error(err, SR_ERR_ARG, file, st != SR_OK ? "prev is not a valid blob"
+                                : "prev already holds this math's section", 0);
+    }
+    st = sr_parse_or_refuse(ctx, text ? text : "", len, file, err);
+    if (st == SR_OK) {
+        /* the scene as parsed, before sr_scene_prepare changes it */
+        n = sr_blob_write_section(ctx, 0, 0);
+        section = (unsigned char *)sr_arena_alloc(&ctx->arena, n);
+        joined = (unsigned char *)sr_arena_alloc(&ctx->arena, SR_BLOB_HEADER_BYTES + prev_len + n);
+        if (!section || !joined)
+            st = SR_ERR_NOMEM;
+        else {
+            sr_blob_write_section(ctx, section, n);
+            *blob_len = sr_blob_join((const unsigned char *)prev, prev_len, section, n, joined);
+            *blob = joined;
+        }
+    }
+    /* the checks of a load: a compiled scene loads wherever its text does */
+    st = sr_context_finish(&ctx, st, mem_size, file, err);
+    if (st != SR_OK) {
+        *blob = 0;
+        *blob_len = 0;
+    }
+    return st;
 }
 
 size_t sr_memory_used(const sr_context *ctx)

@@ -1,5 +1,8 @@
 /* lex.c - the scanner: comments, numbers, words, strings, punctuation. */
 #include "lex.h"
+#include "scanray/sr_config.h"
+
+#if SR_ENABLE_PARSER   /* sr_config.h: 0 leaves the parser out */
 
 void sr_lex_init(sr_lexer *lx, const char *src, size_t len)
 {
@@ -197,3 +200,7 @@ void sr_lex_next(sr_lexer *lx, sr_token *t)
     }
     t->len = (size_t)(lx->src + lx->pos - t->text);
 }
+
+#else
+typedef int sr_lex_compiled_out;   /* ISO C: no empty translation unit */
+#endif

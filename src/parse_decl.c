@@ -3,6 +3,8 @@
 #include "parse.h"
 #include "util.h"
 
+#if SR_ENABLE_PARSER   /* sr_config.h: 0 leaves the parser out */
+
 /* FNV-1a over the name's bytes */
 static uint32_t sr_name_hash(const char *s, size_t n)
 {
@@ -64,3 +66,7 @@ sr_decl *sr_decl_define(sr_parser *p, const char *text, size_t len, const char n
     }
     return d;
 }
+
+#else
+typedef int sr_parse_decl_compiled_out;   /* ISO C: no empty translation unit */
+#endif

@@ -17,6 +17,8 @@
 #include "colors_inc.h"
 #include "util.h"
 
+#if SR_ENABLE_PARSER   /* sr_config.h: 0 leaves the parser out */
+
 static int sr_parse_unary(sr_parser *p, sr_value *out);
 
 static int sr_ncomp(sr_value_kind k)
@@ -517,3 +519,7 @@ int sr_parse_bool_opt(sr_parser *p, int *out)
     *out = 1;
     return 0;
 }
+
+#else
+typedef int sr_parse_expr_compiled_out;   /* ISO C: no empty translation unit */
+#endif

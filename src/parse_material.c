@@ -2,6 +2,8 @@
 #include "parse.h"
 #include "util.h"
 
+#if SR_ENABLE_PARSER   /* sr_config.h: 0 leaves the parser out */
+
 void sr_default_finish(sr_finish *f)
 {
     f->ambient = sr_rgb3(SR_R(0.1), SR_R(0.1), SR_R(0.1));
@@ -189,3 +191,7 @@ int sr_parse_texture_block(sr_parser *p, sr_real pigment[5], sr_finish *f)
     sr_leave(p);
     return 0;
 }
+
+#else
+typedef int sr_parse_material_compiled_out;   /* ISO C: no empty translation unit */
+#endif

@@ -3,6 +3,8 @@
 #include "util.h"
 #include "warn.h"
 
+#if SR_ENABLE_PARSER   /* sr_config.h: 0 leaves the parser out */
+
 static int sr_copy_name(sr_parser *p, char *dst)
 {
     sr_strbuf sb;
@@ -760,3 +762,7 @@ sr_status sr_parse_scene(sr_context *ctx, const char *text, size_t len, const ch
         sr_collect_objects(p);
     return p->failed ? p->status : SR_OK;
 }
+
+#else
+typedef int sr_parse_scene_compiled_out;   /* ISO C: no empty translation unit */
+#endif

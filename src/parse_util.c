@@ -2,6 +2,8 @@
 #include "parse.h"
 #include "util.h"
 
+#if SR_ENABLE_PARSER   /* sr_config.h: 0 leaves the parser out */
+
 int sr_fail_at(sr_parser *p, sr_status st, int line, int col, const char *a, const char *b, const char *c)
 {
     sr_strbuf sb;
@@ -161,3 +163,7 @@ int sr_fail_keyword(sr_parser *p, const char *unsupported_tail, const char *keyw
         return sr_fail(p, SR_ERR_SYNTAX, "keyword '", name, keyword_tail);
     return 0;
 }
+
+#else
+typedef int sr_parse_util_compiled_out;   /* ISO C: no empty translation unit */
+#endif

@@ -18,6 +18,8 @@
 #include "util.h"
 #include "warn.h"
 
+#if SR_ENABLE_PARSER   /* sr_config.h: 0 leaves the parser out */
+
 int sr_language_version(const sr_parser *p)
 {
     return p->version ? p->version : SR_POV_VERSION;
@@ -117,3 +119,7 @@ void sr_version_finish(sr_parser *p)
         sr_warn(p->ctx, line, col, "the scene finished parsing with a language version set to 3.1 or "
                                    "earlier: full backward compatibility with its bugs is not guaranteed");
 }
+
+#else
+typedef int sr_parse_version_compiled_out;   /* ISO C: no empty translation unit */
+#endif

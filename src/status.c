@@ -12,6 +12,7 @@ static const char *const sr_status_text[SR_STATUS_COUNT] = {
     "incomplete scene",
     "aborted by the sink",
     "input/output error",
+    "malformed compiled scene",
 };
 
 const char *sr_strerror(sr_status status)

@@ -118,6 +118,34 @@ sr_status sr_create(sr_context **out, void *mem, size_t mem_size,
                     const sr_config *cfg, const char *text, size_t len,
                     const char *file, sr_error *err);
 
+/* The same from a compiled scene (scanray --compile, or sr_compile): the
+ * blob (len bytes, read in place, any alignment) is checked (magic,
+ * version, length, CRC-32) and every value validated as the parser
+ * validates it; then the same precomputation and fixed-point range checks
+ * as for text. Errors: SR_ERR_BLOB (malformed), SR_ERR_RANGE,
+ * SR_ERR_LIMIT, SR_ERR_UNSUPPORTED, SR_ERR_NOMEM, with "compiled scene,
+ * offset N: ..." in err->msg. A blob may hold a float and a fixed-point
+ * section: each core reads its own (pixels == those of the text); a blob
+ * holding only the other math's is converted, rounded to nearest. Works
+ * with the parser compiled out (SR_ENABLE_PARSER=0). */
+sr_status sr_create_from_blob(sr_context **out, void *mem, size_t mem_size,
+                              const sr_config *cfg, const void *blob, size_t len,
+                              const char *file, sr_error *err);
+
+/* 1 if data starts like a compiled scene (its magic), else 0. */
+int sr_blob_probe(const void *data, size_t len);
+
+/* Compile scene text into a blob in mem (the block also holds the parse;
+ * SR_ERR_NOMEM asks for a larger one): *blob points into mem, *blob_len
+ * bytes. prev/prev_len: a blob of the other math to add this math's
+ * section to (NULL, 0 for none). The scene is loaded as sr_create loads it,
+ * so it fails where the text would. SR_ERR_UNSUPPORTED with
+ * SR_ENABLE_PARSER=0. */
+sr_status sr_compile(void *mem, size_t mem_size, const sr_config *cfg,
+                     const char *text, size_t len, const char *file,
+                     const void *prev, size_t prev_len,
+                     const unsigned char **blob, size_t *blob_len, sr_error *err);
+
 /* Bytes of the block the context actually uses: size your block from it. */
 size_t sr_memory_used(const sr_context *ctx);
 

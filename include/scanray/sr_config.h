@@ -27,6 +27,13 @@
 #define SR_ENABLE_REFLECTION 1    /* finish { reflection } */
 #endif
 
+/* The scene-text parser (POV-Ray's language). 0 leaves it out: the core
+ * then loads only compiled scenes (sr_create_from_blob, made by
+ * scanray --compile) and sr_create/sr_compile fail with SR_ERR_UNSUPPORTED. */
+#ifndef SR_ENABLE_PARSER
+#define SR_ENABLE_PARSER 1
+#endif
+
 /* Limits. Each bounds a loop, a recursion or a table. */
 #ifndef SR_MAX_LIGHTS
 #define SR_MAX_LIGHTS 16          /* light_source statements per scene */
@@ -63,6 +70,9 @@
 
 #if SR_FIXED != 0 && SR_FIXED != 1
 #error "SR_FIXED must be 0 (float) or 1 (fixed point)"
+#endif
+#if SR_ENABLE_PARSER != 0 && SR_ENABLE_PARSER != 1
+#error "SR_ENABLE_PARSER must be 0 or 1"
 #endif
 #if SR_MAX_LIGHTS < 1 || SR_MAX_LIGHTS > 255
 #error "SR_MAX_LIGHTS must be in 1..255"

@@ -13,6 +13,7 @@ typedef enum sr_status {
     SR_ERR_SCENE,       /* the scene is incomplete or inconsistent (no camera ...) */
     SR_ERR_ABORTED,     /* a sink callback asked to stop */
     SR_ERR_IO,          /* for ports: reading or writing failed */
+    SR_ERR_BLOB,        /* a compiled scene is malformed (magic, version, checksum, length) */
     SR_STATUS_COUNT
 } sr_status;
 

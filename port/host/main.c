@@ -332,6 +332,11 @@ int main(int argc, char **argv)
     text = sr_read_file(run.opt.scene, &len);
     if (!text)
         return sr_finish(&run, SR_EXIT_RENDER);
+    if (run.opt.compile) {            /* --compile: the blob instead of an image */
+        rc = sr_compile_scene(&run.opt, &run.out, text, len);
+        free(text);
+        return sr_finish(&run, rc);
+    }
 
     cfg.width = run.opt.width;
     cfg.height = run.opt.height;

@@ -10,7 +10,8 @@
 
 static void sr_usage(FILE *f)
 {
-    fputs("usage: scanray [options] SCENE.pov\n"
+    fputs("usage: scanray [options] SCENE.pov|SCENE.srb\n"
+          "       scanray --compile [--math M] SCENE.pov -o SCENE.srb|SCENE.h\n"
           "Render a POV-Ray 3.7 scene (scanray's subset) scanline by scanline.\n"
           "\n"
           "  -W N, -H N          image size (default 320x240)\n"
@@ -29,6 +30,11 @@ static void sr_usage(FILE *f)
           "  --fb DEV            also show the image on a Linux framebuffer\n"
           "  --leds SPEC         status LEDs: CHIP:busy=N,done=N,error=N or sim[:FILE]\n"
           "  --mem BYTES         memory block for the core (default: automatic)\n"
+          "  --compile           write the parsed scene as a compiled blob (no image):\n"
+          "                      -o FILE.h a C header, else binary (.srb); both\n"
+          "                      maths unless --math names one; a blob renders\n"
+          "                      like its text (scanray SCENE.srb)\n"
+          "  --compile-format F  bin or h: the blob's form whatever -o is named\n"
           "  --stats             print the effect counters (name=value) on stderr\n"
           "  -q                  no progress display\n"
           "  --help, --version\n", f);
@@ -193,6 +199,7 @@ int sr_cli_parse_args(int argc, char **argv, sr_options *opt)
         } else if (!strcmp(a, "--math")) {
             if (!(v = sr_need(argc, argv, &i)))
                 return sr_bad("missing fixed|float after", a);
+            opt->math_given = 1;
             if (!strcmp(v, "fixed")) opt->fixed = 1;
             else if (!strcmp(v, "float")) opt->fixed = 0;
             else return sr_bad("--math takes fixed or float, not", v);
@@ -208,6 +215,14 @@ int sr_cli_parse_args(int argc, char **argv, sr_options *opt)
             if (sr_parse_long(v, 1024, LONG_MAX, &n))
                 return sr_bad("--mem takes a byte count of at least 1024, not", v);
             opt->mem_bytes = (size_t)n;
+        } else if (!strcmp(a, "--compile")) {
+            opt->compile = 1;
+        } else if (!strcmp(a, "--compile-format")) {
+            if (!(v = sr_need(argc, argv, &i)))
+                return sr_bad("missing bin|h after", a);
+            if (!strcmp(v, "bin")) opt->compile_format = SR_COMPILE_BIN;
+            else if (!strcmp(v, "h")) opt->compile_format = SR_COMPILE_HEADER;
+            else return sr_bad("--compile-format takes bin or h, not", v);
         } else if (!strcmp(a, "--force")) {
             opt->force = 1;
         } else if (!strcmp(a, "--stats")) {
@@ -228,5 +243,14 @@ int sr_cli_parse_args(int argc, char **argv, sr_options *opt)
         return sr_bad("--lines goes past the image height", NULL);
     if (opt->y1 < 0)
         opt->y1 = opt->height;
+    if (opt->compile_format && !opt->compile)
+        return sr_bad("--compile-format needs --compile", NULL);
+    if (opt->compile) {
+        /* a compiled scene holds no image: options about one do not apply */
+        if (opt->format_given || opt->fb_dev || opt->leds_spec || opt->y0 != 0 || opt->y1 != opt->height)
+            return sr_bad("--compile writes a compiled scene, not an image: "
+                          "--format, --lines, --fb and --leds do not apply", NULL);
+        return 0;
+    }
     return sr_check_png(opt);
 }

@@ -40,7 +40,13 @@ typedef struct sr_options {
     const char *leds_spec;    /* --leds */
     size_t mem_bytes;         /* --mem: size of the core's block (0: automatic) */
     int force;                /* --force: replace a read-only output file */
+    int math_given;           /* --math was on the command line */
+    int compile;              /* --compile: write the compiled scene, no image */
+    int compile_format;       /* SR_COMPILE_* */
 } sr_options;
+
+/* --compile's output: a C header, or the blob's bytes */
+enum { SR_COMPILE_AUTO, SR_COMPILE_BIN, SR_COMPILE_HEADER };
 
 /* Returns 0 to go on, 1 when --help/--version printed, or
  * SR_EXIT_USAGE after printing the error. */
@@ -107,6 +113,12 @@ int sr_stdfd_was_closed(int fd);
 sr_status sr_create_in_block(const sr_core *core, sr_context **ctx, void **block,
                              size_t size, const sr_config *cfg, const char *text, size_t len,
                              const char *file, sr_error *err, size_t *block_size);
+
+/* --compile (sr_compile.c): text[0..len) compiled (both maths unless
+ * --math named one) and written to out (planned, not yet opened) as a
+ * binary blob or a C header. Returns an SR_EXIT_* code, the message
+ * printed. */
+int sr_compile_scene(const sr_options *opt, sr_output *out, const char *text, size_t len);
 
 /* Progress on stderr (when it is a terminal): lines done, rays/s, time left. */
 typedef struct sr_progress {
