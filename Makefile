@@ -246,6 +246,14 @@ $(BUILD)/tests/test_blur_fx: tests/unit/test_blur.c $(BUILD)/core-fx/scanray_fx.
 	$(Q)$(CC) $(CFLAGS) $(SR_HOST_CFLAGS) -DSR_FIXED=1 -DSR_FIXED_TRAP=$(FIXED_TRAP) -Isrc -o $@ $< \
 	    $(BUILD)/core-fx/scanray_fx.o.raw $(UNIT_LIBS) -lm
 
+# compiled scenes (sr_compile, sr_create_from_blob) once more against the fixed core
+UNIT_BINS += $(BUILD)/tests/test_blob_fx
+$(BUILD)/tests/test_blob_fx: tests/unit/test_blob.c $(BUILD)/core-fx/scanray_fx.o $(wildcard tests/unit/*.h)
+	@mkdir -p $(dir $@)
+	@$(if $(Q),echo "  TEST    $@")
+	$(Q)$(CC) $(CFLAGS) $(SR_HOST_CFLAGS) -DSR_FIXED=1 -DSR_FIXED_TRAP=$(FIXED_TRAP) -Isrc -o $@ $< \
+	    $(BUILD)/core-fx/scanray_fx.o.raw $(UNIT_LIBS) -lm
+
 # sanitizer runtimes add their own symbols and data: the rules are checked
 # on the plain build
 # the fixed-point operations, always in their trapping form
@@ -339,6 +347,28 @@ check-fuzz-regressions: $(FUZZ_BIN)
 
 fuzz: $(FUZZ_BIN)
 	$(Q)tests/fuzz/run.sh $(FUZZ_BIN) $(O)/fuzz $(FUZZ_SECONDS)
+
+# compiled scenes: libFuzzer over sr_create_from_blob, one target per math,
+# seeded with the bundled scenes compiled by the CLI (tests/fuzz/blob_seeds.sh)
+FUZZ_BLOB_BIN := $(O)/fuzz/fuzz_blob
+FUZZ_BLOB_FX_BIN := $(O)/fuzz/fuzz_blob_fx
+$(FUZZ_BLOB_BIN): tests/fuzz/fuzz_blob.c $(CORE_SRCS) $(wildcard include/scanray/*.h src/*.h)
+	@mkdir -p $(dir $@)
+	$(Q)$(FUZZ_CC) -std=c99 -g -O1 -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=all \
+	    -Iinclude -Isrc -o $@ tests/fuzz/fuzz_blob.c $(CORE_SRCS)
+$(FUZZ_BLOB_FX_BIN): tests/fuzz/fuzz_blob.c $(FX_CORE_SRCS) $(wildcard include/scanray/*.h src/*.h)
+	@mkdir -p $(dir $@)
+	$(Q)$(FUZZ_CC) -std=c99 -g -O1 -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=all \
+	    -DSR_FIXED=1 -Iinclude -Isrc -o $@ tests/fuzz/fuzz_blob.c $(FX_CORE_SRCS)
+.PHONY: fuzz-blob
+check-fuzz-regressions: $(FUZZ_BLOB_BIN) $(FUZZ_BLOB_FX_BIN)
+	$(Q)tests/fuzz/replay.sh $(FUZZ_BLOB_BIN) tests/fuzz/regressions-blob
+	$(Q)tests/fuzz/replay.sh $(FUZZ_BLOB_FX_BIN) tests/fuzz/regressions-blob
+fuzz-blob: $(FUZZ_BLOB_BIN) $(FUZZ_BLOB_FX_BIN) $(CLI)
+	$(Q)tests/fuzz/blob_seeds.sh $(CLI) $(O)/fuzz/blob-seeds
+	$(Q)SR_FUZZ_SEEDS=$(O)/fuzz/blob-seeds tests/fuzz/run.sh $(FUZZ_BLOB_BIN) $(O)/fuzz/blob $(FUZZ_SECONDS)
+	$(Q)SR_FUZZ_SEEDS=$(O)/fuzz/blob-seeds tests/fuzz/run.sh $(FUZZ_BLOB_FX_BIN) $(O)/fuzz/blob-fx $(FUZZ_SECONDS)
+fuzz: fuzz-blob
 
 # ---- the accuracy-vs-time benchmark (tests/bench/README.md) ----------------
 include tests/bench/bench.mk

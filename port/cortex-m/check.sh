@@ -1,9 +1,11 @@
 #!/bin/sh
 # port/cortex-m/check.sh M3 M3_SOFTFLOAT M4F HOST_CLI SR_PSNR [FAULT_ELF]
+# (and $SR_CM_COMPILED, the parser-less image loading the compiled scene)
 #
 # Runs the images under QEMU (in a temporary directory) and compares each
 # scanray.ppm with the host CLI's render of the same scene:
 #   M3 (fixed point)  byte for byte with `scanray --math fixed`
+#   M3 compiled scene (SR_ENABLE_PARSER=0)  the same, and no parser linked
 #   M3 soft-float, M4F (float)  within SR_CM_MAXDIFF levels of `scanray`
 # plus: no undefined symbols in any image, no floating point in the fixed
 # image, and a deliberate fault ends with a report and status 3.
@@ -76,6 +78,24 @@ if run_image m3 "$m3"; then
     fi
 fi
 run_image m3-softfloat "$soft" && within m3-softfloat "$tmp/ref-float.ppm"
+
+# the compiled-scene image: no parser in it, the same bytes as the text
+compiled=${SR_CM_COMPILED:-}
+if [ -n "$compiled" ]; then
+    u=$("${NM:-arm-none-eabi-nm}" -u "$compiled")
+    if [ -z "$u" ]; then ok "nm -u $compiled is empty"
+    else bad "$compiled has undefined symbols: $(echo $u)"; fi
+    p=$("${NM:-arm-none-eabi-nm}" "$compiled" | awk '{print $NF}' | grep -E '^sr_(parse_|lex_)' | head -n 3 | tr '\n' ' ')
+    if [ -z "$p" ]; then ok "$compiled links no parser (no sr_parse_*, sr_lex_*)"
+    else bad "$compiled links parser code: $p"; fi
+    if run_image compiled "$compiled" && [ $have_fixed_ref -eq 1 ]; then
+        if cmp -s "$tmp/ref-fixed.ppm" "$tmp/compiled/scanray.ppm"; then
+            ok "compiled (fixed, blob) equals host --math fixed of the text byte for byte"
+        else
+            bad "compiled differs from host --math fixed: $("$psnr" "$tmp/ref-fixed.ppm" "$tmp/compiled/scanray.ppm" 2>&1)"
+        fi
+    fi
+fi
 run_image m4f "$m4f" && within m4f "$tmp/ref-float.ppm"
 
 if [ -n "$fault" ]; then
@@ -89,10 +109,10 @@ if [ -n "$fault" ]; then
 fi
 
 # figures (not tests)
-for n in m3 m3-softfloat m4f; do
+for n in m3 m3-softfloat m4f compiled; do
     r=$tmp/$n/stderr.txt
     [ -f "$r" ] || continue
-    case $n in m3) elf=$m3 ;; m3-softfloat) elf=$soft ;; *) elf=$m4f ;; esac
+    case $n in m3) elf=$m3 ;; m3-softfloat) elf=$soft ;; compiled) elf=$compiled ;; *) elf=$m4f ;; esac
     set -- $(sr_cm_sections "$elf")
     echo "cortex-m: $n: flash=$(($1 + $2)) (text=$1 data=$2) ram=$(($2 + $3 + $(sr_cm_kv "$r" stack_high_water))) " \
          "(data=$2 bss=$3 stack_high_water=$(sr_cm_kv "$r" stack_high_water) of $4) memory_used=$(sr_cm_kv "$r" memory_used)" \

@@ -1,7 +1,8 @@
 /* main.c - render the embedded scene to scanray.ppm through semihosting.
  *
  * The scene text is linked in (scene.S); sr_create parses it into a static
- * block; sr_render hands RGB rows to a sink that writes a binary PPM in the
+ * block (or, with SR_CM_COMPILED, sr_create_from_blob loads the scene the
+ * host compiled); sr_render hands RGB rows to a sink that writes a binary PPM in the
  * directory the debugger or QEMU runs in. On stderr, one name=value a line:
  * memory and stack use, the effect counters and the render's cycle count.
  * Exit status 0 on success, 1 on any failure (with a message).
@@ -27,6 +28,9 @@
 #endif
 #ifndef SR_CM_FAULT_TEST
 #define SR_CM_FAULT_TEST 0           /* 1: fault on purpose (make check's fault test) */
+#endif
+#ifndef SR_CM_COMPILED
+#define SR_CM_COMPILED 0             /* 1: the embedded file is a compiled scene */
 #endif
 #define SR_CM_OUTPUT "scanray.ppm"
 #define SR_CM_CALIB_INSNS 2000000u   /* instructions of the timer calibration loop */
@@ -159,8 +163,14 @@ int main(void)
     cfg.height = SR_CM_HEIGHT;
     sr_cm_report_static();
 
+#if SR_CM_COMPILED
+    /* a scene compiled by the host (scanray --compile): no parser here */
+    st = sr_create_from_blob(&ctx, sr_cm_block, sizeof sr_cm_block, &cfg, sr_scene_text,
+                             (size_t)(sr_scene_end - sr_scene_text), SR_CM_SCENE_NAME, &err);
+#else
     st = sr_create(&ctx, sr_cm_block, sizeof sr_cm_block, &cfg, sr_scene_text,
                    (size_t)(sr_scene_end - sr_scene_text), SR_CM_SCENE_NAME, &err);
+#endif
     if (st != SR_OK) {
         sr_cm_report_error(&err);
         if (st == SR_ERR_NOMEM)

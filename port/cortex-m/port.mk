@@ -14,6 +14,8 @@
 #   $(BUILD)/scanray.elf               Cortex-M3 (mps2-an385), fixed-point core
 #   $(BUILD)/scanray-m3-softfloat.elf  Cortex-M3, float core in soft-float
 #   $(BUILD)/scanray-m4f.elf           Cortex-M4F (mps2-an386), float core on the FPU
+#   $(BUILD)/scanray-compiled.elf      Cortex-M3, fixed point, no parser: the scene
+#                                      compiled by the host (scanray --compile)
 #
 # Knobs: SR_CM_SCENE, SR_CM_W, SR_CM_H (the embedded scene and image size),
 # SR_CM_BLOCK (the core's memory block, bytes), SR_CM_STACK (stack bytes),
@@ -79,8 +81,9 @@ $$(file >$(1),$$(strip $$($(2))))
 endif
 endef
 
-# $(call SR_CM_IMAGE,variant,image,cpu flags,core flags,extra core sources)
-# compiles the core and the port into $(BUILD)/variant/ and links the image.
+# $(call SR_CM_IMAGE,variant,image,cpu flags,core flags,extra core sources[,embedded file])
+# compiles the core and the port into $(BUILD)/variant/ and links the image;
+# the embedded file is the scene text unless given (a compiled scene).
 # Its flags are kept in $(BUILD)/variant/*.flags, each rewritten when it
 # changes, so SR_CM_BLOCK=... or SR_CM_STACK=... on the command line rebuilds
 # just what it affects (core objects, port objects, the link).
@@ -110,10 +113,10 @@ $(BUILD)/$(1)/port/%.o: port/%.c $(SR_CM)/port.mk
 	$$(Q)$$(SR_CM_CC) $$(CFLAGS) $$(SR_CORE_CFLAGS) -I$(SR_CM) -Iport/common $(3) $(4) $$(SR_CM_CFLAGS) $$(SR_CM_DEFS) \
 	    -fno-tree-loop-distribute-patterns -c -o $$@ $$<
 
-$(BUILD)/$(1)/scene.o: $(SR_CM)/scene.S $(SR_CM_SCENE) $(SR_CM)/port.mk
+$(BUILD)/$(1)/scene.o: $(SR_CM)/scene.S $(if $(6),$(6),$(SR_CM_SCENE)) $(SR_CM)/port.mk
 	@mkdir -p $$(dir $$@)
 	@$$(if $$(Q),echo "  AS      $$@")
-	$$(Q)$$(SR_CM_CC) $(3) -DSR_CM_SCENE='"$(SR_CM_SCENE)"' -c -o $$@ $$<
+	$$(Q)$$(SR_CM_CC) $(3) -DSR_CM_SCENE='"$(if $(6),$(6),$(SR_CM_SCENE))"' -c -o $$@ $$<
 
 $(2): $$(SR_CM_OBJS_$(1)) $(SR_CM_LDS) $(BUILD)/$(1)/link.flags
 	@mkdir -p $$(dir $$@)
@@ -141,18 +144,31 @@ SR_CM_FEAT_DEF_all := -DSR_ENABLE_DOF=0 -DSR_ENABLE_AREA_LIGHTS=0 -DSR_ENABLE_RE
 SR_CM_FEAT_ELFS := $(foreach f,$(SR_CM_FEATURES) all,$(BUILD)/features/scanray-no-$(f).elf)
 $(foreach f,$(SR_CM_FEATURES) all,$(eval $(call SR_CM_IMAGE,no-$(f),$(BUILD)/features/scanray-no-$(f).elf,$(SR_CM_CPU_M3),$(SR_CM_M3_MATH) $(SR_CM_FEAT_DEF_$(f)),$(SR_CM_M3_SRCS))))
 
+# The M3 fixed image without the parser, loading the scene compiled by the
+# host CLI (scanray --compile --math fixed: only the fixed-point section) with
+# sr_create_from_blob; -Os. make check: its image equals the host's bytes.
+SR_CM_ELF_COMPILED := $(BUILD)/scanray-compiled.elf
+SR_CM_BLOB := $(BUILD)/compiled-scene/$(basename $(notdir $(SR_CM_SCENE))).srb
+SR_CM_COMPILED_DEFS := -DSR_ENABLE_PARSER=0 -DSR_CM_COMPILED=1 -Os
+$(eval $(call SR_CM_IMAGE,compiled,$(SR_CM_ELF_COMPILED),$(SR_CM_CPU_M3),$(SR_CM_M3_MATH) $(SR_CM_COMPILED_DEFS),$(SR_CM_M3_SRCS),$(SR_CM_BLOB)))
+$(SR_CM_BLOB): $(SR_CM_SCENE) $(wildcard src/scene_blob*.c src/scene_blob.h) | host-tools
+	@mkdir -p $(dir $@)
+	@$(if $(Q),echo "  COMPILE $@")
+	$(Q)$(SR_CM_HOST_CLI) --compile --math $(SR_CM_M3_KIND) -o $@ $(SR_CM_SCENE)
+
 # an image that faults on purpose, to check the fault report
 SR_CM_ELF_FAULT := $(BUILD)/test/scanray-fault.elf
 $(eval $(call SR_CM_IMAGE,fault,$(SR_CM_ELF_FAULT),$(SR_CM_CPU_M3),-DSR_FIXED=0 -DSR_CM_FAULT_TEST=1,))
 
-SR_CM_IMAGES := $(SR_CM_ELF) $(SR_CM_ELF_SOFT) $(SR_CM_ELF_M4F)
+SR_CM_IMAGES := $(SR_CM_ELF) $(SR_CM_ELF_SOFT) $(SR_CM_ELF_M4F) $(SR_CM_ELF_COMPILED)
 
 # The host CLI and sr_psnr the images are compared with, built natively in
 # the same O (a sub-make: this Makefile pass only knows the cortex-m rules).
 SR_CM_HOST_CLI := $(O)/host/scanray
 SR_CM_HOST_PSNR := $(O)/host/sr_psnr
 SR_CM_ENV = QEMU="$(QEMU_SYSTEM_ARM)" SR_CM_TIMEOUT=$(SR_CM_TIMEOUT) NM="$(SR_CM_NM)" SIZE="$(SR_CM_SIZE)" \
-            SR_CM_W=$(SR_CM_W) SR_CM_H=$(SR_CM_H) SR_CM_SCENE=$(SR_CM_SCENE) SR_CM_M3_KIND=$(SR_CM_M3_KIND)
+            SR_CM_W=$(SR_CM_W) SR_CM_H=$(SR_CM_H) SR_CM_SCENE=$(SR_CM_SCENE) SR_CM_M3_KIND=$(SR_CM_M3_KIND) \
+            SR_CM_COMPILED=$(SR_CM_ELF_COMPILED)
 
 .PHONY: all check size size-features cycles run host-tools
 all: $(SR_CM_IMAGES)
@@ -166,7 +182,7 @@ check: $(SR_CM_IMAGES) $(SR_CM_ELF_FAULT) host-tools
 	    $(SR_CM_HOST_CLI) $(SR_CM_HOST_PSNR) $(SR_CM_ELF_FAULT)
 
 size: $(SR_CM_IMAGES)
-	$(Q)$(SR_CM_ENV) $(SR_CM)/size.sh $(SR_CM_ELF) $(SR_CM_ELF_SOFT) $(SR_CM_ELF_M4F)
+	$(Q)$(SR_CM_ENV) $(SR_CM)/size.sh $(SR_CM_ELF) $(SR_CM_ELF_SOFT) $(SR_CM_ELF_M4F) $(SR_CM_ELF_COMPILED)
 
 size-features: $(SR_CM_ELF) $(SR_CM_FEAT_ELFS)
 	$(Q)$(SR_CM_ENV) $(SR_CM)/size.sh --static $(SR_CM_ELF) $(SR_CM_FEAT_ELFS)

@@ -1388,6 +1388,174 @@ c_fixed_gamma_default_srgb()     { fixed_case "$1" c_gamma_default_srgb; }
 c_fixed_parser_warning_gamma_off()   { fixed_case "$1" c_parser_warning_gamma_off; }
 c_fixed_parser_warning_camera_down() { fixed_case "$1" c_parser_warning_camera_down; }
 
+# ---- compiled scenes (--compile): blob renders == text renders, hostile blobs
+
+# compiled_same DIR SCENE W H MATHS...: SCENE compiled (both maths, or the
+# one --math names) renders the text's bytes in each math listed
+compiled_same() {
+    local d=$1 scene=$2 w=$3 h=$4 cm=$5 m n
+    shift 5
+    n=$(basename "$scene" .pov)
+    if [[ $cm == both ]]; then sr "$d/c.out" "$d/c.err" --compile -o "$d/$n.srb" "$scene"
+    else sr "$d/c.out" "$d/c.err" --compile --math "$cm" -o "$d/$n.srb" "$scene"; fi
+    expect_rc 0 "$d/c.err" || { why="$n: $why"; return 1; }
+    for m in "$@"; do
+        sr "$d/t.out" "$d/t.err" -q --math "$m" -W "$w" -H "$h" -o "$d/$n-$m-text.ppm" "$scene"
+        expect_rc 0 "$d/t.err" || { why="$n $m text: $why"; return 1; }
+        sr "$d/b.out" "$d/b.err" -q --math "$m" -W "$w" -H "$h" -o "$d/$n-$m-blob.ppm" "$d/$n.srb"
+        expect_rc 0 "$d/b.err" || { why="$n $m blob: $why"; return 1; }
+        expect_same "$d/$n-$m-text.ppm" "$d/$n-$m-blob.ppm" "$n --math $m, blob vs text" || return 1
+    done
+}
+
+c_compiled_bundled_scenes() {
+    local d=$1 f k=0
+    for f in "$scenes"/*.pov; do
+        compiled_same "$d" "$f" 64 48 both float fixed || return 1
+        k=$((k + 1))
+    done
+    why="$k scenes, blob == text in float and fixed"
+}
+
+# a sample of tests/parity/gen.py's single-feature scenes (every 5th): each
+# math's blob renders its text's bytes; a scene the text path refuses is
+# refused by --compile too (exit 2, nothing written)
+c_compiled_gen_sample() {
+    local d=$1 f n k=0 refused=0 i=0 m
+    "$python" "$root/tests/parity/gen.py" --write "$d/gen" >/dev/null || { fail_ "gen.py --write"; return 1; }
+    for f in "$d"/gen/*.pov; do
+        i=$((i + 1))
+        (( i % 5 == 1 )) || continue
+        n=$(basename "$f" .pov)
+        for m in float fixed; do
+            sr "$d/t.out" "$d/t.err" -q --math "$m" -W 40 -H 30 -o "$d/$n-$m-text.ppm" "$f"
+            if (( rc == 0 )); then
+                compiled_same "$d" "$f" 40 30 "$m" "$m" || return 1
+                k=$((k + 1))
+            else
+                sr "$d/c.out" "$d/c.err" --compile --math "$m" -o "$d/$n-$m-refused.srb" "$f"
+                (( rc == 2 )) || { fail_ "$n --math $m: the text is refused but --compile exits $rc"; return 1; }
+                [[ -e "$d/$n-$m-refused.srb" ]] && { fail_ "$n: a refused compile wrote its output"; return 1; }
+                cmp -s <(sed 's/^scanray: [^:]*: *//' "$d/t.err" | head -n 1) \
+                       <(sed 's/^scanray: [^:]*: *//' "$d/c.err" | head -n 1) ||
+                    { fail_ "$n: --compile's error '$(first_line "$d/c.err")' is not the text's '$(first_line "$d/t.err")'"; return 1; }
+                refused=$((refused + 1))
+            fi
+        done
+    done
+    (( k > 20 )) || { fail_ "only $k scene/math pairs rendered"; return 1; }
+    why="$k scene/math pairs blob == text, $refused refused alike"
+}
+
+# the blob's container: magic, version, length and a CRC-32 that zlib agrees with
+c_compiled_format() {
+    local d=$1 r
+    sr "$d/out" "$d/err" --compile -o "$d/s.srb" "$balls"
+    expect_rc 0 "$d/err" || return 1
+    r=$("$python" - "$d/s.srb" <<'PY'
+import struct, sys, zlib
+b = open(sys.argv[1], 'rb').read()
+ok = b[:4] == b'SRBL' and struct.unpack('<H', b[4:6])[0] == 1 and b[6] == 2
+ok = ok and struct.unpack('<I', b[8:12])[0] == len(b)
+ok = ok and struct.unpack('<I', b[12:16])[0] == zlib.crc32(b[:12] + b[16:])
+print("ok" if ok else "bad header %r" % b[:16])
+PY
+)
+    [[ $r == ok ]] || { fail_ "$r"; return 1; }
+    why="$(stat -c %s "$d/s.srb") bytes, 2 sections, CRC-32 == zlib's"
+}
+
+# -o NAME.h: a C header whose array holds the .srb's bytes (compiled and run)
+c_compiled_header() {
+    local d=$1 cc
+    cc=$(command -v cc || command -v gcc) || { why="skipped: no C compiler (build-essential)"; [[ "${CI:-}" != true ]]; return; }
+    sr "$d/out" "$d/err" --compile -o "$d/s.srb" "$balls"
+    expect_rc 0 "$d/err" || return 1
+    sr "$d/out" "$d/err" --compile -o "$d/scene.h" "$balls"
+    expect_rc 0 "$d/err" || return 1
+    sr "$d/out" "$d/err" --compile --compile-format h -o "$d/s.txt" "$balls"
+    expect_same "$d/scene.h" "$d/s.txt" "--compile-format h vs -o .h" || return 1
+    printf '#include <stdio.h>\n#include "scene.h"\nint main(void) { fwrite(soft_2x2_blob, 1, soft_2x2_blob_len, stdout); return sizeof soft_2x2_blob != soft_2x2_blob_len; }\n' > "$d/m.c"
+    "$cc" -std=c99 -Wall -Werror -I"$d" -o "$d/m" "$d/m.c" 2>"$d/cc.err" || { fail_ "the header does not compile: $(first_line "$d/cc.err")"; return 1; }
+    "$d/m" > "$d/from_h.srb" || { fail_ "sizeof the array != its _len"; return 1; }
+    expect_same "$d/s.srb" "$d/from_h.srb" "header array vs .srb" || return 1
+    sr "$d/out" "$d/err" --compile --compile-format bin -o "$d/b.h" "$balls"
+    expect_same "$d/s.srb" "$d/b.h" "--compile-format bin" || return 1
+    why="$(wc -l <"$d/scene.h") lines, the array == the .srb"
+}
+
+# a blob of one math renders in the other too (converted, close to the text)
+c_compiled_cross_math() {
+    local d=$1 from to db
+    for from in float fixed; do
+        to=$([[ $from == float ]] && echo fixed || echo float)
+        sr "$d/out" "$d/err" --compile --math "$from" -o "$d/$from.srb" "$balls"
+        expect_rc 0 "$d/err" || return 1
+        sr "$d/out" "$d/err" -q --math "$to" -W 64 -H 48 -o "$d/$from-in-$to.ppm" "$d/$from.srb"
+        expect_rc 0 "$d/err" || return 1
+        expect_ppm "$d/$from-in-$to.ppm" 64 48 || return 1
+        sr "$d/out" "$d/err" -q --math "$to" -W 64 -H 48 -o "$d/text-$to.ppm" "$balls"
+        db=$("$python" - "$d/$from-in-$to.ppm" "$d/text-$to.ppm" <<'PY'
+import math, sys
+a, b = (open(p, 'rb').read()[15:] for p in sys.argv[1:3])
+mse = sum((x - y) ** 2 for x, y in zip(a, b)) / len(a)
+print(99 if mse == 0 else int(10 * math.log10(255 * 255 / mse)))
+PY
+)
+        (( db >= 40 )) || { fail_ "a $from blob in $to is $db dB from the $to text render"; return 1; }
+        why+="$from blob in $to: $db dB; "
+    done
+}
+
+# hostile blobs: a clean error naming the offset; the output file untouched
+c_compiled_hostile() {
+    local d=$1 b
+    sr "$d/out" "$d/err" --compile -o "$d/s.srb" "$balls"
+    printf 'keep me' > "$d/out.ppm"
+    cp "$d/out.ppm" "$d/before.ppm"
+    b=$(stat -c %s "$d/s.srb")
+    head -c $((b - 1)) "$d/s.srb" > "$d/trunc.srb"
+    "$python" -c "import sys; b=bytearray(open(sys.argv[1],'rb').read()); b[100]^=4; open(sys.argv[2],'wb').write(b)" \
+        "$d/s.srb" "$d/flip.srb"
+    printf 'SRBL' > "$d/magic_only.srb"
+    for f in trunc:truncated flip:checksum magic_only:truncated; do
+        sr "$d/o" "$d/e" -q -W 16 -H 12 -o "$d/out.ppm" "$d/${f%%:*}.srb"
+        expect_clean_failure "$d/e" || return 1
+        (( rc == 2 )) || { fail_ "${f%%:*}: exit $rc"; return 1; }
+        grep -q "${f%%:*}.srb: compiled scene, offset [0-9]*: .*${f#*:}" "$d/e" ||
+            { fail_ "${f%%:*}: $(first_line "$d/e")"; return 1; }
+        expect_same "$d/before.ppm" "$d/out.ppm" "output after a refused blob" || return 1
+    done
+    no_tmp_files "$d" || return 1
+    why=$(first_line "$d/e")
+}
+
+# --compile of a bad scene: the text's error and exit 2, an existing -o kept
+c_compiled_scene_error() {
+    local d=$1
+    printf 'keep me' > "$d/s.srb"
+    cp "$d/s.srb" "$d/before"
+    sr "$d/out" "$d/err" --compile -o "$d/s.srb" "$S/torus.pov"
+    expect_rc 2 "$d/err" || return 1
+    grep -q "torus.pov:6:1: unsupported keyword 'torus'" "$d/err" || { fail_ "$(first_line "$d/err")"; return 1; }
+    expect_same "$d/before" "$d/s.srb" "output after a refused compile" || return 1
+    no_tmp_files "$d" || return 1
+    why=$(first_line "$d/err")
+}
+
+c_compiled_usage_format() { usage_case "$1" "--compile writes a compiled scene" --compile --format png -o "$1/x.srb" "$balls"; }
+c_compiled_usage_cformat() { usage_case "$1" "bin or h" --compile --compile-format zip -o "$1/x.srb" "$balls"; }
+c_compiled_usage_no_compile() { usage_case "$1" "needs --compile" --compile-format h -o "$1/x.ppm" "$balls"; }
+
+# -o - (a pipe) gets the same bytes as a file
+c_compiled_stdout() {
+    local d=$1
+    sr "$d/pipe.srb" "$d/err" --compile -o - "$balls"
+    expect_rc 0 "$d/err" || return 1
+    sr "$d/out" "$d/err" --compile -o "$d/file.srb" "$balls"
+    expect_same "$d/file.srb" "$d/pipe.srb" "-o - vs -o FILE" || return 1
+}
+
 # ---- run ----------------------------------------------------------------------------
 
 pass=0

@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # tests/fuzz/run.sh FUZZER WORKDIR SECONDS - run libFuzzer on the scene parser
-# for a bounded time, seeded with the bundled scenes and the regressions.
+# for a bounded time, seeded with the bundled scenes and the regressions
+# (SR_FUZZ_SEEDS=DIR: seeded from DIR and regressions-blob/ instead).
 # A crash leaves its input in WORKDIR/crashes/ and fails the run: copy it to
 # tests/fuzz/regressions/ (named for what it found) and fix the core.
 set -u
@@ -9,7 +10,11 @@ work=$2
 seconds=$3
 here=$(cd "$(dirname "$0")" && pwd)
 mkdir -p "$work/corpus" "$work/crashes"
-cp "$here"/../../scenes/*.pov "$here"/regressions/* "$work/corpus/" 2>/dev/null
+if [ -n "${SR_FUZZ_SEEDS:-}" ]; then   # another target's seeds (compiled scenes)
+    cp "$SR_FUZZ_SEEDS"/* "$here"/regressions-blob/* "$work/corpus/" 2>/dev/null
+else
+    cp "$here"/../../scenes/*.pov "$here"/regressions/* "$work/corpus/" 2>/dev/null
+fi
 "$fuzzer" -max_total_time="$seconds" -max_len=8192 -timeout=10 -rss_limit_mb=2048 \
     -artifact_prefix="$work/crashes/" -print_final_stats=1 "$work/corpus" >"$work/fuzz.log" 2>&1
 rc=$?
