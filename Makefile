@@ -360,10 +360,11 @@ $(FUZZ_BLOB_FX_BIN): tests/fuzz/fuzz_blob.c $(FX_CORE_SRCS) $(wildcard include/s
 	@mkdir -p $(dir $@)
 	$(Q)$(FUZZ_CC) -std=c99 -g -O1 -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=all \
 	    -DSR_FIXED=1 -Iinclude -Isrc -o $@ tests/fuzz/fuzz_blob.c $(FX_CORE_SRCS)
-.PHONY: fuzz-blob
-check-fuzz-regressions: $(FUZZ_BLOB_BIN) $(FUZZ_BLOB_FX_BIN)
+.PHONY: fuzz-blob check-fuzz-blob-regressions
+check-fuzz-blob-regressions: $(FUZZ_BLOB_BIN) $(FUZZ_BLOB_FX_BIN)
 	$(Q)tests/fuzz/replay.sh $(FUZZ_BLOB_BIN) tests/fuzz/regressions-blob
 	$(Q)tests/fuzz/replay.sh $(FUZZ_BLOB_FX_BIN) tests/fuzz/regressions-blob
+check-fuzz-regressions: check-fuzz-blob-regressions
 fuzz-blob: $(FUZZ_BLOB_BIN) $(FUZZ_BLOB_FX_BIN) $(CLI)
 	$(Q)tests/fuzz/blob_seeds.sh $(CLI) $(O)/fuzz/blob-seeds
 	$(Q)SR_FUZZ_SEEDS=$(O)/fuzz/blob-seeds tests/fuzz/run.sh $(FUZZ_BLOB_BIN) $(O)/fuzz/blob $(FUZZ_SECONDS)

@@ -125,15 +125,14 @@ int sr_compile_scene(const sr_options *opt, sr_output *out, const char *text, si
             continue;
         st = sr_compile_one(sr_core_select(m), &cfg, text, len, opt->scene, &blob, &blob_len, &err);
         if (st != SR_OK) {
-            const char *which = m ? "fixed point" : "float";
+            /* the float compile fails where the text does, with its message;
+             * the fixed one after float succeeded: say that float alone works */
+            const char *hint = m == 1 && !opt->math_given
+                ? " (compiling for fixed point; --math float compiles the float section alone)" : "";
             if (err.line > 0)
-                fprintf(stderr, "scanray: %s:%d:%d: %s%s%s\n", opt->scene, err.line, err.col, err.msg,
-                        opt->math_given ? "" : " (compiling for ", opt->math_given ? "" : which);
+                fprintf(stderr, "scanray: %s:%d:%d: %s%s\n", opt->scene, err.line, err.col, err.msg, hint);
             else
-                fprintf(stderr, "scanray: %s: %s%s%s\n", opt->scene, err.msg[0] ? err.msg : sr_strerror(st),
-                        opt->math_given ? "" : " (compiling for ", opt->math_given ? "" : which);
-            if (!opt->math_given)
-                fprintf(stderr, "scanray: --math %s compiles for the other math only\n", m ? "float" : "fixed");
+                fprintf(stderr, "scanray: %s: %s%s\n", opt->scene, err.msg[0] ? err.msg : sr_strerror(st), hint);
             free(blob);
             return st == SR_ERR_NOMEM ? SR_EXIT_RENDER : SR_EXIT_USAGE;
         }

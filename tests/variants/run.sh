@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # tests/variants/run.sh - every combination of the core's feature switches
-# (SR_ENABLE_AREA_LIGHTS, SR_ENABLE_DOF, SR_ENABLE_REFLECTION), built with
+# (SR_ENABLE_AREA_LIGHTS, SR_ENABLE_DOF, SR_ENABLE_REFLECTION; and
+# SR_ENABLE_PARSER=0 with compiled scenes, at the end), built with
 # -Werror like libfixmath's variant builds, each checked against the full
 # build on every bundled scene, in float and in fixed point:
 #   - a scene that needs a compiled-out feature is refused with exit 2 and
@@ -88,6 +89,50 @@ for area in 0 1; do
     done
   done
 done
+# SR_ENABLE_PARSER=0: the core loads only compiled scenes. Text is refused
+# (exit 2, "parser was compiled out"); every bundled scene compiled by the
+# full build renders in it byte for byte as the full build renders the text,
+# in float and in fixed point; with every feature also compiled out, a blob
+# needing one is refused naming its offset.
+for tag in parser0 parser0-area0-dof0-refl0; do
+    flags="-DSR_ENABLE_PARSER=0"
+    [[ $tag == parser0 ]] || flags+=" -DSR_ENABLE_AREA_LIGHTS=0 -DSR_ENABLE_DOF=0 -DSR_ENABLE_REFLECTION=0"
+    if ! make -s -C "$root" O="$out/$tag" WERROR=1 SR_CONFIG_FLAGS="$flags" \
+            "$out/$tag/host/scanray" > "$out/$tag.build.log" 2>&1; then
+        bad "$tag: does not build with -Werror (see $out/$tag.build.log)"
+        sed -n '1,20p' "$out/$tag.build.log"
+        continue
+    fi
+    ok
+    cli=$out/$tag/host/scanray
+    for scene in "$root"/scenes/*.pov; do
+        name=$(basename "$scene" .pov)
+        [[ -n "${needs[$name]+x}" ]] || continue
+        "$cli" -q -W $W -H $H -o "$out/$tag.$name.text.ppm" "$scene" 2> "$out/err.txt"
+        rc=$?
+        if (( rc == 2 )) && grep -q "parser was compiled out" "$out/err.txt"; then ok
+        else bad "$tag $name: text: expected exit 2 'parser was compiled out', got exit $rc: $(head -c 300 "$out/err.txt")"; fi
+        "$full" --compile -o "$out/$name.srb" "$scene" || { bad "$name: the full build cannot compile it"; continue; }
+        for math in float fixed; do
+            img="$out/$tag.$name.$math.ppm"
+            rm -f "$img"
+            "$cli" -q --math $math -W $W -H $H -o "$img" "$out/$name.srb" 2> "$out/err.txt"
+            rc=$?
+            if [[ $tag != parser0 && -n "${needs[$name]}" ]]; then
+                if (( rc == 2 )) && grep -qE "$name\.srb: compiled scene, offset [0-9]+: .*compiled out" "$out/err.txt" \
+                        && [[ ! -e "$img" ]]; then ok
+                else bad "$tag $name $math: needs${needs[$name]}: expected exit 2 'offset N: ... compiled out', got exit $rc: $(head -c 300 "$out/err.txt")"; fi
+            elif (( rc != 0 )); then
+                bad "$tag $name $math: the blob: exit $rc: $(head -c 300 "$out/err.txt")"
+            elif cmp -s "$img" "$out/$name.full.$math.ppm"; then
+                ok
+            else
+                bad "$tag $name $math: the blob's image differs from the full build's text render"
+            fi
+        done
+    done
+done
+
 echo "variants: $pass passed, $fail failed"
 echo "$pass passed, $fail failed"
 (( fail == 0 ))
