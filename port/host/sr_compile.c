@@ -81,27 +81,32 @@ static int sr_is_header_name(const char *path)
 static int sr_write_header(sr_output *out, const char *scene, const unsigned char *blob, size_t len,
                            const char *maths)
 {
-    char name[64], line[128];
+    char name[64], line[192], shown[64];
     size_t i;
     int n;
+    size_t k;
     sr_blob_name(scene, name, sizeof name);
+    /* the file name in a comment: no '*' (no "*" "/" ending it early), printable */
+    snprintf(shown, sizeof shown, "%s", strcmp(scene, "-") ? scene : "standard input");
+    for (k = 0; shown[k]; k++)
+        if (shown[k] == '*' || !isprint((unsigned char)shown[k]))
+            shown[k] = '_';
     n = snprintf(line, sizeof line, "/* %s compiled by scanray %s --compile: %s */\n",
-                 strcmp(scene, "-") ? scene : "standard input", SR_VERSION_STRING, maths);
-    if (n > 0 && (size_t)n >= sizeof line) {   /* a long path: keep the name out of the comment */
-        n = snprintf(line, sizeof line, "/* compiled by scanray %s --compile: %s */\n", SR_VERSION_STRING, maths);
-    }
+                 shown, SR_VERSION_STRING, maths);
     sr_output_write(out, line, strlen(line));
     n = snprintf(line, sizeof line,
                  "/* sr_create_from_blob(&ctx, block, size, &cfg, %s_blob, %s_blob_len, \"%s\", &err) */\n",
                  name, name, name);
     sr_output_write(out, line, (size_t)n < sizeof line ? (size_t)n : strlen(line));
+    n = snprintf(line, sizeof line, "#ifndef SR_BLOB_%s\n#define SR_BLOB_%s\n", name, name);
+    sr_output_write(out, line, strlen(line));
     n = snprintf(line, sizeof line, "static const unsigned char %s_blob[%zu] = {", name, len);
     sr_output_write(out, line, strlen(line));
     for (i = 0; i < len; i++) {
         n = snprintf(line, sizeof line, "%s0x%02x,", i % 12 ? " " : "\n    ", blob[i]);
         sr_output_write(out, line, (size_t)n);
     }
-    n = snprintf(line, sizeof line, "\n};\nstatic const unsigned long %s_blob_len = %zuu;\n", name, len);
+    n = snprintf(line, sizeof line, "\n};\nstatic const unsigned long %s_blob_len = %zuu;\n#endif\n", name, len);
     sr_output_write(out, line, strlen(line));
     return 0;
 }
