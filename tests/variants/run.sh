@@ -40,7 +40,9 @@ for scene in "$root"/scenes/*.pov; do
     needs[$name]=$n
 done
 
+# VARIANTS_PARSER_ONLY=1: only the SR_ENABLE_PARSER=0 builds below
 for area in 0 1; do
+  [[ "${VARIANTS_PARSER_ONLY:-0}" == 1 ]] && break
   for dof in 0 1; do
     for refl in 0 1; do
         (( area && dof && refl )) && continue          # the full build itself
