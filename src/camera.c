@@ -172,6 +172,8 @@ sr_status sr_camera_build(sr_context *ctx, const sr_camera_items *c, sr_error *e
     cam->right = b.right;
     cam->up = b.up;
     cam->aperture = c->aperture;
+    cam->line = c->line;
+    cam->col = c->col;
     sr_camera_derive(cam);
     cam->blur_samples = c->blur_samples;
     cam->blur_min = c->blur_min;

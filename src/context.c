@@ -120,6 +120,8 @@ sr_status sr_scene_prepare(sr_context *ctx, sr_error *err)
         st = sr_prepare_lights(ctx, err, err ? err->file : 0);
     if (st == SR_OK)
         st = sr_check_colour_range(ctx, err);
+    if (st == SR_OK)
+        st = sr_check_camera_range(ctx, err);
     if (st != SR_OK)
         return st;
     ctx->plan.blur_samples = (ctx->cam.aperture > 0 && ctx->cam.blur_samples > 1) ? ctx->cam.blur_samples : 1;

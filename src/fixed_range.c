@@ -138,7 +138,51 @@ sr_status sr_check_colour_range(const sr_context *ctx, sr_error *err)
     return SR_ERR_RANGE;
 }
 
+static int64_t sr_abs64(int64_t x) { return x < 0 ? -x : x; }
+#define SR_FOCUS_LIMIT ((int64_t)(SR_FX_INT_LIMIT / 2) << SR_FX_FRAC_BITS)   /* 16384 */
+
+sr_status sr_check_camera_range(const sr_context *ctx, sr_error *err)
+{
+    const sr_camera *c = &ctx->cam;
+    int64_t m = 0, along, bound, a;
+    if (!(c->aperture > 0 && c->blur_samples > 1))
+        return SR_OK;
+    /* |d| per axis for d = direction + x right + y up, |x|, |y| <= 1/2 */
+    a = sr_abs64(c->direction.x) + sr_abs64(c->right.x) / 2 + sr_abs64(c->up.x) / 2;
+    m = a > m ? a : m;
+    a = sr_abs64(c->direction.y) + sr_abs64(c->right.y) / 2 + sr_abs64(c->up.y) / 2;
+    m = a > m ? a : m;
+    a = sr_abs64(c->direction.z) + sr_abs64(c->right.z) / 2 + sr_abs64(c->up.z) / 2;
+    m = a > m ? a : m;
+    /* the smallest d . axis over the image (Q16.16, from Q32.32 dots) */
+    along = (int64_t)(sr_v3_dotw(c->direction, c->dir_unit) >> SR_FX_FRAC_BITS) -
+            sr_abs64((int64_t)(sr_v3_dotw(c->right, c->dir_unit) >> SR_FX_FRAC_BITS)) / 2 -
+            sr_abs64((int64_t)(sr_v3_dotw(c->up, c->dir_unit) >> SR_FX_FRAC_BITS)) / 2;
+    /* |focus - location| <= m focal / along, in scene units after the scale */
+    bound = along > SR_R(1.0 / 1024) ? m * (int64_t)c->focal_distance / along : (int64_t)1 << 40;
+    if (bound + sr_abs64(c->location.x) + sr_abs64(c->location.y) + sr_abs64(c->location.z) + c->aperture <=
+        SR_FOCUS_LIMIT)
+        return SR_OK;
+    if (err) {
+        sr_strbuf sb;
+        err->status = SR_ERR_RANGE;
+        err->line = c->line;
+        err->col = c->col;
+        sr_sb_init(&sb, err->msg, sizeof err->msg);
+        sr_sb_puts(&sb, "focal blur with this camera leaves fixed point's range (right or up too wide "
+                        "for direction and the focal distance): narrow them or use float");
+    }
+    return SR_ERR_RANGE;
+}
+
 #else
+
+sr_status sr_check_camera_range(const sr_context *ctx, sr_error *err)
+{
+    (void)ctx;
+    (void)err;
+    return SR_OK;
+}
 
 sr_status sr_check_colour_range(const sr_context *ctx, sr_error *err)
 {

@@ -11,4 +11,12 @@
  * materials are prepared. */
 sr_status sr_check_colour_range(const sr_context *ctx, sr_error *err);
 
+/* Fixed point: with focal blur, the lens rays aim at where each pinhole
+ * ray meets the focal plane, location + d x focal_distance / (d . axis)
+ * (camera.c). Bound it from the camera's vectors (after normalize.c's
+ * scale); SR_ERR_RANGE at the camera when it can leave the scene range
+ * (right or up very wide against direction, or a pinhole ray nearly
+ * parallel to the focal plane). Float: SR_OK. */
+sr_status sr_check_camera_range(const sr_context *ctx, sr_error *err);
+
 #endif

@@ -1556,6 +1556,20 @@ c_compiled_stdout() {
     expect_same "$d/file.srb" "$d/pipe.srb" "-o - vs -o FILE" || return 1
 }
 
+# found by the blobs' bit flips, reachable from text too: focal blur with a
+# very wide right vector aims lens rays past fixed point's range; refused at
+# the camera in fixed point (it trapped in the FIXED_TRAP build), float renders
+c_compiled_fixed_wide_blur_camera() {
+    local d=$1
+    printf '#version 3.7;\nglobal_settings { assumed_gamma 1.0 }\ncamera { location <0, 2, -6> look_at <0, 0.8, 0> right <8193, 0, 0>\n  aperture 0.2 focal_point <0, 1, 0> blur_samples 4, 9 }\nlight_source { <4, 6, -3> color rgb 1 }\nsphere { <0, 1, 0>, 1 pigment { color rgb 1 } }\n' > "$d/wide.pov"
+    sr "$d/out" "$d/err" -q --math fixed -W 16 -H 12 -o "$d/f.ppm" "$d/wide.pov"
+    expect_rc 2 "$d/err" || return 1
+    grep -q "wide.pov:3:1: focal blur with this camera leaves fixed point's range" "$d/err" || { fail_ "$(first_line "$d/err")"; return 1; }
+    sr "$d/out" "$d/err" -q --math float -W 16 -H 12 -o "$d/f.ppm" "$d/wide.pov"
+    expect_rc 0 "$d/err" || return 1
+    why=$(first_line "$d/err")
+}
+
 # ---- run ----------------------------------------------------------------------------
 
 pass=0
