@@ -22,6 +22,8 @@
 #include "colors_inc.h"
 #include "util.h"
 
+#if SR_ENABLE_PARSER   /* sr_config.h: 0 leaves the parser out */
+
 static int sr_parse_unary(sr_parser *p, sr_value *out);
 
 static int sr_ncomp(sr_value_kind k)
@@ -811,5 +813,8 @@ int sr_parse_full_expression(sr_parser *p, sr_value *out)
 {
     return sr_parse_expression(p, out);
 }
+#endif   /* SR_ENABLE_DIRECTIVES */
 
+#else
+typedef int sr_parse_expr_compiled_out;   /* ISO C: no empty translation unit */
 #endif

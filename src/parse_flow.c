@@ -28,6 +28,8 @@
 #include "util.h"
 #include "warn.h"
 
+#if SR_ENABLE_PARSER   /* sr_config.h: 0 leaves the parser out */
+
 #if SR_ENABLE_DIRECTIVES
 
 #define SR_FLOW_EPSILON SR_R(1.0e-10)
@@ -715,3 +717,7 @@ int sr_include_pop(sr_parser *p)
     p->ctx->file = f->file;
     return 1;
 }
+
+#else
+typedef int sr_parse_flow_compiled_out;   /* ISO C: no empty translation unit */
+#endif
