@@ -1,0 +1,185 @@
+/* shadow_lanes.c - sr_shadow_blocked for four rays of one shading point.
+ *
+ * The scalar path (shadow.c, light.c's sr_trace_to) branches out of each
+ * test as soon as it is decided; here every lane runs the same operations
+ * and masks say which results count. Each step below names the scalar line
+ * it repeats; the order of every sum and product is the scalar one, so a
+ * lane's bits are the scalar bits (tests/unit/test_shadow_lanes.c compares
+ * both on random scenes). A caster is skipped when no open lane can meet
+ * it (its discriminant is negative everywhere): that saves its square root
+ * and division without changing any answer.
+ */
+#include "shadow_lanes.h"
+
+#if SR_LANES
+
+static int sr_caster_has_lanes(const sr_caster *c)
+{
+    switch ((sr_obj_type)c->type) {
+    case SR_OBJ_SPHERE: return 1;
+    case SR_OBJ_PLANE: return 1;
+    case SR_OBJ_BOX: return 0;
+    }
+    return 0;
+}
+
+int sr_shadow_lanes_ok(const sr_shadow_point *sp, const sr_context *ctx)
+{
+    int i;
+    (void)ctx;
+    if (!sp->flat)
+        return 0;
+    for (i = 0; i < sp->n; i++)
+        if (!sr_caster_has_lanes(&sp->casters[i]))
+            return 0;
+    return 1;
+}
+
+static unsigned sr_lane_count(unsigned bits)
+{
+    return (bits & 1u) + ((bits >> 1) & 1u) + ((bits >> 2) & 1u) + ((bits >> 3) & 1u);
+}
+
+/* sr_sphere_any_hit per lane, for the lanes in `open` */
+static SR_HOT_INLINE unsigned sr_sphere_lanes(const sr_caster *c, const sr_v3x4 *d, sr_f4 tmax, unsigned open)
+{
+    const sr_f4 zero = sr_f4_all(0), tmin = sr_f4_all(SR_SHADOW_TMIN);
+    sr_f4 b = sr_f4_dot1(c->f, d), cc = sr_f4_all(c->c), disc, h, t;
+    sr_m4 go, hit;
+    if (c->c > 0)
+        go = ~(b > zero);                     /* outside, moving away: 0 */
+    else
+        go = ~(sr_m4){ 0, 0, 0, 0 };
+    if (c->naive) {
+        disc = b * b - cc;                    /* sr_wmul(b, b) - c */
+    } else {
+        sr_f4 px = sr_f4_all(c->f.x) - d->x * b, py = sr_f4_all(c->f.y) - d->y * b,
+              pz = sr_f4_all(c->f.z) - d->z * b;
+        disc = sr_f4_all(c->r2) - ((px * px + py * py) + pz * pz);
+    }
+    go &= ~(disc < zero);
+    if (!(sr_m4_bits(go) & open))
+        return 0;
+    h = sr_f4_sqrt(disc);
+    t = h - b;                                /* the far root */
+    hit = (t > tmin) & (t < tmax);
+    if (c->c > 0) {
+        /* the near root c / (h - b); if it is not past tmin, the far one */
+        sr_f4 tn = cc / t;
+        sr_m4 near = tn > tmin;
+        hit = (near & (tn < tmax)) | (~near & hit);
+    }
+    return sr_m4_bits(go & hit) & open;
+}
+
+/* the plane test of sr_caster_blocks per lane */
+static SR_HOT_INLINE unsigned sr_plane_lanes(const sr_caster *c, const sr_context *ctx, const sr_v3x4 *d,
+                                             sr_f4 tmax, unsigned open)
+{
+    sr_f4 den = sr_f4_dot1(ctx->objects[c->index].g.plane.normal, d);
+    sr_f4 num = sr_f4_all(c->num), lo = sr_f4_all(SR_SHADOW_TMIN) * den, hi = tmax * den;
+    sr_m4 neg = den < sr_f4_all(0);
+    sr_m4 hit = (neg & (num < lo) & (num > hi)) | (~neg & (num > lo) & (num < hi));
+    hit &= ~(sr_f4_abs(den) < sr_f4_all(SR_PARALLEL_EPS));
+    return sr_m4_bits(hit) & open;
+}
+
+static SR_HOT_INLINE unsigned sr_caster_lanes(const sr_caster *c, const sr_context *ctx, const sr_v3x4 *d,
+                                              sr_f4 tmax, unsigned open)
+{
+    switch ((sr_obj_type)c->type) {
+    case SR_OBJ_SPHERE: return sr_sphere_lanes(c, d, tmax, open);
+    case SR_OBJ_PLANE: return sr_plane_lanes(c, ctx, d, tmax, open);
+    case SR_OBJ_BOX: break;                   /* sr_shadow_lanes_ok refused it */
+    }
+    return 0;
+}
+
+/* sr_self_blocks per lane */
+static unsigned sr_self_lanes(const sr_shadow_point *sp, const sr_context *ctx, const sr_v3x4 *d,
+                              const sr_v3x4 *s)
+{
+    const sr_object *o;
+    sr_f4 nd;
+    sr_m4 heading, out;
+    if (sp->self.obj < 0)
+        return 0;
+    o = &ctx->objects[sp->self.obj];
+    if (!sr_object_convex_solid(o) || o->no_shadow)
+        return 0;
+    nd = sr_f4_dot1(sp->self.n, d);
+    heading = sp->self.inside ? nd > sr_f4_all(0) : nd < sr_f4_all(0);
+    if (!sr_m4_bits(heading))
+        return 0;
+    switch ((sr_obj_type)o->type) {
+    case SR_OBJ_SPHERE: {
+        sr_vec3 ce = o->g.sphere.centre;
+        sr_real rad = o->g.sphere.radius;
+        sr_f4 fx = s->x - sr_f4_all(ce.x), fy = s->y - sr_f4_all(ce.y), fz = s->z - sr_f4_all(ce.z);
+        sr_f4 r4 = sr_f4_all(rad);
+        out = (sr_f4_abs(fx) > r4) | (sr_f4_abs(fy) > r4) | (sr_f4_abs(fz) > r4);
+        out |= ((fx * fx + fy * fy) + fz * fz) > sr_f4_all(rad * rad);
+        break;
+    }
+    case SR_OBJ_BOX: {
+        sr_vec3 lo = o->g.box.lo, hi = o->g.box.hi;
+        out = (s->x < sr_f4_all(lo.x)) | (s->x > sr_f4_all(hi.x)) | (s->y < sr_f4_all(lo.y)) |
+              (s->y > sr_f4_all(hi.y)) | (s->z < sr_f4_all(lo.z)) | (s->z > sr_f4_all(hi.z));
+        break;
+    }
+    case SR_OBJ_PLANE:       /* not a convex solid: returned above */
+    default:
+        return 0;
+    }
+    return sr_m4_bits(heading & out);
+}
+
+unsigned sr_shadow_lanes(const sr_shadow_point *sp, const sr_context *ctx, const sr_v3x4 *s, unsigned valid,
+                         uint32_t *last, uint64_t *cache_hits)
+{
+    sr_v3x4 d;
+    sr_f4 dist, inv, tmax;
+    unsigned open, blocked, m;
+    int i, first = -1;
+    /* sr_trace_to: d = s - p, dist = |d|; a sample within 2 tmin is lit */
+    d.x = s->x - sr_f4_all(sp->p.x);
+    d.y = s->y - sr_f4_all(sp->p.y);
+    d.z = s->z - sr_f4_all(sp->p.z);
+    dist = sr_f4_sqrt((d.x * d.x + d.y * d.y) + d.z * d.z);
+    open = valid & sr_m4_bits(dist > sr_f4_all(SR_SHADOW_TMIN * 2));
+    if (!open)
+        return valid;
+    /* r.d = d / dist, as sr_v3_div: times 1/dist */
+    inv = sr_f4_all(SR_R(1)) / dist;
+    d.x = d.x * inv;
+    d.y = d.y * inv;
+    d.z = d.z * inv;
+    /* sr_shadow_blocked */
+    tmax = dist - sr_f4_all(SR_SHADOW_TMIN);
+    blocked = sr_self_lanes(sp, ctx, &d, s) & open;
+    open &= ~blocked;
+    if (open && *last) {
+        for (i = 0; i < sp->n; i++)
+            if (sp->casters[i].index == (int32_t)(*last - 1u)) {
+                first = i;
+                m = sr_caster_lanes(&sp->casters[i], ctx, &d, tmax, open);
+                *cache_hits += sr_lane_count(m);
+                blocked |= m;
+                open &= ~m;
+                break;
+            }
+    }
+    for (i = 0; i < sp->n && open; i++) {
+        if (i == first)
+            continue;
+        m = sr_caster_lanes(&sp->casters[i], ctx, &d, tmax, open);
+        if (m) {
+            *last = (uint32_t)sp->casters[i].index + 1u;
+            blocked |= m;
+            open &= ~m;
+        }
+    }
+    return valid & ~blocked;
+}
+
+#endif
