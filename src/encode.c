@@ -28,16 +28,13 @@ void sr_encoding_build(sr_encoding *e, int linear, unsigned gamma_milli)
 }
 
 /* The byte is how many thresholds the clamped linear value reaches (the
- * thresholds rise with b), found by bisection. */
+ * thresholds rise with b), found by bisection: from [0, 256) the probes
+ * lo + 128, lo + 64, ... each halve the interval, with no branch to
+ * mispredict (a conditional add). */
 uint8_t sr_encode(const sr_encoding *e, sr_real c)
 {
-    int lo = 0, hi = 255;
-    while (lo < hi) {            /* largest b with threshold[b] <= c */
-        int mid = (lo + hi + 1) / 2;
-        if (e->threshold[mid] <= c)
-            lo = mid;
-        else
-            hi = mid - 1;
-    }
+    int lo = 0, step;
+    for (step = 128; step > 0; step >>= 1)   /* largest b with threshold[b] <= c */
+        lo += e->threshold[lo + step] <= c ? step : 0;
     return (uint8_t)lo;
 }

@@ -71,7 +71,11 @@ static inline sr_f4 sr_f4_sqrt(sr_f4 a)
 /* bit k set where lane k of m is true */
 static inline unsigned sr_m4_bits(sr_m4 m)
 {
+#if defined(__SSE2__)
+    return (unsigned)__builtin_ia32_movmskps((sr_f4)m);
+#else
     return (unsigned)(m[0] & 1) | (unsigned)(m[1] & 2) | (unsigned)(m[2] & 4) | (unsigned)(m[3] & 8);
+#endif
 }
 
 /* a 3-vector per lane */

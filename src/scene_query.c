@@ -1,7 +1,9 @@
 /* scene_query.c - the nearest hit and the any-hit shadow query over the
  * whole scene. Both run the same walk: the planes, then the bounded
  * objects, through the BVH if the scene has one, else as a flat list. */
+#include "lanes.h"
 #include "scene_query.h"
+#include "util.h"
 
 /* One query in flight. Nearest: tmax shrinks to the best hit so far, and
  * the walk never stops early. Any-hit: the first blocker stops it. */
@@ -92,6 +94,53 @@ static SR_HOT_INLINE int sr_node_hit(const sr_bvh_node *n, const sr_ray *r, sr_r
            sr_slab(n->lo.z, n->hi.z, r->o.z, r->d.z, r->inv_d.z, &tmin, &tmax);
 }
 
+#if SR_LANES
+/* The ray as the node test wants it, x, y, z in lanes 0-2: origin, 1/d,
+ * and which axes are parallel (lane 3 counts as parallel, with the origin
+ * in its slab: no constraint). */
+typedef struct sr_node_ray {
+    sr_f4 o, inv;
+    sr_m4 par, par_xyz;
+    int any_par;             /* some axis is parallel */
+} sr_node_ray;
+
+static void sr_node_ray_init(sr_node_ray *nr, const sr_ray *r)
+{
+    const sr_f4 eps = sr_f4_all(SR_PARALLEL_EPS);
+    sr_f4 d = { r->d.x, r->d.y, r->d.z, 0 };
+    sr_f4 o = { r->o.x, r->o.y, r->o.z, 0 };
+    sr_f4 inv = { r->inv_d.x, r->inv_d.y, r->inv_d.z, 0 };
+    nr->o = o;
+    nr->inv = inv;
+    nr->par_xyz = (sr_f4_abs(d) < eps) & (sr_m4){ -1, -1, -1, 0 };
+    nr->par = nr->par_xyz | (sr_m4){ 0, 0, 0, -1 };
+    nr->any_par = sr_m4_bits(nr->par_xyz) != 0;
+}
+
+/* sr_node_hit with the three slabs side by side: the same products and
+ * the same min/max per axis, then the largest entry against the smallest
+ * exit. The order in which the scalar test narrows [tmin, tmax] does not
+ * change that answer, so both give the same boolean. Lanes 3 of the loads
+ * are hi.x and the node's `first`, ignored. */
+static SR_HOT_INLINE int sr_node_hit4(const sr_bvh_node *n, const sr_node_ray *nr, sr_real tmin, sr_real tmax)
+{
+    const sr_f4 big = sr_f4_all(SR_REAL_MAX);
+    sr_f4 lo, hi, t1, t2, tn, tf;
+    sr_memcopy(&lo, &n->lo, sizeof lo);
+    sr_memcopy(&hi, &n->hi, sizeof hi);
+    /* a parallel axis: the origin must be in the slab, faces included */
+    if (nr->any_par && sr_m4_bits(nr->par_xyz & ((nr->o < lo) | (nr->o > hi))))
+        return 0;
+    t1 = (lo - nr->o) * nr->inv;
+    t2 = (hi - nr->o) * nr->inv;
+    tn = sr_f4_select(nr->par, -big, sr_f4_select(t1 < t2, t1, t2));   /* sr_min(t1, t2) */
+    tf = sr_f4_select(nr->par, big, sr_f4_select(t1 > t2, t1, t2));    /* sr_max(t1, t2) */
+    tmin = sr_max(sr_max(tmin, tn[0]), sr_max(tn[1], tn[2]));
+    tmax = sr_min(sr_min(tmax, tf[0]), sr_min(tf[1], tf[2]));
+    return tmin <= tmax;
+}
+#endif
+
 #define SR_BVH_STACK (SR_BVH_MAX_DEPTH + 2)
 
 /* Depth first over the nodes whose box the ray meets within [tmin, tmax].
@@ -103,12 +152,21 @@ static SR_HOT_INLINE int sr_query_bvh(sr_query *q)
     const sr_context *ctx = q->ctx;
     uint32_t stack[SR_BVH_STACK];
     int sp = 0;
+#if SR_LANES
+    sr_node_ray nr;
+    sr_node_ray_init(&nr, q->r);
+#endif
     stack[sp++] = 0;
     while (sp > 0) {
         const sr_bvh_node *n = &ctx->bvh[stack[--sp]];
         uint32_t left, right;
+#if SR_LANES
+        if (!sr_node_hit4(n, &nr, q->tmin, q->tmax))
+            continue;
+#else
         if (!sr_node_hit(n, q->r, q->tmin, q->tmax))
             continue;
+#endif
         if (n->count) {
             if (sr_query_list(q, ctx->bvh_index + n->first, n->count))
                 return 1;
