@@ -121,13 +121,18 @@ static void sr_node_ray_init(sr_node_ray *nr, const sr_ray *r)
  * the same min/max per axis, then the largest entry against the smallest
  * exit. The order in which the scalar test narrows [tmin, tmax] does not
  * change that answer, so both give the same boolean. Lanes 3 of the loads
- * are hi.x and the node's `first`, ignored. */
+ * are hi.x and the node's `first`, cleared. */
 static SR_HOT_INLINE int sr_node_hit4(const sr_bvh_node *n, const sr_node_ray *nr, sr_real tmin, sr_real tmax)
 {
     const sr_f4 big = sr_f4_all(SR_REAL_MAX);
     sr_f4 lo, hi, t1, t2, tn, tf;
+    const sr_m4 xyz = { -1, -1, -1, 0 };
     sr_memcopy(&lo, &n->lo, sizeof lo);
     sr_memcopy(&hi, &n->hi, sizeof hi);
+    /* lane 3 to +0 before any arithmetic: `first` read as a float is
+     * subnormal, which costs a microcode assist on x86 */
+    lo = (sr_f4)((sr_m4)lo & xyz);
+    hi = (sr_f4)((sr_m4)hi & xyz);
     /* a parallel axis: the origin must be in the slab, faces included */
     if (nr->any_par && sr_m4_bits(nr->par_xyz & ((nr->o < lo) | (nr->o > hi))))
         return 0;
