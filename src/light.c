@@ -268,6 +268,14 @@ static uint32_t sr_grid_lanes(const sr_area_ctx *ac)
     const sr_f4 lane = { 0, 1, 2, 3 };
     uint32_t sum = 0;
     int u, v, k;
+    sr_vec3 corner[4], e1 = sr_v3_scale(l->step1, sr_from_int(l->n1 - 1)),
+                       e2 = sr_v3_scale(l->step2, sr_from_int(l->n2 - 1));
+    sr_lane_casters lc;
+    corner[0] = l->grid_origin;
+    corner[1] = sr_v3_add(l->grid_origin, e1);
+    corner[2] = sr_v3_add(corner[1], e2);
+    corner[3] = sr_v3_add(l->grid_origin, e2);
+    sr_shadow_lanes_casters(&ac->sp, ac->ctx, l->n1 > 1 && l->n2 > 1 ? corner : NULL, &lc);
     for (u = 0; u < l->n1; u++) {
         sr_vec3 su = sr_v3_scale(l->step1, sr_from_int(u));
         uint32_t row = 0;
@@ -279,7 +287,7 @@ static uint32_t sr_grid_lanes(const sr_area_ctx *ac)
             s.x = sr_f4_all(l->grid_origin.x) + (sr_f4_all(su.x) + sr_f4_all(l->step2.x) * fv);
             s.y = sr_f4_all(l->grid_origin.y) + (sr_f4_all(su.y) + sr_f4_all(l->step2.y) * fv);
             s.z = sr_f4_all(l->grid_origin.z) + (sr_f4_all(su.z) + sr_f4_all(l->step2.z) * fv);
-            lit = sr_shadow_lanes(&ac->sp, ac->ctx, &s, valid, &w->last_occluder[ac->li],
+            lit = sr_shadow_lanes(&ac->sp, ac->ctx, &lc, &s, valid, &w->last_occluder[ac->li],
                                   &w->stats.occluder_cache_hits);
             for (k = 0; k < SR_NLANES; k++)
                 if (lit & (1u << k))

@@ -134,8 +134,97 @@ static unsigned sr_self_lanes(const sr_shadow_point *sp, const sr_context *ctx, 
     return sr_m4_bits(heading & out);
 }
 
-unsigned sr_shadow_lanes(const sr_shadow_point *sp, const sr_context *ctx, const sr_v3x4 *s, unsigned valid,
-                         uint32_t *last, uint64_t *cache_hits)
+/* The pyramid's faces as outward unit normals n and points q: the pyramid
+ * lies in n.(x - q) <= 0 (to within 1/256 of its size; a face that does not
+ * hold the other corners so is dropped). Up to 5 faces. */
+static int sr_pyramid_faces(sr_vec3 p, const sr_vec3 *corner, sr_real emax, sr_vec3 *n, sr_vec3 *q)
+{
+    sr_vec3 e[4];
+    int i, j, nf = 0;
+    for (i = 0; i < 4; i++)
+        e[i] = sr_v3_sub(corner[i], p);
+    for (i = 0; i <= 4; i++) {
+        /* i < 4: the side through p, corner i and i + 1; 4: the base */
+        sr_vec3 a = i < 4 ? e[i] : sr_v3_sub(corner[1], corner[0]);
+        sr_vec3 b = i < 4 ? e[(i + 1) & 3] : sr_v3_sub(corner[3], corner[0]);
+        sr_vec3 c = sr_v3_cross(a, b), o = i < 4 ? p : corner[0];
+        sr_real l = sr_v3_len(c), side = 0;
+        int ok = 1;
+        if (!(l > emax * emax * SR_R(1e-3)))
+            continue;                     /* degenerate: p near the base's plane */
+        c = sr_v3_div(c, l);
+        for (j = 0; j < 4; j++) {         /* outward: away from the other points */
+            sr_real v = sr_v3_dot(c, sr_v3_sub(i < 4 ? corner[j] : p, o));
+            if (sr_abs(v) > sr_abs(side))
+                side = v;
+        }
+        if (side > 0)
+            c = sr_v3_neg(c);
+        for (j = 0; j < 4; j++)
+            if (sr_v3_dot(c, sr_v3_sub(corner[j], o)) > emax * SR_R(1.0 / 256))
+                ok = 0;
+        if (i == 4 && sr_v3_dot(c, sr_v3_sub(p, o)) > emax * SR_R(1.0 / 256))
+            ok = 0;
+        if (!ok)
+            continue;
+        n[nf] = c;
+        q[nf] = o;
+        nf++;
+    }
+    return nf;
+}
+
+void sr_shadow_lanes_casters(const sr_shadow_point *sp, const sr_context *ctx, const sr_vec3 *corner,
+                             sr_lane_casters *lc)
+{
+    sr_vec3 fn[5], fq[5];
+    sr_real emax = 0;
+    int i, j, nf = 0;
+    lc->n = 0;
+    if (corner) {
+        for (i = 0; i < 4; i++)
+            emax = sr_max(emax, sr_v3_len(sr_v3_sub(corner[i], sp->p)));
+        nf = sr_pyramid_faces(sp->p, corner, emax, fn, fq);
+    }
+    for (i = 0; i < sp->n; i++) {
+        const sr_caster *c = &sp->casters[i];
+        const sr_object *o = &ctx->objects[c->index];
+        int drop = 0;
+        switch ((sr_obj_type)c->type) {
+        case SR_OBJ_SPHERE: {
+            sr_real r = o->g.sphere.radius;
+            sr_real m = (sr_v3_len(c->f) + r + emax) * SR_R(1.0 / 64);
+            for (j = 0; j < nf && !drop; j++)
+                drop = sr_v3_dot(fn[j], sr_v3_sub(o->g.sphere.centre, fq[j])) >= r + m;
+            break;
+        }
+        case SR_OBJ_PLANE: {
+            /* p and the corners strictly on one side: no segment crosses */
+            sr_vec3 pn = o->g.plane.normal;
+            sr_real m = (emax + sr_abs(c->num) + sr_abs(o->g.plane.dist)) * SR_R(1.0 / 64);
+            int above = 0, below = 0;
+            if (!corner)
+                break;
+            above += -c->num > m;
+            below += -c->num < -m;
+            for (j = 0; j < 4; j++) {
+                sr_real v = sr_v3_dot(pn, corner[j]) - o->g.plane.dist;
+                above += v > m;
+                below += v < -m;
+            }
+            drop = above == 5 || below == 5;
+            break;
+        }
+        case SR_OBJ_BOX:
+            break;
+        }
+        if (!drop)
+            lc->idx[lc->n++] = (uint8_t)i;
+    }
+}
+
+unsigned sr_shadow_lanes(const sr_shadow_point *sp, const sr_context *ctx, const sr_lane_casters *lc,
+                         const sr_v3x4 *s, unsigned valid, uint32_t *last, uint64_t *cache_hits)
 {
     sr_v3x4 d;
     sr_f4 dist, inv, tmax;
@@ -159,22 +248,23 @@ unsigned sr_shadow_lanes(const sr_shadow_point *sp, const sr_context *ctx, const
     blocked = sr_self_lanes(sp, ctx, &d, s) & open;
     open &= ~blocked;
     if (open && *last) {
-        for (i = 0; i < sp->n; i++)
-            if (sp->casters[i].index == (int32_t)(*last - 1u)) {
+        for (i = 0; i < lc->n; i++)
+            if (sp->casters[lc->idx[i]].index == (int32_t)(*last - 1u)) {
                 first = i;
-                m = sr_caster_lanes(&sp->casters[i], ctx, &d, tmax, open);
+                m = sr_caster_lanes(&sp->casters[lc->idx[i]], ctx, &d, tmax, open);
                 *cache_hits += sr_lane_count(m);
                 blocked |= m;
                 open &= ~m;
                 break;
             }
     }
-    for (i = 0; i < sp->n && open; i++) {
+    for (i = 0; i < lc->n && open; i++) {
+        const sr_caster *c = &sp->casters[lc->idx[i]];
         if (i == first)
             continue;
-        m = sr_caster_lanes(&sp->casters[i], ctx, &d, tmax, open);
+        m = sr_caster_lanes(c, ctx, &d, tmax, open);
         if (m) {
-            *last = (uint32_t)sp->casters[i].index + 1u;
+            *last = (uint32_t)c->index + 1u;
             blocked |= m;
             open &= ~m;
         }

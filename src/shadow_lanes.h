@@ -13,12 +13,28 @@
  * spheres and planes (boxes and the BVH take the scalar path). */
 int sr_shadow_lanes_ok(const sr_shadow_point *sp, const sr_context *ctx);
 
+/* The casters the lanes test: sp's, less those that cannot block any ray
+ * toward the light's parallelogram. */
+typedef struct sr_lane_casters {
+    int n;
+    uint8_t idx[SR_SHADOW_FLAT_MAX];   /* into sp->casters, in their order */
+} sr_lane_casters;
+
+/* corner: NULL (every caster), or the four corners of the parallelogram
+ * the samples lie in, in order around it. A caster is dropped only when a
+ * face of the pyramid from sp->p over the parallelogram separates it from
+ * the pyramid by 1/64 of the scene's distances: every shadow ray's segment
+ * lies in the pyramid, and float rounding moves the scalar test's roots by
+ * far less than that, so the scalar test would have found nothing. */
+void sr_shadow_lanes_casters(const sr_shadow_point *sp, const sr_context *ctx, const sr_vec3 *corner,
+                             sr_lane_casters *lc);
+
 /* The rays from sp->p toward the samples s, in the lanes set in `valid`
  * (bit k: lane k): the bits of the lanes whose ray reaches its sample.
  * *last is the last-occluder cache (tried first, updated); *cache_hits
  * counts the lanes it answered. */
-unsigned sr_shadow_lanes(const sr_shadow_point *sp, const sr_context *ctx, const sr_v3x4 *s, unsigned valid,
-                         uint32_t *last, uint64_t *cache_hits);
+unsigned sr_shadow_lanes(const sr_shadow_point *sp, const sr_context *ctx, const sr_lane_casters *lc,
+                         const sr_v3x4 *s, unsigned valid, uint32_t *last, uint64_t *cache_hits);
 
 #endif
 

@@ -11,6 +11,7 @@
  */
 #include <setjmp.h>
 #include <stdarg.h>
+#include <math.h>
 #include <stddef.h>
 
 #include <cmocka.h>
@@ -144,8 +145,11 @@ static void test_lanes_match_scalar_rays(void **state)
             sr_shadow_point sp;
             int k = (int)(sr_test_next(&g) % (uint64_t)(ctx->nobjects + 1)) - 1, batch;
             sr_vec3 p = shading_point(&g, ctx, k, &self);
+            sr_lane_casters lc;
             sr_shadow_point_init(&sp, ctx, p, k >= 0 ? &self : NULL);
             assert_true(sr_shadow_lanes_ok(&sp, ctx));
+            sr_shadow_lanes_casters(&sp, ctx, NULL, &lc);
+            assert_int_equal(lc.n, sp.n);
             for (batch = 0; batch < 16; batch++) {
                 sr_vec3 s[4];
                 sr_v3x4 sl;
@@ -159,7 +163,7 @@ static void test_lanes_match_scalar_rays(void **state)
                     sl.y[i] = s[i].y;
                     sl.z[i] = s[i].z;
                 }
-                got = sr_shadow_lanes(&sp, ctx, &sl, valid, &last_l, &hits);
+                got = sr_shadow_lanes(&sp, ctx, &lc, &sl, valid, &last_l, &hits);
                 assert_true((got & ~valid) == 0);
                 for (i = 0; i < 4; i++) {
                     int want;
@@ -180,6 +184,114 @@ static void test_lanes_match_scalar_rays(void **state)
     assert_true(tested > 50000);
     assert_true(lit > tested / 20);
     assert_true(dark > tested / 20);
+}
+
+/* Culling (sr_shadow_lanes_casters): a pyramid from p over a random
+ * parallelogram, spheres and planes placed just outside, on or just inside
+ * its faces, samples anywhere in the parallelogram: the lanes with the
+ * culled table answer as the scalar path with every caster. */
+static void test_culled_casters_match_scalar(void **state)
+{
+    sr_test_rng g = { 4242u };
+    int trial, tested = 0, dark = 0, dropped = 0, kept = 0;
+    (void)state;
+    for (trial = 0; trial < 3000; trial++) {
+        double P[3] = { sr_test_uniform(&g, -3, 3), sr_test_uniform(&g, -1, 2), sr_test_uniform(&g, -3, 3) };
+        double C[4][3], a1[3], a2[3], o[3];
+        size_t n = 0;
+        int i, j, f;
+        sr_context *ctx;
+        sr_shadow_point sp;
+        sr_lane_casters lc;
+        sr_vec3 corner[4];
+        for (j = 0; j < 3; j++) {
+            o[j] = j == 1 ? sr_test_uniform(&g, 3, 10) : sr_test_uniform(&g, -4, 4);
+            a1[j] = sr_test_uniform(&g, -3, 3);
+            a2[j] = sr_test_uniform(&g, -3, 3);
+        }
+        for (j = 0; j < 3; j++) {
+            C[0][j] = o[j];
+            C[1][j] = o[j] + a1[j];
+            C[2][j] = o[j] + a1[j] + a2[j];
+            C[3][j] = o[j] + a2[j];
+        }
+        n += (size_t)snprintf(scene + n, sizeof scene - n, "light_source { <0, 10, 0> color rgb 1 }\n");
+        for (i = 0; i < 6; i++) {
+            /* a point on a side face (p, corner f, corner f+1) or the base,
+             * pushed out along the face's normal by r (1 + e), e small */
+            double w1 = sr_test_uniform(&g, 0, 1), w2 = sr_test_uniform(&g, 0, 1 - w1), q[3], nn[3], ea[3], eb[3];
+            double r = sr_test_uniform(&g, 0.05, 1.5), len, e = sr_test_uniform(&g, -0.05, 0.6), side = 0;
+            f = (int)(sr_test_next(&g) % 5u);
+            for (j = 0; j < 3; j++) {
+                if (f < 4) {
+                    ea[j] = C[f][j] - P[j];
+                    eb[j] = C[(f + 1) & 3][j] - P[j];
+                    q[j] = P[j] + w1 * ea[j] + w2 * eb[j];
+                } else {
+                    ea[j] = a1[j];
+                    eb[j] = a2[j];
+                    q[j] = o[j] + w1 * a1[j] + w2 * a2[j];
+                }
+            }
+            nn[0] = ea[1] * eb[2] - ea[2] * eb[1];
+            nn[1] = ea[2] * eb[0] - ea[0] * eb[2];
+            nn[2] = ea[0] * eb[1] - ea[1] * eb[0];
+            len = sqrt(nn[0] * nn[0] + nn[1] * nn[1] + nn[2] * nn[2]);
+            if (!(len > 1e-6))
+                continue;
+            for (j = 0; j < 3; j++) {   /* outward: away from the pyramid's centre */
+                double mid = (P[j] + C[0][j] + C[1][j] + C[2][j] + C[3][j]) / 5;
+                side += nn[j] * (q[j] - mid);
+            }
+            for (j = 0; j < 3; j++)
+                q[j] += (side < 0 ? -1 : 1) * nn[j] / len * r * (1 + e);
+            n += (size_t)snprintf(scene + n, sizeof scene - n, "sphere { <%.7f, %.7f, %.7f>, %.7f }\n", q[0], q[1],
+                                  q[2], r);
+        }
+        if (sr_test_next(&g) & 1u)
+            n += (size_t)snprintf(scene + n, sizeof scene - n, "plane { y, %.7f }\n",
+                                  sr_test_uniform(&g, -2, 3));
+        ctx = sr_test_ctx(&blk, scene, 8, 8);
+        if (ctx->nobjects == 0)
+            continue;
+        for (i = 0; i < 4; i++)
+            corner[i] = sr_v3((float)C[i][0], (float)C[i][1], (float)C[i][2]);
+        sr_shadow_point_init(&sp, ctx, sr_v3((float)P[0], (float)P[1], (float)P[2]), NULL);
+        sr_shadow_lanes_casters(&sp, ctx, corner, &lc);
+        dropped += sp.n - lc.n;
+        kept += lc.n;
+        for (i = 0; i < 64; i++) {
+            sr_v3x4 sl;
+            sr_vec3 s4[4];
+            uint32_t last_l = 0, last_s = 0;
+            uint64_t hits = 0;
+            unsigned got;
+            int k;
+            for (k = 0; k < 4; k++) {
+                float u = fu(&g, 0, 1), v = fu(&g, 0, 1);
+                if (k == 0)
+                    u = (float)(sr_test_next(&g) & 1u);     /* the edges too */
+                s4[k] = sr_v3_add(corner[0], sr_v3_add(sr_v3_scale(sr_v3_sub(corner[1], corner[0]), u),
+                                                       sr_v3_scale(sr_v3_sub(corner[3], corner[0]), v)));
+                sl.x[k] = s4[k].x;
+                sl.y[k] = s4[k].y;
+                sl.z[k] = s4[k].z;
+            }
+            got = sr_shadow_lanes(&sp, ctx, &lc, &sl, 15u, &last_l, &hits);
+            for (k = 0; k < 4; k++) {
+                int want = scalar_lit(ctx, &sp, s4[k], &last_s);
+                if (want != (int)((got >> k) & 1u))
+                    fail_msg("trial %d sample %d: culled lanes say %s, the scalar path %s", trial, i,
+                             (got >> k) & 1u ? "lit" : "blocked", want ? "lit" : "blocked");
+                tested++;
+                dark += !want;
+            }
+        }
+    }
+    print_message("culling: %d casters dropped, %d kept, %d of %d rays blocked\n", dropped, kept, dark, tested);
+    assert_true(dropped > 1000);     /* culling happened */
+    assert_true(kept > 1000);        /* and kept the near casters */
+    assert_true(dark > tested / 50); /* and they did block */
 }
 
 static void test_lanes_refuse_boxes(void **state)
@@ -251,6 +363,7 @@ int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_lanes_match_scalar_rays),
+        cmocka_unit_test(test_culled_casters_match_scalar),
         cmocka_unit_test(test_lanes_refuse_boxes),
         cmocka_unit_test(test_grid_lanes_sum_the_scalar_weights),
     };
