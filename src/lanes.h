@@ -46,6 +46,25 @@ static inline sr_f4 sr_f4_select(sr_m4 m, sr_f4 a, sr_f4 b)
     return (sr_f4)((m & (sr_m4)a) | (~m & (sr_m4)b));
 }
 
+/* sr_min and sr_max per lane: a < b ? a : b and a > b ? a : b (SSE's
+ * minps and maxps are exactly these) */
+static inline sr_f4 sr_f4_min(sr_f4 a, sr_f4 b)
+{
+#if defined(__SSE2__)
+    return __builtin_ia32_minps(a, b);
+#else
+    return sr_f4_select(a < b, a, b);
+#endif
+}
+static inline sr_f4 sr_f4_max(sr_f4 a, sr_f4 b)
+{
+#if defined(__SSE2__)
+    return __builtin_ia32_maxps(a, b);
+#else
+    return sr_f4_select(a > b, a, b);
+#endif
+}
+
 static inline sr_f4 sr_f4_abs(sr_f4 a)
 {
     return (sr_f4)((sr_m4)a & (sr_m4){ 0x7fffffff, 0x7fffffff, 0x7fffffff, 0x7fffffff });

@@ -96,11 +96,11 @@ static SR_HOT_INLINE int sr_node_hit(const sr_bvh_node *n, const sr_ray *r, sr_r
 
 #if SR_LANES
 /* The ray as the node test wants it, x, y, z in lanes 0-2: origin, 1/d,
- * and which axes are parallel (lane 3 counts as parallel, with the origin
- * in its slab: no constraint). */
+ * and which axes are parallel. Lane 3 is a slab no ray leaves: origin 0
+ * in [-1, 1], 1/d = 1e30 (entry -1e30, exit 1e30). */
 typedef struct sr_node_ray {
     sr_f4 o, inv;
-    sr_m4 par, par_xyz;
+    sr_m4 par;
     int any_par;             /* some axis is parallel */
 } sr_node_ray;
 
@@ -109,37 +109,42 @@ static void sr_node_ray_init(sr_node_ray *nr, const sr_ray *r)
     const sr_f4 eps = sr_f4_all(SR_PARALLEL_EPS);
     sr_f4 d = { r->d.x, r->d.y, r->d.z, 0 };
     sr_f4 o = { r->o.x, r->o.y, r->o.z, 0 };
-    sr_f4 inv = { r->inv_d.x, r->inv_d.y, r->inv_d.z, 0 };
+    sr_f4 inv = { r->inv_d.x, r->inv_d.y, r->inv_d.z, SR_R(1e30) };
     nr->o = o;
     nr->inv = inv;
-    nr->par_xyz = (sr_f4_abs(d) < eps) & (sr_m4){ -1, -1, -1, 0 };
-    nr->par = nr->par_xyz | (sr_m4){ 0, 0, 0, -1 };
-    nr->any_par = sr_m4_bits(nr->par_xyz) != 0;
+    nr->par = (sr_f4_abs(d) < eps) & (sr_m4){ -1, -1, -1, 0 };
+    nr->any_par = sr_m4_bits(nr->par) != 0;
 }
 
 /* sr_node_hit with the three slabs side by side: the same products and
  * the same min/max per axis, then the largest entry against the smallest
  * exit. The order in which the scalar test narrows [tmin, tmax] does not
- * change that answer, so both give the same boolean. Lanes 3 of the loads
- * are hi.x and the node's `first`, cleared. */
+ * change that answer, so both give the same boolean. The loads' lanes 3
+ * (hi.x and the node's `first`) are replaced by the slab [-1, 1] before
+ * any arithmetic (`first` read as a float is subnormal: a microcode assist
+ * on x86 in every operation that touched it). */
 static SR_HOT_INLINE int sr_node_hit4(const sr_bvh_node *n, const sr_node_ray *nr, sr_real tmin, sr_real tmax)
 {
-    const sr_f4 big = sr_f4_all(SR_REAL_MAX);
-    sr_f4 lo, hi, t1, t2, tn, tf;
     const sr_m4 xyz = { -1, -1, -1, 0 };
+    const sr_f4 lo3 = { 0, 0, 0, SR_R(-1) }, hi3 = { 0, 0, 0, SR_R(1) };
+    sr_f4 lo, hi, t1, t2, tn, tf;
     sr_memcopy(&lo, &n->lo, sizeof lo);
     sr_memcopy(&hi, &n->hi, sizeof hi);
-    /* lane 3 to +0 before any arithmetic: `first` read as a float is
-     * subnormal, which costs a microcode assist on x86 */
-    lo = (sr_f4)((sr_m4)lo & xyz);
-    hi = (sr_f4)((sr_m4)hi & xyz);
-    /* a parallel axis: the origin must be in the slab, faces included */
-    if (nr->any_par && sr_m4_bits(nr->par_xyz & ((nr->o < lo) | (nr->o > hi))))
-        return 0;
+    lo = (sr_f4)(((sr_m4)lo & xyz) | (sr_m4)lo3);
+    hi = (sr_f4)(((sr_m4)hi & xyz) | (sr_m4)hi3);
     t1 = (lo - nr->o) * nr->inv;
     t2 = (hi - nr->o) * nr->inv;
-    tn = sr_f4_select(nr->par, -big, sr_f4_select(t1 < t2, t1, t2));   /* sr_min(t1, t2) */
-    tf = sr_f4_select(nr->par, big, sr_f4_select(t1 > t2, t1, t2));    /* sr_max(t1, t2) */
+    tn = sr_f4_min(t1, t2);
+    tf = sr_f4_max(t1, t2);
+    if (nr->any_par) {
+        /* a parallel axis: no constraint if the origin is in the slab,
+         * faces included; else a miss */
+        const sr_f4 big = sr_f4_all(SR_REAL_MAX);
+        if (sr_m4_bits(nr->par & ((nr->o < lo) | (nr->o > hi))))
+            return 0;
+        tn = sr_f4_select(nr->par, -big, tn);
+        tf = sr_f4_select(nr->par, big, tf);
+    }
     tmin = sr_max(sr_max(tmin, tn[0]), sr_max(tn[1], tn[2]));
     tmax = sr_min(sr_min(tmax, tf[0]), sr_min(tf[1], tf[2]));
     return tmin <= tmax;
