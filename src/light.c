@@ -257,49 +257,6 @@ sr_rgb sr_light_area_illuminate(const sr_context *ctx, sr_worker *w, int li, sr_
 }
 #endif
 
-#if SR_LANES
-/* The full grid of a plain light, a row at a time and four samples at once:
- * the same sample points (sr_sample_pos: grid_origin + (step1 u + step2 v))
- * and the same weights as the scalar loop below, so the same sum. */
-static uint32_t sr_grid_lanes(const sr_area_ctx *ac)
-{
-    const sr_light *l = ac->l;
-    sr_worker *w = ac->w;
-    const sr_f4 lane = { 0, 1, 2, 3 };
-    uint32_t sum = 0;
-    int u, v, k;
-    sr_vec3 corner[4], e1 = sr_v3_scale(l->step1, sr_from_int(l->n1 - 1)),
-                       e2 = sr_v3_scale(l->step2, sr_from_int(l->n2 - 1));
-    sr_lane_casters lc;
-    corner[0] = l->grid_origin;
-    corner[1] = sr_v3_add(l->grid_origin, e1);
-    corner[2] = sr_v3_add(corner[1], e2);
-    corner[3] = sr_v3_add(l->grid_origin, e2);
-    sr_shadow_lanes_casters(&ac->sp, ac->ctx, l->n1 > 1 && l->n2 > 1 ? corner : NULL, &lc);
-    for (u = 0; u < l->n1; u++) {
-        sr_vec3 su = sr_v3_scale(l->step1, sr_from_int(u));
-        uint32_t row = 0;
-        for (v = 0; v < l->n2; v += SR_NLANES) {
-            sr_f4 fv = sr_f4_all(sr_from_int(v)) + lane;    /* exact: small integers */
-            unsigned valid = l->n2 - v >= SR_NLANES ? (1u << SR_NLANES) - 1u : (1u << (l->n2 - v)) - 1u;
-            unsigned lit;
-            sr_v3x4 s;
-            s.x = sr_f4_all(l->grid_origin.x) + (sr_f4_all(su.x) + sr_f4_all(l->step2.x) * fv);
-            s.y = sr_f4_all(l->grid_origin.y) + (sr_f4_all(su.y) + sr_f4_all(l->step2.y) * fv);
-            s.z = sr_f4_all(l->grid_origin.z) + (sr_f4_all(su.z) + sr_f4_all(l->step2.z) * fv);
-            lit = sr_shadow_lanes(&ac->sp, ac->ctx, &lc, &s, valid, &w->last_occluder[ac->li],
-                                  &w->stats.occluder_cache_hits);
-            for (k = 0; k < SR_NLANES; k++)
-                if (lit & (1u << k))
-                    row += l->wv[v + k];
-        }
-        w->stats.shadow_rays += (uint64_t)l->n2;
-        sum += row * l->wu[u];
-    }
-    return sum;
-}
-#endif
-
 sr_real sr_light_visibility(const sr_context *ctx, sr_worker *w, int li, sr_vec3 p,
                             const sr_shadow_self *self, const sr_sample_key *key)
 {
@@ -319,7 +276,11 @@ sr_real sr_light_visibility(const sr_context *ctx, sr_worker *w, int li, sr_vec3
     }
 #if SR_LANES
     if (l->plain_grid && sr_shadow_lanes_ok(&ac.sp, ctx))
-        return sr_from_q30(sr_grid_lanes(&ac));
+    {
+        w->stats.shadow_rays += (uint64_t)l->n1 * (uint64_t)l->n2;
+        return sr_from_q30(sr_shadow_lanes_grid(&ac.sp, ctx, l, &w->last_occluder[li],
+                                                &w->stats.occluder_cache_hits));
+    }
 #endif
     {
         uint32_t sum = 0;

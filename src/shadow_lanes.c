@@ -96,7 +96,7 @@ static SR_HOT_INLINE unsigned sr_caster_lanes(const sr_caster *c, const sr_conte
 }
 
 /* sr_self_blocks per lane */
-static unsigned sr_self_lanes(const sr_shadow_point *sp, const sr_context *ctx, const sr_v3x4 *d,
+static SR_HOT_INLINE unsigned sr_self_lanes(const sr_shadow_point *sp, const sr_context *ctx, const sr_v3x4 *d,
                               const sr_v3x4 *s)
 {
     const sr_object *o;
@@ -223,8 +223,9 @@ void sr_shadow_lanes_casters(const sr_shadow_point *sp, const sr_context *ctx, c
     }
 }
 
-unsigned sr_shadow_lanes(const sr_shadow_point *sp, const sr_context *ctx, const sr_lane_casters *lc,
-                         const sr_v3x4 *s, unsigned valid, uint32_t *last, uint64_t *cache_hits)
+static SR_HOT_INLINE unsigned sr_lanes_trace(const sr_shadow_point *sp, const sr_context *ctx,
+                                             const sr_lane_casters *lc, const sr_v3x4 *s, unsigned valid,
+                                             uint32_t *last, uint64_t *cache_hits)
 {
     sr_v3x4 d;
     sr_f4 dist, inv, tmax;
@@ -270,6 +271,58 @@ unsigned sr_shadow_lanes(const sr_shadow_point *sp, const sr_context *ctx, const
         }
     }
     return valid & ~blocked;
+}
+
+unsigned sr_shadow_lanes(const sr_shadow_point *sp, const sr_context *ctx, const sr_lane_casters *lc,
+                         const sr_v3x4 *s, unsigned valid, uint32_t *last, uint64_t *cache_hits)
+{
+    return sr_lanes_trace(sp, ctx, lc, s, valid, last, cache_hits);
+}
+
+/* The row sums add each lit lane's weight in a lane of their own; integer
+ * sums do not depend on their order, so this is the scalar row sum. */
+uint32_t sr_shadow_lanes_grid(const sr_shadow_point *sp, const sr_context *ctx, const sr_light *l,
+                              uint32_t *last, uint64_t *cache_hits)
+{
+    const sr_f4 lane = { 0, 1, 2, 3 };
+    const sr_m4 lane_bit = { 1, 2, 4, 8 };
+    sr_f4 go_x = sr_f4_all(l->grid_origin.x), go_y = sr_f4_all(l->grid_origin.y),
+          go_z = sr_f4_all(l->grid_origin.z);
+    sr_f4 st_x = sr_f4_all(l->step2.x), st_y = sr_f4_all(l->step2.y), st_z = sr_f4_all(l->step2.z);
+    sr_m4 wq[(SR_MAX_AREA_SIZE + SR_NLANES - 1) / SR_NLANES];   /* wv, 4 a vector, 0 past n2 */
+    uint32_t sum = 0;
+    int u, v, k;
+    sr_vec3 corner[4], e1 = sr_v3_scale(l->step1, sr_from_int(l->n1 - 1)),
+                       e2 = sr_v3_scale(l->step2, sr_from_int(l->n2 - 1));
+    sr_lane_casters lc;
+    corner[0] = l->grid_origin;
+    corner[1] = sr_v3_add(l->grid_origin, e1);
+    corner[2] = sr_v3_add(corner[1], e2);
+    corner[3] = sr_v3_add(l->grid_origin, e2);
+    sr_shadow_lanes_casters(sp, ctx, l->n1 > 1 && l->n2 > 1 ? corner : NULL, &lc);
+    for (v = 0; v < l->n2; v += SR_NLANES)
+        for (k = 0; k < SR_NLANES; k++)
+            wq[v / SR_NLANES][k] = v + k < l->n2 ? (int32_t)l->wv[v + k] : 0;
+    for (u = 0; u < l->n1; u++) {
+        sr_vec3 su = sr_v3_scale(l->step1, sr_from_int(u));
+        sr_f4 su_x = sr_f4_all(su.x), su_y = sr_f4_all(su.y), su_z = sr_f4_all(su.z);
+        sr_m4 row4 = { 0, 0, 0, 0 };
+        for (v = 0; v < l->n2; v += SR_NLANES) {
+            sr_f4 fv = sr_f4_all(sr_from_int(v)) + lane;    /* exact: small integers */
+            unsigned valid = l->n2 - v >= SR_NLANES ? (1u << SR_NLANES) - 1u : (1u << (l->n2 - v)) - 1u;
+            unsigned lit;
+            sr_v3x4 s;
+            s.x = go_x + (su_x + st_x * fv);
+            s.y = go_y + (su_y + st_y * fv);
+            s.z = go_z + (su_z + st_z * fv);
+            lit = sr_lanes_trace(sp, ctx, &lc, &s, valid, last, cache_hits);
+            if (!lit)
+                continue;
+            row4 += wq[v / SR_NLANES] & (((sr_m4){ (int32_t)lit, (int32_t)lit, (int32_t)lit, (int32_t)lit } & lane_bit) != 0);
+        }
+        sum += (uint32_t)(row4[0] + row4[1] + row4[2] + row4[3]) * l->wu[u];
+    }
+    return sum;
 }
 
 #endif

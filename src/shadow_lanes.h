@@ -36,6 +36,13 @@ void sr_shadow_lanes_casters(const sr_shadow_point *sp, const sr_context *ctx, c
 unsigned sr_shadow_lanes(const sr_shadow_point *sp, const sr_context *ctx, const sr_lane_casters *lc,
                          const sr_v3x4 *s, unsigned valid, uint32_t *last, uint64_t *cache_hits);
 
+/* A plain light's full grid (sr_light_visibility) from sp->p, four samples
+ * of a row at a time: the same sample points as sr_sample_pos
+ * (grid_origin + (step1 u + step2 v)) and the same weights as the scalar
+ * loop, so the same sum (in 2^-30). */
+uint32_t sr_shadow_lanes_grid(const sr_shadow_point *sp, const sr_context *ctx, const sr_light *l,
+                              uint32_t *last, uint64_t *cache_hits);
+
 #endif
 
 #endif
