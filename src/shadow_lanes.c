@@ -101,7 +101,7 @@ static SR_HOT_INLINE unsigned sr_self_lanes(const sr_shadow_point *sp, const sr_
 {
     const sr_object *o;
     sr_f4 nd;
-    sr_m4 heading, out;
+    sr_m4 heading, out = { 0, 0, 0, 0 };
     if (sp->self.obj < 0)
         return 0;
     o = &ctx->objects[sp->self.obj];
@@ -128,8 +128,7 @@ static SR_HOT_INLINE unsigned sr_self_lanes(const sr_shadow_point *sp, const sr_
         break;
     }
     case SR_OBJ_PLANE:       /* not a convex solid: returned above */
-    default:
-        return 0;
+        break;
     }
     return sr_m4_bits(heading & out);
 }
