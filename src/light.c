@@ -21,6 +21,7 @@
 #include "rng.h"
 #include "sample.h"
 #include "shadow.h"
+#include "shadow_lanes.h"
 #include "util.h"
 
 #if SR_ENABLE_AREA_LIGHTS
@@ -273,6 +274,14 @@ sr_real sr_light_visibility(const sr_context *ctx, sr_worker *w, int li, sr_vec3
         sr_memzero(w->adaptive_lit, bytes);
         return sr_from_q30(sr_block(&ac, 0, 0, l->n1 - 1, l->n2 - 1, 0));
     }
+#if SR_LANES
+    if (l->plain_grid && sr_shadow_lanes_ok(&ac.sp, ctx))
+    {
+        w->stats.shadow_rays += (uint64_t)l->n1 * (uint64_t)l->n2;
+        return sr_from_q30(sr_shadow_lanes_grid(&ac.sp, ctx, l, &w->last_occluder[li],
+                                                &w->stats.occluder_cache_hits));
+    }
+#endif
     {
         uint32_t sum = 0;
         int u, v;
