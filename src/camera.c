@@ -170,6 +170,8 @@ sr_status sr_camera_build(sr_context *ctx, const sr_camera_items *c, sr_error *e
     cam->lens_radius = sr_div(c->aperture, SR_R(4));
     cam->blur_samples = c->blur_samples;
     cam->blur_min = c->blur_min;
+    cam->line = c->line;
+    cam->col = c->col;
     cam->confidence = c->confidence;
     cam->variance = c->variance;
     if (c->legacy)

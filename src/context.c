@@ -6,6 +6,7 @@
 #include "light.h"
 #include "normalize.h"
 #include "parse.h"
+#include "plan.h"
 #include "util.h"
 
 static sr_status sr_set_error(sr_error *err, sr_status st, const char *file, const char *a, const char *b)
@@ -115,6 +116,8 @@ sr_status sr_scene_prepare(sr_context *ctx, sr_error *err)
         return st;
     /* a compiled-out reflection is refused by the parser, at its keyword */
     st = sr_prepare_objects(ctx);
+    if (st == SR_OK)    /* before the lights and blur read their settings */
+        st = sr_plan_budget(ctx, err);
     if (st == SR_OK)
         st = sr_prepare_lights(ctx, err, err ? err->file : 0);
     if (st == SR_OK)
@@ -124,6 +127,9 @@ sr_status sr_scene_prepare(sr_context *ctx, sr_error *err)
     ctx->plan.blur_samples = (ctx->cam.aperture > 0 && ctx->cam.blur_samples > 1) ? ctx->cam.blur_samples : 1;
     sr_blur_prepare(&ctx->cam);
     ctx->plan.max_trace_level = ctx->max_trace_level;
+    st = sr_plan_worst_case(ctx, err);
+    if (st != SR_OK)
+        return st;
     sr_encoding_build(&ctx->encoding, ctx->linear_output, ctx->cfg.gamma_milli);
     return SR_OK;
 }

@@ -84,6 +84,7 @@ typedef struct sr_camera {
     sr_real confidence, variance;   /* the adaptive stop (blur.c) */
     sr_real blur_z, blur_chi_last;  /* its chi-square constants (sr_blur_prepare) */
     sr_real lens_radius;     /* aperture / 4: POV-Ray's lens diameter is aperture/2 */
+    int line, col;           /* of the camera keyword (0, 0: none), for plan.c's errors */
 } sr_camera;
 
 /* Bounding volume hierarchy over the bounded objects (spheres, boxes);

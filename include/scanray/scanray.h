@@ -51,9 +51,24 @@ typedef struct sr_config {
                               this says, as in POV-Ray */
     sr_warn_fn warn;       /* NULL: no warnings */
     void *warn_user;       /* passed to warn */
+    /* The frame's work, known at sr_create (src/plan.c). Every field may be
+     * left 0 (SR_CONFIG_DEFAULT does). */
+    uint64_t max_rays;     /* refuse a scene whose worst case exceeds this many
+                              rays a frame; 0 = SR_DEFAULT_MAX_RAYS (sr_config.h),
+                              UINT64_MAX = no limit */
+    uint64_t budget_rays;  /* 0: none; else area-light grids, blur samples and
+                              reflection depth are reduced until the worst case
+                              fits (the order: README, "Budgets") */
+    uint64_t budget_cycles;            /* 0: none; else the same, with rays
+                                          weighed by cycles_per_ray */
+    uint32_t cycles_per_ray[3];        /* SR_RAY_PRIMARY, _SHADOW, _REFLECTION:
+                                          the port's calibration (0 counts 1) */
 } sr_config;
 
-#define SR_CONFIG_DEFAULT { 320, 240, 0u, 0, 0 }
+#define SR_CONFIG_DEFAULT { 320, 240, 0u, 0, 0, 0, 0, 0, { 0, 0, 0 } }
+
+/* The kinds of ray, indices of sr_config.cycles_per_ray. */
+enum { SR_RAY_PRIMARY, SR_RAY_SHADOW, SR_RAY_REFLECTION };
 
 /* Counters of the work done: the effect plan made visible. */
 typedef struct sr_stats {
@@ -148,6 +163,20 @@ typedef struct sr_plan {
     int reflective_objects;
     int max_trace_level;
     int objects;
+    /* The frame's worst case at the settings it renders with (after any
+     * budget), saturated at UINT64_MAX: the counters never exceed it. */
+    uint64_t worst_rays;                 /* all kinds, the whole image */
+    uint64_t worst_rays_per_pixel;       /* primary + shadow + reflection */
+    uint64_t worst_primary_per_pixel, worst_shadow_per_pixel, worst_reflection_per_pixel;
+    uint64_t worst_cycles;               /* weighed by cfg.cycles_per_ray */
+    uint64_t least_rays;                 /* the worst case with every knob at
+                                            its least: 1 sample, 1 level */
+    /* What the budget reduced (the scene's own values when it did not). */
+    int budget_reduced;                  /* 1 if any knob was reduced */
+    int budget_grid_n1, budget_grid_n2;  /* the largest area-light grid (0x0: none) */
+    int budget_lights_reduced;           /* area lights whose grid was reduced */
+    int budget_blur;                     /* blur_samples (1: no focal blur) */
+    int budget_depth;                    /* max_trace_level */
 } sr_plan;
 void sr_get_plan(const sr_context *ctx, sr_plan *plan);
 

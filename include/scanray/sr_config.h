@@ -57,6 +57,12 @@
 #ifndef SR_MAX_IMAGE_SIZE
 #define SR_MAX_IMAGE_SIZE 16384   /* width and height, each */
 #endif
+#ifndef SR_DEFAULT_MAX_RAYS
+#define SR_DEFAULT_MAX_RAYS 100000000ull /* sr_config.max_rays when 0: a frame whose
+                                     worst case needs more rays is refused at load
+                                     (1e8: about half an hour on a 72 MHz Cortex-M3;
+                                     the host CLI sets its own, --max-rays) */
+#endif
 #ifndef SR_MAX_IDENT
 #define SR_MAX_IDENT 40           /* characters of an identifier (POV-Ray: 40) */
 #endif

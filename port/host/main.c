@@ -166,7 +166,7 @@ static int sr_open_leds(sr_run *run)
 }
 
 static void sr_print_stats(const sr_context *ctx, const sr_stats *st, const sr_core *core,
-                           double seconds, int threads, size_t block_size)
+                           double seconds, int threads, size_t block_size, const sr_config *cfg)
 {
     sr_plan plan;
     core->get_plan(ctx, &plan);
@@ -180,6 +180,94 @@ static void sr_print_stats(const sr_context *ctx, const sr_stats *st, const sr_c
             (unsigned long long)st->occluder_cache_hits, plan.lights, plan.area_lights,
             plan.shadow_lights, plan.blur_samples, plan.reflective_objects, plan.objects,
             core->memory_used(ctx), block_size, core->name, threads, seconds);
+    /* the worst case the plan promised (whole image, every row) and what
+     * the budget chose */
+    fprintf(stderr,
+            "worst_rays=%llu\nworst_rays_per_pixel=%llu\nworst_primary_per_pixel=%llu\n"
+            "worst_shadow_per_pixel=%llu\nworst_reflection_per_pixel=%llu\nleast_rays=%llu\n"
+            "max_rays=%llu\nbudget_rays=%llu\nbudget_reduced=%d\nbudget_grid=%dx%d\n"
+            "budget_lights_reduced=%d\nbudget_blur=%d\nbudget_depth=%d\n",
+            (unsigned long long)plan.worst_rays, (unsigned long long)plan.worst_rays_per_pixel,
+            (unsigned long long)plan.worst_primary_per_pixel, (unsigned long long)plan.worst_shadow_per_pixel,
+            (unsigned long long)plan.worst_reflection_per_pixel, (unsigned long long)plan.least_rays,
+            (unsigned long long)cfg->max_rays, (unsigned long long)cfg->budget_rays, plan.budget_reduced,
+            plan.budget_grid_n1, plan.budget_grid_n2, plan.budget_lights_reduced, plan.budget_blur,
+            plan.budget_depth);
+}
+
+static int sr_discard_row(void *user, int y, const uint8_t *rgb, uint64_t rays)
+{
+    (void)user;
+    (void)y;
+    (void)rgb;
+    (void)rays;
+    return 0;
+}
+
+static int sr_thread_count(const sr_options *o)
+{
+    int threads = o->threads;
+    if (threads <= 0) {
+        long n = sysconf(_SC_NPROCESSORS_ONLN);
+        threads = n > 0 ? (int)(n > 256 ? 256 : n) : 1;
+    }
+    return threads;
+}
+
+/* --budget-ms: the pre-pass. The scene itself at a quarter of the size
+ * each way, its worst case held to SR_CALIBRATION_RAYS by the core's
+ * budget, rendered on the same threads: the time per ray it measures turns
+ * the milliseconds into a ray budget for the frame (never below the least
+ * the frame can take). Only the budget depends on the machine: the frame
+ * renders deterministically with it, and --budget-rays with the printed
+ * value gives the same bytes. Returns 0, or an SR_EXIT_* code. */
+#define SR_CALIBRATION_RAYS 2000000u
+static int sr_calibrate(const sr_core *core, const sr_options *o, const sr_config *frame, const char *text,
+                        size_t len, uint64_t *budget)
+{
+    sr_config cfg = *frame;
+    sr_context *ctx;
+    sr_stats stats;
+    sr_plan plan;
+    sr_error err;
+    void *block;
+    size_t block_size;
+    double t0, dt, per_ray, rays, want;
+    uint64_t least;
+    sr_status st;
+    cfg.width = frame->width / 4 > 0 ? frame->width / 4 : 1;
+    cfg.height = frame->height / 4 > 0 ? frame->height / 4 : 1;
+    cfg.budget_rays = SR_CALIBRATION_RAYS;
+    cfg.max_rays = UINT64_MAX;
+    cfg.warn = NULL;                      /* the frame's own create gives them */
+    st = sr_create_in_block(core, &ctx, &block, o->mem_bytes, &cfg, text, len, o->scene, &err, &block_size);
+    if (st != SR_OK)
+        return 0;                         /* the frame's create reports it */
+    core->get_plan(ctx, &plan);
+    t0 = sr_now();
+    st = sr_render_threads(core, ctx, cfg.width, sr_thread_count(o), 0, cfg.height, sr_discard_row, NULL, &stats);
+    dt = sr_now() - t0;
+    free(block);
+    if (st != SR_OK) {
+        fprintf(stderr, "scanray: --budget-ms: the calibration pre-pass failed: %s\n", sr_strerror(st));
+        return SR_EXIT_RENDER;
+    }
+    rays = (double)(stats.primary_rays + stats.shadow_rays + stats.reflection_rays);
+    per_ray = rays > 0 && dt > 0 ? dt / rays : 1e-9;
+    /* the least scales with the pixels: (1 + shadowed lights) a pixel */
+    least = plan.least_rays / ((uint64_t)cfg.width * (uint64_t)cfg.height) *
+            ((uint64_t)frame->width * (uint64_t)frame->height);
+    want = (double)o->budget_ms * 1e-3 / per_ray;
+    *budget = want >= 9e18 ? (uint64_t)9e18 : (uint64_t)want;
+    if (*budget < least)
+        *budget = least;
+    if (*budget < 1)
+        *budget = 1;
+    fprintf(stderr, "scanray: --budget-ms %llu: %.1f ns a ray (%.0f rays in %.3f s of the pre-pass at %dx%d): "
+            "--budget-rays %llu%s\n", (unsigned long long)o->budget_ms, per_ray * 1e9, rays, dt,
+            cfg.width, cfg.height, (unsigned long long)*budget,
+            *budget == least ? " (the least this frame can take)" : "");
+    return 0;
 }
 
 /* sr_config.warn: the core's warnings, as "scanray: FILE:LINE:COL: warning: TEXT" */
@@ -333,11 +421,18 @@ int main(int argc, char **argv)
     if (!text)
         return sr_finish(&run, SR_EXIT_RENDER);
 
+    memset(&cfg, 0, sizeof cfg);
     cfg.width = run.opt.width;
     cfg.height = run.opt.height;
     cfg.gamma_milli = run.opt.gamma_milli;
     cfg.warn = sr_print_warning;
     cfg.warn_user = NULL;
+    cfg.max_rays = run.opt.max_rays;
+    cfg.budget_rays = run.opt.budget_rays;
+    if (run.opt.budget_ms && (rc = sr_calibrate(core, &run.opt, &cfg, text, len, &cfg.budget_rays)) != 0) {
+        free(text);
+        return sr_finish(&run, rc);
+    }
     st = sr_create_in_block(core, &ctx, &block, run.opt.mem_bytes, &cfg, text, len, run.opt.scene,
                             &err, &block_size);
     free(text);
@@ -387,11 +482,7 @@ int main(int argc, char **argv)
         }
     }
 
-    threads = run.opt.threads;
-    if (threads <= 0) {
-        long n = sysconf(_SC_NPROCESSORS_ONLN);
-        threads = n > 0 ? (int)(n > 256 ? 256 : n) : 1;
-    }
+    threads = sr_thread_count(&run.opt);
     if (threads > run.opt.y1 - run.opt.y0)
         threads = run.opt.y1 - run.opt.y0;
     sr_progress_init(&run.progress, !run.opt.quiet && isatty(STDERR_FILENO), run.opt.y1 - run.opt.y0);
@@ -399,7 +490,7 @@ int main(int argc, char **argv)
     st = sr_render_threads(core, ctx, cfg.width, threads, run.opt.y0, run.opt.y1, sr_emit_row, &run, &stats);
     sr_progress_finish(&run.progress);
     if (run.opt.stats)
-        sr_print_stats(ctx, &stats, core, sr_now() - t0, threads, block_size);
+        sr_print_stats(ctx, &stats, core, sr_now() - t0, threads, block_size, &cfg);
     free(block);
 
     if (run.streaming) {

@@ -29,6 +29,12 @@ static void sr_usage(FILE *f)
           "  --fb DEV            also show the image on a Linux framebuffer\n"
           "  --leds SPEC         status LEDs: CHIP:busy=N,done=N,error=N or sim[:FILE]\n"
           "  --mem BYTES         memory block for the core (default: automatic)\n"
+          "  --max-rays N        refuse a scene whose worst case needs more than N rays\n"
+          "                      a frame (default 1e9, about a minute here; 0: no limit)\n"
+          "  --budget-rays N     reduce area-light grids, blur samples and reflection\n"
+          "                      depth until the worst case fits N rays a frame\n"
+          "  --budget-ms N       the same for about N ms, calibrated on this machine;\n"
+          "                      prints the --budget-rays that reproduces the image\n"
           "  --stats             print the effect counters (name=value) on stderr\n"
           "  -q                  no progress display\n"
           "  --help, --version\n", f);
@@ -114,6 +120,52 @@ static int sr_check_png(sr_options *opt)
     return 0;
 }
 
+/* A count such as 1000000, 1e9 or 2.5e6: digits, an optional fraction and
+ * an optional exponent; the value must be a whole number below 2^63. */
+static int sr_parse_count(const char *s, uint64_t *out)
+{
+    uint64_t v = 0;
+    int frac = 0, exp = 0, digits = 0;
+    const char *p = s;
+    for (; *p >= '0' && *p <= '9'; p++, digits++) {
+        if (v > (UINT64_MAX >> 1) / 10u)
+            return -1;
+        v = v * 10u + (uint64_t)(*p - '0');
+    }
+    if (*p == '.') {
+        for (p++; *p >= '0' && *p <= '9'; p++, digits++, frac++) {
+            if (v > (UINT64_MAX >> 1) / 10u)
+                return -1;
+            v = v * 10u + (uint64_t)(*p - '0');
+        }
+    }
+    if (!digits)
+        return -1;
+    if (*p == 'e' || *p == 'E') {
+        int n = 0;
+        for (p++; *p >= '0' && *p <= '9' && exp < 100; p++, n++)
+            exp = exp * 10 + (*p - '0');
+        if (!n)
+            return -1;
+    }
+    if (*p)
+        return -1;
+    for (; exp > 0 && frac > 0; exp--, frac--)
+        ;
+    for (; frac > 0; frac--) {            /* 2.50 is whole, 2.5 is not */
+        if (v % 10u)
+            return -1;
+        v /= 10u;
+    }
+    for (; exp > 0; exp--) {
+        if (v > (UINT64_MAX >> 1) / 10u)
+            return -1;
+        v *= 10u;
+    }
+    *out = v;
+    return 0;
+}
+
 static const char *sr_need(int argc, char **argv, int *i)
 {
     if (*i + 1 >= argc)
@@ -129,6 +181,7 @@ int sr_cli_parse_args(int argc, char **argv, sr_options *opt)
     opt->height = 240;
     opt->y1 = -1;
     opt->dither = 1;
+    opt->max_rays = SR_HOST_MAX_RAYS;
     for (i = 1; i < argc; i++) {
         const char *a = argv[i];
         const char *v;
@@ -208,6 +261,20 @@ int sr_cli_parse_args(int argc, char **argv, sr_options *opt)
             if (sr_parse_long(v, 1024, LONG_MAX, &n))
                 return sr_bad("--mem takes a byte count of at least 1024, not", v);
             opt->mem_bytes = (size_t)n;
+        } else if (!strcmp(a, "--max-rays") || !strcmp(a, "--budget-rays") || !strcmp(a, "--budget-ms")) {
+            uint64_t c;
+            if (!(v = sr_need(argc, argv, &i)))
+                return sr_bad("missing number after", a);
+            if (sr_parse_count(v, &c) || (a[2] != 'm' && c == 0))
+                return sr_bad(a[2] == 'm' ? "--max-rays takes a whole number of rays (1e9, 0: no limit), not"
+                              : a[9] == 'r' ? "--budget-rays takes a whole number of rays above 0 (1e7), not"
+                                            : "--budget-ms takes a whole number of milliseconds above 0, not", v);
+            if (a[2] == 'm')
+                opt->max_rays = c ? c : UINT64_MAX;
+            else if (a[9] == 'r')
+                opt->budget_rays = c;
+            else
+                opt->budget_ms = c;
         } else if (!strcmp(a, "--force")) {
             opt->force = 1;
         } else if (!strcmp(a, "--stats")) {
@@ -224,6 +291,8 @@ int sr_cli_parse_args(int argc, char **argv, sr_options *opt)
     }
     if (!opt->scene)
         return sr_bad("no scene file given", NULL);
+    if (opt->budget_rays && opt->budget_ms)
+        return sr_bad("--budget-rays and --budget-ms: give one of them", NULL);
     if (opt->y1 > opt->height)
         return sr_bad("--lines goes past the image height", NULL);
     if (opt->y1 < 0)

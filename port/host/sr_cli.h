@@ -40,7 +40,14 @@ typedef struct sr_options {
     const char *leds_spec;    /* --leds */
     size_t mem_bytes;         /* --mem: size of the core's block (0: automatic) */
     int force;                /* --force: replace a read-only output file */
+    uint64_t max_rays;        /* --max-rays: refuse a frame whose worst case is larger */
+    uint64_t budget_rays;     /* --budget-rays (0: none) */
+    uint64_t budget_ms;       /* --budget-ms (0: none) */
 } sr_options;
+
+/* The host's default --max-rays: about a minute of rendering on this
+ * 2-core machine (README, "Budgets"). */
+#define SR_HOST_MAX_RAYS 1000000000ull
 
 /* Returns 0 to go on, 1 when --help/--version printed, or
  * SR_EXIT_USAGE after printing the error. */
