@@ -286,6 +286,13 @@ check-parity-gen: $(CLI) $(PSNR)
 
 check: all check-core-rules check-unit check-cli check-fixed check-parity check-parity-gen
 
+# the frame's work known at load (src/plan.c): counted rays never above the
+# worst case, budgets, the cap on a hostile scene, --budget-ms reproduced
+.PHONY: check-budget
+check-budget: $(CLI)
+	$(Q)python3 tests/budget/run.py $(CLI) $(BUILD)/budget-tests
+check: check-budget
+
 # the CLI with an optional device port left out (SR_PORTS): it builds, renders
 # the same bytes, and its --fb / --leds says the port was not built
 # (tests/ports/optional.sh; two more CLI builds in $(O)/ports-*)

@@ -58,10 +58,11 @@
 #define SR_MAX_IMAGE_SIZE 16384   /* width and height, each */
 #endif
 #ifndef SR_DEFAULT_MAX_RAYS
-#define SR_DEFAULT_MAX_RAYS 100000000ull /* sr_config.max_rays when 0: a frame whose
-                                     worst case needs more rays is refused at load
-                                     (1e8: about half an hour on a 72 MHz Cortex-M3;
-                                     the host CLI sets its own, --max-rays) */
+#define SR_DEFAULT_MAX_RAYS 1000000000ull /* sr_config.max_rays when 0: a frame whose
+                                     worst case needs more rays is refused at load.
+                                     1e9: the largest image with a shadowed light
+                                     (2 x 16384^2) fits; a board sets its own from
+                                     its cycles per ray (README, "Budgets") */
 #endif
 #ifndef SR_MAX_IDENT
 #define SR_MAX_IDENT 40           /* characters of an identifier (POV-Ray: 40) */
