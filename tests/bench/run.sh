@@ -60,4 +60,7 @@ fi
 python3 "$here/measure.py" "${quick[@]}" "${povray[@]}" "$out/bin/scanray" "$out/bin/sr_psnr" "$out" \
     || fail "measure.py failed"
 python3 "$here/report.py" "$out" "$report_dir" || fail "report.py failed"
+# the budget section: budget.csv, appended to REPORT.md, budget_vs_psnr.png
+python3 "$here/budget.py" "${quick[@]}" "$out/bin/scanray" "$out/bin/sr_psnr" "$out" "$report_dir" \
+    || fail "budget.py failed"
 exec python3 "$here/check.py" "$out" "$report_dir"
