@@ -215,57 +215,75 @@ static int sr_thread_count(const sr_options *o)
 }
 
 /* --budget-ms: the pre-pass. The scene itself at a quarter of the size
- * each way, its worst case held to SR_CALIBRATION_RAYS by the core's
- * budget, rendered on the same threads: the time per ray it measures turns
- * the milliseconds into a ray budget for the frame (never below the least
- * the frame can take). Only the budget depends on the machine: the frame
- * renders deterministically with it, and --budget-rays with the printed
- * value gives the same bytes. Returns 0, or an SR_EXIT_* code. */
+ * each way (1/16 of the pixels), rendered on the same threads: first under
+ * a SR_CALIBRATION_RAYS budget, then under 1/16 of the frame budget that
+ * gave (the same settings the frame will get: the worst case scales with
+ * the pixels), so the second pass times the settings the frame renders
+ * with. Its worst-case rays per second turn the milliseconds into the
+ * frame's ray budget (never below the least the frame can take). Only the
+ * budget depends on the machine: the frame renders deterministically with
+ * it, and --budget-rays with the printed value gives the same bytes.
+ * Returns 0, or an SR_EXIT_* code. */
 #define SR_CALIBRATION_RAYS 2000000u
+static int sr_prepass(const sr_core *core, const sr_options *o, const sr_config *cfg, const char *text,
+                      size_t len, sr_plan *plan, double *seconds)
+{
+    sr_context *ctx;
+    sr_stats stats;
+    sr_error err;
+    void *block;
+    size_t block_size;
+    double t0;
+    sr_status st = sr_create_in_block(core, &ctx, &block, o->mem_bytes, cfg, text, len, o->scene, &err,
+                                      &block_size);
+    if (st != SR_OK)
+        return 1;                         /* the frame's create reports it */
+    core->get_plan(ctx, plan);
+    t0 = sr_now();
+    st = sr_render_threads(core, ctx, cfg->width, sr_thread_count(o), 0, cfg->height, sr_discard_row, NULL,
+                           &stats);
+    *seconds = sr_now() - t0;
+    free(block);
+    if (st != SR_OK) {
+        fprintf(stderr, "scanray: --budget-ms: the calibration pre-pass failed: %s\n", sr_strerror(st));
+        return -1;
+    }
+    return 0;
+}
+
 static int sr_calibrate(const sr_core *core, const sr_options *o, const sr_config *frame, const char *text,
                         size_t len, uint64_t *budget)
 {
     sr_config cfg = *frame;
-    sr_context *ctx;
-    sr_stats stats;
     sr_plan plan;
-    sr_error err;
-    void *block;
-    size_t block_size;
-    double t0, dt, per_ray, rays, want;
-    uint64_t least;
-    sr_status st;
+    double dt = 0, rate = 0, want;
+    uint64_t least = 0, px, qpx;
+    int pass, rc;
     cfg.width = frame->width / 4 > 0 ? frame->width / 4 : 1;
     cfg.height = frame->height / 4 > 0 ? frame->height / 4 : 1;
-    cfg.budget_rays = SR_CALIBRATION_RAYS;
     cfg.max_rays = UINT64_MAX;
     cfg.warn = NULL;                      /* the frame's own create gives them */
-    st = sr_create_in_block(core, &ctx, &block, o->mem_bytes, &cfg, text, len, o->scene, &err, &block_size);
-    if (st != SR_OK)
-        return 0;                         /* the frame's create reports it */
-    core->get_plan(ctx, &plan);
-    t0 = sr_now();
-    st = sr_render_threads(core, ctx, cfg.width, sr_thread_count(o), 0, cfg.height, sr_discard_row, NULL, &stats);
-    dt = sr_now() - t0;
-    free(block);
-    if (st != SR_OK) {
-        fprintf(stderr, "scanray: --budget-ms: the calibration pre-pass failed: %s\n", sr_strerror(st));
-        return SR_EXIT_RENDER;
+    px = (uint64_t)frame->width * (uint64_t)frame->height;
+    qpx = (uint64_t)cfg.width * (uint64_t)cfg.height;
+    cfg.budget_rays = SR_CALIBRATION_RAYS;
+    for (pass = 0; pass < 2; pass++) {
+        if ((rc = sr_prepass(core, o, &cfg, text, len, &plan, &dt)) != 0)
+            return rc < 0 ? SR_EXIT_RENDER : 0;
+        /* the least scales with the pixels: (1 + shadowed lights) a pixel */
+        least = plan.least_rays / qpx * px;
+        rate = (double)plan.worst_rays / (dt > 1e-6 ? dt : 1e-6);   /* worst-case rays a second */
+        want = (double)o->budget_ms * 1e-3 * rate;
+        *budget = want >= 9e18 ? (uint64_t)9e18 : (uint64_t)want;
+        if (*budget < least)
+            *budget = least;
+        /* the frame's settings at a sixteenth of the pixels */
+        cfg.budget_rays = (uint64_t)((double)*budget * (double)qpx / (double)px);
+        if (cfg.budget_rays < plan.least_rays)
+            cfg.budget_rays = plan.least_rays;
     }
-    rays = (double)(stats.primary_rays + stats.shadow_rays + stats.reflection_rays);
-    per_ray = rays > 0 && dt > 0 ? dt / rays : 1e-9;
-    /* the least scales with the pixels: (1 + shadowed lights) a pixel */
-    least = plan.least_rays / ((uint64_t)cfg.width * (uint64_t)cfg.height) *
-            ((uint64_t)frame->width * (uint64_t)frame->height);
-    want = (double)o->budget_ms * 1e-3 / per_ray;
-    *budget = want >= 9e18 ? (uint64_t)9e18 : (uint64_t)want;
-    if (*budget < least)
-        *budget = least;
-    if (*budget < 1)
-        *budget = 1;
-    fprintf(stderr, "scanray: --budget-ms %llu: %.1f ns a ray (%.0f rays in %.3f s of the pre-pass at %dx%d): "
-            "--budget-rays %llu%s\n", (unsigned long long)o->budget_ms, per_ray * 1e9, rays, dt,
-            cfg.width, cfg.height, (unsigned long long)*budget,
+    fprintf(stderr, "scanray: --budget-ms %llu: %.3g worst-case rays a second (a %llu-ray pre-pass at %dx%d "
+            "in %.3f s): --budget-rays %llu%s\n", (unsigned long long)o->budget_ms, rate,
+            (unsigned long long)plan.worst_rays, cfg.width, cfg.height, dt, (unsigned long long)*budget,
             *budget == least ? " (the least this frame can take)" : "");
     return 0;
 }
