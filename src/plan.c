@@ -115,6 +115,7 @@ static int sr_plan_blur(const sr_context *ctx)
     return (ctx->cam.aperture > 0 && ctx->cam.blur_samples > 1) ? ctx->cam.blur_samples : 1;
 }
 
+#if SR_ENABLE_REFLECTION
 /* The largest reflection of any material (0: none reflects). */
 static sr_real sr_plan_rmax(const sr_context *ctx)
 {
@@ -127,6 +128,7 @@ static sr_real sr_plan_rmax(const sr_context *ctx)
     }
     return r;
 }
+#endif
 
 /* Segments of the longest reflection chain within `levels`; *last gets the
  * weight of its last reflected ray (1 if none). */
