@@ -40,5 +40,34 @@ for scene in "$here"/../../scenes/*.pov; do
         fi
     done
 done
+# budgets (src/plan.c): the same settings on both architectures in both
+# maths, and fixed-point bytes identical
+for nb in soft_16x16:300000 dof_near:2000000 reflect:100000; do
+    name=${nb%%:*} budget=${nb#*:}
+    scene=$here/../../scenes/$name.pov
+    for math in fixed float; do
+        a="$out/$name.$math.budget.host.ppm"
+        b="$out/$name.$math.budget.cross.ppm"
+        # shellcheck disable=SC2086
+        if ! "$host" -q --stats -W 160 -H 120 --budget-rays "$budget" --math $math -o "$a" "$scene" 2>"$a.stats" ||
+           ! $run "$cross" -q --stats -W 160 -H 120 --budget-rays "$budget" --math $math -o "$b" "$scene" 2>"$b.stats"; then
+            echo "cross: $arch $name $math budget FAIL (render failed)"
+            fail=$((fail + 1))
+            continue
+        fi
+        sa=$(grep -E '^(worst_rays|budget_[a-z_]+)=' "$a.stats" | tr '\n' ' ')
+        sb=$(grep -E '^(worst_rays|budget_[a-z_]+)=' "$b.stats" | tr '\n' ' ')
+        if [ -z "$sa" ] || [ "$sa" != "$sb" ]; then
+            echo "cross: $arch $name $math budget FAIL (settings: host $sa; cross $sb)"
+            fail=$((fail + 1))
+        elif [ $math = fixed ] && ! cmp -s "$a" "$b"; then
+            echo "cross: $arch $name fixed budget FAIL (bytes differ)"
+            fail=$((fail + 1))
+        else
+            echo "cross: $arch $name $math budget PASS (same settings: $sa)"
+            pass=$((pass + 1))
+        fi
+    done
+done
 echo "$pass passed, $fail failed"
 [ $fail -eq 0 ]
