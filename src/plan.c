@@ -16,10 +16,13 @@
  * Budget. While the worst case is over the budget, the plan takes the one
  * step, among every knob that can still go down, that loses the fewest dB
  * per halving of the frame's cost:
- *   - an area light's grid: the larger axis (n1 on a tie) to (n + 1) / 2
- *     (257 -> 129 -> 65 ... keeps 2^k + 1), both axes of a circular light;
- *     3.5 dB per axis (tests/bench: soft_16x16 gains about 7 dB per
- *     doubling of n, 43.6 -> 51.3 -> 58.8 -> 66.0 dB from n = 4 to 32);
+ *   - an area light's grid: the larger axis (n1 on a tie) to the next
+ *     smaller 2^k + 1 (16 -> 9 -> 5 -> 3 -> 2 -> 1, 257 -> 129 -> 65 ...),
+ *     both axes of a circular light; 3.5 dB per axis (tests/bench:
+ *     soft_16x16 gains about 7 dB per doubling of n, 43.6 -> 51.3 -> 58.8
+ *     -> 66.0 dB from n = 4 to 32; its budget section measured 2^k + 1
+ *     grids well above their neighbours: 9x9 59.7 dB, 8x8 51.3, 12x12 55.3,
+ *     as POV-Ray's quadrant weights are uniform only there);
  *   - blur_samples to half: 3.6 dB (dof_near with variance 0: 37.3 ->
  *     46.3 -> 54.4 -> 60.7 dB from 4 to 256 samples, 7.2 dB per 4x);
  *   - max_trace_level one down: the dropped reflection's weight w on an
@@ -343,6 +346,17 @@ typedef struct sr_knob_state {
     int blur, depth;
 } sr_knob_state;
 
+/* The next grid size down: the largest 2^k + 1 below n (2 -> 1). */
+static int sr_grid_step(int n)
+{
+    int m = 2;
+    if (n <= 2)
+        return 1;
+    while ((m - 1) * 2 + 1 < n)   /* bounded: m <= n <= SR_MAX_AREA_SIZE */
+        m = (m - 1) * 2 + 1;
+    return m;
+}
+
 /* One step down of knob (kind, i): its cost in centi-dB, or 0 if the knob
  * is at its least. Changes ctx; sr_knob_restore undoes it. */
 static uint32_t sr_knob_step(sr_context *ctx, int kind, int i, sr_knob_state *saved)
@@ -358,16 +372,16 @@ static uint32_t sr_knob_step(sr_context *ctx, int kind, int i, sr_knob_state *sa
         if (l->shadowless || !sr_plan_is_area(l))
             return 0;
         if (l->circular) {
-            l->n1 = (l->n1 + 1) / 2;
-            l->n2 = (l->n2 + 1) / 2;
+            l->n1 = sr_grid_step(l->n1);
+            l->n2 = sr_grid_step(l->n2);
             if (l->n1 < 2 || l->n2 < 2)
                 l->n1 = l->n2 = 1;       /* a circle needs 2x2: a point light */
             return 2u * SR_PLAN_GRID_AXIS_CDB;
         }
         if (l->n1 >= l->n2)
-            l->n1 = (l->n1 + 1) / 2;
+            l->n1 = sr_grid_step(l->n1);
         else
-            l->n2 = (l->n2 + 1) / 2;
+            l->n2 = sr_grid_step(l->n2);
         return SR_PLAN_GRID_AXIS_CDB;
     }
     case SR_KNOB_BLUR:
