@@ -9,8 +9,7 @@ set datafile columnheaders
 set termoption noenhanced
 set title "Accuracy as a function of the ray budget (--budget-rays, rays a frame)\nsolid: the plan's choice; dashed: the best fixed setting whose worst case fits"
 set logscale x
-set format x '10^{%L}'
-set termoption enhanced
+set format x '1e%L'
 set xlabel 'ray budget per frame (log)'
 set ylabel 'PSNR vs the converged reference, dB'
 set grid xtics ytics mxtics mytics lc rgb '#dddddd'
