@@ -140,7 +140,7 @@ static int sr_plan_segments(const sr_context *ctx, int levels, sr_real *last)
     int d = 1;
     sr_real w = SR_R(1);
 #if SR_ENABLE_REFLECTION
-    sr_real rmax = sr_plan_rmax(ctx);
+    sr_real rmax = ctx->reflect_max;
     if (rmax > 0) {
         while (d < levels) {       /* as sr_trace: reflect while w >= adc_bailout */
             sr_real next = sr_mul(w, rmax);
@@ -478,6 +478,9 @@ sr_status sr_plan_budget(sr_context *ctx, sr_error *err)
     int step, i, blur0 = sr_plan_blur(ctx), depth0 = ctx->max_trace_level;
     if (!ctx->cfg.budget_rays && !ctx->cfg.budget_cycles)
         return SR_OK;
+#if SR_ENABLE_REFLECTION
+    ctx->reflect_max = sr_plan_rmax(ctx);   /* once: the steps below measure often */
+#endif
     for (i = 0; i < ctx->nlights; i++) {
         n1[i] = ctx->lights[i].n1;
         n2[i] = ctx->lights[i].n2;
@@ -515,10 +518,14 @@ sr_status sr_plan_budget(sr_context *ctx, sr_error *err)
 sr_status sr_plan_worst_case(sr_context *ctx, sr_error *err)
 {
     sr_plan *pl = &ctx->plan;
-    sr_work k = sr_plan_work(ctx);
+    sr_work k;
     uint64_t px = sr_plan_pixels(ctx), limit = ctx->cfg.max_rays ? ctx->cfg.max_rays : SR_DEFAULT_MAX_RAYS;
     int i, np = 0;
     uint64_t least;
+#if SR_ENABLE_REFLECTION
+    ctx->reflect_max = sr_plan_rmax(ctx);
+#endif
+    k = sr_plan_work(ctx);
     pl->worst_primary_per_pixel = k.primary;
     pl->worst_shadow_per_pixel = k.shadow;
     pl->worst_reflection_per_pixel = k.reflection;

@@ -110,6 +110,7 @@ struct sr_context {
     sr_rgb ambient_light;
     int max_trace_level;
     sr_real adc_bailout;
+    sr_real reflect_max;     /* the largest reflection of any finish (plan.c) */
 
     sr_object *objects;
     int nobjects;
