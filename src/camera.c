@@ -177,6 +177,8 @@ sr_status sr_camera_build(sr_context *ctx, const sr_camera_items *c, sr_error *e
     sr_camera_derive(cam);
     cam->blur_samples = c->blur_samples;
     cam->blur_min = c->blur_min;
+    cam->line = c->line;
+    cam->col = c->col;
     cam->confidence = c->confidence;
     cam->variance = c->variance;
     if (c->legacy)

@@ -85,6 +85,13 @@
 #ifndef SR_MAX_INCLUDE_DEPTH
 #define SR_MAX_INCLUDE_DEPTH 8    /* #include files open at once */
 #endif
+#ifndef SR_DEFAULT_MAX_RAYS
+#define SR_DEFAULT_MAX_RAYS 1000000000ull /* sr_config.max_rays when 0: a frame whose
+                                     worst case needs more rays is refused at load.
+                                     1e9: the largest image with a shadowed light
+                                     (2 x 16384^2) fits; a board sets its own from
+                                     its cycles per ray (README, "Budgets") */
+#endif
 #ifndef SR_MAX_IDENT
 #define SR_MAX_IDENT 40           /* characters of an identifier (POV-Ray: 40) */
 #endif

@@ -191,7 +191,7 @@ static int sr_open_leds(sr_run *run)
 }
 
 static void sr_print_stats(const sr_context *ctx, const sr_stats *st, const sr_core *core,
-                           double seconds, int threads, size_t block_size)
+                           double seconds, int threads, size_t block_size, const sr_config *cfg)
 {
     sr_plan plan;
     core->get_plan(ctx, &plan);
@@ -205,6 +205,113 @@ static void sr_print_stats(const sr_context *ctx, const sr_stats *st, const sr_c
             (unsigned long long)st->occluder_cache_hits, plan.lights, plan.area_lights,
             plan.shadow_lights, plan.blur_samples, plan.reflective_objects, plan.objects,
             core->memory_used(ctx), block_size, core->name, threads, seconds);
+    /* the worst case the plan promised (whole image, every row) and what
+     * the budget chose */
+    fprintf(stderr,
+            "worst_rays=%llu\nworst_rays_per_pixel=%llu\nworst_primary_per_pixel=%llu\n"
+            "worst_shadow_per_pixel=%llu\nworst_reflection_per_pixel=%llu\nleast_rays=%llu\n"
+            "max_rays=%llu\nbudget_rays=%llu\nbudget_reduced=%d\nbudget_grid=%dx%d\n"
+            "budget_lights_reduced=%d\nbudget_blur=%d\nbudget_depth=%d\n",
+            (unsigned long long)plan.worst_rays, (unsigned long long)plan.worst_rays_per_pixel,
+            (unsigned long long)plan.worst_primary_per_pixel, (unsigned long long)plan.worst_shadow_per_pixel,
+            (unsigned long long)plan.worst_reflection_per_pixel, (unsigned long long)plan.least_rays,
+            (unsigned long long)cfg->max_rays, (unsigned long long)cfg->budget_rays, plan.budget_reduced,
+            plan.budget_grid_n1, plan.budget_grid_n2, plan.budget_lights_reduced, plan.budget_blur,
+            plan.budget_depth);
+}
+
+static int sr_discard_row(void *user, int y, int span, const uint8_t *rgb, uint64_t rays)
+{
+    (void)user;
+    (void)y;
+    (void)span;
+    (void)rgb;
+    (void)rays;
+    return 0;
+}
+
+static int sr_thread_count(const sr_options *o)
+{
+    int threads = o->threads;
+    if (threads <= 0) {
+        long n = sysconf(_SC_NPROCESSORS_ONLN);
+        threads = n > 0 ? (int)(n > 256 ? 256 : n) : 1;
+    }
+    return threads;
+}
+
+/* --budget-ms: the pre-pass. The scene itself at a quarter of the size
+ * each way (1/16 of the pixels), rendered on the same threads: first under
+ * a SR_CALIBRATION_RAYS budget, then under 1/16 of the frame budget that
+ * gave (the same settings the frame will get: the worst case scales with
+ * the pixels), so the second pass times the settings the frame renders
+ * with. Its worst-case rays per second turn the milliseconds into the
+ * frame's ray budget (never below the least the frame can take). Only the
+ * budget depends on the machine: the frame renders deterministically with
+ * it, and --budget-rays with the printed value gives the same bytes.
+ * Returns 0, or an SR_EXIT_* code. */
+#define SR_CALIBRATION_RAYS 2000000u
+static int sr_prepass(const sr_core *core, const sr_options *o, const sr_config *cfg, const char *text,
+                      size_t len, sr_plan *plan, double *seconds)
+{
+    sr_context *ctx;
+    sr_stats stats;
+    sr_error err;
+    void *block;
+    size_t block_size;
+    double t0;
+    sr_status st = sr_create_in_block(core, &ctx, &block, o->mem_bytes, cfg, text, len, o->scene, &err,
+                                      &block_size);
+    if (st != SR_OK)
+        return 1;                         /* the frame's create reports it */
+    core->get_plan(ctx, plan);
+    t0 = sr_now();
+    st = sr_render_threads(core, ctx, cfg->width, sr_thread_count(o), 0, cfg->height, SR_ORDER_TOP_DOWN,
+                           sr_discard_row, NULL, &stats);
+    *seconds = sr_now() - t0;
+    free(block);
+    if (st != SR_OK) {
+        fprintf(stderr, "scanray: --budget-ms: the calibration pre-pass failed: %s\n", sr_strerror(st));
+        return -1;
+    }
+    return 0;
+}
+
+static int sr_calibrate(const sr_core *core, const sr_options *o, const sr_config *frame, const char *text,
+                        size_t len, uint64_t *budget)
+{
+    sr_config cfg = *frame;
+    sr_plan plan;
+    double dt = 0, rate = 0, want;
+    uint64_t least = 0, px, qpx;
+    int pass, rc;
+    cfg.width = frame->width / 4 > 0 ? frame->width / 4 : 1;
+    cfg.height = frame->height / 4 > 0 ? frame->height / 4 : 1;
+    cfg.max_rays = UINT64_MAX;
+    cfg.warn = NULL;                      /* the frame's own create gives them */
+    px = (uint64_t)frame->width * (uint64_t)frame->height;
+    qpx = (uint64_t)cfg.width * (uint64_t)cfg.height;
+    cfg.budget_rays = SR_CALIBRATION_RAYS;
+    for (pass = 0; pass < 2; pass++) {
+        if ((rc = sr_prepass(core, o, &cfg, text, len, &plan, &dt)) != 0)
+            return rc < 0 ? SR_EXIT_RENDER : 0;
+        /* the least scales with the pixels: (1 + shadowed lights) a pixel */
+        least = plan.least_rays / qpx * px;
+        rate = (double)plan.worst_rays / (dt > 1e-6 ? dt : 1e-6);   /* worst-case rays a second */
+        want = (double)o->budget_ms * 1e-3 * rate;
+        *budget = want >= 9e18 ? (uint64_t)9e18 : (uint64_t)want;
+        if (*budget < least)
+            *budget = least;
+        /* the frame's settings at a sixteenth of the pixels */
+        cfg.budget_rays = (uint64_t)((double)*budget * (double)qpx / (double)px);
+        if (cfg.budget_rays < plan.least_rays)
+            cfg.budget_rays = plan.least_rays;
+    }
+    fprintf(stderr, "scanray: --budget-ms %llu: %.3g worst-case rays a second (a %llu-ray pre-pass at %dx%d "
+            "in %.3f s): --budget-rays %llu%s\n", (unsigned long long)o->budget_ms, rate,
+            (unsigned long long)plan.worst_rays, cfg.width, cfg.height, dt, (unsigned long long)*budget,
+            *budget == least ? " (the least this frame can take)" : "");
+    return 0;
 }
 
 /* sr_config.warn: the core's warnings, as "scanray: FILE:LINE:COL: warning: TEXT" */
@@ -365,6 +472,7 @@ int main(int argc, char **argv)
         return sr_finish(&run, rc);
     }
 
+    memset(&cfg, 0, sizeof cfg);
     cfg.width = run.opt.width;
     cfg.height = run.opt.height;
     cfg.gamma_milli = run.opt.gamma_milli;
@@ -375,6 +483,12 @@ int main(int argc, char **argv)
     run.includes.ndirs = run.opt.ninclude_dirs;
     cfg.include = sr_include_read;
     cfg.include_user = &run.includes;
+    cfg.max_rays = run.opt.max_rays;
+    cfg.budget_rays = run.opt.budget_rays;
+    if (run.opt.budget_ms && (rc = sr_calibrate(core, &run.opt, &cfg, text, len, &cfg.budget_rays)) != 0) {
+        free(text);
+        return sr_finish(&run, rc);
+    }
     st = sr_create_in_block(core, &ctx, &block, run.opt.mem_bytes, &cfg, text, len, run.opt.scene,
                             &err, &block_size);
     free(text);
@@ -425,11 +539,7 @@ int main(int argc, char **argv)
         }
     }
 
-    threads = run.opt.threads;
-    if (threads <= 0) {
-        long n = sysconf(_SC_NPROCESSORS_ONLN);
-        threads = n > 0 ? (int)(n > 256 ? 256 : n) : 1;
-    }
+    threads = sr_thread_count(&run.opt);
     if (threads > run.opt.y1 - run.opt.y0)
         threads = run.opt.y1 - run.opt.y0;
     sr_progress_init(&run.progress, !run.opt.quiet && isatty(STDERR_FILENO), run.opt.y1 - run.opt.y0);
@@ -451,7 +561,7 @@ int main(int argc, char **argv)
     }
     sr_progress_finish(&run.progress);
     if (run.opt.stats)
-        sr_print_stats(ctx, &stats, core, sr_now() - t0, threads, block_size);
+        sr_print_stats(ctx, &stats, core, sr_now() - t0, threads, block_size, &cfg);
     free(block);
 
     if (run.streaming) {

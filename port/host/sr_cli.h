@@ -49,7 +49,14 @@ typedef struct sr_options {
     int math_given;           /* --math was on the command line */
     int compile;              /* --compile: write the compiled scene, no image */
     int compile_format;       /* SR_COMPILE_* */
+    uint64_t max_rays;        /* --max-rays: refuse a frame whose worst case is larger */
+    uint64_t budget_rays;     /* --budget-rays (0: none) */
+    uint64_t budget_ms;       /* --budget-ms (0: none) */
 } sr_options;
+
+/* The host's default --max-rays: about a minute of rendering on this
+ * 2-core machine (README, "Budgets"). */
+#define SR_HOST_MAX_RAYS 1000000000ull
 
 /* --compile's output: a C header, or the blob's bytes */
 enum { SR_COMPILE_AUTO, SR_COMPILE_BIN, SR_COMPILE_HEADER };

@@ -32,10 +32,13 @@ static uint32_t sr_fuzz_crc(const uint8_t *p, size_t n, uint32_t crc)
 static void sr_fuzz_load(const uint8_t *data, size_t size)
 {
     static uint64_t block[SR_FUZZ_BLOCK / 8];
-    sr_config cfg = { 8, 2, 0, 0, 0 };
+    sr_config cfg = SR_CONFIG_DEFAULT;
     sr_context *ctx;
     sr_error err;
-    sr_status st = sr_create_from_blob(&ctx, block, sizeof block, &cfg, data, size, "fuzz.srb", &err);
+    sr_status st;
+    cfg.width = 8;               /* one row of 8 pixels below */
+    cfg.height = 2;
+    st = sr_create_from_blob(&ctx, block, sizeof block, &cfg, data, size, "fuzz.srb", &err);
     if (st == SR_OK) {
         uint8_t row[8 * 3];
         sr_plan plan;
