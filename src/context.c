@@ -52,6 +52,11 @@ static sr_status sr_prepare_lights(sr_context *ctx, sr_error *err, const char *f
         if (l->area && sr_light_prepare(ctx, l) < 0)
             return SR_ERR_NOMEM;
 #endif
+        if (l->area && l->adaptive >= 0) {
+            size_t memo = ((size_t)l->n1 * (size_t)l->n2 + 7u) / 8u;
+            if (memo > ctx->memo_bytes)
+                ctx->memo_bytes = memo;
+        }
         l->colour_decides = csum > sr_wfrom(SR_R(0.1)) || csum < sr_wfrom(SR_R(-0.1));
         l->fades = l->fade_distance > 0 && l->fade_power > 0;
         if (l->area)
@@ -108,6 +113,21 @@ static sr_status sr_prepare_objects(sr_context *ctx)
     return SR_OK;
 }
 
+/* The worker areas: each the occluder cache of every light and the adaptive
+ * memo of the largest adaptive light, 8-byte aligned. */
+static sr_status sr_prepare_workers(sr_context *ctx)
+{
+    size_t bytes = sizeof(uint32_t) * (size_t)ctx->nlights + 2u * ctx->memo_bytes;
+    ctx->worker_bytes = (bytes + 7u) & ~(size_t)7u;
+    ctx->nworkers = ctx->cfg.workers > 0 ? ctx->cfg.workers : 1;
+    if (!ctx->worker_bytes)
+        return SR_OK;
+    if (ctx->worker_bytes > ((size_t)-1) / (size_t)ctx->nworkers)
+        return SR_ERR_NOMEM;
+    ctx->worker_mem = (unsigned char *)sr_arena_alloc(&ctx->arena, ctx->worker_bytes * (size_t)ctx->nworkers);
+    return ctx->worker_mem ? SR_OK : SR_ERR_NOMEM;
+}
+
 sr_status sr_scene_prepare(sr_context *ctx, sr_error *err)
 {
     sr_status st = sr_scene_normalize(ctx, err);
@@ -119,6 +139,8 @@ sr_status sr_scene_prepare(sr_context *ctx, sr_error *err)
         st = sr_prepare_lights(ctx, err, err ? err->file : 0);
     if (st == SR_OK)
         st = sr_check_colour_range(ctx, err);
+    if (st == SR_OK)
+        st = sr_prepare_workers(ctx);
     if (st != SR_OK)
         return st;
     ctx->plan.blur_samples = (ctx->cam.aperture > 0 && ctx->cam.blur_samples > 1) ? ctx->cam.blur_samples : 1;
@@ -149,6 +171,8 @@ sr_status sr_create(sr_context **out, void *mem, size_t mem_size, const sr_confi
         return sr_set_error(err, SR_ERR_ARG, file, "image size out of range (1..SR_MAX_IMAGE_SIZE)", 0);
     if (cfg->gamma_milli > 10000u)
         return sr_set_error(err, SR_ERR_ARG, file, "gamma out of range (0..10)", 0);
+    if (cfg->workers < 0 || cfg->workers > SR_MAX_WORKERS)
+        return sr_set_error(err, SR_ERR_ARG, file, "workers out of range (0..SR_MAX_WORKERS)", 0);
     sr_arena_init(&arena, mem, mem_size);
     ctx = (sr_context *)sr_arena_alloc(&arena, sizeof *ctx);
     if (!ctx)
@@ -170,11 +194,18 @@ sr_status sr_create(sr_context **out, void *mem, size_t mem_size, const sr_confi
             err->line = line;
             err->col = col;
             sr_sb_init(&sb, err->msg + sr_strlen(err->msg), sizeof err->msg - sr_strlen(err->msg));
-            sr_sb_putint(&sb, (long)mem_size);
-            sr_sb_puts(&sb, " bytes given, the next allocation needed ");
-            sr_sb_putint(&sb, (long)ctx->arena.failed_request);
-            sr_sb_puts(&sb, " more after ");
-            sr_sb_putint(&sb, (long)ctx->arena.used);
+            {
+                /* in use when it failed: the kept part and the parse's */
+                size_t in_use = ctx->arena.failed_in_use;
+                sr_sb_putint(&sb, (long)mem_size);
+                sr_sb_puts(&sb, " bytes given, at least ");
+                sr_sb_putint(&sb, (long)(in_use + ctx->arena.failed_request));
+                sr_sb_puts(&sb, " needed (");
+                sr_sb_putint(&sb, (long)ctx->arena.failed_request);
+                sr_sb_puts(&sb, " more after ");
+                sr_sb_putint(&sb, (long)in_use);
+                sr_sb_puts(&sb, " in use)");
+            }
         }
         return SR_ERR_NOMEM;
     }
@@ -187,7 +218,7 @@ sr_status sr_create(sr_context **out, void *mem, size_t mem_size, const sr_confi
 
 size_t sr_memory_used(const sr_context *ctx)
 {
-    return ctx ? ctx->arena.used : 0;
+    return ctx ? ctx->arena.peak : 0;
 }
 
 void sr_get_plan(const sr_context *ctx, sr_plan *plan)

@@ -1,12 +1,46 @@
 /* encode.c - output encoding: linear colour -> output byte. */
 #include "encode.h"
 
+#if SR_FIXED
+static void sr_encoding_set(sr_encoding *e, int b, sr_real lin)
+{
+    /* the curve maps [0, 1] into [0, 1]: a threshold rounded below 0 or
+     * above 2 steps would be a bug in sr_pow, clamped all the same */
+    int32_t t = lin < 0 ? 0 : lin > 2 * SR_FX_ONE - 1 ? 2 * SR_FX_ONE - 1 : lin;
+    if (t >= SR_FX_ONE && e->first_one > b)
+        e->first_one = b;
+    if (b >= e->first_one && t < SR_FX_ONE)
+        t = SR_FX_ONE;           /* the thresholds rise: never below an earlier one */
+    e->threshold[b] = (uint16_t)(b >= e->first_one ? t - SR_FX_ONE : t);
+}
+
+static sr_real sr_encoding_get(const sr_encoding *e, int b)
+{
+    return (sr_real)e->threshold[b] + (b >= e->first_one ? SR_FX_ONE : 0);
+}
+#else
+static void sr_encoding_set(sr_encoding *e, int b, sr_real lin)
+{
+    e->threshold[b] = lin;
+}
+
+static sr_real sr_encoding_get(const sr_encoding *e, int b)
+{
+    return e->threshold[b];
+}
+#endif
+
 /* The linear value where output byte b begins, for b = 1..255: the inverse
  * of the output curve at (b - 1/2)/255. */
 void sr_encoding_build(sr_encoding *e, int linear, unsigned gamma_milli)
 {
     int b;
+#if SR_FIXED
+    e->first_one = 256;
+    e->threshold[0] = 0;         /* never read: byte 0 begins at -infinity */
+#else
     e->threshold[0] = -SR_REAL_MAX;
+#endif
     for (b = 1; b < 256; b++) {
         sr_real v = sr_div(sr_from_int(2 * b - 1), SR_R(510));
         sr_real lin;
@@ -23,7 +57,7 @@ void sr_encoding_build(sr_encoding *e, int linear, unsigned gamma_milli)
         } else {
             lin = sr_pow(v, sr_div(sr_from_int((int32_t)gamma_milli), SR_R(1000)));
         }
-        e->threshold[b] = lin;
+        sr_encoding_set(e, b, lin);
     }
 }
 
@@ -32,9 +66,9 @@ void sr_encoding_build(sr_encoding *e, int linear, unsigned gamma_milli)
 uint8_t sr_encode(const sr_encoding *e, sr_real c)
 {
     int lo = 0, hi = 255;
-    while (lo < hi) {            /* largest b with threshold[b] <= c */
+    while (lo < hi) {            /* largest b with threshold[b] <= c (b >= 1 here) */
         int mid = (lo + hi + 1) / 2;
-        if (e->threshold[mid] <= c)
+        if (sr_encoding_get(e, mid) <= c)
             lo = mid;
         else
             hi = mid - 1;

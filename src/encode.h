@@ -7,9 +7,20 @@
 #include <stdint.h>
 #include "scanray/sr_real.h"
 
+#if SR_FIXED
+/* Fixed point: the thresholds of bytes 1..255 lie in [0, 1], steps
+ * 0..65536; each is kept in 16 bits as its steps minus 65536 from
+ * `first_one` on (the first byte whose threshold reaches 1.0), so every
+ * threshold is exact in half the table. Byte 0 begins at -infinity. */
+typedef struct sr_encoding {
+    uint16_t threshold[256];
+    int first_one;
+} sr_encoding;
+#else
 typedef struct sr_encoding {
     sr_real threshold[256];   /* the linear value where output byte b begins */
 } sr_encoding;
+#endif
 
 /* linear: the scene turned gamma correction off (POV-Ray then writes linear
  * values whatever its file gamma); else gamma_milli as in sr_config. */

@@ -76,6 +76,8 @@ static sr_real sr_grid_offset(int i, int n)
 typedef struct sr_area_ctx {
     const sr_context *ctx;
     sr_worker *w;
+    uint32_t *last_occluder; /* this light's entry in the worker's area */
+    uint8_t *done, *lit;     /* the adaptive memo (the worker's area) */
     const sr_light *l;
     int li;
     sr_vec3 p, a1, a2;       /* a1, a2: the axes, turned by `orient` */
@@ -99,7 +101,7 @@ static SR_HOT_INLINE int sr_trace_to(const sr_area_ctx *ac, sr_vec3 s)
     r.d = sr_v3_div(d, dist);
     if (ac->ctx->needs_inv_d)
         sr_ray_init(&r, r.o, r.d);
-    hit = sr_shadow_blocked(&ac->sp, ac->ctx, &r, s, dist, &ac->w->last_occluder[ac->li]);
+    hit = sr_shadow_blocked(&ac->sp, ac->ctx, &r, s, dist, ac->last_occluder);
     if (hit == 2)
         ac->w->stats.occluder_cache_hits++;
     return !hit;
@@ -150,12 +152,12 @@ static int sr_sample_memo(const sr_area_ctx *ac, int u, int v)
 {
     int bit = u * ac->l->n2 + v;
     uint8_t m = (uint8_t)(1u << (bit & 7));
-    if (!(ac->w->adaptive_done[bit >> 3] & m)) {
-        ac->w->adaptive_done[bit >> 3] |= m;
+    if (!(ac->done[bit >> 3] & m)) {
+        ac->done[bit >> 3] |= m;
         if (sr_trace_sample(ac, u, v))
-            ac->w->adaptive_lit[bit >> 3] |= m;
+            ac->lit[bit >> 3] |= m;
     }
-    return (ac->w->adaptive_lit[bit >> 3] & m) != 0;
+    return (ac->lit[bit >> 3] & m) != 0;
 }
 
 /* POV-Ray's block_area_light: trace the region's four corners; split into
@@ -215,6 +217,9 @@ static void sr_area_ctx_init(sr_area_ctx *ac, const sr_context *ctx, sr_worker *
 {
     ac->ctx = ctx;
     ac->w = w;
+    ac->last_occluder = sr_worker_occluders(ctx, w) + li;
+    ac->done = sr_worker_memo(ctx, w);
+    ac->lit = ac->done + ctx->memo_bytes;
     ac->l = &ctx->lights[li];
     ac->li = li;
     ac->p = p;
@@ -269,8 +274,8 @@ sr_real sr_light_visibility(const sr_context *ctx, sr_worker *w, int li, sr_vec3
         sr_orient_axes(l, p, &ac.a1, &ac.a2);
     if (l->adaptive >= 0) {
         size_t bytes = ((size_t)l->n1 * (size_t)l->n2 + 7u) / 8u;
-        sr_memzero(w->adaptive_done, bytes);
-        sr_memzero(w->adaptive_lit, bytes);
+        sr_memzero(ac.done, bytes);
+        sr_memzero(ac.lit, bytes);
         return sr_from_q30(sr_block(&ac, 0, 0, l->n1 - 1, l->n2 - 1, 0));
     }
     {

@@ -59,12 +59,21 @@ typedef struct sr_decl {
 #define SR_DECL_BLOCK_SHARE 16    /* buckets take at most 1/16 of the free block */
 
 /* Objects and materials are collected in lists while parsing, then copied
- * into arrays (their count is not known until the end of the file). */
+ * into arrays (their count is not known until the end of the file). The
+ * parser's state, the lists and the #declare table are temporary
+ * allocations (arena.h): released when the parse ends. */
 typedef struct sr_obj_node {
     struct sr_obj_node *next;
     sr_object obj;
     sr_material mat;
 } sr_obj_node;
+
+/* Lights likewise: one node each, so the context keeps exactly as many
+ * sr_light as the scene has (no SR_MAX_LIGHTS-sized table). */
+typedef struct sr_light_node {
+    struct sr_light_node *next;
+    sr_light light;
+} sr_light_node;
 
 typedef struct sr_parser {
     sr_context *ctx;
@@ -91,6 +100,7 @@ typedef struct sr_parser {
     int has_assumed_gamma;
     sr_obj_node *obj_head, *obj_tail;
     int nobjects;
+    sr_light_node *light_head, *light_tail;
 } sr_parser;
 
 /* Error reporting: the first error wins; every parse function returns -1

@@ -19,7 +19,7 @@ static uint32_t sr_name_hash(const char *s, size_t n)
 int sr_decl_table_init(sr_parser *p, size_t text_len)
 {
     sr_arena *a = &p->ctx->arena;
-    size_t free_bytes = a->size > a->used ? a->size - a->used : 0;
+    size_t free_bytes = sr_arena_free_bytes(a);
     size_t want = text_len / SR_DECL_MIN_BYTES;
     size_t cap = free_bytes / SR_DECL_BLOCK_SHARE / sizeof(sr_decl *);
     uint32_t n = SR_DECL_MIN_BUCKETS;
@@ -29,7 +29,7 @@ int sr_decl_table_init(sr_parser *p, size_t text_len)
         n <<= 1;
     if (n > want && n > SR_DECL_MIN_BUCKETS)
         n >>= 1;       /* round down: never more than the share allows */
-    p->decls = (sr_decl **)sr_arena_alloc(a, sizeof(sr_decl *) * (size_t)n);
+    p->decls = (sr_decl **)sr_arena_alloc_temp(a, sizeof(sr_decl *) * (size_t)n);
     if (!p->decls)
         return -1;
     p->ndecl_buckets = n;
@@ -55,7 +55,7 @@ sr_decl *sr_decl_define(sr_parser *p, const char *text, size_t len, const char n
     sr_decl *d = (sr_decl *)sr_lookup(p, text, len);
     if (!d) {
         sr_decl **bucket = sr_decl_bucket(p, text, len);
-        d = (sr_decl *)sr_arena_alloc(&p->ctx->arena, sizeof *d);
+        d = (sr_decl *)sr_arena_alloc_temp(&p->ctx->arena, sizeof *d);
         if (!d)
             return 0;
         sr_memcopy(d->name, name, sizeof d->name);

@@ -403,14 +403,23 @@ static int sr_light_check(sr_parser *p, sr_light *l, int circ_line, int circ_col
 static int sr_parse_light(sr_parser *p)
 {
     sr_context *ctx = p->ctx;
+    sr_light_node *node;
     sr_light *l;
     sr_value c;
     int line = p->tok.line, col = p->tok.col;
     int circ_line = 0, circ_col = 0;     /* of the `circular` keyword */
     if (ctx->nlights >= SR_MAX_LIGHTS)
         return sr_fail(p, SR_ERR_LIMIT, "more light sources than SR_MAX_LIGHTS allows (sr_config.h)", "", "");
-    l = &ctx->lights[ctx->nlights++];
-    sr_memzero(l, sizeof *l);
+    node = (sr_light_node *)sr_arena_alloc_temp(&ctx->arena, sizeof *node);
+    if (!node)
+        return sr_fail(p, SR_ERR_NOMEM, "memory block too small for the scene", "", "");
+    if (p->light_tail)
+        p->light_tail->next = node;
+    else
+        p->light_head = node;
+    p->light_tail = node;
+    ctx->nlights++;
+    l = &node->light;
     l->line = line;
     l->col = col;
     l->n1 = l->n2 = 1;
@@ -613,7 +622,7 @@ static int sr_parse_object(sr_parser *p, sr_obj_type type)
 {
     sr_obj_node *n;
     int line = p->tok.line, col = p->tok.col;
-    n = (sr_obj_node *)sr_arena_alloc(&p->ctx->arena, sizeof *n);
+    n = (sr_obj_node *)sr_arena_alloc_temp(&p->ctx->arena, sizeof *n);
     if (!n)
         return sr_fail(p, SR_ERR_NOMEM, "memory block too small for the scene", "", "");
     if (p->nobjects >= 65535)
@@ -697,6 +706,22 @@ static int sr_parse_statement(sr_parser *p)
     return sr_unsupported_word(p, "a statement");
 }
 
+/* The lights, from their list into an array of exactly their number. */
+static int sr_collect_lights(sr_parser *p)
+{
+    sr_context *ctx = p->ctx;
+    const sr_light_node *n;
+    int i = 0;
+    if (!ctx->nlights)
+        return 0;
+    ctx->lights = (sr_light *)sr_arena_alloc(&ctx->arena, sizeof(sr_light) * (size_t)ctx->nlights);
+    if (!ctx->lights)
+        return sr_fail_at(p, SR_ERR_NOMEM, 0, 0, "memory block too small for the scene", "", "");
+    for (n = p->light_head; n; n = n->next)
+        ctx->lights[i++] = n->light;
+    return 0;
+}
+
 static int sr_collect_objects(sr_parser *p)
 {
     sr_context *ctx = p->ctx;
@@ -720,8 +745,10 @@ static int sr_collect_objects(sr_parser *p)
 
 sr_status sr_parse_scene(sr_context *ctx, const char *text, size_t len, const char *file, sr_error *err)
 {
-    /* the parser's state is large (declaration table): keep it off the stack */
-    sr_parser *p = (sr_parser *)sr_arena_alloc(&ctx->arena, sizeof *p);
+    /* the parser's state is large (declaration table): keep it off the
+     * stack, at the top of the block, released with the rest of the parse */
+    sr_parser *p = (sr_parser *)sr_arena_alloc_temp(&ctx->arena, sizeof *p);
+    sr_status st;
     if (!p) {
         if (err) {
             sr_strbuf sb;
@@ -738,7 +765,9 @@ sr_status sr_parse_scene(sr_context *ctx, const char *text, size_t len, const ch
     p->file = file;
     if (sr_decl_table_init(p, len) < 0) {
         sr_fail_at(p, SR_ERR_NOMEM, 0, 0, "memory block too small for the parser", "", "");
-        return p->status;
+        st = p->status;
+        sr_arena_release_temp(&ctx->arena);
+        return st;
     }
     sr_lex_init(&p->lx, text, len);
     sr_next(p);
@@ -757,6 +786,10 @@ sr_status sr_parse_scene(sr_context *ctx, const char *text, size_t len, const ch
     if (!p->failed)
         sr_version_finish(p);
     if (!p->failed)
+        sr_collect_lights(p);
+    if (!p->failed)
         sr_collect_objects(p);
-    return p->failed ? p->status : SR_OK;
+    st = p->failed ? p->status : SR_OK;
+    sr_arena_release_temp(&ctx->arena);   /* p is gone from here on */
+    return st;
 }

@@ -105,13 +105,33 @@ sr_status sr_worker_init_checked(sr_worker *w, size_t size, uint32_t layout)
     }
     sr_memzero(w, sizeof *w);
     w->layout = SR_WORKER_LAYOUT;
+    w->fresh = 1;
     return SR_OK;
+}
+
+size_t sr_worker_bytes(const sr_context *ctx)
+{
+    return ctx ? ctx->worker_bytes : 0;
+}
+
+/* A worker the context can render with: accepted by sr_worker_init, its slot
+ * one of the context's; its first render resets the slot's state. */
+static int sr_worker_ready(const sr_context *ctx, sr_worker *w)
+{
+    if (w->layout != SR_WORKER_LAYOUT || w->slot >= (uint32_t)ctx->nworkers)
+        return 0;
+    if (w->fresh) {
+        if (ctx->worker_bytes)
+            sr_memzero(sr_worker_occluders(ctx, w), ctx->worker_bytes);
+        w->fresh = 0;
+    }
+    return 1;
 }
 
 sr_status sr_render_line(const sr_context *ctx, sr_worker *w, int y, uint8_t *rgb)
 {
     int x;
-    if (!ctx || !w || w->layout != SR_WORKER_LAYOUT || !rgb || y < 0 || y >= ctx->cfg.height)
+    if (!ctx || !w || !rgb || y < 0 || y >= ctx->cfg.height || !sr_worker_ready(ctx, w))
         return SR_ERR_ARG;
     for (x = 0; x < ctx->cfg.width; x++) {
         sr_rgb c = sr_pixel(ctx, w, x, y);
@@ -127,8 +147,8 @@ sr_status sr_render(const sr_context *ctx, sr_worker *w, uint8_t *row, const sr_
 {
     sr_status st = SR_OK;
     int y;
-    if (!ctx || !w || w->layout != SR_WORKER_LAYOUT || !row || !sink ||
-        y0 < 0 || y1 > ctx->cfg.height || y0 > y1)
+    if (!ctx || !w || !row || !sink || y0 < 0 || y1 > ctx->cfg.height || y0 > y1 ||
+        !sr_worker_ready(ctx, w))
         return SR_ERR_ARG;
     if (sink->begin && sink->begin(sink->user, ctx->cfg.width, ctx->cfg.height, y0, y1))
         st = SR_ERR_ABORTED;

@@ -123,7 +123,7 @@ struct sr_context {
     uint32_t *bvh_index;
     int bvh_nodes;
 
-    sr_light lights[SR_MAX_LIGHTS];
+    sr_light *lights;        /* nlights of them, in file order */
     int nlights;
 
     int scale_log2;                  /* fixed point: the scene was scaled by 2^k */
@@ -131,7 +131,26 @@ struct sr_context {
                                         rounded (real.h), 0 if none */
     sr_plan plan;
     sr_encoding encoding;            /* linear value -> output byte */
+
+    /* worker areas (scanray.h, sr_worker): nworkers of worker_bytes each,
+     * the render state a worker changes, sized to this scene:
+     * uint32_t last_occluder[nlights] (object index + 1, 0 = none), then
+     * the adaptive memo's two bitmaps (done, lit) of memo_bytes each */
+    unsigned char *worker_mem;
+    size_t worker_bytes;
+    size_t memo_bytes;               /* ceil(n1 n2 / 8) of the largest adaptive light */
+    int nworkers;
 };
+
+/* The worker area of w (w->slot < ctx->nworkers, ctx->worker_bytes > 0). */
+static inline uint32_t *sr_worker_occluders(const sr_context *ctx, const sr_worker *w)
+{
+    return (uint32_t *)(void *)(ctx->worker_mem + (size_t)w->slot * ctx->worker_bytes);
+}
+static inline uint8_t *sr_worker_memo(const sr_context *ctx, const sr_worker *w)
+{
+    return (uint8_t *)(sr_worker_occluders(ctx, w) + ctx->nlights);
+}
 
 /* Built by the parser: everything but the precomputed parts. */
 sr_status sr_parse_scene(sr_context *ctx, const char *text, size_t len,

@@ -10,7 +10,7 @@
  *     sr_config cfg = SR_CONFIG_DEFAULT;      // 320x240, sRGB output
  *     if (sr_create(&ctx, block, sizeof block, &cfg, text, len, "scene.pov", &err) != SR_OK)
  *         report(err.file, err.line, err.col, err.msg);
- *     static sr_worker w;                     // render state (~4.3 KB by default)
+ *     static sr_worker w;                     // counters; its render state is in the block
  *     static uint8_t row[320 * 3];
  *     sr_worker_init(&w);                     // SR_ERR_ARG: built with other SR_* than the core
  *     sr_render(ctx, &w, row, &sink, 0, cfg.height);  // sink.lines() gets RGB888 rows
@@ -51,9 +51,12 @@ typedef struct sr_config {
                               this says, as in POV-Ray */
     sr_warn_fn warn;       /* NULL: no warnings */
     void *warn_user;       /* passed to warn */
+    int workers;           /* workers rendering this context at the same time
+                              (threads), 0 = 1: sr_create carves a worker area
+                              sized to the scene for each (see sr_worker) */
 } sr_config;
 
-#define SR_CONFIG_DEFAULT { 320, 240, 0u, 0, 0 }
+#define SR_CONFIG_DEFAULT { 320, 240, 0u, 0, 0, 0 }
 
 /* Counters of the work done: the effect plan made visible. */
 typedef struct sr_stats {
@@ -64,36 +67,40 @@ typedef struct sr_stats {
     uint64_t occluder_cache_hits; /* shadow rays answered by the last occluder */
 } sr_stats;
 
-/* Per-thread render state: counters and the last-occluder cache; one per
- * thread rendering lines at once, owned by the caller (a static, a thread's
- * stack, the heap). The cache never changes a pixel, only how fast it is
- * found.
+/* Per-thread render state: counters, and which of the context's worker
+ * areas this worker uses. One per thread rendering lines at once, owned by
+ * the caller (a static, a thread's stack, the heap); a few dozen bytes.
  *
- * Its size and layout follow SR_MAX_LIGHTS, SR_ENABLE_AREA_LIGHTS and
- * SR_MAX_ADAPTIVE_SIZE, so a program must see the values the core was
- * built with. sr_worker_init() checks that: it hands the core this
- * translation unit's sizeof(sr_worker) and SR_WORKER_LAYOUT; on a mismatch
- * it returns SR_ERR_ARG and writes only w->layout (0: unusable; sr_render_line
- * and sr_render then refuse the worker with SR_ERR_ARG), never an overrun. */
+ * What a render changes besides the counters (the last-occluder cache, the
+ * adaptive area lights' sample memo) is sized to the scene at sr_create and
+ * lives in the memory block: cfg.workers areas ("slots"), one per worker
+ * rendering at the same time. sr_worker_init sets slot 0; a program with
+ * threads sets w->slot = 0 .. cfg.workers - 1, a different one per thread
+ * (sr_render refuses a slot the context has not got). The cache never
+ * changes a pixel, only how fast it is found; a worker's slot is reset by
+ * its first render after sr_worker_init.
+ *
+ * SR_WORKER_LAYOUT stamps the configuration the core was built with
+ * (SR_MAX_LIGHTS, SR_ENABLE_AREA_LIGHTS, SR_MAX_ADAPTIVE_SIZE), so a
+ * program must see the values the core was built with. sr_worker_init()
+ * checks that: it hands the core this translation unit's sizeof(sr_worker)
+ * and SR_WORKER_LAYOUT; on a mismatch it returns SR_ERR_ARG and writes only
+ * w->layout (0: unusable; sr_render_line and sr_render then refuse the
+ * worker with SR_ERR_ARG), never an overrun. */
 typedef struct sr_worker {
     sr_stats stats;     /* work done since sr_worker_init */
     uint32_t layout;    /* SR_WORKER_LAYOUT once sr_worker_init accepted it; at
                            the same offset in every configuration (sr_stats
                            has a fixed size) */
-    uint32_t last_occluder[SR_MAX_LIGHTS]; /* object index + 1, 0 = none */
-    /* adaptive area lights: which grid points were traced at this shading
-     * point, and their result (each grid point at most once per point) */
-#if SR_ENABLE_AREA_LIGHTS
-    uint8_t adaptive_done[(SR_MAX_ADAPTIVE_SIZE * SR_MAX_ADAPTIVE_SIZE + 7) / 8];
-    uint8_t adaptive_lit[(SR_MAX_ADAPTIVE_SIZE * SR_MAX_ADAPTIVE_SIZE + 7) / 8];
-#endif
+    uint32_t slot;      /* the context's worker area it uses: 0 .. cfg.workers - 1 */
+    uint32_t fresh;     /* 1 after sr_worker_init: the next render resets the slot */
 } sr_worker;
 
-/* The configuration sr_worker's layout depends on, as this translation unit
- * sees it: SR_MAX_LIGHTS (1..255) in bits 0-7; with area lights, bit 19 and
+/* The configuration the core's rendering depends on, as this translation
+ * unit sees it: SR_MAX_LIGHTS (1..255) in bits 0-7; with area lights, bit 19 and
  * SR_MAX_ADAPTIVE_SIZE (2..1025) in bits 8-18; a tag above (a zeroed
  * worker never passes for an initialised one). */
-#define SR_WORKER_LAYOUT ((uint32_t)0x5A000000u | (uint32_t)(SR_MAX_LIGHTS) | \
+#define SR_WORKER_LAYOUT ((uint32_t)0x5B000000u | (uint32_t)(SR_MAX_LIGHTS) | \
                           ((SR_ENABLE_AREA_LIGHTS) ? ((uint32_t)1u << 19) | \
                                                      ((uint32_t)(SR_MAX_ADAPTIVE_SIZE) << 8) : 0u))
 
@@ -118,8 +125,15 @@ sr_status sr_create(sr_context **out, void *mem, size_t mem_size,
                     const sr_config *cfg, const char *text, size_t len,
                     const char *file, sr_error *err);
 
-/* Bytes of the block the context actually uses: size your block from it. */
+/* Bytes of the block this scene needs: the most sr_create had in use at
+ * once (the parse's temporary state included), so a block of exactly this
+ * size works. Size your block from it; a block too small fails with
+ * SR_ERR_NOMEM and a message naming how many bytes it had and needed. */
 size_t sr_memory_used(const sr_context *ctx);
+
+/* Bytes of each worker area (sr_worker) in the block: the scene's lights'
+ * occluder cache and its largest adaptive light's sample memo. */
+size_t sr_worker_bytes(const sr_context *ctx);
 
 /* Zero a worker before its first render and check that the caller was built
  * with the core's configuration (see sr_worker): SR_OK, or SR_ERR_ARG

@@ -338,6 +338,14 @@ int main(int argc, char **argv)
     cfg.gamma_milli = run.opt.gamma_milli;
     cfg.warn = sr_print_warning;
     cfg.warn_user = NULL;
+    threads = run.opt.threads;
+    if (threads <= 0) {
+        long n = sysconf(_SC_NPROCESSORS_ONLN);
+        threads = n > 0 ? (int)(n > 256 ? 256 : n) : 1;
+    }
+    if (threads > run.opt.y1 - run.opt.y0)
+        threads = run.opt.y1 - run.opt.y0;
+    cfg.workers = threads;        /* one worker area in the block per thread */
     st = sr_create_in_block(core, &ctx, &block, run.opt.mem_bytes, &cfg, text, len, run.opt.scene,
                             &err, &block_size);
     free(text);
@@ -387,13 +395,6 @@ int main(int argc, char **argv)
         }
     }
 
-    threads = run.opt.threads;
-    if (threads <= 0) {
-        long n = sysconf(_SC_NPROCESSORS_ONLN);
-        threads = n > 0 ? (int)(n > 256 ? 256 : n) : 1;
-    }
-    if (threads > run.opt.y1 - run.opt.y0)
-        threads = run.opt.y1 - run.opt.y0;
     sr_progress_init(&run.progress, !run.opt.quiet && isatty(STDERR_FILENO), run.opt.y1 - run.opt.y0);
     t0 = sr_now();
     st = sr_render_threads(core, ctx, cfg.width, threads, run.opt.y0, run.opt.y1, sr_emit_row, &run, &stats);

@@ -4,8 +4,9 @@
  * into a slot of a ring of rows; the calling thread hands finished rows to
  * `emit` strictly in order. A worker waits while its row is more than a
  * ring ahead of the writer, so memory stays bounded and the first row goes
- * out as soon as it is done. Each worker has its own sr_worker (counters,
- * occluder cache): the pixels never depend on which thread rendered them.
+ * out as soon as it is done. Each worker has its own sr_worker (counters)
+ * and its own worker area of the block (slot i: occluder cache, adaptive
+ * memo): the pixels never depend on which thread rendered them.
  */
 #include <pthread.h>
 #include <stdlib.h>
@@ -107,9 +108,11 @@ sr_status sr_render_threads(const sr_core *core, const sr_context *ctx, int widt
     pthread_mutex_init(&p.mu, NULL);
     pthread_cond_init(&p.cv, NULL);
     /* the selected core checks this program's sr_worker before any thread runs */
-    for (i = 0; i < threads; i++)
+    for (i = 0; i < threads; i++) {
         if (core->worker_init(&ta[i].worker, sizeof ta[i].worker, SR_WORKER_LAYOUT) != SR_OK)
             p.status = SR_ERR_ARG;
+        ta[i].worker.slot = (uint32_t)i;   /* its own area of the block (cfg.workers >= threads) */
+    }
     for (i = 0; i < threads && p.status == SR_OK; i++) {
         ta[i].pool = &p;
         if (pthread_create(&ta[i].tid, NULL, sr_worker_main, &ta[i]) != 0)

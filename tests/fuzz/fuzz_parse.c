@@ -15,7 +15,7 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size);
 int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
 {
     static uint64_t block[SR_FUZZ_BLOCK / 8];
-    sr_config cfg = { 8, 2, 0, 0, 0 };
+    sr_config cfg = { 8, 2, 0, 0, 0, 0 };
     sr_context *ctx;
     sr_error err;
     sr_status st = sr_create(&ctx, block, sizeof block, &cfg, (const char *)data, size, "fuzz.pov", &err);

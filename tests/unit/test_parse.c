@@ -137,7 +137,7 @@ static void test_empty_file_is_ok(void **state)
     static const char *empties[] = { "", "   \n\t\n", "// just a comment\n", "/* a /* nested */ one */",
                                      "#version 3.7;", "global_settings { assumed_gamma 1.0 }" };
     size_t i;
-    sr_config cfg = { W, H, 0u, 0, 0 };
+    sr_config cfg = { W, H, 0u, 0, 0, 0 };
     (void)state;
     for (i = 0; i < sizeof empties / sizeof empties[0]; i++) {
         ok(empties[i]);
@@ -938,7 +938,7 @@ static void test_deep_rgb_chain(void **state)
     assert_true(pid >= 0);
     if (pid == 0) {
         size_t n = (size_t)snprintf(text, sizeof text, "background { ");
-        sr_config cfg = { W, H, 1000u, 0, 0 };
+        sr_config cfg = { W, H, 1000u, 0, 0, 0 };
         sr_context *c = NULL;
         sr_error e;
         sr_status st;
