@@ -44,9 +44,13 @@ typedef struct sr_value {
     sr_finish finish;        /* FINISH, TEXTURE */
 } sr_value;
 
+/* A declaration. Only a finish or texture keeps value.finish: the others
+ * are allocated without it (the last member), so read a value with
+ * sr_decl_value, never by copying d->value whole. */
 typedef struct sr_decl {
     struct sr_decl *next;
     char name[SR_MAX_IDENT + 1];
+    uint8_t has_finish;      /* allocated with value.finish */
     sr_value value;
 } sr_decl;
 
@@ -132,10 +136,12 @@ int sr_parse_arith(char op, sr_real a, sr_real b, sr_real *out);
 int sr_parse_colour(sr_parser *p, sr_value *out);        /* after 'color' or in its place */
 int sr_parse_bool_opt(sr_parser *p, int *out);           /* optional on/off/true/false/number */
 const sr_decl *sr_lookup(const sr_parser *p, const char *name, size_t len);
-/* the declaration of text[0..len) (name: the same, NUL-terminated), made
- * if new (its value is the caller's to set); NULL if the block is full.
- * Lookup and insert share one hash (parse_decl.c). */
-sr_decl *sr_decl_define(sr_parser *p, const char *text, size_t len, const char name[SR_MAX_IDENT + 1]);
+/* text[0..len) (name: the same, NUL-terminated) declared as *v, made if
+ * new; NULL if the block is full. Lookup and insert share one hash
+ * (parse_decl.c). */
+sr_decl *sr_decl_define(sr_parser *p, const char *text, size_t len, const char name[SR_MAX_IDENT + 1],
+                        const sr_value *v);
+void sr_decl_value(const sr_decl *d, sr_value *out);   /* *out = its value */
 int sr_decl_table_init(sr_parser *p, size_t text_len);
 int sr_lookup_builtin_colour(const sr_parser *p, const char *name, size_t len, sr_value *out);
 int sr_is_known_keyword(const char *name, size_t len);

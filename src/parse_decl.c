@@ -50,17 +50,42 @@ const sr_decl *sr_lookup(const sr_parser *p, const char *name, size_t len)
     return 0;
 }
 
-sr_decl *sr_decl_define(sr_parser *p, const char *text, size_t len, const char name[SR_MAX_IDENT + 1])
+static int sr_kind_has_finish(sr_value_kind k)
+{
+    return k == SR_V_FINISH || k == SR_V_TEXTURE;
+}
+
+void sr_decl_value(const sr_decl *d, sr_value *out)
+{
+    out->kind = d->value.kind;
+    sr_memcopy(out->v, d->value.v, sizeof out->v);
+    if (d->has_finish)
+        out->finish = d->value.finish;
+    else
+        sr_memzero(&out->finish, sizeof out->finish);
+}
+
+sr_decl *sr_decl_define(sr_parser *p, const char *text, size_t len, const char name[SR_MAX_IDENT + 1],
+                        const sr_value *v)
 {
     sr_decl *d = (sr_decl *)sr_lookup(p, text, len);
-    if (!d) {
+    int finish = sr_kind_has_finish(v->kind);
+    if (!d || (finish && !d->has_finish)) {
+        /* new, or now a finish where there was no room for one: a node at
+         * the head of its chain, found before any older one of the name */
         sr_decl **bucket = sr_decl_bucket(p, text, len);
-        d = (sr_decl *)sr_arena_alloc_temp(&p->ctx->arena, sizeof *d);
+        size_t bytes = finish ? sizeof *d : offsetof(sr_decl, value) + offsetof(sr_value, finish);
+        d = (sr_decl *)sr_arena_alloc_temp(&p->ctx->arena, bytes);
         if (!d)
             return 0;
         sr_memcopy(d->name, name, sizeof d->name);
+        d->has_finish = (uint8_t)finish;
         d->next = *bucket;
         *bucket = d;
     }
+    d->value.kind = v->kind;
+    sr_memcopy(d->value.v, v->v, sizeof d->value.v);
+    if (d->has_finish)
+        d->value.finish = v->finish;
     return d;
 }

@@ -262,7 +262,7 @@ static int sr_parse_identifier(sr_parser *p, sr_value *out)
     char name[SR_MAX_IDENT + 1];
     sr_strbuf sb;
     if (d) {
-        *out = d->value;
+        sr_decl_value(d, out);
         sr_next(p);
         return 0;
     }

@@ -24,7 +24,7 @@ static int sr_block_base(sr_parser *p, sr_value_kind kind, sr_value *out)
     d = sr_lookup(p, p->tok.text, p->tok.len);
     if (!d || d->value.kind != kind)
         return 0;
-    *out = d->value;
+    sr_decl_value(d, out);
     sr_next(p);
     return 1;
 }

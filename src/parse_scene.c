@@ -79,10 +79,9 @@ static int sr_parse_declare(sr_parser *p)
         SR_TRY(sr_declare_semicolon(p));
     else
         sr_accept_punct(p, ';');
-    d = sr_decl_define(p, ntext, nlen, name);
+    d = sr_decl_define(p, ntext, nlen, name, &v);
     if (!d)
         return sr_fail_at(p, SR_ERR_NOMEM, line, col, "memory block too small for the scene", "", "");
-    d->value = v;
     return 0;
 }
 
