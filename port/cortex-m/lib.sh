@@ -5,8 +5,9 @@
 sr_cm_dir=$(cd "$(dirname "$0")" && pwd)
 
 # sr_cm_run MACHINE ELF DIR [QEMU ARGS] - run an image, status in $?
+# (another board's port sets SR_CM_QEMU_SH to its own runner)
 sr_cm_run() {
-    "$sr_cm_dir/qemu.sh" "$@"
+    "${SR_CM_QEMU_SH:-$sr_cm_dir/qemu.sh}" "$@"
 }
 
 # sr_cm_kv FILE NAME - the value of a name=value line of a report
@@ -28,5 +29,6 @@ sr_cm_sections() {
 
 # sr_cm_machine ELF - the QEMU board an image is for
 sr_cm_machine() {
+    [ -n "${SR_CM_MACHINE:-}" ] && { echo "$SR_CM_MACHINE"; return; }
     case $1 in *m4f*) echo mps2-an386 ;; *) echo mps2-an385 ;; esac
 }

@@ -17,10 +17,11 @@
 #define SR_CM_HEIGHT 120
 #endif
 /* The core's memory block, sized from the memory_used= this program prints
- * (soft_2x2.pov needs 6832 bytes on a 32-bit target). port.mk's SR_CM_BLOCK
- * (default 8192) sets it; sr_create fails with SR_ERR_NOMEM if it is short. */
+ * (soft_2x2.pov needs 3480 bytes in fixed point, 3968 in float, on a 32-bit
+ * target). port.mk's SR_CM_BLOCK (default 4096) sets it; sr_create fails
+ * with SR_ERR_NOMEM, naming the bytes it needs, if it is short. */
 #ifndef SR_CM_BLOCK_SIZE
-#define SR_CM_BLOCK_SIZE 8192
+#define SR_CM_BLOCK_SIZE 4096
 #endif
 #ifndef SR_CM_SCENE_NAME
 #define SR_CM_SCENE_NAME "scene.pov"
@@ -143,7 +144,7 @@ int main(void)
     sr_config cfg = SR_CONFIG_DEFAULT;
     sr_context *ctx;
     sr_error err;
-    sr_worker worker;   /* on the stack, as the port's README measures it */
+    sr_worker worker;   /* on the stack: counters; its render state is in the block */
     sr_status st;
     sr_cm_ppm ppm = { -1, 0, 0 };
     sr_sink sink = { 0, sr_cm_ppm_begin, sr_cm_ppm_lines, sr_cm_ppm_end, 0 };
@@ -168,6 +169,8 @@ int main(void)
         return 1;
     }
     sr_semi_put_kv("memory_used", sr_memory_used(ctx));
+    sr_semi_put_kv("worker_bytes", sr_worker_bytes(ctx));
+    sr_semi_put_kv("stack_high_water_create", sr_cm_stack_high_water());
 
     if (sr_worker_init(&worker) != SR_OK) {
         sr_semi_puts("scanray: sr_worker does not match the core's (build both with the same SR_* flags)\n");
