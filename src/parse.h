@@ -38,20 +38,23 @@ typedef enum sr_value_kind {
     SR_V_TEXTURE
 } sr_value_kind;
 
+/* Small on purpose: the expression parser's recursion keeps one or two in
+ * every frame, so a finish is referred to, not carried. */
 typedef struct sr_value {
     sr_value_kind kind;
     sr_real v[5];            /* FLOAT: v[0]; VECTOR: v[0..2]; COLOUR, PIGMENT: v[0..4] */
-    sr_finish finish;        /* FINISH, TEXTURE */
+    const sr_finish *finish; /* FINISH, TEXTURE: in the declaration it was read
+                                from, or the #declare's own while it is parsed */
 } sr_value;
 
-/* A declaration. Only a finish or texture keeps value.finish: the others
- * are allocated without it (the last member), so read a value with
- * sr_decl_value, never by copying d->value whole. */
+/* A declaration. Only a finish or texture has room for its finish (the
+ * last member): the others are allocated without it. */
 typedef struct sr_decl {
     struct sr_decl *next;
     char name[SR_MAX_IDENT + 1];
-    uint8_t has_finish;      /* allocated with value.finish */
-    sr_value value;
+    uint8_t has_finish;      /* allocated with `finish` */
+    sr_value value;          /* value.finish = &finish for FINISH and TEXTURE */
+    sr_finish finish;
 } sr_decl;
 
 /* The #declare table: chained hashing, with buckets allocated once from the

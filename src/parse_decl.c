@@ -57,12 +57,7 @@ static int sr_kind_has_finish(sr_value_kind k)
 
 void sr_decl_value(const sr_decl *d, sr_value *out)
 {
-    out->kind = d->value.kind;
-    sr_memcopy(out->v, d->value.v, sizeof out->v);
-    if (d->has_finish)
-        out->finish = d->value.finish;
-    else
-        sr_memzero(&out->finish, sizeof out->finish);
+    *out = d->value;
 }
 
 sr_decl *sr_decl_define(sr_parser *p, const char *text, size_t len, const char name[SR_MAX_IDENT + 1],
@@ -74,7 +69,7 @@ sr_decl *sr_decl_define(sr_parser *p, const char *text, size_t len, const char n
         /* new, or now a finish where there was no room for one: a node at
          * the head of its chain, found before any older one of the name */
         sr_decl **bucket = sr_decl_bucket(p, text, len);
-        size_t bytes = finish ? sizeof *d : offsetof(sr_decl, value) + offsetof(sr_value, finish);
+        size_t bytes = finish ? sizeof *d : offsetof(sr_decl, finish);
         d = (sr_decl *)sr_arena_alloc_temp(&p->ctx->arena, bytes);
         if (!d)
             return 0;
@@ -83,9 +78,13 @@ sr_decl *sr_decl_define(sr_parser *p, const char *text, size_t len, const char n
         d->next = *bucket;
         *bucket = d;
     }
-    d->value.kind = v->kind;
-    sr_memcopy(d->value.v, v->v, sizeof d->value.v);
-    if (d->has_finish)
-        d->value.finish = v->finish;
+    d->value = *v;
+    if (finish) {
+        if (v->finish != &d->finish)     /* #declare F = F: already there */
+            d->finish = *v->finish;
+        d->value.finish = &d->finish;
+    } else {
+        d->value.finish = 0;
+    }
     return d;
 }

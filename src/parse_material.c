@@ -115,7 +115,7 @@ int sr_parse_finish_block(sr_parser *p, sr_finish *f)
     SR_TRY(sr_expect_punct(p, '{'));
     SR_TRY(sr_enter(p));
     if (sr_block_base(p, SR_V_FINISH, &base))
-        *f = base.finish;
+        *f = *base.finish;
     while (!sr_is_punct(p, '}')) {
         int line = p->tok.line, col = p->tok.col;
         if (sr_is_word(p, "ambient")) {
@@ -172,7 +172,7 @@ int sr_parse_texture_block(sr_parser *p, sr_real pigment[5], sr_finish *f)
     if (sr_block_base(p, SR_V_TEXTURE, &base)) {
         for (i = 0; i < 5; i++)
             pigment[i] = base.v[i];
-        *f = base.finish;
+        *f = *base.finish;
     }
     while (!sr_is_punct(p, '}')) {
         if (sr_is_word(p, "pigment")) {

@@ -33,6 +33,7 @@ static int sr_parse_declare(sr_parser *p)
 {
     char name[SR_MAX_IDENT + 1];
     sr_value v;
+    sr_finish f;                 /* a finish or texture's, until it is stored */
     sr_decl *d;
     const char *ntext;
     size_t nlen;
@@ -60,13 +61,15 @@ static int sr_parse_declare(sr_parser *p)
     } else if (sr_is_word(p, "finish")) {
         sr_next(p);
         v.kind = SR_V_FINISH;
-        sr_default_finish(&v.finish);
-        SR_TRY(sr_parse_finish_block(p, &v.finish));
+        v.finish = &f;
+        sr_default_finish(&f);
+        SR_TRY(sr_parse_finish_block(p, &f));
     } else if (sr_is_word(p, "texture")) {
         sr_next(p);
         v.kind = SR_V_TEXTURE;
-        sr_default_finish(&v.finish);
-        SR_TRY(sr_parse_texture_block(p, v.v, &v.finish));
+        v.finish = &f;
+        sr_default_finish(&f);
+        SR_TRY(sr_parse_texture_block(p, v.v, &f));
     } else if (p->tok.kind == SR_TOK_WORD && sr_is_unsupported_keyword(p->tok.text, p->tok.len)) {
         return sr_unsupported_word(p, "a value");
     } else if (sr_is_word(p, "sphere") || sr_is_word(p, "plane") || sr_is_word(p, "box") ||
