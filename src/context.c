@@ -175,8 +175,18 @@ sr_status sr_create(sr_context **out, void *mem, size_t mem_size, const sr_confi
         return sr_set_error(err, SR_ERR_ARG, file, "workers out of range (0..SR_MAX_WORKERS)", 0);
     sr_arena_init(&arena, mem, mem_size);
     ctx = (sr_context *)sr_arena_alloc(&arena, sizeof *ctx);
-    if (!ctx)
-        return sr_set_error(err, SR_ERR_NOMEM, file, "memory block too small for the context", 0);
+    if (!ctx) {
+        sr_set_error(err, SR_ERR_NOMEM, file, "memory block too small for the context: ", 0);
+        if (err) {
+            sr_strbuf sb;
+            sr_sb_init(&sb, err->msg + sr_strlen(err->msg), sizeof err->msg - sr_strlen(err->msg));
+            sr_sb_putint(&sb, (long)mem_size);
+            sr_sb_puts(&sb, " bytes given, at least ");
+            sr_sb_putint(&sb, (long)(arena.failed_in_use + ((sizeof *ctx + 7u) & ~(size_t)7u)));
+            sr_sb_puts(&sb, " needed");
+        }
+        return SR_ERR_NOMEM;
+    }
     ctx->arena = arena;
     ctx->cfg = *cfg;
     ctx->file = file;
@@ -199,7 +209,8 @@ sr_status sr_create(sr_context **out, void *mem, size_t mem_size, const sr_confi
                 size_t in_use = ctx->arena.failed_in_use;
                 sr_sb_putint(&sb, (long)mem_size);
                 sr_sb_puts(&sb, " bytes given, at least ");
-                sr_sb_putint(&sb, (long)(in_use + ctx->arena.failed_request));
+                /* allocations are whole 8-byte units */
+                sr_sb_putint(&sb, (long)(in_use + ((ctx->arena.failed_request + 7u) & ~(size_t)7u)));
                 sr_sb_puts(&sb, " needed (");
                 sr_sb_putint(&sb, (long)ctx->arena.failed_request);
                 sr_sb_puts(&sb, " more after ");

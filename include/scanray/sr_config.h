@@ -58,7 +58,7 @@
 #define SR_MAX_IMAGE_SIZE 16384   /* width and height, each */
 #endif
 #ifndef SR_MAX_WORKERS
-#define SR_MAX_WORKERS 1024       /* sr_config.workers: worker areas in one block */
+#define SR_MAX_WORKERS 4096       /* sr_config.workers: worker areas in one block */
 #endif
 #ifndef SR_MAX_IDENT
 #define SR_MAX_IDENT 40           /* characters of an identifier (POV-Ray: 40) */

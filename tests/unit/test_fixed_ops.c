@@ -12,6 +12,7 @@
 #include <unistd.h>
 
 #include "scanray/sr_real.h"
+#include "encode.h"
 
 #if !SR_FIXED || !SR_FIXED_TRAP
 #error "build with -DSR_FIXED=1 -DSR_FIXED_TRAP=1"
@@ -109,6 +110,59 @@ static void test_wide_ratio_and_accumulator(void **state)
     assert_int_equal(sr_acc_mean(acc, 2), SR_R(-0.5));
 }
 
+/* The output table keeps each threshold in 16 bits (encode.h): every byte
+ * must still be the one the full Q16.16 thresholds give, for each curve,
+ * including gamma 0.001, whose top thresholds round to exactly 1.0 (65536
+ * steps, one more than 16 bits hold). The reference is encode.c's formula
+ * in 32 bits and a linear search. */
+static sr_real ref_threshold(int b, int linear, unsigned gamma_milli)
+{
+    sr_real v = sr_div(sr_from_int(2 * b - 1), SR_R(510));
+    if (linear || gamma_milli == 1000)
+        return v;
+    if (gamma_milli == 0)
+        return v <= SR_R(0.04045) ? sr_div(v, SR_R(12.92))
+                                  : sr_pow(sr_div(v + SR_R(0.055), SR_R(1.055)), SR_R(2.4));
+    return sr_pow(v, sr_div(sr_from_int((int32_t)gamma_milli), SR_R(1000)));
+}
+
+static void test_encoding_16_bit_table_is_exact(void **state)
+{
+    static const unsigned gammas[] = { 0, 1000, 2200, 1, 450, 10000 };
+    size_t g;
+    int linear, reached_one = 0;
+    (void)state;
+    for (linear = 0; linear < 2; linear++)
+        for (g = 0; g < sizeof gammas / sizeof gammas[0]; g++) {
+            sr_encoding e;
+            sr_real t[256];
+            int32_t c;
+            int b;
+            sr_encoding_build(&e, linear, gammas[g]);
+            for (b = 1; b < 256; b++) {
+                t[b] = ref_threshold(b, linear, gammas[g]);
+                reached_one |= t[b] >= SR_FX_ONE;
+            }
+            /* every threshold, one step either side, and a stride between */
+            for (b = 1; b < 256; b++)
+                for (c = t[b] - 1; c <= t[b] + 1; c++) {
+                    int want = 0, k;
+                    for (k = 1; k < 256; k++)
+                        if (t[k] <= c)
+                            want = k;
+                    assert_int_equal(sr_encode(&e, c), want);
+                }
+            for (c = -SR_FX_ONE; c <= 2 * SR_FX_ONE; c += 97) {
+                int want = 0, k;
+                for (k = 1; k < 256; k++)
+                    if (t[k] <= c)
+                        want = k;
+                assert_int_equal(sr_encode(&e, c), want);
+            }
+        }
+    assert_true(reached_one);   /* the premise: some threshold needed the 17th bit */
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -116,6 +170,7 @@ int main(void)
         cmocka_unit_test(test_saturating_ops_do_not_trap),
         cmocka_unit_test(test_rounding),
         cmocka_unit_test(test_wide_ratio_and_accumulator),
+        cmocka_unit_test(test_encoding_16_bit_table_is_exact),
     };
     return cmocka_run_group_tests_name("fixed-point operations", tests, NULL, NULL);
 }

@@ -340,6 +340,105 @@ static void test_context_does_not_keep_the_text(void **state)
     assert_memory_equal(a, b, sizeof a);
 }
 
+/* ---- what the block holds ------------------------------------------------ */
+
+/* text with `lights` point lights, in a malloc'd buffer */
+static char *scene_with_lights(int lights, int declares)
+{
+    size_t cap = 4096 + (size_t)lights * 64 + (size_t)declares * 48;
+    char *t = malloc(cap);
+    size_t n = 0;
+    int i;
+    assert_non_null(t);
+    for (i = 0; i < declares; i++)
+        n += (size_t)snprintf(t + n, cap - n, "#declare V%d = <%d, 1, 2>;\n", i, i);
+    n += (size_t)snprintf(t + n, cap - n, "camera { location <0, 2, -6> look_at 0 }\n");
+    for (i = 0; i < lights; i++)
+        n += (size_t)snprintf(t + n, cap - n, "light_source { <%d, 8, -4> color rgb 0.2 }\n", i - lights / 2);
+    snprintf(t + n, cap - n, "plane { y, 0 pigment { color rgb 0.8 } }\nsphere { 0, 1 pigment { color rgb 1 } }\n");
+    return t;
+}
+
+static size_t used_with(const char *text, int workers)
+{
+    sr_config cfg = cfg_wh(W, H);
+    sr_context *ctx = NULL;
+    sr_error err;
+    cfg.workers = workers;
+    assert_int_equal(sr_create(&ctx, blk_a.bytes, sizeof blk_a.bytes, &cfg, text, strlen(text), "m", &err), SR_OK);
+    return sr_memory_used(ctx);
+}
+
+/* Lights are allocated by count: each costs about one sr_light (its node
+ * while parsing, its entry after), and a scene without lights does not pay
+ * for SR_MAX_LIGHTS of them. */
+static void test_lights_by_count(void **state)
+{
+    char *t0 = scene_with_lights(0, 0), *t1 = scene_with_lights(1, 0), *t9 = scene_with_lights(9, 0);
+    size_t u0 = used_with(t0, 1), u1 = used_with(t1, 1), u9 = used_with(t9, 1);
+    (void)state;
+    assert_true(u0 < sizeof(sr_light) * SR_MAX_LIGHTS);
+    assert_true(u1 > u0);
+    assert_true(u9 > u1);
+    /* 8 more lights: 8 nodes, 8 entries, 8 cache words, their text in the
+     * declaration table's sizing: well under 3 sr_light each */
+    assert_true(u9 - u1 <= 8 * 3 * sizeof(sr_light));
+    free(t0);
+    free(t1);
+    free(t9);
+}
+
+/* The parse's state (its #declare table above all) is released when the
+ * parse ends: what sr_create allocates after it -- here 200 worker areas --
+ * goes into that room, so the block a scene needs does not grow. Areas
+ * beyond that room add only what does not fit in it. */
+static void test_parser_state_is_released(void **state)
+{
+    char *plain = scene_with_lights(1, 0), *decl = scene_with_lights(1, 300);
+    sr_config cfg = cfg_wh(W, H);
+    sr_context *ctx = NULL;
+    sr_error err;
+    size_t area;
+    (void)state;
+    assert_int_equal(sr_create(&ctx, blk_a.bytes, sizeof blk_a.bytes, &cfg, plain, strlen(plain), "m", &err), SR_OK);
+    area = sr_worker_bytes(ctx);
+    assert_true(area >= sizeof(uint32_t));          /* one light's occluder cache */
+    /* 300 declarations take far more than 200 areas */
+    assert_true(used_with(decl, 1) - used_with(plain, 1) > 200 * area);
+    assert_int_equal(used_with(decl, 200), used_with(decl, 1));
+    /* 2000 areas outgrow the room: only the part above it is added */
+    assert_true(used_with(plain, 2000) > used_with(plain, 1));
+    assert_true(used_with(plain, 2000) < used_with(plain, 1) + 1999 * area);
+    free(plain);
+    free(decl);
+}
+
+/* SR_ERR_NOMEM says how many bytes were given and at least how many are
+ * needed: more than given, never more than the scene's real need. */
+static void test_nomem_names_bytes_needed(void **state)
+{
+    size_t used = used_by(scene), sizes[3], i;
+    (void)state;
+    sizes[0] = used - 1;       /* the last allocation is short: "at least `used`" */
+    sizes[1] = used / 2;
+    sizes[2] = 600;
+    for (i = 0; i < 3; i++) {
+        sr_context *ctx = NULL;
+        sr_error err;
+        char given[32];
+        const char *at;
+        unsigned long need;
+        assert_int_equal(create_in(&blk_b, sizes[i], scene, &ctx, &err), SR_ERR_NOMEM);
+        snprintf(given, sizeof given, "%lu bytes given", (unsigned long)sizes[i]);
+        SR_ASSERT_CONTAINS(err.msg, given);
+        at = strstr(err.msg, "at least ");
+        assert_non_null(at);
+        need = strtoul(at + 9, NULL, 10);
+        assert_true(need > sizes[i]);
+        assert_true(need <= used);
+    }
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -351,6 +450,9 @@ int main(void)
         cmocka_unit_test(test_bad_arguments),
         cmocka_unit_test(test_two_contexts_side_by_side),
         cmocka_unit_test(test_context_does_not_keep_the_text),
+        cmocka_unit_test(test_lights_by_count),
+        cmocka_unit_test(test_parser_state_is_released),
+        cmocka_unit_test(test_nomem_names_bytes_needed),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
