@@ -23,6 +23,9 @@
 #ifndef SR_CM_BLOCK_SIZE
 #define SR_CM_BLOCK_SIZE 4096
 #endif
+#ifndef SR_CM_BLOCK_KNOB
+#define SR_CM_BLOCK_KNOB "SR_CM_BLOCK"   /* the make variable that sets the block */
+#endif
 #ifndef SR_CM_SCENE_NAME
 #define SR_CM_SCENE_NAME "scene.pov"
 #endif
@@ -165,7 +168,7 @@ int main(void)
     if (st != SR_OK) {
         sr_cm_report_error(&err);
         if (st == SR_ERR_NOMEM)
-            sr_semi_puts("scanray: raise SR_CM_BLOCK (port.mk)\n");
+            sr_semi_puts("scanray: raise " SR_CM_BLOCK_KNOB " (port.mk)\n");
         return 1;
     }
     sr_semi_put_kv("memory_used", sr_memory_used(ctx));

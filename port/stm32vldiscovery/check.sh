@@ -1,5 +1,5 @@
 #!/bin/sh
-# port/stm32vldiscovery/check.sh ELF HOST_CLI SR_PSNR
+# port/stm32vldiscovery/check.sh ELF HOST_CLI SR_PSNR [SMALL_BLOCK_ELF]
 #
 # Runs the image on QEMU's stm32vldiscovery (in a temporary directory) and
 # checks:
@@ -7,14 +7,17 @@
 #   it exits 0 and writes scanray.ppm with the P6 WxH header;
 #   scanray.ppm equals the host CLI's `--math fixed` render byte for byte;
 #   data + bss + the stack's high-water mark fit the board's 8 KB (8192
-#   bytes) and the stack kept some of its reserve (the meter saw paint).
+#   bytes) and the stack kept some of its reserve (the meter saw paint);
+#   the image built with a block too small for the scene exits 1 with
+#   SR_ERR_NOMEM's message, naming the bytes given and at least the bytes
+#   needed (more than given, at most what the real image's memory_used says).
 # Last line: "N passed, M failed"; exit status 1 if any failed.
 # Environment (from port.mk): QEMU, SR_CM_TIMEOUT, NM, SIZE, SR_VL_W,
 # SR_VL_H, SR_VL_SCENE.
 set -u
 here=$(cd "$(dirname "$0")" && pwd)
 . "$here/../cortex-m/lib.sh"
-elf=$1 cli=$2 psnr=$3
+elf=$1 cli=$2 psnr=$3 small=${4:-}
 W=${SR_VL_W:-320} H=${SR_VL_H:-240} scene=${SR_VL_SCENE:-scenes/soft_2x2.pov}
 ram_size=8192
 pass=0 fail=0
@@ -68,6 +71,21 @@ if [ $ran -eq 1 ]; then
         ok "stack high-water $hw of the $stack reserved (memory_used=$(sr_cm_kv "$r" memory_used) of block_size=$(sr_cm_kv "$r" block_size))"
     else
         bad "the stack's paint is gone: high-water ${hw:-?} of $stack (raise SR_VL_STACK)"
+    fi
+fi
+
+if [ -n "$small" ] && [ $ran -eq 1 ]; then
+    "$here/qemu.sh" stm32vldiscovery "$small" "$tmp/small"
+    st=$?
+    msg=$(grep '^scanray: ' "$tmp/small/stderr.txt" | head -n 1)
+    given=$(echo "$msg" | sed -n 's/.*: \([0-9]*\) bytes given, at least \([0-9]*\) needed.*/\1/p')
+    need=$(echo "$msg" | sed -n 's/.*: \([0-9]*\) bytes given, at least \([0-9]*\) needed.*/\2/p')
+    used=$(sr_cm_kv "$r" memory_used)
+    if [ $st -eq 1 ] && [ -n "$need" ] && [ "$need" -gt "$given" ] && [ "$need" -le "$used" ] &&
+       grep -q 'raise SR_VL_BLOCK' "$tmp/small/stderr.txt"; then
+        ok "a $given-byte block fails cleanly: $msg"
+    else
+        bad "small-block image: status $st (want 1), message: ${msg:-none} (memory_used=$used)"
     fi
 fi
 

@@ -53,7 +53,7 @@ SR_VL_PORT_SRCS := $(SR_VL_CM)/startup.c $(SR_VL_CM)/main.c $(SR_VL_CM)/sr_cycle
                    port/common/sr_semihost.c port/common/sr_mem.c
 SR_VL_LDS := $(SR_VL)/stm32f100.ld
 SR_VL_DEFS = -DSR_CM_WIDTH=$(SR_VL_W) -DSR_CM_HEIGHT=$(SR_VL_H) -DSR_CM_BLOCK_SIZE=$(SR_VL_BLOCK) \
-             -DSR_CM_SCENE_NAME='"$(notdir $(SR_VL_SCENE))"' $(SR_VL_CONFIG)
+             -DSR_CM_BLOCK_KNOB='"SR_VL_BLOCK"' -DSR_CM_SCENE_NAME='"$(notdir $(SR_VL_SCENE))"' $(SR_VL_CONFIG)
 SR_VL_CFLAGS := -ffunction-sections -fdata-sections -MMD -MP
 SR_VL_LDFLAGS = -nostdlib -Wl,--gc-sections -Wl,--defsym,__stack_size=$(SR_VL_STACK) -Wl,-T,$(SR_VL_LDS)
 
@@ -102,7 +102,22 @@ $(SR_VL_ELF): $(SR_VL_OBJS) $(SR_VL_LDS) $(BUILD)/link.flags
 	@$(if $(Q),echo "  LD [vl] $@")
 	$(Q)$(SR_VL_CC) $(SR_VL_CPU) $(CFLAGS) $(SR_VL_LDFLAGS) -Wl,-Map,$(@:.elf=.map) -o $@ $(SR_VL_OBJS) -lgcc
 
--include $(SR_VL_OBJS:.o=.d)
+# check's second image: the same program with a block too small for the
+# scene (it must fail cleanly and name the bytes the scene needs)
+SR_VL_SMALL_BLOCK := 2048
+SR_VL_ELF_SMALL := $(BUILD)/test/scanray-small-block.elf
+SR_VL_SMALL_MAIN := $(BUILD)/test/main-small-block.o
+$(SR_VL_SMALL_MAIN): $(SR_VL_CM)/main.c $(BUILD)/core.flags $(BUILD)/port.flags
+	@mkdir -p $(dir $@)
+	@$(if $(Q),echo "  CC [vl] $@")
+	$(Q)$(SR_VL_CC) $(CFLAGS) $(SR_CORE_CFLAGS) -I$(SR_VL_CM) -Iport/common $(SR_VL_CPU) $(SR_VL_MATH) \
+	    $(SR_VL_CFLAGS) $(SR_VL_DEFS) -USR_CM_BLOCK_SIZE -DSR_CM_BLOCK_SIZE=$(SR_VL_SMALL_BLOCK) -c -o $@ $<
+$(SR_VL_ELF_SMALL): $(SR_VL_SMALL_MAIN) $(filter-out $(BUILD)/$(SR_VL_CM)/main.o,$(SR_VL_OBJS)) $(SR_VL_LDS) $(BUILD)/link.flags
+	@mkdir -p $(dir $@)
+	@$(if $(Q),echo "  LD [vl] $@")
+	$(Q)$(SR_VL_CC) $(SR_VL_CPU) $(CFLAGS) $(SR_VL_LDFLAGS) -o $@ $(filter %.o,$^) -lgcc
+
+-include $(SR_VL_OBJS:.o=.d) $(SR_VL_SMALL_MAIN:.o=.d)
 
 # the host CLI and sr_psnr it is compared with, built natively in the same O
 SR_VL_HOST_CLI := $(O)/host/scanray
@@ -119,8 +134,8 @@ host-tools:
 	$(Q)$(MAKE) --no-print-directory PORT=host O=$(O) CROSS_COMPILE= CC=$(HOSTCC) \
 	    $(SR_VL_HOST_CLI) $(SR_VL_HOST_PSNR)
 
-check: $(SR_VL_ELF) host-tools
-	$(Q)$(SR_VL_ENV) $(SR_VL)/check.sh $(SR_VL_ELF) $(SR_VL_HOST_CLI) $(SR_VL_HOST_PSNR)
+check: $(SR_VL_ELF) $(SR_VL_ELF_SMALL) host-tools
+	$(Q)$(SR_VL_ENV) $(SR_VL)/check.sh $(SR_VL_ELF) $(SR_VL_HOST_CLI) $(SR_VL_HOST_PSNR) $(SR_VL_ELF_SMALL)
 
 size: $(SR_VL_ELF)
 	$(Q)$(SR_VL_ENV) $(SR_VL_CM)/size.sh $(SR_VL_ELF)
