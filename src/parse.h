@@ -58,11 +58,14 @@ typedef struct sr_decl {
 } sr_decl;
 
 /* The #declare table: chained hashing, with buckets allocated once from the
- * block at the start of the parse, sized from the scene's length (a declare
- * takes at least SR_DECL_MIN_BYTES of text) and capped by the block's free
- * space, so lookups stay O(1) on average for any scene the block can hold. */
-#define SR_DECL_MIN_BUCKETS 64
-#define SR_DECL_MIN_BYTES 16      /* text per bucket: "#local a=1;\n" is 12 */
+ * block at the start of the parse, sized from the scene's length (a bucket
+ * per SR_DECL_MIN_BYTES of text: a declaration line is about that long,
+ * the shortest, "#local a=1;\n", 12, so chains average at most ~5) and
+ * capped by the block's free space, so lookups stay O(1) on average for
+ * any scene the block can hold. Small: on an 8 KB board the table is part
+ * of the parse's peak. */
+#define SR_DECL_MIN_BUCKETS 16
+#define SR_DECL_MIN_BYTES 64      /* text per bucket */
 #define SR_DECL_BLOCK_SHARE 16    /* buckets take at most 1/16 of the free block */
 
 /* Objects and materials are collected in lists while parsing, then copied
