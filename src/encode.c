@@ -4,29 +4,17 @@
 #if SR_FIXED
 static void sr_encoding_set(sr_encoding *e, int b, sr_real lin)
 {
-    /* the curve maps [0, 1] into [0, 1]: a threshold rounded below 0 or
-     * above 2 steps would be a bug in sr_pow, clamped all the same */
-    int32_t t = lin < 0 ? 0 : lin > 2 * SR_FX_ONE - 1 ? 2 * SR_FX_ONE - 1 : lin;
-    if (t >= SR_FX_ONE && e->first_one > b)
-        e->first_one = b;
-    if (b >= e->first_one && t < SR_FX_ONE)
-        t = SR_FX_ONE;           /* the thresholds rise: never below an earlier one */
-    e->threshold[b] = (uint16_t)(b >= e->first_one ? t - SR_FX_ONE : t);
-}
-
-static sr_real sr_encoding_get(const sr_encoding *e, int b)
-{
-    return (sr_real)e->threshold[b] + (b >= e->first_one ? SR_FX_ONE : 0);
+    /* the curve maps [0, 1] into [0, 1]: a threshold rounded outside it
+     * would be a bug in sr_pow, clamped all the same */
+    int32_t t = lin < 0 ? 0 : lin > SR_FX_ONE ? SR_FX_ONE : lin;
+    if (t == 0)
+        e->zeros = (uint8_t)b;
+    e->threshold_m1[b] = (uint16_t)(t > 0 ? t - 1 : 0);
 }
 #else
 static void sr_encoding_set(sr_encoding *e, int b, sr_real lin)
 {
     e->threshold[b] = lin;
-}
-
-static sr_real sr_encoding_get(const sr_encoding *e, int b)
-{
-    return e->threshold[b];
 }
 #endif
 
@@ -36,8 +24,8 @@ void sr_encoding_build(sr_encoding *e, int linear, unsigned gamma_milli)
 {
     int b;
 #if SR_FIXED
-    e->first_one = 256;
-    e->threshold[0] = 0;         /* never read: byte 0 begins at -infinity */
+    e->zeros = 0;
+    e->threshold_m1[0] = 0;      /* never read: byte 0 begins at -infinity */
 #else
     e->threshold[0] = -SR_REAL_MAX;
 #endif
@@ -62,16 +50,29 @@ void sr_encoding_build(sr_encoding *e, int linear, unsigned gamma_milli)
 }
 
 /* The byte is how many thresholds the clamped linear value reaches (the
- * thresholds rise with b), found by bisection. */
+ * thresholds rise with b), found by bisection: the largest b with
+ * threshold[b] <= c (b >= 1 in the loop). */
 uint8_t sr_encode(const sr_encoding *e, sr_real c)
 {
     int lo = 0, hi = 255;
-    while (lo < hi) {            /* largest b with threshold[b] <= c (b >= 1 here) */
+#if SR_FIXED
+    if (c <= 0)
+        return c < 0 ? 0 : e->zeros;
+    while (lo < hi) {
         int mid = (lo + hi + 1) / 2;
-        if (sr_encoding_get(e, mid) <= c)
+        if ((int32_t)e->threshold_m1[mid] < c)   /* threshold <= c, c >= 1 step */
             lo = mid;
         else
             hi = mid - 1;
     }
+#else
+    while (lo < hi) {
+        int mid = (lo + hi + 1) / 2;
+        if (e->threshold[mid] <= c)
+            lo = mid;
+        else
+            hi = mid - 1;
+    }
+#endif
     return (uint8_t)lo;
 }

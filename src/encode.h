@@ -8,13 +8,14 @@
 #include "scanray/sr_real.h"
 
 #if SR_FIXED
-/* Fixed point: the thresholds of bytes 1..255 lie in [0, 1], steps
- * 0..65536; each is kept in 16 bits as its steps minus 65536 from
- * `first_one` on (the first byte whose threshold reaches 1.0), so every
- * threshold is exact in half the table. Byte 0 begins at -infinity. */
+/* Fixed point: the thresholds t of bytes 1..255 lie in [0, 1], 0..65536
+ * steps, one value more than 16 bits hold. For c >= 1 step, t <= c is
+ * t - 1 < c, so each is kept as t - 1 (0 for t = 0) in 16 bits, exactly;
+ * c <= 0 is answered apart: 0 below zero, `zeros` (the bytes whose
+ * threshold is 0) at zero. Byte 0 begins at -infinity. */
 typedef struct sr_encoding {
-    uint16_t threshold[256];
-    int first_one;
+    uint16_t threshold_m1[256];   /* [b]: t - 1 steps (b >= 1) */
+    uint8_t zeros;
 } sr_encoding;
 #else
 typedef struct sr_encoding {

@@ -113,8 +113,8 @@ static void test_wide_ratio_and_accumulator(void **state)
 /* The output table keeps each threshold in 16 bits (encode.h): every byte
  * must still be the one the full Q16.16 thresholds give, for each curve,
  * including gamma 0.001, whose top thresholds round to exactly 1.0 (65536
- * steps, one more than 16 bits hold). The reference is encode.c's formula
- * in 32 bits and a linear search. */
+ * steps, one more than 16 bits hold), and gamma 10, whose lowest round to
+ * 0. The reference is encode.c's formula in 32 bits and a linear search. */
 static sr_real ref_threshold(int b, int linear, unsigned gamma_milli)
 {
     sr_real v = sr_div(sr_from_int(2 * b - 1), SR_R(510));
@@ -130,7 +130,7 @@ static void test_encoding_16_bit_table_is_exact(void **state)
 {
     static const unsigned gammas[] = { 0, 1000, 2200, 1, 450, 10000 };
     size_t g;
-    int linear, reached_one = 0;
+    int linear, reached_one = 0, reached_zero = 0;
     (void)state;
     for (linear = 0; linear < 2; linear++)
         for (g = 0; g < sizeof gammas / sizeof gammas[0]; g++) {
@@ -142,6 +142,7 @@ static void test_encoding_16_bit_table_is_exact(void **state)
             for (b = 1; b < 256; b++) {
                 t[b] = ref_threshold(b, linear, gammas[g]);
                 reached_one |= t[b] >= SR_FX_ONE;
+                reached_zero |= t[b] == 0;
             }
             /* every threshold, one step either side, and a stride between */
             for (b = 1; b < 256; b++)
@@ -160,7 +161,8 @@ static void test_encoding_16_bit_table_is_exact(void **state)
                 assert_int_equal(sr_encode(&e, c), want);
             }
         }
-    assert_true(reached_one);   /* the premise: some threshold needed the 17th bit */
+    assert_true(reached_one);   /* the premises: some threshold needed the 17th bit, */
+    assert_true(reached_zero);  /* and some were 0 */
 }
 
 int main(void)
