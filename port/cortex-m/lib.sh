@@ -5,9 +5,9 @@
 sr_cm_dir=$(cd "$(dirname "$0")" && pwd)
 
 # sr_cm_run MACHINE ELF DIR [QEMU ARGS] - run an image, status in $?
-# (another board's port sets SR_CM_QEMU_SH to its own runner)
+# (SR_CM_RUNNER: another board's runner with the same arguments)
 sr_cm_run() {
-    "${SR_CM_QEMU_SH:-$sr_cm_dir/qemu.sh}" "$@"
+    "${SR_CM_RUNNER:-$sr_cm_dir/qemu.sh}" "$@"
 }
 
 # sr_cm_kv FILE NAME - the value of a name=value line of a report

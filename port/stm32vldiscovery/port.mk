@@ -124,7 +124,7 @@ SR_VL_HOST_CLI := $(O)/host/scanray
 SR_VL_HOST_PSNR := $(O)/host/sr_psnr
 # port/cortex-m's scripts run this board's QEMU through these two
 SR_VL_ENV = QEMU="$(QEMU_SYSTEM_ARM)" SR_CM_TIMEOUT=$(SR_CM_TIMEOUT) NM="$(SR_VL_NM)" SIZE="$(SR_VL_SIZE)" \
-            SR_CM_MACHINE=stm32vldiscovery SR_CM_QEMU_SH=$(SR_VL)/qemu.sh \
+            SR_CM_MACHINE=stm32vldiscovery SR_CM_RUNNER=$(SR_VL)/qemu.sh \
             SR_VL_W=$(SR_VL_W) SR_VL_H=$(SR_VL_H) SR_VL_SCENE=$(SR_VL_SCENE)
 
 .PHONY: all check size run host-tools

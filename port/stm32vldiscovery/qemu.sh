@@ -4,7 +4,7 @@
 # scanray.ppm); its stderr (the name=value report) goes to DIR/stderr.txt.
 # Exit status: the image's, or 124 when SR_CM_TIMEOUT seconds pass. The
 # arguments are port/cortex-m/qemu.sh's, so port/cortex-m's size.sh runs it
-# (SR_CM_QEMU_SH); MACHINE must be stm32vldiscovery.
+# (SR_CM_RUNNER); MACHINE must be stm32vldiscovery.
 set -u
 machine=$1 elf=$2 dir=$3
 shift 3

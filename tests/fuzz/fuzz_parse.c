@@ -15,10 +15,14 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size);
 int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
 {
     static uint64_t block[SR_FUZZ_BLOCK / 8];
-    sr_config cfg = { 8, 2, 0, 0, 0, 0 };
+    sr_config cfg = SR_CONFIG_DEFAULT;
     sr_context *ctx;
     sr_error err;
-    sr_status st = sr_create(&ctx, block, sizeof block, &cfg, (const char *)data, size, "fuzz.pov", &err);
+    sr_status st;
+    cfg.width = 8;               /* one row of 8 pixels below */
+    cfg.height = 2;
+    cfg.gamma_milli = 0;
+    st = sr_create(&ctx, block, sizeof block, &cfg, (const char *)data, size, "fuzz.pov", &err);
     if (st == SR_OK) {
         uint8_t row[8 * 3];
         sr_plan plan;

@@ -137,8 +137,10 @@ static void test_empty_file_is_ok(void **state)
     static const char *empties[] = { "", "   \n\t\n", "// just a comment\n", "/* a /* nested */ one */",
                                      "#version 3.7;", "global_settings { assumed_gamma 1.0 }" };
     size_t i;
-    sr_config cfg = { W, H, 0u, 0, 0, 0 };
+    sr_config cfg = SR_CONFIG_DEFAULT;
     (void)state;
+    cfg.width = W;
+    cfg.height = H;
     for (i = 0; i < sizeof empties / sizeof empties[0]; i++) {
         ok(empties[i]);
         assert_int_equal(ctx->nobjects, 0);
@@ -938,11 +940,14 @@ static void test_deep_rgb_chain(void **state)
     assert_true(pid >= 0);
     if (pid == 0) {
         size_t n = (size_t)snprintf(text, sizeof text, "background { ");
-        sr_config cfg = { W, H, 1000u, 0, 0, 0 };
+        sr_config cfg = SR_CONFIG_DEFAULT;
         sr_context *c = NULL;
         sr_error e;
         sr_status st;
         int i;
+        cfg.width = W;
+        cfg.height = H;
+        cfg.gamma_milli = 1000u;
         for (i = 0; i < 100000; i++) {
             memcpy(text + n, "rgb ", 4);
             n += 4;
