@@ -47,14 +47,14 @@ typedef struct sr_value {
                                 from, or the #declare's own while it is parsed */
 } sr_value;
 
-/* A declaration. Only a finish or texture has room for its finish (the
- * last member): the others are allocated without it. */
+/* A declaration. A finish or texture keeps its finish apart (`finish`,
+ * allocated the first time the name holds one): the others never pay for
+ * one. */
 typedef struct sr_decl {
     struct sr_decl *next;
     char name[SR_MAX_IDENT + 1];
-    uint8_t has_finish;      /* allocated with `finish` */
-    sr_value value;          /* value.finish = &finish for FINISH and TEXTURE */
-    sr_finish finish;
+    sr_value value;          /* value.finish = finish for FINISH and TEXTURE */
+    sr_finish *finish;       /* its own finish, NULL until it needs one */
 } sr_decl;
 
 /* The #declare table: chained hashing, with buckets allocated once from the

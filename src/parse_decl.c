@@ -65,24 +65,25 @@ sr_decl *sr_decl_define(sr_parser *p, const char *text, size_t len, const char n
 {
     sr_decl *d = (sr_decl *)sr_lookup(p, text, len);
     int finish = sr_kind_has_finish(v->kind);
-    if (!d || (finish && !d->has_finish)) {
-        /* new, or now a finish where there was no room for one: a node at
-         * the head of its chain, found before any older one of the name */
+    if (!d) {
         sr_decl **bucket = sr_decl_bucket(p, text, len);
-        size_t bytes = finish ? sizeof *d : offsetof(sr_decl, finish);
-        d = (sr_decl *)sr_arena_alloc_temp(&p->ctx->arena, bytes);
+        d = (sr_decl *)sr_arena_alloc_temp(&p->ctx->arena, sizeof *d);
         if (!d)
             return 0;
         sr_memcopy(d->name, name, sizeof d->name);
-        d->has_finish = (uint8_t)finish;
         d->next = *bucket;
         *bucket = d;
     }
+    if (finish && !d->finish) {
+        d->finish = (sr_finish *)sr_arena_alloc_temp(&p->ctx->arena, sizeof *d->finish);
+        if (!d->finish)
+            return 0;
+    }
     d->value = *v;
     if (finish) {
-        if (v->finish != &d->finish)     /* #declare F = F: already there */
-            d->finish = *v->finish;
-        d->value.finish = &d->finish;
+        if (v->finish != d->finish)      /* #declare F = F: already there */
+            *d->finish = *v->finish;
+        d->value.finish = d->finish;
     } else {
         d->value.finish = 0;
     }
