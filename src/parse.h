@@ -38,18 +38,25 @@ typedef enum sr_value_kind {
     SR_V_TEXTURE
 } sr_value_kind;
 
+/* Small on purpose: the expression parser's recursion keeps one or two in
+ * every frame, so a finish is referred to, not carried. */
 typedef struct sr_value {
     sr_value_kind kind;
     sr_real v[5];            /* FLOAT: v[0]; VECTOR: v[0..2]; COLOUR, PIGMENT: v[0..4] */
-    sr_finish finish;        /* FINISH, TEXTURE */
+    const sr_finish *finish; /* FINISH, TEXTURE: in the declaration it was read
+                                from, or the #declare's own while it is parsed */
 } sr_value;
 
 struct sr_macro;
 
+/* A declaration. A finish or texture keeps its finish apart (`finish`,
+ * allocated the first time the name holds one): the others never pay for
+ * one. */
 typedef struct sr_decl {
     struct sr_decl *next;
     char name[SR_MAX_IDENT + 1];
-    sr_value value;
+    sr_value value;          /* value.finish = finish for FINISH and TEXTURE */
+    sr_finish *finish;       /* its own finish, NULL until it needs one */
     struct sr_macro *macro;       /* a #macro's name: its body (parse_flow.c) */
     int scope;                    /* 0: global; n: a local of the n-th open macro call */
     struct sr_decl *scope_next;   /* the other locals of that call */
@@ -67,15 +74,20 @@ typedef struct sr_macro {
 #endif
 
 /* The #declare table: chained hashing, with buckets allocated once from the
- * block at the start of the parse, sized from the scene's length (a declare
- * takes at least SR_DECL_MIN_BYTES of text) and capped by the block's free
- * space, so lookups stay O(1) on average for any scene the block can hold. */
-#define SR_DECL_MIN_BUCKETS 64
-#define SR_DECL_MIN_BYTES 16      /* text per bucket: "#local a=1;\n" is 12 */
+ * block at the start of the parse, sized from the scene's length (a bucket
+ * per SR_DECL_MIN_BYTES of text: a declaration line is about that long,
+ * the shortest, "#local a=1;\n", 12, so chains average at most ~5) and
+ * capped by the block's free space, so lookups stay O(1) on average for
+ * any scene the block can hold. Small: on an 8 KB board the table is part
+ * of the parse's peak. */
+#define SR_DECL_MIN_BUCKETS 16
+#define SR_DECL_MIN_BYTES 64      /* text per bucket */
 #define SR_DECL_BLOCK_SHARE 16    /* buckets take at most 1/16 of the free block */
 
 /* Objects and materials are collected in lists while parsing, then copied
- * into arrays (their count is not known until the end of the file). */
+ * into arrays (their count is not known until the end of the file). The
+ * parser's state, the lists and the #declare table are temporary
+ * allocations (arena.h): released when the parse ends. */
 typedef struct sr_obj_node {
     struct sr_obj_node *next;
     sr_object obj;
@@ -104,6 +116,12 @@ typedef struct sr_include_frame {
     const char *file;        /* the parent's name */
     int nflow;               /* directives open when the include began */
 } sr_include_frame;
+/* Lights likewise: one node each, so the context keeps exactly as many
+ * sr_light as the scene has (no SR_MAX_LIGHTS-sized table). */
+typedef struct sr_light_node {
+    struct sr_light_node *next;
+    sr_light light;
+} sr_light_node;
 
 typedef struct sr_parser {
     sr_context *ctx;
@@ -130,10 +148,12 @@ typedef struct sr_parser {
     int has_assumed_gamma;
     sr_obj_node *obj_head, *obj_tail;
     int nobjects;
-    sr_include_frame inc[SR_MAX_INCLUDE_DEPTH];
+    sr_include_frame *inc;   /* SR_MAX_INCLUDE_DEPTH frames, from the block at the first
+                                #include: a scene without one pays nothing */
     int ninc;
 #if SR_ENABLE_DIRECTIVES
-    sr_flow_frame flow[SR_MAX_FLOW_DEPTH];
+    sr_flow_frame *flow;     /* SR_MAX_FLOW_DEPTH frames, from the block at the first
+                                directive that opens one (parse_flow.c) */
     int nflow;
     int flow_busy;           /* reading a directive's own parameters */
     uint32_t flow_tokens;    /* tokens read, kept or skipped: <= SR_MAX_PARSE_TOKENS */
@@ -142,6 +162,7 @@ typedef struct sr_parser {
     sr_decl *locals;         /* the innermost call's parameters and #locals */
     int name_next;           /* the next word is a name (#declare X, #ifdef (X)): no call */
 #endif
+    sr_light_node *light_head, *light_tail;
 } sr_parser;
 
 /* Error reporting: the first error wins; every parse function returns -1
@@ -181,15 +202,20 @@ int sr_parse_arith(char op, sr_real a, sr_real b, sr_real *out);
 int sr_parse_colour(sr_parser *p, sr_value *out);        /* after 'color' or in its place */
 int sr_parse_bool_opt(sr_parser *p, int *out);           /* optional on/off/true/false/number */
 const sr_decl *sr_lookup(const sr_parser *p, const char *name, size_t len);
-/* the declaration of text[0..len) (name: the same, NUL-terminated), made
- * if new (its value is the caller's to set); NULL if the block is full.
- * Lookup and insert share one hash (parse_decl.c). */
-sr_decl *sr_decl_define(sr_parser *p, const char *text, size_t len, const char name[SR_MAX_IDENT + 1]);
+/* the declaration of text[0..len) (name: the same, NUL-terminated) as *v:
+ * #declare's global entry, made if new; NULL if the block is full. Lookup
+ * and insert share one hash (parse_decl.c). */
+sr_decl *sr_decl_define(sr_parser *p, const char *text, size_t len, const char name[SR_MAX_IDENT + 1],
+                        const sr_value *v);
+void sr_decl_value(const sr_decl *d, sr_value *out);   /* *out = its value */
 /* #local inside a macro call: the call's own entry (made if new, shadowing
  * any outer one); outside a call the same as sr_decl_define */
-sr_decl *sr_decl_define_local(sr_parser *p, const char *text, size_t len, const char name[SR_MAX_IDENT + 1]);
-/* a new entry not yet in the table (a macro argument being read), and linking it */
+sr_decl *sr_decl_define_local(sr_parser *p, const char *text, size_t len, const char name[SR_MAX_IDENT + 1],
+                              const sr_value *v);
+/* a new entry not yet in the table (a macro argument being read), its value
+ * (-1: the block is full), and linking it */
 sr_decl *sr_decl_new(sr_parser *p, const char *text, size_t len);
+int sr_decl_set(sr_parser *p, sr_decl *d, const sr_value *v);
 void sr_decl_link_local(sr_parser *p, sr_decl *d);
 /* a call returns: its locals leave the table */
 void sr_decl_drop_locals(sr_parser *p);

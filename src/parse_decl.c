@@ -21,7 +21,7 @@ static uint32_t sr_name_hash(const char *s, size_t n)
 int sr_decl_table_init(sr_parser *p, size_t text_len)
 {
     sr_arena *a = &p->ctx->arena;
-    size_t free_bytes = a->size > a->used ? a->size - a->used : 0;
+    size_t free_bytes = sr_arena_free_bytes(a);
     size_t want = text_len / SR_DECL_MIN_BYTES;
     size_t cap = free_bytes / SR_DECL_BLOCK_SHARE / sizeof(sr_decl *);
     uint32_t n = SR_DECL_MIN_BUCKETS;
@@ -31,7 +31,7 @@ int sr_decl_table_init(sr_parser *p, size_t text_len)
         n <<= 1;
     if (n > want && n > SR_DECL_MIN_BUCKETS)
         n >>= 1;       /* round down: never more than the share allows */
-    p->decls = (sr_decl **)sr_arena_alloc(a, sizeof(sr_decl *) * (size_t)n);
+    p->decls = (sr_decl **)sr_arena_alloc_temp(a, sizeof(sr_decl *) * (size_t)n);
     if (!p->decls)
         return -1;
     p->ndecl_buckets = n;
@@ -52,11 +52,22 @@ const sr_decl *sr_lookup(const sr_parser *p, const char *name, size_t len)
     return 0;
 }
 
-/* Chains hold a name's entries innermost first: a macro call's locals at
- * the head, globals after them. */
+static int sr_kind_has_finish(sr_value_kind k)
+{
+    return k == SR_V_FINISH || k == SR_V_TEXTURE;
+}
+
+void sr_decl_value(const sr_decl *d, sr_value *out)
+{
+    *out = d->value;
+}
+
+/* Parse-time memory from the block's top end: released when the parse
+ * ends (arena.c). Chains hold a name's entries innermost first: a macro
+ * call's locals at the head, globals after them. */
 static sr_decl *sr_decl_alloc(sr_parser *p, const char *text, size_t len)
 {
-    sr_decl *d = (sr_decl *)sr_arena_alloc(&p->ctx->arena, sizeof *d);
+    sr_decl *d = (sr_decl *)sr_arena_alloc_temp(&p->ctx->arena, sizeof *d);
     sr_strbuf sb;
     if (!d)
         return 0;
@@ -66,11 +77,31 @@ static sr_decl *sr_decl_alloc(sr_parser *p, const char *text, size_t len)
     return d;
 }
 
+/* d's value is *v; a finish or texture keeps its finish in d's own
+ * storage, allocated the first time d needs one. */
+int sr_decl_set(sr_parser *p, sr_decl *d, const sr_value *v)
+{
+    int finish = sr_kind_has_finish(v->kind);
+    if (finish && !d->finish) {
+        d->finish = (sr_finish *)sr_arena_alloc_temp(&p->ctx->arena, sizeof *d->finish);
+        if (!d->finish)
+            return -1;
+    }
+    d->value = *v;
+    if (finish) {
+        if (v->finish != d->finish)      /* #declare F = F: already there */
+            *d->finish = *v->finish;
+        d->value.finish = d->finish;
+    } else {
+        d->value.finish = 0;
+    }
+    return 0;
+}
+
 /* #declare: the global entry (inside a macro call too, as POV-Ray). */
-sr_decl *sr_decl_define(sr_parser *p, const char *text, size_t len, const char name[SR_MAX_IDENT + 1])
+static sr_decl *sr_decl_global(sr_parser *p, const char *text, size_t len)
 {
     sr_decl **link = sr_decl_bucket(p, text, len), *d;
-    (void)name;
     for (; *link; link = &(*link)->next)
         if ((*link)->scope == 0 && sr_streq_n(text, len, (*link)->name))
             return *link;
@@ -78,6 +109,16 @@ sr_decl *sr_decl_define(sr_parser *p, const char *text, size_t len, const char n
     if (!d)
         return 0;
     *link = d;                    /* after any locals of the same name */
+    return d;
+}
+
+sr_decl *sr_decl_define(sr_parser *p, const char *text, size_t len, const char name[SR_MAX_IDENT + 1],
+                        const sr_value *v)
+{
+    sr_decl *d = sr_decl_global(p, text, len);
+    (void)name;
+    if (!d || sr_decl_set(p, d, v) < 0)
+        return 0;
     return d;
 }
 
@@ -99,18 +140,22 @@ void sr_decl_link_local(sr_parser *p, sr_decl *d)
     p->locals = d;
 }
 
-sr_decl *sr_decl_define_local(sr_parser *p, const char *text, size_t len, const char name[SR_MAX_IDENT + 1])
+sr_decl *sr_decl_define_local(sr_parser *p, const char *text, size_t len, const char name[SR_MAX_IDENT + 1],
+                              const sr_value *v)
 {
     sr_decl *d;
     if (p->scope == 0)
-        return sr_decl_define(p, text, len, name);
+        return sr_decl_define(p, text, len, name, v);
     for (d = *sr_decl_bucket(p, text, len); d; d = d->next)
         if (d->scope == p->scope && sr_streq_n(text, len, d->name))
-            return d;
-    d = sr_decl_new(p, text, len);
-    if (d)
+            break;
+    if (!d) {
+        d = sr_decl_new(p, text, len);
+        if (!d)
+            return 0;
         sr_decl_link_local(p, d);
-    return d;
+    }
+    return sr_decl_set(p, d, v) < 0 ? 0 : d;
 }
 
 void sr_decl_drop_locals(sr_parser *p)
@@ -127,9 +172,10 @@ void sr_decl_drop_locals(sr_parser *p)
     p->locals = 0;
 }
 #else
-sr_decl *sr_decl_define_local(sr_parser *p, const char *text, size_t len, const char name[SR_MAX_IDENT + 1])
+sr_decl *sr_decl_define_local(sr_parser *p, const char *text, size_t len, const char name[SR_MAX_IDENT + 1],
+                              const sr_value *v)
 {
-    return sr_decl_define(p, text, len, name);
+    return sr_decl_define(p, text, len, name, v);
 }
 #endif
 

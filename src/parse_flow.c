@@ -225,6 +225,11 @@ static int sr_flow_ifdef(sr_parser *p, int *defined)
 static int sr_flow_push(sr_parser *p, int kind, int line, int col, sr_flow_frame **out)
 {
     sr_flow_frame *f;
+    if (!p->flow) {              /* parse-time memory, released with the parser */
+        p->flow = (sr_flow_frame *)sr_arena_alloc_temp(&p->ctx->arena, sizeof *p->flow * SR_MAX_FLOW_DEPTH);
+        if (!p->flow)
+            return sr_fail_at(p, SR_ERR_NOMEM, line, col, "memory block too small for the scene", "", "");
+    }
     if (p->nflow >= SR_MAX_FLOW_DEPTH)
         return sr_fail_at(p, SR_ERR_LIMIT, line, col, "directives nested too deeply (more than "
                           SR_PARSE_STR(SR_MAX_FLOW_DEPTH) ")", "", "");
@@ -300,14 +305,18 @@ static int sr_flow_for(sr_parser *p, int line, int col)
     SR_TRY(sr_flow_close(p));
     if (step == 0)
         return sr_fail_at(p, SR_ERR_RANGE, line, col, "#for: the step must not be 0", "", "");
-    d = sr_decl_define_local(p, ntext, nlen, name);
+    {
+        const sr_decl *old = sr_lookup(p, ntext, nlen);
+        sr_value v;
+        if (old && old->macro)
+            return sr_fail_at(p, SR_ERR_SYNTAX, line, col, "#for: '", name, "' names a #macro");
+        sr_memzero(&v, sizeof v);
+        v.kind = SR_V_FLOAT;
+        v.v[0] = start;
+        d = sr_decl_define_local(p, ntext, nlen, name, &v);
+    }
     if (!d)
         return sr_fail_at(p, SR_ERR_NOMEM, line, col, "memory block too small for the scene", "", "");
-    if (d->macro)
-        return sr_fail_at(p, SR_ERR_SYNTAX, line, col, "#for: '", name, "' names a #macro");
-    sr_memzero(&d->value, sizeof d->value);
-    d->value.kind = SR_V_FLOAT;
-    d->value.v[0] = start;
     if (step > 0 ? start > end + sr_abs(step) / 1024 : start < end - sr_abs(step) / 1024) {
         sr_dir e = sr_flow_skip(p, 1, 0, "#for", line, col);
         return e == SR_D_NONE ? -1 : 0;
@@ -502,7 +511,7 @@ static int sr_flow_macro(sr_parser *p, int line, int col)
     nlen = p->tok.len;
     sr_sb_init(&sb, name, sizeof name);
     sr_sb_putn(&sb, ntext, nlen);
-    m = (sr_macro *)sr_arena_alloc(&p->ctx->arena, sizeof *m);
+    m = (sr_macro *)sr_arena_alloc_temp(&p->ctx->arena, sizeof *m);   /* parse-time only */
     if (!m)
         return sr_fail_at(p, SR_ERR_NOMEM, line, col, "memory block too small for the scene", "", "");
     sr_memzero(m, sizeof *m);
@@ -523,7 +532,12 @@ static int sr_flow_macro(sr_parser *p, int line, int col)
     }
     m->body = p->lx;             /* just after ')' */
     m->file = p->file;
-    d = sr_decl_define(p, ntext, nlen, name);
+    {
+        sr_value none;
+        sr_memzero(&none, sizeof none);
+        none.kind = SR_V_FLOAT;
+        d = sr_decl_define(p, ntext, nlen, name, &none);
+    }
     if (!d)
         return sr_fail_at(p, SR_ERR_NOMEM, line, col, "memory block too small for the scene", "", "");
     d->macro = m;
@@ -549,7 +563,12 @@ static int sr_flow_call(sr_parser *p, const sr_decl *md)
         p->scope--;
         if (!args[i])
             return sr_fail_at(p, SR_ERR_NOMEM, line, col, "memory block too small for the scene", "", "");
-        SR_TRY(sr_parse_full_expression(p, &args[i]->value));
+        {
+            sr_value v;
+            SR_TRY(sr_parse_full_expression(p, &v));
+            if (sr_decl_set(p, args[i], &v) < 0)
+                return sr_fail_at(p, SR_ERR_NOMEM, line, col, "memory block too small for the scene", "", "");
+        }
     }
     if (i != m->nparams || !sr_is_punct(p, ')'))
         return sr_fail_at(p, SR_ERR_SYNTAX, line, col, "macro '", md->name,

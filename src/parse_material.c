@@ -26,7 +26,7 @@ static int sr_block_base(sr_parser *p, sr_value_kind kind, sr_value *out)
     d = sr_lookup(p, p->tok.text, p->tok.len);
     if (!d || d->value.kind != kind)
         return 0;
-    *out = d->value;
+    sr_decl_value(d, out);
     sr_next(p);
     return 1;
 }
@@ -117,7 +117,7 @@ int sr_parse_finish_block(sr_parser *p, sr_finish *f)
     SR_TRY(sr_expect_punct(p, '{'));
     SR_TRY(sr_enter(p));
     if (sr_block_base(p, SR_V_FINISH, &base))
-        *f = base.finish;
+        *f = *base.finish;
     while (!sr_is_punct(p, '}')) {
         int line = p->tok.line, col = p->tok.col;
         if (sr_is_word(p, "ambient")) {
@@ -174,7 +174,7 @@ int sr_parse_texture_block(sr_parser *p, sr_real pigment[5], sr_finish *f)
     if (sr_block_base(p, SR_V_TEXTURE, &base)) {
         for (i = 0; i < 5; i++)
             pigment[i] = base.v[i];
-        *f = base.finish;
+        *f = *base.finish;
     }
     while (!sr_is_punct(p, '}')) {
         if (sr_is_word(p, "pigment")) {

@@ -35,6 +35,7 @@ static int sr_parse_declare(sr_parser *p)
 {
     char name[SR_MAX_IDENT + 1];
     sr_value v;
+    sr_finish f;                 /* a finish or texture's, until it is stored */
     sr_decl *d;
     const char *ntext;
     size_t nlen;
@@ -66,13 +67,15 @@ static int sr_parse_declare(sr_parser *p)
     } else if (sr_is_word(p, "finish")) {
         sr_next(p);
         v.kind = SR_V_FINISH;
-        sr_default_finish(&v.finish);
-        SR_TRY(sr_parse_finish_block(p, &v.finish));
+        v.finish = &f;
+        sr_default_finish(&f);
+        SR_TRY(sr_parse_finish_block(p, &f));
     } else if (sr_is_word(p, "texture")) {
         sr_next(p);
         v.kind = SR_V_TEXTURE;
-        sr_default_finish(&v.finish);
-        SR_TRY(sr_parse_texture_block(p, v.v, &v.finish));
+        v.finish = &f;
+        sr_default_finish(&f);
+        SR_TRY(sr_parse_texture_block(p, v.v, &f));
     } else if (p->tok.kind == SR_TOK_WORD && sr_is_unsupported_keyword(p->tok.text, p->tok.len)) {
         return sr_unsupported_word(p, "a value");
     } else if (sr_is_word(p, "sphere") || sr_is_word(p, "plane") || sr_is_word(p, "box") ||
@@ -83,12 +86,14 @@ static int sr_parse_declare(sr_parser *p)
     }
     /* defined before the ';' is passed: reading past it may run a
      * directive (#end of a loop, #if) that uses the name (parse_flow.c) */
-    d = local ? sr_decl_define_local(p, ntext, nlen, name) : sr_decl_define(p, ntext, nlen, name);
+    {
+        const sr_decl *old = sr_lookup(p, ntext, nlen);
+        if (old && old->macro)
+            return sr_fail_at(p, SR_ERR_SYNTAX, line, col, "cannot #declare '", name, "': it names a #macro");
+    }
+    d = local ? sr_decl_define_local(p, ntext, nlen, name, &v) : sr_decl_define(p, ntext, nlen, name, &v);
     if (!d)
         return sr_fail_at(p, SR_ERR_NOMEM, line, col, "memory block too small for the scene", "", "");
-    if (d->macro)
-        return sr_fail_at(p, SR_ERR_SYNTAX, line, col, "cannot #declare '", name, "': it names a #macro");
-    d->value = v;
     if (v.kind == SR_V_FLOAT || v.kind == SR_V_VECTOR || v.kind == SR_V_COLOUR)
         SR_TRY(sr_declare_semicolon(p));
     else
@@ -124,6 +129,11 @@ static int sr_include_push(sr_parser *p)
         sr_sb_puts(&sb, "\": ");
         sr_sb_puts(&sb, msg[0] ? msg : "not found");
         return sr_fail(p, SR_ERR_IO, "cannot include \"", name, tail);
+    }
+    if (!p->inc) {               /* parse-time memory, released with the parser */
+        p->inc = (sr_include_frame *)sr_arena_alloc_temp(&p->ctx->arena, sizeof *p->inc * SR_MAX_INCLUDE_DEPTH);
+        if (!p->inc)
+            return sr_fail(p, SR_ERR_NOMEM, "memory block too small for the scene", "", "");
     }
     f = &p->inc[p->ninc++];
     f->lx = p->lx;
@@ -466,14 +476,23 @@ static int sr_light_check(sr_parser *p, sr_light *l, int circ_line, int circ_col
 static int sr_parse_light(sr_parser *p)
 {
     sr_context *ctx = p->ctx;
+    sr_light_node *node;
     sr_light *l;
     sr_value c;
     int line = p->tok.line, col = p->tok.col;
     int circ_line = 0, circ_col = 0;     /* of the `circular` keyword */
     if (ctx->nlights >= SR_MAX_LIGHTS)
         return sr_fail(p, SR_ERR_LIMIT, "more light sources than SR_MAX_LIGHTS allows (sr_config.h)", "", "");
-    l = &ctx->lights[ctx->nlights++];
-    sr_memzero(l, sizeof *l);
+    node = (sr_light_node *)sr_arena_alloc_temp(&ctx->arena, sizeof *node);
+    if (!node)
+        return sr_fail(p, SR_ERR_NOMEM, "memory block too small for the scene", "", "");
+    if (p->light_tail)
+        p->light_tail->next = node;
+    else
+        p->light_head = node;
+    p->light_tail = node;
+    ctx->nlights++;
+    l = &node->light;
     l->line = line;
     l->col = col;
     l->n1 = l->n2 = 1;
@@ -676,7 +695,7 @@ static int sr_parse_object(sr_parser *p, sr_obj_type type)
 {
     sr_obj_node *n;
     int line = p->tok.line, col = p->tok.col;
-    n = (sr_obj_node *)sr_arena_alloc(&p->ctx->arena, sizeof *n);
+    n = (sr_obj_node *)sr_arena_alloc_temp(&p->ctx->arena, sizeof *n);
     if (!n)
         return sr_fail(p, SR_ERR_NOMEM, "memory block too small for the scene", "", "");
     if (p->nobjects >= 65535)
@@ -760,6 +779,22 @@ static int sr_parse_statement(sr_parser *p)
     return sr_unsupported_word(p, "a statement");
 }
 
+/* The lights, from their list into an array of exactly their number. */
+static int sr_collect_lights(sr_parser *p)
+{
+    sr_context *ctx = p->ctx;
+    const sr_light_node *n;
+    int i = 0;
+    if (!ctx->nlights)
+        return 0;
+    ctx->lights = (sr_light *)sr_arena_alloc(&ctx->arena, sizeof(sr_light) * (size_t)ctx->nlights);
+    if (!ctx->lights)
+        return sr_fail_at(p, SR_ERR_NOMEM, 0, 0, "memory block too small for the scene", "", "");
+    for (n = p->light_head; n; n = n->next)
+        ctx->lights[i++] = n->light;
+    return 0;
+}
+
 static int sr_collect_objects(sr_parser *p)
 {
     sr_context *ctx = p->ctx;
@@ -783,8 +818,10 @@ static int sr_collect_objects(sr_parser *p)
 
 sr_status sr_parse_scene(sr_context *ctx, const char *text, size_t len, const char *file, sr_error *err)
 {
-    /* the parser's state is large (declaration table): keep it off the stack */
-    sr_parser *p = (sr_parser *)sr_arena_alloc(&ctx->arena, sizeof *p);
+    /* the parser's state is large (declaration table): keep it off the
+     * stack, at the top of the block, released with the rest of the parse */
+    sr_parser *p = (sr_parser *)sr_arena_alloc_temp(&ctx->arena, sizeof *p);
+    sr_status st;
     if (!p) {
         if (err) {
             sr_strbuf sb;
@@ -801,7 +838,9 @@ sr_status sr_parse_scene(sr_context *ctx, const char *text, size_t len, const ch
     p->file = file;
     if (sr_decl_table_init(p, len) < 0) {
         sr_fail_at(p, SR_ERR_NOMEM, 0, 0, "memory block too small for the parser", "", "");
-        return p->status;
+        st = p->status;
+        sr_arena_release_temp(&ctx->arena);
+        return st;
     }
     sr_lex_init(&p->lx, text, len);
     sr_next(p);
@@ -820,8 +859,12 @@ sr_status sr_parse_scene(sr_context *ctx, const char *text, size_t len, const ch
     if (!p->failed)
         sr_version_finish(p);
     if (!p->failed)
+        sr_collect_lights(p);
+    if (!p->failed)
         sr_collect_objects(p);
-    return p->failed ? p->status : SR_OK;
+    st = p->failed ? p->status : SR_OK;
+    sr_arena_release_temp(&ctx->arena);   /* p is gone from here on */
+    return st;
 }
 
 #else

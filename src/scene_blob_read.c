@@ -367,6 +367,17 @@ sr_status sr_blob_read(sr_context *ctx, const unsigned char *blob, size_t sec_of
     if (r.st != SR_OK)
         return r.st;
     ctx->nlights = (int)nl;
+    if (nl) {                    /* lights by count, as the parser leaves them */
+        ctx->lights = (sr_light *)sr_arena_alloc(&ctx->arena, sizeof(sr_light) * (size_t)nl);
+        if (!ctx->lights) {
+            if (err) {
+                err->status = SR_ERR_NOMEM;
+                err->line = err->col = 0;
+                err->msg[0] = '\0';
+            }
+            return SR_ERR_NOMEM;
+        }
+    }
     for (i = 0; i < nl && r.st == SR_OK; i++)
         sr_read_light(&r, &ctx->lights[i]);
     ctx->nobjects = ctx->nmaterials = (int)no;

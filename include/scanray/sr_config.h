@@ -92,6 +92,9 @@
                                      (2 x 16384^2) fits; a board sets its own from
                                      its cycles per ray (README, "Budgets") */
 #endif
+#ifndef SR_MAX_WORKERS
+#define SR_MAX_WORKERS 4096       /* sr_config.workers: worker areas in one block */
+#endif
 #ifndef SR_MAX_IDENT
 #define SR_MAX_IDENT 40           /* characters of an identifier (POV-Ray: 40) */
 #endif

@@ -266,8 +266,15 @@ static int sr_prepass(const sr_core *core, const sr_options *o, const sr_config 
         return 1;                         /* the frame's create reports it */
     core->get_plan(ctx, plan);
     t0 = sr_now();
-    st = sr_render_threads(core, ctx, cfg->width, sr_thread_count(o), 0, cfg->height, SR_ORDER_TOP_DOWN,
-                           sr_discard_row, NULL, &stats);
+    {
+        int threads = sr_thread_count(o);
+        if (threads > cfg->height)
+            threads = cfg->height;
+        if (cfg->workers > 0 && threads > cfg->workers)
+            threads = cfg->workers;       /* each thread needs its worker area */
+        st = sr_render_threads(core, ctx, cfg->width, threads, 0, cfg->height, SR_ORDER_TOP_DOWN,
+                               sr_discard_row, NULL, &stats);
+    }
     *seconds = sr_now() - t0;
     free(block);
     if (st != SR_OK) {
@@ -478,6 +485,10 @@ int main(int argc, char **argv)
     cfg.gamma_milli = run.opt.gamma_milli;
     cfg.warn = sr_print_warning;
     cfg.warn_user = NULL;
+    threads = sr_thread_count(&run.opt);
+    if (threads > run.opt.y1 - run.opt.y0)
+        threads = run.opt.y1 - run.opt.y0;
+    cfg.workers = threads;        /* one worker area in the block per thread */
     run.includes.scene = run.opt.scene;
     run.includes.dirs = run.opt.include_dirs;
     run.includes.ndirs = run.opt.ninclude_dirs;
@@ -539,9 +550,6 @@ int main(int argc, char **argv)
         }
     }
 
-    threads = sr_thread_count(&run.opt);
-    if (threads > run.opt.y1 - run.opt.y0)
-        threads = run.opt.y1 - run.opt.y0;
     sr_progress_init(&run.progress, !run.opt.quiet && isatty(STDERR_FILENO), run.opt.y1 - run.opt.y0);
     t0 = sr_now();
     if (run.streaming && run.opt.order != SR_ORDER_TOP_DOWN &&

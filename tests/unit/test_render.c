@@ -62,6 +62,8 @@ static const char *const scenes[] = {
 
 static uint8_t img_a[MAXW * MAXH * 3], img_b[MAXW * MAXH * 3];
 
+/* every context has 4 worker areas (cfg.workers): the threads test gives
+ * each of its threads its own slot, as the worker contract asks */
 static sr_context *ctx_of(const char *text, int w, int h, unsigned gamma_milli)
 {
     sr_config cfg = SR_CONFIG_DEFAULT;
@@ -70,6 +72,7 @@ static sr_context *ctx_of(const char *text, int w, int h, unsigned gamma_milli)
     cfg.width = w;
     cfg.height = h;
     cfg.gamma_milli = gamma_milli;
+    cfg.workers = 4;
     if (sr_create(&ctx, blk.bytes, sizeof blk.bytes, &cfg, text, strlen(text), "render.pov", &err) != SR_OK) {
         print_error("sr_create: %d:%d %s\n", err.line, err.col, err.msg);
         fail();
@@ -170,6 +173,7 @@ static void *render_rows(void *arg)
     sr_worker w;
     int y;
     sr_worker_init(&w);
+    w.slot = (uint32_t)j->first;     /* its own worker area of the block */
     j->st = SR_OK;
     for (y = j->first; y < j->ctx->cfg.height && j->st == SR_OK; y += j->step)
         j->st = sr_render_line(j->ctx, &w, y, row_of(j->img, j->ctx->cfg.width, y));
