@@ -194,7 +194,7 @@ $(PSNR): tests/tools/sr_psnr.c
 	$(Q)$(CC) $(CFLAGS) $(SR_HOST_CFLAGS) -o $@ $< -lm
 
 # ---- tests ------------------------------------------------------------------
-UNIT_SRCS := $(filter-out tests/unit/test_fixed_ops.c,$(wildcard tests/unit/test_*.c))
+UNIT_SRCS := $(filter-out tests/unit/test_fixed_ops.c tests/unit/test_fixed_prims.c,$(wildcard tests/unit/test_*.c))
 UNIT_BINS := $(patsubst tests/unit/%.c,$(BUILD)/tests/%,$(UNIT_SRCS))
 UNIT_LIBS := $(shell $(PKG_CONFIG) --libs cmocka 2>/dev/null || echo -lcmocka)
 
@@ -241,6 +241,14 @@ $(BUILD)/tests/test_worker_layout: tests/unit/test_worker_layout.c tests/unit/wo
 # the adaptive focal-blur test once more against the fixed core
 UNIT_BINS += $(BUILD)/tests/test_blur_fx
 $(BUILD)/tests/test_blur_fx: tests/unit/test_blur.c $(BUILD)/core-fx/scanray_fx.o $(wildcard tests/unit/*.h)
+	@mkdir -p $(dir $@)
+	@$(if $(Q),echo "  TEST    $@")
+	$(Q)$(CC) $(CFLAGS) $(SR_HOST_CFLAGS) -DSR_FIXED=1 -DSR_FIXED_TRAP=$(FIXED_TRAP) -Isrc -o $@ $< \
+	    $(BUILD)/core-fx/scanray_fx.o.raw $(UNIT_LIBS) -lm
+
+# fixed point's division and square root against their references
+UNIT_BINS += $(BUILD)/tests/test_fixed_prims_fx
+$(BUILD)/tests/test_fixed_prims_fx: tests/unit/test_fixed_prims.c $(BUILD)/core-fx/scanray_fx.o src/fixed_arith.h
 	@mkdir -p $(dir $@)
 	@$(if $(Q),echo "  TEST    $@")
 	$(Q)$(CC) $(CFLAGS) $(SR_HOST_CFLAGS) -DSR_FIXED=1 -DSR_FIXED_TRAP=$(FIXED_TRAP) -Isrc -o $@ $< \

@@ -4,39 +4,54 @@
 
 #if SR_FIXED
 #include "real.h"
+#include "fixed_arith.h"
 
 #define SR_FX_HALF_PI SR_R(1.5707963267948966)   /* 102944 in Q16.16 */
 
-/* floor(sqrt(v)) of a 64-bit value, bit by bit (no division). */
-static uint64_t sr_isqrt64(uint64_t v)
-{
-    uint64_t res = 0, bit;
-    if (v == 0)
-        return 0;
-    /* start at the highest even bit at or below v's top bit */
-    bit = (uint64_t)1 << ((63 - __builtin_clzll(v)) & ~1);
-    while (bit) {
-        if (v >= res + bit) {
-            v -= res + bit;
-            res = (res >> 1) + bit;
-        } else {
-            res >>= 1;
-        }
-        bit >>= 2;
-    }
-    /* round to nearest: v is now the remainder */
-    if (v > res)
-        res++;
-    return res;
-}
-
+/* round(sqrt(w)) of a Q32.32 value, a Q16.16 root: w is shifted left by
+ * an even 2m bits into [2^60, 2^62), where t = floor(sqrt(w 4^m)) is exact
+ * (fixed_arith.h); then floor(sqrt(w)) = floor(t / 2^m) and
+ * floor(2 sqrt(w)) = floor(t / 2^(m-1)), and round(sqrt(w)) is
+ * (floor(2 sqrt(w)) + 1) / 2: the nearest root, ties (never reached by an
+ * integer w) up. With m = 0 the remainder w - t^2 decides instead. */
 sr_real sr_fx_wsqrt(int64_t w)
 {
-    uint64_t r;
+    uint64_t v = (uint64_t)w;
+    uint32_t t;
+    int m;
     if (w <= 0)
         return 0;
-    r = sr_isqrt64((uint64_t)w);         /* sqrt of Q32.32 is Q16.16 */
-    return r > (uint64_t)INT32_MAX ? INT32_MAX : (sr_real)r;
+    if (v >> 62)                          /* sqrt >= 2^31: beyond Q16.16 */
+        return INT32_MAX;
+    m = (__builtin_clzll(v) - 2) >> 1;
+    t = sr_fxa_isqrt_norm(v << (2 * m));
+    if (m == 0)
+        t += v - sr_fxa_umul(t, t) > t;   /* round up past t + 1/2 */
+    else
+        t = ((t >> (m - 1)) + 1) >> 1;
+    return t > (uint32_t)INT32_MAX ? INT32_MAX : (sr_real)t;
+}
+
+/* a / b rounded to nearest, ties away from zero, from the magnitudes: one
+ * 64/32 division when |den| < 2^32 and the quotient fits in 32 bits (every
+ * Q16.16 division of a representable result), the 64/64 one otherwise. */
+int64_t sr_fx_div64(int64_t num, int64_t den)
+{
+    uint64_t n, d, q, r;
+    if (den == 0)
+        return num > 0 ? INT64_MAX / 4 : num < 0 ? -INT64_MAX / 4 : 0;
+    n = num < 0 ? 0 - (uint64_t)num : (uint64_t)num;
+    d = den < 0 ? 0 - (uint64_t)den : (uint64_t)den;
+    if ((d >> 32) == 0 && (n >> 32) < d) {
+        uint32_t r32;
+        q = sr_fxa_udiv64_32(n, (uint32_t)d, &r32);
+        r = r32;
+    } else {
+        q = n / d;
+        r = n - q * d;
+    }
+    q += r >= d - r;                      /* 2r >= d, without overflow */
+    return (num < 0) != (den < 0) ? -(int64_t)q : (int64_t)q;
 }
 
 sr_real sr_fx_sqrt(sr_real a)

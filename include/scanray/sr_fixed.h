@@ -73,20 +73,10 @@ static inline int64_t sr_fx_round16(int64_t p) { return (p + SR_FX_HALF) >> SR_F
 static inline sr_real sr_fx_mul(sr_real a, sr_real b) { return sr_fx_checked(sr_fx_round16((int64_t)a * b)); }
 static inline sr_real sr_fx_smul(sr_real a, sr_real b) { return sr_fx_saturate(sr_fx_round16((int64_t)a * b)); }
 
-/* a / b rounded to nearest; b = 0 saturates by the sign of a */
-static inline int64_t sr_fx_div64(int64_t num, int64_t den)
-{
-    int64_t q, r;
-    if (den == 0)
-        return num > 0 ? INT64_MAX / 4 : num < 0 ? -INT64_MAX / 4 : 0;
-    q = num / den;
-    r = num % den;
-    if (r < 0)
-        r = -r;
-    if (2 * r >= (den < 0 ? -den : den))
-        q += ((num < 0) != (den < 0)) ? -1 : 1;
-    return q;
-}
+/* num / den rounded to nearest (ties away from zero); den = 0 saturates
+ * by the sign of num. Out of line (real_fixed.c): a 64/32 division from
+ * the hardware's 32-bit divide where the quotient fits in 32 bits. */
+int64_t sr_fx_div64(int64_t num, int64_t den);
 static inline sr_real sr_fx_div(sr_real a, sr_real b)
 {
 #if SR_FIXED_TRAP

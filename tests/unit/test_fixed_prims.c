@@ -1,0 +1,331 @@
+/* test_fixed_prims.c - fixed point's division and square root (real_fixed.c,
+ * fixed_arith.h) return exactly what the straightforward forms they replaced
+ * returned: a bit-by-bit square root and a 64-bit signed division with its
+ * remainder, kept here as the references. Each primitive is compared with
+ * its reference on exhaustive ranges, on the edges where the corrections of
+ * each algorithm act (perfect squares and their neighbours, quotients at
+ * 2^32, ties of the rounding), and on millions of random inputs from a fixed
+ * seed (reproducible). Both forms of the 64/32 division are checked on any
+ * host: the hardware's and the base-2^16 one of 32-bit targets. Built with
+ * SR_FIXED=1, linked with the fixed core (its sr_fx_wsqrt, sr_fx_div64). */
+#include <setjmp.h>
+#include <stdarg.h>
+#include <stddef.h>
+#include <cmocka.h>
+#include <stdint.h>
+#include <stdio.h>
+
+#include "scanray/sr_real.h"
+#include "fixed_arith.h"
+
+#if !SR_FIXED
+#error "build with -DSR_FIXED=1"
+#endif
+
+/* ---- references: the forms the primitives replaced ---------------------- */
+
+/* round(sqrt(w)) bit by bit: the square root fixed point used before */
+static sr_real ref_wsqrt(int64_t w)
+{
+    uint64_t v = (uint64_t)w, res = 0, bit;
+    if (w <= 0)
+        return 0;
+    bit = (uint64_t)1 << ((63 - __builtin_clzll(v)) & ~1);
+    while (bit) {
+        if (v >= res + bit) {
+            v -= res + bit;
+            res = (res >> 1) + bit;
+        } else {
+            res >>= 1;
+        }
+        bit >>= 2;
+    }
+    if (v > res)
+        res++;
+    return res > (uint64_t)INT32_MAX ? INT32_MAX : (sr_real)res;
+}
+
+static uint64_t ref_isqrt_floor(uint64_t v)
+{
+    uint64_t res = 0, bit = (uint64_t)1 << 62;
+    while (bit) {
+        if (v >= res + bit) {
+            v -= res + bit;
+            res = (res >> 1) + bit;
+        } else {
+            res >>= 1;
+        }
+        bit >>= 2;
+    }
+    return res;
+}
+
+/* the division fixed point used before (sr_fixed.h's inline form) */
+static int64_t ref_div64(int64_t num, int64_t den)
+{
+    int64_t q, r;
+    if (den == 0)
+        return num > 0 ? INT64_MAX / 4 : num < 0 ? -INT64_MAX / 4 : 0;
+    q = num / den;
+    r = num % den;
+    if (r < 0)
+        r = -r;
+    if (2 * r >= (den < 0 ? -den : den))
+        q += ((num < 0) != (den < 0)) ? -1 : 1;
+    return q;
+}
+
+/* xorshift64*: the same sequence on every run */
+static uint64_t sr_rng = 0x9E3779B97F4A7C15ull;
+static uint64_t rnd64(void)
+{
+    sr_rng ^= sr_rng >> 12;
+    sr_rng ^= sr_rng << 25;
+    sr_rng ^= sr_rng >> 27;
+    return sr_rng * 0x2545F4914F6CDD1Dull;
+}
+/* a random value of a random bit length (1..bits): every magnitude is hit */
+static uint64_t rnd_bits(int bits)
+{
+    int n = 1 + (int)(rnd64() % (uint64_t)bits);
+    uint64_t v = rnd64();
+    return n >= 64 ? v : (v & (((uint64_t)1 << n) - 1)) | ((uint64_t)1 << (n - 1));
+}
+
+/* ---- the 64/32 division -------------------------------------------------- */
+
+static long n_div_checked;
+
+static void check_udiv(uint64_t n, uint32_t d)
+{
+    uint32_t r1, r2, q1, q2;
+    uint64_t q = n / d, r = n % d;
+    q1 = sr_fxa_udiv64_32_d16(n, d, &r1);
+    q2 = sr_fxa_udiv64_32(n, d, &r2);
+    if (q1 != q || r1 != r || q2 != q || r2 != r) {
+        printf("udiv64_32(%llu, %u): d16 %u r %u, used %u r %u, want %llu r %llu\n",
+               (unsigned long long)n, d, q1, r1, q2, r2, (unsigned long long)q, (unsigned long long)r);
+        fail();
+    }
+    n_div_checked++;
+}
+
+static void test_udiv64_32_matches_hardware(void **state)
+{
+    long i;
+    uint32_t d, k;
+    (void)state;
+    /* every divisor up to 2^16 with numerators at the top of the range */
+    for (d = 1; d <= 65536; d++) {
+        uint64_t top = (uint64_t)d << 32;
+        check_udiv(top - 1, d);
+        check_udiv(top - d, d);
+        check_udiv(top / 2, d);
+        check_udiv(rnd64() % top, d);
+    }
+    /* divisors near powers of two and near 2^32, numerators near q d */
+    for (k = 0; k < 32; k++) {
+        for (i = -3; i <= 3; i++) {
+            uint64_t dd = ((uint64_t)1 << k) + (uint64_t)i;
+            uint64_t q;
+            if (dd == 0 || dd > 0xFFFFFFFFu)
+                continue;
+            d = (uint32_t)dd;
+            for (q = 0; q < 40; q++) {
+                uint64_t qq = q < 20 ? q : ((uint64_t)d << 32) / d - (q - 20) - 1;
+                uint64_t base = qq * d;
+                check_udiv(base, d);
+                if (base + d - 1 < ((uint64_t)d << 32))
+                    check_udiv(base + d - 1, d);
+            }
+        }
+    }
+    for (d = 0xFFFFFFFFu; d > 0xFFFFFF00u; d--) {
+        check_udiv(((uint64_t)d << 32) - 1, d);
+        check_udiv(rnd64() % ((uint64_t)d << 32), d);
+    }
+    /* random divisors of every bit length, random numerators below d 2^32 */
+    for (i = 0; i < 8000000; i++) {
+        uint64_t dd = rnd_bits(32);
+        d = (uint32_t)dd;
+        check_udiv(rnd64() % (dd << 32), d);
+    }
+    printf("udiv64_32: %ld divisions checked\n", n_div_checked);
+}
+
+/* ---- the square root ----------------------------------------------------- */
+
+static void check_norm(uint64_t x)
+{
+    uint32_t t = sr_fxa_isqrt_norm(x);
+    uint64_t want = ref_isqrt_floor(x);
+    if (t != want) {
+        printf("isqrt_norm(%llu) = %u, want %llu\n", (unsigned long long)x, t, (unsigned long long)want);
+        fail();
+    }
+}
+
+static void test_isqrt_norm_is_floor_sqrt(void **state)
+{
+    long i;
+    uint64_t s;
+    (void)state;
+    /* perfect squares and their neighbours at each end of the range */
+    for (s = (uint64_t)1 << 30; s < ((uint64_t)1 << 30) + 300000; s++) {
+        check_norm(s * s);
+        check_norm(s * s - 1 < ((uint64_t)1 << 60) ? s * s : s * s - 1);
+        check_norm(s * s + 2 * s);
+    }
+    for (s = ((uint64_t)1 << 31) - 300000; s < ((uint64_t)1 << 31); s++) {
+        check_norm(s * s);
+        check_norm(s * s - 1);
+        check_norm(s * s + 2 * s);
+    }
+    check_norm(((uint64_t)1 << 62) - 1);
+    /* each seed interval's ends, where the seed is farthest from the root */
+    for (i = 64; i < 256; i++) {
+        uint64_t lo = (uint64_t)i << 54;
+        check_norm(lo);
+        check_norm(lo + ((uint64_t)1 << 54) - 1);
+    }
+    /* random roots, squared, with a random offset below 2s + 1 */
+    for (i = 0; i < 4000000; i++) {
+        s = ((uint64_t)1 << 30) + rnd64() % ((uint64_t)1 << 30);
+        check_norm(s * s + rnd64() % (2 * s + 1));
+        check_norm(((uint64_t)1 << 60) + rnd64() % ((uint64_t)3 << 60));
+    }
+}
+
+static long n_sqrt_checked;
+
+static void check_wsqrt(int64_t w)
+{
+    sr_real got = sr_fx_wsqrt(w), want = ref_wsqrt(w);
+    if (got != want) {
+        printf("sr_fx_wsqrt(%lld) = %d, want %d\n", (long long)w, got, want);
+        fail();
+    }
+    n_sqrt_checked++;
+}
+
+static void test_wsqrt_matches_bit_by_bit(void **state)
+{
+    int64_t w;
+    long i;
+    uint64_t s;
+    (void)state;
+    for (w = -1000; w <= (1 << 22); w++)        /* exhaustive, small */
+        check_wsqrt(w);
+    /* squares, and the rounding points s^2 + s, s^2 + s + 1, at every size */
+    for (i = 0; i < 3000000; i++) {
+        s = rnd_bits(32) & 0xFFFFFFFFu;
+        if (s > 3037000499u)                    /* s^2 + 2s would pass 2^63 */
+            s >>= 1;
+        check_wsqrt((int64_t)(s * s));
+        check_wsqrt((int64_t)(s * s - 1));
+        check_wsqrt((int64_t)(s * s + s));
+        check_wsqrt((int64_t)(s * s + s + 1));
+    }
+    for (i = 0; i < 4000000; i++)
+        check_wsqrt((int64_t)(rnd_bits(63) & INT64_MAX));
+    check_wsqrt(INT64_MAX);
+    check_wsqrt(((int64_t)1 << 62) - 1);
+    check_wsqrt((int64_t)1 << 62);
+    check_wsqrt((int64_t)INT32_MAX * INT32_MAX);
+    /* sr_fx_sqrt of Q16.16 values: all of [0, 2^20), then one in every 251 */
+    for (i = 0; i < (1 << 20); i++)
+        if (sr_fx_sqrt((sr_real)i) != ref_wsqrt((int64_t)i << 16))
+            fail_msg("sr_fx_sqrt(%ld)", i);
+    for (i = 0; i <= INT32_MAX - 251; i += 251)
+        if (sr_fx_sqrt((sr_real)i) != ref_wsqrt((int64_t)i << 16))
+            fail_msg("sr_fx_sqrt(%ld)", i);
+    printf("wsqrt: %ld roots checked (+ %ld of sr_fx_sqrt)\n", n_sqrt_checked, (1L << 20) + INT32_MAX / 251);
+}
+
+/* ---- the rounded division ------------------------------------------------ */
+
+static long n_q_checked;
+
+static void check_div(int64_t num, int64_t den)
+{
+    int64_t got = sr_fx_div64(num, den), want = ref_div64(num, den);
+    if (got != want) {
+        printf("sr_fx_div64(%lld, %lld) = %lld, want %lld\n", (long long)num, (long long)den,
+               (long long)got, (long long)want);
+        fail();
+    }
+    n_q_checked++;
+}
+
+static int64_t rnd_sign(int64_t v) { return (rnd64() & 1) ? -v : v; }
+
+static void test_div64_matches_signed_division(void **state)
+{
+    long i;
+    int64_t d, k;
+    (void)state;
+    check_div(5, 0);
+    check_div(-5, 0);
+    check_div(0, 0);
+    for (d = -300; d <= 300; d++)               /* small: every tie and sign */
+        for (k = -2000; k <= 2000; k++)
+            check_div(k, d);
+    /* quotients at the 32-bit edge of the fast path, ties, both signs */
+    for (i = 0; i < 2000000; i++) {
+        int64_t dd = (int64_t)rnd_bits(30);   /* q dd < 2^63 */
+        int64_t q = (int64_t)((uint64_t)0xFFFFFFFFu - rnd64() % 4 + (rnd64() % 4));
+        int64_t base = q * dd;
+        int64_t off[5] = { 0, dd / 2, (dd + 1) / 2, dd - 1, -(dd / 2) };
+        check_div(rnd_sign(base + off[rnd64() % 5]), rnd_sign(dd));
+    }
+    /* Q16.16 divisions: a 2^16 / b for any a, b */
+    for (i = 0; i < 6000000; i++) {
+        int32_t a = (int32_t)rnd64(), b = (int32_t)rnd_bits(32);
+        b = (rnd64() & 1) ? -b : b;
+        check_div((int64_t)a * SR_FX_ONE, b);
+    }
+    /* wide numerators and divisors (sr_wdiv, sr_wratio: den up to 2^46) */
+    for (i = 0; i < 3000000; i++)
+        check_div(rnd_sign((int64_t)(rnd_bits(62))), rnd_sign((int64_t)rnd_bits(47)));
+    check_div(INT64_MAX / 2, 1);
+    check_div(-(INT64_MAX / 2), 3);
+    check_div((int64_t)1 << 47, -(int64_t)0xFFFFFFFFll);
+    printf("div64: %ld divisions checked\n", n_q_checked);
+}
+
+/* ---- the 32x32->64 multiply from 16-bit halves (Cortex-M0) ---------------- */
+
+static void test_mul_h16_matches_wide_multiply(void **state)
+{
+    static const int32_t edge[] = { 0, 1, -1, 2, -2, 65535, 65536, -65536, -65535, 32767, 32768,
+                                    -32768, INT32_MAX, INT32_MIN, INT32_MIN + 1, 0x7FFF0000, -0x7FFF0000,
+                                    0x0000FFFF, 0x00010001, -0x00010001 };
+    size_t i, j;
+    long n;
+    (void)state;
+    for (i = 0; i < sizeof edge / sizeof edge[0]; i++)
+        for (j = 0; j < sizeof edge / sizeof edge[0]; j++) {
+            assert_true(sr_fxa_smul_h16(edge[i], edge[j]) == (int64_t)edge[i] * edge[j]);
+            assert_true(sr_fxa_umul_h16((uint32_t)edge[i], (uint32_t)edge[j]) ==
+                        (uint64_t)(uint32_t)edge[i] * (uint32_t)edge[j]);
+        }
+    for (n = 0; n < 10000000; n++) {
+        uint64_t r = rnd64();
+        int32_t a = (int32_t)r, b = (int32_t)(r >> 32);
+        if (sr_fxa_smul_h16(a, b) != (int64_t)a * b ||
+            sr_fxa_umul_h16((uint32_t)a, (uint32_t)b) != (uint64_t)(uint32_t)a * (uint32_t)b)
+            fail_msg("mul_h16(%d, %d)", a, b);
+    }
+}
+
+int main(void)
+{
+    const struct CMUnitTest tests[] = {
+        cmocka_unit_test(test_udiv64_32_matches_hardware),
+        cmocka_unit_test(test_isqrt_norm_is_floor_sqrt),
+        cmocka_unit_test(test_wsqrt_matches_bit_by_bit),
+        cmocka_unit_test(test_div64_matches_signed_division),
+        cmocka_unit_test(test_mul_h16_matches_wide_multiply),
+    };
+    return cmocka_run_group_tests(tests, NULL, NULL);
+}
