@@ -124,6 +124,18 @@ static const uint16_t sr_fxa_sqrt_seed[192] = {
     64047, 64178, 64309, 64439, 64569, 64699, 64828, 64957, 65086, 65215, 65344, 65472,
 };
 
+/* floor(x / (y 2^15)) for x < 2^62, 2^15 <= y <= 2^16 (the quotient is
+ * below 2^32): floor(floor(x / 2^15) / y), by two base-2^16 digits, each a
+ * 32-bit division as the running remainder stays below y <= 2^16. */
+static inline uint32_t sr_fxa_div_by_shifted(uint64_t x, uint32_t y)
+{
+    uint64_t n = x >> 15;                       /* < 2^47 */
+    uint32_t a = (uint32_t)(n >> 16), qa, b;    /* a < 2^31 */
+    qa = a / y;
+    b = ((a - qa * y) << 16) | ((uint32_t)n & 0xFFFFu);
+    return (qa << 16) + b / y;
+}
+
 /* floor(sqrt(x)) for x in [2^60, 2^62), so the root is in [2^30, 2^31).
  * The seed y0 (8 bits good) gives, after one Newton step on h = x >> 30
  * (y = (y0 + h/y0) / 2: isqrt(h) or one above, as y0's error is under
@@ -134,11 +146,11 @@ static const uint16_t sr_fxa_sqrt_seed[192] = {
  * any t > 0: t' is the root or one above, which one square tells. */
 static inline uint32_t sr_fxa_isqrt_norm(uint64_t x)
 {
-    uint32_t h = (uint32_t)(x >> 30), y, r, t;
+    uint32_t h = (uint32_t)(x >> 30), y, t;
     y = sr_fxa_sqrt_seed[(h >> 24) - 64];
     y = (y + h / y) >> 1;                       /* [2^15, 2^16] */
     t = y << 15;                                /* <= 2^31 */
-    t = (uint32_t)(((uint64_t)t + sr_fxa_udiv64_32(x, t, &r)) >> 1);
+    t = (uint32_t)(((uint64_t)t + sr_fxa_div_by_shifted(x, y)) >> 1);
     return t - (sr_fxa_umul(t, t) > x);
 }
 

@@ -32,7 +32,27 @@ sr_real sr_fx_wsqrt(int64_t w)
     return t > (uint32_t)INT32_MAX ? INT32_MAX : (sr_real)t;
 }
 
-/* a / b rounded to nearest, ties away from zero, from the magnitudes: one
+/* n / d rounded to nearest (ties up) for n < d 2^32: one 32-bit divide
+ * when n < 2^32, else the 64/32 one. A Q16.16 num (a 2^16) over a whole
+ * number (b = k 2^16) drops the 16 zero bits of both first: the same
+ * quotient, the remainder and d scaled alike, so the rounding is too. */
+static uint64_t sr_fx_udiv_round(uint64_t n, uint32_t d)
+{
+    uint32_t q, r;
+    if (((uint32_t)n & 0xFFFFu) == 0 && (d & 0xFFFFu) == 0) {
+        n >>= 16;
+        d >>= 16;
+    }
+    if ((n >> 32) == 0) {
+        q = (uint32_t)n / d;
+        r = (uint32_t)n - q * d;
+    } else {
+        q = sr_fxa_udiv64_32(n, d, &r);
+    }
+    return (uint64_t)q + (r >= d - r);    /* 2r >= d, without overflow */
+}
+
+/* a / b rounded to nearest, ties away from zero, from the magnitudes: the
  * 64/32 division when |den| < 2^32 and the quotient fits in 32 bits (every
  * Q16.16 division of a representable result), the 64/64 one otherwise. */
 int64_t sr_fx_div64(int64_t num, int64_t den)
@@ -43,15 +63,27 @@ int64_t sr_fx_div64(int64_t num, int64_t den)
     n = num < 0 ? 0 - (uint64_t)num : (uint64_t)num;
     d = den < 0 ? 0 - (uint64_t)den : (uint64_t)den;
     if ((d >> 32) == 0 && (n >> 32) < d) {
-        uint32_t r32;
-        q = sr_fxa_udiv64_32(n, (uint32_t)d, &r32);
-        r = r32;
+        q = sr_fx_udiv_round(n, (uint32_t)d);
     } else {
         q = n / d;
         r = n - q * d;
+        q += r >= d - r;
     }
-    q += r >= d - r;                      /* 2r >= d, without overflow */
     return (num < 0) != (den < 0) ? -(int64_t)q : (int64_t)q;
+}
+
+int64_t sr_fx_div_to32(int64_t num, int32_t den)
+{
+    uint64_t n;
+    uint32_t d;
+    int64_t q;
+    if (den == 0)
+        return num > 0 ? INT64_MAX / 4 : num < 0 ? -INT64_MAX / 4 : 0;
+    n = num < 0 ? 0 - (uint64_t)num : (uint64_t)num;
+    d = den < 0 ? 0u - (uint32_t)den : (uint32_t)den;
+    /* a quotient of 2^32 or more saturates whatever its value */
+    q = (n >> 32) < d ? (int64_t)sr_fx_udiv_round(n, d) : (int64_t)1 << 32;
+    return (num < 0) != (den < 0) ? -q : q;
 }
 
 sr_real sr_fx_sqrt(sr_real a)

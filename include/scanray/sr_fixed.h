@@ -77,15 +77,19 @@ static inline sr_real sr_fx_smul(sr_real a, sr_real b) { return sr_fx_saturate(s
  * by the sign of num. Out of line (real_fixed.c): a 64/32 division from
  * the hardware's 32-bit divide where the quotient fits in 32 bits. */
 int64_t sr_fx_div64(int64_t num, int64_t den);
+/* The same for a 32-bit den and a result that is saturated to 32 bits:
+ * exact while |num / den| < 2^32, beyond the int32 range (of the sign of
+ * the quotient) otherwise; never a 64-bit division. */
+int64_t sr_fx_div_to32(int64_t num, int32_t den);
 static inline sr_real sr_fx_div(sr_real a, sr_real b)
 {
 #if SR_FIXED_TRAP
     if (b == 0)
         __builtin_trap();
 #endif
-    return sr_fx_checked(sr_fx_div64((int64_t)a * SR_FX_ONE, b));
+    return sr_fx_checked(sr_fx_div_to32((int64_t)a * SR_FX_ONE, b));
 }
-static inline sr_real sr_fx_sdiv(sr_real a, sr_real b) { return sr_fx_saturate(sr_fx_div64((int64_t)a * SR_FX_ONE, b)); }
+static inline sr_real sr_fx_sdiv(sr_real a, sr_real b) { return sr_fx_saturate(sr_fx_div_to32((int64_t)a * SR_FX_ONE, b)); }
 static inline sr_real sr_fx_from_int(int32_t i) { return sr_fx_checked((int64_t)i * SR_FX_ONE); }
 
 sr_real sr_fx_wsqrt(int64_t w);            /* w >= 0, Q32.32 -> Q16.16, rounded */
@@ -115,7 +119,7 @@ static inline sr_real sr_from_q30(uint32_t q)
 static inline sr_wide sr_wmul(sr_real a, sr_real b) { return (int64_t)a * b; }
 static inline sr_wide sr_wfrom(sr_real a) { return (int64_t)a * SR_FX_ONE; }
 static inline sr_real sr_wto(sr_wide w) { return sr_fx_checked(sr_fx_round16(w)); }
-static inline sr_real sr_wdiv(sr_wide num, sr_real den) { return sr_fx_saturate(sr_fx_div64(num, den)); }
+static inline sr_real sr_wdiv(sr_wide num, sr_real den) { return sr_fx_saturate(sr_fx_div_to32(num, den)); }
 static inline sr_real sr_wsqrt(sr_wide w) { return sr_fx_wsqrt(w); }
 
 /* num / den for 0 <= num <= den, den > 0, any two Q32.32 values: a result in

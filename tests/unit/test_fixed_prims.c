@@ -150,6 +150,13 @@ static void test_udiv64_32_matches_hardware(void **state)
         d = (uint32_t)dd;
         check_udiv(rnd64() % (dd << 32), d);
     }
+    /* the square root's Newton division by y 2^15 */
+    for (i = 0; i < 4000000; i++) {
+        uint32_t y = 32768u + (uint32_t)(rnd64() % 32769u);
+        uint64_t x = i < 1000 ? ((uint64_t)1 << 62) - 1 - (uint64_t)i : rnd64() >> 2;
+        if (sr_fxa_div_by_shifted(x, y) != x / ((uint64_t)y << 15))
+            fail_msg("div_by_shifted(%llu, %u)", (unsigned long long)x, y);
+    }
     printf("udiv64_32: %ld divisions checked\n", n_div_checked);
 }
 
@@ -246,6 +253,10 @@ static void test_wsqrt_matches_bit_by_bit(void **state)
 
 static long n_q_checked;
 
+static sr_real sat32(int64_t v) { return v > INT32_MAX ? INT32_MAX : v < INT32_MIN ? INT32_MIN : (sr_real)v; }
+
+/* sr_fx_div64 exactly; sr_fx_div_to32 (32-bit den) once saturated, and
+ * exactly while the quotient is under 2^32 */
 static void check_div(int64_t num, int64_t den)
 {
     int64_t got = sr_fx_div64(num, den), want = ref_div64(num, den);
@@ -253,6 +264,15 @@ static void check_div(int64_t num, int64_t den)
         printf("sr_fx_div64(%lld, %lld) = %lld, want %lld\n", (long long)num, (long long)den,
                (long long)got, (long long)want);
         fail();
+    }
+    if (den >= INT32_MIN && den <= INT32_MAX) {
+        int64_t g32 = sr_fx_div_to32(num, (int32_t)den);
+        int64_t aw = want < 0 ? -want : want;
+        if (sat32(g32) != sat32(want) || (aw < ((int64_t)1 << 32) && g32 != want)) {
+            printf("sr_fx_div_to32(%lld, %lld) = %lld, want %lld\n", (long long)num, (long long)den,
+                   (long long)g32, (long long)want);
+            fail();
+        }
     }
     n_q_checked++;
 }
@@ -283,6 +303,12 @@ static void test_div64_matches_signed_division(void **state)
         int32_t a = (int32_t)rnd64(), b = (int32_t)rnd_bits(32);
         b = (rnd64() & 1) ? -b : b;
         check_div((int64_t)a * SR_FX_ONE, b);
+    }
+    /* a Q16.16 value over a whole number (k 2^16), and whole over whole */
+    for (i = 0; i < 2000000; i++) {
+        int32_t a = (int32_t)rnd64(), w = (int32_t)rnd_bits(15) * ((rnd64() & 1) ? -1 : 1);
+        check_div((int64_t)a * SR_FX_ONE, w * SR_FX_ONE);
+        check_div((int64_t)(a >> 16) * SR_FX_ONE * SR_FX_ONE, w * SR_FX_ONE);
     }
     /* wide numerators and divisors (sr_wdiv, sr_wratio: den up to 2^46) */
     for (i = 0; i < 3000000; i++)
