@@ -199,7 +199,8 @@ static sr_vec3 sr_pinhole_dir(const sr_camera *cam, const sr_config *cfg, sr_rea
 
 void sr_camera_ray(const sr_camera *cam, const sr_config *cfg, sr_real px, sr_real py, sr_ray *r)
 {
-    sr_ray_init(r, cam->location, sr_v3_norm(sr_pinhole_dir(cam, cfg, px, py)));
+    r->o = cam->location;        /* 1/d: sr_trace, where the scene needs it */
+    r->d = sr_v3_norm(sr_pinhole_dir(cam, cfg, px, py));
 }
 
 void sr_camera_lens_ray(const sr_camera *cam, const sr_config *cfg, sr_real px, sr_real py,
@@ -215,5 +216,6 @@ void sr_camera_lens_ray(const sr_camera *cam, const sr_config *cfg, sr_real px, 
     origin = sr_v3_add(cam->location,
                        sr_v3_add(sr_v3_scale(cam->right_unit, sr_mul(lu, cam->aperture / 2)),
                                  sr_v3_scale(cam->up_unit, sr_mul(lv, cam->aperture / 2))));
-    sr_ray_init(r, origin, sr_v3_norm(sr_v3_sub(focus, origin)));
+    r->o = origin;
+    r->d = sr_v3_norm(sr_v3_sub(focus, origin));
 }

@@ -47,7 +47,8 @@ sr_status sr_camera_apply(const sr_context *ctx, sr_camera_items *c, sr_cam_item
 sr_status sr_camera_build(sr_context *ctx, const sr_camera_items *items, sr_error *err);
 
 /* The pinhole ray through image point (px, py) in pixels: px in [0, W),
- * py in [0, H), y down. Pixel (x, y)'s centre is (x + 1/2, y + 1/2). */
+ * py in [0, H), y down. Pixel (x, y)'s centre is (x + 1/2, y + 1/2).
+ * Both set the ray's o and d only: sr_trace adds 1/d where the scene reads it. */
 void sr_camera_ray(const sr_camera *cam, const sr_config *cfg, sr_real px, sr_real py, sr_ray *r);
 
 /* The thin-lens ray for image point (px, py) through lens point (lu, lv) in

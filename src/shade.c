@@ -166,6 +166,9 @@ sr_rgb sr_trace(const sr_context *ctx, sr_worker *w, const sr_ray *primary, cons
     sr_sample_key k = *key;
     int skip = -1;
     int level;
+    /* 1/d per axis (three divisions) only where a box or the BVH reads it */
+    if (ctx->needs_inv_d)
+        sr_ray_init(&r, r.o, r.d);
     /* Reflection without refraction is a chain, not a tree: walk it with a
      * running weight instead of recursing. The primary ray is level 1; a
      * ray whose parent is at max_trace_level is not traced (black). */
@@ -249,7 +252,10 @@ sr_rgb sr_trace(const sr_context *ctx, sr_worker *w, const sr_ray *primary, cons
 #endif
         {
             sr_vec3 d = sr_v3_madd(r.d, n, -2 * sr_v3_dot(r.d, n));
-            sr_ray_init(&r, p, sr_v3_norm(d));
+            r.o = p;
+            r.d = sr_v3_norm(d);
+            if (ctx->needs_inv_d)
+                sr_ray_init(&r, r.o, r.d);
         }
         w->stats.reflection_rays++;
 #else
