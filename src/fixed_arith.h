@@ -15,6 +15,7 @@
 #define SR_FIXED_ARITH_H
 
 #include <stdint.h>
+#include "scanray/sr_real.h"
 
 #if UINTPTR_MAX > 0xffffffffu
 #define SR_FXA_NATIVE_DIV64 1
@@ -75,18 +76,8 @@ static inline uint32_t sr_fxa_udiv64_32(uint64_t n, uint32_t d, uint32_t *rem)
 #endif
 }
 
-/* a * b of two 32-bit values in 64 bits. ARMv6-M (Cortex-M0/M0+) has only
- * a 32x32->32 MUL: GCC calls libgcc's 64x64 __aeabi_lmul there; four 16x16
- * products do it inline (the signed high halves keep each partial product
- * within 32 bits: |ah * bh| <= 2^30, |ah * bl| < 2^31). */
-static inline int64_t sr_fxa_smul_h16(int32_t a, int32_t b)
-{
-    int32_t ah = a >> 16, bh = b >> 16;        /* arithmetic: a = ah 2^16 + al */
-    uint32_t al = (uint32_t)a & 0xFFFFu, bl = (uint32_t)b & 0xFFFFu;
-    int64_t mid = (int64_t)(ah * (int32_t)bl) + (int64_t)((int32_t)al * bh);
-    return (int64_t)((uint64_t)(int64_t)(ah * bh) << 32) + (int64_t)((uint64_t)mid << 16) + (int64_t)(al * bl);
-}
-
+/* a * b of two unsigned 32-bit values in 64 bits: sr_fx_lmul's unsigned
+ * twin (sr_fixed.h), from 16-bit halves on ARMv6-M */
 static inline uint64_t sr_fxa_umul_h16(uint32_t a, uint32_t b)
 {
     uint32_t ah = a >> 16, bh = b >> 16, al = a & 0xFFFFu, bl = b & 0xFFFFu;
@@ -94,13 +85,14 @@ static inline uint64_t sr_fxa_umul_h16(uint32_t a, uint32_t b)
     return ((uint64_t)(ah * bh) << 32) + (mid << 16) + al * bl;
 }
 
-#if defined(__ARM_ARCH_6M__) || defined(__ARM_ARCH_8M_BASE__)
-#define SR_FXA_MUL_H16 1
-static inline uint64_t sr_fxa_umul(uint32_t a, uint32_t b) { return sr_fxa_umul_h16(a, b); }
+static inline uint64_t sr_fxa_umul(uint32_t a, uint32_t b)
+{
+#if SR_FX_MUL_H16
+    return sr_fxa_umul_h16(a, b);
 #else
-#define SR_FXA_MUL_H16 0
-static inline uint64_t sr_fxa_umul(uint32_t a, uint32_t b) { return (uint64_t)a * b; }
+    return (uint64_t)a * b;
 #endif
+}
 
 /* Square-root seeds: sr_fxa_sqrt_seed[i] = round(sqrt((i + 64.5) 2^24)),
  * the root of the middle of the interval of h (in [2^30, 2^32)) whose top

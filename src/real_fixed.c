@@ -104,7 +104,7 @@ static int32_t sr_fx_log2(sr_real x)
     /* y = x / 2^m in [1, 2) as Q2.30 */
     y = m >= 30 ? (uint64_t)(uint32_t)x : (uint64_t)(uint32_t)x << (30 - m);
     for (i = SR_FX_FRAC_BITS - 1; i >= 0; i--) {
-        y = (y * y) >> 30;
+        y = sr_fxa_umul((uint32_t)y, (uint32_t)y) >> 30;   /* y < 2^31 */
         if (y >= ((uint64_t)2 << 30)) {
             y >>= 1;
             result += (int32_t)1 << i;
@@ -137,7 +137,7 @@ static sr_real sr_fx_exp2(int32_t z)
         return 0;
     for (k = 0; k < SR_FX_FRAC_BITS; k++)
         if (f & ((uint32_t)SR_FX_HALF >> k))
-            r = (r * sr_exp2_frac[k]) >> 30;
+            r = sr_fxa_umul((uint32_t)r, sr_exp2_frac[k]) >> 30;   /* r < 2^31 */
     /* r in [1, 2) Q2.30 -> Q16.16, times 2^n */
     if (n + SR_FX_FRAC_BITS - 30 >= 0)
         r <<= (n + SR_FX_FRAC_BITS - 30);
@@ -162,14 +162,14 @@ sr_real sr_fx_pow(sr_real base, sr_real e)
         int64_t r = SR_FX_ONE, p = base;
         while (n) {
             if (n & 1)
-                r = sr_fx_saturate(sr_fx_round16(r * p));
+                r = sr_fx_saturate(sr_fx_round16(sr_fx_lmul((int32_t)r, (int32_t)p)));
             n >>= 1;
             if (n)
-                p = sr_fx_saturate(sr_fx_round16(p * p));
+                p = sr_fx_saturate(sr_fx_round16(sr_fx_lmul((int32_t)p, (int32_t)p)));
         }
         return (sr_real)r;
     }
-    z = sr_fx_round16((int64_t)sr_fx_log2(base) * e);
+    z = sr_fx_round16(sr_fx_lmul(sr_fx_log2(base), e));
     if (z > 32 * SR_FX_ONE)
         return INT32_MAX;
     if (z < -32 * SR_FX_ONE)

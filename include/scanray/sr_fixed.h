@@ -69,9 +69,28 @@ static inline sr_real sr_fx_checked(int64_t v)
  * GCC and Clang shift signed values arithmetically on every target */
 static inline int64_t sr_fx_round16(int64_t p) { return (p + SR_FX_HALF) >> SR_FX_FRAC_BITS; }
 
+/* a * b in 64 bits. ARMv6-M (Cortex-M0/M0+) has only a 32x32->32 MUL, and
+ * GCC calls libgcc's 64x64 __aeabi_lmul there; four 16x16 products do it
+ * inline (the signed high halves keep each partial product within 32
+ * bits: |ah bh| <= 2^30, |ah bl| < 2^31). The same value on every target. */
+static inline int64_t sr_fx_lmul_h16(int32_t a, int32_t b)
+{
+    int32_t ah = a >> 16, bh = b >> 16;        /* arithmetic: a = ah 2^16 + al */
+    uint32_t al = (uint32_t)a & 0xFFFFu, bl = (uint32_t)b & 0xFFFFu;
+    int64_t mid = (int64_t)(ah * (int32_t)bl) + (int64_t)((int32_t)al * bh);
+    return (int64_t)(((uint64_t)(int64_t)(ah * bh) << 32) + ((uint64_t)mid << 16) + al * bl);
+}
+#if defined(__ARM_ARCH_6M__) || defined(__ARM_ARCH_8M_BASE__)
+#define SR_FX_MUL_H16 1
+static inline int64_t sr_fx_lmul(int32_t a, int32_t b) { return sr_fx_lmul_h16(a, b); }
+#else
+#define SR_FX_MUL_H16 0
+static inline int64_t sr_fx_lmul(int32_t a, int32_t b) { return (int64_t)a * b; }
+#endif
+
 /* ---- the Q16.16 operations, libfixmath style ---------------------------- */
-static inline sr_real sr_fx_mul(sr_real a, sr_real b) { return sr_fx_checked(sr_fx_round16((int64_t)a * b)); }
-static inline sr_real sr_fx_smul(sr_real a, sr_real b) { return sr_fx_saturate(sr_fx_round16((int64_t)a * b)); }
+static inline sr_real sr_fx_mul(sr_real a, sr_real b) { return sr_fx_checked(sr_fx_round16(sr_fx_lmul(a, b))); }
+static inline sr_real sr_fx_smul(sr_real a, sr_real b) { return sr_fx_saturate(sr_fx_round16(sr_fx_lmul(a, b))); }
 
 /* num / den rounded to nearest (ties away from zero); den = 0 saturates
  * by the sign of num. Out of line (real_fixed.c): a 64/32 division from
@@ -116,7 +135,7 @@ static inline sr_real sr_from_q30(uint32_t q)
     return (sr_real)((q + (1u << (30 - SR_FX_FRAC_BITS - 1))) >> (30 - SR_FX_FRAC_BITS));
 }
 
-static inline sr_wide sr_wmul(sr_real a, sr_real b) { return (int64_t)a * b; }
+static inline sr_wide sr_wmul(sr_real a, sr_real b) { return sr_fx_lmul(a, b); }
 static inline sr_wide sr_wfrom(sr_real a) { return (int64_t)a * SR_FX_ONE; }
 static inline sr_real sr_wto(sr_wide w) { return sr_fx_checked(sr_fx_round16(w)); }
 static inline sr_real sr_wdiv(sr_wide num, sr_real den) { return sr_fx_saturate(sr_fx_div_to32(num, den)); }

@@ -1,5 +1,5 @@
 #!/bin/sh
-# port/cortex-m/check.sh M3 M3_SOFTFLOAT M4F HOST_CLI SR_PSNR [FAULT_ELF]
+# port/cortex-m/check.sh M3 M3_SOFTFLOAT M4F HOST_CLI SR_PSNR [FAULT_ELF [M0_ELF]]
 #
 # Runs the images under QEMU (in a temporary directory) and compares each
 # scanray.ppm with the host CLI's render of the same scene:
@@ -12,7 +12,7 @@
 # SR_CM_H, SR_CM_SCENE, SR_CM_M3_KIND (fixed|float).
 set -u
 . "$(dirname "$0")/lib.sh"
-m3=$1 soft=$2 m4f=$3 cli=$4 psnr=$5 fault=${6:-}
+m3=$1 soft=$2 m4f=$3 cli=$4 psnr=$5 fault=${6:-} m0=${7:-}
 W=${SR_CM_W:-160} H=${SR_CM_H:-120} scene=${SR_CM_SCENE:-scenes/soft_2x2.pov}
 maxdiff_ok=${SR_CM_MAXDIFF:-2}
 pass=0 fail=0
@@ -73,6 +73,15 @@ if run_image m3 "$m3"; then
         else
             bad "m3 (fixed) differs from host --math fixed: $("$psnr" "$tmp/ref-fixed.ppm" "$tmp/m3/scanray.ppm" 2>&1)"
         fi
+    fi
+fi
+# the Cortex-M0 build of the fixed core (ARMv6-M: its own multiply and
+# divide paths), byte for byte like the M3's
+if [ -n "$m0" ] && run_image m0 "$m0" && [ $have_fixed_ref -eq 1 ]; then
+    if cmp -s "$tmp/ref-fixed.ppm" "$tmp/m0/scanray.ppm"; then
+        ok "m0 (fixed) equals host --math fixed byte for byte"
+    else
+        bad "m0 (fixed) differs from host --math fixed: $("$psnr" "$tmp/ref-fixed.ppm" "$tmp/m0/scanray.ppm" 2>&1)"
     fi
 fi
 run_image m3-softfloat "$soft" && within m3-softfloat "$tmp/ref-float.ppm"

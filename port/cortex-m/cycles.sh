@@ -1,5 +1,5 @@
 #!/bin/sh
-# port/cortex-m/cycles.sh FIXED_ELF SOFTFLOAT_ELF [M4F_ELF] - instructions
+# port/cortex-m/cycles.sh FIXED_ELF SOFTFLOAT_ELF [M4F_ELF [M0_ELF]] - instructions
 # per pixel of sr_render, under QEMU with -icount shift=0.
 #
 # QEMU models no DWT cycle counter (its registers read as zero), so the
@@ -44,5 +44,7 @@ per_pixel() {
 per_pixel fixed "$1"; out="cycles_per_pixel_fixed=$cpp"
 per_pixel softfloat "$2"; out="$out cycles_per_pixel_softfloat=$cpp"
 if [ $# -ge 3 ]; then per_pixel m4f "$3"; out="$out cycles_per_pixel_m4f=$cpp"; fi
+# the Cortex-M0 (ARMv6-M) build of the fixed core, on the M3 model
+if [ $# -ge 4 ]; then per_pixel m0 "$4"; out="$out cycles_per_pixel_m0_fixed=$cpp"; fi
 echo "$out"
 exit $status

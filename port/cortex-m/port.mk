@@ -14,6 +14,9 @@
 #   $(BUILD)/scanray.elf               Cortex-M3 (mps2-an385), fixed-point core
 #   $(BUILD)/scanray-m3-softfloat.elf  Cortex-M3, float core in soft-float
 #   $(BUILD)/scanray-m4f.elf           Cortex-M4F (mps2-an386), float core on the FPU
+#   $(BUILD)/scanray-m0.elf            Cortex-M0 (ARMv6-M) build of the fixed-point core, run on
+#                                      mps2-an385 (ARMv6-M code runs unchanged on the M3 model):
+#                                      for `cycles` and `check` until a real M0 board port replaces it
 #
 # Knobs: SR_CM_SCENE, SR_CM_W, SR_CM_H (the embedded scene and image size),
 # SR_CM_BLOCK (the core's memory block, bytes), SR_CM_STACK (stack bytes),
@@ -58,6 +61,7 @@ endif
 
 SR_CM_CPU_M3 := -mcpu=cortex-m3 -mthumb -mfloat-abi=soft
 SR_CM_CPU_M4F := -mcpu=cortex-m4 -mthumb -mfpu=fpv4-sp-d16 -mfloat-abi=hard
+SR_CM_CPU_M0 := -mcpu=cortex-m0 -mthumb -mfloat-abi=soft
 
 # port/common/ holds what bare-metal ports share: semihosting and mem*
 SR_CM_PORT_SRCS := $(SR_CM)/startup.c $(SR_CM)/main.c port/common/sr_semihost.c \
@@ -68,6 +72,11 @@ SR_CM_DEFS = -DSR_CM_WIDTH=$(SR_CM_W) -DSR_CM_HEIGHT=$(SR_CM_H) -DSR_CM_BLOCK_SI
              -DSR_CM_SCENE_NAME='"$(notdir $(SR_CM_SCENE))"' $(SR_CM_CONFIG)
 SR_CM_CFLAGS := -ffunction-sections -fdata-sections -MMD -MP
 SR_CM_LDFLAGS = -nostdlib -Wl,--gc-sections -Wl,--defsym,__stack_size=$(SR_CM_STACK) -Wl,-T,$(SR_CM_LDS)
+# an image's own stack size where it needs more (SR_CM_STACK_<variant>)
+SR_CM_LDFLAGS_FOR = $(subst __stack_size=$(SR_CM_STACK),__stack_size=$(or $(SR_CM_STACK_$(1)),$(SR_CM_STACK)),$(SR_CM_LDFLAGS))
+# ARMv6-M keeps fewer values in registers: the M0 build's deepest frame
+# chain is ~9.7 KB on soft_2x2 (6.8 KB on the M3)
+SR_CM_STACK_m0 ?= 12288
 
 # $(call SR_CM_STAMP,file,variable): write the variable's value to file
 # unless the file holds it already (the name, not the value, is passed:
@@ -90,7 +99,7 @@ SR_CM_PORT_OBJS_$(1) := $(patsubst %.c,$(BUILD)/$(1)/%.o,$(SR_CM_PORT_SRCS)) $(B
 SR_CM_OBJS_$(1) := $$(SR_CM_CORE_OBJS_$(1)) $$(SR_CM_PORT_OBJS_$(1))
 SR_CM_CORE_FLAGS_$(1) := $(SR_CM_CC) $(CFLAGS) $(SR_CORE_CFLAGS) $(3) $(4) $(SR_CM_CFLAGS) $(SR_CM_CONFIG)
 SR_CM_PORT_FLAGS_$(1) := $(SR_CM_DEFS) $(SR_CM_SCENE)
-SR_CM_LINK_FLAGS_$(1) := $(SR_CM_LDFLAGS)
+SR_CM_LINK_FLAGS_$(1) := $(call SR_CM_LDFLAGS_FOR,$(1))
 $$(eval $$(call SR_CM_STAMP,$(BUILD)/$(1)/core.flags,SR_CM_CORE_FLAGS_$(1)))
 $$(eval $$(call SR_CM_STAMP,$(BUILD)/$(1)/port.flags,SR_CM_PORT_FLAGS_$(1)))
 $$(eval $$(call SR_CM_STAMP,$(BUILD)/$(1)/link.flags,SR_CM_LINK_FLAGS_$(1)))
@@ -118,7 +127,7 @@ $(BUILD)/$(1)/scene.o: $(SR_CM)/scene.S $(SR_CM_SCENE) $(SR_CM)/port.mk
 $(2): $$(SR_CM_OBJS_$(1)) $(SR_CM_LDS) $(BUILD)/$(1)/link.flags
 	@mkdir -p $$(dir $$@)
 	@$$(if $$(Q),echo "  LD      $$@")
-	$$(Q)$$(SR_CM_CC) $(3) $$(CFLAGS) $$(SR_CM_LDFLAGS) -Wl,-Map,$$(@:.elf=.map) \
+	$$(Q)$$(SR_CM_CC) $(3) $$(CFLAGS) $$(call SR_CM_LDFLAGS_FOR,$(1)) -Wl,-Map,$$(@:.elf=.map) \
 	    -o $$@ $$(SR_CM_OBJS_$(1)) -lgcc
 
 -include $$(SR_CM_OBJS_$(1):.o=.d)
@@ -130,6 +139,8 @@ SR_CM_ELF_M4F := $(BUILD)/scanray-m4f.elf
 $(eval $(call SR_CM_IMAGE,m3,$(SR_CM_ELF),$(SR_CM_CPU_M3),$(SR_CM_M3_MATH),$(SR_CM_M3_SRCS)))
 $(eval $(call SR_CM_IMAGE,m3-softfloat,$(SR_CM_ELF_SOFT),$(SR_CM_CPU_M3),-DSR_FIXED=0,))
 $(eval $(call SR_CM_IMAGE,m4f,$(SR_CM_ELF_M4F),$(SR_CM_CPU_M4F),-DSR_FIXED=0,))
+SR_CM_ELF_M0 := $(BUILD)/scanray-m0.elf
+$(eval $(call SR_CM_IMAGE,m0,$(SR_CM_ELF_M0),$(SR_CM_CPU_M0),$(SR_CM_M3_MATH),$(SR_CM_M3_SRCS)))
 
 # The M3 image with each feature compiled out, then all three: link only
 # (soft_2x2.pov needs area lights, so the no-area variants would not render).
@@ -161,9 +172,9 @@ host-tools:
 	$(Q)$(MAKE) --no-print-directory PORT=host O=$(O) CROSS_COMPILE= CC=$(HOSTCC) \
 	    $(SR_CM_HOST_CLI) $(SR_CM_HOST_PSNR)
 
-check: $(SR_CM_IMAGES) $(SR_CM_ELF_FAULT) host-tools
+check: $(SR_CM_IMAGES) $(SR_CM_ELF_FAULT) $(SR_CM_ELF_M0) host-tools
 	$(Q)$(SR_CM_ENV) $(SR_CM)/check.sh $(SR_CM_ELF) $(SR_CM_ELF_SOFT) $(SR_CM_ELF_M4F) \
-	    $(SR_CM_HOST_CLI) $(SR_CM_HOST_PSNR) $(SR_CM_ELF_FAULT)
+	    $(SR_CM_HOST_CLI) $(SR_CM_HOST_PSNR) $(SR_CM_ELF_FAULT) $(SR_CM_ELF_M0)
 
 size: $(SR_CM_IMAGES)
 	$(Q)$(SR_CM_ENV) $(SR_CM)/size.sh $(SR_CM_ELF) $(SR_CM_ELF_SOFT) $(SR_CM_ELF_M4F)
@@ -171,8 +182,8 @@ size: $(SR_CM_IMAGES)
 size-features: $(SR_CM_ELF) $(SR_CM_FEAT_ELFS)
 	$(Q)$(SR_CM_ENV) $(SR_CM)/size.sh --static $(SR_CM_ELF) $(SR_CM_FEAT_ELFS)
 
-cycles: $(SR_CM_IMAGES)
-	$(Q)$(SR_CM_ENV) $(SR_CM)/cycles.sh $(SR_CM_ELF) $(SR_CM_ELF_SOFT) $(SR_CM_ELF_M4F)
+cycles: $(SR_CM_IMAGES) $(SR_CM_ELF_M0)
+	$(Q)$(SR_CM_ENV) $(SR_CM)/cycles.sh $(SR_CM_ELF) $(SR_CM_ELF_SOFT) $(SR_CM_ELF_M4F) $(SR_CM_ELF_M0)
 
 run: $(SR_CM_ELF)
 	@mkdir -p $(BUILD)/run

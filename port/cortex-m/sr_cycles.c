@@ -31,7 +31,12 @@ void sr_cm_systick(void)
 static void sr_cyc_spin(uint32_t n)
 {
     /* exactly 2 instructions an iteration: subs, bne */
+#if defined(__ARM_ARCH_6M__)
+    /* GCC passes Thumb-1 inline assembly in divided syntax */
+    __asm__ volatile(".syntax unified\n1: subs %0, %0, #1\n\tbne 1b\n\t.syntax divided" : "+r"(n) :: "cc");
+#else
     __asm__ volatile("1: subs %0, %0, #1\n\tbne 1b" : "+r"(n) :: "cc");
+#endif
 }
 
 /* Is there a DWT with a cycle counter, and does it count? */

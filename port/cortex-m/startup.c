@@ -101,6 +101,29 @@ uint32_t sr_cm_stack_high_water(void)
  * top of the stack, or its own calls would fault again and lock up. */
 __attribute__((naked)) void sr_cm_hardfault(void)
 {
+#if defined(__ARM_ARCH_6M__)
+    /* ARMv6-M (the Cortex-M0 build): no IT blocks, tst of registers only,
+     * and b reaches +-2 KB */
+    __asm__ volatile(
+        "movs  r0, #4\n\t"
+        "mov   r1, lr\n\t"
+        "tst   r0, r1\n\t"
+        "bne   2f\n\t"
+        "mrs   r0, msp\n\t"
+        "b     3f\n"
+        "2:\n\t"
+        "mrs   r0, psp\n"
+        "3:\n\t"
+        "ldr   r2, =__stack_bottom\n\t"
+        "cmp   r0, r2\n\t"
+        "bhs   1f\n\t"
+        "ldr   r2, =__stack_top\n\t"
+        "mov   sp, r2\n"
+        "1:\n\t"
+        "ldr   r2, =sr_cm_fault_report\n\t"
+        "bx    r2\n\t"
+        ".ltorg\n\t");
+#else
     __asm__ volatile(
         "tst   lr, #4\n\t"
         "ite   eq\n\t"
@@ -115,6 +138,7 @@ __attribute__((naked)) void sr_cm_hardfault(void)
         "1:\n\t"
         "b     sr_cm_fault_report\n\t"
         ".ltorg\n\t");
+#endif
 }
 
 void sr_cm_fault_report(const uint32_t *frame, uint32_t exc_return)

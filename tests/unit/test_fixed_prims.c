@@ -319,7 +319,7 @@ static void test_div64_matches_signed_division(void **state)
     printf("div64: %ld divisions checked\n", n_q_checked);
 }
 
-/* ---- the 32x32->64 multiply from 16-bit halves (Cortex-M0) ---------------- */
+/* ---- the 32x32->64 multiply from 16-bit halves (Cortex-M0) --------------- */
 
 static void test_mul_h16_matches_wide_multiply(void **state)
 {
@@ -331,14 +331,14 @@ static void test_mul_h16_matches_wide_multiply(void **state)
     (void)state;
     for (i = 0; i < sizeof edge / sizeof edge[0]; i++)
         for (j = 0; j < sizeof edge / sizeof edge[0]; j++) {
-            assert_true(sr_fxa_smul_h16(edge[i], edge[j]) == (int64_t)edge[i] * edge[j]);
+            assert_true(sr_fx_lmul_h16(edge[i], edge[j]) == (int64_t)edge[i] * edge[j]);
             assert_true(sr_fxa_umul_h16((uint32_t)edge[i], (uint32_t)edge[j]) ==
                         (uint64_t)(uint32_t)edge[i] * (uint32_t)edge[j]);
         }
     for (n = 0; n < 10000000; n++) {
         uint64_t r = rnd64();
         int32_t a = (int32_t)r, b = (int32_t)(r >> 32);
-        if (sr_fxa_smul_h16(a, b) != (int64_t)a * b ||
+        if (sr_fx_lmul_h16(a, b) != (int64_t)a * b ||
             sr_fxa_umul_h16((uint32_t)a, (uint32_t)b) != (uint64_t)(uint32_t)a * (uint32_t)b)
             fail_msg("mul_h16(%d, %d)", a, b);
     }
