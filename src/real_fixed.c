@@ -86,6 +86,55 @@ int64_t sr_fx_div_to32(int64_t num, int32_t den)
     return (num < 0) != (den < 0) ? -q : q;
 }
 
+/* q[i] = sr_fx_div(a[i], den) for three numerators over one den (a vector
+ * over its length): one 64/32 division for a reciprocal of den, then each
+ * quotient by two multiplies (Moller and Granlund, "Improved division by
+ * invariant integers", 2011, algorithm 4). With dn = |den| 2^sh normalised
+ * (top bit set) and v = floor((2^64 - 1) / dn) - 2^32, the quotient
+ * estimate from v u1 + (u1, u0) is at most one too small or too large and
+ * the two adjustments make it floor(N / dn) with the remainder exactly, so
+ * the rounding is sr_fx_div's to the bit. */
+void sr_fx_div3(sr_real q[3], sr_real x, sr_real y, sr_real z, sr_real den)
+{
+    const sr_real a[3] = { x, y, z };
+    uint32_t d, dn, v, r;
+    int sh, i;
+    if (den == 0) {
+        for (i = 0; i < 3; i++)
+            q[i] = sr_fx_div(a[i], den);
+        return;
+    }
+    d = den < 0 ? 0u - (uint32_t)den : (uint32_t)den;
+    sh = __builtin_clz(d);
+    dn = d << sh;
+    v = sr_fxa_udiv64_32(((uint64_t)~dn << 32) | 0xFFFFFFFFu, dn, &r);
+    for (i = 0; i < 3; i++) {
+        uint64_t n = (uint64_t)(a[i] < 0 ? 0u - (uint32_t)a[i] : (uint32_t)a[i]) << SR_FX_FRAC_BITS;
+        int64_t qq;
+        if ((n >> 32) >= d) {
+            qq = (int64_t)1 << 32;            /* saturates (or traps) */
+        } else {
+            uint64_t nn = n << sh, p;         /* < dn 2^32 */
+            uint32_t u1 = (uint32_t)(nn >> 32), u0 = (uint32_t)nn, q1, q0;
+            p = sr_fxa_umul(v, u1) + nn;      /* mod 2^64 */
+            q1 = (uint32_t)(p >> 32) + 1u;
+            q0 = (uint32_t)p;
+            r = u0 - q1 * dn;
+            if (r > q0) {
+                q1--;
+                r += dn;
+            }
+            if (r >= dn) {
+                q1++;
+                r -= dn;
+            }
+            r >>= sh;
+            qq = (int64_t)q1 + (r >= d - r);
+        }
+        q[i] = sr_fx_checked((a[i] < 0) != (den < 0) ? -qq : qq);
+    }
+}
+
 sr_real sr_fx_sqrt(sr_real a)
 {
     return a <= 0 ? 0 : sr_fx_wsqrt((int64_t)a * SR_FX_ONE);

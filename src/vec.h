@@ -45,7 +45,9 @@ static inline sr_real sr_v3_len(sr_vec3 a) { return sr_wsqrt(sr_v3_dotw(a, a)); 
 static inline sr_vec3 sr_v3_div(sr_vec3 a, sr_real s)
 {
 #if SR_FIXED
-    return sr_v3(sr_div(a.x, s), sr_div(a.y, s), sr_div(a.z, s));
+    sr_real q[3];
+    sr_fx_div3(q, a.x, a.y, a.z, s);     /* = sr_div of each, one reciprocal */
+    return sr_v3(q[0], q[1], q[2]);
 #else
     return sr_v3_scale(a, sr_div(SR_R(1), s));
 #endif

@@ -108,6 +108,8 @@ static inline sr_real sr_fx_div(sr_real a, sr_real b)
 #endif
     return sr_fx_checked(sr_fx_div_to32((int64_t)a * SR_FX_ONE, b));
 }
+/* q[i] = sr_fx_div(a_i, den) for x, y, z: one reciprocal, three multiplies */
+void sr_fx_div3(sr_real q[3], sr_real x, sr_real y, sr_real z, sr_real den);
 static inline sr_real sr_fx_sdiv(sr_real a, sr_real b) { return sr_fx_saturate(sr_fx_div_to32((int64_t)a * SR_FX_ONE, b)); }
 static inline sr_real sr_fx_from_int(int32_t i) { return sr_fx_checked((int64_t)i * SR_FX_ONE); }
 

@@ -319,6 +319,48 @@ static void test_div64_matches_signed_division(void **state)
     printf("div64: %ld divisions checked\n", n_q_checked);
 }
 
+/* ---- three divisions by one den ------------------------------------------ */
+
+static void check_div3(sr_real x, sr_real y, sr_real z, sr_real den)
+{
+    sr_real q[3];
+    const sr_real a[3] = { x, y, z };
+    int i;
+#if SR_FIXED_TRAP
+    /* the trapping build traps where sr_fx_div would: leave those out */
+    if (den == 0)
+        return;
+    for (i = 0; i < 3; i++)
+        if (sat32(ref_div64((int64_t)a[i] * SR_FX_ONE, den)) != ref_div64((int64_t)a[i] * SR_FX_ONE, den))
+            return;
+#endif
+    sr_fx_div3(q, x, y, z, den);
+    for (i = 0; i < 3; i++)
+        if (q[i] != sat32(ref_div64((int64_t)a[i] * SR_FX_ONE, den)))
+            fail_msg("sr_fx_div3: %d / %d = %d, want %d", a[i], den, q[i],
+                     sat32(ref_div64((int64_t)a[i] * SR_FX_ONE, den)));
+}
+
+static void test_div3_matches_three_divisions(void **state)
+{
+    static const sr_real edge[] = { 0, 1, -1, 2, 3, 65535, 65536, -65536, 65537, INT32_MAX, INT32_MIN,
+                                    INT32_MIN + 1, 1 << 30, -(1 << 30), 0x7FFF, 46341, 1 << 16 | 1 };
+    size_t i, j;
+    long n;
+    (void)state;
+    for (i = 0; i < sizeof edge / sizeof edge[0]; i++)
+        for (j = 0; j < sizeof edge / sizeof edge[0]; j++)
+            check_div3(edge[i], edge[j], -edge[i], edge[j]);
+    for (n = 0; n < 3000000; n++) {
+        /* a vector over its length (sr_v3_norm: |a| <= den), then anything */
+        sr_real den = (sr_real)rnd_bits(31);
+        sr_real x = (sr_real)(rnd64() % ((uint64_t)den + 1)), y = (sr_real)(rnd64() % ((uint64_t)den + 1));
+        check_div3((rnd64() & 1) ? -x : x, y, (sr_real)(rnd64() % ((uint64_t)den + 1)), den);
+        check_div3((sr_real)rnd64(), (sr_real)rnd_bits(32), -(sr_real)rnd_bits(31),
+                   (sr_real)rnd_bits(32) * ((rnd64() & 1) ? -1 : 1));
+    }
+}
+
 /* ---- the 32x32->64 multiply from 16-bit halves (Cortex-M0) --------------- */
 
 static void test_mul_h16_matches_wide_multiply(void **state)
@@ -351,6 +393,7 @@ int main(void)
         cmocka_unit_test(test_isqrt_norm_is_floor_sqrt),
         cmocka_unit_test(test_wsqrt_matches_bit_by_bit),
         cmocka_unit_test(test_div64_matches_signed_division),
+        cmocka_unit_test(test_div3_matches_three_divisions),
         cmocka_unit_test(test_mul_h16_matches_wide_multiply),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
