@@ -88,9 +88,29 @@ static inline int64_t sr_fx_lmul(int32_t a, int32_t b) { return sr_fx_lmul_h16(a
 static inline int64_t sr_fx_lmul(int32_t a, int32_t b) { return (int64_t)a * b; }
 #endif
 
+/* sr_fx_saturate(sr_fx_round16(p)), trapping instead with trap (and
+ * SR_FIXED_TRAP), from p's two 32-bit words: the rounded value fits in 32
+ * bits iff bits 47..63 of p + 1/2 are all equal, i.e. the high word shifted
+ * right 15 is 0 or -1 (one compare on a 32-bit target, not two 64-bit ones). */
+static inline sr_real sr_fx_round16_sat(int64_t p, int trap)
+{
+    uint64_t u = (uint64_t)p + SR_FX_HALF;
+    int32_t hi = (int32_t)(uint32_t)(u >> 32);
+    uint32_t lo = (uint32_t)u;
+    if ((uint32_t)(hi >> (SR_FX_FRAC_BITS - 1)) + 1u > 1u) {
+#if SR_FIXED_TRAP
+        if (trap)
+            __builtin_trap();
+#endif
+        return hi < 0 ? INT32_MIN : INT32_MAX;
+    }
+    (void)trap;
+    return (sr_real)((lo >> SR_FX_FRAC_BITS) | ((uint32_t)hi << (32 - SR_FX_FRAC_BITS)));
+}
+
 /* ---- the Q16.16 operations, libfixmath style ---------------------------- */
-static inline sr_real sr_fx_mul(sr_real a, sr_real b) { return sr_fx_checked(sr_fx_round16(sr_fx_lmul(a, b))); }
-static inline sr_real sr_fx_smul(sr_real a, sr_real b) { return sr_fx_saturate(sr_fx_round16(sr_fx_lmul(a, b))); }
+static inline sr_real sr_fx_mul(sr_real a, sr_real b) { return sr_fx_round16_sat(sr_fx_lmul(a, b), 1); }
+static inline sr_real sr_fx_smul(sr_real a, sr_real b) { return sr_fx_round16_sat(sr_fx_lmul(a, b), 0); }
 
 /* num / den rounded to nearest (ties away from zero); den = 0 saturates
  * by the sign of num. Out of line (real_fixed.c): a 64/32 division from
@@ -139,7 +159,7 @@ static inline sr_real sr_from_q30(uint32_t q)
 
 static inline sr_wide sr_wmul(sr_real a, sr_real b) { return sr_fx_lmul(a, b); }
 static inline sr_wide sr_wfrom(sr_real a) { return (int64_t)a * SR_FX_ONE; }
-static inline sr_real sr_wto(sr_wide w) { return sr_fx_checked(sr_fx_round16(w)); }
+static inline sr_real sr_wto(sr_wide w) { return sr_fx_round16_sat(w, 1); }
 static inline sr_real sr_wdiv(sr_wide num, sr_real den) { return sr_fx_saturate(sr_fx_div_to32(num, den)); }
 static inline sr_real sr_wsqrt(sr_wide w) { return sr_fx_wsqrt(w); }
 

@@ -319,6 +319,27 @@ static void test_div64_matches_signed_division(void **state)
     printf("div64: %ld divisions checked\n", n_q_checked);
 }
 
+/* ---- the rounding and saturation of a product ------------------------------ */
+
+static void test_round16_sat_matches_saturate_round16(void **state)
+{
+    long n;
+    (void)state;
+    for (n = 0; n < 20000000; n++) {
+        int64_t p = (int64_t)rnd_bits(63) * ((rnd64() & 1) ? -1 : 1);
+        sr_real want;
+        if (n < 1000000)                     /* around the limits of the range */
+            p = (int64_t)INT32_MAX * SR_FX_ONE + (int64_t)(rnd64() % 200000) - 100000;
+        else if (n < 2000000)
+            p = (int64_t)INT32_MIN * SR_FX_ONE + (int64_t)(rnd64() % 200000) - 100000;
+        want = sr_fx_saturate(sr_fx_round16(p));
+        if (sr_fx_round16_sat(p, 0) != want)
+            fail_msg("round16_sat(%lld) = %d, want %d", (long long)p, sr_fx_round16_sat(p, 0), want);
+        if (sr_fx_round16(p) == want && sr_fx_round16_sat(p, 1) != want)
+            fail_msg("round16_sat(%lld, trap) = %d", (long long)p, sr_fx_round16_sat(p, 1));
+    }
+}
+
 /* ---- three divisions by one den ------------------------------------------ */
 
 static void check_div3(sr_real x, sr_real y, sr_real z, sr_real den)
@@ -393,6 +414,7 @@ int main(void)
         cmocka_unit_test(test_isqrt_norm_is_floor_sqrt),
         cmocka_unit_test(test_wsqrt_matches_bit_by_bit),
         cmocka_unit_test(test_div64_matches_signed_division),
+        cmocka_unit_test(test_round16_sat_matches_saturate_round16),
         cmocka_unit_test(test_div3_matches_three_divisions),
         cmocka_unit_test(test_mul_h16_matches_wide_multiply),
     };
