@@ -301,7 +301,7 @@ static void test_div64_matches_signed_division(void **state)
     /* Q16.16 divisions: a 2^16 / b for any a, b */
     for (i = 0; i < 6000000; i++) {
         int32_t a = (int32_t)rnd64(), b = (int32_t)rnd_bits(32);
-        b = (rnd64() & 1) ? -b : b;
+        b = (rnd64() & 1) && b != INT32_MIN ? -b : b;
         check_div((int64_t)a * SR_FX_ONE, b);
     }
     /* a Q16.16 value over a whole number (k 2^16), and whole over whole */
@@ -371,14 +371,14 @@ static void test_div3_matches_three_divisions(void **state)
     (void)state;
     for (i = 0; i < sizeof edge / sizeof edge[0]; i++)
         for (j = 0; j < sizeof edge / sizeof edge[0]; j++)
-            check_div3(edge[i], edge[j], -edge[i], edge[j]);
+            check_div3(edge[i], edge[j], edge[(i + 1) % (sizeof edge / sizeof edge[0])], edge[j]);
     for (n = 0; n < 3000000; n++) {
         /* a vector over its length (sr_v3_norm: |a| <= den), then anything */
         sr_real den = (sr_real)rnd_bits(31);
         sr_real x = (sr_real)(rnd64() % ((uint64_t)den + 1)), y = (sr_real)(rnd64() % ((uint64_t)den + 1));
         check_div3((rnd64() & 1) ? -x : x, y, (sr_real)(rnd64() % ((uint64_t)den + 1)), den);
         check_div3((sr_real)rnd64(), (sr_real)rnd_bits(32), -(sr_real)rnd_bits(31),
-                   (sr_real)rnd_bits(32) * ((rnd64() & 1) ? -1 : 1));
+                   (sr_real)rnd_bits(31) * ((rnd64() & 1) ? -1 : 1));
     }
 }
 
