@@ -4,39 +4,135 @@
 
 #if SR_FIXED
 #include "real.h"
+#include "fixed_arith.h"
 
 #define SR_FX_HALF_PI SR_R(1.5707963267948966)   /* 102944 in Q16.16 */
 
-/* floor(sqrt(v)) of a 64-bit value, bit by bit (no division). */
-static uint64_t sr_isqrt64(uint64_t v)
-{
-    uint64_t res = 0, bit;
-    if (v == 0)
-        return 0;
-    /* start at the highest even bit at or below v's top bit */
-    bit = (uint64_t)1 << ((63 - __builtin_clzll(v)) & ~1);
-    while (bit) {
-        if (v >= res + bit) {
-            v -= res + bit;
-            res = (res >> 1) + bit;
-        } else {
-            res >>= 1;
-        }
-        bit >>= 2;
-    }
-    /* round to nearest: v is now the remainder */
-    if (v > res)
-        res++;
-    return res;
-}
-
+/* round(sqrt(w)) of a Q32.32 value, a Q16.16 root: w is shifted left by
+ * an even 2m bits into [2^60, 2^62), where t = floor(sqrt(w 4^m)) is exact
+ * (fixed_arith.h); then floor(sqrt(w)) = floor(t / 2^m) and
+ * floor(2 sqrt(w)) = floor(t / 2^(m-1)), and round(sqrt(w)) is
+ * (floor(2 sqrt(w)) + 1) / 2: the nearest root, ties (never reached by an
+ * integer w) up. With m = 0 the remainder w - t^2 decides instead. */
 sr_real sr_fx_wsqrt(int64_t w)
 {
-    uint64_t r;
+    uint64_t v = (uint64_t)w;
+    uint32_t t;
+    int m;
     if (w <= 0)
         return 0;
-    r = sr_isqrt64((uint64_t)w);         /* sqrt of Q32.32 is Q16.16 */
-    return r > (uint64_t)INT32_MAX ? INT32_MAX : (sr_real)r;
+    if (v >> 62)                          /* sqrt >= 2^31: beyond Q16.16 */
+        return INT32_MAX;
+    m = (__builtin_clzll(v) - 2) >> 1;
+    t = sr_fxa_isqrt_norm(v << (2 * m));
+    if (m == 0)
+        t += v - sr_fxa_umul(t, t) > t;   /* round up past t + 1/2 */
+    else
+        t = ((t >> (m - 1)) + 1) >> 1;
+    return t > (uint32_t)INT32_MAX ? INT32_MAX : (sr_real)t;
+}
+
+/* n / d rounded to nearest (ties up) for n < d 2^32: one 32-bit divide
+ * when n < 2^32, else the 64/32 one. A Q16.16 num (a 2^16) over a whole
+ * number (b = k 2^16) drops the 16 zero bits of both first: the same
+ * quotient, the remainder and d scaled alike, so the rounding is too. */
+static uint64_t sr_fx_udiv_round(uint64_t n, uint32_t d)
+{
+    uint32_t q, r;
+    if (((uint32_t)n & 0xFFFFu) == 0 && (d & 0xFFFFu) == 0) {
+        n >>= 16;
+        d >>= 16;
+    }
+    if ((n >> 32) == 0) {
+        q = (uint32_t)n / d;
+        r = (uint32_t)n - q * d;
+    } else {
+        q = sr_fxa_udiv64_32(n, d, &r);
+    }
+    return (uint64_t)q + (r >= d - r);    /* 2r >= d, without overflow */
+}
+
+/* a / b rounded to nearest, ties away from zero, from the magnitudes: the
+ * 64/32 division when |den| < 2^32 and the quotient fits in 32 bits (every
+ * Q16.16 division of a representable result), the 64/64 one otherwise. */
+int64_t sr_fx_div64(int64_t num, int64_t den)
+{
+    uint64_t n, d, q, r;
+    if (den == 0)
+        return num > 0 ? INT64_MAX / 4 : num < 0 ? -INT64_MAX / 4 : 0;
+    n = num < 0 ? 0 - (uint64_t)num : (uint64_t)num;
+    d = den < 0 ? 0 - (uint64_t)den : (uint64_t)den;
+    if ((d >> 32) == 0 && (n >> 32) < d) {
+        q = sr_fx_udiv_round(n, (uint32_t)d);
+    } else {
+        q = n / d;
+        r = n - q * d;
+        q += r >= d - r;
+    }
+    return (num < 0) != (den < 0) ? -(int64_t)q : (int64_t)q;
+}
+
+int64_t sr_fx_div_to32(int64_t num, int32_t den)
+{
+    uint64_t n;
+    uint32_t d;
+    int64_t q;
+    if (den == 0)
+        return num > 0 ? INT64_MAX / 4 : num < 0 ? -INT64_MAX / 4 : 0;
+    n = num < 0 ? 0 - (uint64_t)num : (uint64_t)num;
+    d = den < 0 ? 0u - (uint32_t)den : (uint32_t)den;
+    /* a quotient of 2^32 or more saturates whatever its value */
+    q = (n >> 32) < d ? (int64_t)sr_fx_udiv_round(n, d) : (int64_t)1 << 32;
+    return (num < 0) != (den < 0) ? -q : q;
+}
+
+/* q[i] = sr_fx_div(a[i], den) for three numerators over one den (a vector
+ * over its length): one 64/32 division for a reciprocal of den, then each
+ * quotient by two multiplies (Moller and Granlund, "Improved division by
+ * invariant integers", 2011, algorithm 4). With dn = |den| 2^sh normalised
+ * (top bit set) and v = floor((2^64 - 1) / dn) - 2^32, the quotient
+ * estimate from v u1 + (u1, u0) is at most one too small or too large and
+ * the two adjustments make it floor(N / dn) with the remainder exactly, so
+ * the rounding is sr_fx_div's to the bit. */
+void sr_fx_div3(sr_real q[3], sr_real x, sr_real y, sr_real z, sr_real den)
+{
+    const sr_real a[3] = { x, y, z };
+    uint32_t d, dn, v, r;
+    int sh, i;
+    if (den == 0) {
+        for (i = 0; i < 3; i++)
+            q[i] = sr_fx_div(a[i], den);
+        return;
+    }
+    d = den < 0 ? 0u - (uint32_t)den : (uint32_t)den;
+    sh = __builtin_clz(d);
+    dn = d << sh;
+    v = sr_fxa_udiv64_32(((uint64_t)~dn << 32) | 0xFFFFFFFFu, dn, &r);
+    for (i = 0; i < 3; i++) {
+        uint64_t n = (uint64_t)(a[i] < 0 ? 0u - (uint32_t)a[i] : (uint32_t)a[i]) << SR_FX_FRAC_BITS;
+        int64_t qq;
+        if ((n >> 32) >= d) {
+            qq = (int64_t)1 << 32;            /* saturates (or traps) */
+        } else {
+            uint64_t nn = n << sh, p;         /* < dn 2^32 */
+            uint32_t u1 = (uint32_t)(nn >> 32), u0 = (uint32_t)nn, q1, q0;
+            p = sr_fxa_umul(v, u1) + nn;      /* mod 2^64 */
+            q1 = (uint32_t)(p >> 32) + 1u;
+            q0 = (uint32_t)p;
+            r = u0 - q1 * dn;
+            if (r > q0) {
+                q1--;
+                r += dn;
+            }
+            if (r >= dn) {
+                q1++;
+                r -= dn;
+            }
+            r >>= sh;
+            qq = (int64_t)q1 + (r >= d - r);
+        }
+        q[i] = sr_fx_checked((a[i] < 0) != (den < 0) ? -qq : qq);
+    }
 }
 
 sr_real sr_fx_sqrt(sr_real a)
@@ -57,7 +153,7 @@ static int32_t sr_fx_log2(sr_real x)
     /* y = x / 2^m in [1, 2) as Q2.30 */
     y = m >= 30 ? (uint64_t)(uint32_t)x : (uint64_t)(uint32_t)x << (30 - m);
     for (i = SR_FX_FRAC_BITS - 1; i >= 0; i--) {
-        y = (y * y) >> 30;
+        y = sr_fxa_umul((uint32_t)y, (uint32_t)y) >> 30;   /* y < 2^31 */
         if (y >= ((uint64_t)2 << 30)) {
             y >>= 1;
             result += (int32_t)1 << i;
@@ -90,7 +186,7 @@ static sr_real sr_fx_exp2(int32_t z)
         return 0;
     for (k = 0; k < SR_FX_FRAC_BITS; k++)
         if (f & ((uint32_t)SR_FX_HALF >> k))
-            r = (r * sr_exp2_frac[k]) >> 30;
+            r = sr_fxa_umul((uint32_t)r, sr_exp2_frac[k]) >> 30;   /* r < 2^31 */
     /* r in [1, 2) Q2.30 -> Q16.16, times 2^n */
     if (n + SR_FX_FRAC_BITS - 30 >= 0)
         r <<= (n + SR_FX_FRAC_BITS - 30);
@@ -115,14 +211,14 @@ sr_real sr_fx_pow(sr_real base, sr_real e)
         int64_t r = SR_FX_ONE, p = base;
         while (n) {
             if (n & 1)
-                r = sr_fx_saturate(sr_fx_round16(r * p));
+                r = sr_fx_saturate(sr_fx_round16(sr_fx_lmul((int32_t)r, (int32_t)p)));
             n >>= 1;
             if (n)
-                p = sr_fx_saturate(sr_fx_round16(p * p));
+                p = sr_fx_saturate(sr_fx_round16(sr_fx_lmul((int32_t)p, (int32_t)p)));
         }
         return (sr_real)r;
     }
-    z = sr_fx_round16((int64_t)sr_fx_log2(base) * e);
+    z = sr_fx_round16(sr_fx_lmul(sr_fx_log2(base), e));
     if (z > 32 * SR_FX_ONE)
         return INT32_MAX;
     if (z < -32 * SR_FX_ONE)

@@ -69,33 +69,68 @@ static inline sr_real sr_fx_checked(int64_t v)
  * GCC and Clang shift signed values arithmetically on every target */
 static inline int64_t sr_fx_round16(int64_t p) { return (p + SR_FX_HALF) >> SR_FX_FRAC_BITS; }
 
-/* ---- the Q16.16 operations, libfixmath style ---------------------------- */
-static inline sr_real sr_fx_mul(sr_real a, sr_real b) { return sr_fx_checked(sr_fx_round16((int64_t)a * b)); }
-static inline sr_real sr_fx_smul(sr_real a, sr_real b) { return sr_fx_saturate(sr_fx_round16((int64_t)a * b)); }
-
-/* a / b rounded to nearest; b = 0 saturates by the sign of a */
-static inline int64_t sr_fx_div64(int64_t num, int64_t den)
+/* a * b in 64 bits. ARMv6-M (Cortex-M0/M0+) has only a 32x32->32 MUL, and
+ * GCC calls libgcc's 64x64 __aeabi_lmul there; four 16x16 products do it
+ * inline (the signed high halves keep each partial product within 32
+ * bits: |ah bh| <= 2^30, |ah bl| < 2^31). The same value on every target. */
+static inline int64_t sr_fx_lmul_h16(int32_t a, int32_t b)
 {
-    int64_t q, r;
-    if (den == 0)
-        return num > 0 ? INT64_MAX / 4 : num < 0 ? -INT64_MAX / 4 : 0;
-    q = num / den;
-    r = num % den;
-    if (r < 0)
-        r = -r;
-    if (2 * r >= (den < 0 ? -den : den))
-        q += ((num < 0) != (den < 0)) ? -1 : 1;
-    return q;
+    int32_t ah = a >> 16, bh = b >> 16;        /* arithmetic: a = ah 2^16 + al */
+    uint32_t al = (uint32_t)a & 0xFFFFu, bl = (uint32_t)b & 0xFFFFu;
+    int64_t mid = (int64_t)(ah * (int32_t)bl) + (int64_t)((int32_t)al * bh);
+    return (int64_t)(((uint64_t)(int64_t)(ah * bh) << 32) + ((uint64_t)mid << 16) + al * bl);
 }
+#if defined(__ARM_ARCH_6M__) || defined(__ARM_ARCH_8M_BASE__)
+#define SR_FX_MUL_H16 1
+static inline int64_t sr_fx_lmul(int32_t a, int32_t b) { return sr_fx_lmul_h16(a, b); }
+#else
+#define SR_FX_MUL_H16 0
+static inline int64_t sr_fx_lmul(int32_t a, int32_t b) { return (int64_t)a * b; }
+#endif
+
+/* sr_fx_saturate(sr_fx_round16(p)), trapping instead with trap (and
+ * SR_FIXED_TRAP), from p's two 32-bit words: the rounded value fits in 32
+ * bits iff bits 47..63 of p + 1/2 are all equal, i.e. the high word shifted
+ * right 15 is 0 or -1 (one compare on a 32-bit target, not two 64-bit ones). */
+static inline sr_real sr_fx_round16_sat(int64_t p, int trap)
+{
+    uint64_t u = (uint64_t)p + SR_FX_HALF;
+    int32_t hi = (int32_t)(uint32_t)(u >> 32);
+    uint32_t lo = (uint32_t)u;
+    if ((uint32_t)(hi >> (SR_FX_FRAC_BITS - 1)) + 1u > 1u) {
+#if SR_FIXED_TRAP
+        if (trap)
+            __builtin_trap();
+#endif
+        return hi < 0 ? INT32_MIN : INT32_MAX;
+    }
+    (void)trap;
+    return (sr_real)((lo >> SR_FX_FRAC_BITS) | ((uint32_t)hi << (32 - SR_FX_FRAC_BITS)));
+}
+
+/* ---- the Q16.16 operations, libfixmath style ---------------------------- */
+static inline sr_real sr_fx_mul(sr_real a, sr_real b) { return sr_fx_round16_sat(sr_fx_lmul(a, b), 1); }
+static inline sr_real sr_fx_smul(sr_real a, sr_real b) { return sr_fx_round16_sat(sr_fx_lmul(a, b), 0); }
+
+/* num / den rounded to nearest (ties away from zero); den = 0 saturates
+ * by the sign of num. Out of line (real_fixed.c): a 64/32 division from
+ * the hardware's 32-bit divide where the quotient fits in 32 bits. */
+int64_t sr_fx_div64(int64_t num, int64_t den);
+/* The same for a 32-bit den and a result that is saturated to 32 bits:
+ * exact while |num / den| < 2^32, beyond the int32 range (of the sign of
+ * the quotient) otherwise; never a 64-bit division. */
+int64_t sr_fx_div_to32(int64_t num, int32_t den);
 static inline sr_real sr_fx_div(sr_real a, sr_real b)
 {
 #if SR_FIXED_TRAP
     if (b == 0)
         __builtin_trap();
 #endif
-    return sr_fx_checked(sr_fx_div64((int64_t)a * SR_FX_ONE, b));
+    return sr_fx_checked(sr_fx_div_to32((int64_t)a * SR_FX_ONE, b));
 }
-static inline sr_real sr_fx_sdiv(sr_real a, sr_real b) { return sr_fx_saturate(sr_fx_div64((int64_t)a * SR_FX_ONE, b)); }
+/* q[i] = sr_fx_div(a_i, den) for x, y, z: one reciprocal, three multiplies */
+void sr_fx_div3(sr_real q[3], sr_real x, sr_real y, sr_real z, sr_real den);
+static inline sr_real sr_fx_sdiv(sr_real a, sr_real b) { return sr_fx_saturate(sr_fx_div_to32((int64_t)a * SR_FX_ONE, b)); }
 static inline sr_real sr_fx_from_int(int32_t i) { return sr_fx_checked((int64_t)i * SR_FX_ONE); }
 
 sr_real sr_fx_wsqrt(int64_t w);            /* w >= 0, Q32.32 -> Q16.16, rounded */
@@ -122,10 +157,10 @@ static inline sr_real sr_from_q30(uint32_t q)
     return (sr_real)((q + (1u << (30 - SR_FX_FRAC_BITS - 1))) >> (30 - SR_FX_FRAC_BITS));
 }
 
-static inline sr_wide sr_wmul(sr_real a, sr_real b) { return (int64_t)a * b; }
+static inline sr_wide sr_wmul(sr_real a, sr_real b) { return sr_fx_lmul(a, b); }
 static inline sr_wide sr_wfrom(sr_real a) { return (int64_t)a * SR_FX_ONE; }
-static inline sr_real sr_wto(sr_wide w) { return sr_fx_checked(sr_fx_round16(w)); }
-static inline sr_real sr_wdiv(sr_wide num, sr_real den) { return sr_fx_saturate(sr_fx_div64(num, den)); }
+static inline sr_real sr_wto(sr_wide w) { return sr_fx_round16_sat(w, 1); }
+static inline sr_real sr_wdiv(sr_wide num, sr_real den) { return sr_fx_saturate(sr_fx_div_to32(num, den)); }
 static inline sr_real sr_wsqrt(sr_wide w) { return sr_fx_wsqrt(w); }
 
 /* num / den for 0 <= num <= den, den > 0, any two Q32.32 values: a result in
