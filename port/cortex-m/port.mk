@@ -18,7 +18,8 @@
 # Knobs: SR_CM_SCENE, SR_CM_W, SR_CM_H (the embedded scene and image size),
 # SR_CM_BLOCK (the core's memory block, bytes), SR_CM_STACK (stack bytes),
 # SR_CM_CONFIG (extra -D for core and port, e.g. -DSR_MAX_ADAPTIVE_SIZE=17),
-# SR_CM_TIMEOUT (seconds per QEMU run), QEMU_SYSTEM_ARM, HOSTCC.
+# SR_CM_TIMEOUT (seconds per QEMU run), SR_CM_OPT (-Os), SR_CM_LTO (-flto
+# ...; empty: no LTO), QEMU_SYSTEM_ARM, HOSTCC.
 # CROSS_COMPILE defaults to arm-none-eabi-; CC= on the command line wins.
 
 SR_CM := port/cortex-m
@@ -66,6 +67,16 @@ SR_CM_LDS := $(SR_CM)/mps2.ld
 # every setting that changes an image's bytes
 SR_CM_DEFS = -DSR_CM_WIDTH=$(SR_CM_W) -DSR_CM_HEIGHT=$(SR_CM_H) -DSR_CM_BLOCK_SIZE=$(SR_CM_BLOCK) \
              -DSR_CM_SCENE_NAME='"$(notdir $(SR_CM_SCENE))"' $(SR_CM_CONFIG)
+# Size-optimised by default (measured on the M3 fixed image, port/cortex-m/README.md):
+# -Os, and link-time optimisation of the core (one partition: the smallest and
+# the same code whatever the machine's job count). Without
+# -fno-inline-functions-called-once LTO folds the shading chain into sr_trace
+# and the stack's high-water mark passes 8 KB; with it the mark is -Os's. The
+# port's objects are left out of LTO: the mem* the compiler calls and the
+# handlers the vector table names must survive as ordinary symbols.
+# SR_CM_OPT=-O2 SR_CM_LTO= builds as before.
+SR_CM_OPT ?= -Os
+SR_CM_LTO ?= -flto -flto-partition=one -fno-inline-functions-called-once
 SR_CM_CFLAGS := -ffunction-sections -fdata-sections -MMD -MP
 SR_CM_LDFLAGS = -nostdlib -Wl,--gc-sections -Wl,--defsym,__stack_size=$(SR_CM_STACK) -Wl,-T,$(SR_CM_LDS)
 
@@ -88,9 +99,9 @@ define SR_CM_IMAGE
 SR_CM_CORE_OBJS_$(1) := $(patsubst %.c,$(BUILD)/$(1)/%.o,$(CORE_SRCS) $(5))
 SR_CM_PORT_OBJS_$(1) := $(patsubst %.c,$(BUILD)/$(1)/%.o,$(SR_CM_PORT_SRCS)) $(BUILD)/$(1)/scene.o
 SR_CM_OBJS_$(1) := $$(SR_CM_CORE_OBJS_$(1)) $$(SR_CM_PORT_OBJS_$(1))
-SR_CM_CORE_FLAGS_$(1) := $(SR_CM_CC) $(CFLAGS) $(SR_CORE_CFLAGS) $(3) $(4) $(SR_CM_CFLAGS) $(SR_CM_CONFIG)
+SR_CM_CORE_FLAGS_$(1) := $(SR_CM_CC) $(CFLAGS) $(SR_CM_OPT) $(SR_CM_LTO) $(SR_CORE_CFLAGS) $(3) $(4) $(SR_CM_CFLAGS) $(SR_CM_CONFIG)
 SR_CM_PORT_FLAGS_$(1) := $(SR_CM_DEFS) $(SR_CM_SCENE)
-SR_CM_LINK_FLAGS_$(1) := $(SR_CM_LDFLAGS)
+SR_CM_LINK_FLAGS_$(1) := $(SR_CM_OPT) $(SR_CM_LTO) $(SR_CM_LDFLAGS)
 $$(eval $$(call SR_CM_STAMP,$(BUILD)/$(1)/core.flags,SR_CM_CORE_FLAGS_$(1)))
 $$(eval $$(call SR_CM_STAMP,$(BUILD)/$(1)/port.flags,SR_CM_PORT_FLAGS_$(1)))
 $$(eval $$(call SR_CM_STAMP,$(BUILD)/$(1)/link.flags,SR_CM_LINK_FLAGS_$(1)))
@@ -100,14 +111,14 @@ $$(SR_CM_PORT_OBJS_$(1)): $(BUILD)/$(1)/port.flags
 $(BUILD)/$(1)/src/%.o: src/%.c $(SR_CM)/port.mk
 	@mkdir -p $$(dir $$@)
 	@$$(if $$(Q),echo "  CC      $$@")
-	$$(Q)$$(SR_CM_CC) $$(CFLAGS) $$(SR_CORE_CFLAGS) $(3) $(4) $$(SR_CM_CFLAGS) $$(SR_CM_CONFIG) -c -o $$@ $$<
+	$$(Q)$$(SR_CM_CC) $$(CFLAGS) $$(SR_CM_OPT) $$(SR_CM_LTO) $$(SR_CORE_CFLAGS) $(3) $(4) $$(SR_CM_CFLAGS) $$(SR_CM_CONFIG) -c -o $$@ $$<
 
 # the port: same config as the core (it reports sizeof(sr_worker)); the
 # mem* loops must stay loops
 $(BUILD)/$(1)/port/%.o: port/%.c $(SR_CM)/port.mk
 	@mkdir -p $$(dir $$@)
 	@$$(if $$(Q),echo "  CC      $$@")
-	$$(Q)$$(SR_CM_CC) $$(CFLAGS) $$(SR_CORE_CFLAGS) -I$(SR_CM) -Iport/common $(3) $(4) $$(SR_CM_CFLAGS) $$(SR_CM_DEFS) \
+	$$(Q)$$(SR_CM_CC) $$(CFLAGS) $$(SR_CM_OPT) $$(SR_CORE_CFLAGS) -I$(SR_CM) -Iport/common $(3) $(4) $$(SR_CM_CFLAGS) $$(SR_CM_DEFS) \
 	    -fno-tree-loop-distribute-patterns -c -o $$@ $$<
 
 $(BUILD)/$(1)/scene.o: $(SR_CM)/scene.S $(SR_CM_SCENE) $(SR_CM)/port.mk
@@ -118,7 +129,7 @@ $(BUILD)/$(1)/scene.o: $(SR_CM)/scene.S $(SR_CM_SCENE) $(SR_CM)/port.mk
 $(2): $$(SR_CM_OBJS_$(1)) $(SR_CM_LDS) $(BUILD)/$(1)/link.flags
 	@mkdir -p $$(dir $$@)
 	@$$(if $$(Q),echo "  LD      $$@")
-	$$(Q)$$(SR_CM_CC) $(3) $$(CFLAGS) $$(SR_CM_LDFLAGS) -Wl,-Map,$$(@:.elf=.map) \
+	$$(Q)$$(SR_CM_CC) $(3) $$(CFLAGS) $$(SR_CM_OPT) $$(SR_CM_LTO) $$(SR_CM_LDFLAGS) -Wl,-Map,$$(@:.elf=.map) \
 	    -o $$@ $$(SR_CM_OBJS_$(1)) -lgcc
 
 -include $$(SR_CM_OBJS_$(1):.o=.d)
