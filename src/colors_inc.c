@@ -1,139 +1,190 @@
 /* colors_inc.c - the named colours of POV-Ray 3.7's colors.inc, as data.
  * Generated once from the colour values in that file; scanray has no
- * macro language, so #include "colors.inc" makes these names visible. */
+ * macro language, so #include "colors.inc" makes these names visible.
+ *
+ * Kept small for boards: the names are one string ("Aquamarine\0BakersChoc
+ * \0..."), each colour 8 bytes: red, green and blue as colors.inc's decimals
+ * in millionths (20 bits each, 1.0 = 1000000) and the filter bit. A value is
+ * turned into an sr_real by sr_real_from_decimal, the parser's own conversion
+ * of a literal, so a colour is exactly what colors.inc's text would give
+ * (and what SR_R() of the same decimal gives, in both maths).
+ * SR_ENABLE_COLORS_INC=0 compiles the table out. */
 #include "colors_inc.h"
+#include "real.h"
+#include "util.h"
 
-const sr_named_colour sr_colors_inc[] = {
-    { "Aquamarine", { SR_R(0.439216), SR_R(0.858824), SR_R(0.576471) }, 0 },
-    { "BakersChoc", { SR_R(0.36), SR_R(0.20), SR_R(0.09) }, 0 },
-    { "Black", { SR_R(0), SR_R(0), SR_R(0) }, 0 },
-    { "Blue", { SR_R(0), SR_R(0), SR_R(1) }, 0 },
-    { "BlueViolet", { SR_R(0.62352), SR_R(0.372549), SR_R(0.623529) }, 0 },
-    { "Brass", { SR_R(0.71), SR_R(0.65), SR_R(0.26) }, 0 },
-    { "BrightGold", { SR_R(0.85), SR_R(0.85), SR_R(0.10) }, 0 },
-    { "Bronze", { SR_R(0.55), SR_R(0.47), SR_R(0.14) }, 0 },
-    { "Bronze2", { SR_R(0.65), SR_R(0.49), SR_R(0.24) }, 0 },
-    { "Brown", { SR_R(0.647059), SR_R(0.164706), SR_R(0.164706) }, 0 },
-    { "CadetBlue", { SR_R(0.372549), SR_R(0.623529), SR_R(0.623529) }, 0 },
-    { "Clear", { SR_R(1), SR_R(1), SR_R(1) }, 1 },
-    { "CoolCopper", { SR_R(0.85), SR_R(0.53), SR_R(0.10) }, 0 },
-    { "Copper", { SR_R(0.72), SR_R(0.45), SR_R(0.20) }, 0 },
-    { "Coral", { SR_R(1.0), SR_R(0.498039), SR_R(0.0) }, 0 },
-    { "CornflowerBlue", { SR_R(0.258824), SR_R(0.258824), SR_R(0.435294) }, 0 },
-    { "Cyan", { SR_R(0), SR_R(1), SR_R(1) }, 0 },
-    { "DarkBrown", { SR_R(0.36), SR_R(0.25), SR_R(0.20) }, 0 },
-    { "DarkGreen", { SR_R(0.184314), SR_R(0.309804), SR_R(0.184314) }, 0 },
-    { "DarkOliveGreen", { SR_R(0.309804), SR_R(0.309804), SR_R(0.184314) }, 0 },
-    { "DarkOrchid", { SR_R(0.6), SR_R(0.196078), SR_R(0.8) }, 0 },
-    { "DarkPurple", { SR_R(0.53), SR_R(0.12), SR_R(0.47) }, 0 },
-    { "DarkSlateBlue", { SR_R(0.119608), SR_R(0.137255), SR_R(0.556863) }, 0 },
-    { "DarkSlateGray", { SR_R(0.184314), SR_R(0.309804), SR_R(0.309804) }, 0 },
-    { "DarkSlateGrey", { SR_R(0.184314), SR_R(0.309804), SR_R(0.309804) }, 0 },
-    { "DarkTan", { SR_R(0.59), SR_R(0.41), SR_R(0.31) }, 0 },
-    { "DarkTurquoise", { SR_R(0.439216), SR_R(0.576471), SR_R(0.858824) }, 0 },
-    { "DarkWood", { SR_R(0.52), SR_R(0.37), SR_R(0.26) }, 0 },
-    { "DimGray", { SR_R(0.329412), SR_R(0.329412), SR_R(0.329412) }, 0 },
-    { "DimGrey", { SR_R(0.329412), SR_R(0.329412), SR_R(0.329412) }, 0 },
-    { "DkGreenCopper", { SR_R(0.29), SR_R(0.46), SR_R(0.43) }, 0 },
-    { "DustyRose", { SR_R(0.52), SR_R(0.39), SR_R(0.39) }, 0 },
-    { "Feldspar", { SR_R(0.82), SR_R(0.57), SR_R(0.46) }, 0 },
-    { "Firebrick", { SR_R(0.556863), SR_R(0.137255), SR_R(0.137255) }, 0 },
-    { "Flesh", { SR_R(0.96), SR_R(0.80), SR_R(0.69) }, 0 },
-    { "ForestGreen", { SR_R(0.137255), SR_R(0.556863), SR_R(0.137255) }, 0 },
-    { "Gold", { SR_R(0.8), SR_R(0.498039), SR_R(0.196078) }, 0 },
-    { "Goldenrod", { SR_R(0.858824), SR_R(0.858824), SR_R(0.439216) }, 0 },
-    { "Gray", { SR_R(0.752941), SR_R(0.752941), SR_R(0.752941) }, 0 },
-    { "Gray05", { SR_R(0.05), SR_R(0.05), SR_R(0.05) }, 0 },
-    { "Gray10", { SR_R(0.10), SR_R(0.10), SR_R(0.10) }, 0 },
-    { "Gray15", { SR_R(0.15), SR_R(0.15), SR_R(0.15) }, 0 },
-    { "Gray20", { SR_R(0.20), SR_R(0.20), SR_R(0.20) }, 0 },
-    { "Gray25", { SR_R(0.25), SR_R(0.25), SR_R(0.25) }, 0 },
-    { "Gray30", { SR_R(0.30), SR_R(0.30), SR_R(0.30) }, 0 },
-    { "Gray35", { SR_R(0.35), SR_R(0.35), SR_R(0.35) }, 0 },
-    { "Gray40", { SR_R(0.40), SR_R(0.40), SR_R(0.40) }, 0 },
-    { "Gray45", { SR_R(0.45), SR_R(0.45), SR_R(0.45) }, 0 },
-    { "Gray50", { SR_R(0.50), SR_R(0.50), SR_R(0.50) }, 0 },
-    { "Gray55", { SR_R(0.55), SR_R(0.55), SR_R(0.55) }, 0 },
-    { "Gray60", { SR_R(0.60), SR_R(0.60), SR_R(0.60) }, 0 },
-    { "Gray65", { SR_R(0.65), SR_R(0.65), SR_R(0.65) }, 0 },
-    { "Gray70", { SR_R(0.70), SR_R(0.70), SR_R(0.70) }, 0 },
-    { "Gray75", { SR_R(0.75), SR_R(0.75), SR_R(0.75) }, 0 },
-    { "Gray80", { SR_R(0.80), SR_R(0.80), SR_R(0.80) }, 0 },
-    { "Gray85", { SR_R(0.85), SR_R(0.85), SR_R(0.85) }, 0 },
-    { "Gray90", { SR_R(0.90), SR_R(0.90), SR_R(0.90) }, 0 },
-    { "Gray95", { SR_R(0.95), SR_R(0.95), SR_R(0.95) }, 0 },
-    { "Green", { SR_R(0), SR_R(1), SR_R(0) }, 0 },
-    { "GreenCopper", { SR_R(0.32), SR_R(0.49), SR_R(0.46) }, 0 },
-    { "GreenYellow", { SR_R(0.576471), SR_R(0.858824), SR_R(0.439216) }, 0 },
-    { "Grey", { SR_R(0.752941), SR_R(0.752941), SR_R(0.752941) }, 0 },
-    { "HuntersGreen", { SR_R(0.13), SR_R(0.37), SR_R(0.31) }, 0 },
-    { "IndianRed", { SR_R(0.309804), SR_R(0.184314), SR_R(0.184314) }, 0 },
-    { "Khaki", { SR_R(0.623529), SR_R(0.623529), SR_R(0.372549) }, 0 },
-    { "LightBlue", { SR_R(0.74902), SR_R(0.847059), SR_R(0.847059) }, 0 },
-    { "LightGray", { SR_R(0.658824), SR_R(0.658824), SR_R(0.658824) }, 0 },
-    { "LightGrey", { SR_R(0.658824), SR_R(0.658824), SR_R(0.658824) }, 0 },
-    { "LightSteelBlue", { SR_R(0.560784), SR_R(0.560784), SR_R(0.737255) }, 0 },
-    { "LightWood", { SR_R(0.91), SR_R(0.76), SR_R(0.65) }, 0 },
-    { "Light_Purple", { SR_R(0.87), SR_R(0.58), SR_R(0.98) }, 0 },
-    { "LimeGreen", { SR_R(0.196078), SR_R(0.8), SR_R(0.196078) }, 0 },
-    { "Magenta", { SR_R(1), SR_R(0), SR_R(1) }, 0 },
-    { "MandarinOrange", { SR_R(0.89), SR_R(0.47), SR_R(0.20) }, 0 },
-    { "Maroon", { SR_R(0.556863), SR_R(0.137255), SR_R(0.419608) }, 0 },
-    { "Med_Purple", { SR_R(0.73), SR_R(0.16), SR_R(0.96) }, 0 },
-    { "MediumAquamarine", { SR_R(0.196078), SR_R(0.8), SR_R(0.6) }, 0 },
-    { "MediumBlue", { SR_R(0.196078), SR_R(0.196078), SR_R(0.8) }, 0 },
-    { "MediumForestGreen", { SR_R(0.419608), SR_R(0.556863), SR_R(0.137255) }, 0 },
-    { "MediumGoldenrod", { SR_R(0.917647), SR_R(0.917647), SR_R(0.678431) }, 0 },
-    { "MediumOrchid", { SR_R(0.576471), SR_R(0.439216), SR_R(0.858824) }, 0 },
-    { "MediumSeaGreen", { SR_R(0.258824), SR_R(0.435294), SR_R(0.258824) }, 0 },
-    { "MediumSlateBlue", { SR_R(0.498039), SR_R(0), SR_R(1.0) }, 0 },
-    { "MediumSpringGreen", { SR_R(0.498039), SR_R(1.0), SR_R(0) }, 0 },
-    { "MediumTurquoise", { SR_R(0.439216), SR_R(0.858824), SR_R(0.858824) }, 0 },
-    { "MediumVioletRed", { SR_R(0.858824), SR_R(0.439216), SR_R(0.576471) }, 0 },
-    { "MediumWood", { SR_R(0.65), SR_R(0.50), SR_R(0.39) }, 0 },
-    { "Mica", { SR_R(0), SR_R(0), SR_R(0) }, 0 },
-    { "MidnightBlue", { SR_R(0.184314), SR_R(0.184314), SR_R(0.309804) }, 0 },
-    { "Navy", { SR_R(0.137255), SR_R(0.137255), SR_R(0.556863) }, 0 },
-    { "NavyBlue", { SR_R(0.137255), SR_R(0.137255), SR_R(0.556863) }, 0 },
-    { "NeonBlue", { SR_R(0.30), SR_R(0.30), SR_R(1.00) }, 0 },
-    { "NeonPink", { SR_R(1.00), SR_R(0.43), SR_R(0.78) }, 0 },
-    { "NewMidnightBlue", { SR_R(0.00), SR_R(0.00), SR_R(0.61) }, 0 },
-    { "NewTan", { SR_R(0.92), SR_R(0.78), SR_R(0.62) }, 0 },
-    { "OldGold", { SR_R(0.81), SR_R(0.71), SR_R(0.23) }, 0 },
-    { "Orange", { SR_R(1), SR_R(0.5), SR_R(0.0) }, 0 },
-    { "OrangeRed", { SR_R(1.0), SR_R(0.25), SR_R(0) }, 0 },
-    { "Orchid", { SR_R(0.858824), SR_R(0.439216), SR_R(0.858824) }, 0 },
-    { "PaleGreen", { SR_R(0.560784), SR_R(0.737255), SR_R(0.560784) }, 0 },
-    { "Pink", { SR_R(0.737255), SR_R(0.560784), SR_R(0.560784) }, 0 },
-    { "Plum", { SR_R(0.917647), SR_R(0.678431), SR_R(0.917647) }, 0 },
-    { "Quartz", { SR_R(0.85), SR_R(0.85), SR_R(0.95) }, 0 },
-    { "Red", { SR_R(1), SR_R(0), SR_R(0) }, 0 },
-    { "RichBlue", { SR_R(0.35), SR_R(0.35), SR_R(0.67) }, 0 },
-    { "Salmon", { SR_R(0.435294), SR_R(0.258824), SR_R(0.258824) }, 0 },
-    { "Scarlet", { SR_R(0.55), SR_R(0.09), SR_R(0.09) }, 0 },
-    { "SeaGreen", { SR_R(0.137255), SR_R(0.556863), SR_R(0.419608) }, 0 },
-    { "SemiSweetChoc", { SR_R(0.42), SR_R(0.26), SR_R(0.15) }, 0 },
-    { "Sienna", { SR_R(0.556863), SR_R(0.419608), SR_R(0.137255) }, 0 },
-    { "Silver", { SR_R(0.90), SR_R(0.91), SR_R(0.98) }, 0 },
-    { "SkyBlue", { SR_R(0.196078), SR_R(0.6), SR_R(0.8) }, 0 },
-    { "SlateBlue", { SR_R(0), SR_R(0.498039), SR_R(1.0) }, 0 },
-    { "SpicyPink", { SR_R(1.00), SR_R(0.11), SR_R(0.68) }, 0 },
-    { "SpringGreen", { SR_R(0), SR_R(1.0), SR_R(0.498039) }, 0 },
-    { "SteelBlue", { SR_R(0.137255), SR_R(0.419608), SR_R(0.556863) }, 0 },
-    { "SummerSky", { SR_R(0.22), SR_R(0.69), SR_R(0.87) }, 0 },
-    { "Tan", { SR_R(0.858824), SR_R(0.576471), SR_R(0.439216) }, 0 },
-    { "Thistle", { SR_R(0.847059), SR_R(0.74902), SR_R(0.847059) }, 0 },
-    { "Turquoise", { SR_R(0.678431), SR_R(0.917647), SR_R(0.917647) }, 0 },
-    { "VLightGray", { SR_R(0.80), SR_R(0.80), SR_R(0.80) }, 0 },
-    { "VLightGrey", { SR_R(0.80), SR_R(0.80), SR_R(0.80) }, 0 },
-    { "VeryDarkBrown", { SR_R(0.35), SR_R(0.16), SR_R(0.14) }, 0 },
-    { "Very_Light_Purple", { SR_R(0.94), SR_R(0.81), SR_R(0.99) }, 0 },
-    { "Violet", { SR_R(0.309804), SR_R(0.184314), SR_R(0.309804) }, 0 },
-    { "VioletRed", { SR_R(0.8), SR_R(0.196078), SR_R(0.6) }, 0 },
-    { "Wheat", { SR_R(0.847059), SR_R(0.847059), SR_R(0.74902) }, 0 },
-    { "White", { SR_R(1), SR_R(1), SR_R(1) }, 0 },
-    { "Yellow", { SR_R(1), SR_R(1), SR_R(0) }, 0 },
-    { "YellowGreen", { SR_R(0.6), SR_R(0.8), SR_R(0.196078) }, 0 },
-};
+#if SR_ENABLE_COLORS_INC
 
-const int sr_colors_inc_count = (int)(sizeof sr_colors_inc / sizeof sr_colors_inc[0]);
+/* X(name, red, green, blue, filter): colors.inc's values in millionths;
+ * filter is 1 for Clear (rgbf 1), outside the subset otherwise */
+#define SR_COLORS_INC(X) \
+    X(Aquamarine,         439216,  858824,  576471, 0) \
+    X(BakersChoc,         360000,  200000,   90000, 0) \
+    X(Black,                   0,       0,       0, 0) \
+    X(Blue,                    0,       0, 1000000, 0) \
+    X(BlueViolet,         623520,  372549,  623529, 0) \
+    X(Brass,              710000,  650000,  260000, 0) \
+    X(BrightGold,         850000,  850000,  100000, 0) \
+    X(Bronze,             550000,  470000,  140000, 0) \
+    X(Bronze2,            650000,  490000,  240000, 0) \
+    X(Brown,              647059,  164706,  164706, 0) \
+    X(CadetBlue,          372549,  623529,  623529, 0) \
+    X(Clear,             1000000, 1000000, 1000000, 1) \
+    X(CoolCopper,         850000,  530000,  100000, 0) \
+    X(Copper,             720000,  450000,  200000, 0) \
+    X(Coral,             1000000,  498039,       0, 0) \
+    X(CornflowerBlue,     258824,  258824,  435294, 0) \
+    X(Cyan,                    0, 1000000, 1000000, 0) \
+    X(DarkBrown,          360000,  250000,  200000, 0) \
+    X(DarkGreen,          184314,  309804,  184314, 0) \
+    X(DarkOliveGreen,     309804,  309804,  184314, 0) \
+    X(DarkOrchid,         600000,  196078,  800000, 0) \
+    X(DarkPurple,         530000,  120000,  470000, 0) \
+    X(DarkSlateBlue,      119608,  137255,  556863, 0) \
+    X(DarkSlateGray,      184314,  309804,  309804, 0) \
+    X(DarkSlateGrey,      184314,  309804,  309804, 0) \
+    X(DarkTan,            590000,  410000,  310000, 0) \
+    X(DarkTurquoise,      439216,  576471,  858824, 0) \
+    X(DarkWood,           520000,  370000,  260000, 0) \
+    X(DimGray,            329412,  329412,  329412, 0) \
+    X(DimGrey,            329412,  329412,  329412, 0) \
+    X(DkGreenCopper,      290000,  460000,  430000, 0) \
+    X(DustyRose,          520000,  390000,  390000, 0) \
+    X(Feldspar,           820000,  570000,  460000, 0) \
+    X(Firebrick,          556863,  137255,  137255, 0) \
+    X(Flesh,              960000,  800000,  690000, 0) \
+    X(ForestGreen,        137255,  556863,  137255, 0) \
+    X(Gold,               800000,  498039,  196078, 0) \
+    X(Goldenrod,          858824,  858824,  439216, 0) \
+    X(Gray,               752941,  752941,  752941, 0) \
+    X(Gray05,              50000,   50000,   50000, 0) \
+    X(Gray10,             100000,  100000,  100000, 0) \
+    X(Gray15,             150000,  150000,  150000, 0) \
+    X(Gray20,             200000,  200000,  200000, 0) \
+    X(Gray25,             250000,  250000,  250000, 0) \
+    X(Gray30,             300000,  300000,  300000, 0) \
+    X(Gray35,             350000,  350000,  350000, 0) \
+    X(Gray40,             400000,  400000,  400000, 0) \
+    X(Gray45,             450000,  450000,  450000, 0) \
+    X(Gray50,             500000,  500000,  500000, 0) \
+    X(Gray55,             550000,  550000,  550000, 0) \
+    X(Gray60,             600000,  600000,  600000, 0) \
+    X(Gray65,             650000,  650000,  650000, 0) \
+    X(Gray70,             700000,  700000,  700000, 0) \
+    X(Gray75,             750000,  750000,  750000, 0) \
+    X(Gray80,             800000,  800000,  800000, 0) \
+    X(Gray85,             850000,  850000,  850000, 0) \
+    X(Gray90,             900000,  900000,  900000, 0) \
+    X(Gray95,             950000,  950000,  950000, 0) \
+    X(Green,                   0, 1000000,       0, 0) \
+    X(GreenCopper,        320000,  490000,  460000, 0) \
+    X(GreenYellow,        576471,  858824,  439216, 0) \
+    X(Grey,               752941,  752941,  752941, 0) \
+    X(HuntersGreen,       130000,  370000,  310000, 0) \
+    X(IndianRed,          309804,  184314,  184314, 0) \
+    X(Khaki,              623529,  623529,  372549, 0) \
+    X(LightBlue,          749020,  847059,  847059, 0) \
+    X(LightGray,          658824,  658824,  658824, 0) \
+    X(LightGrey,          658824,  658824,  658824, 0) \
+    X(LightSteelBlue,     560784,  560784,  737255, 0) \
+    X(LightWood,          910000,  760000,  650000, 0) \
+    X(Light_Purple,       870000,  580000,  980000, 0) \
+    X(LimeGreen,          196078,  800000,  196078, 0) \
+    X(Magenta,           1000000,       0, 1000000, 0) \
+    X(MandarinOrange,     890000,  470000,  200000, 0) \
+    X(Maroon,             556863,  137255,  419608, 0) \
+    X(Med_Purple,         730000,  160000,  960000, 0) \
+    X(MediumAquamarine,   196078,  800000,  600000, 0) \
+    X(MediumBlue,         196078,  196078,  800000, 0) \
+    X(MediumForestGreen,  419608,  556863,  137255, 0) \
+    X(MediumGoldenrod,    917647,  917647,  678431, 0) \
+    X(MediumOrchid,       576471,  439216,  858824, 0) \
+    X(MediumSeaGreen,     258824,  435294,  258824, 0) \
+    X(MediumSlateBlue,    498039,       0, 1000000, 0) \
+    X(MediumSpringGreen,  498039, 1000000,       0, 0) \
+    X(MediumTurquoise,    439216,  858824,  858824, 0) \
+    X(MediumVioletRed,    858824,  439216,  576471, 0) \
+    X(MediumWood,         650000,  500000,  390000, 0) \
+    X(Mica,                    0,       0,       0, 0) \
+    X(MidnightBlue,       184314,  184314,  309804, 0) \
+    X(Navy,               137255,  137255,  556863, 0) \
+    X(NavyBlue,           137255,  137255,  556863, 0) \
+    X(NeonBlue,           300000,  300000, 1000000, 0) \
+    X(NeonPink,          1000000,  430000,  780000, 0) \
+    X(NewMidnightBlue,         0,       0,  610000, 0) \
+    X(NewTan,             920000,  780000,  620000, 0) \
+    X(OldGold,            810000,  710000,  230000, 0) \
+    X(Orange,            1000000,  500000,       0, 0) \
+    X(OrangeRed,         1000000,  250000,       0, 0) \
+    X(Orchid,             858824,  439216,  858824, 0) \
+    X(PaleGreen,          560784,  737255,  560784, 0) \
+    X(Pink,               737255,  560784,  560784, 0) \
+    X(Plum,               917647,  678431,  917647, 0) \
+    X(Quartz,             850000,  850000,  950000, 0) \
+    X(Red,               1000000,       0,       0, 0) \
+    X(RichBlue,           350000,  350000,  670000, 0) \
+    X(Salmon,             435294,  258824,  258824, 0) \
+    X(Scarlet,            550000,   90000,   90000, 0) \
+    X(SeaGreen,           137255,  556863,  419608, 0) \
+    X(SemiSweetChoc,      420000,  260000,  150000, 0) \
+    X(Sienna,             556863,  419608,  137255, 0) \
+    X(Silver,             900000,  910000,  980000, 0) \
+    X(SkyBlue,            196078,  600000,  800000, 0) \
+    X(SlateBlue,               0,  498039, 1000000, 0) \
+    X(SpicyPink,         1000000,  110000,  680000, 0) \
+    X(SpringGreen,             0, 1000000,  498039, 0) \
+    X(SteelBlue,          137255,  419608,  556863, 0) \
+    X(SummerSky,          220000,  690000,  870000, 0) \
+    X(Tan,                858824,  576471,  439216, 0) \
+    X(Thistle,            847059,  749020,  847059, 0) \
+    X(Turquoise,          678431,  917647,  917647, 0) \
+    X(VLightGray,         800000,  800000,  800000, 0) \
+    X(VLightGrey,         800000,  800000,  800000, 0) \
+    X(VeryDarkBrown,      350000,  160000,  140000, 0) \
+    X(Very_Light_Purple,  940000,  810000,  990000, 0) \
+    X(Violet,             309804,  184314,  309804, 0) \
+    X(VioletRed,          800000,  196078,  600000, 0) \
+    X(Wheat,              847059,  847059,  749020, 0) \
+    X(White,             1000000, 1000000, 1000000, 0) \
+    X(Yellow,            1000000, 1000000,       0, 0) \
+    X(YellowGreen,        600000,  800000,  196078, 0)
+
+/* three 20-bit channels and the filter bit in two words */
+typedef struct sr_packed_colour {
+    uint32_t lo;     /* red | green's low 12 bits << 20 */
+    uint32_t hi;     /* green's high 8 bits | blue << 8 | filter << 28 */
+} sr_packed_colour;
+
+#define SR_COLOUR_PACK(name, r, g, b, f) \
+    { (uint32_t)(r) | ((uint32_t)(g) & 0xfffu) << 20, (uint32_t)(g) >> 12 | (uint32_t)(b) << 8 | (uint32_t)(f) << 28 },
+#define SR_COLOUR_NAME(name, r, g, b, f) #name "\0"
+
+static const sr_packed_colour sr_colour_values[] = { SR_COLORS_INC(SR_COLOUR_PACK) };
+static const char sr_colour_names[] = SR_COLORS_INC(SR_COLOUR_NAME);
+
+static sr_real sr_colour_channel(uint32_t millionths)
+{
+    sr_real v = 0;
+    (void)sr_real_from_decimal(millionths, -6, &v);   /* <= 1: always in range */
+    return v;
+}
+
+int sr_colors_inc_find(const char *name, size_t len, sr_real rgbf[4])
+{
+    const char *s = sr_colour_names;
+    size_t i;
+    for (i = 0; i < sizeof sr_colour_values / sizeof sr_colour_values[0]; i++) {
+        if (sr_streq_n(name, len, s)) {
+            uint32_t lo = sr_colour_values[i].lo, hi = sr_colour_values[i].hi;
+            rgbf[0] = sr_colour_channel(lo & 0xfffffu);
+            rgbf[1] = sr_colour_channel(lo >> 20 | (hi & 0xffu) << 12);
+            rgbf[2] = sr_colour_channel((hi >> 8) & 0xfffffu);
+            rgbf[3] = sr_from_int((int32_t)(hi >> 28));
+            return 1;
+        }
+        s += sr_strlen(s) + 1;
+    }
+    return 0;
+}
+
+#endif

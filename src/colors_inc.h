@@ -2,15 +2,13 @@
 #ifndef SR_COLORS_INC_H
 #define SR_COLORS_INC_H
 
+#include <stddef.h>
 #include "scanray/sr_real.h"
 
-typedef struct sr_named_colour {
-    const char *name;
-    sr_real rgb[3];
-    int filter;      /* 1 for Clear (rgbf 1): transparency, outside the subset */
-} sr_named_colour;
-
-extern const sr_named_colour sr_colors_inc[];   /* sorted by name (strcmp order) */
-extern const int sr_colors_inc_count;
+#if SR_ENABLE_COLORS_INC
+/* The colour colors.inc names name[0..len): 1 and its red, green, blue and
+ * filter in rgbf, or 0 if colors.inc has no such name. */
+int sr_colors_inc_find(const char *name, size_t len, sr_real rgbf[4]);
+#endif
 
 #endif

@@ -1,6 +1,7 @@
 /* keywords.c - which words are scanray's keywords, and which are POV-Ray
  * keywords outside the subset (so 'torus' gets "unsupported keyword", not
- * "undeclared identifier"). Both lists are sorted for binary search. */
+ * "undeclared identifier"). Both lists are sorted for binary search; the
+ * second is compiled out with SR_ENABLE_UNSUPPORTED_KEYWORDS=0. */
 #include "parse.h"
 #include "util.h"
 
@@ -18,6 +19,7 @@ static const char *const sr_keywords[] = {
     "variance", "version", "x", "y", "yes", "z",
 };
 
+#if SR_ENABLE_UNSUPPORTED_KEYWORDS
 static const char *const sr_unsupported[] = {
     "aa_level", "aa_threshold", "absorption", "accuracy", "acos", "acosh",
     "adc_bailout_radiosity", "agate", "agate_turb", "albedo", "all", "alpha",
@@ -70,6 +72,7 @@ static const char *const sr_unsupported[] = {
     "vlength", "vnormalize", "vrotate", "vstr", "warp", "water_level", "waves", "wood",
     "wrinkles",
 };
+#endif
 
 static int sr_in_sorted(const char *const *list, int n, const char *name, size_t len)
 {
@@ -83,5 +86,11 @@ int sr_is_known_keyword(const char *name, size_t len)
 
 int sr_is_unsupported_keyword(const char *name, size_t len)
 {
+#if SR_ENABLE_UNSUPPORTED_KEYWORDS
     return sr_in_sorted(sr_unsupported, (int)(sizeof sr_unsupported / sizeof *sr_unsupported), name, len);
+#else
+    (void)name;
+    (void)len;
+    return 0;                 /* the list is compiled out: the word is an identifier */
+#endif
 }

@@ -241,19 +241,20 @@ int sr_parse_colour(sr_parser *p, sr_value *out)
 
 int sr_lookup_builtin_colour(const sr_parser *p, const char *name, size_t len, sr_value *out)
 {
+#if SR_ENABLE_COLORS_INC
+    sr_real rgbf[4];
     int i;
-    if (!p->colors_included)
-        return 0;
-    i = sr_sorted_find(sr_colors_inc, (size_t)sr_colors_inc_count, sizeof sr_colors_inc[0], name, len);
-    if (i < 0)
+    if (!p->colors_included || !sr_colors_inc_find(name, len, rgbf))
         return 0;
     sr_memzero(out, sizeof *out);
     out->kind = SR_V_COLOUR;
-    out->v[0] = sr_colors_inc[i].rgb[0];
-    out->v[1] = sr_colors_inc[i].rgb[1];
-    out->v[2] = sr_colors_inc[i].rgb[2];
-    out->v[3] = sr_from_int(sr_colors_inc[i].filter);
+    for (i = 0; i < 4; i++)
+        out->v[i] = rgbf[i];
     return 1;
+#else
+    (void)p; (void)name; (void)len; (void)out;
+    return 0;                    /* #include "colors.inc" was refused */
+#endif
 }
 
 static int sr_parse_identifier(sr_parser *p, sr_value *out)

@@ -108,6 +108,10 @@ static int sr_parse_directive(sr_parser *p)
             return sr_fail(p, SR_ERR_UNSUPPORTED, "cannot include \"", file,
                            "\": only \"colors.inc\" is built in");
         }
+#if !SR_ENABLE_COLORS_INC
+        return sr_fail_at(p, SR_ERR_UNSUPPORTED, line, col,
+                          "colors.inc was compiled out (SR_ENABLE_COLORS_INC=0)", "", "");
+#endif
         p->colors_included = 1;
         sr_version_colors_inc(p, line, col);
         sr_next(p);

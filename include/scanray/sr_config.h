@@ -27,6 +27,19 @@
 #define SR_ENABLE_REFLECTION 1    /* finish { reflection } */
 #endif
 
+/* Optional tables: what they cost in flash, port/cortex-m/README.md. */
+#ifndef SR_ENABLE_COLORS_INC
+#define SR_ENABLE_COLORS_INC 1    /* #include "colors.inc" (its 130 named colours built in);
+                                     off, the #include fails at its line:col */
+#endif
+#ifndef SR_ENABLE_UNSUPPORTED_KEYWORDS
+#define SR_ENABLE_UNSUPPORTED_KEYWORDS 1  /* the names of POV-Ray's 331 keywords outside the
+                                     subset, so 'torus' is "unsupported keyword 'torus'";
+                                     off, such a word reads as an identifier: "unknown
+                                     keyword" or "undeclared identifier" at the same
+                                     line:col, and it can be #declared */
+#endif
+
 /* Limits. Each bounds a loop, a recursion or a table. */
 #ifndef SR_MAX_LIGHTS
 #define SR_MAX_LIGHTS 16          /* light_source statements per scene */

@@ -336,6 +336,59 @@ static void test_colors_inc(void **state)
                "transparent");
 }
 
+/* The built-in table (packed for small boards, src/colors_inc.c) holds, bit
+ * for bit, what scanray's parser makes of POV-Ray 3.7's colors.inc itself:
+ * every '#declare Name = ...;' of the file is parsed as scanray text, and
+ * 'color Name' after them equals 'color Name' after #include "colors.inc".
+ * Clear (rgbf 1) is left out: a background refuses its filter. */
+#define SR_COLORS_INC_FILE "/usr/share/povray-3.7/include/colors.inc"
+static void test_colors_inc_is_the_file(void **state)
+{
+    static char decls[1 << 16], name[64], expr[96];
+    char line[512];
+    size_t used = 0;
+    int n = 0, checked = 0, i;
+    FILE *f = fopen(SR_COLORS_INC_FILE, "r");
+    (void)state;
+    if (!f) {
+        const char *ci = getenv("CI");
+        print_message("no " SR_COLORS_INC_FILE " (Debian package povray-includes)\n");
+        if (ci && strcmp(ci, "true") == 0)
+            fail();
+        skip();
+    }
+    while (fgets(line, sizeof line, f)) {
+        size_t len = strlen(line);
+        if (strncmp(line, "#declare ", 9) != 0)
+            continue;
+        assert_true(used + len < sizeof decls);
+        memcpy(decls + used, line, len + 1);
+        used += len;
+    }
+    fclose(f);
+    /* every declared name, in the order of the file */
+    for (i = 0; decls[i]; i++) {
+        if ((i == 0 || decls[i - 1] == '\n') && sscanf(decls + i, "#declare %63[A-Za-z0-9_]", name) == 1) {
+            sr_rgb want, got;
+            n++;
+            if (strcmp(name, "Colors_Inc_Temp") == 0 || strcmp(name, "Clear") == 0)
+                continue;
+            snprintf(expr, sizeof expr, "color %s", name);
+            want = colour_of(decls, expr);
+            got = colour_of("#include \"colors.inc\"", expr);
+            if (memcmp(&want, &got, sizeof want) != 0) {
+                print_error("%s: colors.inc gives %.9g %.9g %.9g, the built-in table %.9g %.9g %.9g\n", name,
+                            (double)want.r, (double)want.g, (double)want.b, (double)got.r, (double)got.g,
+                            (double)got.b);
+                fail();
+            }
+            checked++;
+        }
+    }
+    assert_true(checked > 0);
+    assert_int_equal(checked, n - 2);      /* all but the two left out */
+}
+
 /* ---- #declare ----------------------------------------------------------- */
 
 static void test_declare_and_reuse(void **state)
@@ -1338,6 +1391,7 @@ int main(void)
         cmocka_unit_test(test_expression_errors),
         cmocka_unit_test(test_colours),
         cmocka_unit_test(test_colors_inc),
+        cmocka_unit_test(test_colors_inc_is_the_file),
         cmocka_unit_test(test_declare_and_reuse),
         cmocka_unit_test(test_declare_errors),
         cmocka_unit_test(test_global_settings_and_background),
