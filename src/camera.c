@@ -12,7 +12,7 @@
 
 /* ---- the basis, from the parser's record of the items ------------------ */
 
-static sr_status sr_camera_fail(const sr_context *ctx, sr_error *err, sr_status st, int line, int col,
+static sr_status (sr_camera_fail)(const sr_context *ctx, sr_error *err, sr_status st, int line, int col,
                                 const char *msg)
 {
     if (err) {
@@ -22,10 +22,11 @@ static sr_status sr_camera_fail(const sr_context *ctx, sr_error *err, sr_status 
         err->line = line;
         err->col = col;
         sr_sb_init(&sb, err->msg, sizeof err->msg);
-        sr_sb_puts(&sb, msg);
+        sr_sb_message(&sb, st, msg);
     }
     return st;
 }
+#define sr_camera_fail(ctx, err, st, line, col, msg) (sr_camera_fail)(ctx, err, st, line, col, SR_MSG(msg))
 
 #define SR_CAM_TRY(expr) do { sr_status st_ = (expr); if (st_ != SR_OK) return st_; } while (0)
 

@@ -8,7 +8,7 @@
 #include "parse.h"
 #include "util.h"
 
-static sr_status sr_set_error(sr_error *err, sr_status st, const char *file, const char *a, const char *b)
+static sr_status (sr_set_error)(sr_error *err, sr_status st, const char *file, const char *a, const char *b)
 {
     if (err) {
         sr_strbuf sb;
@@ -16,23 +16,25 @@ static sr_status sr_set_error(sr_error *err, sr_status st, const char *file, con
         err->file = file;
         err->line = err->col = 0;
         sr_sb_init(&sb, err->msg, sizeof err->msg);
-        sr_sb_puts(&sb, a);
+        sr_sb_message(&sb, st, a);
         if (b)
             sr_sb_puts(&sb, b);
     }
     return st;
 }
+#define sr_set_error(err, st, file, a, b) (sr_set_error)(err, st, file, SR_MSG(a), SR_MSG(b))
 
-static sr_status sr_light_error(sr_error *err, sr_status st, const char *file, const sr_light *l,
+static sr_status (sr_light_error)(sr_error *err, sr_status st, const char *file, const sr_light *l,
                                 const char *msg)
 {
-    sr_set_error(err, st, file, msg, 0);
+    (sr_set_error)(err, st, file, msg, 0);
     if (err) {
         err->line = l->line;
         err->col = l->col;
     }
     return st;
 }
+#define sr_light_error(err, st, file, l, msg) (sr_light_error)(err, st, file, l, SR_MSG(msg))
 
 static sr_status sr_prepare_lights(sr_context *ctx, sr_error *err, const char *file)
 {
@@ -166,7 +168,8 @@ sr_status sr_create(sr_context **out, void *mem, size_t mem_size, const sr_confi
         if (err) {
             sr_strbuf sb;
             int line = err->line, col = err->col;
-            sr_set_error(err, SR_ERR_NOMEM, file, "memory block too small for this scene: ", 0);
+            /* kept whole without SR_ENABLE_MESSAGES: only the board knows its block */
+            (sr_set_error)(err, SR_ERR_NOMEM, file, "memory block too small for this scene: ", 0);
             err->line = line;
             err->col = col;
             sr_sb_init(&sb, err->msg + sr_strlen(err->msg), sizeof err->msg - sr_strlen(err->msg));

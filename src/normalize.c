@@ -116,7 +116,7 @@ static sr_vec3 sr_shift3(sr_vec3 v, int k)
     return sr_v3(sr_shift(v.x, k), sr_shift(v.y, k), sr_shift(v.z, k));
 }
 
-static sr_status sr_normalize_error(sr_error *err, int line, int col, const char *msg)
+static sr_status (sr_normalize_error)(sr_error *err, int line, int col, const char *msg)
 {
     if (err) {
         sr_strbuf sb;
@@ -124,10 +124,11 @@ static sr_status sr_normalize_error(sr_error *err, int line, int col, const char
         err->line = line;
         err->col = col;
         sr_sb_init(&sb, err->msg, sizeof err->msg);
-        sr_sb_puts(&sb, msg);
+        sr_sb_message(&sb, SR_ERR_RANGE, msg);
     }
     return SR_ERR_RANGE;
 }
+#define sr_normalize_error(err, line, col, msg) (sr_normalize_error)(err, line, col, SR_MSG(msg))
 
 #define SR_LIGHT_REACH ((int64_t)(SR_FX_SCENE_MAX + 1) << SR_FX_FRAC_BITS)   /* 16384 */
 #define SR_FAR_REACH ((int64_t)SR_ORIGIN_MAX)

@@ -6,6 +6,7 @@
 #include "lex.h"
 #include "real.h"
 #include "scene.h"
+#include "util.h"
 
 #define SR_PARSE_STR_(x) #x
 #define SR_PARSE_STR(x) SR_PARSE_STR_(x)
@@ -99,6 +100,14 @@ int sr_fail_at(sr_parser *p, sr_status st, int line, int col, const char *a, con
 int sr_fail(sr_parser *p, sr_status st, const char *a, const char *b, const char *c);
 int sr_fail_token(sr_parser *p, const char *what);   /* "expected X, found 'tok'" */
 int sr_fail_lex(sr_parser *p);                       /* the scanner's error */
+#if !SR_ENABLE_MESSAGES
+/* The words compiled out: the strings vanish with the arguments that carry
+ * them, the status and line:col stay (sr_config.h). */
+#define sr_fail_at(p, st, line, col, a, b, c) (sr_fail_at)(p, st, line, col, SR_MSG(a), SR_MSG(b), SR_MSG(c))
+#define sr_fail(p, st, a, b, c) \
+    (sr_fail_at)(p, st, (p)->tok.line, (p)->tok.col, SR_MSG(a), SR_MSG(b), SR_MSG(c))
+#define sr_fail_token(p, what) (sr_fail_token)(p, SR_MSG(what))
+#endif
 #define SR_TRY(expr) do { if ((expr) < 0) return -1; } while (0)
 
 void sr_next(sr_parser *p);
@@ -116,6 +125,9 @@ void sr_leave(sr_parser *p);
 int sr_parse_expression(sr_parser *p, sr_value *out);
 int sr_parse_float(sr_parser *p, sr_real *out);
 int sr_parse_int(sr_parser *p, int lo, int hi, const char *what, int *out);
+#if !SR_ENABLE_MESSAGES
+#define sr_parse_int(p, lo, hi, what, out) (sr_parse_int)(p, lo, hi, SR_MSG(what), out)
+#endif
 int sr_parse_vector(sr_parser *p, sr_vec3 *out);
 /* a op b ('+', '-', '*', '/'), -1 if it leaves the parse range */
 int sr_parse_arith(char op, sr_real a, sr_real b, sr_real *out);

@@ -464,11 +464,14 @@ int sr_parse_float(sr_parser *p, sr_real *out)
     return 0;
 }
 
-int sr_parse_int(sr_parser *p, int lo, int hi, const char *what, int *out)
+int (sr_parse_int)(sr_parser *p, int lo, int hi, const char *what, int *out)
 {
     sr_real x;
     int line = p->tok.line, col = p->tok.col;
     int32_t i;
+#if !SR_ENABLE_MESSAGES
+    (void)what;
+#endif
     SR_TRY(sr_parse_float(p, &x));
     char range[32];
     sr_strbuf sb;

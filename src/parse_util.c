@@ -2,7 +2,7 @@
 #include "parse.h"
 #include "util.h"
 
-int sr_fail_at(sr_parser *p, sr_status st, int line, int col, const char *a, const char *b, const char *c)
+int (sr_fail_at)(sr_parser *p, sr_status st, int line, int col, const char *a, const char *b, const char *c)
 {
     sr_strbuf sb;
     if (p->failed)
@@ -15,26 +15,44 @@ int sr_fail_at(sr_parser *p, sr_status st, int line, int col, const char *a, con
         p->err->line = line;
         p->err->col = col;
         sr_sb_init(&sb, p->err->msg, sizeof p->err->msg);
+#if SR_ENABLE_MESSAGES
         if (a) sr_sb_puts(&sb, a);
         if (b) sr_sb_puts(&sb, b);
         if (c) sr_sb_puts(&sb, c);
+#else
+        (void)a;
+        (void)b;
+        (void)c;
+        sr_sb_message(&sb, st, 0);
+#endif
     }
     return -1;
 }
 
-int sr_fail(sr_parser *p, sr_status st, const char *a, const char *b, const char *c)
+int (sr_fail)(sr_parser *p, sr_status st, const char *a, const char *b, const char *c)
 {
+#if !SR_ENABLE_MESSAGES
+    (void)a;
+    (void)b;
+    (void)c;
+#endif
     return sr_fail_at(p, st, p->tok.line, p->tok.col, a, b, c);
 }
 
 /* "expected X, found 'tok'": the token text is quoted, cut to 32 bytes and
  * kept printable whatever bytes the file holds. */
-int sr_fail_token(sr_parser *p, const char *what)
+int (sr_fail_token)(sr_parser *p, const char *what)
 {
     char msg[128];
     sr_strbuf sb;
     if (p->tok.kind == SR_TOK_ERROR)   /* the scanner's own words are better */
         return sr_fail_lex(p);
+#if !SR_ENABLE_MESSAGES
+    (void)what;
+    (void)msg;
+    (void)sb;
+    return sr_fail(p, SR_ERR_SYNTAX, 0, 0, 0);
+#endif
     sr_sb_init(&sb, msg, sizeof msg);
     sr_sb_puts(&sb, "expected ");
     sr_sb_puts(&sb, what);

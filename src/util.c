@@ -43,6 +43,16 @@ void sr_sb_putint(sr_strbuf *sb, long v)
     }
 }
 
+void sr_sb_message(sr_strbuf *sb, sr_status st, const char *msg)
+{
+    if (msg) {
+        sr_sb_puts(sb, msg);
+    } else {
+        sr_sb_puts(sb, sr_strerror(st));
+        sr_sb_puts(sb, SR_MESSAGES_OUT);
+    }
+}
+
 int sr_streq_n(const char *a, size_t alen, const char *b)
 {
     size_t i;

@@ -5,6 +5,9 @@
 #include <stddef.h>
 #include <stdint.h>
 
+#include "scanray/sr_config.h"
+#include "scanray/sr_status.h"
+
 /* The compiler turns these into inline code or calls to memset/memcpy, the
  * only library symbols the core may need (a bare-metal port supplies them:
  * port/common/sr_mem.c). */
@@ -22,6 +25,19 @@ void sr_sb_init(sr_strbuf *sb, char *buf, size_t cap);
 void sr_sb_puts(sr_strbuf *sb, const char *s);
 void sr_sb_putn(sr_strbuf *sb, const char *s, size_t n);
 void sr_sb_putint(sr_strbuf *sb, long v);
+
+/* A message's words; with SR_ENABLE_MESSAGES=0 (sr_config.h) a null pointer
+ * instead, and the argument, though it counts as used, is never evaluated,
+ * so its string is not in the image. */
+#if SR_ENABLE_MESSAGES
+#define SR_MSG(s) (s)
+#else
+#define SR_MSG(s) ((void)sizeof(s), (const char *)0)
+#endif
+/* What follows the status's text when the words are compiled out. */
+#define SR_MESSAGES_OUT " (message compiled out, SR_ENABLE_MESSAGES=0: scanray on the host prints it)"
+/* msg, or for a null msg st's text and SR_MESSAGES_OUT */
+void sr_sb_message(sr_strbuf *sb, sr_status st, const char *msg);
 
 int sr_streq_n(const char *a, size_t alen, const char *b); /* a[0..alen) == NUL-terminated b */
 

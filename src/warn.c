@@ -5,7 +5,7 @@
 #include "util.h"
 #include "warn.h"
 
-void sr_warn(const sr_context *ctx, int line, int col, const char *fmt, ...)
+void (sr_warn)(const sr_context *ctx, int line, int col, const char *fmt, ...)
 {
     sr_error w;
     sr_strbuf sb;
@@ -18,6 +18,13 @@ void sr_warn(const sr_context *ctx, int line, int col, const char *fmt, ...)
     w.line = line;
     w.col = col;
     sr_sb_init(&sb, w.msg, sizeof w.msg);
+#if !SR_ENABLE_MESSAGES
+    (void)ap;
+    (void)f;
+    (void)fmt;
+    sr_sb_puts(&sb, "warning");
+    sr_sb_puts(&sb, SR_MESSAGES_OUT);
+#else
     va_start(ap, fmt);
     for (f = fmt; *f; f++) {
         if (*f != '%' || !f[1]) {
@@ -38,5 +45,6 @@ void sr_warn(const sr_context *ctx, int line, int col, const char *fmt, ...)
         }
     }
     va_end(ap);
+#endif
     ctx->cfg.warn(ctx->cfg.warn_user, &w);
 }

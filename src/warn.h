@@ -10,5 +10,12 @@
  * printf subset: %s (a NUL-terminated string), %d (an int), %c, %%. The
  * message is cut to fit sr_error.msg. Does nothing without a callback. */
 void sr_warn(const sr_context *ctx, int line, int col, const char *fmt, ...);
+#if !SR_ENABLE_MESSAGES
+/* The words compiled out (sr_config.h): "warning" at the same line:col.
+ * sr_warn_args is never defined: under sizeof the arguments count as used
+ * and are never evaluated. */
+int sr_warn_args(const char *fmt, ...);
+#define sr_warn(ctx, line, col, ...) ((void)sizeof sr_warn_args(__VA_ARGS__), (sr_warn)(ctx, line, col, 0))
+#endif
 
 #endif

@@ -39,6 +39,13 @@
                                      keyword" or "undeclared identifier" at the same
                                      line:col, and it can be #declared */
 #endif
+#ifndef SR_ENABLE_MESSAGES
+#define SR_ENABLE_MESSAGES 1      /* the words of the parser's errors and warnings; off
+                                     (a board's flash), an error keeps its status, file
+                                     and line:col and its message is the status's text:
+                                     scanray built with them (the host CLI) prints the
+                                     full message for the same scene */
+#endif
 
 /* Limits. Each bounds a loop, a recursion or a table. */
 #ifndef SR_MAX_LIGHTS

@@ -18,7 +18,7 @@
 # Knobs: SR_CM_SCENE, SR_CM_W, SR_CM_H (the embedded scene and image size),
 # SR_CM_BLOCK (the core's memory block, bytes), SR_CM_STACK (stack bytes),
 # SR_CM_CONFIG (extra -D for core and port, e.g. -DSR_MAX_ADAPTIVE_SIZE=17),
-# SR_CM_UNSUPPORTED_KEYWORDS (0: the core without that list),
+# SR_CM_UNSUPPORTED_KEYWORDS, SR_CM_MESSAGES (0: the core without them),
 # SR_CM_TIMEOUT (seconds per QEMU run), SR_CM_OPT (-Os), SR_CM_LTO (-flto
 # ...; empty: no LTO), QEMU_SYSTEM_ARM, HOSTCC.
 # CROSS_COMPILE defaults to arm-none-eabi-; CC= on the command line wins.
@@ -58,14 +58,19 @@ SR_CM_M3_SRCS :=
 SR_CM_M3_KIND := float
 endif
 
-# The core's tables on a board (include/scanray/sr_config.h): colors.inc stays
-# (every bundled scene includes it); the 331 names of POV-Ray's keywords
-# outside the subset are left out (such a word reads as an identifier: the
-# scene still fails at its line:col, with "unknown keyword" or "undeclared
-# identifier" where the host says "unsupported keyword").
-# SR_CM_UNSUPPORTED_KEYWORDS=1 puts the list back.
+# The core's optional tables on a board (include/scanray/sr_config.h):
+# colors.inc stays (every bundled scene includes it); the 331 names of
+# POV-Ray's keywords outside the subset are left out (such a word reads as an
+# identifier: the scene still fails at its line:col, "unknown keyword" or
+# "undeclared identifier" where the host says "unsupported keyword"); so are
+# the words of the parser's messages (an error keeps its status and
+# line:col: "FILE:LINE:COL: syntax error (message compiled out, ...)"; the
+# host CLI prints the full message for the same scene).
+# SR_CM_UNSUPPORTED_KEYWORDS=1 / SR_CM_MESSAGES=1 put them back.
 SR_CM_UNSUPPORTED_KEYWORDS ?= 0
-SR_CM_BOARD_CONFIG := -DSR_ENABLE_UNSUPPORTED_KEYWORDS=$(SR_CM_UNSUPPORTED_KEYWORDS)
+SR_CM_MESSAGES ?= 0
+SR_CM_BOARD_CONFIG := -DSR_ENABLE_UNSUPPORTED_KEYWORDS=$(SR_CM_UNSUPPORTED_KEYWORDS) \
+                      -DSR_ENABLE_MESSAGES=$(SR_CM_MESSAGES)
 
 SR_CM_CPU_M3 := -mcpu=cortex-m3 -mthumb -mfloat-abi=soft
 SR_CM_CPU_M4F := -mcpu=cortex-m4 -mthumb -mfpu=fpv4-sp-d16 -mfloat-abi=hard
@@ -154,7 +159,7 @@ $(eval $(call SR_CM_IMAGE,m4f,$(SR_CM_ELF_M4F),$(SR_CM_CPU_M4F),-DSR_FIXED=0 $(S
 
 # The M3 image with each feature compiled out, then all of them: link only
 # (soft_2x2.pov needs area lights and colors.inc, so those variants would
-# not render). Then the image with the unsupported-keyword list put back.
+# not render). Then the image with each table the board leaves out put back.
 SR_CM_FEATURES := dof area_lights reflection colors_inc
 SR_CM_FEAT_DEF_dof := -DSR_ENABLE_DOF=0
 SR_CM_FEAT_DEF_area_lights := -DSR_ENABLE_AREA_LIGHTS=0
@@ -162,9 +167,11 @@ SR_CM_FEAT_DEF_reflection := -DSR_ENABLE_REFLECTION=0
 SR_CM_FEAT_DEF_colors_inc := -DSR_ENABLE_COLORS_INC=0
 SR_CM_FEAT_DEF_all := -DSR_ENABLE_DOF=0 -DSR_ENABLE_AREA_LIGHTS=0 -DSR_ENABLE_REFLECTION=0 -DSR_ENABLE_COLORS_INC=0
 SR_CM_FEAT_ELFS := $(foreach f,$(SR_CM_FEATURES) all,$(BUILD)/features/scanray-no-$(f).elf) \
-                   $(BUILD)/features/scanray-with-unsupported_keywords.elf
+                   $(BUILD)/features/scanray-with-unsupported_keywords.elf \
+                   $(BUILD)/features/scanray-with-messages.elf
 $(foreach f,$(SR_CM_FEATURES) all,$(eval $(call SR_CM_IMAGE,no-$(f),$(BUILD)/features/scanray-no-$(f).elf,$(SR_CM_CPU_M3),$(SR_CM_M3_MATH) $(SR_CM_BOARD_CONFIG) $(SR_CM_FEAT_DEF_$(f)),$(SR_CM_M3_SRCS))))
-$(eval $(call SR_CM_IMAGE,with-unsupported_keywords,$(BUILD)/features/scanray-with-unsupported_keywords.elf,$(SR_CM_CPU_M3),$(SR_CM_M3_MATH) -DSR_ENABLE_UNSUPPORTED_KEYWORDS=1,$(SR_CM_M3_SRCS)))
+$(eval $(call SR_CM_IMAGE,with-unsupported_keywords,$(BUILD)/features/scanray-with-unsupported_keywords.elf,$(SR_CM_CPU_M3),$(SR_CM_M3_MATH) -DSR_ENABLE_UNSUPPORTED_KEYWORDS=1 -DSR_ENABLE_MESSAGES=$(SR_CM_MESSAGES),$(SR_CM_M3_SRCS)))
+$(eval $(call SR_CM_IMAGE,with-messages,$(BUILD)/features/scanray-with-messages.elf,$(SR_CM_CPU_M3),$(SR_CM_M3_MATH) -DSR_ENABLE_UNSUPPORTED_KEYWORDS=$(SR_CM_UNSUPPORTED_KEYWORDS) -DSR_ENABLE_MESSAGES=1,$(SR_CM_M3_SRCS)))
 
 # an image that faults on purpose, to check the fault report
 SR_CM_ELF_FAULT := $(BUILD)/test/scanray-fault.elf
