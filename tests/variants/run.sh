@@ -7,7 +7,9 @@
 #     "FILE:LINE:COL: ... compiled out", LINE and COL > 0;
 #   - any other scene renders byte for byte as the full build renders it.
 # Which features a scene needs is read from the full build's --stats
-# (blur_samples > 1, area_lights > 0, reflective_objects > 0).
+# (blur_samples > 1, area_lights > 0, reflective_objects > 0). Then the
+# optional tables (SR_ENABLE_COLORS_INC, SR_ENABLE_UNSUPPORTED_KEYWORDS,
+# SR_ENABLE_MESSAGES): see their block at the end.
 #
 # usage: tests/variants/run.sh FULL_SCANRAY OUTDIR
 set -uo pipefail
@@ -88,6 +90,75 @@ for area in 0 1; do
     done
   done
 done
+# ---- the optional tables, one build each (the features above on):
+# SR_ENABLE_COLORS_INC=0: every bundled scene that includes colors.inc is
+#   refused with exit 2, "FILE:LINE:COL: colors.inc was compiled out" at its
+#   #include, and no image; a scene in plain rgb renders as the full build's.
+# SR_ENABLE_UNSUPPORTED_KEYWORDS=0, SR_ENABLE_MESSAGES=0: every bundled scene
+#   renders byte for byte as the full build renders it; a scene with a
+#   POV-Ray keyword outside the subset still fails with exit 2 at the
+#   line:col the full build names (without messages: "unsupported feature
+#   (message compiled out", the status's text).
+plain=$out/plain_rgb.pov
+printf '%s\n' '#version 3.7;' 'global_settings { assumed_gamma 1.0 }' 'camera { location <0, 1, -4> look_at <0, 0.5, 0> }' \
+    'light_source { <2, 4, -3> rgb 1 }' 'plane { y, 0 pigment { rgb <0.3, 0.6, 0.2> } }' \
+    'sphere { <0, 1, 0>, 1 pigment { rgb <0.8, 0.2, 0.1> } finish { phong 0.5 } }' > "$plain"
+torus=$out/torus_kw.pov
+printf '%s\n' '#version 3.7;' 'global_settings { assumed_gamma 1.0 }' 'camera { location <0, 1, -4> look_at 0 }' \
+    'light_source { <2, 4, -3> rgb 1 }' '  torus { 1, 0.25 pigment { rgb 1 } }' > "$torus"
+for math in float fixed; do
+    "$full" -q --math $math -W $W -H $H -o "$out/plain_rgb.full.$math.ppm" "$plain" || bad "plain_rgb: the full build failed"
+done
+"$full" -q -W $W -H $H -o "$out/torus.full.ppm" "$torus" 2> "$out/torus.full.err" && bad "torus_kw: the full build rendered it"
+torus_at=$(grep -oE 'torus_kw\.pov:[0-9]+:[0-9]+:' "$out/torus.full.err")
+[[ $torus_at == "torus_kw.pov:5:3:" ]] || bad "torus_kw: the full build says '$(cat "$out/torus.full.err")'"
+for table in colors_inc unsupported_keywords messages; do
+    tag="no-$table"
+    flag="-DSR_ENABLE_$(tr a-z A-Z <<<"$table")=0"
+    if ! make -s -C "$root" O="$out/$tag" WERROR=1 SR_CONFIG_FLAGS="$flag" \
+            "$out/$tag/host/scanray" > "$out/$tag.build.log" 2>&1; then
+        bad "$tag: does not build with -Werror (see $out/$tag.build.log)"
+        sed -n '1,20p' "$out/$tag.build.log"
+        continue
+    fi
+    ok
+    cli=$out/$tag/host/scanray
+    for scene in "$root"/scenes/*.pov "$plain"; do
+        name=$(basename "$scene" .pov)
+        inc=$(grep -n '^[[:space:]]*#[[:space:]]*include[[:space:]]*"colors.inc"' "$scene" | head -n 1)
+        for math in float fixed; do
+            img="$out/$tag.$name.$math.ppm"
+            rm -f "$img"
+            "$cli" -q --math $math -W $W -H $H -o "$img" "$scene" 2> "$out/err.txt"
+            rc=$?
+            if [[ $table == colors_inc && -n "$inc" ]]; then
+                line=${inc%%:*}
+                col=$(( $(awk -v l="$line" 'NR == l { print index($0, "#") }' "$scene") ))
+                if (( rc == 2 )) && grep -qF "$name.pov:$line:$col: " "$out/err.txt" \
+                        && grep -q "colors.inc was compiled out" "$out/err.txt" && [[ ! -e "$img" ]]; then
+                    ok
+                else
+                    bad "$tag $name $math: expected exit 2 at $name.pov:$line:$col 'colors.inc was compiled out' and no image, got exit $rc: $(head -c 300 "$out/err.txt")"
+                fi
+            elif (( rc != 0 )); then
+                bad "$tag $name $math: exit $rc: $(head -c 300 "$out/err.txt")"
+            elif cmp -s "$img" "$out/$name.full.$math.ppm"; then
+                ok
+            else
+                bad "$tag $name $math: the image differs from the full build's"
+            fi
+        done
+    done
+    "$cli" -q -W $W -H $H -o "$out/$tag.torus.ppm" "$torus" 2> "$out/err.txt"
+    rc=$?
+    if (( rc == 2 )) && grep -qF "$torus_at " "$out/err.txt" && [[ ! -e "$out/$tag.torus.ppm" ]] &&
+            { [[ $table != messages ]] || grep -qF "$torus_at unsupported feature (message compiled out" "$out/err.txt"; }; then
+        ok
+    else
+        bad "$tag torus_kw: expected exit 2 at $torus_at and no image, got exit $rc: $(head -c 300 "$out/err.txt")"
+    fi
+done
+
 echo "variants: $pass passed, $fail failed"
 echo "$pass passed, $fail failed"
 (( fail == 0 ))
