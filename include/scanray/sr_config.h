@@ -38,6 +38,26 @@
 #define SR_ENABLE_PARSER 1
 #endif
 
+/* Optional tables: what they cost in flash, port/cortex-m/README.md. */
+#ifndef SR_ENABLE_COLORS_INC
+#define SR_ENABLE_COLORS_INC 1    /* #include "colors.inc" (its 130 named colours built in);
+                                     off, the #include fails at its line:col */
+#endif
+#ifndef SR_ENABLE_UNSUPPORTED_KEYWORDS
+#define SR_ENABLE_UNSUPPORTED_KEYWORDS 1  /* the names of POV-Ray's 331 keywords outside the
+                                     subset, so 'torus' is "unsupported keyword 'torus'";
+                                     off, such a word reads as an identifier: "unknown
+                                     keyword" or "undeclared identifier" at the same
+                                     line:col, and it can be #declared */
+#endif
+#ifndef SR_ENABLE_MESSAGES
+#define SR_ENABLE_MESSAGES 1      /* the words of the parser's errors and warnings; off
+                                     (a board's flash), an error keeps its status, file
+                                     and line:col and its message is the status's text:
+                                     scanray built with them (the host CLI) prints the
+                                     full message for the same scene */
+#endif
+
 /* Limits. Each bounds a loop, a recursion or a table. */
 #ifndef SR_MAX_LIGHTS
 #define SR_MAX_LIGHTS 16          /* light_source statements per scene */

@@ -23,7 +23,9 @@
 # Knobs: SR_CM_SCENE, SR_CM_W, SR_CM_H (the embedded scene and image size),
 # SR_CM_BLOCK (the core's memory block, bytes), SR_CM_STACK (stack bytes),
 # SR_CM_CONFIG (extra -D for core and port, e.g. -DSR_MAX_ADAPTIVE_SIZE=17),
-# SR_CM_TIMEOUT (seconds per QEMU run), QEMU_SYSTEM_ARM, HOSTCC.
+# SR_CM_UNSUPPORTED_KEYWORDS, SR_CM_MESSAGES (0: the core without them),
+# SR_CM_TIMEOUT (seconds per QEMU run), SR_CM_OPT (-Os), SR_CM_LTO (-flto
+# ...; empty: no LTO), QEMU_SYSTEM_ARM, HOSTCC.
 # CROSS_COMPILE defaults to arm-none-eabi-; CC= on the command line wins.
 
 SR_CM := port/cortex-m
@@ -61,6 +63,20 @@ SR_CM_M3_SRCS :=
 SR_CM_M3_KIND := float
 endif
 
+# The core's optional tables on a board (include/scanray/sr_config.h):
+# colors.inc stays (every bundled scene includes it); the 331 names of
+# POV-Ray's keywords outside the subset are left out (such a word reads as an
+# identifier: the scene still fails at its line:col, "unknown keyword" or
+# "undeclared identifier" where the host says "unsupported keyword"); so are
+# the words of the parser's messages (an error keeps its status and
+# line:col: "FILE:LINE:COL: syntax error (message compiled out, ...)"; the
+# host CLI prints the full message for the same scene).
+# SR_CM_UNSUPPORTED_KEYWORDS=1 / SR_CM_MESSAGES=1 put them back.
+SR_CM_UNSUPPORTED_KEYWORDS ?= 0
+SR_CM_MESSAGES ?= 0
+SR_CM_BOARD_CONFIG := -DSR_ENABLE_UNSUPPORTED_KEYWORDS=$(SR_CM_UNSUPPORTED_KEYWORDS) \
+                      -DSR_ENABLE_MESSAGES=$(SR_CM_MESSAGES)
+
 SR_CM_CPU_M3 := -mcpu=cortex-m3 -mthumb -mfloat-abi=soft
 SR_CM_CPU_M4F := -mcpu=cortex-m4 -mthumb -mfpu=fpv4-sp-d16 -mfloat-abi=hard
 SR_CM_CPU_M0 := -mcpu=cortex-m0 -mthumb -mfloat-abi=soft
@@ -72,6 +88,16 @@ SR_CM_LDS := $(SR_CM)/mps2.ld
 # every setting that changes an image's bytes
 SR_CM_DEFS = -DSR_CM_WIDTH=$(SR_CM_W) -DSR_CM_HEIGHT=$(SR_CM_H) -DSR_CM_BLOCK_SIZE=$(SR_CM_BLOCK) \
              -DSR_CM_SCENE_NAME='"$(notdir $(SR_CM_SCENE))"' $(SR_CM_CONFIG)
+# Size-optimised by default (measured on the M3 fixed image, port/cortex-m/README.md):
+# -Os, and link-time optimisation of the core (one partition: the smallest and
+# the same code whatever the machine's job count). Without
+# -fno-inline-functions-called-once LTO folds the shading chain into sr_trace
+# and the stack's high-water mark passes 8 KB; with it the mark is -Os's. The
+# port's objects are left out of LTO: the mem* the compiler calls and the
+# handlers the vector table names must survive as ordinary symbols.
+# SR_CM_OPT=-O2 SR_CM_LTO= builds as before.
+SR_CM_OPT ?= -Os
+SR_CM_LTO ?= -flto -flto-partition=one -fno-inline-functions-called-once
 SR_CM_CFLAGS := -ffunction-sections -fdata-sections -MMD -MP
 SR_CM_LDFLAGS = -nostdlib -Wl,--gc-sections -Wl,--defsym,__stack_size=$(SR_CM_STACK) -Wl,-T,$(SR_CM_LDS)
 # an image's own stack size where it needs more (SR_CM_STACK_<variant>)
@@ -100,9 +126,9 @@ define SR_CM_IMAGE
 SR_CM_CORE_OBJS_$(1) := $(patsubst %.c,$(BUILD)/$(1)/%.o,$(CORE_SRCS) $(5))
 SR_CM_PORT_OBJS_$(1) := $(patsubst %.c,$(BUILD)/$(1)/%.o,$(SR_CM_PORT_SRCS)) $(BUILD)/$(1)/scene.o
 SR_CM_OBJS_$(1) := $$(SR_CM_CORE_OBJS_$(1)) $$(SR_CM_PORT_OBJS_$(1))
-SR_CM_CORE_FLAGS_$(1) := $(SR_CM_CC) $(CFLAGS) $(SR_CORE_CFLAGS) $(3) $(4) $(SR_CM_CFLAGS) $(SR_CM_CONFIG)
+SR_CM_CORE_FLAGS_$(1) := $(SR_CM_CC) $(CFLAGS) $(SR_CM_OPT) $(SR_CM_LTO) $(SR_CORE_CFLAGS) $(3) $(4) $(SR_CM_CFLAGS) $(SR_CM_CONFIG)
 SR_CM_PORT_FLAGS_$(1) := $(SR_CM_DEFS) $(SR_CM_SCENE)
-SR_CM_LINK_FLAGS_$(1) := $(call SR_CM_LDFLAGS_FOR,$(1))
+SR_CM_LINK_FLAGS_$(1) := $(SR_CM_OPT) $(SR_CM_LTO) $(call SR_CM_LDFLAGS_FOR,$(1))
 $$(eval $$(call SR_CM_STAMP,$(BUILD)/$(1)/core.flags,SR_CM_CORE_FLAGS_$(1)))
 $$(eval $$(call SR_CM_STAMP,$(BUILD)/$(1)/port.flags,SR_CM_PORT_FLAGS_$(1)))
 $$(eval $$(call SR_CM_STAMP,$(BUILD)/$(1)/link.flags,SR_CM_LINK_FLAGS_$(1)))
@@ -112,14 +138,14 @@ $$(SR_CM_PORT_OBJS_$(1)): $(BUILD)/$(1)/port.flags
 $(BUILD)/$(1)/src/%.o: src/%.c $(SR_CM)/port.mk
 	@mkdir -p $$(dir $$@)
 	@$$(if $$(Q),echo "  CC      $$@")
-	$$(Q)$$(SR_CM_CC) $$(CFLAGS) $$(SR_CORE_CFLAGS) $(3) $(4) $$(SR_CM_CFLAGS) $$(SR_CM_CONFIG) -c -o $$@ $$<
+	$$(Q)$$(SR_CM_CC) $$(CFLAGS) $$(SR_CM_OPT) $$(SR_CM_LTO) $$(SR_CORE_CFLAGS) $(3) $(4) $$(SR_CM_CFLAGS) $$(SR_CM_CONFIG) -c -o $$@ $$<
 
 # the port: same config as the core (it reports sizeof(sr_worker)); the
 # mem* loops must stay loops
 $(BUILD)/$(1)/port/%.o: port/%.c $(SR_CM)/port.mk
 	@mkdir -p $$(dir $$@)
 	@$$(if $$(Q),echo "  CC      $$@")
-	$$(Q)$$(SR_CM_CC) $$(CFLAGS) $$(SR_CORE_CFLAGS) -I$(SR_CM) -Iport/common $(3) $(4) $$(SR_CM_CFLAGS) $$(SR_CM_DEFS) \
+	$$(Q)$$(SR_CM_CC) $$(CFLAGS) $$(SR_CM_OPT) $$(SR_CORE_CFLAGS) -I$(SR_CM) -Iport/common $(3) $(4) $$(SR_CM_CFLAGS) $$(SR_CM_DEFS) \
 	    -fno-tree-loop-distribute-patterns -c -o $$@ $$<
 
 $(BUILD)/$(1)/scene.o: $(SR_CM)/scene.S $(if $(6),$(6),$(SR_CM_SCENE)) $(SR_CM)/port.mk
@@ -130,7 +156,7 @@ $(BUILD)/$(1)/scene.o: $(SR_CM)/scene.S $(if $(6),$(6),$(SR_CM_SCENE)) $(SR_CM)/
 $(2): $$(SR_CM_OBJS_$(1)) $(SR_CM_LDS) $(BUILD)/$(1)/link.flags
 	@mkdir -p $$(dir $$@)
 	@$$(if $$(Q),echo "  LD      $$@")
-	$$(Q)$$(SR_CM_CC) $(3) $$(CFLAGS) $$(call SR_CM_LDFLAGS_FOR,$(1)) -Wl,-Map,$$(@:.elf=.map) \
+	$$(Q)$$(SR_CM_CC) $(3) $$(CFLAGS) $$(SR_CM_OPT) $$(SR_CM_LTO) $$(call SR_CM_LDFLAGS_FOR,$(1)) -Wl,-Map,$$(@:.elf=.map) \
 	    -o $$@ $$(SR_CM_OBJS_$(1)) -lgcc
 
 -include $$(SR_CM_OBJS_$(1):.o=.d)
@@ -139,21 +165,27 @@ endef
 SR_CM_ELF := $(BUILD)/scanray.elf
 SR_CM_ELF_SOFT := $(BUILD)/scanray-m3-softfloat.elf
 SR_CM_ELF_M4F := $(BUILD)/scanray-m4f.elf
-$(eval $(call SR_CM_IMAGE,m3,$(SR_CM_ELF),$(SR_CM_CPU_M3),$(SR_CM_M3_MATH),$(SR_CM_M3_SRCS)))
-$(eval $(call SR_CM_IMAGE,m3-softfloat,$(SR_CM_ELF_SOFT),$(SR_CM_CPU_M3),-DSR_FIXED=0,))
-$(eval $(call SR_CM_IMAGE,m4f,$(SR_CM_ELF_M4F),$(SR_CM_CPU_M4F),-DSR_FIXED=0,))
+$(eval $(call SR_CM_IMAGE,m3,$(SR_CM_ELF),$(SR_CM_CPU_M3),$(SR_CM_M3_MATH) $(SR_CM_BOARD_CONFIG),$(SR_CM_M3_SRCS)))
+$(eval $(call SR_CM_IMAGE,m3-softfloat,$(SR_CM_ELF_SOFT),$(SR_CM_CPU_M3),-DSR_FIXED=0 $(SR_CM_BOARD_CONFIG),))
+$(eval $(call SR_CM_IMAGE,m4f,$(SR_CM_ELF_M4F),$(SR_CM_CPU_M4F),-DSR_FIXED=0 $(SR_CM_BOARD_CONFIG),))
 SR_CM_ELF_M0 := $(BUILD)/scanray-m0.elf
-$(eval $(call SR_CM_IMAGE,m0,$(SR_CM_ELF_M0),$(SR_CM_CPU_M0),$(SR_CM_M3_MATH),$(SR_CM_M3_SRCS)))
+$(eval $(call SR_CM_IMAGE,m0,$(SR_CM_ELF_M0),$(SR_CM_CPU_M0),$(SR_CM_M3_MATH) $(SR_CM_BOARD_CONFIG),$(SR_CM_M3_SRCS)))
 
-# The M3 image with each feature compiled out, then all three: link only
-# (soft_2x2.pov needs area lights, so the no-area variants would not render).
-SR_CM_FEATURES := dof area_lights reflection
+# The M3 image with each feature compiled out, then all of them: link only
+# (soft_2x2.pov needs area lights and colors.inc, so those variants would
+# not render). Then the image with each table the board leaves out put back.
+SR_CM_FEATURES := dof area_lights reflection colors_inc
 SR_CM_FEAT_DEF_dof := -DSR_ENABLE_DOF=0
 SR_CM_FEAT_DEF_area_lights := -DSR_ENABLE_AREA_LIGHTS=0
 SR_CM_FEAT_DEF_reflection := -DSR_ENABLE_REFLECTION=0
-SR_CM_FEAT_DEF_all := -DSR_ENABLE_DOF=0 -DSR_ENABLE_AREA_LIGHTS=0 -DSR_ENABLE_REFLECTION=0
-SR_CM_FEAT_ELFS := $(foreach f,$(SR_CM_FEATURES) all,$(BUILD)/features/scanray-no-$(f).elf)
-$(foreach f,$(SR_CM_FEATURES) all,$(eval $(call SR_CM_IMAGE,no-$(f),$(BUILD)/features/scanray-no-$(f).elf,$(SR_CM_CPU_M3),$(SR_CM_M3_MATH) $(SR_CM_FEAT_DEF_$(f)),$(SR_CM_M3_SRCS))))
+SR_CM_FEAT_DEF_colors_inc := -DSR_ENABLE_COLORS_INC=0
+SR_CM_FEAT_DEF_all := -DSR_ENABLE_DOF=0 -DSR_ENABLE_AREA_LIGHTS=0 -DSR_ENABLE_REFLECTION=0 -DSR_ENABLE_COLORS_INC=0
+SR_CM_FEAT_ELFS := $(foreach f,$(SR_CM_FEATURES) all,$(BUILD)/features/scanray-no-$(f).elf) \
+                   $(BUILD)/features/scanray-with-unsupported_keywords.elf \
+                   $(BUILD)/features/scanray-with-messages.elf
+$(foreach f,$(SR_CM_FEATURES) all,$(eval $(call SR_CM_IMAGE,no-$(f),$(BUILD)/features/scanray-no-$(f).elf,$(SR_CM_CPU_M3),$(SR_CM_M3_MATH) $(SR_CM_BOARD_CONFIG) $(SR_CM_FEAT_DEF_$(f)),$(SR_CM_M3_SRCS))))
+$(eval $(call SR_CM_IMAGE,with-unsupported_keywords,$(BUILD)/features/scanray-with-unsupported_keywords.elf,$(SR_CM_CPU_M3),$(SR_CM_M3_MATH) -DSR_ENABLE_UNSUPPORTED_KEYWORDS=1 -DSR_ENABLE_MESSAGES=$(SR_CM_MESSAGES),$(SR_CM_M3_SRCS)))
+$(eval $(call SR_CM_IMAGE,with-messages,$(BUILD)/features/scanray-with-messages.elf,$(SR_CM_CPU_M3),$(SR_CM_M3_MATH) -DSR_ENABLE_UNSUPPORTED_KEYWORDS=$(SR_CM_UNSUPPORTED_KEYWORDS) -DSR_ENABLE_MESSAGES=1,$(SR_CM_M3_SRCS)))
 
 # The M3 fixed image without the parser, loading the scene compiled by the
 # host CLI (scanray --compile --math fixed: only the fixed-point section) with
@@ -161,7 +193,7 @@ $(foreach f,$(SR_CM_FEATURES) all,$(eval $(call SR_CM_IMAGE,no-$(f),$(BUILD)/fea
 SR_CM_ELF_COMPILED := $(BUILD)/scanray-compiled.elf
 SR_CM_BLOB := $(BUILD)/compiled-scene/$(basename $(notdir $(SR_CM_SCENE))).srb
 SR_CM_COMPILED_DEFS := -DSR_ENABLE_PARSER=0 -DSR_CM_COMPILED=1 -Os
-$(eval $(call SR_CM_IMAGE,compiled,$(SR_CM_ELF_COMPILED),$(SR_CM_CPU_M3),$(SR_CM_M3_MATH) $(SR_CM_COMPILED_DEFS),$(SR_CM_M3_SRCS),$(SR_CM_BLOB)))
+$(eval $(call SR_CM_IMAGE,compiled,$(SR_CM_ELF_COMPILED),$(SR_CM_CPU_M3),$(SR_CM_M3_MATH) $(SR_CM_BOARD_CONFIG) $(SR_CM_COMPILED_DEFS),$(SR_CM_M3_SRCS),$(SR_CM_BLOB)))
 $(SR_CM_BLOB): $(SR_CM_SCENE) $(wildcard src/scene_blob*.c src/scene_blob.h) | host-tools
 	@mkdir -p $(dir $@)
 	@$(if $(Q),echo "  COMPILE $@")
@@ -169,7 +201,7 @@ $(SR_CM_BLOB): $(SR_CM_SCENE) $(wildcard src/scene_blob*.c src/scene_blob.h) | h
 
 # an image that faults on purpose, to check the fault report
 SR_CM_ELF_FAULT := $(BUILD)/test/scanray-fault.elf
-$(eval $(call SR_CM_IMAGE,fault,$(SR_CM_ELF_FAULT),$(SR_CM_CPU_M3),-DSR_FIXED=0 -DSR_CM_FAULT_TEST=1,))
+$(eval $(call SR_CM_IMAGE,fault,$(SR_CM_ELF_FAULT),$(SR_CM_CPU_M3),-DSR_FIXED=0 $(SR_CM_BOARD_CONFIG) -DSR_CM_FAULT_TEST=1,))
 
 SR_CM_IMAGES := $(SR_CM_ELF) $(SR_CM_ELF_SOFT) $(SR_CM_ELF_M4F) $(SR_CM_ELF_COMPILED)
 
