@@ -123,7 +123,9 @@ for n in m3 m3-softfloat m4f compiled; do
     [ -f "$r" ] || continue
     case $n in m3) elf=$m3 ;; m3-softfloat) elf=$soft ;; compiled) elf=$compiled ;; *) elf=$m4f ;; esac
     set -- $(sr_cm_sections "$elf")
-    echo "cortex-m: $n: flash=$(($1 + $2)) (text=$1 data=$2) ram=$(($2 + $3 + $(sr_cm_kv "$r" stack_high_water))) " \
+    hw=$(sr_cm_kv "$r" stack_high_water)
+    hw=${hw:-0}                  # an image that failed reports none
+    echo "cortex-m: $n: flash=$(($1 + $2)) (text=$1 data=$2) ram=$(($2 + $3 + hw)) " \
          "(data=$2 bss=$3 stack_high_water=$(sr_cm_kv "$r" stack_high_water) of $4) memory_used=$(sr_cm_kv "$r" memory_used)" \
          "sizeof_sr_worker=$(sr_cm_kv "$r" sizeof_sr_worker)"
 done
