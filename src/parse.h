@@ -196,7 +196,18 @@ struct sr_strbuf;
 void sr_put_printable(struct sr_strbuf *sb, const char *s, size_t n);
 void sr_leave(sr_parser *p);
 
+/* parse_func.c: the functions (their word is current; reads the arguments) */
+enum {
+    SR_FN_MOD, SR_FN_DIV, SR_FN_INT, SR_FN_FLOOR, SR_FN_CEIL, SR_FN_TAN, SR_FN_ATAN, SR_FN_ATAN2,
+    SR_FN_ASIN, SR_FN_ACOS, SR_FN_DEGREES, SR_FN_EXP, SR_FN_LN, SR_FN_LOG,
+    SR_FN_VLENGTH, SR_FN_VNORMALIZE, SR_FN_VDOT, SR_FN_VCROSS, SR_FN_VROTATE   /* vectors from here */
+};
+int sr_parse_function(sr_parser *p, int fn, sr_value *out);
+
 /* parse_expr.c */
+/* a word the expression grammar reads itself (pi, x, sqrt, mod, rgb, ...),
+ * even where the keyword lists call it outside the subset */
+int sr_is_builtin_word(const char *text, size_t len);
 int sr_parse_expression(sr_parser *p, sr_value *out);
 /* with comparisons, & | ! and c ? a : b: inside ( ) and directive conditions */
 int sr_parse_full_expression(sr_parser *p, sr_value *out);

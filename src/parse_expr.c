@@ -9,7 +9,8 @@
  *   primary := (number | '(' full ')' | '<' expr (',' expr){1,4} '>'
  *            | x | y | z | pi | image_width | image_height | true | false | on | off
  *            | sqrt '(' expr ')' | abs | sin | cos | radians | pow '(' expr ',' expr ')'
- *            | min/max '(' expr ',' expr ')'
+ *            | min/max '(' expr ',' expr ')' | mod div int floor ceil tan atan atan2
+ *            | asin acos degrees exp ln log vlength vnormalize vdot vcross vrotate (parse_func.c)
  *            | rgb expr | rgbf expr | rgbt expr | rgbft expr | color colour-body
  *            | identifier) ('.' component)*        (V.x, C.red, ...)
  *
@@ -291,7 +292,7 @@ static int sr_parse_primary_inner(sr_parser *p, sr_value *out);
  * value, the function, the rgb form's channels). */
 typedef enum sr_builtin {
     SR_BI_NONE, SR_BI_AXIS, SR_BI_VERSION, SR_BI_PI, SR_BI_IMAGE_SIZE, SR_BI_BOOL,
-    SR_BI_FUNC1, SR_BI_FUNC2, SR_BI_RGB, SR_BI_COLOUR
+    SR_BI_FUNC1, SR_BI_FUNC2, SR_BI_RGB, SR_BI_COLOUR, SR_BI_FUNC
 } sr_builtin;
 
 enum { SR_F_SQRT, SR_F_ABS, SR_F_SIN, SR_F_COS, SR_F_RADIANS, SR_F_POW, SR_F_MIN, SR_F_MAX };
@@ -312,6 +313,16 @@ static sr_builtin sr_find_builtin(const char *text, size_t len, int *arg)
         { "radians", SR_BI_FUNC1, SR_F_RADIANS },
         { "pow", SR_BI_FUNC2, SR_F_POW }, { "min", SR_BI_FUNC2, SR_F_MIN },
         { "max", SR_BI_FUNC2, SR_F_MAX },
+        { "mod", SR_BI_FUNC, SR_FN_MOD }, { "div", SR_BI_FUNC, SR_FN_DIV },
+        { "int", SR_BI_FUNC, SR_FN_INT }, { "floor", SR_BI_FUNC, SR_FN_FLOOR },
+        { "ceil", SR_BI_FUNC, SR_FN_CEIL }, { "tan", SR_BI_FUNC, SR_FN_TAN },
+        { "atan", SR_BI_FUNC, SR_FN_ATAN }, { "atan2", SR_BI_FUNC, SR_FN_ATAN2 },
+        { "asin", SR_BI_FUNC, SR_FN_ASIN }, { "acos", SR_BI_FUNC, SR_FN_ACOS },
+        { "degrees", SR_BI_FUNC, SR_FN_DEGREES }, { "exp", SR_BI_FUNC, SR_FN_EXP },
+        { "ln", SR_BI_FUNC, SR_FN_LN }, { "log", SR_BI_FUNC, SR_FN_LOG },
+        { "vlength", SR_BI_FUNC, SR_FN_VLENGTH }, { "vnormalize", SR_BI_FUNC, SR_FN_VNORMALIZE },
+        { "vdot", SR_BI_FUNC, SR_FN_VDOT }, { "vcross", SR_BI_FUNC, SR_FN_VCROSS },
+        { "vrotate", SR_BI_FUNC, SR_FN_VROTATE },
         { "rgb", SR_BI_RGB, 0 }, { "rgbf", SR_BI_RGB, 1 }, { "rgbt", SR_BI_RGB, 2 },
         { "rgbft", SR_BI_RGB, 3 }, { "color", SR_BI_COLOUR, 0 }, { "colour", SR_BI_COLOUR, 0 },
     };
@@ -323,6 +334,12 @@ static sr_builtin sr_find_builtin(const char *text, size_t len, int *arg)
         }
     *arg = 0;
     return SR_BI_NONE;
+}
+
+int sr_is_builtin_word(const char *text, size_t len)
+{
+    int arg;
+    return sr_find_builtin(text, len, &arg) != SR_BI_NONE;
 }
 
 /* V.x, C.red, ...: one component of a vector or colour, as POV-Ray's dot
@@ -460,6 +477,8 @@ static int sr_parse_primary_inner(sr_parser *p, sr_value *out)
         sr_value_float(out, arg == SR_F_MIN ? sr_min(a[0], a[1]) : sr_max(a[0], a[1]));
         return 0;
     }
+    case SR_BI_FUNC:
+        return sr_parse_function(p, arg, out);
     case SR_BI_RGB:       /* arg: bit 0 filter, bit 1 transmit */
         SR_TRY(sr_colour_allowed(p));
         return sr_parse_rgb_form(p, out, arg & 1, arg >> 1);

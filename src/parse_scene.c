@@ -76,7 +76,8 @@ static int sr_parse_declare(sr_parser *p)
         v.finish = &f;
         sr_default_finish(&f);
         SR_TRY(sr_parse_texture_block(p, v.v, &f));
-    } else if (p->tok.kind == SR_TOK_WORD && sr_is_unsupported_keyword(p->tok.text, p->tok.len)) {
+    } else if (p->tok.kind == SR_TOK_WORD && sr_is_unsupported_keyword(p->tok.text, p->tok.len) &&
+               !sr_is_builtin_word(p->tok.text, p->tok.len)) {
         return sr_unsupported_word(p, "a value");
     } else if (sr_is_word(p, "sphere") || sr_is_word(p, "plane") || sr_is_word(p, "box") ||
                sr_is_word(p, "camera") || sr_is_word(p, "light_source")) {
