@@ -189,11 +189,12 @@ class Bench:
                             [r"s/blur_samples[[:space:]][[:space:]]*[0-9][0-9]*/"
                              r"blur_samples %d variance 0/" % n], expect="blur_samples %d variance 0" % n)
 
-    def spheres(self, n, total=528):
-        # n of the 528 spheres, evenly spread: sphere i stays when i*n mod 528 < n
-        prog = ("/^[[:space:]]*sphere[[:space:]]*\\{/ { if ((i * %d) %% %d < %d) print; i++; next }"
-                " { print }" % (n, total, n))
-        return self.variant("many_spheres_%d" % n, "many_spheres", awk=["-v", "i=0", prog])
+    def spheres(self, n):
+        # n of the 528 spheres, evenly spread: the scene's Keep knob draws
+        # sphere i when (i * n) mod 528 < n
+        return self.variant("many_spheres_%d" % n, "many_spheres",
+                            [r"s/^#declare Keep = [0-9][0-9]*;/#declare Keep = %d;/" % n],
+                            expect=r"^#declare Keep = %d;" % n)
 
     # -- renders -----------------------------------------------------------------
 

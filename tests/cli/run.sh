@@ -1657,6 +1657,30 @@ c_compiled_fixed_wide_blur_camera() {
     why=$(first_line "$d/err")
 }
 
+# ---- many_spheres: the #while scene and its literal expansion ----------------------
+# scenes/many_spheres.pov builds its 528 spheres in a loop whose generator is
+# exact in both maths; tests/tools/gen_many_spheres.sh writes the same scene
+# with the loop expanded. Both render to the same bytes, in float and in fixed
+# point, with 529 objects; its Keep knob keeps N spheres (N + 1 objects).
+c_many_spheres_loop_is_literal() {
+    local d=$1 m
+    bash "$root/tests/tools/gen_many_spheres.sh" "$d/literal.pov" || { fail_ "gen_many_spheres.sh failed"; return 1; }
+    (( $(grep -c '^sphere {' "$d/literal.pov") == 528 )) || { fail_ "the expansion has $(grep -c '^sphere {' "$d/literal.pov") spheres, not 528"; return 1; }
+    grep -q '#while' "$scenes/many_spheres.pov" || { fail_ "many_spheres.pov has no #while"; return 1; }
+    for m in float fixed; do
+        sr "$d/loop-$m.ppm" "$d/loop-$m.err" --stats -q --math "$m" -W 96 -H 72 "$scenes/many_spheres.pov"
+        expect_rc 0 "$d/loop-$m.err" || return 1
+        [[ $(stat_of "$d/loop-$m.err" objects) == 529 ]] || { fail_ "$m loop: objects=$(stat_of "$d/loop-$m.err" objects), expected 529"; return 1; }
+        sr "$d/literal-$m.ppm" "$d/literal-$m.err" -q --math "$m" -W 96 -H 72 "$d/literal.pov"
+        expect_rc 0 "$d/literal-$m.err" || return 1
+        expect_same "$d/loop-$m.ppm" "$d/literal-$m.ppm" "$m: loop vs literal expansion" || return 1
+    done
+    sed 's/^#declare Keep = 528;/#declare Keep = 40;/' "$scenes/many_spheres.pov" > "$d/keep40.pov"
+    sr "$d/keep40.ppm" "$d/keep40.err" --stats -q -W 32 -H 24 "$d/keep40.pov"
+    expect_rc 0 "$d/keep40.err" || return 1
+    [[ $(stat_of "$d/keep40.err" objects) == 41 ]] || { fail_ "Keep = 40: objects=$(stat_of "$d/keep40.err" objects), expected 41"; return 1; }
+}
+
 # ---- run ----------------------------------------------------------------------------
 
 pass=0
