@@ -145,9 +145,11 @@ int sr_parse_finish_block(sr_parser *p, sr_finish *f)
         } else if (sr_is_word(p, "roughness")) {
             sr_next(p);
             SR_TRY(sr_parse_float(p, &f->roughness));
-            if (!(f->roughness > SR_R(0.0005)))
+            /* POV-Ray takes any roughness > 0; 0.0001 (finish.inc's Glossy)
+             * is an exponent of 10000, which fixed point still holds */
+            if (!(f->roughness >= SR_R(0.0001)))
                 return sr_fail_at(p, SR_ERR_RANGE, line, col,
-                                  "roughness must be above 0.0005 (its inverse is the exponent)", "", "");
+                                  "roughness must be at least 0.0001 (its inverse is the exponent)", "", "");
         } else if (sr_is_word(p, "reflection")) {
             sr_next(p);
             SR_TRY(sr_parse_reflection(p, &f->reflection));

@@ -3,6 +3,7 @@
 # and in fixed point:
 #   - fixed vs float on every bundled scene (>= 40 dB, >= 38 dB with focal blur)
 #   - fixed vs float on the area-light parity scenes, tests/parity/area (>= 40 dB)
+#   - fixed vs float on tests/parity/directives/functions.pov (>= 40 dB)
 #   - range: the balls scene scaled x100 and x0.01 (fixed within 35 dB of float)
 #   - a scene fixed point cannot represent fails at load, naming value and line
 #   - shadow acne at grazing light on a sphere, a plane and a box, both maths
@@ -57,6 +58,18 @@ done
 # ---- fixed vs float on the area-light parity scenes (issue 8 points 2-4) ---
 for scene in "$top"/tests/parity/area/*.pov; do
     name=area.$(basename "$scene" .pov)
+    if render "$name.float" float "$scene" && render "$name.fixed" fixed "$scene"; then
+        psnr_at_least "scene-$name" "$out/$name.fixed.ppm" "$out/$name.float.ppm" 40
+    else
+        bad "scene-$name" "render failed: $(cat "$out/$name.fixed.err" "$out/$name.float.err")"
+    fi
+done
+
+# ---- fixed vs float on the built-in functions' parity scene (issue 14) -----
+# mod/div/int/floor/ceil are exact in both maths; the series (trig, exp, ln,
+# vector functions) keep fixed point's picture within its 40 dB bar
+for scene in "$top"/tests/parity/directives/functions.pov; do
+    name=directives.$(basename "$scene" .pov)
     if render "$name.float" float "$scene" && render "$name.fixed" fixed "$scene"; then
         psnr_at_least "scene-$name" "$out/$name.fixed.ppm" "$out/$name.float.ppm" 40
     else

@@ -713,6 +713,10 @@ static void test_object_and_finish_keywords(void **state)
     SR_ASSERT_NEAR(ctx->materials[0].finish.diffuse, 0.1, 1e-7);
     /* finish ranges */
     expect_err("sphere { 0, 1 finish { roughness 0 } }", SR_ERR_RANGE, 1, 24, "roughness");
+    /* down to finish.inc's Glossy (0.0001, an exponent of 10000) */
+    ok("sphere { 0, 1 finish { specular 1 roughness 0.0001 } }");
+    SR_ASSERT_NEAR(ctx->materials[0].finish.roughness, 0.0001, 1e-9);
+    expect_err("sphere { 0, 1 finish { roughness 0.00009 } }", SR_ERR_RANGE, 1, 24, "at least 0.0001");
     expect_err("sphere { 0, 1 finish { brilliance -1 } }", SR_ERR_RANGE, 1, 24, "brilliance");
     expect_err("sphere { 0, 1 finish { phong_size -1 } }", SR_ERR_RANGE, 1, 24, "phong_size");
     expect_err("sphere { 0, 1 finish { metallic } }", SR_ERR_UNSUPPORTED, 1, 24, "unsupported keyword 'metallic'");
