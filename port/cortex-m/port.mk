@@ -46,7 +46,10 @@ HOSTCC ?= cc
 SR_CM_SCENE ?= scenes/soft_2x2.pov
 SR_CM_W ?= 160
 SR_CM_H ?= 120
-SR_CM_BLOCK ?= 4608
+SR_CM_BLOCK ?= 4096
+# the float images' parse needs a little more (sr_memory_used() 4 208 for soft_2x2)
+SR_CM_BLOCK_m3-softfloat ?= 4608
+SR_CM_BLOCK_m4f ?= 4608
 SR_CM_STACK ?= 8192
 SR_CM_CONFIG ?=
 SR_CM_TIMEOUT ?= 600
@@ -101,6 +104,8 @@ SR_CM_LTO ?= -flto -flto-partition=one -fno-inline-functions-called-once
 SR_CM_CFLAGS := -ffunction-sections -fdata-sections -MMD -MP
 SR_CM_LDFLAGS = -nostdlib -Wl,--gc-sections -Wl,--defsym,__stack_size=$(SR_CM_STACK) -Wl,-T,$(SR_CM_LDS)
 # an image's own stack size where it needs more (SR_CM_STACK_<variant>)
+# an image's own block: SR_CM_BLOCK_<image> if set (like SR_CM_STACK_<image>)
+SR_CM_DEFS_FOR = $(subst -DSR_CM_BLOCK_SIZE=$(SR_CM_BLOCK) ,-DSR_CM_BLOCK_SIZE=$(or $(SR_CM_BLOCK_$(1)),$(SR_CM_BLOCK)) ,$(SR_CM_DEFS))
 SR_CM_LDFLAGS_FOR = $(subst __stack_size=$(SR_CM_STACK),__stack_size=$(or $(SR_CM_STACK_$(1)),$(SR_CM_STACK)),$(SR_CM_LDFLAGS))
 # ARMv6-M keeps fewer values in registers: the M0 build's deepest frame
 # chain is ~9.7 KB on soft_2x2 (6.8 KB on the M3)
@@ -127,7 +132,7 @@ SR_CM_CORE_OBJS_$(1) := $(patsubst %.c,$(BUILD)/$(1)/%.o,$(CORE_SRCS) $(5))
 SR_CM_PORT_OBJS_$(1) := $(patsubst %.c,$(BUILD)/$(1)/%.o,$(SR_CM_PORT_SRCS)) $(BUILD)/$(1)/scene.o
 SR_CM_OBJS_$(1) := $$(SR_CM_CORE_OBJS_$(1)) $$(SR_CM_PORT_OBJS_$(1))
 SR_CM_CORE_FLAGS_$(1) := $(SR_CM_CC) $(CFLAGS) $(SR_CM_OPT) $(SR_CM_LTO) $(SR_CORE_CFLAGS) $(3) $(4) $(SR_CM_CFLAGS) $(SR_CM_CONFIG)
-SR_CM_PORT_FLAGS_$(1) := $(SR_CM_DEFS) $(SR_CM_SCENE)
+SR_CM_PORT_FLAGS_$(1) := $(call SR_CM_DEFS_FOR,$(1)) $(SR_CM_SCENE)
 SR_CM_LINK_FLAGS_$(1) := $(SR_CM_OPT) $(SR_CM_LTO) $(call SR_CM_LDFLAGS_FOR,$(1))
 $$(eval $$(call SR_CM_STAMP,$(BUILD)/$(1)/core.flags,SR_CM_CORE_FLAGS_$(1)))
 $$(eval $$(call SR_CM_STAMP,$(BUILD)/$(1)/port.flags,SR_CM_PORT_FLAGS_$(1)))
@@ -145,7 +150,7 @@ $(BUILD)/$(1)/src/%.o: src/%.c $(SR_CM)/port.mk
 $(BUILD)/$(1)/port/%.o: port/%.c $(SR_CM)/port.mk
 	@mkdir -p $$(dir $$@)
 	@$$(if $$(Q),echo "  CC      $$@")
-	$$(Q)$$(SR_CM_CC) $$(CFLAGS) $$(SR_CM_OPT) $$(SR_CORE_CFLAGS) -I$(SR_CM) -Iport/common $(3) $(4) $$(SR_CM_CFLAGS) $$(SR_CM_DEFS) \
+	$$(Q)$$(SR_CM_CC) $$(CFLAGS) $$(SR_CM_OPT) $$(SR_CORE_CFLAGS) -I$(SR_CM) -Iport/common $(3) $(4) $$(SR_CM_CFLAGS) $$(call SR_CM_DEFS_FOR,$(1)) \
 	    -fno-tree-loop-distribute-patterns -c -o $$@ $$<
 
 $(BUILD)/$(1)/scene.o: $(SR_CM)/scene.S $(if $(6),$(6),$(SR_CM_SCENE)) $(SR_CM)/port.mk

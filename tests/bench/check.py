@@ -140,7 +140,10 @@ def cortex_m(out):
         fs = [r for r in rows if r["kind"] == "feature"]
         target("size-features", (["the full image is not first"] if not fs or fs[0]["compiled_out"] != "nothing"
                                  or fs[0]["flash_delta"] != 0 else []) +
-               ["%s grows the flash" % r["compiled_out"] for r in fs if r["flash_delta"] > 0] +
+               ["%s grows the flash" % r["compiled_out"] for r in fs
+                if r["flash_delta"] > 0 and "(put back)" not in r["compiled_out"]] +
+               ["%s (put back) does not grow the flash" % r["compiled_out"] for r in fs
+                if r["flash_delta"] <= 0 and "(put back)" in r["compiled_out"]] +
                (["full flash differs from make size"] if fs and fs[0]["flash"] != imgs["scanray"]["flash"] else []))
 
 

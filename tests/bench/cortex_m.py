@@ -51,7 +51,10 @@ def parse(texts):
     pat = r"^(\S+\.elf)\s+(\d+)\s+(\d+)\s+(\d+)\s+(\d+)\s+([-+]\d+)\s*$"
     for m in re.finditer(pat, texts.get("size-features", ""), re.M):
         f = re.match(r"scanray-no-(.+)$", image_name(m.group(1)))
-        what = "nothing" if not f else "all of the above" if f.group(1) == "all" \
+        w = re.match(r"scanray-with-(.+)$", image_name(m.group(1)))
+        # "with-": a table the board leaves out, put back (it grows the flash)
+        what = ("SR_ENABLE_%s=1 (put back)" % w.group(1).upper()) if w else \
+            "nothing" if not f else "all of the above" if f.group(1) == "all" \
             else "SR_ENABLE_%s=0" % f.group(1).upper()
         out.append(dict(zip(["text", "data", "bss", "flash", "flash_delta"], map(int, m.groups()[1:])),
                         kind="feature", image=image_name(m.group(1)), compiled_out=what))

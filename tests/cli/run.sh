@@ -380,8 +380,10 @@ c_out_write_error_keeps_file() {
 # exists; sets bg_pid
 slow_render_bg() {   # DIR OUT
     local d=$1 o=$2 _
-    timeout -k 5 "$tmo" "${run_target[@]}" "$scanray" -q -j 1 -W 640 -H 480 -o "$o" \
-        "$scenes/soft_16x16.pov" >"$d/stdout" 2>"$d/err" </dev/null &
+    # seconds of work whatever the speed: focal blur at 1280x960 (soft_16x16
+    # at 640x480 now ends within the 0.2 s the callers wait before a signal)
+    timeout -k 5 "$tmo" "${run_target[@]}" "$scanray" -q -j 1 -W 1280 -H 960 -o "$o" \
+        "$scenes/dof_near.pov" >"$d/stdout" 2>"$d/err" </dev/null &
     bg_pid=$!
     for _ in $(seq 1 500); do
         compgen -G "$o.tmp.*" >/dev/null && return 0
