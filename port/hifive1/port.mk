@@ -54,10 +54,10 @@ $(eval $(call SR_BM_IMAGE,rv32,$(SR_HF_ELF),$(SR_HF_CC),$(SR_HF_CPU),$(SR_HF_MAT
 SR_HF_ELF_FAULT := $(BUILD)/test/scanray-fault.elf
 $(eval $(call SR_BM_IMAGE,fault,$(SR_HF_ELF_FAULT),$(SR_HF_CC),$(SR_HF_CPU),$(SR_HF_MATH),,$(filter-out port/cortex-m/main.c,$(SR_HF_SRCS)) $(SR_HF)/sr_rv_fault.c,$(SR_HF)/fe310.ld,$(SR_HF_DEFS)))
 
-# the same objects with a 6 KB stack, under the ~7 KB the render needs:
+# the same objects with a 2 KB stack, under the 2.6-5.6 KB the render needs:
 # check's stack-overflow image
 SR_HF_ELF_OVERFLOW := $(BUILD)/test/scanray-overflow.elf
-$(eval $(call SR_BM_RELINK,rv32,$(SR_HF_ELF_OVERFLOW),$(SR_HF_CC),$(SR_HF_CPU),$(SR_HF)/fe310.ld,6144))
+$(eval $(call SR_BM_RELINK,rv32,$(SR_HF_ELF_OVERFLOW),$(SR_HF_CC),$(SR_HF_CPU),$(SR_HF)/fe310.ld,2048))
 
 SR_HF_HOST_CLI := $(O)/host/scanray
 SR_HF_HOST_PSNR := $(O)/host/sr_psnr

@@ -50,10 +50,10 @@ SR_MB_ELF_FAULT := $(BUILD)/test/scanray-fault.elf
 $(eval $(call SR_BM_IMAGE,m0,$(SR_MB_ELF),$(SR_MB_CC),$(SR_MB_CPU),$(SR_MB_MATH),src/real_fixed.c,$(SR_MB_SRCS),$(SR_MB)/nrf51.ld,$(SR_MB_DEFS)))
 $(eval $(call SR_BM_IMAGE,fault,$(SR_MB_ELF_FAULT),$(SR_MB_CC),$(SR_MB_CPU),$(SR_MB_MATH),src/real_fixed.c,$(SR_MB_SRCS),$(SR_MB)/nrf51.ld,$(SR_MB_DEFS) -DSR_CM_FAULT_TEST=1))
 
-# the same objects with a 6 KB stack, under the ~7 KB the render needs:
+# the same objects with a 2 KB stack, under the 2.6-5.6 KB the render needs:
 # check's stack-overflow image
 SR_MB_ELF_OVERFLOW := $(BUILD)/test/scanray-overflow.elf
-$(eval $(call SR_BM_RELINK,m0,$(SR_MB_ELF_OVERFLOW),$(SR_MB_CC),$(SR_MB_CPU),$(SR_MB)/nrf51.ld,6144))
+$(eval $(call SR_BM_RELINK,m0,$(SR_MB_ELF_OVERFLOW),$(SR_MB_CC),$(SR_MB_CPU),$(SR_MB)/nrf51.ld,2048))
 
 SR_MB_HOST_CLI := $(O)/host/scanray
 SR_MB_HOST_PSNR := $(O)/host/sr_psnr
