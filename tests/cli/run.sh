@@ -378,11 +378,12 @@ c_out_write_error_keeps_file() {
 }
 # start a slow render to OUT in the background; wait until its temporary file
 # exists; sets bg_pid
+slow_w=1280 slow_h=960   # slow_render_bg's image
 slow_render_bg() {   # DIR OUT
     local d=$1 o=$2 _
     # seconds of work whatever the speed: focal blur at 1280x960 (soft_16x16
     # at 640x480 now ends within the 0.2 s the callers wait before a signal)
-    timeout -k 5 "$tmo" "${run_target[@]}" "$scanray" -q -j 1 -W 1280 -H 960 -o "$o" \
+    timeout -k 5 "$tmo" "${run_target[@]}" "$scanray" -q -j 1 -W $slow_w -H $slow_h -o "$o" \
         "$scenes/dof_near.pov" >"$d/stdout" 2>"$d/err" </dev/null &
     bg_pid=$!
     for _ in $(seq 1 500); do
@@ -418,7 +419,7 @@ c_out_atomic_replace() {
     wait "$bg_pid"
     rc=$?
     expect_rc 0 "$d/err" || return 1
-    expect_ppm "$d/o/out.ppm" 640 480 || return 1
+    expect_ppm "$d/o/out.ppm" $slow_w $slow_h || return 1
     ino1=$(stat -c %i "$d/o/out.ppm")
     (( ino0 != ino1 )) || { fail_ "same inode: the file was rewritten in place, not renamed over"; return 1; }
     expect_same "$d/orig" "$d/o/link.ppm" "the old file's other link changed" || return 1
