@@ -17,6 +17,8 @@
 #include "parse.h"
 #include "util.h"
 
+#if SR_ENABLE_PARSER   /* sr_config.h: 0 leaves the parser out */
+
 #define SR_FN_SQRT3 SR_R(1.7320508075688772)
 #define SR_FN_TAN_PI_12 SR_R(0.2679491924311227)   /* tan(15 degrees) */
 #define SR_FN_LN2 SR_R(0.6931471805599453)
@@ -354,3 +356,7 @@ int sr_parse_function(sr_parser *p, int fn, sr_value *out)
     }
     return sr_fail_at(p, SR_ERR_SYNTAX, line, col, "unknown function", "", "");
 }
+
+#else
+typedef int sr_parse_func_compiled_out;   /* ISO C: no empty translation unit */
+#endif

@@ -183,7 +183,7 @@ static int sr_parse_directive(sr_parser *p)
     {
         static const char *const flow[] = { "if", "ifdef", "ifndef", "else", "elseif", "end", "while", "for",
                                             "switch", "case", "range", "break", "undef", "debug", "warning",
-                                            "error" };
+                                            "error", "macro" };
         size_t i;
         for (i = 0; i < sizeof flow / sizeof flow[0]; i++)
             if (sr_streq_n(p->tok.text, p->tok.len, flow[i]))

@@ -120,6 +120,15 @@ else
     for scene in "$root"/scenes/*.pov; do
         name=$(basename "$scene" .pov)
         [[ -e "$out/$name.full.float.ppm" ]] || continue
+        # a bundled scene built with directives (many_spheres' #while) is refused like the others
+        if grep -qE '^[[:space:]]*#[[:space:]]*(if|ifdef|ifndef|while|for|switch|macro)\b' "$scene"; then
+            "$cli" -q -W $W -H $H -o "$out/$tag.$name.ppm" "$scene" 2> "$out/err.txt"
+            rc=$?
+            if (( rc == 2 )) && grep -qE "$name\.pov:[1-9][0-9]*:[1-9][0-9]*: .*compiled out \(SR_ENABLE_DIRECTIVES=0\)" \
+                    "$out/err.txt"; then ok
+            else bad "$tag $name: expected exit 2 'compiled out', got exit $rc: $(head -c 300 "$out/err.txt")"; fi
+            continue
+        fi
         for math in float fixed; do
             img="$out/$tag.$name.$math.ppm"
             "$cli" -q --math $math -W $W -H $H -o "$img" "$scene" 2> "$out/err.txt"
