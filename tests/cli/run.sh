@@ -378,12 +378,12 @@ c_out_write_error_keeps_file() {
 }
 # start a slow render to OUT in the background; wait until its temporary file
 # exists; sets bg_pid
-slow_w=1280 slow_h=960   # slow_render_bg's image
-slow_render_bg() {   # DIR OUT
-    local d=$1 o=$2 _
+slow_w=1280 slow_h=960   # slow_render_bg's default image
+slow_render_bg() {   # DIR OUT [W H]
+    local d=$1 o=$2 w=${3:-$slow_w} h=${4:-$slow_h} _
     # seconds of work whatever the speed: focal blur at 1280x960 (soft_16x16
     # at 640x480 now ends within the 0.2 s the callers wait before a signal)
-    timeout -k 5 "$tmo" "${run_target[@]}" "$scanray" -q -j 1 -W $slow_w -H $slow_h -o "$o" \
+    timeout -k 5 "$tmo" "${run_target[@]}" "$scanray" -q -j 1 -W "$w" -H "$h" -o "$o" \
         "$scenes/dof_near.pov" >"$d/stdout" 2>"$d/err" </dev/null &
     bg_pid=$!
     for _ in $(seq 1 500); do
@@ -414,12 +414,14 @@ c_out_atomic_replace() {
     mv "$d/o/out.ppm.orig" "$d/orig"
     ln "$d/o/out.ppm" "$d/o/link.ppm"          # a hard link keeps the old inode's bytes
     ino0=$(stat -c %i "$d/o/out.ppm")
-    slow_render_bg "$d" "$d/o/out.ppm" || { wait; fail_ "no temporary file appeared during the render"; return 1; }
+    # this render must finish (within $tmo s even under qemu-user, where focal
+    # blur runs ~20x slower), so a quarter of the signal tests' size per axis
+    slow_render_bg "$d" "$d/o/out.ppm" 320 240 || { wait; fail_ "no temporary file appeared during the render"; return 1; }
     expect_same "$d/orig" "$d/o/out.ppm" "output file changed while rendering" || { kill "$bg_pid"; wait; return 1; }
     wait "$bg_pid"
     rc=$?
     expect_rc 0 "$d/err" || return 1
-    expect_ppm "$d/o/out.ppm" $slow_w $slow_h || return 1
+    expect_ppm "$d/o/out.ppm" 320 240 || return 1
     ino1=$(stat -c %i "$d/o/out.ppm")
     (( ino0 != ino1 )) || { fail_ "same inode: the file was rewritten in place, not renamed over"; return 1; }
     expect_same "$d/orig" "$d/o/link.ppm" "the old file's other link changed" || return 1
