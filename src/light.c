@@ -291,30 +291,10 @@ sr_real sr_light_visibility(const sr_context *ctx, sr_worker *w, int li, sr_vec3
     {
         uint32_t sum = 0;
         int u, v;
-        if (l->plain_grid && l->n1 > 1 && l->n2 > 1 && l->n1 * l->n2 >= SR_CULL_MIN_RAYS) {
-            /* the scalar path's caster culling (shadow_cull.c): a point
-             * whose rays are all decided traces none (the same sum: every
-             * weight, or none) */
-            sr_vec3 corner[4], e1 = sr_v3_scale(l->step1, sr_from_int(l->n1 - 1)),
-                               e2 = sr_v3_scale(l->step2, sr_from_int(l->n2 - 1));
-            sr_cull_verdict k;
-            corner[0] = l->grid_origin;
-            corner[1] = sr_v3_add(l->grid_origin, e1);
-            corner[2] = sr_v3_add(corner[1], e2);
-            corner[3] = sr_v3_add(l->grid_origin, e2);
-            k = sr_shadow_cull(&ac.sp, ctx, corner);
-            if (k != SR_CULL_TRACE) {
-                uint32_t su = 0, sv = 0;
-                w->stats.shadow_rays += (uint64_t)l->n1 * (uint64_t)l->n2;
-                if (k == SR_CULL_ALL_DARK)
-                    return sr_from_q30(0);
-                for (u = 0; u < l->n1; u++)
-                    su += l->wu[u];
-                for (v = 0; v < l->n2; v++)
-                    sv += l->wv[v];
-                return sr_from_q30(su * sv);
-            }
-        }
+        if (l->plain_grid && l->n1 > 1 && l->n2 > 1 && l->n1 * l->n2 >= SR_CULL_MIN_RAYS)
+            /* the scalar path's culling, whole light and tiles (shadow_cull.c) */
+            return sr_from_q30(sr_shadow_cull_grid(&ac.sp, ctx, l, ac.last_occluder, &w->stats.shadow_rays,
+                                                   &w->stats.occluder_cache_hits));
         for (u = 0; u < l->n1; u++) {
             uint32_t row = 0;
             for (v = 0; v < l->n2; v++)

@@ -183,3 +183,30 @@ int sr_shadow_blocked(const sr_shadow_point *sp, const sr_context *ctx, const sr
     }
     return 0;
 }
+
+int sr_shadow_blocked_some(const sr_shadow_point *sp, const sr_context *ctx, const sr_ray *r, sr_vec3 s,
+                           sr_real dist, uint32_t *last, const uint8_t *idx, int n)
+{
+    sr_real tmax = dist - SR_SHADOW_TMIN;
+    int i, first = -1;
+    if (sr_self_blocks(sp, ctx, r, s))
+        return 1;
+    if (!sp->flat)
+        return sr_scene_occluded(ctx, r, dist, sp->skip, last);
+    if (*last) {
+        for (i = 0; i < n; i++)
+            if (sp->casters[idx[i]].index == (int32_t)(*last - 1u)) {
+                first = i;
+                if (sr_caster_blocks(&sp->casters[idx[i]], ctx, r, tmax))
+                    return 2;
+                break;
+            }
+    }
+    for (i = 0; i < n; i++) {
+        if (i != first && sr_caster_blocks(&sp->casters[idx[i]], ctx, r, tmax)) {
+            *last = (uint32_t)sp->casters[idx[i]].index + 1u;
+            return 1;
+        }
+    }
+    return 0;
+}

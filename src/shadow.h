@@ -45,4 +45,9 @@ void sr_shadow_point_init(sr_shadow_point *sp, const sr_context *ctx, sr_vec3 p,
 int sr_shadow_blocked(const sr_shadow_point *sp, const sr_context *ctx, const sr_ray *r, sr_vec3 s,
                       sr_real dist, uint32_t *last_occluder);
 
+/* The same over the casters sp->casters[idx[0..n)] only, in that order (a
+ * caller that knows the others cannot block: shadow_cull.c). */
+int sr_shadow_blocked_some(const sr_shadow_point *sp, const sr_context *ctx, const sr_ray *r, sr_vec3 s,
+                           sr_real dist, uint32_t *last_occluder, const uint8_t *idx, int n);
+
 #endif

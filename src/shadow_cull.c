@@ -7,11 +7,24 @@
  * only when the other corners lie on its inner side to within 1/256 of the
  * pyramid's size. A sphere whose centre is r + m outside one face, or a
  * plane with p and all four corners on one side of it by m, meets no ray;
- * m is 1/16 of the distances involved (|p - centre| + r + the pyramid's
- * size), which is far beyond the rounding of the scalar test's roots in
- * either math (Q16.16 rounds a ray's direction to ~2^-16 of its length;
- * the discriminant b^2 - c to ~2^-15 |f|^2, under r^2 / 500 where it is
- * used: see shadow.c). Boxes are always kept.
+ * m is 1/64 of the distances involved (|p - centre| + r + the pyramid's
+ * size), which is far beyond the rounding of the scalar test in either
+ * math. Q16.16 rounds a ray's direction to ~2^-16 of its length and the
+ * discriminant b^2 - c to ~2^-15 |f|^2, under r^2 / 500 where it is used
+ * (see shadow.c): a line whose closest approach lies on the segment passes
+ * r + m >= r (1 + 1/64) from the centre, a true discriminant below
+ * -r^2 / 32; one whose closest approach lies off the segment reaches the
+ * sphere sqrt(2 r m) >= r / 6 beyond an end, where a root off by the
+ * square root of the discriminant's error (r / 22) stays outside
+ * (tmin, tmax). Boxes are always kept.
+ *
+ * Blocked (ALL_BLOCKED): the rays from p (outside the sphere by mb) that
+ * pass within r - mb of the centre, forward, form a convex cone, so the
+ * four corner rays doing so means every ray of the parallelogram does;
+ * with the sphere on p's side of the samples' plane by r + mb, each enters
+ * it well after tmin and well before its sample. mb = r / 8 + 1/64 of the
+ * distances leaves a true discriminant above r^2 / 4, so no rounding
+ * brings the scalar test near a decision.
  *
  * The point's own object (sr_self_blocks in shadow.c) decides a ray by the
  * sign of n.d and whether the sample is inside it: n.(s - p) is linear in
@@ -22,7 +35,8 @@
  */
 #include "shadow_cull.h"
 
-#define SR_CULL_FRAC SR_R(1.0 / 16)
+#define SR_CULL_FRAC SR_R(1.0 / 64)
+#define SR_CULL_TILE 4
 
 /* outward unit normals n[] and points q[] of the pyramid's faces: the
  * pyramid lies in n.(x - q) <= emax / 256 */
@@ -144,21 +158,49 @@ static int sr_cull_self(const sr_shadow_point *sp, const sr_context *ctx, const 
     return -1;
 }
 
-sr_cull_verdict sr_shadow_cull(sr_shadow_point *sp, const sr_context *ctx, const sr_vec3 *corner)
+/* the one sphere kept blocks every ray toward the parallelogram, which
+ * lies in the plane (nl, c0) with p on the side of sign pside (see the top) */
+static int sr_cull_blocks_all(const sr_shadow_point *sp, const sr_caster *c, const sr_object *o,
+                              const sr_vec3 *corner, sr_real emax, sr_vec3 nl)
+{
+    sr_real r = o->g.sphere.radius, fl = sr_v3_len(c->f);
+    sr_real mb = sr_smul(r, SR_R(1.0 / 8)) + sr_smul(fl + emax, SR_CULL_FRAC), rin = r - mb;
+    sr_real ps = sr_v3_dot(nl, sr_v3_sub(sp->p, corner[0]));
+    sr_real cs = sr_v3_dot(nl, sr_v3_sub(o->g.sphere.centre, corner[0]));
+    sr_wide ff = sr_v3_dotw(c->f, c->f), rin2;
+    int j;
+    if (c->type != SR_OBJ_SPHERE || !(rin > 0) || !(fl > r + mb) || fl > sr_smul(r, SR_R(16)))
+        return 0;
+    /* the centre r + mb inside the samples' plane, on p's side */
+    if (!(ps > 0 ? cs > r + mb && ps > cs : cs < -(r + mb) && ps < cs))
+        return 0;
+    rin2 = sr_wmul(rin, rin);
+    for (j = 0; j < 4; j++) {
+        sr_vec3 d = sr_v3_norm(sr_v3_sub(corner[j], sp->p));
+        sr_real b = sr_v3_dot(c->f, d);
+        if (!(b < 0) || !(ff - sr_wmul(b, b) < rin2))
+            return 0;
+    }
+    return 1;
+}
+
+sr_cull_verdict sr_shadow_cull(const sr_shadow_point *sp, const sr_context *ctx, const sr_vec3 *corner,
+                               const sr_cull_set *in, sr_cull_set *out)
 {
     sr_vec3 fn[5], fq[5];
     sr_real emax = 0;
     int i, n = 0, nf, self;
     for (i = 0; i < 4; i++)
         emax = sr_max(emax, sr_v3_len(sr_v3_sub(corner[i], sp->p)));
+    out->n = 0;
     self = sr_cull_self(sp, ctx, corner, emax);
     if (self == 1)
         return SR_CULL_ALL_DARK;
     if (!sp->flat)
         return SR_CULL_TRACE;
     nf = sr_cull_faces(sp->p, corner, emax, fn, fq);
-    for (i = 0; i < sp->n; i++) {
-        const sr_caster *c = &sp->casters[i];
+    for (i = 0; i < in->n; i++) {
+        const sr_caster *c = &sp->casters[in->idx[i]];
         const sr_object *o = &ctx->objects[c->index];
         int drop = 0;
         switch ((sr_obj_type)c->type) {
@@ -167,8 +209,138 @@ sr_cull_verdict sr_shadow_cull(sr_shadow_point *sp, const sr_context *ctx, const
         case SR_OBJ_BOX: break;
         }
         if (!drop)
-            sp->casters[n++] = *c;
+            out->idx[n++] = in->idx[i];
     }
-    sp->n = n;
-    return n == 0 && self == 0 ? SR_CULL_ALL_LIT : SR_CULL_TRACE;
+    out->n = n;
+    if (n == 0)
+        return self == 0 ? SR_CULL_ALL_LIT : SR_CULL_TRACE;
+    if (n == 1 && self == 0) {
+        /* the samples' plane: its unit normal from the parallelogram's sides */
+        sr_vec3 a = sr_v3_norm(sr_v3_sub(corner[1], corner[0])), b = sr_v3_norm(sr_v3_sub(corner[3], corner[0]));
+        sr_vec3 nl = sr_v3_cross(a, b);
+        sr_real l = sr_v3_len(nl);
+        const sr_caster *c = &sp->casters[out->idx[0]];
+        if (l > SR_R(0.1) && sr_cull_blocks_all(sp, c, &ctx->objects[c->index], corner, emax, sr_v3_div(nl, l)))
+            return SR_CULL_ALL_BLOCKED;
+    }
+    return SR_CULL_TRACE;
+}
+
+/* grid point (u, v), as light.c's sr_sample_pos computes a plain grid's */
+static sr_vec3 sr_cull_sample(const sr_light *l, int u, int v)
+{
+    return sr_v3_add(l->grid_origin, sr_v3_add(sr_v3_scale(l->step1, sr_from_int(u)),
+                                               sr_v3_scale(l->step2, sr_from_int(v))));
+}
+
+/* light.c's sr_trace_to over the casters of `set`: 1 if the ray reaches s */
+static int sr_cull_trace(const sr_shadow_point *sp, const sr_context *ctx, const sr_cull_set *set, sr_vec3 s,
+                         uint32_t *last, uint64_t *cache_hits)
+{
+    sr_vec3 d = sr_v3_sub(s, sp->p);
+    sr_real dist = sr_v3_len(d);
+    sr_ray r;
+    int hit;
+    if (!(dist > SR_SHADOW_TMIN * 2))
+        return 1;
+    r.o = sp->p;
+    r.d = sr_v3_div(d, dist);
+    if (ctx->needs_inv_d)
+        sr_ray_init(&r, r.o, r.d);
+    hit = sr_shadow_blocked_some(sp, ctx, &r, s, dist, last, set->idx, set->n);
+    if (hit == 2)
+        (*cache_hits)++;
+    return !hit;
+}
+
+/* The weights' sum over [u0, u1] x [v0, v1] for a decided verdict k (1:
+ * decided, the sum in *sum), and the last-occluder cache as the scalar
+ * loop leaves it: the first blocked ray makes the caster the last
+ * occluder, the others find it there. */
+static int sr_cull_decided(const sr_shadow_point *sp, const sr_light *l, sr_cull_verdict k,
+                           const sr_cull_set *set, int u0, int u1, int v0, int v1, uint32_t *last,
+                           uint64_t *cache_hits, uint32_t *sum)
+{
+    uint32_t su = 0, sv = 0, id;
+    uint64_t n;
+    int u, v;
+    *sum = 0;
+    switch (k) {
+    case SR_CULL_ALL_LIT:
+        for (u = u0; u <= u1; u++)
+            su += l->wu[u];
+        for (v = v0; v <= v1; v++)
+            sv += l->wv[v];
+        *sum = su * sv;
+        return 1;
+    case SR_CULL_ALL_DARK:
+        return 1;
+    case SR_CULL_ALL_BLOCKED:
+        id = (uint32_t)sp->casters[set->idx[0]].index + 1u;
+        n = (uint64_t)(u1 - u0 + 1) * (uint64_t)(v1 - v0 + 1);
+        if (*last != id) {
+            *last = id;
+            n--;
+        }
+        *cache_hits += n;
+        return 1;
+    case SR_CULL_TRACE:
+        break;
+    }
+    return 0;
+}
+
+static void sr_cull_corners(const sr_light *l, int u0, int u1, int v0, int v1, sr_vec3 *corner)
+{
+    corner[0] = sr_cull_sample(l, u0, v0);
+    corner[1] = sr_cull_sample(l, u1, v0);
+    corner[2] = sr_cull_sample(l, u1, v1);
+    corner[3] = sr_cull_sample(l, u0, v1);
+}
+
+/* The sum of the grid's weights over the samples [u0, u1] x [v0, v1] that
+ * reach the light. Integer sums: the same in any order. */
+static uint32_t sr_cull_tile(const sr_shadow_point *sp, const sr_context *ctx, const sr_light *l,
+                             const sr_cull_set *in, int u0, int u1, int v0, int v1, uint32_t *last,
+                             uint64_t *cache_hits)
+{
+    sr_vec3 corner[4];
+    sr_cull_set set;
+    uint32_t sum = 0;
+    int u, v;
+    sr_cull_corners(l, u0, u1, v0, v1, corner);
+    if (sr_cull_decided(sp, l, sr_shadow_cull(sp, ctx, corner, in, &set), &set, u0, u1, v0, v1, last,
+                        cache_hits, &sum))
+        return sum;
+    for (u = u0; u <= u1; u++) {
+        uint32_t row = 0;
+        for (v = v0; v <= v1; v++)
+            if (sr_cull_trace(sp, ctx, &set, sr_cull_sample(l, u, v), last, cache_hits))
+                row += l->wv[v];
+        sum += row * l->wu[u];
+    }
+    return sum;
+}
+
+uint32_t sr_shadow_cull_grid(const sr_shadow_point *sp, const sr_context *ctx, const sr_light *l,
+                             uint32_t *last, uint64_t *rays, uint64_t *cache_hits)
+{
+    sr_cull_set all, set;
+    sr_vec3 corner[4];
+    uint32_t sum = 0;
+    int i, u, v;
+    *rays += (uint64_t)l->n1 * (uint64_t)l->n2;
+    all.n = sp->flat ? sp->n : 0;
+    for (i = 0; i < all.n; i++)
+        all.idx[i] = (uint8_t)i;
+    /* the whole light first: most points are decided there */
+    sr_cull_corners(l, 0, l->n1 - 1, 0, l->n2 - 1, corner);
+    if (sr_cull_decided(sp, l, sr_shadow_cull(sp, ctx, corner, &all, &set), &set, 0, l->n1 - 1, 0, l->n2 - 1,
+                        last, cache_hits, &sum))
+        return sum;
+    for (u = 0; u < l->n1; u += SR_CULL_TILE)
+        for (v = 0; v < l->n2; v += SR_CULL_TILE)
+            sum += sr_cull_tile(sp, ctx, l, &set, u, (u + SR_CULL_TILE < l->n1 ? u + SR_CULL_TILE : l->n1) - 1,
+                                v, (v + SR_CULL_TILE < l->n2 ? v + SR_CULL_TILE : l->n2) - 1, last, cache_hits);
+    return sum;
 }

@@ -14,19 +14,35 @@
 #define SR_CULL_MIN_RAYS 16
 
 typedef enum sr_cull_verdict {
-    SR_CULL_TRACE = 0,       /* trace the rays (sp keeps the casters that may block) */
+    SR_CULL_TRACE = 0,       /* trace the rays, testing only the casters kept */
     SR_CULL_ALL_LIT = 1,     /* every ray reaches its sample */
-    SR_CULL_ALL_DARK = 2     /* sp's own object blocks every ray */
+    SR_CULL_ALL_DARK = 2,    /* sp's own object blocks every ray */
+    SR_CULL_ALL_BLOCKED = 3  /* the one caster kept blocks every ray */
 } sr_cull_verdict;
 
-/* corner: the four corners of the parallelogram the grid's samples lie in,
- * in order around it (each sample within a few steps of rounding of it).
- * Drops from sp->casters, keeping their order, every sphere and plane that
- * is separated from the pyramid from sp->p over the parallelogram by 1/16
- * of the scene's distances there (far more than any rounding of either
- * math moves a shadow test's roots, so the scalar test would have found
- * nothing). Every answer of sr_shadow_blocked for the grid's samples, and
- * every update of the last-occluder cache, stays what it was. */
-sr_cull_verdict sr_shadow_cull(sr_shadow_point *sp, const sr_context *ctx, const sr_vec3 *corner);
+/* casters of sp, as indices into sp->casters in their order */
+typedef struct sr_cull_set {
+    int n;
+    uint8_t idx[SR_SHADOW_FLAT_MAX];
+} sr_cull_set;
+
+/* corner: the four corners of a parallelogram of the grid's samples, in
+ * order around it (each sample in it within a few steps of rounding).
+ * Keeps in `out`, in their order, the casters of `in` that are not
+ * separated from the pyramid from sp->p over the parallelogram by 1/64 of
+ * the scene's distances there (far more than any rounding of either math
+ * moves a shadow test's roots: see shadow_cull.c), so the scalar test of a
+ * dropped caster finds nothing for any of these rays. ALL_BLOCKED: one
+ * sphere is kept and every ray enters it well inside (tmin, tmax).
+ * A non-flat point (BVH) is only ever ALL_DARK or TRACE. */
+sr_cull_verdict sr_shadow_cull(const sr_shadow_point *sp, const sr_context *ctx, const sr_vec3 *corner,
+                               const sr_cull_set *in, sr_cull_set *out);
+
+/* A plain light's full grid from sp->p (sr_light_visibility's scalar
+ * loop): culled for the whole light, then per tile of 4x4 samples; the
+ * rays of the tiles left undecided are traced as light.c traces them.
+ * Returns the same sum (in 2^-30) and counts every sample in *rays. */
+uint32_t sr_shadow_cull_grid(const sr_shadow_point *sp, const sr_context *ctx, const sr_light *l,
+                             uint32_t *last, uint64_t *rays, uint64_t *cache_hits);
 
 #endif
