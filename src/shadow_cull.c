@@ -35,37 +35,52 @@
  */
 #include "shadow_cull.h"
 
-#define SR_CULL_FRAC SR_R(1.0 / 64)
+#define SR_CULL_FRAC SR_R(1.0 / 256)
+/* Tiles of up to 4x4 samples; their corners are the grid points at
+ * multiples of the tile size (and the last), at most SR_CULL_GRID of them
+ * along an axis (a larger grid gets larger tiles): a tile's parallelogram
+ * then runs to the next tile's first samples, which only loosens it. */
 #define SR_CULL_TILE 4
+#define SR_CULL_GRID 5
+
+/* The parallelogram's corners seen from p: unit directions and the
+ * largest distance */
+typedef struct sr_cull_quad {
+    sr_vec3 corner[4], dir[4];
+    sr_real emax;
+} sr_cull_quad;
 
 /* outward unit normals n[] and points q[] of the pyramid's faces: the
- * pyramid lies in n.(x - q) <= emax / 256 */
-static int sr_cull_faces(sr_vec3 p, const sr_vec3 *corner, sr_real emax, sr_vec3 *n, sr_vec3 *q)
+ * pyramid lies in n.(x - q) <= emax / 1024. The base's normal is the
+ * samples' plane's, nl (zero: none). */
+static int sr_cull_faces(sr_vec3 p, const sr_cull_quad *qd, sr_vec3 nl, sr_vec3 *n, sr_vec3 *q)
 {
-    sr_vec3 e[4];
-    sr_real tol = sr_smul(emax, SR_R(1.0 / 256));
+    sr_real tol = sr_smul(qd->emax, SR_R(1.0 / 1024));
     int i, j, nf = 0;
-    for (i = 0; i < 4; i++)
-        e[i] = sr_v3_norm(sr_v3_sub(corner[i], p));
     for (i = 0; i <= 4; i++) {
         /* i < 4: the side through p and corners i, i + 1; 4: the base */
-        sr_vec3 a = i < 4 ? e[i] : sr_v3_norm(sr_v3_sub(corner[1], corner[0]));
-        sr_vec3 b = i < 4 ? e[(i + 1) & 3] : sr_v3_norm(sr_v3_sub(corner[3], corner[0]));
-        sr_vec3 c = sr_v3_cross(a, b), o = i < 4 ? p : corner[0];
-        sr_real l = sr_v3_len(c), side = 0;
+        sr_vec3 c = nl, o = i < 4 ? p : qd->corner[0];
+        sr_real side = 0;
         int ok = 1;
-        if (!(l > SR_R(1e-3)))
-            continue;                     /* degenerate: p near the base's plane */
-        c = sr_v3_div(c, l);
+        if (i < 4) {
+            sr_real l;
+            c = sr_v3_cross(qd->dir[i], qd->dir[(i + 1) & 3]);
+            l = sr_v3_len(c);
+            if (!(l > SR_R(1e-3)))
+                continue;                 /* degenerate: p near the base's plane */
+            c = sr_v3_div(c, l);
+        } else if (c.x == 0 && c.y == 0 && c.z == 0) {
+            continue;
+        }
         for (j = 0; j < 4; j++) {         /* outward: away from the other points */
-            sr_real v = sr_v3_dot(c, sr_v3_sub(i < 4 ? corner[j] : p, o));
+            sr_real v = sr_v3_dot(c, sr_v3_sub(i < 4 ? qd->corner[j] : p, o));
             if (sr_abs(v) > sr_abs(side))
                 side = v;
         }
         if (side > 0)
             c = sr_v3_neg(c);
         for (j = 0; j < 4; j++)
-            if (sr_v3_dot(c, sr_v3_sub(corner[j], o)) > tol)
+            if (sr_v3_dot(c, sr_v3_sub(qd->corner[j], o)) > tol)
                 ok = 0;
         if (i == 4 && sr_v3_dot(c, sr_v3_sub(p, o)) > tol)
             ok = 0;
@@ -103,12 +118,13 @@ static int sr_cull_plane(const sr_caster *c, const sr_object *o, sr_real emax, c
     return above == 5 || below == 5;
 }
 
-/* sp's own object: 0 never blocks a ray of the grid, 1 blocks every ray,
- * -1 undecided */
-static int sr_cull_self(const sr_shadow_point *sp, const sr_context *ctx, const sr_vec3 *corner, sr_real emax)
+/* sp's own object: 0 never blocks a ray of the parallelogram, 1 blocks
+ * every ray, -1 undecided */
+static int sr_cull_self(const sr_shadow_point *sp, const sr_context *ctx, const sr_cull_quad *qd, sr_vec3 nl)
 {
+    const sr_vec3 *corner = qd->corner;
     const sr_object *o;
-    sr_real m = sr_smul(emax, SR_CULL_FRAC) + SR_R(0.01), lo = 0, hi = 0;
+    sr_real m = sr_smul(qd->emax, SR_CULL_FRAC) + SR_R(0.05), lo = 0, hi = 0;
     int j, k;
     if (sp->self.obj < 0)
         return 0;
@@ -127,16 +143,11 @@ static int sr_cull_self(const sr_shadow_point *sp, const sr_context *ctx, const 
         return -1;
     /* every ray heads in: it blocks unless its sample is inside O */
     switch ((sr_obj_type)o->type) {
-    case SR_OBJ_SPHERE: {
+    case SR_OBJ_SPHERE:
         /* the samples' plane passes r + m from the centre */
-        sr_vec3 a = sr_v3_norm(sr_v3_sub(corner[1], corner[0])), b = sr_v3_norm(sr_v3_sub(corner[3], corner[0]));
-        sr_vec3 nl = sr_v3_cross(a, b);
-        sr_real l = sr_v3_len(nl);
-        if (!(l > SR_R(1e-3)))
+        if (nl.x == 0 && nl.y == 0 && nl.z == 0)
             return -1;
-        nl = sr_v3_div(nl, l);
         return sr_abs(sr_v3_dot(nl, sr_v3_sub(o->g.sphere.centre, corner[0]))) > o->g.sphere.radius + m ? 1 : -1;
-    }
     case SR_OBJ_BOX:
         /* all four corners beyond one face of the box */
         for (k = 0; k < 3; k++) {
@@ -159,53 +170,51 @@ static int sr_cull_self(const sr_shadow_point *sp, const sr_context *ctx, const 
 }
 
 /* the one sphere kept blocks every ray toward the parallelogram, which
- * lies in the plane (nl, c0) with p on the side of sign pside (see the top) */
+ * lies in the plane through corner 0 with unit normal nl (see the top) */
 static int sr_cull_blocks_all(const sr_shadow_point *sp, const sr_caster *c, const sr_object *o,
-                              const sr_vec3 *corner, sr_real emax, sr_vec3 nl)
+                              const sr_cull_quad *qd, sr_vec3 nl)
 {
     sr_real r = o->g.sphere.radius, fl = sr_v3_len(c->f);
-    sr_real mb = sr_smul(r, SR_R(1.0 / 8)) + sr_smul(fl + emax, SR_CULL_FRAC), rin = r - mb;
-    sr_real ps = sr_v3_dot(nl, sr_v3_sub(sp->p, corner[0]));
-    sr_real cs = sr_v3_dot(nl, sr_v3_sub(o->g.sphere.centre, corner[0]));
+    sr_real mb = sr_smul(r, SR_R(1.0 / 32)) + sr_smul(fl + qd->emax, SR_CULL_FRAC), rin = r - mb;
+    sr_real ps = sr_v3_dot(nl, sr_v3_sub(sp->p, qd->corner[0]));
+    sr_real cs = sr_v3_dot(nl, sr_v3_sub(o->g.sphere.centre, qd->corner[0]));
     sr_wide ff = sr_v3_dotw(c->f, c->f), rin2;
     int j;
-    if (c->type != SR_OBJ_SPHERE || !(rin > 0) || !(fl > r + mb) || fl > sr_smul(r, SR_R(16)))
+    if (c->type != SR_OBJ_SPHERE || !(rin > 0) || !(fl > r + mb) || fl > sr_smul(r, SR_R(12)))
         return 0;
     /* the centre r + mb inside the samples' plane, on p's side */
     if (!(ps > 0 ? cs > r + mb && ps > cs : cs < -(r + mb) && ps < cs))
         return 0;
     rin2 = sr_wmul(rin, rin);
     for (j = 0; j < 4; j++) {
-        sr_vec3 d = sr_v3_norm(sr_v3_sub(corner[j], sp->p));
-        sr_real b = sr_v3_dot(c->f, d);
+        sr_real b = sr_v3_dot(c->f, qd->dir[j]);
         if (!(b < 0) || !(ff - sr_wmul(b, b) < rin2))
             return 0;
     }
     return 1;
 }
 
-sr_cull_verdict sr_shadow_cull(const sr_shadow_point *sp, const sr_context *ctx, const sr_vec3 *corner,
-                               const sr_cull_set *in, sr_cull_set *out)
+/* sr_shadow_cull on a prepared parallelogram; nl: the samples' plane's
+ * unit normal, or zero */
+static sr_cull_verdict sr_cull_quad_run(const sr_shadow_point *sp, const sr_context *ctx, const sr_cull_quad *qd,
+                                        sr_vec3 nl, const sr_cull_set *in, sr_cull_set *out)
 {
     sr_vec3 fn[5], fq[5];
-    sr_real emax = 0;
     int i, n = 0, nf, self;
-    for (i = 0; i < 4; i++)
-        emax = sr_max(emax, sr_v3_len(sr_v3_sub(corner[i], sp->p)));
     out->n = 0;
-    self = sr_cull_self(sp, ctx, corner, emax);
+    self = sr_cull_self(sp, ctx, qd, nl);
     if (self == 1)
         return SR_CULL_ALL_DARK;
     if (!sp->flat)
         return SR_CULL_TRACE;
-    nf = sr_cull_faces(sp->p, corner, emax, fn, fq);
+    nf = sr_cull_faces(sp->p, qd, nl, fn, fq);
     for (i = 0; i < in->n; i++) {
         const sr_caster *c = &sp->casters[in->idx[i]];
         const sr_object *o = &ctx->objects[c->index];
         int drop = 0;
         switch ((sr_obj_type)c->type) {
-        case SR_OBJ_SPHERE: drop = sr_cull_sphere(c, o, emax, nf, fn, fq); break;
-        case SR_OBJ_PLANE: drop = sr_cull_plane(c, o, emax, corner); break;
+        case SR_OBJ_SPHERE: drop = sr_cull_sphere(c, o, qd->emax, nf, fn, fq); break;
+        case SR_OBJ_PLANE: drop = sr_cull_plane(c, o, qd->emax, qd->corner); break;
         case SR_OBJ_BOX: break;
         }
         if (!drop)
@@ -214,16 +223,44 @@ sr_cull_verdict sr_shadow_cull(const sr_shadow_point *sp, const sr_context *ctx,
     out->n = n;
     if (n == 0)
         return self == 0 ? SR_CULL_ALL_LIT : SR_CULL_TRACE;
-    if (n == 1 && self == 0) {
-        /* the samples' plane: its unit normal from the parallelogram's sides */
-        sr_vec3 a = sr_v3_norm(sr_v3_sub(corner[1], corner[0])), b = sr_v3_norm(sr_v3_sub(corner[3], corner[0]));
-        sr_vec3 nl = sr_v3_cross(a, b);
-        sr_real l = sr_v3_len(nl);
+    if (n == 1 && self == 0 && !(nl.x == 0 && nl.y == 0 && nl.z == 0)) {
         const sr_caster *c = &sp->casters[out->idx[0]];
-        if (l > SR_R(0.1) && sr_cull_blocks_all(sp, c, &ctx->objects[c->index], corner, emax, sr_v3_div(nl, l)))
+        if (sr_cull_blocks_all(sp, c, &ctx->objects[c->index], qd, nl))
             return SR_CULL_ALL_BLOCKED;
     }
     return SR_CULL_TRACE;
+}
+
+/* the unit normal of the plane of corners 0, 1, 3, or zero if they are
+ * (nearly) on a line */
+static sr_vec3 sr_cull_plane_normal(const sr_vec3 *corner)
+{
+    sr_vec3 a = sr_v3_norm(sr_v3_sub(corner[1], corner[0])), b = sr_v3_norm(sr_v3_sub(corner[3], corner[0]));
+    sr_vec3 nl = sr_v3_cross(a, b);
+    sr_real l = sr_v3_len(nl);
+    return l > SR_R(0.1) ? sr_v3_div(nl, l) : sr_v3(0, 0, 0);
+}
+
+static void sr_cull_dir(sr_vec3 p, sr_vec3 corner, sr_vec3 *dir, sr_real *len)
+{
+    sr_vec3 d = sr_v3_sub(corner, p);
+    *len = sr_v3_len(d);
+    *dir = sr_v3_norm(d);
+}
+
+sr_cull_verdict sr_shadow_cull(const sr_shadow_point *sp, const sr_context *ctx, const sr_vec3 *corner,
+                               const sr_cull_set *in, sr_cull_set *out)
+{
+    sr_cull_quad qd;
+    int i;
+    qd.emax = 0;
+    for (i = 0; i < 4; i++) {
+        sr_real len;
+        qd.corner[i] = corner[i];
+        sr_cull_dir(sp->p, corner[i], &qd.dir[i], &len);
+        qd.emax = sr_max(qd.emax, len);
+    }
+    return sr_cull_quad_run(sp, ctx, &qd, sr_cull_plane_normal(corner), in, out);
 }
 
 /* grid point (u, v), as light.c's sr_sample_pos computes a plain grid's */
@@ -290,57 +327,79 @@ static int sr_cull_decided(const sr_shadow_point *sp, const sr_light *l, sr_cull
     return 0;
 }
 
-static void sr_cull_corners(const sr_light *l, int u0, int u1, int v0, int v1, sr_vec3 *corner)
+/* the tile corners' grid coordinates along an axis of n samples: 0, t,
+ * 2t, ..., n - 1 */
+static int sr_cull_axis(int n, int *at)
 {
-    corner[0] = sr_cull_sample(l, u0, v0);
-    corner[1] = sr_cull_sample(l, u1, v0);
-    corner[2] = sr_cull_sample(l, u1, v1);
-    corner[3] = sr_cull_sample(l, u0, v1);
-}
-
-/* The sum of the grid's weights over the samples [u0, u1] x [v0, v1] that
- * reach the light. Integer sums: the same in any order. */
-static uint32_t sr_cull_tile(const sr_shadow_point *sp, const sr_context *ctx, const sr_light *l,
-                             const sr_cull_set *in, int u0, int u1, int v0, int v1, uint32_t *last,
-                             uint64_t *cache_hits)
-{
-    sr_vec3 corner[4];
-    sr_cull_set set;
-    uint32_t sum = 0;
-    int u, v;
-    sr_cull_corners(l, u0, u1, v0, v1, corner);
-    if (sr_cull_decided(sp, l, sr_shadow_cull(sp, ctx, corner, in, &set), &set, u0, u1, v0, v1, last,
-                        cache_hits, &sum))
-        return sum;
-    for (u = u0; u <= u1; u++) {
-        uint32_t row = 0;
-        for (v = v0; v <= v1; v++)
-            if (sr_cull_trace(sp, ctx, &set, sr_cull_sample(l, u, v), last, cache_hits))
-                row += l->wv[v];
-        sum += row * l->wu[u];
-    }
-    return sum;
+    int t = SR_CULL_TILE, k = 0, i;
+    while ((n - 2) / t + 2 > SR_CULL_GRID)
+        t *= 2;
+    for (i = 0; i < n - 1; i += t)
+        at[k++] = i;
+    at[k++] = n - 1;
+    return k;
 }
 
 uint32_t sr_shadow_cull_grid(const sr_shadow_point *sp, const sr_context *ctx, const sr_light *l,
                              uint32_t *last, uint64_t *rays, uint64_t *cache_hits)
 {
     sr_cull_set all, set;
-    sr_vec3 corner[4];
+    sr_cull_quad qd;
+    sr_vec3 nl, pos[SR_CULL_GRID][SR_CULL_GRID], dir[SR_CULL_GRID][SR_CULL_GRID];
+    sr_real len[SR_CULL_GRID][SR_CULL_GRID];
     uint32_t sum = 0;
-    int i, u, v;
+    int au[SR_CULL_GRID], av[SR_CULL_GRID], nu, nv, i, j, u, v;
     *rays += (uint64_t)l->n1 * (uint64_t)l->n2;
     all.n = sp->flat ? sp->n : 0;
     for (i = 0; i < all.n; i++)
         all.idx[i] = (uint8_t)i;
+    nu = sr_cull_axis(l->n1, au);
+    nv = sr_cull_axis(l->n2, av);
+    for (i = 0; i < nu; i++)
+        for (j = 0; j < nv; j++) {
+            pos[i][j] = sr_cull_sample(l, au[i], av[j]);
+            sr_cull_dir(sp->p, pos[i][j], &dir[i][j], &len[i][j]);
+        }
     /* the whole light first: most points are decided there */
-    sr_cull_corners(l, 0, l->n1 - 1, 0, l->n2 - 1, corner);
-    if (sr_cull_decided(sp, l, sr_shadow_cull(sp, ctx, corner, &all, &set), &set, 0, l->n1 - 1, 0, l->n2 - 1,
-                        last, cache_hits, &sum))
-        return sum;
-    for (u = 0; u < l->n1; u += SR_CULL_TILE)
-        for (v = 0; v < l->n2; v += SR_CULL_TILE)
-            sum += sr_cull_tile(sp, ctx, l, &set, u, (u + SR_CULL_TILE < l->n1 ? u + SR_CULL_TILE : l->n1) - 1,
-                                v, (v + SR_CULL_TILE < l->n2 ? v + SR_CULL_TILE : l->n2) - 1, last, cache_hits);
+    {
+        const int ci[4] = { 0, nu - 1, nu - 1, 0 }, cj[4] = { 0, 0, nv - 1, nv - 1 };
+        qd.emax = 0;
+        for (i = 0; i < 4; i++) {
+            qd.corner[i] = pos[ci[i]][cj[i]];
+            qd.dir[i] = dir[ci[i]][cj[i]];
+            qd.emax = sr_max(qd.emax, len[ci[i]][cj[i]]);
+        }
+        nl = sr_cull_plane_normal(qd.corner);
+        if (sr_cull_decided(sp, l, sr_cull_quad_run(sp, ctx, &qd, nl, &all, &set), &set, 0, l->n1 - 1, 0,
+                            l->n2 - 1, last, cache_hits, &sum))
+            return sum;
+        all = set;
+    }
+    for (i = 0; i + 1 < nu; i++)
+        for (j = 0; j + 1 < nv; j++) {
+            /* samples [u0, u1] x [v0, v1]; the last tile of an axis takes its last line */
+            int u0 = au[i], u1 = i + 2 < nu ? au[i + 1] - 1 : au[i + 1];
+            int v0 = av[j], v1 = j + 2 < nv ? av[j + 1] - 1 : av[j + 1], k;
+            const int ci[4] = { i, i + 1, i + 1, i }, cj[4] = { j, j, j + 1, j + 1 };
+            uint32_t part = 0;
+            qd.emax = 0;
+            for (k = 0; k < 4; k++) {
+                qd.corner[k] = pos[ci[k]][cj[k]];
+                qd.dir[k] = dir[ci[k]][cj[k]];
+                qd.emax = sr_max(qd.emax, len[ci[k]][cj[k]]);
+            }
+            if (sr_cull_decided(sp, l, sr_cull_quad_run(sp, ctx, &qd, nl, &all, &set), &set, u0, u1, v0, v1,
+                                last, cache_hits, &part)) {
+                sum += part;
+                continue;
+            }
+            for (u = u0; u <= u1; u++) {
+                uint32_t row = 0;
+                for (v = v0; v <= v1; v++)
+                    if (sr_cull_trace(sp, ctx, &set, sr_cull_sample(l, u, v), last, cache_hits))
+                        row += l->wv[v];
+                sum += row * l->wu[u];
+            }
+        }
     return sum;
 }
