@@ -93,11 +93,11 @@ static int sr_cull_faces(sr_vec3 p, const sr_cull_quad *qd, sr_vec3 nl, sr_vec3 
     return nf;
 }
 
-static int sr_cull_sphere(const sr_caster *c, const sr_object *o, sr_real emax, int nf, const sr_vec3 *fn,
+static int sr_cull_sphere(const sr_object *o, sr_real fl, sr_real emax, int nf, const sr_vec3 *fn,
                           const sr_vec3 *fq)
 {
     sr_real r = o->g.sphere.radius;
-    sr_real m = sr_smul(sr_v3_len(c->f) + r + emax, SR_CULL_FRAC);
+    sr_real m = sr_smul(fl + r + emax, SR_CULL_FRAC);
     int j;
     for (j = 0; j < nf; j++)
         if (sr_v3_dot(fn[j], sr_v3_sub(o->g.sphere.centre, fq[j])) >= r + m)
@@ -171,10 +171,10 @@ static int sr_cull_self(const sr_shadow_point *sp, const sr_context *ctx, const 
 
 /* the one sphere kept blocks every ray toward the parallelogram, which
  * lies in the plane through corner 0 with unit normal nl (see the top) */
-static int sr_cull_blocks_all(const sr_shadow_point *sp, const sr_caster *c, const sr_object *o,
+static int sr_cull_blocks_all(const sr_shadow_point *sp, const sr_caster *c, const sr_object *o, sr_real fl,
                               const sr_cull_quad *qd, sr_vec3 nl)
 {
-    sr_real r = o->g.sphere.radius, fl = sr_v3_len(c->f);
+    sr_real r = o->g.sphere.radius;
     sr_real mb = sr_smul(r, SR_R(1.0 / 32)) + sr_smul(fl + qd->emax, SR_CULL_FRAC), rin = r - mb;
     sr_real ps = sr_v3_dot(nl, sr_v3_sub(sp->p, qd->corner[0]));
     sr_real cs = sr_v3_dot(nl, sr_v3_sub(o->g.sphere.centre, qd->corner[0]));
@@ -195,9 +195,9 @@ static int sr_cull_blocks_all(const sr_shadow_point *sp, const sr_caster *c, con
 }
 
 /* sr_shadow_cull on a prepared parallelogram; nl: the samples' plane's
- * unit normal, or zero */
+ * unit normal, or zero; flen[i]: |sp->casters[i].f| for the spheres */
 static sr_cull_verdict sr_cull_quad_run(const sr_shadow_point *sp, const sr_context *ctx, const sr_cull_quad *qd,
-                                        sr_vec3 nl, const sr_cull_set *in, sr_cull_set *out)
+                                        sr_vec3 nl, const sr_real *flen, const sr_cull_set *in, sr_cull_set *out)
 {
     sr_vec3 fn[5], fq[5];
     int i, n = 0, nf, self;
@@ -213,7 +213,7 @@ static sr_cull_verdict sr_cull_quad_run(const sr_shadow_point *sp, const sr_cont
         const sr_object *o = &ctx->objects[c->index];
         int drop = 0;
         switch ((sr_obj_type)c->type) {
-        case SR_OBJ_SPHERE: drop = sr_cull_sphere(c, o, qd->emax, nf, fn, fq); break;
+        case SR_OBJ_SPHERE: drop = sr_cull_sphere(o, flen[in->idx[i]], qd->emax, nf, fn, fq); break;
         case SR_OBJ_PLANE: drop = sr_cull_plane(c, o, qd->emax, qd->corner); break;
         case SR_OBJ_BOX: break;
         }
@@ -225,7 +225,7 @@ static sr_cull_verdict sr_cull_quad_run(const sr_shadow_point *sp, const sr_cont
         return self == 0 ? SR_CULL_ALL_LIT : SR_CULL_TRACE;
     if (n == 1 && self == 0 && !(nl.x == 0 && nl.y == 0 && nl.z == 0)) {
         const sr_caster *c = &sp->casters[out->idx[0]];
-        if (sr_cull_blocks_all(sp, c, &ctx->objects[c->index], qd, nl))
+        if (sr_cull_blocks_all(sp, c, &ctx->objects[c->index], flen[out->idx[0]], qd, nl))
             return SR_CULL_ALL_BLOCKED;
     }
     return SR_CULL_TRACE;
@@ -252,7 +252,10 @@ sr_cull_verdict sr_shadow_cull(const sr_shadow_point *sp, const sr_context *ctx,
                                const sr_cull_set *in, sr_cull_set *out)
 {
     sr_cull_quad qd;
+    sr_real flen[SR_SHADOW_FLAT_MAX];
     int i;
+    for (i = 0; i < in->n; i++)
+        flen[in->idx[i]] = sr_v3_len(sp->casters[in->idx[i]].f);
     qd.emax = 0;
     for (i = 0; i < 4; i++) {
         sr_real len;
@@ -260,7 +263,7 @@ sr_cull_verdict sr_shadow_cull(const sr_shadow_point *sp, const sr_context *ctx,
         sr_cull_dir(sp->p, corner[i], &qd.dir[i], &len);
         qd.emax = sr_max(qd.emax, len);
     }
-    return sr_cull_quad_run(sp, ctx, &qd, sr_cull_plane_normal(corner), in, out);
+    return sr_cull_quad_run(sp, ctx, &qd, sr_cull_plane_normal(corner), flen, in, out);
 }
 
 /* grid point (u, v), as light.c's sr_sample_pos computes a plain grid's */
@@ -346,21 +349,23 @@ uint32_t sr_shadow_cull_grid(const sr_shadow_point *sp, const sr_context *ctx, c
     sr_cull_set all, set;
     sr_cull_quad qd;
     sr_vec3 nl, pos[SR_CULL_GRID][SR_CULL_GRID], dir[SR_CULL_GRID][SR_CULL_GRID];
-    sr_real len[SR_CULL_GRID][SR_CULL_GRID];
+    sr_real len[SR_CULL_GRID][SR_CULL_GRID], flen[SR_SHADOW_FLAT_MAX];
     uint32_t sum = 0;
     int au[SR_CULL_GRID], av[SR_CULL_GRID], nu, nv, i, j, u, v;
     *rays += (uint64_t)l->n1 * (uint64_t)l->n2;
     all.n = sp->flat ? sp->n : 0;
-    for (i = 0; i < all.n; i++)
+    for (i = 0; i < all.n; i++) {
         all.idx[i] = (uint8_t)i;
+        flen[i] = sp->casters[i].type == SR_OBJ_SPHERE ? sr_v3_len(sp->casters[i].f) : 0;
+    }
     nu = sr_cull_axis(l->n1, au);
     nv = sr_cull_axis(l->n2, av);
-    for (i = 0; i < nu; i++)
-        for (j = 0; j < nv; j++) {
+    /* the whole light first (its corners only): most points are decided there */
+    for (i = 0; i < nu; i += nu - 1)
+        for (j = 0; j < nv; j += nv - 1) {
             pos[i][j] = sr_cull_sample(l, au[i], av[j]);
             sr_cull_dir(sp->p, pos[i][j], &dir[i][j], &len[i][j]);
         }
-    /* the whole light first: most points are decided there */
     {
         const int ci[4] = { 0, nu - 1, nu - 1, 0 }, cj[4] = { 0, 0, nv - 1, nv - 1 };
         qd.emax = 0;
@@ -370,11 +375,17 @@ uint32_t sr_shadow_cull_grid(const sr_shadow_point *sp, const sr_context *ctx, c
             qd.emax = sr_max(qd.emax, len[ci[i]][cj[i]]);
         }
         nl = sr_cull_plane_normal(qd.corner);
-        if (sr_cull_decided(sp, l, sr_cull_quad_run(sp, ctx, &qd, nl, &all, &set), &set, 0, l->n1 - 1, 0,
+        if (sr_cull_decided(sp, l, sr_cull_quad_run(sp, ctx, &qd, nl, flen, &all, &set), &set, 0, l->n1 - 1, 0,
                             l->n2 - 1, last, cache_hits, &sum))
             return sum;
         all = set;
     }
+    for (i = 0; i < nu; i++)
+        for (j = 0; j < nv; j++)
+            if ((i != 0 && i != nu - 1) || (j != 0 && j != nv - 1)) {
+                pos[i][j] = sr_cull_sample(l, au[i], av[j]);
+                sr_cull_dir(sp->p, pos[i][j], &dir[i][j], &len[i][j]);
+            }
     for (i = 0; i + 1 < nu; i++)
         for (j = 0; j + 1 < nv; j++) {
             /* samples [u0, u1] x [v0, v1]; the last tile of an axis takes its last line */
@@ -388,15 +399,18 @@ uint32_t sr_shadow_cull_grid(const sr_shadow_point *sp, const sr_context *ctx, c
                 qd.dir[k] = dir[ci[k]][cj[k]];
                 qd.emax = sr_max(qd.emax, len[ci[k]][cj[k]]);
             }
-            if (sr_cull_decided(sp, l, sr_cull_quad_run(sp, ctx, &qd, nl, &all, &set), &set, u0, u1, v0, v1,
+            if (sr_cull_decided(sp, l, sr_cull_quad_run(sp, ctx, &qd, nl, flen, &all, &set), &set, u0, u1, v0, v1,
                                 last, cache_hits, &part)) {
                 sum += part;
                 continue;
             }
             for (u = u0; u <= u1; u++) {
+                sr_vec3 su = sr_v3_scale(l->step1, sr_from_int(u));
                 uint32_t row = 0;
                 for (v = v0; v <= v1; v++)
-                    if (sr_cull_trace(sp, ctx, &set, sr_cull_sample(l, u, v), last, cache_hits))
+                    if (sr_cull_trace(sp, ctx, &set,
+                                      sr_v3_add(l->grid_origin, sr_v3_add(su, sr_v3_scale(l->step2, sr_from_int(v)))),
+                                      last, cache_hits))
                         row += l->wv[v];
                 sum += row * l->wu[u];
             }
