@@ -50,57 +50,87 @@ typedef struct sr_cull_quad {
     sr_real emax;
 } sr_cull_quad;
 
-/* outward unit normals n[] and points q[] of the pyramid's faces: the
- * pyramid lies in n.(x - q) <= emax / 1024. The base's normal is the
- * samples' plane's, nl (zero: none). */
-static int sr_cull_faces(sr_vec3 p, const sr_cull_quad *qd, sr_vec3 nl, sr_vec3 *n, sr_vec3 *q)
+/* The normal a x b of the side through p and two corners a, b (relative
+ * to p), in a scale of its own: fixed point forms it exactly in Q32.32 and
+ * keeps its top 24 bits, so its direction is good to 2^-23 however thin
+ * the face (a normal from rounded unit vectors would carry their rounding,
+ * 2^-15 / |sin|, into every test). Only its direction is used. */
+static sr_vec3 sr_cull_normal(sr_vec3 a, sr_vec3 b)
+{
+#if SR_FIXED
+    int64_t c[3];
+    uint64_t m = 0;
+    int i, sh = 0;
+    c[0] = sr_wmul(a.y, b.z) - sr_wmul(a.z, b.y);
+    c[1] = sr_wmul(a.z, b.x) - sr_wmul(a.x, b.z);
+    c[2] = sr_wmul(a.x, b.y) - sr_wmul(a.y, b.x);
+    for (i = 0; i < 3; i++) {
+        uint64_t v = c[i] < 0 ? 0 - (uint64_t)c[i] : (uint64_t)c[i];
+        m = v > m ? v : m;
+    }
+    if (m == 0)
+        return sr_v3(0, 0, 0);
+    while ((m >> sh) >= ((uint64_t)1 << 24))
+        sh++;
+    while (sh > -8 && (m << -(sh - 1)) < ((uint64_t)1 << 24) && (m >> 40) == 0)
+        sh--;                             /* m < 2^24 here: scale up, exactly */
+    for (i = 0; i < 3; i++)
+        c[i] = sh >= 0 ? c[i] / ((int64_t)1 << sh) : c[i] * ((int64_t)1 << -sh);
+    return sr_v3((sr_real)c[0], (sr_real)c[1], (sr_real)c[2]);
+#else
+    /* float: good to 2^-24 |a| |b|, so a face thinner than 1e-4 is dropped */
+    sr_vec3 c = sr_v3_cross(a, b);
+    return sr_v3_dot(c, c) > sr_v3_dot(a, a) * sr_v3_dot(b, b) * SR_R(1e-8) ? c : sr_v3(0, 0, 0);
+#endif
+}
+
+/* The pyramid's faces as outward normals n[] of length l[] (any scale:
+ * the tests scale by it) through points q[]: the pyramid lies in
+ * n.(x - q) <= l emax / 1024. A side face (through p and corners i, i + 1)
+ * is kept when the other two corners lie inside it. The base is the
+ * samples' plane, nl (zero: none), when p lies off it. Comparisons in the
+ * wide type: n may be long. */
+static int sr_cull_faces(sr_vec3 p, const sr_cull_quad *qd, sr_vec3 nl, sr_vec3 *n, sr_real *l, sr_vec3 *q)
 {
     sr_real tol = sr_smul(qd->emax, SR_R(1.0 / 1024));
-    int i, j, nf = 0;
-    for (i = 0; i <= 4; i++) {
-        /* i < 4: the side through p and corners i, i + 1; 4: the base */
-        sr_vec3 c = nl, o = i < 4 ? p : qd->corner[0];
-        sr_real side = 0;
-        int ok = 1;
-        if (i < 4) {
-            sr_real l;
-            c = sr_v3_cross(qd->dir[i], qd->dir[(i + 1) & 3]);
-            l = sr_v3_len(c);
-            if (!(l > SR_R(1e-3)))
-                continue;                 /* degenerate: p near the base's plane */
-            c = sr_v3_div(c, l);
-        } else if (c.x == 0 && c.y == 0 && c.z == 0) {
+    int i, nf = 0;
+    for (i = 0; i < 4; i++) {
+        sr_vec3 c = sr_cull_normal(sr_v3_sub(qd->corner[i], p), sr_v3_sub(qd->corner[(i + 1) & 3], p));
+        sr_real len = sr_v3_len(c);
+        sr_wide lt = sr_wmul(tol, len);
+        sr_wide v2 = sr_v3_dotw(c, sr_v3_sub(qd->corner[(i + 2) & 3], p));
+        sr_wide v3 = sr_v3_dotw(c, sr_v3_sub(qd->corner[(i + 3) & 3], p));
+        if (!(len > 0))
             continue;
-        }
-        for (j = 0; j < 4; j++) {         /* outward: away from the other points */
-            sr_real v = sr_v3_dot(c, sr_v3_sub(i < 4 ? qd->corner[j] : p, o));
-            if (sr_abs(v) > sr_abs(side))
-                side = v;
-        }
-        if (side > 0)
+        if (v2 >= -lt && v3 >= -lt)       /* the others on the positive side: turn it */
             c = sr_v3_neg(c);
-        for (j = 0; j < 4; j++)
-            if (sr_v3_dot(c, sr_v3_sub(qd->corner[j], o)) > tol)
-                ok = 0;
-        if (i == 4 && sr_v3_dot(c, sr_v3_sub(p, o)) > tol)
-            ok = 0;
-        if (!ok)
-            continue;
+        else if (!(v2 <= lt && v3 <= lt))
+            continue;                     /* corners on both sides: not a face */
         n[nf] = c;
-        q[nf] = o;
+        l[nf] = len;
+        q[nf] = p;
         nf++;
+    }
+    if (!(nl.x == 0 && nl.y == 0 && nl.z == 0)) {
+        sr_real vp = sr_v3_dot(nl, sr_v3_sub(p, qd->corner[0]));
+        if (sr_abs(vp) > sr_smul(tol, SR_R(16))) {
+            n[nf] = vp > 0 ? sr_v3_neg(nl) : nl;
+            l[nf] = SR_R(1);
+            q[nf] = qd->corner[0];
+            nf++;
+        }
     }
     return nf;
 }
 
 static int sr_cull_sphere(const sr_object *o, sr_real fl, sr_real emax, int nf, const sr_vec3 *fn,
-                          const sr_vec3 *fq)
+                          const sr_real *fl_n, const sr_vec3 *fq)
 {
     sr_real r = o->g.sphere.radius;
     sr_real m = sr_smul(fl + r + emax, SR_CULL_FRAC);
     int j;
     for (j = 0; j < nf; j++)
-        if (sr_v3_dot(fn[j], sr_v3_sub(o->g.sphere.centre, fq[j])) >= r + m)
+        if (sr_v3_dotw(fn[j], sr_v3_sub(o->g.sphere.centre, fq[j])) >= sr_wmul(r + m, fl_n[j]))
             return 1;
     return 0;
 }
@@ -200,6 +230,7 @@ static sr_cull_verdict sr_cull_quad_run(const sr_shadow_point *sp, const sr_cont
                                         sr_vec3 nl, const sr_real *flen, const sr_cull_set *in, sr_cull_set *out)
 {
     sr_vec3 fn[5], fq[5];
+    sr_real fl[5];
     int i, n = 0, nf, self;
     out->n = 0;
     self = sr_cull_self(sp, ctx, qd, nl);
@@ -207,13 +238,13 @@ static sr_cull_verdict sr_cull_quad_run(const sr_shadow_point *sp, const sr_cont
         return SR_CULL_ALL_DARK;
     if (!sp->flat)
         return SR_CULL_TRACE;
-    nf = sr_cull_faces(sp->p, qd, nl, fn, fq);
+    nf = sr_cull_faces(sp->p, qd, nl, fn, fl, fq);
     for (i = 0; i < in->n; i++) {
         const sr_caster *c = &sp->casters[in->idx[i]];
         const sr_object *o = &ctx->objects[c->index];
         int drop = 0;
         switch ((sr_obj_type)c->type) {
-        case SR_OBJ_SPHERE: drop = sr_cull_sphere(o, flen[in->idx[i]], qd->emax, nf, fn, fq); break;
+        case SR_OBJ_SPHERE: drop = sr_cull_sphere(o, flen[in->idx[i]], qd->emax, nf, fn, fl, fq); break;
         case SR_OBJ_PLANE: drop = sr_cull_plane(c, o, qd->emax, qd->corner); break;
         case SR_OBJ_BOX: break;
         }
