@@ -43,11 +43,17 @@
 #define SR_CULL_TILE 4
 #define SR_CULL_GRID 5
 
+/* The samples' plane: normal n of length len (any scale; len 0: none) */
+typedef struct sr_cull_base {
+    sr_vec3 n;
+    sr_real len;
+} sr_cull_base;
+
 /* The parallelogram's corners seen from p: unit directions and the
  * largest distance */
 typedef struct sr_cull_quad {
-    sr_vec3 corner[4], dir[4];
-    sr_real emax;
+    sr_vec3 corner[4];
+    sr_real len[4], emax;
 } sr_cull_quad;
 
 /* The normal a x b of the side through p and two corners a, b (relative
@@ -90,7 +96,8 @@ static sr_vec3 sr_cull_normal(sr_vec3 a, sr_vec3 b)
  * is kept when the other two corners lie inside it. The base is the
  * samples' plane, nl (zero: none), when p lies off it. Comparisons in the
  * wide type: n may be long. */
-static int sr_cull_faces(sr_vec3 p, const sr_cull_quad *qd, sr_vec3 nl, sr_vec3 *n, sr_real *l, sr_vec3 *q)
+static int sr_cull_faces(sr_vec3 p, const sr_cull_quad *qd, const sr_cull_base *nl, sr_vec3 *n, sr_real *l,
+                         sr_vec3 *q)
 {
     sr_real tol = sr_smul(qd->emax, SR_R(1.0 / 1024));
     int i, nf = 0;
@@ -111,11 +118,11 @@ static int sr_cull_faces(sr_vec3 p, const sr_cull_quad *qd, sr_vec3 nl, sr_vec3 
         q[nf] = p;
         nf++;
     }
-    if (!(nl.x == 0 && nl.y == 0 && nl.z == 0)) {
-        sr_real vp = sr_v3_dot(nl, sr_v3_sub(p, qd->corner[0]));
-        if (sr_abs(vp) > sr_smul(tol, SR_R(16))) {
-            n[nf] = vp > 0 ? sr_v3_neg(nl) : nl;
-            l[nf] = SR_R(1);
+    if (nl->len > 0) {
+        sr_wide vp = sr_v3_dotw(nl->n, sr_v3_sub(p, qd->corner[0])), lim = sr_wmul(sr_smul(tol, SR_R(16)), nl->len);
+        if (vp > lim || vp < -lim) {
+            n[nf] = vp > 0 ? sr_v3_neg(nl->n) : nl->n;
+            l[nf] = nl->len;
             q[nf] = qd->corner[0];
             nf++;
         }
@@ -150,7 +157,8 @@ static int sr_cull_plane(const sr_caster *c, const sr_object *o, sr_real emax, c
 
 /* sp's own object: 0 never blocks a ray of the parallelogram, 1 blocks
  * every ray, -1 undecided */
-static int sr_cull_self(const sr_shadow_point *sp, const sr_context *ctx, const sr_cull_quad *qd, sr_vec3 nl)
+static int sr_cull_self(const sr_shadow_point *sp, const sr_context *ctx, const sr_cull_quad *qd,
+                        const sr_cull_base *nl)
 {
     const sr_vec3 *corner = qd->corner;
     const sr_object *o;
@@ -173,11 +181,15 @@ static int sr_cull_self(const sr_shadow_point *sp, const sr_context *ctx, const 
         return -1;
     /* every ray heads in: it blocks unless its sample is inside O */
     switch ((sr_obj_type)o->type) {
-    case SR_OBJ_SPHERE:
+    case SR_OBJ_SPHERE: {
         /* the samples' plane passes r + m from the centre */
-        if (nl.x == 0 && nl.y == 0 && nl.z == 0)
+        sr_wide cs, lim;
+        if (!(nl->len > 0))
             return -1;
-        return sr_abs(sr_v3_dot(nl, sr_v3_sub(o->g.sphere.centre, corner[0]))) > o->g.sphere.radius + m ? 1 : -1;
+        cs = sr_v3_dotw(nl->n, sr_v3_sub(o->g.sphere.centre, corner[0]));
+        lim = sr_wmul(o->g.sphere.radius + m, nl->len);
+        return cs > lim || cs < -lim ? 1 : -1;
+    }
     case SR_OBJ_BOX:
         /* all four corners beyond one face of the box */
         for (k = 0; k < 3; k++) {
@@ -200,24 +212,27 @@ static int sr_cull_self(const sr_shadow_point *sp, const sr_context *ctx, const 
 }
 
 /* the one sphere kept blocks every ray toward the parallelogram, which
- * lies in the plane through corner 0 with unit normal nl (see the top) */
+ * lies in the samples' plane nl (see the top) */
 static int sr_cull_blocks_all(const sr_shadow_point *sp, const sr_caster *c, const sr_object *o, sr_real fl,
-                              const sr_cull_quad *qd, sr_vec3 nl)
+                              const sr_cull_quad *qd, const sr_cull_base *nl)
 {
     sr_real r = o->g.sphere.radius;
     sr_real mb = sr_smul(r, SR_R(1.0 / 32)) + sr_smul(fl + qd->emax, SR_CULL_FRAC), rin = r - mb;
-    sr_real ps = sr_v3_dot(nl, sr_v3_sub(sp->p, qd->corner[0]));
-    sr_real cs = sr_v3_dot(nl, sr_v3_sub(o->g.sphere.centre, qd->corner[0]));
-    sr_wide ff = sr_v3_dotw(c->f, c->f), rin2;
+    sr_wide ps, cs, lim, ff, rin2;
     int j;
     if (c->type != SR_OBJ_SPHERE || !(rin > 0) || !(fl > r + mb) || fl > sr_smul(r, SR_R(12)))
         return 0;
     /* the centre r + mb inside the samples' plane, on p's side */
-    if (!(ps > 0 ? cs > r + mb && ps > cs : cs < -(r + mb) && ps < cs))
+    ps = sr_v3_dotw(nl->n, sr_v3_sub(sp->p, qd->corner[0]));
+    cs = sr_v3_dotw(nl->n, sr_v3_sub(o->g.sphere.centre, qd->corner[0]));
+    lim = sr_wmul(r + mb, nl->len);
+    if (!(ps > 0 ? cs > lim && ps > cs : cs < -lim && ps < cs))
         return 0;
+    ff = sr_v3_dotw(c->f, c->f);
     rin2 = sr_wmul(rin, rin);
     for (j = 0; j < 4; j++) {
-        sr_real b = sr_v3_dot(c->f, qd->dir[j]);
+        /* b = f.d for the unit direction toward the corner */
+        sr_real b = sr_wdiv(sr_v3_dotw(c->f, sr_v3_sub(qd->corner[j], sp->p)), qd->len[j]);
         if (!(b < 0) || !(ff - sr_wmul(b, b) < rin2))
             return 0;
     }
@@ -227,7 +242,8 @@ static int sr_cull_blocks_all(const sr_shadow_point *sp, const sr_caster *c, con
 /* sr_shadow_cull on a prepared parallelogram; nl: the samples' plane's
  * unit normal, or zero; flen[i]: |sp->casters[i].f| for the spheres */
 static sr_cull_verdict sr_cull_quad_run(const sr_shadow_point *sp, const sr_context *ctx, const sr_cull_quad *qd,
-                                        sr_vec3 nl, const sr_real *flen, const sr_cull_set *in, sr_cull_set *out)
+                                        const sr_cull_base *nl, const sr_real *flen, const sr_cull_set *in,
+                                        sr_cull_set *out)
 {
     sr_vec3 fn[5], fq[5];
     sr_real fl[5];
@@ -254,7 +270,7 @@ static sr_cull_verdict sr_cull_quad_run(const sr_shadow_point *sp, const sr_cont
     out->n = n;
     if (n == 0)
         return self == 0 ? SR_CULL_ALL_LIT : SR_CULL_TRACE;
-    if (n == 1 && self == 0 && !(nl.x == 0 && nl.y == 0 && nl.z == 0)) {
+    if (n == 1 && self == 0 && nl->len > 0) {
         const sr_caster *c = &sp->casters[out->idx[0]];
         if (sr_cull_blocks_all(sp, c, &ctx->objects[c->index], flen[out->idx[0]], qd, nl))
             return SR_CULL_ALL_BLOCKED;
@@ -262,39 +278,32 @@ static sr_cull_verdict sr_cull_quad_run(const sr_shadow_point *sp, const sr_cont
     return SR_CULL_TRACE;
 }
 
-/* the unit normal of the plane of corners 0, 1, 3, or zero if they are
- * (nearly) on a line */
-static sr_vec3 sr_cull_plane_normal(const sr_vec3 *corner)
+/* the plane of corners 0, 1, 3 (exact in fixed point: sr_cull_normal) */
+static sr_cull_base sr_cull_plane_normal(const sr_vec3 *corner)
 {
-    sr_vec3 a = sr_v3_norm(sr_v3_sub(corner[1], corner[0])), b = sr_v3_norm(sr_v3_sub(corner[3], corner[0]));
-    sr_vec3 nl = sr_v3_cross(a, b);
-    sr_real l = sr_v3_len(nl);
-    return l > SR_R(0.1) ? sr_v3_div(nl, l) : sr_v3(0, 0, 0);
-}
-
-static void sr_cull_dir(sr_vec3 p, sr_vec3 corner, sr_vec3 *dir, sr_real *len)
-{
-    sr_vec3 d = sr_v3_sub(corner, p);
-    *len = sr_v3_len(d);
-    *dir = sr_v3_norm(d);
+    sr_cull_base b;
+    b.n = sr_cull_normal(sr_v3_sub(corner[1], corner[0]), sr_v3_sub(corner[3], corner[0]));
+    b.len = sr_v3_len(b.n);
+    return b;
 }
 
 sr_cull_verdict sr_shadow_cull(const sr_shadow_point *sp, const sr_context *ctx, const sr_vec3 *corner,
                                const sr_cull_set *in, sr_cull_set *out)
 {
     sr_cull_quad qd;
+    sr_cull_base nl;
     sr_real flen[SR_SHADOW_FLAT_MAX];
     int i;
     for (i = 0; i < in->n; i++)
         flen[in->idx[i]] = sr_v3_len(sp->casters[in->idx[i]].f);
     qd.emax = 0;
     for (i = 0; i < 4; i++) {
-        sr_real len;
         qd.corner[i] = corner[i];
-        sr_cull_dir(sp->p, corner[i], &qd.dir[i], &len);
-        qd.emax = sr_max(qd.emax, len);
+        qd.len[i] = sr_v3_len(sr_v3_sub(corner[i], sp->p));
+        qd.emax = sr_max(qd.emax, qd.len[i]);
     }
-    return sr_cull_quad_run(sp, ctx, &qd, sr_cull_plane_normal(corner), flen, in, out);
+    nl = sr_cull_plane_normal(corner);
+    return sr_cull_quad_run(sp, ctx, &qd, &nl, flen, in, out);
 }
 
 /* grid point (u, v), as light.c's sr_sample_pos computes a plain grid's */
@@ -379,7 +388,8 @@ uint32_t sr_shadow_cull_grid(const sr_shadow_point *sp, const sr_context *ctx, c
 {
     sr_cull_set all, set;
     sr_cull_quad qd;
-    sr_vec3 nl, pos[SR_CULL_GRID][SR_CULL_GRID], dir[SR_CULL_GRID][SR_CULL_GRID];
+    sr_cull_base nl;
+    sr_vec3 pos[SR_CULL_GRID][SR_CULL_GRID];
     sr_real len[SR_CULL_GRID][SR_CULL_GRID], flen[SR_SHADOW_FLAT_MAX];
     uint32_t sum = 0;
     int au[SR_CULL_GRID], av[SR_CULL_GRID], nu, nv, i, j, u, v;
@@ -395,18 +405,18 @@ uint32_t sr_shadow_cull_grid(const sr_shadow_point *sp, const sr_context *ctx, c
     for (i = 0; i < nu; i += nu - 1)
         for (j = 0; j < nv; j += nv - 1) {
             pos[i][j] = sr_cull_sample(l, au[i], av[j]);
-            sr_cull_dir(sp->p, pos[i][j], &dir[i][j], &len[i][j]);
+            len[i][j] = sr_v3_len(sr_v3_sub(pos[i][j], sp->p));
         }
     {
         const int ci[4] = { 0, nu - 1, nu - 1, 0 }, cj[4] = { 0, 0, nv - 1, nv - 1 };
         qd.emax = 0;
         for (i = 0; i < 4; i++) {
             qd.corner[i] = pos[ci[i]][cj[i]];
-            qd.dir[i] = dir[ci[i]][cj[i]];
-            qd.emax = sr_max(qd.emax, len[ci[i]][cj[i]]);
+            qd.len[i] = len[ci[i]][cj[i]];
+            qd.emax = sr_max(qd.emax, qd.len[i]);
         }
         nl = sr_cull_plane_normal(qd.corner);
-        if (sr_cull_decided(sp, l, sr_cull_quad_run(sp, ctx, &qd, nl, flen, &all, &set), &set, 0, l->n1 - 1, 0,
+        if (sr_cull_decided(sp, l, sr_cull_quad_run(sp, ctx, &qd, &nl, flen, &all, &set), &set, 0, l->n1 - 1, 0,
                             l->n2 - 1, last, cache_hits, &sum))
             return sum;
         all = set;
@@ -415,7 +425,7 @@ uint32_t sr_shadow_cull_grid(const sr_shadow_point *sp, const sr_context *ctx, c
         for (j = 0; j < nv; j++)
             if ((i != 0 && i != nu - 1) || (j != 0 && j != nv - 1)) {
                 pos[i][j] = sr_cull_sample(l, au[i], av[j]);
-                sr_cull_dir(sp->p, pos[i][j], &dir[i][j], &len[i][j]);
+                len[i][j] = sr_v3_len(sr_v3_sub(pos[i][j], sp->p));
             }
     for (i = 0; i + 1 < nu; i++)
         for (j = 0; j + 1 < nv; j++) {
@@ -427,10 +437,10 @@ uint32_t sr_shadow_cull_grid(const sr_shadow_point *sp, const sr_context *ctx, c
             qd.emax = 0;
             for (k = 0; k < 4; k++) {
                 qd.corner[k] = pos[ci[k]][cj[k]];
-                qd.dir[k] = dir[ci[k]][cj[k]];
-                qd.emax = sr_max(qd.emax, len[ci[k]][cj[k]]);
+                qd.len[k] = len[ci[k]][cj[k]];
+                qd.emax = sr_max(qd.emax, qd.len[k]);
             }
-            if (sr_cull_decided(sp, l, sr_cull_quad_run(sp, ctx, &qd, nl, flen, &all, &set), &set, u0, u1, v0, v1,
+            if (sr_cull_decided(sp, l, sr_cull_quad_run(sp, ctx, &qd, &nl, flen, &all, &set), &set, u0, u1, v0, v1,
                                 last, cache_hits, &part)) {
                 sum += part;
                 continue;
