@@ -247,6 +247,14 @@ $(BUILD)/tests/test_worker_layout: tests/unit/test_worker_layout.c tests/unit/wo
 	    $(LIB) $(UNIT_LIBS)
 
 # the adaptive focal-blur test once more against the fixed core
+# the scalar grid's culling in fixed point too (hostspeed)
+UNIT_BINS += $(BUILD)/tests/test_shadow_cull_fx
+$(BUILD)/tests/test_shadow_cull_fx: tests/unit/test_shadow_cull.c $(BUILD)/core-fx/scanray_fx.o $(wildcard tests/unit/*.h)
+	@mkdir -p $(dir $@)
+	@$(if $(Q),echo "  TEST    $@")
+	$(Q)$(CC) $(CFLAGS) $(SR_HOST_CFLAGS) -DSR_FIXED=1 -DSR_FIXED_TRAP=$(FIXED_TRAP) -Isrc -o $@ $< \
+	    $(BUILD)/core-fx/scanray_fx.o.raw $(UNIT_LIBS) -lm
+
 UNIT_BINS += $(BUILD)/tests/test_blur_fx
 $(BUILD)/tests/test_blur_fx: tests/unit/test_blur.c $(BUILD)/core-fx/scanray_fx.o $(wildcard tests/unit/*.h)
 	@mkdir -p $(dir $@)
