@@ -4,8 +4,8 @@
  *
  * Random scenes: a plane, spheres placed at random and spheres pushed
  * against a shadow ray's line by r (1 + e), e in [-0.3, 0.3] (so tiles cut
- * silhouettes and sit just inside or outside them), an area light of a
- * random size, tilt and grid (4..20 a side). Shading points on the plane,
+ * silhouettes and sit just inside or outside them; half within 1 %), an
+ * area light of a random size, tilt and grid (4..20 a side). Shading points on the plane,
  * on a sphere (outside or inside, its own object set) or in space. For
  * random tiles of the grid, sr_shadow_cull's verdict is checked against
  * every sample of the tile (all lit, all blocked, or each sample over the
@@ -99,7 +99,8 @@ static sr_context *random_scene(sr_test_rng *g)
             double P[3] = { sr_test_uniform(g, -4, 4), 0, sr_test_uniform(g, -4, 4) };
             double S[3] = { L[0] + sr_test_uniform(g, -size / 2, size / 2), L[1],
                             L[2] + sr_test_uniform(g, -size / 2, size / 2) };
-            double t = sr_test_uniform(g, 0.2, 0.7), e = sr_test_uniform(g, -0.3, 0.3) / (sr_test_next(g) & 1u ? 1 : 30), d[3], w[3] = { 0, 0, 1 };
+            double t = sr_test_uniform(g, 0.2, 0.7), d[3], w[3] = { 0, 0, 1 };
+            double e = sr_test_uniform(g, -0.3, 0.3) / (sr_test_next(g) & 1u ? 1 : 30);
             double x[3], len;
             int j;
             for (j = 0; j < 3; j++)
