@@ -1,37 +1,40 @@
 /* shadow_cull.c - which casters can meet a full grid's shadow rays.
  *
  * Every ray of the grid runs from p to a sample inside the parallelogram
- * of the four corners, so each lies in the pyramid from p over it. The
- * pyramid's faces are built from unit vectors only (no product of two
- * distances, so fixed point cannot overflow on a large scene), each kept
- * only when the other corners lie on its inner side to within 1/256 of the
- * pyramid's size. A sphere whose centre is r + m outside one face, or a
- * plane with p and all four corners on one side of it by m, meets no ray;
- * m is 1/64 of the distances involved (|p - centre| + r + the pyramid's
- * size), which is far beyond the rounding of the scalar test in either
- * math. Q16.16 rounds a ray's direction to ~2^-16 of its length and the
- * discriminant b^2 - c to ~2^-15 |f|^2, under r^2 / 500 where it is used
- * (see shadow.c): a line whose closest approach lies on the segment passes
- * r + m >= r (1 + 1/64) from the centre, a true discriminant below
- * -r^2 / 32; one whose closest approach lies off the segment reaches the
- * sphere sqrt(2 r m) >= r / 6 beyond an end, where a root off by the
+ * of the four corners, so each lies in the pyramid from p over it. Its
+ * side faces come from the exact cross product of the corners' offsets
+ * from p (Q32.32 in fixed point, so a thin face's direction is as good as
+ * a wide one's, and no division), its base from the samples' plane; a side
+ * is kept only when the other two corners lie on its inner side to within
+ * 1/1024 of the pyramid's size. A sphere whose centre is r + m outside one
+ * face, or a plane with p and all four corners on one side of it by m,
+ * meets no ray; m is 1/256 of the distances involved (|p - centre| + r +
+ * the pyramid's size), far beyond the rounding of the scalar test in
+ * either math. Q16.16 rounds a ray's direction to ~2^-16 of its length and
+ * the discriminant b^2 - c to ~2^-15 |f|^2, under r^2 / 500 where it is
+ * used (|f| < 8 r, see shadow.c): a line whose closest approach lies on
+ * the segment passes r + m from the centre, m >= 2 r |f| / 512 >= the
+ * error's |f|^2 / 2^15 over 2 r, so the true discriminant, below -2 r m,
+ * stays negative; one whose closest approach lies off the segment reaches
+ * the sphere sqrt(2 r m) >= r / 8 beyond an end, where a root off by the
  * square root of the discriminant's error (r / 22) stays outside
- * (tmin, tmax). Boxes are always kept.
+ * (tmin, tmax). Boxes are always kept. tests/unit/test_shadow_cull.c
+ * checks every verdict against every sample on random scenes.
  *
  * Blocked (ALL_BLOCKED): the rays from p (outside the sphere by mb) that
  * pass within r - mb of the centre, forward, form a convex cone, so the
  * four corner rays doing so means every ray of the parallelogram does;
  * with the sphere on p's side of the samples' plane by r + mb, each enters
- * it well after tmin and well before its sample. mb = r / 8 + 1/64 of the
- * distances leaves a true discriminant above r^2 / 4, so no rounding
- * brings the scalar test near a decision.
+ * it well after tmin and well before its sample. mb = r / 32 + 1/256 of
+ * the distances (|p - centre| < 12 r) leaves a true discriminant above
+ * r^2 / 20, so no rounding brings the scalar test near a decision.
  *
  * The point's own object (sr_self_blocks in shadow.c) decides a ray by the
  * sign of n.d and whether the sample is inside it: n.(s - p) is linear in
  * s, so its sign over the parallelogram is the corners' when all four
- * agree by the margin; then |n.d| >= 1/16 everywhere, far above the
- * rounding of d. An absolute 1/100 in the margin keeps d's rounding small
- * where the scene itself is tiny near p.
+ * agree by the margin; then |n.d| >= 1/256 everywhere, far above the
+ * rounding of d. An absolute 1/20 in the margin keeps every sample 1/20
+ * away, so d's rounding stays small where the scene is tiny near p.
  */
 #include "shadow_cull.h"
 

@@ -29,7 +29,7 @@ typedef struct sr_cull_set {
 /* corner: the four corners of a parallelogram of the grid's samples, in
  * order around it (each sample in it within a few steps of rounding).
  * Keeps in `out`, in their order, the casters of `in` that are not
- * separated from the pyramid from sp->p over the parallelogram by 1/64 of
+ * separated from the pyramid from sp->p over the parallelogram by 1/256 of
  * the scene's distances there (far more than any rounding of either math
  * moves a shadow test's roots: see shadow_cull.c), so the scalar test of a
  * dropped caster finds nothing for any of these rays. ALL_BLOCKED: one
