@@ -5,10 +5,11 @@
  * it names. Workers take the next index from a shared counter and render it
  * into a slot of a ring of rows; the calling thread hands finished rows to
  * `emit` strictly in order. A worker waits while its row is more than a
- * ring ahead of the writer, so memory stays bounded and the first row goes
- * out as soon as it is done. Each worker has its own sr_worker (counters)
- * and its own worker area of the block (slot i: occluder cache, adaptive
- * memo): the pixels never depend on which thread rendered them.
+ * ring ahead of the writer (32 rows a thread, up to 8 MiB), so memory stays
+ * bounded and the first row goes out as soon as it is done. Each worker
+ * has its own sr_worker (counters) and its own worker area of the block
+ * (slot i: occluder cache, adaptive memo): the pixels never depend on
+ * which thread rendered them.
  */
 #include <pthread.h>
 #include <stdlib.h>
@@ -96,7 +97,16 @@ sr_status sr_render_threads(const sr_core *core, const sr_context *ctx, int widt
     p.y1 = y1;
     p.width = width;
     p.order = order;
-    p.ring = threads * 4;
+    /* the ring lets a worker run ahead of a slow row (rows differ in cost
+     * many times over: a penumbra against open floor) while the writer
+     * waits for it: 32 rows a thread, at most 8 MiB, at least 4 a thread */
+    p.ring = threads * 32;
+    if ((size_t)p.ring * (size_t)p.width * 3u > ((size_t)8 << 20))
+        p.ring = (int)(((size_t)8 << 20) / ((size_t)p.width * 3u));
+    if (p.ring > y1 - y0)
+        p.ring = y1 - y0;
+    if (p.ring < threads * 4)
+        p.ring = threads * 4;
     p.rows = malloc((size_t)p.ring * (size_t)p.width * 3u);
     p.ready = malloc(sizeof(int) * (size_t)p.ring);
     ta = calloc((size_t)threads, sizeof *ta);
