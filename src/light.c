@@ -291,10 +291,12 @@ sr_real sr_light_visibility(const sr_context *ctx, sr_worker *w, int li, sr_vec3
     {
         uint32_t sum = 0;
         int u, v;
+#if SR_ENABLE_GRID_CULL
         if (l->plain_grid && l->n1 > 1 && l->n2 > 1 && l->n1 * l->n2 >= SR_CULL_MIN_RAYS)
             /* the scalar path's culling, whole light and tiles (shadow_cull.c) */
             return sr_from_q30(sr_shadow_cull_grid(&ac.sp, ctx, l, ac.last_occluder, &w->stats.shadow_rays,
                                                    &w->stats.occluder_cache_hits));
+#endif
         for (u = 0; u < l->n1; u++) {
             uint32_t row = 0;
             for (v = 0; v < l->n2; v++)

@@ -38,6 +38,8 @@
  */
 #include "shadow_cull.h"
 
+#if SR_ENABLE_GRID_CULL
+
 #define SR_CULL_FRAC SR_R(1.0 / 256)
 /* Tiles of up to 4x4 samples; their corners are the grid points at
  * multiples of the tile size (and the last), at most SR_CULL_GRID of them
@@ -461,3 +463,5 @@ uint32_t sr_shadow_cull_grid(const sr_shadow_point *sp, const sr_context *ctx, c
         }
     return sum;
 }
+
+#endif

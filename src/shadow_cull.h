@@ -9,6 +9,12 @@
 
 #include "shadow.h"
 
+/* SR_ENABLE_GRID_CULL=0 leaves it out (an image that only renders small
+ * grids saves its flash; the pixels are the same either way). */
+#ifndef SR_ENABLE_GRID_CULL
+#define SR_ENABLE_GRID_CULL 1
+#endif
+
 /* Grids of fewer rays are traced without culling: the test costs about as
  * much as a few rays (a board's 2x2 light stays as fast as it was). */
 #define SR_CULL_MIN_RAYS 16
