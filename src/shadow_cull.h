@@ -9,10 +9,17 @@
 
 #include "shadow.h"
 
-/* SR_ENABLE_GRID_CULL=0 leaves it out (an image that only renders small
- * grids saves its flash; the pixels are the same either way). */
+/* SR_ENABLE_GRID_CULL: on by default where an operating system runs (Linux,
+ * macOS, Windows) or the target is 64-bit; a bare-metal image leaves it out
+ * unless it asks for it (-DSR_ENABLE_GRID_CULL=1: about 5 KB of Cortex-M3
+ * flash; on x86-64 it takes 8.7x fewer fixed-point instructions on
+ * soft_16x16). The pixels are the same either way. */
 #ifndef SR_ENABLE_GRID_CULL
+#if defined(__linux__) || defined(__APPLE__) || defined(_WIN32) || UINTPTR_MAX > 0xffffffffu
 #define SR_ENABLE_GRID_CULL 1
+#else
+#define SR_ENABLE_GRID_CULL 0
+#endif
 #endif
 
 /* Grids of fewer rays are traced without culling: the test costs about as
