@@ -133,57 +133,96 @@ static SR_HOT_INLINE unsigned sr_self_lanes(const sr_shadow_point *sp, const sr_
     return sr_m4_bits(heading & out);
 }
 
-/* The pyramid's faces as outward unit normals n and points q: the pyramid
- * lies in n.(x - q) <= 0 (to within 1/256 of its size; a face that does not
- * hold the other corners so is dropped). Up to 5 faces. */
-static int sr_pyramid_faces(sr_vec3 p, const sr_vec3 *corner, sr_real emax, sr_vec3 *n, sr_vec3 *q)
+/* The pyramid's faces: its four sides through p, one a lane, as outward
+ * normals n of length len (not divided out: a sphere's test multiplies
+ * instead), and its base through corner[0] as a unit normal bn. The
+ * pyramid lies in n.(x - p) <= 0 and bn.(x - corner[0]) <= 0 to within
+ * 1/256 of its size; a face that does not hold the other corners (or p)
+ * so is off (its bit clear in the result; *base 0 for the base), as is a
+ * degenerate one (p near the base's plane). */
+typedef struct sr_pyramid {
+    sr_v3x4 n;
+    sr_f4 len;
+    unsigned sides;          /* bit i: side i (p, corner i, corner i + 1) holds */
+    int base;
+    sr_vec3 bn;
+    sr_real emax;            /* the longest edge from p */
+} sr_pyramid;
+
+static void sr_pyramid_faces(sr_vec3 p, const sr_vec3 *corner, sr_pyramid *py)
 {
-    sr_vec3 e[4];
-    int i, j, nf = 0;
-    for (i = 0; i < 4; i++)
-        e[i] = sr_v3_sub(corner[i], p);
-    for (i = 0; i <= 4; i++) {
-        /* i < 4: the side through p, corner i and i + 1; 4: the base */
-        sr_vec3 a = i < 4 ? e[i] : sr_v3_sub(corner[1], corner[0]);
-        sr_vec3 b = i < 4 ? e[(i + 1) & 3] : sr_v3_sub(corner[3], corner[0]);
-        sr_vec3 c = sr_v3_cross(a, b), o = i < 4 ? p : corner[0];
-        sr_real l = sr_v3_len(c), side = 0;
-        int ok = 1;
-        if (!(l > emax * emax * SR_R(1e-3)))
-            continue;                     /* degenerate: p near the base's plane */
-        c = sr_v3_div(c, l);
-        for (j = 0; j < 4; j++) {         /* outward: away from the other points */
-            sr_real v = sr_v3_dot(c, sr_v3_sub(i < 4 ? corner[j] : p, o));
-            if (sr_abs(v) > sr_abs(side))
-                side = v;
-        }
-        if (side > 0)
-            c = sr_v3_neg(c);
-        for (j = 0; j < 4; j++)
-            if (sr_v3_dot(c, sr_v3_sub(corner[j], o)) > emax * SR_R(1.0 / 256))
-                ok = 0;
-        if (i == 4 && sr_v3_dot(c, sr_v3_sub(p, o)) > emax * SR_R(1.0 / 256))
-            ok = 0;
-        if (!ok)
-            continue;
-        n[nf] = c;
-        q[nf] = o;
-        nf++;
+    sr_v3x4 e, e1;
+    sr_f4 v[4], side, tol, e2;
+    sr_vec3 a, b, c;
+    sr_real l, sb, emax = 0;
+    sr_m4 ok, flip;
+    int i, j;
+    for (i = 0; i < 4; i++) {
+        e.x[i] = corner[i].x - p.x;
+        e.y[i] = corner[i].y - p.y;
+        e.z[i] = corner[i].z - p.z;
     }
-    return nf;
+    for (i = 0; i < 4; i++) {           /* lane i: edge i + 1 */
+        e1.x[i] = e.x[(i + 1) & 3];
+        e1.y[i] = e.y[(i + 1) & 3];
+        e1.z[i] = e.z[(i + 1) & 3];
+    }
+    e2 = sr_f4_sqrt((e.x * e.x + e.y * e.y) + e.z * e.z);
+    for (i = 0; i < 4; i++)
+        emax = sr_max(emax, e2[i]);
+    py->emax = emax;
+    /* the sides: n = e_i x e_(i+1), turned away from the other corners
+     * (the largest |n.e_j| decides), kept where every corner is inside */
+    py->n.x = e.y * e1.z - e.z * e1.y;
+    py->n.y = e.z * e1.x - e.x * e1.z;
+    py->n.z = e.x * e1.y - e.y * e1.x;
+    py->len = sr_f4_sqrt((py->n.x * py->n.x + py->n.y * py->n.y) + py->n.z * py->n.z);
+    side = sr_f4_all(0);
+    for (j = 0; j < 4; j++) {
+        sr_vec3 ej = sr_v3(e.x[j], e.y[j], e.z[j]);
+        v[j] = sr_f4_dot1(ej, &py->n);
+        side = sr_f4_select(sr_f4_abs(v[j]) > sr_f4_abs(side), v[j], side);
+    }
+    flip = side > sr_f4_all(0);
+    py->n.x = sr_f4_select(flip, -py->n.x, py->n.x);
+    py->n.y = sr_f4_select(flip, -py->n.y, py->n.y);
+    py->n.z = sr_f4_select(flip, -py->n.z, py->n.z);
+    tol = py->len * sr_f4_all(emax * SR_R(1.0 / 256));
+    ok = py->len > sr_f4_all(emax * emax * SR_R(1e-3));
+    for (j = 0; j < 4; j++)
+        ok &= ~(sr_f4_select(flip, -v[j], v[j]) > tol);
+    py->sides = sr_m4_bits(ok);
+    /* the base: away from p, kept where the corners lie in its plane */
+    a = sr_v3_sub(corner[1], corner[0]);
+    b = sr_v3_sub(corner[3], corner[0]);
+    c = sr_v3_cross(a, b);
+    l = sr_v3_len(c);
+    py->base = 0;
+    if (!(l > emax * emax * SR_R(1e-3)))
+        return;
+    c = sr_v3_div(c, l);
+    sb = sr_v3_dot(c, sr_v3_sub(p, corner[0]));
+    if (sb > 0)
+        c = sr_v3_neg(c);
+    for (j = 0; j < 4; j++)
+        if (sr_v3_dot(c, sr_v3_sub(corner[j], corner[0])) > emax * SR_R(1.0 / 256))
+            return;
+    py->bn = c;
+    py->base = 1;
 }
 
 void sr_shadow_lanes_casters(const sr_shadow_point *sp, const sr_context *ctx, const sr_vec3 *corner,
                              sr_lane_casters *lc)
 {
-    sr_vec3 fn[5], fq[5];
+    sr_pyramid py;
     sr_real emax = 0;
-    int i, j, nf = 0;
+    int i, j;
     lc->n = 0;
+    py.sides = 0;
+    py.base = 0;
     if (corner) {
-        for (i = 0; i < 4; i++)
-            emax = sr_max(emax, sr_v3_len(sr_v3_sub(corner[i], sp->p)));
-        nf = sr_pyramid_faces(sp->p, corner, emax, fn, fq);
+        sr_pyramid_faces(sp->p, corner, &py);
+        emax = py.emax;
     }
     for (i = 0; i < sp->n; i++) {
         const sr_caster *c = &sp->casters[i];
@@ -191,10 +230,13 @@ void sr_shadow_lanes_casters(const sr_shadow_point *sp, const sr_context *ctx, c
         int drop = 0;
         switch ((sr_obj_type)c->type) {
         case SR_OBJ_SPHERE: {
+            /* apart from a face by r + m: n.(centre - p) = -n.f >= (r + m) |n| */
             sr_real r = o->g.sphere.radius;
-            sr_real m = (sr_v3_len(c->f) + r + emax) * SR_R(1.0 / 64);
-            for (j = 0; j < nf && !drop; j++)
-                drop = sr_v3_dot(fn[j], sr_v3_sub(o->g.sphere.centre, fq[j])) >= r + m;
+            sr_real rm = r + (sr_v3_len(c->f) + r + emax) * SR_R(1.0 / 64);
+            if (py.sides)
+                drop = (sr_m4_bits(-sr_f4_dot1(c->f, &py.n) >= sr_f4_all(rm) * py.len) & py.sides) != 0;
+            if (!drop && py.base)
+                drop = sr_v3_dot(py.bn, sr_v3_sub(o->g.sphere.centre, corner[0])) >= rm;
             break;
         }
         case SR_OBJ_PLANE: {
@@ -278,6 +320,17 @@ unsigned sr_shadow_lanes(const sr_shadow_point *sp, const sr_context *ctx, const
     return sr_lanes_trace(sp, ctx, lc, s, valid, last, cache_hits);
 }
 
+/* Is culling the casters worth its cost at each point? Only where a point
+ * casts enough rows of lanes (measured: a 4x4 grid renders fastest without
+ * it, 8x8 and 16x16 with it). The answer never changes which samples are
+ * lit, only how fast they are found. */
+#define SR_CULL_MIN_ROWS 8
+
+static int sr_cull_pays(const sr_light *l)
+{
+    return l->n1 * ((l->n2 + SR_NLANES - 1) / SR_NLANES) >= SR_CULL_MIN_ROWS;
+}
+
 /* The row sums add each lit lane's weight in a lane of their own; integer
  * sums do not depend on their order, so this is the scalar row sum. */
 uint32_t sr_shadow_lanes_grid(const sr_shadow_point *sp, const sr_context *ctx, const sr_light *l,
@@ -298,7 +351,9 @@ uint32_t sr_shadow_lanes_grid(const sr_shadow_point *sp, const sr_context *ctx, 
     corner[1] = sr_v3_add(l->grid_origin, e1);
     corner[2] = sr_v3_add(corner[1], e2);
     corner[3] = sr_v3_add(l->grid_origin, e2);
-    sr_shadow_lanes_casters(sp, ctx, l->n1 > 1 && l->n2 > 1 ? corner : NULL, &lc);
+    /* culling costs about two rows of lanes at each point: on a small grid
+     * (dof_near's 4x4: four rows) it costs more than it saves */
+    sr_shadow_lanes_casters(sp, ctx, l->n1 > 1 && l->n2 > 1 && sr_cull_pays(l) ? corner : NULL, &lc);
     for (v = 0; v < l->n2; v += SR_NLANES)
         for (k = 0; k < SR_NLANES; k++)
             wq[v / SR_NLANES][k] = v + k < l->n2 ? (int32_t)l->wv[v + k] : 0;
