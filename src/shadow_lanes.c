@@ -218,12 +218,13 @@ void sr_shadow_lanes_casters(const sr_shadow_point *sp, const sr_context *ctx, c
     sr_real emax = 0;
     int i, j;
     lc->n = 0;
-    py.sides = 0;
-    py.base = 0;
-    if (corner) {
-        sr_pyramid_faces(sp->p, corner, &py);
-        emax = py.emax;
+    if (!corner) {
+        for (i = 0; i < sp->n; i++)
+            lc->idx[lc->n++] = (uint8_t)i;
+        return;
     }
+    sr_pyramid_faces(sp->p, corner, &py);
+    emax = py.emax;
     for (i = 0; i < sp->n; i++) {
         const sr_caster *c = &sp->casters[i];
         const sr_object *o = &ctx->objects[c->index];
@@ -233,8 +234,7 @@ void sr_shadow_lanes_casters(const sr_shadow_point *sp, const sr_context *ctx, c
             /* apart from a face by r + m: n.(centre - p) = -n.f >= (r + m) |n| */
             sr_real r = o->g.sphere.radius;
             sr_real rm = r + (sr_v3_len(c->f) + r + emax) * SR_R(1.0 / 64);
-            if (py.sides)
-                drop = (sr_m4_bits(-sr_f4_dot1(c->f, &py.n) >= sr_f4_all(rm) * py.len) & py.sides) != 0;
+            drop = (sr_m4_bits(-sr_f4_dot1(c->f, &py.n) >= sr_f4_all(rm) * py.len) & py.sides) != 0;
             if (!drop && py.base)
                 drop = sr_v3_dot(py.bn, sr_v3_sub(o->g.sphere.centre, corner[0])) >= rm;
             break;
@@ -244,8 +244,6 @@ void sr_shadow_lanes_casters(const sr_shadow_point *sp, const sr_context *ctx, c
             sr_vec3 pn = o->g.plane.normal;
             sr_real m = (emax + sr_abs(c->num) + sr_abs(o->g.plane.dist)) * SR_R(1.0 / 64);
             int above = 0, below = 0;
-            if (!corner)
-                break;
             above += -c->num > m;
             below += -c->num < -m;
             for (j = 0; j < 4; j++) {
@@ -344,16 +342,20 @@ uint32_t sr_shadow_lanes_grid(const sr_shadow_point *sp, const sr_context *ctx, 
     sr_m4 wq[(SR_MAX_AREA_SIZE + SR_NLANES - 1) / SR_NLANES];   /* wv, 4 a vector, 0 past n2 */
     uint32_t sum = 0;
     int u, v, k;
-    sr_vec3 corner[4], e1 = sr_v3_scale(l->step1, sr_from_int(l->n1 - 1)),
-                       e2 = sr_v3_scale(l->step2, sr_from_int(l->n2 - 1));
     sr_lane_casters lc;
-    corner[0] = l->grid_origin;
-    corner[1] = sr_v3_add(l->grid_origin, e1);
-    corner[2] = sr_v3_add(corner[1], e2);
-    corner[3] = sr_v3_add(l->grid_origin, e2);
     /* culling costs about two rows of lanes at each point: on a small grid
      * (dof_near's 4x4: four rows) it costs more than it saves */
-    sr_shadow_lanes_casters(sp, ctx, l->n1 > 1 && l->n2 > 1 && sr_cull_pays(l) ? corner : NULL, &lc);
+    if (l->n1 > 1 && l->n2 > 1 && sr_cull_pays(l)) {
+        sr_vec3 corner[4], e1 = sr_v3_scale(l->step1, sr_from_int(l->n1 - 1)),
+                           e2 = sr_v3_scale(l->step2, sr_from_int(l->n2 - 1));
+        corner[0] = l->grid_origin;
+        corner[1] = sr_v3_add(l->grid_origin, e1);
+        corner[2] = sr_v3_add(corner[1], e2);
+        corner[3] = sr_v3_add(l->grid_origin, e2);
+        sr_shadow_lanes_casters(sp, ctx, corner, &lc);
+    } else {
+        sr_shadow_lanes_casters(sp, ctx, NULL, &lc);
+    }
     for (v = 0; v < l->n2; v += SR_NLANES)
         for (k = 0; k < SR_NLANES; k++)
             wq[v / SR_NLANES][k] = v + k < l->n2 ? (int32_t)l->wv[v + k] : 0;
