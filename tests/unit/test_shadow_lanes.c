@@ -306,10 +306,13 @@ static void test_lanes_refuse_boxes(void **state)
 
 /* A whole grid: sr_light_visibility (four samples at a time) against the
  * scalar loop over the same sample points and POV-Ray's weights, on grid
- * widths that are and are not multiples of four. */
+ * widths that are and are not multiples of four, and on both sides of the
+ * size from which the casters are culled (8 rows of four lanes: 7x4 is
+ * traced unculled, 8x4 culled). */
 static void test_grid_lanes_sum_the_scalar_weights(void **state)
 {
-    static const int sizes[][2] = { { 1, 2 }, { 2, 3 }, { 3, 5 }, { 4, 4 }, { 5, 6 }, { 7, 7 }, { 16, 16 }, { 9, 17 } };
+    static const int sizes[][2] = { { 1, 2 }, { 2, 3 }, { 3, 5 }, { 4, 4 }, { 5, 6 }, { 7, 7 }, { 16, 16 }, { 9, 17 },
+                                    { 7, 4 }, { 8, 4 } };
     sr_test_rng g = { 1234u };
     size_t si;
     int partial = 0;
