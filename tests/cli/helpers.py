@@ -151,22 +151,37 @@ def cmd_pty(cmd):
     return "%d %d" % (rc, got[0])
 
 
+def proc_cpu_seconds(pid):
+    """utime + stime of a running process, from /proc/PID/stat."""
+    with open("/proc/%d/stat" % pid) as f:
+        fields = f.read().rsplit(")", 1)[1].split()
+    return (int(fields[11]) + int(fields[12])) / os.sysconf("SC_CLK_TCK")
+
+
 def cmd_stream(w, h, rows, cmd):
+    """How much of the renderer's own CPU work was done when the header and
+    the first ROWS rows had arrived, against its whole CPU time: a streaming
+    renderer writes them after a small part of its work; one that buffers the
+    frame, after all of it. CPU time, not wall time, so other load on the
+    machine does not move the figure."""
     need = len(ppm_header(int(w), int(h))) + int(rows) * int(w) * 3
-    t0 = time.monotonic()
     p = subprocess.Popen(cmd, stdin=subprocess.DEVNULL, stdout=subprocess.PIPE,
                          stderr=subprocess.DEVNULL)
-    got, t_first = 0, None
+    got, cpu_first = 0, None
     while True:
         chunk = p.stdout.read1(1 << 16)
         if not chunk:
             break
         got += len(chunk)
-        if t_first is None and got >= need:
-            t_first = time.monotonic() - t0
-    t_total = time.monotonic() - t0
-    rc = p.wait()
-    return "%.4f %.4f %d %d" % (t_first if t_first is not None else -1, t_total, got, rc)
+        if cpu_first is None and got >= need:
+            try:
+                cpu_first = proc_cpu_seconds(p.pid)
+            except OSError:
+                cpu_first = -1
+    _, status, usage = os.wait4(p.pid, 0)
+    rc = p.returncode = os.waitstatus_to_exitcode(status)
+    cpu_total = usage.ru_utime + usage.ru_stime
+    return "%.4f %.4f %d %d" % (cpu_first if cpu_first is not None else -1, cpu_total, got, rc)
 
 
 # ---- hostile scenes ----------------------------------------------------------

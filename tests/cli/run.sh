@@ -562,16 +562,18 @@ c_ppm_header() {
 }
 
 # the header and the first rows reach a pipe long before the frame is done
-c_stream_first_rows() {
+c_stream_first_rows() {   # rows leave as they are rendered, not when the frame is done
     local d=$1 r first total
-    r=$("$python" "$helpers" stream 640 480 10 "${sr_cmd[@]}" -q -j 1 -W 640 -H 480 -o - "$scenes/soft_16x16.pov")
+    # 640x960: the pipe (64 KB, ~34 rows) and the thread's ring (32 rows) let
+    # the renderer run at most ~14 % of the frame ahead of the reader
+    r=$("$python" "$helpers" stream 640 960 10 "${sr_cmd[@]}" -q -j 1 -W 640 -H 960 -o - "$scenes/soft_16x16.pov")
     read -r first total bytes rc <<<"$r"
     [[ -n "${rc:-}" ]] || { fail_ "the stream reader failed: $r"; return 1; }
-    expect_rc 0 /dev/null || return 1
-    (( bytes == 15 + 640 * 480 * 3 )) || { fail_ "$bytes bytes, expected $((15 + 640 * 480 * 3))"; return 1; }
+    (( rc == 0 )) || { fail_ "exit $rc"; return 1; }
+    (( bytes == 15 + 640 * 960 * 3 )) || { fail_ "$bytes bytes, expected $((15 + 640 * 960 * 3))"; return 1; }
     awk -v f="$first" -v t="$total" 'BEGIN { exit !(f >= 0 && f < 0.25 * t) }' ||
-        { fail_ "header + 10 rows after ${first}s of ${total}s"; return 1; }
-    why="10 rows after ${first}s of ${total}s"
+        { fail_ "header + 10 rows after ${first} s of the renderer's ${total} s of CPU time"; return 1; }
+    why="10 rows after ${first} s of ${total} s of CPU time"
 }
 
 # ---- determinism
