@@ -57,24 +57,19 @@ void sr_encoding_build(sr_encoding *e, int linear, unsigned gamma_milli, sr_real
 
 /* The byte is how many thresholds the clamped linear value reaches (the
  * thresholds rise with b), found by bisection: the largest b with
- * threshold[b] <= c. Float: from [0, 256) the probes lo + 128, lo + 64, ...
- * each halve the interval, with no branch to mispredict (a conditional add). */
+ * threshold[b] <= c. From [0, 256) the probes lo + 128, lo + 64, ... each
+ * halve the interval, with no branch to mispredict (a conditional add);
+ * the same probes, in the same order, as a lo/hi bisection of [0, 255]
+ * with mid = (lo + hi + 1) / 2, so the same byte. */
 uint8_t sr_encode(const sr_encoding *e, sr_real c)
 {
-    int lo = 0;
+    int lo = 0, step;
 #if SR_FIXED
-    int hi = 255;
     if (c <= 0)
         return c < 0 ? 0 : e->zeros;
-    while (lo < hi) {
-        int mid = (lo + hi + 1) / 2;
-        if ((int32_t)e->threshold_m1[mid] < c)   /* threshold <= c, c >= 1 step */
-            lo = mid;
-        else
-            hi = mid - 1;
-    }
+    for (step = 128; step > 0; step >>= 1)
+        lo += (int32_t)e->threshold_m1[lo + step] < c ? step : 0;   /* threshold <= c, c >= 1 step */
 #else
-    int step;
     for (step = 128; step > 0; step >>= 1)
         lo += e->threshold[lo + step] <= c ? step : 0;
 #endif
