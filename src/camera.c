@@ -200,10 +200,27 @@ sr_status sr_camera_build(sr_context *ctx, const sr_camera_items *c, sr_error *e
 
 /* ---- primary rays ------------------------------------------------------ */
 
+/* sr_div(a, sr_from_int(n)) for 1 <= n <= 16384 (an image size). In fixed
+ * point the 16 zero fraction bits of n drop out of sr_fx_div, which leaves
+ * one 32-bit division of |a| by n rounded to nearest, ties away from zero:
+ * that is done here directly, the same bits without the 64-bit detour. */
+static sr_real sr_div_by_size(sr_real a, int32_t n)
+{
+#if SR_FIXED
+    uint32_t m = a < 0 ? 0u - (uint32_t)a : (uint32_t)a, d = (uint32_t)n, q, r;
+    q = m / d;
+    r = m - q * d;
+    q += r >= d - r;                  /* 2r >= d, without overflow */
+    return a < 0 ? (sr_real)(0u - q) : (sr_real)q;   /* -2^31 stays itself */
+#else
+    return sr_div(a, sr_from_int(n));
+#endif
+}
+
 static sr_vec3 sr_pinhole_dir(const sr_camera *cam, const sr_config *cfg, sr_real px, sr_real py)
 {
-    sr_real x0 = sr_div(px, sr_from_int(cfg->width)) - SR_R(0.5);
-    sr_real y0 = SR_R(0.5) - sr_div(py, sr_from_int(cfg->height));
+    sr_real x0 = sr_div_by_size(px, cfg->width) - SR_R(0.5);
+    sr_real y0 = SR_R(0.5) - sr_div_by_size(py, cfg->height);
     return sr_v3_add(cam->direction, sr_v3_add(sr_v3_scale(cam->right, x0), sr_v3_scale(cam->up, y0)));
 }
 

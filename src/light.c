@@ -115,8 +115,8 @@ static SR_HOT_INLINE sr_vec3 sr_sample_pos(const sr_area_ctx *ac, int u, int v)
     const sr_light *l = ac->l;
     sr_real su, sv;
     if (l->plain_grid)   /* the common case: no jitter, circular or orient */
-        return sr_v3_add(l->grid_origin, sr_v3_add(sr_v3_scale(l->step1, sr_from_int(u)),
-                                                   sr_v3_scale(l->step2, sr_from_int(v))));
+        return sr_v3_add(l->grid_origin, sr_v3_add(sr_v3_scale_int(l->step1, u),
+                                                   sr_v3_scale_int(l->step2, v)));
     su = sr_grid_offset(u, l->n1);
     sv = sr_grid_offset(v, l->n2);
     if (l->jitter) {

@@ -20,6 +20,11 @@ static inline sr_vec3 sr_v3_scale(sr_vec3 a, sr_real s)
 {
     return sr_v3(sr_mul(a.x, s), sr_mul(a.y, s), sr_mul(a.z, s));
 }
+/* sr_v3_scale(a, sr_from_int(i)) to the bit, |i| < 32768 */
+static inline sr_vec3 sr_v3_scale_int(sr_vec3 a, int32_t i)
+{
+    return sr_v3(sr_mul_int(a.x, i), sr_mul_int(a.y, i), sr_mul_int(a.z, i));
+}
 /* a + b*s, the ray-point form */
 static inline sr_vec3 sr_v3_madd(sr_vec3 a, sr_vec3 b, sr_real s)
 {

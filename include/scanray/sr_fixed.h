@@ -132,6 +132,10 @@ static inline sr_real sr_fx_div(sr_real a, sr_real b)
 void sr_fx_div3(sr_real q[3], sr_real x, sr_real y, sr_real z, sr_real den);
 static inline sr_real sr_fx_sdiv(sr_real a, sr_real b) { return sr_fx_saturate(sr_fx_div_to32((int64_t)a * SR_FX_ONE, b)); }
 static inline sr_real sr_fx_from_int(int32_t i) { return sr_fx_checked((int64_t)i * SR_FX_ONE); }
+/* a times a whole number i (|i| < 32768): sr_fx_mul(a, sr_fx_from_int(i))
+ * to the bit (the product of a and i 2^16 is a whole number of steps, so
+ * rounding it back is exact), without the rounding */
+static inline sr_real sr_fx_mul_int(sr_real a, int32_t i) { return sr_fx_checked(sr_fx_lmul(a, i)); }
 
 sr_real sr_fx_wsqrt(int64_t w);            /* w >= 0, Q32.32 -> Q16.16, rounded */
 sr_real sr_fx_sqrt(sr_real a);
@@ -145,6 +149,7 @@ static inline sr_real sr_smul(sr_real a, sr_real b) { return sr_fx_smul(a, b); }
 static inline sr_real sr_div(sr_real a, sr_real b) { return sr_fx_div(a, b); }
 static inline sr_real sr_sdiv(sr_real a, sr_real b) { return sr_fx_sdiv(a, b); }
 static inline sr_real sr_from_int(int32_t i) { return sr_fx_from_int(i); }
+static inline sr_real sr_mul_int(sr_real a, int32_t i) { return sr_fx_mul_int(a, i); }
 static inline sr_real sr_sqrt(sr_real a) { return sr_fx_sqrt(a); }
 static inline sr_real sr_pow(sr_real base, sr_real e) { return sr_fx_pow(base, e); }
 static inline sr_real sr_sin(sr_real a) { return sr_fx_sin(a); }

@@ -36,6 +36,8 @@ typedef float sr_real;
 static inline sr_real sr_mul(sr_real a, sr_real b) { return a * b; }
 static inline sr_real sr_div(sr_real a, sr_real b) { return a / b; }
 static inline sr_real sr_from_int(int32_t i)       { return (sr_real)i; }
+/* sr_mul(a, sr_from_int(i)), |i| < 32768 (exact in fixed point: no rounding) */
+static inline sr_real sr_mul_int(sr_real a, int32_t i) { return a * (sr_real)i; }
 /* Round toward negative infinity. */
 static inline int32_t sr_floor_int(sr_real a)
 {
