@@ -67,8 +67,13 @@ uint8_t sr_encode(const sr_encoding *e, sr_real c)
 #if SR_FIXED
     if (c <= 0)
         return c < 0 ? 0 : e->zeros;
-    for (step = 128; step > 0; step >>= 1)
-        lo += (int32_t)e->threshold_m1[lo + step] < c ? step : 0;   /* threshold <= c, c >= 1 step */
+    /* threshold <= c as threshold - 1 < c (c >= 1 step); unrolled: -Os
+     * keeps the loop, which costs twice the probes themselves */
+#define SR_ENC_PROBE(step) lo += (int32_t)e->threshold_m1[lo + (step)] < c ? (step) : 0
+    SR_ENC_PROBE(128); SR_ENC_PROBE(64); SR_ENC_PROBE(32); SR_ENC_PROBE(16);
+    SR_ENC_PROBE(8); SR_ENC_PROBE(4); SR_ENC_PROBE(2); SR_ENC_PROBE(1);
+#undef SR_ENC_PROBE
+    (void)step;
 #else
     for (step = 128; step > 0; step >>= 1)
         lo += e->threshold[lo + step] <= c ? step : 0;
