@@ -73,14 +73,9 @@ static inline sr_vec3 sr_v3_norm(sr_vec3 a)
 #if SR_FIXED
     sr_real m = sr_max(sr_abs(a.x), sr_max(sr_abs(a.y), sr_abs(a.z)));
     if (m > 0 && m < ((sr_real)1 << 29)) {
-        while (m < ((sr_real)1 << 21)) {
-            m <<= 8;
-            a = sr_v3(a.x * 256, a.y * 256, a.z * 256);
-        }
-        while (m < ((sr_real)1 << 29)) {
-            m <<= 1;
-            a = sr_v3(a.x * 2, a.y * 2, a.z * 2);
-        }
+        /* the doubling in one step: 2^s with m 2^s in [2^29, 2^30) */
+        sr_real k = (sr_real)1 << (__builtin_clz((uint32_t)m) - 2);
+        a = sr_v3(a.x * k, a.y * k, a.z * k);
     }
 #endif
     l = sr_v3_len(a);
