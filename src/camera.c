@@ -217,17 +217,33 @@ static sr_real sr_div_by_size(sr_real a, int32_t n)
 #endif
 }
 
-static sr_vec3 sr_pinhole_dir(const sr_camera *cam, const sr_config *cfg, sr_real px, sr_real py)
+sr_vec3 sr_camera_row(const sr_camera *cam, const sr_config *cfg, sr_real py)
+{
+    sr_real y0 = SR_R(0.5) - sr_div_by_size(py, cfg->height);
+    return sr_v3_scale(cam->up, y0);
+}
+
+/* direction + (right x0 + up y0), with up y0 = row */
+static sr_vec3 sr_pinhole_dir_row(const sr_camera *cam, const sr_config *cfg, sr_vec3 row, sr_real px)
 {
     sr_real x0 = sr_div_by_size(px, cfg->width) - SR_R(0.5);
-    sr_real y0 = SR_R(0.5) - sr_div_by_size(py, cfg->height);
-    return sr_v3_add(cam->direction, sr_v3_add(sr_v3_scale(cam->right, x0), sr_v3_scale(cam->up, y0)));
+    return sr_v3_add(cam->direction, sr_v3_add(sr_v3_scale(cam->right, x0), row));
+}
+
+static sr_vec3 sr_pinhole_dir(const sr_camera *cam, const sr_config *cfg, sr_real px, sr_real py)
+{
+    return sr_pinhole_dir_row(cam, cfg, sr_camera_row(cam, cfg, py), px);
+}
+
+void sr_camera_ray_row(const sr_camera *cam, const sr_config *cfg, sr_vec3 row, sr_real px, sr_ray *r)
+{
+    r->o = cam->location;        /* 1/d: sr_trace, where the scene needs it */
+    r->d = sr_v3_norm(sr_pinhole_dir_row(cam, cfg, row, px));
 }
 
 void sr_camera_ray(const sr_camera *cam, const sr_config *cfg, sr_real px, sr_real py, sr_ray *r)
 {
-    r->o = cam->location;        /* 1/d: sr_trace, where the scene needs it */
-    r->d = sr_v3_norm(sr_pinhole_dir(cam, cfg, px, py));
+    sr_camera_ray_row(cam, cfg, sr_camera_row(cam, cfg, py), px, r);
 }
 
 void sr_camera_lens_ray(const sr_camera *cam, const sr_config *cfg, sr_real px, sr_real py,

@@ -54,6 +54,11 @@ void sr_camera_derive(sr_camera *cam);
  * py in [0, H), y down. Pixel (x, y)'s centre is (x + 1/2, y + 1/2).
  * Both set the ray's o and d only: sr_trace adds 1/d where the scene reads it. */
 void sr_camera_ray(const sr_camera *cam, const sr_config *cfg, sr_real px, sr_real py, sr_ray *r);
+/* The same ray in two steps, for a scanline: sr_camera_row once per row
+ * (the part of the direction that depends on py only), then
+ * sr_camera_ray_row per pixel gives sr_camera_ray's ray to the bit. */
+sr_vec3 sr_camera_row(const sr_camera *cam, const sr_config *cfg, sr_real py);
+void sr_camera_ray_row(const sr_camera *cam, const sr_config *cfg, sr_vec3 row, sr_real px, sr_ray *r);
 
 /* The thin-lens ray for image point (px, py) through lens point (lu, lv) in
  * [-1/2, 1/2]^2 (mapped onto the lens disc): aimed from the lens point at

@@ -74,7 +74,8 @@ static sr_rgb sr_pixel_blur(const sr_context *ctx, sr_worker *w, int x, int y)
 }
 #endif
 
-static sr_rgb sr_pixel(const sr_context *ctx, sr_worker *w, int x, int y)
+/* row: sr_camera_row of the pixel's row */
+static sr_rgb sr_pixel(const sr_context *ctx, sr_worker *w, int x, int y, sr_vec3 row)
 {
     const sr_config *cfg = &ctx->cfg;
     sr_sample_key key;
@@ -88,7 +89,7 @@ static sr_rgb sr_pixel(const sr_context *ctx, sr_worker *w, int x, int y)
     if (ctx->plan.blur_samples > 1)
         return sr_pixel_blur(ctx, w, x, y);
 #endif
-    sr_camera_ray(&ctx->cam, cfg, sr_from_int(x) + SR_R(0.5), sr_from_int(y) + SR_R(0.5), &r);
+    sr_camera_ray_row(&ctx->cam, cfg, row, sr_from_int(x) + SR_R(0.5), &r);
     w->stats.primary_rays++;
     return sr_trace(ctx, w, &r, &key);
 }
@@ -131,10 +132,12 @@ static int sr_worker_ready(const sr_context *ctx, sr_worker *w)
 sr_status sr_render_line(const sr_context *ctx, sr_worker *w, int y, uint8_t *rgb)
 {
     int x;
+    sr_vec3 row;
     if (!ctx || !w || !rgb || y < 0 || y >= ctx->cfg.height || !sr_worker_ready(ctx, w))
         return SR_ERR_ARG;
+    row = sr_camera_row(&ctx->cam, &ctx->cfg, sr_from_int(y) + SR_R(0.5));
     for (x = 0; x < ctx->cfg.width; x++) {
-        sr_rgb c = sr_pixel(ctx, w, x, y);
+        sr_rgb c = sr_pixel(ctx, w, x, y, row);
         rgb[3 * x + 0] = sr_encode(&ctx->encoding, c.r);
         rgb[3 * x + 1] = sr_encode(&ctx->encoding, c.g);
         rgb[3 * x + 2] = sr_encode(&ctx->encoding, c.b);
