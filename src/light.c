@@ -108,6 +108,13 @@ static SR_HOT_INLINE int sr_trace_to(const sr_area_ctx *ac, sr_vec3 s)
     return !hit;
 }
 
+/* Plain grid point (u, v), with su = step1 u (the part a row of the grid
+ * shares) */
+static SR_HOT_INLINE sr_vec3 sr_grid_pos(const sr_light *l, sr_vec3 su, int v)
+{
+    return sr_v3_add(l->grid_origin, sr_v3_add(su, sr_v3_scale_int(l->step2, v)));
+}
+
 /* Where grid point (u, v) is for this shading point (jitter, circular and
  * orient move it). */
 static SR_HOT_INLINE sr_vec3 sr_sample_pos(const sr_area_ctx *ac, int u, int v)
@@ -115,8 +122,7 @@ static SR_HOT_INLINE sr_vec3 sr_sample_pos(const sr_area_ctx *ac, int u, int v)
     const sr_light *l = ac->l;
     sr_real su, sv;
     if (l->plain_grid)   /* the common case: no jitter, circular or orient */
-        return sr_v3_add(l->grid_origin, sr_v3_add(sr_v3_scale_int(l->step1, u),
-                                                   sr_v3_scale_int(l->step2, v)));
+        return sr_grid_pos(l, sr_v3_scale_int(l->step1, u), v);
     su = sr_grid_offset(u, l->n1);
     sv = sr_grid_offset(v, l->n2);
     if (l->jitter) {
@@ -143,9 +149,10 @@ static SR_HOT_INLINE sr_vec3 sr_sample_pos(const sr_area_ctx *ac, int u, int v)
 }
 
 #if SR_ENABLE_AREA_LIGHTS
-static int sr_trace_sample(const sr_area_ctx *ac, int u, int v)
+/* grid point (u, v); su = step1 u (read by a plain grid only) */
+static int sr_trace_sample(const sr_area_ctx *ac, sr_vec3 su, int u, int v)
 {
-    return sr_trace_to(ac, sr_sample_pos(ac, u, v));
+    return sr_trace_to(ac, ac->l->plain_grid ? sr_grid_pos(ac->l, su, v) : sr_sample_pos(ac, u, v));
 }
 
 /* Adaptive: the grid point's result, traced at most once per point. */
@@ -155,7 +162,7 @@ static int sr_sample_memo(const sr_area_ctx *ac, int u, int v)
     uint8_t m = (uint8_t)(1u << (bit & 7));
     if (!(ac->done[bit >> 3] & m)) {
         ac->done[bit >> 3] |= m;
-        if (sr_trace_sample(ac, u, v))
+        if (sr_trace_sample(ac, sr_v3_scale_int(ac->l->step1, u), u, v))
             ac->lit[bit >> 3] |= m;
     }
     return (ac->lit[bit >> 3] & m) != 0;
@@ -292,8 +299,9 @@ sr_real sr_light_visibility(const sr_context *ctx, sr_worker *w, int li, sr_vec3
         int u, v;
         for (u = 0; u < l->n1; u++) {
             uint32_t row = 0;
+            sr_vec3 su = sr_v3_scale_int(l->step1, u);   /* plain grid: per row */
             for (v = 0; v < l->n2; v++)
-                if (sr_trace_sample(&ac, u, v))
+                if (sr_trace_sample(&ac, su, u, v))
                     row += l->wv[v];
             sum += row * l->wu[u];
         }
