@@ -18,7 +18,7 @@ static inline sr_vec3 sr_v3_sub(sr_vec3 a, sr_vec3 b) { return sr_v3(a.x - b.x, 
 static inline sr_vec3 sr_v3_neg(sr_vec3 a) { return sr_v3(-a.x, -a.y, -a.z); }
 static inline sr_vec3 sr_v3_scale(sr_vec3 a, sr_real s)
 {
-    return sr_v3(sr_mul(a.x, s), sr_mul(a.y, s), sr_mul(a.z, s));
+    return sr_v3(sr_mul_hot(a.x, s), sr_mul_hot(a.y, s), sr_mul_hot(a.z, s));
 }
 /* sr_v3_scale(a, sr_from_int(i)) to the bit, |i| < 32768 */
 static inline sr_vec3 sr_v3_scale_int(sr_vec3 a, int32_t i)
@@ -28,7 +28,7 @@ static inline sr_vec3 sr_v3_scale_int(sr_vec3 a, int32_t i)
 /* a + b*s, the ray-point form */
 static inline sr_vec3 sr_v3_madd(sr_vec3 a, sr_vec3 b, sr_real s)
 {
-    return sr_v3(a.x + sr_mul(b.x, s), a.y + sr_mul(b.y, s), a.z + sr_mul(b.z, s));
+    return sr_v3(a.x + sr_mul_hot(b.x, s), a.y + sr_mul_hot(b.y, s), a.z + sr_mul_hot(b.z, s));
 }
 /* The dot product kept wide (Q32.32 in fixed point): for squared lengths
  * and discriminants, where Q16.16 would overflow past 181. */
@@ -91,11 +91,11 @@ static inline sr_rgb sr_rgb3(sr_real r, sr_real g, sr_real b)
 static inline sr_rgb sr_rgb_add(sr_rgb a, sr_rgb b) { return sr_rgb3(a.r + b.r, a.g + b.g, a.b + b.b); }
 static inline sr_rgb sr_rgb_mul(sr_rgb a, sr_rgb b)
 {
-    return sr_rgb3(sr_mul(a.r, b.r), sr_mul(a.g, b.g), sr_mul(a.b, b.b));
+    return sr_rgb3(sr_mul_hot(a.r, b.r), sr_mul_hot(a.g, b.g), sr_mul_hot(a.b, b.b));
 }
 static inline sr_rgb sr_rgb_scale(sr_rgb a, sr_real s)
 {
-    return sr_rgb3(sr_mul(a.r, s), sr_mul(a.g, s), sr_mul(a.b, s));
+    return sr_rgb3(sr_mul_hot(a.r, s), sr_mul_hot(a.g, s), sr_mul_hot(a.b, s));
 }
 /* acc + a*b*s, the shading accumulate */
 static inline sr_rgb sr_rgb_madd(sr_rgb acc, sr_rgb a, sr_rgb b, sr_real s)

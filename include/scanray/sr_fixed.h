@@ -92,7 +92,7 @@ static inline int64_t sr_fx_lmul(int32_t a, int32_t b) { return (int64_t)a * b; 
  * SR_FIXED_TRAP), from p's two 32-bit words: the rounded value fits in 32
  * bits iff bits 47..63 of p + 1/2 are all equal, i.e. the high word shifted
  * right 15 is 0 or -1 (one compare on a 32-bit target, not two 64-bit ones). */
-static inline sr_real sr_fx_round16_sat(int64_t p, int trap)
+static SR_HOT_INLINE sr_real sr_fx_round16_sat_hot(int64_t p, int trap)
 {
     uint64_t u = (uint64_t)p + SR_FX_HALF;
     int32_t hi = (int32_t)(uint32_t)(u >> 32);
@@ -107,6 +107,8 @@ static inline sr_real sr_fx_round16_sat(int64_t p, int trap)
     (void)trap;
     return (sr_real)((lo >> SR_FX_FRAC_BITS) | ((uint32_t)hi << (32 - SR_FX_FRAC_BITS)));
 }
+/* the same, inlined or not as the compiler sees fit (most call sites) */
+static inline sr_real sr_fx_round16_sat(int64_t p, int trap) { return sr_fx_round16_sat_hot(p, trap); }
 
 /* ---- the Q16.16 operations, libfixmath style ---------------------------- */
 static inline sr_real sr_fx_mul(sr_real a, sr_real b) { return sr_fx_round16_sat(sr_fx_lmul(a, b), 1); }
@@ -145,6 +147,12 @@ sr_real sr_fx_cos(sr_real a);
 
 /* ---- the scalar interface of sr_real.h, in Q16.16 ----------------------- */
 static inline sr_real sr_mul(sr_real a, sr_real b) { return sr_fx_mul(a, b); }
+/* sr_mul inlined whatever the size heuristics say, for the few vector
+ * helpers of the per-ray path (src/vec.h): the same bits */
+static SR_HOT_INLINE sr_real sr_mul_hot(sr_real a, sr_real b)
+{
+    return sr_fx_round16_sat_hot(sr_fx_lmul(a, b), 1);
+}
 static inline sr_real sr_smul(sr_real a, sr_real b) { return sr_fx_smul(a, b); }
 static inline sr_real sr_div(sr_real a, sr_real b) { return sr_fx_div(a, b); }
 static inline sr_real sr_sdiv(sr_real a, sr_real b) { return sr_fx_sdiv(a, b); }

@@ -34,6 +34,7 @@ typedef float sr_real;
 #define SR_REAL_NAME     "float"
 
 static inline sr_real sr_mul(sr_real a, sr_real b) { return a * b; }
+static inline sr_real sr_mul_hot(sr_real a, sr_real b) { return a * b; }
 static inline sr_real sr_div(sr_real a, sr_real b) { return a / b; }
 static inline sr_real sr_from_int(int32_t i)       { return (sr_real)i; }
 /* sr_mul(a, sr_from_int(i)), |i| < 32768 (exact in fixed point: no rounding) */
