@@ -109,13 +109,19 @@ void sr_fx_div3(sr_real q[3], sr_real x, sr_real y, sr_real z, sr_real den)
     dn = d << sh;
     v = sr_fxa_udiv64_32(((uint64_t)~dn << 32) | 0xFFFFFFFFu, dn, &r);
     for (i = 0; i < 3; i++) {
-        uint64_t n = (uint64_t)(a[i] < 0 ? 0u - (uint32_t)a[i] : (uint32_t)a[i]) << SR_FX_FRAC_BITS;
-        int64_t qq;
-        if ((n >> 32) >= d) {
-            qq = (int64_t)1 << 32;            /* saturates (or traps) */
+        /* N = m 2^16 (m = |a|), normalised: nn = N 2^sh = (u1, u0) */
+        uint32_t m = a[i] < 0 ? 0u - (uint32_t)a[i] : (uint32_t)a[i], u1, u0, q1, q0, rb, lim;
+        int neg = (a[i] < 0) != (den < 0), k = SR_FX_FRAC_BITS + sh;   /* 16 .. 47 */
+        uint64_t p;
+        /* |q| <= lim: the int32 range of the sign (-2^31 is exact) */
+        lim = neg ? 0x80000000u : 0x7FFFFFFFu;
+        if ((m >> (32 - SR_FX_FRAC_BITS)) >= d) {
+            q1 = 0xFFFFFFFFu;                 /* the quotient is 2^32 or more: */
+            rb = 1;                           /* saturates (or traps) below */
         } else {
-            uint64_t nn = n << sh, p;         /* < dn 2^32 */
-            uint32_t u1 = (uint32_t)(nn >> 32), u0 = (uint32_t)nn, q1, q0;
+            uint64_t nn = (uint64_t)m << k;   /* < dn 2^32 */
+            u1 = (uint32_t)(nn >> 32);
+            u0 = (uint32_t)nn;
             p = sr_fxa_umul(v, u1) + nn;      /* mod 2^64 */
             q1 = (uint32_t)(p >> 32) + 1u;
             q0 = (uint32_t)p;
@@ -129,9 +135,17 @@ void sr_fx_div3(sr_real q[3], sr_real x, sr_real y, sr_real z, sr_real den)
                 r -= dn;
             }
             r >>= sh;
-            qq = (int64_t)q1 + (r >= d - r);
+            rb = r >= d - r;                  /* round half away from zero */
         }
-        q[i] = sr_fx_checked((a[i] < 0) != (den < 0) ? -qq : qq);
+        if (q1 > lim - rb) {                  /* |q| = q1 + rb beyond the range */
+#if SR_FIXED_TRAP
+            __builtin_trap();
+#endif
+            q[i] = neg ? INT32_MIN : INT32_MAX;
+        } else {
+            q1 += rb;
+            q[i] = neg ? (sr_real)(0u - q1) : (sr_real)q1;
+        }
     }
 }
 
