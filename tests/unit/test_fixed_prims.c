@@ -382,6 +382,58 @@ static void test_div3_matches_three_divisions(void **state)
     }
 }
 
+/* ---- products that skip the rounding or the call ------------------------ */
+
+/* sr_mul(a, sr_from_int(i)) the straightforward way: a times i 2^16 in 64
+ * bits, rounded back and saturated */
+static sr_real ref_mul(sr_real a, sr_real b)
+{
+    return sr_fx_saturate(sr_fx_round16((int64_t)a * b));
+}
+
+static void check_mul_int(sr_real a, int32_t i)
+{
+    sr_real b = (sr_real)(i * SR_FX_ONE), want = ref_mul(a, b);
+#if SR_FIXED_TRAP
+    /* the trapping build traps where the product leaves the range */
+    if (sr_fx_round16((int64_t)a * b) != want)
+        return;
+#endif
+    if (sr_fx_mul_int(a, i) != want)
+        fail_msg("sr_fx_mul_int(%d, %d) = %d, want %d", a, i, sr_fx_mul_int(a, i), want);
+    if (sr_mul_hot(a, b) != want)
+        fail_msg("sr_mul_hot(%d, %d) = %d, want %d", a, b, sr_mul_hot(a, b), want);
+}
+
+static void test_mul_int_and_mul_hot_match_rounded_product(void **state)
+{
+    static const sr_real edge[] = { 0, 1, -1, 2, 65535, 65536, -65536, INT32_MAX, INT32_MIN, INT32_MIN + 1,
+                                    1 << 30, -(1 << 30), 0x7FFF, 46341, 1 << 16 | 1 };
+    static const int32_t whole[] = { 0, 1, -1, 2, 3, 255, 256, 1024, 16384, 32767, -32768 };
+    size_t i, j;
+    long n;
+    (void)state;
+    for (i = 0; i < sizeof edge / sizeof edge[0]; i++)
+        for (j = 0; j < sizeof whole / sizeof whole[0]; j++)
+            check_mul_int(edge[i], whole[j]);
+    for (n = 0; n < 3000000; n++) {
+        uint64_t r = rnd64();
+        /* small grid indices on any value, then any whole number */
+        check_mul_int((sr_real)r, (int32_t)((r >> 32) % 1025u));
+        check_mul_int((sr_real)(r >> 16), (int32_t)(rnd64() % 65536u) - 32768);
+        {
+            /* and sr_mul_hot on any two values */
+            sr_real a = (sr_real)rnd64(), b = (sr_real)(rnd64() >> (rnd64() % 32u));
+#if SR_FIXED_TRAP
+            if (sr_fx_round16((int64_t)a * b) != ref_mul(a, b))
+                continue;
+#endif
+            if (sr_mul_hot(a, b) != ref_mul(a, b))
+                fail_msg("sr_mul_hot(%d, %d) = %d, want %d", a, b, sr_mul_hot(a, b), ref_mul(a, b));
+        }
+    }
+}
+
 /* ---- the 32x32->64 multiply from 16-bit halves (Cortex-M0) --------------- */
 
 static void test_mul_h16_matches_wide_multiply(void **state)
@@ -417,6 +469,7 @@ int main(void)
         cmocka_unit_test(test_round16_sat_matches_saturate_round16),
         cmocka_unit_test(test_div3_matches_three_divisions),
         cmocka_unit_test(test_mul_h16_matches_wide_multiply),
+        cmocka_unit_test(test_mul_int_and_mul_hot_match_rounded_product),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
