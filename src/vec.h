@@ -18,12 +18,17 @@ static inline sr_vec3 sr_v3_sub(sr_vec3 a, sr_vec3 b) { return sr_v3(a.x - b.x, 
 static inline sr_vec3 sr_v3_neg(sr_vec3 a) { return sr_v3(-a.x, -a.y, -a.z); }
 static inline sr_vec3 sr_v3_scale(sr_vec3 a, sr_real s)
 {
-    return sr_v3(sr_mul(a.x, s), sr_mul(a.y, s), sr_mul(a.z, s));
+    return sr_v3(sr_mul_hot(a.x, s), sr_mul_hot(a.y, s), sr_mul_hot(a.z, s));
+}
+/* sr_v3_scale(a, sr_from_int(i)) to the bit, |i| < 32768 */
+static inline sr_vec3 sr_v3_scale_int(sr_vec3 a, int32_t i)
+{
+    return sr_v3(sr_mul_int(a.x, i), sr_mul_int(a.y, i), sr_mul_int(a.z, i));
 }
 /* a + b*s, the ray-point form */
 static inline sr_vec3 sr_v3_madd(sr_vec3 a, sr_vec3 b, sr_real s)
 {
-    return sr_v3(a.x + sr_mul(b.x, s), a.y + sr_mul(b.y, s), a.z + sr_mul(b.z, s));
+    return sr_v3(a.x + sr_mul_hot(b.x, s), a.y + sr_mul_hot(b.y, s), a.z + sr_mul_hot(b.z, s));
 }
 /* The dot product kept wide (Q32.32 in fixed point): for squared lengths
  * and discriminants, where Q16.16 would overflow past 181. */
@@ -68,14 +73,9 @@ static inline sr_vec3 sr_v3_norm(sr_vec3 a)
 #if SR_FIXED
     sr_real m = sr_max(sr_abs(a.x), sr_max(sr_abs(a.y), sr_abs(a.z)));
     if (m > 0 && m < ((sr_real)1 << 29)) {
-        while (m < ((sr_real)1 << 21)) {
-            m <<= 8;
-            a = sr_v3(a.x * 256, a.y * 256, a.z * 256);
-        }
-        while (m < ((sr_real)1 << 29)) {
-            m <<= 1;
-            a = sr_v3(a.x * 2, a.y * 2, a.z * 2);
-        }
+        /* the doubling in one step: 2^s with m 2^s in [2^29, 2^30) */
+        sr_real k = (sr_real)1 << (__builtin_clz((uint32_t)m) - 2);
+        a = sr_v3(a.x * k, a.y * k, a.z * k);
     }
 #endif
     l = sr_v3_len(a);
@@ -91,11 +91,11 @@ static inline sr_rgb sr_rgb3(sr_real r, sr_real g, sr_real b)
 static inline sr_rgb sr_rgb_add(sr_rgb a, sr_rgb b) { return sr_rgb3(a.r + b.r, a.g + b.g, a.b + b.b); }
 static inline sr_rgb sr_rgb_mul(sr_rgb a, sr_rgb b)
 {
-    return sr_rgb3(sr_mul(a.r, b.r), sr_mul(a.g, b.g), sr_mul(a.b, b.b));
+    return sr_rgb3(sr_mul_hot(a.r, b.r), sr_mul_hot(a.g, b.g), sr_mul_hot(a.b, b.b));
 }
 static inline sr_rgb sr_rgb_scale(sr_rgb a, sr_real s)
 {
-    return sr_rgb3(sr_mul(a.r, s), sr_mul(a.g, s), sr_mul(a.b, s));
+    return sr_rgb3(sr_mul_hot(a.r, s), sr_mul_hot(a.g, s), sr_mul_hot(a.b, s));
 }
 /* acc + a*b*s, the shading accumulate */
 static inline sr_rgb sr_rgb_madd(sr_rgb acc, sr_rgb a, sr_rgb b, sr_real s)

@@ -92,7 +92,7 @@ static inline int64_t sr_fx_lmul(int32_t a, int32_t b) { return (int64_t)a * b; 
  * SR_FIXED_TRAP), from p's two 32-bit words: the rounded value fits in 32
  * bits iff bits 47..63 of p + 1/2 are all equal, i.e. the high word shifted
  * right 15 is 0 or -1 (one compare on a 32-bit target, not two 64-bit ones). */
-static inline sr_real sr_fx_round16_sat(int64_t p, int trap)
+static SR_HOT_INLINE sr_real sr_fx_round16_sat_hot(int64_t p, int trap)
 {
     uint64_t u = (uint64_t)p + SR_FX_HALF;
     int32_t hi = (int32_t)(uint32_t)(u >> 32);
@@ -107,6 +107,8 @@ static inline sr_real sr_fx_round16_sat(int64_t p, int trap)
     (void)trap;
     return (sr_real)((lo >> SR_FX_FRAC_BITS) | ((uint32_t)hi << (32 - SR_FX_FRAC_BITS)));
 }
+/* the same, inlined or not as the compiler sees fit (most call sites) */
+static inline sr_real sr_fx_round16_sat(int64_t p, int trap) { return sr_fx_round16_sat_hot(p, trap); }
 
 /* ---- the Q16.16 operations, libfixmath style ---------------------------- */
 static inline sr_real sr_fx_mul(sr_real a, sr_real b) { return sr_fx_round16_sat(sr_fx_lmul(a, b), 1); }
@@ -132,6 +134,10 @@ static inline sr_real sr_fx_div(sr_real a, sr_real b)
 void sr_fx_div3(sr_real q[3], sr_real x, sr_real y, sr_real z, sr_real den);
 static inline sr_real sr_fx_sdiv(sr_real a, sr_real b) { return sr_fx_saturate(sr_fx_div_to32((int64_t)a * SR_FX_ONE, b)); }
 static inline sr_real sr_fx_from_int(int32_t i) { return sr_fx_checked((int64_t)i * SR_FX_ONE); }
+/* a times a whole number i (|i| < 32768): sr_fx_mul(a, sr_fx_from_int(i))
+ * to the bit (the product of a and i 2^16 is a whole number of steps, so
+ * rounding it back is exact), without the rounding */
+static inline sr_real sr_fx_mul_int(sr_real a, int32_t i) { return sr_fx_checked(sr_fx_lmul(a, i)); }
 
 sr_real sr_fx_wsqrt(int64_t w);            /* w >= 0, Q32.32 -> Q16.16, rounded */
 sr_real sr_fx_sqrt(sr_real a);
@@ -141,10 +147,17 @@ sr_real sr_fx_cos(sr_real a);
 
 /* ---- the scalar interface of sr_real.h, in Q16.16 ----------------------- */
 static inline sr_real sr_mul(sr_real a, sr_real b) { return sr_fx_mul(a, b); }
+/* sr_mul inlined whatever the size heuristics say, for the few vector
+ * helpers of the per-ray path (src/vec.h): the same bits */
+static SR_HOT_INLINE sr_real sr_mul_hot(sr_real a, sr_real b)
+{
+    return sr_fx_round16_sat_hot(sr_fx_lmul(a, b), 1);
+}
 static inline sr_real sr_smul(sr_real a, sr_real b) { return sr_fx_smul(a, b); }
 static inline sr_real sr_div(sr_real a, sr_real b) { return sr_fx_div(a, b); }
 static inline sr_real sr_sdiv(sr_real a, sr_real b) { return sr_fx_sdiv(a, b); }
 static inline sr_real sr_from_int(int32_t i) { return sr_fx_from_int(i); }
+static inline sr_real sr_mul_int(sr_real a, int32_t i) { return sr_fx_mul_int(a, i); }
 static inline sr_real sr_sqrt(sr_real a) { return sr_fx_sqrt(a); }
 static inline sr_real sr_pow(sr_real base, sr_real e) { return sr_fx_pow(base, e); }
 static inline sr_real sr_sin(sr_real a) { return sr_fx_sin(a); }
