@@ -17,6 +17,14 @@
 #include <stdint.h>
 #include "scanray/sr_real.h"
 
+/* leading zeros of a non-zero uint32_t: __builtin_clz takes an unsigned
+ * int, which is 16 bits on AVR (there a long is 32) */
+#if __SIZEOF_INT__ >= 4
+#define SR_FXA_CLZ32(d) __builtin_clz(d)
+#else
+#define SR_FXA_CLZ32(d) __builtin_clzl(d)
+#endif
+
 #if UINTPTR_MAX > 0xffffffffu
 #define SR_FXA_NATIVE_DIV64 1
 #else
@@ -33,7 +41,7 @@ static inline uint32_t sr_fxa_udiv64_32_d16(uint64_t n, uint32_t d, uint32_t *re
     const uint32_t b = 65536u;
     uint32_t u1 = (uint32_t)(n >> 32), u0 = (uint32_t)n;
     uint32_t vn1, vn0, un32, un21, un10, un1, un0, q1, q0, rhat;
-    int s = __builtin_clz(d), i;
+    int s = SR_FXA_CLZ32(d), i;
     d <<= s;
     vn1 = d >> 16;
     vn0 = d & 0xFFFFu;

@@ -407,7 +407,7 @@ static uint32_t sr_knob_step(sr_context *ctx, int kind, int i, sr_knob_state *sa
         else if (wq == 0)
             q = SR_PLAN_8BIT_CDB;
         else
-            q = (uint32_t)(((uint64_t)602u * ((16u << 16) - sr_log2_q16(wq))) >> 16);
+            q = (uint32_t)(((uint64_t)602u * (((uint32_t)16 << 16) - sr_log2_q16(wq))) >> 16);
         ctx->max_trace_level = d - 1;   /* levels past the chain's end trace nothing */
         return q + SR_PLAN_MIN_CDB < SR_PLAN_8BIT_CDB ? SR_PLAN_8BIT_CDB - q : SR_PLAN_MIN_CDB;
     }

@@ -105,7 +105,7 @@ void sr_fx_div3(sr_real q[3], sr_real x, sr_real y, sr_real z, sr_real den)
         return;
     }
     d = den < 0 ? 0u - (uint32_t)den : (uint32_t)den;
-    sh = __builtin_clz(d);
+    sh = SR_FXA_CLZ32(d);
     dn = d << sh;
     v = sr_fxa_udiv64_32(((uint64_t)~dn << 32) | 0xFFFFFFFFu, dn, &r);
     for (i = 0; i < 3; i++) {
@@ -248,8 +248,12 @@ static sr_real sr_fx_cos_kernel(sr_real x)
 sr_real sr_fx_sin(sr_real a)
 {
     /* k = round(a / (pi/2)); r = a - k pi/2 with pi/2 in Q(32 - F).(2F),
-     * F = SR_FX_FRAC_BITS (Q32.32 for Q16.16): pi/2 * 2^(2F), rounded */
-    const int64_t half_pi_q32 = (int64_t)(1.5707963267948966 * (double)((int64_t)1 << (2 * SR_FX_FRAC_BITS)) + 0.5);
+     * F = SR_FX_FRAC_BITS (Q32.32 for Q16.16): pi/2 * 2^(2F), rounded, from
+     * pi/2 * 2^62 in integers (a double is a 32-bit float on AVR: too few
+     * bits for pi/2 * 2^32) */
+    const int64_t half_pi_q62 = INT64_C(7244019458077122842);
+    const int64_t half_pi_q32 = (half_pi_q62 + ((int64_t)1 << (61 - 2 * SR_FX_FRAC_BITS)))
+                                >> (62 - 2 * SR_FX_FRAC_BITS);
     int64_t k = sr_fx_div64(a, SR_FX_HALF_PI);
     int64_t r = ((int64_t)a * SR_FX_ONE - k * half_pi_q32) / SR_FX_ONE;
     sr_real x = (sr_real)r;

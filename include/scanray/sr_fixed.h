@@ -26,10 +26,11 @@ typedef int64_t sr_wide;            /* Q32.32 */
 
 /* The format: every constant that depends on it derives from these. */
 #define SR_FX_FRAC_BITS 16
-#define SR_FX_ONE (1 << SR_FX_FRAC_BITS)
-#define SR_FX_HALF (1 << (SR_FX_FRAC_BITS - 1))      /* 1/2: the rounding bias */
-#define SR_FX_INT_LIMIT (1 << (31 - SR_FX_FRAC_BITS))  /* 32768: |x| < it */
-#define SR_FX_SMALL (1 << (SR_FX_FRAC_BITS - 6))      /* 2^-6 in steps: a value under it keeps < 10 bits */
+/* int32_t, not int: int is 16 bits on AVR (the same type on 32-bit targets) */
+#define SR_FX_ONE ((int32_t)1 << SR_FX_FRAC_BITS)
+#define SR_FX_HALF ((int32_t)1 << (SR_FX_FRAC_BITS - 1))      /* 1/2: the rounding bias */
+#define SR_FX_INT_LIMIT ((int32_t)1 << (31 - SR_FX_FRAC_BITS))  /* 32768: |x| < it */
+#define SR_FX_SMALL ((int32_t)1 << (SR_FX_FRAC_BITS - 6))      /* 2^-6 in steps: a value under it keeps < 10 bits */
 /* The range a scene's values may take: half the format's, so the sum or
  * difference of two of them never overflows (the parser refuses larger
  * numbers; normalize.c then scales the scene to about 16 units). */
