@@ -18,7 +18,7 @@ tmp=$(mktemp -d "${TMPDIR:-/tmp}/scanray-uno-size.XXXXXX") || exit 2
 trap 'rm -rf "$tmp"' EXIT
 kv() { sed -n "s/^$2=//p" "$1" | head -n 1; }
 status=0
-printf '%-34s %-11s %7s %5s %5s %8s %6s %6s %6s %6s %7s %7s %6s\n' \
+printf '%-36s %-11s %7s %5s %5s %8s %6s %6s %6s %6s %7s %7s %6s\n' \
     image chip flash data bss stack_hw ram block used worker flash_over ram_over run_on
 for spec; do
     IFS=: read -r elf mcu variant run run_mcu <<EOF
@@ -39,7 +39,7 @@ EOF
     lim_flash=$1 lim_ram=$2
     hw=$(kv "$u" stack_high_water)
     flash=$((text + data)) ram=$((data + bss + hw))
-    printf '%-34s %-11s %7d %5d %5d %8d %6d %6d %6d %6d %+7d %+7d %6s\n' "$elf" "$mcu" "$flash" "$data" "$bss" \
+    printf '%-36s %-11s %7d %5d %5d %8d %6d %6d %6d %6d %+7d %+7d %6s\n' "$elf" "$mcu" "$flash" "$data" "$bss" \
         "$hw" "$ram" "$(sed -n 's/.*-DSR_UNO_BLOCK_SIZE=\([0-9]*\).*/\1/p' "$(dirname "$elf")/$variant/flags")" \
         "$(kv "$u" memory_used)" "$(kv "$u" sizeof_sr_worker)" \
         $((flash - lim_flash)) $((ram - lim_ram)) "$run_mcu"
