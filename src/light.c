@@ -172,7 +172,7 @@ static uint32_t sr_block(const sr_area_ctx *ac, int u1, int v1, int u2, int v2, 
     int c1 = sr_sample_memo(ac, u2, v1);
     int c2 = sr_sample_memo(ac, u1, v2);
     int c3 = sr_sample_memo(ac, u2, v2);
-    uint32_t unit = 1u << (2 * (14 - level));
+    uint32_t unit = (uint32_t)1 << (2 * (14 - level));   /* int may be 16 bits */
     if ((u2 - u1 > 1 || v2 - v1 > 1) && level < 14 &&
         (level < ac->l->adaptive ||
          (ac->l->colour_decides && (c0 != c1 || c1 != c3 || c3 != c2 || c2 != c0)))) {
