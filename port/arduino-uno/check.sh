@@ -8,6 +8,7 @@
 #   (names with 'sf', libm's sqrt, sin, pow, ...);
 #   it ends with status=0 and streamed W x H grey pixels over the UART;
 #   those bytes equal `scanray --math fixed --format gray8` at W x H exactly;
+#   data + bss + the stack's high-water mark fit BIG_MCU's RAM;
 #   the scene's memory_used fits the block the ATmega328P image (UNO_ELF)
 #   is built with.
 # Then it says (a note, not a test) by how many bytes UNO_ELF is over the
@@ -70,6 +71,14 @@ if [ $ran -eq 1 ]; then
             n=$(paste "$tmp/got.l" "$tmp/ref.l" | awk '$1 != $2' | wc -l)
             bad "the grey image differs from host --math fixed --format gray8 ($n of $((W * H)) pixels)"
         fi
+    fi
+    set -- $("$here/sections.sh" "$big")
+    ram=$(($2 + $3 + $(kv "$u" stack_high_water)))
+    set -- $("$here/sections.sh" --limits "$big_mcu")
+    if [ "$ram" -le "$2" ]; then
+        ok "data + bss + stack high-water = $ram <= the $big_mcu's $2 bytes (the stack never met .bss)"
+    else
+        bad "data + bss + stack high-water = $ram > the $big_mcu's $2 bytes: the stack ran into .bss"
     fi
     used=$(kv "$u" memory_used)
     blk=$(sed -n 's/.*-DSR_UNO_BLOCK_SIZE=\([0-9]*\).*/\1/p' "$(dirname "$uno")/uno/flags" 2>/dev/null)
