@@ -7,6 +7,7 @@
 #include "normalize.h"
 #include "parse.h"
 #include "scene_blob.h"
+#include "shape.h"
 #include "plan.h"
 #include "util.h"
 
@@ -72,11 +73,12 @@ static sr_status sr_prepare_lights(sr_context *ctx, sr_error *err, const char *f
     return SR_OK;
 }
 
-static sr_status sr_prepare_objects(sr_context *ctx)
+static sr_status sr_prepare_objects(sr_context *ctx, sr_error *err)
 {
     int i, np = 0, nb = 0;
     for (i = 0; i < ctx->nobjects; i++) {
         sr_object *o = &ctx->objects[i];
+        int bad = 0;
         switch ((sr_obj_type)o->type) {
         case SR_OBJ_SPHERE:
             o->g.sphere.inv_radius = sr_div(SR_R(1), o->g.sphere.radius);
@@ -84,6 +86,23 @@ static sr_status sr_prepare_objects(sr_context *ctx)
         case SR_OBJ_PLANE:
         case SR_OBJ_BOX:
             break;
+        case SR_OBJ_DISC:
+        case SR_OBJ_CONE:
+        case SR_OBJ_TRIANGLE:
+            bad = sr_shape_prepare(o);
+            break;
+        }
+        if (bad) {
+            (sr_set_error)(err, SR_ERR_RANGE, err ? err->file : 0,
+                           bad == -1 ? SR_MSG("cone or cylinder too flat for fixed point (its radii change by "
+                                              "far more than its length): use float")
+                                     : SR_MSG("shape too small to represent at this scene's size (fixed point)"),
+                           0);
+            if (err) {
+                err->line = o->line;
+                err->col = 1;
+            }
+            return SR_ERR_RANGE;
         }
         if (!sr_object_bounded(o))
             np++;
@@ -138,7 +157,7 @@ sr_status sr_scene_prepare(sr_context *ctx, sr_error *err)
     if (st != SR_OK)
         return st;
     /* a compiled-out reflection is refused by the parser, at its keyword */
-    st = sr_prepare_objects(ctx);
+    st = sr_prepare_objects(ctx, err);
     if (st == SR_OK)    /* before the lights and blur read their settings */
         st = sr_plan_budget(ctx, err);
     if (st == SR_OK)
@@ -315,6 +334,23 @@ sr_status sr_compile(void *mem, size_t mem_size, const sr_config *cfg, const cha
                                 : "prev already holds this math's section", 0);
     }
     st = sr_parse_or_refuse(ctx, text ? text : "", len, file, err);
+    if (st == SR_OK) {
+        /* the blob format holds sphere, plane and box: a shape past them is
+         * refused where it was written (its parameters live outside
+         * sr_object, shape.h) */
+        int i;
+        for (i = 0; i < ctx->nobjects; i++)
+            if (ctx->objects[i].type > SR_OBJ_BOX) {
+                (sr_set_error)(err, SR_ERR_UNSUPPORTED, file,
+                               SR_MSG("compiled scenes hold sphere, plane and box only: disc, cylinder, "
+                                      "cone, triangle and mesh load from scene text"), 0);
+                if (err) {
+                    err->line = ctx->objects[i].line;
+                    err->col = 1;
+                }
+                return SR_ERR_UNSUPPORTED;
+            }
+    }
     if (st == SR_OK) {
         /* the scene as parsed, before sr_scene_prepare changes it */
         n = sr_blob_write_section(ctx, 0, 0);

@@ -1,5 +1,6 @@
 /* geom.c - ray against sphere, plane and box. */
 #include "geom.h"
+#include "shape.h"
 
 void sr_ray_init(sr_ray *r, sr_vec3 o, sr_vec3 d)
 {
@@ -126,6 +127,9 @@ int sr_object_intersect(const sr_object *o, const sr_ray *r, sr_real tmin, sr_re
     case SR_OBJ_SPHERE: return sr_sphere_intersect(o, r, tmin, tmax, hit);
     case SR_OBJ_PLANE: return sr_plane_intersect(o, r, tmin, tmax, hit);
     case SR_OBJ_BOX: return sr_box_intersect(o, r, tmin, tmax, hit);
+    case SR_OBJ_DISC: return sr_disc_intersect(o, r, tmin, tmax, hit);
+    case SR_OBJ_CONE: return sr_cone_intersect(o, r, tmin, tmax, hit);
+    case SR_OBJ_TRIANGLE: return sr_tri_intersect(o, r, tmin, tmax, hit);
     }
     return 0;                /* not an object type: the parser makes none */
 }
@@ -151,6 +155,12 @@ sr_vec3 sr_object_normal(const sr_object *o, const sr_hit *hit, sr_vec3 p)
         else n.z = s;
         return n;
     }
+    case SR_OBJ_DISC:
+        return sr_disc_normal(o);
+    case SR_OBJ_CONE:
+        return sr_cone_normal(o, hit, p);
+    case SR_OBJ_TRIANGLE:
+        return sr_tri_normal(o, p);
     }
     return sr_v3(0, 0, 0);   /* not an object type: the parser makes none */
 }
@@ -168,6 +178,16 @@ void sr_object_bounds(const sr_object *o, sr_vec3 *lo, sr_vec3 *hi)
     case SR_OBJ_BOX:
         *lo = o->g.box.lo;
         *hi = o->g.box.hi;
+        return;
+    case SR_OBJ_DISC:
+        sr_disc_bounds(o, lo, hi);
+        return;
+    case SR_OBJ_CONE:
+        sr_cone_bounds(o, lo, hi);
+        return;
+    case SR_OBJ_TRIANGLE:
+        *lo = o->g.tri->lo;
+        *hi = o->g.tri->hi;
         return;
     case SR_OBJ_PLANE:       /* unbounded: never in the BVH (context.c) */
         break;

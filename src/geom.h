@@ -72,9 +72,15 @@ static inline int sr_object_bounded(const sr_object *o)
     case SR_OBJ_SPHERE: return 1;
     case SR_OBJ_BOX: return 1;
     case SR_OBJ_PLANE: return 0;
+    case SR_OBJ_DISC: return 1;
+    case SR_OBJ_CONE: return 1;
+    case SR_OBJ_TRIANGLE: return 1;
     }
     return 0;
 }
+
+/* An open cone or cylinder (shape.c). */
+int sr_object_cone_open(const sr_object *o);
 
 /* A convex solid: a ray leaving its surface outward never meets it again,
  * and a point on it can be seen from its inside (shade.c, shadow.c). */
@@ -84,6 +90,9 @@ static inline int sr_object_convex_solid(const sr_object *o)
     case SR_OBJ_SPHERE: return 1;
     case SR_OBJ_BOX: return 1;
     case SR_OBJ_PLANE: return 0;
+    case SR_OBJ_DISC: return 0;       /* flat: like a plane */
+    case SR_OBJ_CONE: return !sr_object_cone_open(o);   /* closed: a convex solid */
+    case SR_OBJ_TRIANGLE: return 0;
     }
     return 0;
 }
@@ -95,6 +104,9 @@ static inline int sr_object_needs_inv_d(const sr_object *o)
     case SR_OBJ_BOX: return 1;
     case SR_OBJ_SPHERE: return 0;
     case SR_OBJ_PLANE: return 0;
+    case SR_OBJ_DISC: return 0;
+    case SR_OBJ_CONE: return 0;
+    case SR_OBJ_TRIANGLE: return 0;
     }
     return 0;
 }

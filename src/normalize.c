@@ -23,7 +23,7 @@
  * too few bits. fade_distance is kept wide (fade_w), never shifted.
  */
 #include "normalize.h"
-#include "geom.h"
+#include "shape.h"
 #include "util.h"
 
 #if SR_FIXED
@@ -48,7 +48,10 @@ static int sr_far_surface(const sr_object *o)
     switch ((sr_obj_type)o->type) {
     case SR_OBJ_PLANE: return 1;
     case SR_OBJ_SPHERE:
-    case SR_OBJ_BOX: return 0;
+    case SR_OBJ_BOX:
+    case SR_OBJ_DISC:
+    case SR_OBJ_CONE:
+    case SR_OBJ_TRIANGLE: return 0;
     }
     return 0;
 }
@@ -60,6 +63,11 @@ static int64_t sr_object_reach(const sr_object *o)
     case SR_OBJ_SPHERE: return sr_absmax3(o->g.sphere.centre) + o->g.sphere.radius;
     case SR_OBJ_PLANE: return sr_abs(o->g.plane.dist);
     case SR_OBJ_BOX: return sr_max64(sr_absmax3(o->g.box.lo), sr_absmax3(o->g.box.hi));
+    case SR_OBJ_DISC: return sr_absmax3(o->g.disc->centre) + o->g.disc->radius;
+    case SR_OBJ_CONE:
+        return sr_max64(sr_absmax3(o->g.cone->base) + o->g.cone->r1, sr_absmax3(o->g.cone->cap) + o->g.cone->r2);
+    case SR_OBJ_TRIANGLE:
+        return sr_max64(sr_absmax3(o->g.tri->v[0]), sr_max64(sr_absmax3(o->g.tri->v[1]), sr_absmax3(o->g.tri->v[2])));
     }
     return 0;
 }
@@ -220,6 +228,23 @@ sr_status sr_scene_normalize(sr_context *ctx, sr_error *err)
             o->g.box.lo = sr_shift3(o->g.box.lo, k);
             o->g.box.hi = sr_shift3(o->g.box.hi, k);
             break;
+        case SR_OBJ_DISC:    /* a radius rounded to 0 is an empty disc */
+            o->g.disc->centre = sr_shift3(o->g.disc->centre, k);
+            o->g.disc->radius = sr_shift(o->g.disc->radius, k);
+            o->g.disc->hole = sr_shift(o->g.disc->hole, k);
+            break;
+        case SR_OBJ_CONE:    /* a zero length: sr_shape_prepare refuses it */
+            o->g.cone->base = sr_shift3(o->g.cone->base, k);
+            o->g.cone->cap = sr_shift3(o->g.cone->cap, k);
+            o->g.cone->r1 = sr_shift(o->g.cone->r1, k);
+            o->g.cone->r2 = sr_shift(o->g.cone->r2, k);
+            break;
+        case SR_OBJ_TRIANGLE: {  /* a zero area: sr_shape_prepare refuses it */
+            int j;
+            for (j = 0; j < 3; j++)
+                o->g.tri->v[j] = sr_shift3(o->g.tri->v[j], k);
+            break;
+        }
         }
     }
     for (i = 0; i < ctx->nlights; i++) {

@@ -271,6 +271,22 @@ void sr_version_finish(sr_parser *p);            /* end of file: gamma, warnings
  * a warning before (as POV-Ray) */
 int sr_declare_semicolon(sr_parser *p);
 
+/* parse_scene.c: what parse_shape.c shares with sphere, plane and box */
+int sr_parse_object_modifier(sr_parser *p, sr_obj_node *n);   /* one of them */
+void sr_append_object(sr_parser *p, sr_obj_node *n);
+int sr_apply_translate(sr_parser *p, sr_object *o, sr_vec3 t);
+int sr_apply_scale(sr_parser *p, sr_object *o, sr_real s);
+int sr_parse_uniform_scale(sr_parser *p, sr_real *s);
+/* x = x op y (v likewise) within the parse range, or an error at the item */
+int sr_xop(sr_parser *p, sr_real *x, char op, sr_real y);
+int sr_v3_op(sr_parser *p, sr_vec3 *v, char op, sr_vec3 t);
+
+/* parse_shape.c: disc, cylinder, cone, triangle, smooth_triangle, mesh */
+int sr_is_shape_word(const sr_parser *p);
+int sr_parse_shape(sr_parser *p);                 /* at its keyword */
+int sr_shape_translate(sr_parser *p, sr_object *o, sr_vec3 t);
+int sr_shape_scale(sr_parser *p, sr_object *o, sr_real s);
+
 /* parse_scene.c (statements) uses all of the above */
 
 #endif

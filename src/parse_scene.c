@@ -80,7 +80,7 @@ static int sr_parse_declare(sr_parser *p)
                !sr_is_builtin_word(p->tok.text, p->tok.len)) {
         return sr_unsupported_word(p, "a value");
     } else if (sr_is_word(p, "sphere") || sr_is_word(p, "plane") || sr_is_word(p, "box") ||
-               sr_is_word(p, "camera") || sr_is_word(p, "light_source")) {
+               sr_is_word(p, "camera") || sr_is_word(p, "light_source") || sr_is_shape_word(p)) {
         return sr_fail(p, SR_ERR_UNSUPPORTED, "declaring objects is not supported (write the object out)", "", "");
     } else {
         SR_TRY(sr_parse_expression(p, &v));
@@ -385,7 +385,7 @@ static int sr_parse_camera(sr_parser *p)
 
 /* ---- transforms shared by objects and lights -------------------------- */
 
-static int sr_parse_uniform_scale(sr_parser *p, sr_real *s)
+int sr_parse_uniform_scale(sr_parser *p, sr_real *s)
 {
     sr_value v;
     int line = p->tok.line, col = p->tok.col;
@@ -403,7 +403,7 @@ static int sr_parse_uniform_scale(sr_parser *p, sr_real *s)
 }
 
 /* x = x op y within the parse range, or an error at the object's line */
-static int sr_xop(sr_parser *p, sr_real *x, char op, sr_real y)
+int sr_xop(sr_parser *p, sr_real *x, char op, sr_real y)
 {
     if (sr_parse_arith(op, *x, y, x) < 0)
         return sr_fail_at(p, SR_ERR_RANGE, p->item_line, p->item_col, "transformed object out of range",
@@ -411,7 +411,7 @@ static int sr_xop(sr_parser *p, sr_real *x, char op, sr_real y)
     return 0;
 }
 
-static int sr_v3_op(sr_parser *p, sr_vec3 *v, char op, sr_vec3 t)
+int sr_v3_op(sr_parser *p, sr_vec3 *v, char op, sr_vec3 t)
 {
     SR_TRY(sr_xop(p, &v->x, op, t.x));
     SR_TRY(sr_xop(p, &v->y, op, t.y));
@@ -590,7 +590,7 @@ static void sr_sort2(sr_real *a, sr_real *b)
     }
 }
 
-static int sr_apply_translate(sr_parser *p, sr_object *o, sr_vec3 t)
+int sr_apply_translate(sr_parser *p, sr_object *o, sr_vec3 t)
 {
     switch ((sr_obj_type)o->type) {
     case SR_OBJ_SPHERE:
@@ -607,11 +607,15 @@ static int sr_apply_translate(sr_parser *p, sr_object *o, sr_vec3 t)
     case SR_OBJ_BOX:
         SR_TRY(sr_v3_op(p, &o->g.box.lo, '+', t));
         return sr_v3_op(p, &o->g.box.hi, '+', t);
+    case SR_OBJ_DISC:
+    case SR_OBJ_CONE:
+    case SR_OBJ_TRIANGLE:
+        return sr_shape_translate(p, o, t);
     }
     return 0;
 }
 
-static int sr_apply_scale(sr_parser *p, sr_object *o, sr_real s)
+int sr_apply_scale(sr_parser *p, sr_object *o, sr_real s)
 {
     sr_vec3 sv = sr_v3(s, s, s);
     switch ((sr_obj_type)o->type) {
@@ -631,6 +635,10 @@ static int sr_apply_scale(sr_parser *p, sr_object *o, sr_real s)
         sr_sort2(&o->g.box.lo.y, &o->g.box.hi.y);
         sr_sort2(&o->g.box.lo.z, &o->g.box.hi.z);
         return 0;
+    case SR_OBJ_DISC:
+    case SR_OBJ_CONE:
+    case SR_OBJ_TRIANGLE:
+        return sr_shape_scale(p, o, s);
     }
     return 0;
 }
@@ -651,11 +659,12 @@ static int sr_parse_object_colour(sr_parser *p, sr_obj_node *n, sr_real pig[5], 
     return 0;
 }
 
-static int sr_parse_object_modifiers(sr_parser *p, sr_obj_node *n)
+/* One modifier of an object (the current token starts it). */
+int sr_parse_object_modifier(sr_parser *p, sr_obj_node *n)
 {
-    while (!sr_is_punct(p, '}')) {
-        p->item_line = p->tok.line;
-        p->item_col = p->tok.col;
+    p->item_line = p->tok.line;
+    p->item_col = p->tok.col;
+    {
         if (sr_is_word(p, "pigment")) {
             sr_real pig[5];
             pig[0] = n->mat.pigment.r;
@@ -693,6 +702,13 @@ static int sr_parse_object_modifiers(sr_parser *p, sr_obj_node *n)
             return sr_unsupported_word(p, "an object modifier or '}'");
         }
     }
+    return 0;
+}
+
+static int sr_parse_object_modifiers(sr_parser *p, sr_obj_node *n)
+{
+    while (!sr_is_punct(p, '}'))
+        SR_TRY(sr_parse_object_modifier(p, n));
     return 0;
 }
 
@@ -747,17 +763,26 @@ static int sr_parse_object(sr_parser *p, sr_obj_type type)
         n->obj.g.box.hi = b;
         break;
     }
+    case SR_OBJ_DISC:        /* parse_shape.c reads these */
+    case SR_OBJ_CONE:
+    case SR_OBJ_TRIANGLE:
+        break;
     }
     SR_TRY(sr_parse_object_modifiers(p, n));
     sr_next(p);
     sr_leave(p);
+    sr_append_object(p, n);
+    return 0;
+}
+
+void sr_append_object(sr_parser *p, sr_obj_node *n)
+{
     if (p->obj_tail)
         p->obj_tail->next = n;
     else
         p->obj_head = n;
     p->obj_tail = n;
     p->nobjects++;
-    return 0;
 }
 
 /* ---- the file ---------------------------------------------------------- */
@@ -777,6 +802,8 @@ static int sr_parse_statement(sr_parser *p)
         return sr_parse_object(p, SR_OBJ_PLANE);
     if (sr_is_word(p, "box"))
         return sr_parse_object(p, SR_OBJ_BOX);
+    if (sr_is_shape_word(p))
+        return sr_parse_shape(p);
     if (sr_is_word(p, "global_settings"))
         return sr_parse_global_settings(p);
     if (sr_is_word(p, "background"))

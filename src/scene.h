@@ -26,7 +26,12 @@ typedef struct sr_material {
     int reflective;          /* max(reflection) > 0 */
 } sr_material;
 
-typedef enum sr_obj_type { SR_OBJ_SPHERE, SR_OBJ_PLANE, SR_OBJ_BOX } sr_obj_type;
+/* disc, cone (and cylinder), triangle (and smooth_triangle, mesh): shape.h */
+typedef enum sr_obj_type { SR_OBJ_SPHERE, SR_OBJ_PLANE, SR_OBJ_BOX, SR_OBJ_DISC, SR_OBJ_CONE, SR_OBJ_TRIANGLE } sr_obj_type;
+
+struct sr_disc;
+struct sr_cone;
+struct sr_tri;
 
 typedef struct sr_object {
     uint8_t type;            /* sr_obj_type */
@@ -36,6 +41,9 @@ typedef struct sr_object {
         struct { sr_vec3 centre; sr_real radius, inv_radius; } sphere;
         struct { sr_vec3 normal; sr_real dist; } plane;    /* normal . p = dist */
         struct { sr_vec3 lo, hi; } box;                    /* corners sorted per axis */
+        struct sr_disc *disc;                              /* in the block (shape.h) */
+        struct sr_cone *cone;
+        struct sr_tri *tri;
     } g;
     int line;                /* where it was declared, for range errors */
 } sr_object;

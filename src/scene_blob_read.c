@@ -303,6 +303,10 @@ static void sr_read_geometry(sr_blob_reader *r, sr_object *o, size_t at)
               o->g.box.lo.z <= o->g.box.hi.z))
             sr_rd_fail(r, SR_ERR_RANGE, at, "box corners not sorted", o->line);
         break;
+    case SR_OBJ_DISC:        /* not in the format: sr_read_object refuses the type */
+    case SR_OBJ_CONE:
+    case SR_OBJ_TRIANGLE:
+        break;
     }
 }
 

@@ -48,6 +48,7 @@
  */
 #include "shadow.h"
 #include "scene_query.h"
+#include "shape.h"
 
 /* |f|^2 below this times r^2: b^2 - c loses at most ~1e-7 * 1e4 = 1e-3 of
  * the discriminant's magnitude, far below a pixel's worth. In fixed point
@@ -93,6 +94,9 @@ void sr_shadow_point_init(sr_shadow_point *sp, const sr_context *ctx, sr_vec3 p,
             c->num = o->g.plane.dist - sr_v3_dot(o->g.plane.normal, p);
             break;
         case SR_OBJ_BOX:     /* no per-point constants: sr_object_intersect */
+        case SR_OBJ_DISC:
+        case SR_OBJ_CONE:
+        case SR_OBJ_TRIANGLE:
             break;
         }
     }
@@ -112,6 +116,9 @@ static SR_HOT_INLINE int sr_caster_blocks(const sr_caster *c, const sr_context *
         return c->num > sr_smul(SR_SHADOW_TMIN, den) && c->num < sr_smul(tmax, den);
     }
     case SR_OBJ_BOX:
+    case SR_OBJ_DISC:
+    case SR_OBJ_CONE:
+    case SR_OBJ_TRIANGLE:
         break;
     }
     {
@@ -122,15 +129,18 @@ static SR_HOT_INLINE int sr_caster_blocks(const sr_caster *c, const sr_context *
 }
 
 /* Does the object p lies on block the ray toward s? (see the top) */
-static SR_HOT_INLINE int sr_self_blocks(const sr_shadow_point *sp, const sr_context *ctx, const sr_ray *r, sr_vec3 s)
+static SR_HOT_INLINE int sr_self_blocks(const sr_shadow_point *sp, const sr_context *ctx, const sr_ray *r, sr_vec3 s,
+                                       sr_real tmax)
 {
     const sr_object *o;
     sr_real nd;
     if (sp->self.obj < 0)
         return 0;
     o = &ctx->objects[sp->self.obj];
-    if (!sr_object_convex_solid(o) || o->no_shadow)
+    if (o->no_shadow)
         return 0;
+    if (!sr_object_convex_solid(o))   /* flat ones never block; an open cone may */
+        return o->type == SR_OBJ_CONE && sr_cone_self_blocks(o, sp->p, r->d, tmax);
     nd = sr_v3_dot(sp->self.n, r->d);
     if (sp->self.inside ? !(nd > 0) : !(nd < 0))
         return 0;                     /* leaves O (or grazes it) at p */
@@ -149,7 +159,11 @@ static SR_HOT_INLINE int sr_self_blocks(const sr_shadow_point *sp, const sr_cont
     case SR_OBJ_BOX:
         return s.x < o->g.box.lo.x || s.x > o->g.box.hi.x || s.y < o->g.box.lo.y || s.y > o->g.box.hi.y ||
                s.z < o->g.box.lo.z || s.z > o->g.box.hi.z;
-    case SR_OBJ_PLANE:       /* not a convex solid: returned above */
+    case SR_OBJ_CONE:        /* closed (open ones returned above) */
+        return !sr_shape_inside(o, s);
+    case SR_OBJ_PLANE:       /* not convex solids: returned above */
+    case SR_OBJ_DISC:
+    case SR_OBJ_TRIANGLE:
         break;
     }
     return 0;
@@ -160,7 +174,7 @@ int sr_shadow_blocked(const sr_shadow_point *sp, const sr_context *ctx, const sr
 {
     sr_real tmax = dist - SR_SHADOW_TMIN;
     int i, first = -1;
-    if (sr_self_blocks(sp, ctx, r, s))
+    if (sr_self_blocks(sp, ctx, r, s, tmax))
         return 1;
     if (!sp->flat)
         return sr_scene_occluded(ctx, r, dist, sp->skip, last);

@@ -19,6 +19,9 @@ static int sr_caster_has_lanes(const sr_caster *c)
     case SR_OBJ_SPHERE: return 1;
     case SR_OBJ_PLANE: return 1;
     case SR_OBJ_BOX: return 0;
+    case SR_OBJ_DISC: return 0;
+    case SR_OBJ_CONE: return 0;
+    case SR_OBJ_TRIANGLE: return 0;
     }
     return 0;
 }
@@ -26,8 +29,11 @@ static int sr_caster_has_lanes(const sr_caster *c)
 int sr_shadow_lanes_ok(const sr_shadow_point *sp, const sr_context *ctx)
 {
     int i;
-    (void)ctx;
     if (!sp->flat)
+        return 0;
+    /* the point on a shape past sphere, plane and box: the exact scalar
+     * path decides its self-shadowing (an open cone's, shadow.c) */
+    if (sp->self.obj >= 0 && ctx->objects[sp->self.obj].type > SR_OBJ_BOX)
         return 0;
     for (i = 0; i < sp->n; i++)
         if (!sr_caster_has_lanes(&sp->casters[i]))
@@ -90,7 +96,11 @@ static SR_HOT_INLINE unsigned sr_caster_lanes(const sr_caster *c, const sr_conte
     switch ((sr_obj_type)c->type) {
     case SR_OBJ_SPHERE: return sr_sphere_lanes(c, d, tmax, open);
     case SR_OBJ_PLANE: return sr_plane_lanes(c, ctx, d, tmax, open);
-    case SR_OBJ_BOX: break;                   /* sr_shadow_lanes_ok refused it */
+    case SR_OBJ_BOX:                          /* sr_shadow_lanes_ok refused these */
+    case SR_OBJ_DISC:
+    case SR_OBJ_CONE:
+    case SR_OBJ_TRIANGLE:
+        break;
     }
     return 0;
 }
@@ -128,6 +138,9 @@ static SR_HOT_INLINE unsigned sr_self_lanes(const sr_shadow_point *sp, const sr_
         break;
     }
     case SR_OBJ_PLANE:       /* not a convex solid: returned above */
+    case SR_OBJ_DISC:        /* sr_shadow_lanes_ok refused these */
+    case SR_OBJ_CONE:
+    case SR_OBJ_TRIANGLE:
         break;
     }
     return sr_m4_bits(heading & out);
@@ -215,6 +228,9 @@ void sr_shadow_lanes_casters(const sr_shadow_point *sp, const sr_context *ctx, c
             break;
         }
         case SR_OBJ_BOX:
+        case SR_OBJ_DISC:
+        case SR_OBJ_CONE:
+        case SR_OBJ_TRIANGLE:
             break;
         }
         if (!drop)

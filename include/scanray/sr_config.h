@@ -30,6 +30,12 @@
 #define SR_ENABLE_DIRECTIVES 1    /* #if #while #for #switch #undef #debug ..., and
                                      comparisons and & | ! ?: in expressions */
 #endif
+#ifndef SR_ENABLE_SHAPES
+#define SR_ENABLE_SHAPES 1        /* disc, cylinder, cone (with open) */
+#endif
+#ifndef SR_ENABLE_TRIANGLES
+#define SR_ENABLE_TRIANGLES 1     /* triangle, smooth_triangle, mesh */
+#endif
 
 /* The scene-text parser (POV-Ray's language). 0 leaves it out: the core
  * then loads only compiled scenes (sr_create_from_blob, made by
