@@ -266,5 +266,15 @@ for scene in "$here"/directives/*.pov; do
     check "$name" "$scene" "$scene" $MIN_DIRECTIVES
 done
 
+# ---- shapes: disc, cylinder, cone (closed and open), triangle,
+# smooth_triangle, mesh, one scene each in tests/parity/shapes, each >= 60 dB
+# (issue 14's bar). Names are shapes_<file>.
+MIN_SHAPES=60
+for scene in "$here"/shapes/*.pov; do
+    name=shapes_$(basename "$scene" .pov)
+    wanted "$name" || continue
+    check "$name" "$scene" "$scene" $MIN_SHAPES
+done
+
 echo "$passed passed, $failed failed"
 (( failed == 0 ))
