@@ -743,6 +743,8 @@ static void test_every_keyword_is_known(void **state)
         "phong_size", "pi", "pigment", "plane", "pow", "radians", "red", "reflection", "rgb", "rgbf", "rgbft",
         "rgbt", "right", "roughness", "scale", "shadowless", "sin", "sky", "specular", "sphere", "sqrt",
         "texture", "translate", "transmit", "true", "up", "variance", "x", "y", "yes", "z",
+        /* shapes (parse_shape.c) */
+        "cone", "cylinder", "disc", "inside_vector", "mesh", "open", "smooth_triangle", "triangle",
     };
     static const char *const not_kw[] = { "torus", "Red", "foo", "spheres", "sphere_", "Sphere", "rgbx", "" };
     size_t i;
@@ -771,7 +773,9 @@ static void test_every_keyword_is_known(void **state)
        "phong 0 phong_size 40 specular 0 roughness 0.05 reflection 0 } scale 1 translate 0 no_shadow }\n"
        "box { <-1,0,-1>, <1,0.1,1> texture { pigment { rgbt <1,1,1,0> } finish { } } }\n"
        "plane { y, 0 pigment { rgbft <1,1,1,0,0> color red 0.5 filter 0 transmit 0 } }\n"
-       "sphere { <abs(-1), sqrt(4)*sin(0)+cos(0), max(min(1,2),pow(1,2))>, radians(pi) + (true - false) * off }\n");
+       "sphere { <abs(-1), sqrt(4)*sin(0)+cos(0), max(min(1,2),pow(1,2))>, radians(pi) + (true - false) * off }\n"
+       "disc { 0, y, 1, 0.5 } cylinder { 0, y, 1 open } cone { 0, 1, y, 0 } triangle { 0, x, y }\n"
+       "smooth_triangle { 0, y, x, y, z, y } mesh { triangle { 0, x, z } inside_vector y }\n");
 }
 
 /* Every POV-Ray 3.7 reserved word below (object modifiers, spotlight
