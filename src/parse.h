@@ -273,6 +273,7 @@ int sr_declare_semicolon(sr_parser *p);
 
 /* parse_scene.c: what parse_shape.c shares with sphere, plane and box */
 int sr_parse_object_modifier(sr_parser *p, sr_obj_node *n);   /* one of them */
+int sr_parse_directive(sr_parser *p);   /* #declare, #local, #include, #version at the current token */
 void sr_append_object(sr_parser *p, sr_obj_node *n);
 int sr_apply_translate(sr_parser *p, sr_object *o, sr_vec3 t);
 int sr_apply_scale(sr_parser *p, sr_object *o, sr_real s);

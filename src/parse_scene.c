@@ -151,7 +151,7 @@ static int sr_include_push(sr_parser *p)
     return 0;
 }
 
-static int sr_parse_directive(sr_parser *p)
+int sr_parse_directive(sr_parser *p)
 {
     char name[SR_MAX_IDENT + 1];
     sr_strbuf sb;

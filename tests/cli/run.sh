@@ -213,7 +213,7 @@ c_version_names_cores() {
 # ---- scene errors
 
 c_scene_unsupported_keyword() {
-    local d=$1 want="scanray: $S/torus.pov:6:1: unsupported keyword 'torus'"
+    local d=$1 want="scanray: $S/torus.pov:6:1: unsupported keyword 'torus': its quartic cannot be solved stably in Q16.16 (a scene means the same in both maths)"
     sr "$d/out" "$d/err" -q -W 64 -H 48 "$S/torus.pov"
     expect_rc 2 "$d/err" || return 1
     expect_empty "$d/out" stdout || return 1
@@ -1682,6 +1682,72 @@ c_many_spheres_loop_is_literal() {
     sr "$d/keep40.ppm" "$d/keep40.err" --stats -q -W 32 -H 24 "$d/keep40.pov"
     expect_rc 0 "$d/keep40.err" || return 1
     [[ $(stat_of "$d/keep40.err" objects) == 41 ]] || { fail_ "Keep = 40: objects=$(stat_of "$d/keep40.err" objects), expected 41"; return 1; }
+}
+
+# ---- shapes (disc, cylinder, cone, triangle, smooth_triangle, mesh): bad and
+# hostile input ends at its line:col with exit 2 and no image, fast
+
+# shape_refused NAME TEXT LINE:COL WANT (LINE:COL a regex): TEXT (after a camera and a light on
+# lines 1-2) is refused at LINE:COL with a message containing WANT, in both maths
+shape_refused() {
+    local d=$1 text=$2 at=$3 want=$4 m
+    printf 'camera { location <0, 1, -5> look_at 0 }\nlight_source { <2, 4, -3> rgb 1 }\n%s\n' "$text" > "$d/s.pov"
+    for m in float fixed; do
+        sr "$d/out" "$d/err" -q --math $m -W 32 -H 24 -o "$d/s.ppm" "$d/s.pov"
+        expect_clean_failure "$d/err" || return 1
+        expect_rc 2 "$d/err" || return 1
+        [[ ! -e "$d/s.ppm" ]] || { fail_ "$m: a refused scene wrote its image"; return 1; }
+        grep -qE "^scanray: $d/s.pov:$at: " "$d/err" && grep -qF "$want" "$d/err" ||
+            { fail_ "$m: expected s.pov:$at: ...$want..., got: $(first_line "$d/err")"; return 1; }
+    done
+    why=$(first_line "$d/err" | sed "s#$d/##")
+}
+c_shape_cylinder_degenerate() { shape_refused "$1" 'cylinder { <1, 2, 3>, <1, 2, 3>, 1 }' 3:1 "degenerate cylinder"; }
+c_shape_cylinder_radius()     { shape_refused "$1" 'cylinder { 0, y, -1 }' 3:1 "cylinder radius must be positive"; }
+c_shape_cone_radii()          { shape_refused "$1" 'cone { 0, 0, y, 0 }' 3:1 "cone radii"; }
+c_shape_disc_zero_normal()    { shape_refused "$1" 'disc { 0, <0, 0, 0>, 1 }' 3:1 "disc normal must not be zero"; }
+c_shape_smooth_zero_normal()  { shape_refused "$1" 'smooth_triangle { 0, y, x, <0,0,0>, z, y }' 3:28 "normal must not be zero"; }
+c_shape_mesh_empty()          { shape_refused "$1" 'mesh { pigment { rgb 1 } }' 3:1 "a mesh needs at least one triangle"; }
+c_shape_mesh_triangle_texture() { shape_refused "$1" 'mesh { triangle { 0, x, y texture { pigment { rgb 1 } } } }' 3:27 "take no modifiers"; }
+c_shape_torus_reason()        { shape_refused "$1" 'torus { 1, 0.25 }' 3:1 "cannot be solved stably in Q16.16"; }
+c_shape_out_of_range()        { shape_refused "$1" 'cylinder { 0, y, 1 translate <9e14, 0, 0> translate <9e14, 0, 0> }' '3:[0-9]+' "out of range"; }
+# a degenerate triangle is dropped with a warning, as POV-Ray drops it
+c_shape_degenerate_triangle_dropped() {
+    local d=$1
+    printf 'camera { location <0, 1, -5> look_at 0 }\nlight_source { <2, 4, -3> rgb 1 }\ntriangle { 0, x, 2*x }\nsphere { 0, 1 }\n' > "$d/s.pov"
+    sr "$d/out" "$d/err" --stats -q -W 32 -H 24 -o "$d/s.ppm" "$d/s.pov"
+    expect_rc 0 "$d/err" || return 1
+    grep -qF "s.pov:3:1: warning: degenerate triangle" "$d/err" || { fail_ "no warning: $(first_line "$d/err")"; return 1; }
+    [[ $(stat_of "$d/err" objects) == 1 ]] || { fail_ "objects=$(stat_of "$d/err" objects), expected 1"; return 1; }
+}
+# a mesh of 10 million triangles (written by a #while) ends at the object
+# limit, in well under the hang guard, with the old image kept
+c_shape_mesh_ten_million() {
+    local d=$1 t0 t1
+    printf '%s\n' 'camera { location <0, 2, -5> look_at 0 }' 'light_source { <3, 5, -4> rgb 1 }' 'mesh {' \
+        '#declare I = 0;' '#while (I < 10000000)' '  triangle { <I, 0, 0>, <I + 1, 0, 0>, <I, 1, 0> }' \
+        '  #declare I = I + 1;' '#end' '}' > "$d/m.pov"
+    printf 'keep me' > "$d/m.ppm"
+    sr "$d/out" "$d/err" -q --mem 64000000 -W 32 -H 24 -o "$d/m.ppm" "$d/m.pov"
+    expect_clean_failure "$d/err" || return 1
+    expect_rc 2 "$d/err" || return 1
+    grep -qE "m.pov:6:3: more than 65535 objects" "$d/err" || { fail_ "$(first_line "$d/err")"; return 1; }
+    [[ "$(cat "$d/m.ppm")" == "keep me" ]] || { fail_ "the old image was clobbered"; return 1; }
+    # the automatic block: a clear memory error instead
+    sr "$d/out" "$d/err" -q -W 32 -H 24 -o "$d/m.ppm" "$d/m.pov"
+    expect_clean_failure "$d/err" || return 1
+    why=$(first_line "$d/err" | sed "s#$d/##")
+}
+# --compile refuses the shapes at their line (compiled scenes hold sphere, plane, box)
+c_shape_compile_refused() {
+    local d=$1
+    printf 'camera { location <0, 1, -5> look_at 0 }\nlight_source { <2, 4, -3> rgb 1 }\nsphere { 0, 1 }\ncone { 0, 1, y, 0 }\n' > "$d/s.pov"
+    sr "$d/out" "$d/err" --compile -o "$d/s.srb" "$d/s.pov"
+    expect_clean_failure "$d/err" || return 1
+    expect_rc 2 "$d/err" || return 1
+    grep -qF "s.pov:4:1: compiled scenes hold sphere, plane and box only" "$d/err" || { fail_ "$(first_line "$d/err")"; return 1; }
+    [[ ! -e "$d/s.srb" ]] || { fail_ "a refused compile wrote its blob"; return 1; }
+    why=$(first_line "$d/err" | sed "s#$d/##")
 }
 
 # ---- run ----------------------------------------------------------------------------
