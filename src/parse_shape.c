@@ -60,6 +60,7 @@ static sr_obj_node *sr_shape_node(sr_parser *p, sr_obj_type type, int line)
     return n;
 }
 
+#if SR_ENABLE_SHAPES || SR_ENABLE_TRIANGLES
 static int sr_parse_unit(sr_parser *p, sr_vec3 *v, int line, int col, const char *what)
 {
     SR_TRY(sr_parse_vector(p, v));
@@ -69,8 +70,10 @@ static int sr_parse_unit(sr_parser *p, sr_vec3 *v, int line, int col, const char
     return 0;
 }
 
-/* Which point of a triangle's corners: a flat one (its vertices on a line)
- * is dropped with POV-Ray's warning, as POV-Ray drops it. */
+#endif
+
+/* A flat triangle (its vertices on a line) is dropped with a warning, as
+ * POV-Ray drops it. */
 static int sr_tri_degenerate(const sr_tri *tr)
 {
     sr_vec3 c = sr_v3_cross(sr_v3_sub(tr->v[1], tr->v[0]), sr_v3_sub(tr->v[2], tr->v[0]));
@@ -80,7 +83,9 @@ static int sr_tri_degenerate(const sr_tri *tr)
 /* The parameters of the kind, after its '{'. */
 static int sr_parse_shape_params(sr_parser *p, sr_shape_kind kind, sr_obj_node *n, int line, int col)
 {
+    (void)p, (void)n, (void)line, (void)col;   /* a kind compiled out uses none */
     switch (kind) {
+#if SR_ENABLE_SHAPES
     case SR_SHAPE_DISC: {
         sr_disc *dc = n->obj.g.disc;
         SR_TRY(sr_parse_vector(p, &dc->centre));
@@ -126,6 +131,13 @@ static int sr_parse_shape_params(sr_parser *p, sr_shape_kind kind, sr_obj_node *
         }
         return 0;
     }
+#else
+    case SR_SHAPE_DISC:      /* compiled out: refused in sr_parse_shape */
+    case SR_SHAPE_CYLINDER:
+    case SR_SHAPE_CONE:
+        break;
+#endif
+#if SR_ENABLE_TRIANGLES
     case SR_SHAPE_TRIANGLE:
     case SR_SHAPE_SMOOTH: {
         sr_tri *tr = n->obj.g.tri;
@@ -145,6 +157,11 @@ static int sr_parse_shape_params(sr_parser *p, sr_shape_kind kind, sr_obj_node *
         }
         return 0;
     }
+#else
+    case SR_SHAPE_TRIANGLE:
+    case SR_SHAPE_SMOOTH:
+        break;
+#endif
     case SR_SHAPE_MESH:      /* sr_parse_mesh; refused in sr_parse_shape */
     case SR_SHAPE_TORUS:
         break;

@@ -1,7 +1,7 @@
 /* shape.c - what disc, cone and triangle precompute, and their insides. */
 #include "shape.h"
 
-#if SR_FIXED
+#if SR_FIXED && SR_ENABLE_SHAPES
 /* The cone's quadric from a ray origin within sqrt(2) reach of the bounding
  * sphere's centre (where sr_cone_intersect starts it) or on the cone:
  * |fp| <= F, |fs - len/2| <= F with F = 1.5 reach, so |rf| <= rm + |slope| F
@@ -26,6 +26,7 @@ static int sr_cone_in_range(const sr_cone *c)
 }
 #endif
 
+#if SR_ENABLE_SHAPES
 static int sr_cone_prepare(sr_cone *c)
 {
     sr_vec3 ax = sr_v3_sub(c->cap, c->base);
@@ -46,7 +47,11 @@ static int sr_cone_prepare(sr_cone *c)
 #endif
     return 0;
 }
+#else
+#define sr_cone_prepare(c) ((void)(c), 0)
+#endif
 
+#if SR_ENABLE_TRIANGLES
 static int sr_tri_prepare(sr_tri *tr)
 {
     sr_vec3 e1 = sr_v3_sub(tr->v[1], tr->v[0]), e2 = sr_v3_sub(tr->v[2], tr->v[0]);
@@ -70,6 +75,9 @@ static int sr_tri_prepare(sr_tri *tr)
     tr->hi = sr_v3_add(tr->hi, pad);
     return 0;
 }
+#else
+#define sr_tri_prepare(tr) ((void)(tr), 0)
+#endif
 
 int sr_shape_prepare(sr_object *o)
 {
@@ -95,6 +103,7 @@ int sr_shape_inside(const sr_object *o, sr_vec3 s)
     case SR_OBJ_DISC:
         return sr_v3_dotw(sr_v3_sub(s, o->g.disc->centre), o->g.disc->normal) < 0;
     case SR_OBJ_CONE: {
+#if SR_ENABLE_SHAPES
         const sr_cone *c = o->g.cone;
         sr_vec3 f = sr_v3_sub(s, c->centre), perp;
         sr_real sa, rad;
@@ -107,6 +116,9 @@ int sr_shape_inside(const sr_object *o, sr_vec3 s)
         perp = sr_v3_sub(f, sr_v3_scale(c->axis, sa));
         rad = c->r1 + sr_mul(c->slope, sa);
         return sr_v3_dotw(perp, perp) <= sr_wmul(rad, rad);
+#else
+        return 0;
+#endif
     }
     case SR_OBJ_TRIANGLE:    /* POV-Ray: a triangle has no inside */
     case SR_OBJ_SPHERE:

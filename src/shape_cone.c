@@ -16,6 +16,8 @@
  * far origin. Roots in the stable forms: q = -(B + sign(B) h), q/A and C/q. */
 #include "shape.h"
 
+#if SR_ENABLE_SHAPES
+
 /* The quadric's coefficients for a ray from o (close to the cone). */
 typedef struct sr_cone_q {
     sr_real fs, ds, A, B, C;
@@ -161,3 +163,26 @@ int sr_cone_self_blocks(const sr_object *o, sr_vec3 p, sr_vec3 d, sr_real tmax)
     t = sr_sdiv(-2 * q.B, q.A);
     return t > SR_SHADOW_TMIN && t < tmax && sr_cone_on_span(c, &q, t);
 }
+
+#else   /* compiled out: the parser refuses 'cylinder' and 'cone' */
+int sr_cone_intersect(const sr_object *o, const sr_ray *r, sr_real tmin, sr_real tmax, sr_hit *hit)
+{
+    (void)o, (void)r, (void)tmin, (void)tmax, (void)hit;
+    return 0;
+}
+sr_vec3 sr_cone_normal(const sr_object *o, const sr_hit *hit, sr_vec3 p)
+{
+    (void)o, (void)hit, (void)p;
+    return sr_v3(0, 0, 1);
+}
+void sr_cone_bounds(const sr_object *o, sr_vec3 *lo, sr_vec3 *hi)
+{
+    (void)o;
+    *lo = *hi = sr_v3(0, 0, 0);
+}
+int sr_cone_self_blocks(const sr_object *o, sr_vec3 p, sr_vec3 d, sr_real tmax)
+{
+    (void)o, (void)p, (void)d, (void)tmax;
+    return 0;
+}
+#endif

@@ -1,6 +1,8 @@
 /* shape_disc.c - disc { centre, normal, radius [, hole_radius] }. */
 #include "shape.h"
 
+#if SR_ENABLE_SHAPES
+
 /* The plane's root as plane { } finds it, then the ring test on the hit's
  * offset from the centre. An offset past the radius in any coordinate is
  * a miss before any square is taken (a far hit would overflow fixed
@@ -44,3 +46,21 @@ void sr_disc_bounds(const sr_object *o, sr_vec3 *lo, sr_vec3 *hi)
     *lo = sr_v3_sub(dc->centre, e);
     *hi = sr_v3_add(dc->centre, e);
 }
+
+#else   /* compiled out: the parser refuses 'disc', so no object calls these */
+int sr_disc_intersect(const sr_object *o, const sr_ray *r, sr_real tmin, sr_real tmax, sr_hit *hit)
+{
+    (void)o, (void)r, (void)tmin, (void)tmax, (void)hit;
+    return 0;
+}
+sr_vec3 sr_disc_normal(const sr_object *o)
+{
+    (void)o;
+    return sr_v3(0, 0, 1);
+}
+void sr_disc_bounds(const sr_object *o, sr_vec3 *lo, sr_vec3 *hi)
+{
+    (void)o;
+    *lo = *hi = sr_v3(0, 0, 0);
+}
+#endif

@@ -8,6 +8,8 @@
  * edge, so fixed point stays in range however far the ray started. */
 #include "shape.h"
 
+#if SR_ENABLE_TRIANGLES
+
 /* A bounded object's hit lies within 17800 of the ray's origin (geom.h):
  * a root past it is a miss, and the offset below cannot overflow. */
 #if SR_FIXED
@@ -61,3 +63,16 @@ sr_vec3 sr_tri_normal(const sr_object *o, sr_vec3 p)
     n = sr_v3_norm(n);
     return (n.x == 0 && n.y == 0 && n.z == 0) ? tr->n : n;
 }
+
+#else   /* compiled out: the parser refuses 'triangle', 'smooth_triangle', 'mesh' */
+int sr_tri_intersect(const sr_object *o, const sr_ray *r, sr_real tmin, sr_real tmax, sr_hit *hit)
+{
+    (void)o, (void)r, (void)tmin, (void)tmax, (void)hit;
+    return 0;
+}
+sr_vec3 sr_tri_normal(const sr_object *o, sr_vec3 p)
+{
+    (void)o, (void)p;
+    return sr_v3(0, 0, 1);
+}
+#endif

@@ -256,6 +256,43 @@ for table in colors_inc unsupported_keywords messages; do
 done
 fi
 
+# SR_ENABLE_SHAPES=0 (disc, cylinder, cone) and SR_ENABLE_TRIANGLES=0
+# (triangle, smooth_triangle, mesh): each scene of tests/parity/shapes that
+# uses a compiled-out shape is refused at its line:col with "compiled out
+# (SR_ENABLE_X=0)" and no image; the others, and every bundled scene, render
+# as the full build renders them.
+for sw in SHAPES TRIANGLES; do
+    tag="shapes-$sw-0"
+    if [[ $sw == SHAPES ]]; then words='disc|cylinder|cone'; else words='triangle|smooth_triangle|mesh'; fi
+    if ! make -s -C "$root" O="$out/$tag" WERROR=1 SR_CONFIG_FLAGS="-DSR_ENABLE_$sw=0" \
+            "$out/$tag/host/scanray" > "$out/$tag.build.log" 2>&1; then
+        bad "$tag: does not build with -Werror (see $out/$tag.build.log)"
+        sed -n '1,20p' "$out/$tag.build.log"
+        continue
+    fi
+    ok
+    cli=$out/$tag/host/scanray
+    for scene in "$root"/tests/parity/shapes/*.pov "$root"/scenes/*.pov; do
+        name=$(basename "$scene" .pov)
+        for math in float fixed; do
+            img="$out/$tag.$name.$math.ppm"
+            rm -f "$img"
+            "$cli" -q --math $math -W $W -H $H -o "$img" "$scene" 2> "$out/err.txt"
+            rc=$?
+            if grep -qE "^[[:space:]]*($words)[[:space:]]*\{" "$scene"; then
+                if (( rc == 2 )) && grep -qE "$name\.pov:[1-9][0-9]*:[1-9][0-9]*: '($words)' was compiled out \(SR_ENABLE_$sw=0\)" \
+                        "$out/err.txt" && [[ ! -e "$img" ]]; then ok
+                else bad "$tag $name $math: expected exit 2 with FILE:LINE:COL 'compiled out', got exit $rc: $(head -c 300 "$out/err.txt")"; fi
+                continue
+            fi
+            full_img="$out/$name.full.$math.ppm"
+            [[ -e "$full_img" ]] || "$full" -q --math $math -W $W -H $H -o "$full_img" "$scene" 2>/dev/null
+            if (( rc == 0 )) && cmp -s "$img" "$full_img"; then ok
+            else bad "$tag $name $math: exit $rc or an image unlike the full build's: $(head -c 300 "$out/err.txt")"; fi
+        done
+    done
+done
+
 echo "variants: $pass passed, $fail failed"
 echo "$pass passed, $fail failed"
 (( fail == 0 ))
