@@ -184,7 +184,11 @@ SR_CM_FEAT_DEF_dof := -DSR_ENABLE_DOF=0
 SR_CM_FEAT_DEF_area_lights := -DSR_ENABLE_AREA_LIGHTS=0
 SR_CM_FEAT_DEF_reflection := -DSR_ENABLE_REFLECTION=0
 SR_CM_FEAT_DEF_colors_inc := -DSR_ENABLE_COLORS_INC=0
-SR_CM_FEAT_DEF_all := -DSR_ENABLE_DOF=0 -DSR_ENABLE_AREA_LIGHTS=0 -DSR_ENABLE_REFLECTION=0 -DSR_ENABLE_COLORS_INC=0
+SR_CM_FEATURES += shapes triangles
+SR_CM_FEAT_DEF_shapes := -DSR_ENABLE_SHAPES=0
+SR_CM_FEAT_DEF_triangles := -DSR_ENABLE_TRIANGLES=0
+SR_CM_FEAT_DEF_all := -DSR_ENABLE_DOF=0 -DSR_ENABLE_AREA_LIGHTS=0 -DSR_ENABLE_REFLECTION=0 -DSR_ENABLE_COLORS_INC=0 \
+                      -DSR_ENABLE_SHAPES=0 -DSR_ENABLE_TRIANGLES=0
 SR_CM_FEAT_ELFS := $(foreach f,$(SR_CM_FEATURES) all,$(BUILD)/features/scanray-no-$(f).elf) \
                    $(BUILD)/features/scanray-with-unsupported_keywords.elf \
                    $(BUILD)/features/scanray-with-messages.elf

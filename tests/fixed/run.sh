@@ -129,6 +129,35 @@ acne() {
 acne sphere 0 'sphere { 0, 1 pigment { rgb 1 } }'
 acne plane 1 'plane { y, 0 pigment { rgb 1 } }'
 acne box 1.5 'box { <-1, -0.5, -1>, <1, 0.5, 1> pigment { rgb 1 } }'
+# the shapes (shape*.c): a closed cylinder and cone decide their own shadow
+# exactly (convex solids), a disc and a triangle never shadow themselves
+acne cylinder 0.5 'cylinder { <0, -0.5, 0>, <0, 0.5, 0>, 1 pigment { rgb 1 } }'
+acne cone 0.5 'cone { <0, -0.5, 0>, 1, <0, 0.5, 0>, 0.3 pigment { rgb 1 } }'
+acne disc 1 'disc { 0, y, 1.5 pigment { rgb 1 } }'
+acne triangle 1 'triangle { <-1.5, 0, -1>, <1.5, 0, -1>, <0, 0, 1.5> pigment { rgb 1 } }'
+
+# ---- the shapes' parity scenes: fixed vs float (issue 14) ------------------
+for scene in "$top"/tests/parity/shapes/*.pov; do
+    name=shapes.$(basename "$scene" .pov)
+    if render "$name.float" float "$scene" && render "$name.fixed" fixed "$scene"; then
+        psnr_at_least "scene-$name" "$out/$name.fixed.ppm" "$out/$name.float.ppm" 40
+    else
+        bad "scene-$name" "render failed: $(cat "$out/$name.fixed.err" "$out/$name.float.err")"
+    fi
+done
+# a cone far flatter than long: its quadric leaves Q16.16, refused at load
+# in fixed point, rendered in float
+printf '#version 3.7;\ncamera { location <0, 2, -5> look_at 0 }\nlight_source { <2, 5, -3> rgb 1 }\ncone { 0, 4, <0, 0.01, 0>, 0 }\n' \
+    > "$out/flat_cone.pov"
+if render flat_cone.fixed fixed "$out/flat_cone.pov"; then
+    bad "cone-too-flat" "fixed point rendered a cone of slope 400"
+elif grep -q "flat_cone.pov:4:1: cone or cylinder too flat for fixed point" "$out/flat_cone.fixed.err"; then
+    ok "cone-too-flat" "$(cat "$out/flat_cone.fixed.err")"
+else
+    bad "cone-too-flat" "message: $(cat "$out/flat_cone.fixed.err")"
+fi
+render flat_cone.float float "$out/flat_cone.pov" && ok "cone-too-flat-float-renders" \
+    || bad "cone-too-flat-float-renders" "$(cat "$out/flat_cone.float.err")"
 
 # ---- degenerate input -----------------------------------------------------
 # expect_error NAME SCENE-TEXT PATTERN: both maths fail with exit 2 and the message
