@@ -37,6 +37,8 @@ typedef struct sr_object {
     uint8_t type;            /* sr_obj_type */
     uint8_t no_shadow;
     uint16_t material;       /* index into materials */
+    int line;                /* where it was declared, for range errors; before the
+                                union, whose pointers align it to 8 on 64-bit hosts */
     union {
         struct { sr_vec3 centre; sr_real radius, inv_radius; } sphere;
         struct { sr_vec3 normal; sr_real dist; } plane;    /* normal . p = dist */
@@ -45,7 +47,6 @@ typedef struct sr_object {
         struct sr_cone *cone;
         struct sr_tri *tri;
     } g;
-    int line;                /* where it was declared, for range errors */
 } sr_object;
 
 /* The parse warnings POV-Ray gives about a light (its exact texts are in
