@@ -26,9 +26,17 @@ static int sr_shape_kind_of(const sr_parser *p)
     return -1;
 }
 
+/* Asked of every statement and #declare value: the first letter first. */
 int sr_is_shape_word(const sr_parser *p)
 {
-    return sr_shape_kind_of(p) >= 0;
+    if (p->tok.kind != SR_TOK_WORD || p->tok.len < 4)
+        return 0;
+    switch (p->tok.text[0]) {
+    case 'c': case 'd': case 'm': case 's': case 't':
+        return sr_shape_kind_of(p) >= 0;
+    default:
+        return 0;
+    }
 }
 
 /* A new object node of the type with its data block; NULL after an error. */

@@ -137,10 +137,8 @@ static SR_HOT_INLINE int sr_self_blocks(const sr_shadow_point *sp, const sr_cont
     if (sp->self.obj < 0)
         return 0;
     o = &ctx->objects[sp->self.obj];
-    if (o->no_shadow)
-        return 0;
-    if (!sr_object_convex_solid(o))   /* flat ones never block; an open cone may */
-        return o->type == SR_OBJ_CONE && sr_cone_self_blocks(o, sp->p, r->d, tmax);
+    if (!sr_object_convex_solid(o) || o->no_shadow)   /* flat ones never block; an open cone may */
+        return o->type == SR_OBJ_CONE && !o->no_shadow && sr_cone_self_blocks(o, sp->p, r->d, tmax);
     nd = sr_v3_dot(sp->self.n, r->d);
     if (sp->self.inside ? !(nd > 0) : !(nd < 0))
         return 0;                     /* leaves O (or grazes it) at p */
