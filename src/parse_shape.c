@@ -39,6 +39,7 @@ int sr_is_shape_word(const sr_parser *p)
     }
 }
 
+#if SR_ENABLE_SHAPES || SR_ENABLE_TRIANGLES   /* both off: the keywords are only refused */
 /* A new object node of the type with its data block; NULL after an error. */
 static sr_obj_node *sr_shape_node(sr_parser *p, sr_obj_type type, int line)
 {
@@ -68,7 +69,6 @@ static sr_obj_node *sr_shape_node(sr_parser *p, sr_obj_type type, int line)
     return n;
 }
 
-#if SR_ENABLE_SHAPES || SR_ENABLE_TRIANGLES
 static int sr_parse_unit(sr_parser *p, sr_vec3 *v, int line, int col, const char *what)
 {
     SR_TRY(sr_parse_vector(p, v));
@@ -77,8 +77,6 @@ static int sr_parse_unit(sr_parser *p, sr_vec3 *v, int line, int col, const char
     *v = sr_v3_norm(*v);
     return 0;
 }
-
-#endif
 
 /* A flat triangle (its vertices on a line) is dropped with a warning, as
  * POV-Ray drops it. */
@@ -193,6 +191,7 @@ static int sr_finish_shape(sr_parser *p, sr_obj_node *n, int line, int col)
     return 0;
 }
 
+#if SR_ENABLE_TRIANGLES
 /* mesh { triangle { } smooth_triangle { } ... [inside_vector v] modifiers }:
  * each triangle an object of the mesh's texture (the BVH goes over them all,
  * with the scene's other objects). inside_vector is read: it decides only
@@ -269,6 +268,8 @@ static int sr_parse_mesh(sr_parser *p, int line, int col)
     sr_leave(p);
     return 0;
 }
+#endif
+#endif   /* SR_ENABLE_SHAPES || SR_ENABLE_TRIANGLES */
 
 int sr_parse_shape(sr_parser *p)
 {
@@ -284,12 +285,15 @@ int sr_parse_shape(sr_parser *p)
         return sr_fail_at(p, SR_ERR_UNSUPPORTED, line, col, "'", sr_shape_words[kind],
                           kind <= SR_SHAPE_CONE ? "' was compiled out (SR_ENABLE_SHAPES=0)"
                                                 : "' was compiled out (SR_ENABLE_TRIANGLES=0)");
+#if SR_ENABLE_TRIANGLES
     if (kind == SR_SHAPE_MESH) {
         sr_next(p);
         SR_TRY(sr_expect_punct(p, '{'));
         SR_TRY(sr_enter(p));
         return sr_parse_mesh(p, line, col);
     }
+#endif
+#if SR_ENABLE_SHAPES || SR_ENABLE_TRIANGLES
     type = kind == SR_SHAPE_DISC ? SR_OBJ_DISC : kind <= SR_SHAPE_CONE ? SR_OBJ_CONE : SR_OBJ_TRIANGLE;
     n = sr_shape_node(p, type, line);
     if (!n)
@@ -299,11 +303,19 @@ int sr_parse_shape(sr_parser *p)
     SR_TRY(sr_enter(p));
     SR_TRY(sr_parse_shape_params(p, kind, n, line, col));
     return sr_finish_shape(p, n, line, col);
+#else
+    (void)type, (void)n;
+    return -1;           /* not reached: every kind was refused above */
+#endif
 }
 
 int sr_shape_translate(sr_parser *p, sr_object *o, sr_vec3 t)
 {
     int i;
+#if !SR_ENABLE_SHAPES && !SR_ENABLE_TRIANGLES
+    if (o->type > SR_OBJ_BOX)
+        return 0;    /* none exists: the parser refused them */
+#endif
     switch ((sr_obj_type)o->type) {
     case SR_OBJ_DISC:
         return sr_v3_op(p, &o->g.disc->centre, '+', t);
