@@ -819,7 +819,7 @@ static void test_unsupported_keyword_position(void **state)
                "torus { 1, 0.25 }\n",
                SR_ERR_UNSUPPORTED, 6, 1, "unsupported keyword 'torus'");
     expect_err("union { sphere { 0, 1 } }", SR_ERR_UNSUPPORTED, 1, 1, "unsupported keyword 'union'");
-    expect_err("   \n\n\t  cylinder { 0, y, 1 }", SR_ERR_UNSUPPORTED, 3, 4, "unsupported keyword 'cylinder'");
+    expect_err("   \n\n\t  lathe { 2, <0, 0>, <1, 1> }", SR_ERR_UNSUPPORTED, 3, 4, "unsupported keyword 'lathe'");   /* cylinder is in the subset now */
     expect_err("sphere { 0, 1 }\nfoo", SR_ERR_SYNTAX, 2, 1, "unknown keyword 'foo'");
     expect_err("phong 1", SR_ERR_SYNTAX, 1, 1, "keyword 'phong' is not allowed here");
     expect_err("sphere { 0, 1 } }", SR_ERR_SYNTAX, 1, 17, "found '}'");
