@@ -201,7 +201,7 @@ int sr_shadow_blocked_some(const sr_shadow_point *sp, const sr_context *ctx, con
 {
     sr_real tmax = dist - SR_SHADOW_TMIN;
     int i, first = -1;
-    if (sr_self_blocks(sp, ctx, r, s))
+    if (sr_self_blocks(sp, ctx, r, s, tmax))
         return 1;
     if (!sp->flat)
         return sr_scene_occluded(ctx, r, dist, sp->skip, last);

@@ -172,8 +172,10 @@ static int sr_cull_self(const sr_shadow_point *sp, const sr_context *ctx, const 
     if (sp->self.obj < 0)
         return 0;
     o = &ctx->objects[sp->self.obj];
-    if (!sr_object_convex_solid(o) || o->no_shadow)
+    if (o->no_shadow)
         return 0;
+    if (!sr_object_convex_solid(o))   /* flat ones never block; an open cone may (sr_self_blocks) */
+        return o->type == SR_OBJ_CONE ? -1 : 0;
     for (j = 0; j < 4; j++) {
         sr_real v = sr_v3_dot(sp->self.n, sr_v3_sub(corner[j], sp->p));
         lo = j ? sr_min(lo, v) : v;
@@ -210,7 +212,11 @@ static int sr_cull_self(const sr_shadow_point *sp, const sr_context *ctx, const 
                 return 1;
         }
         return -1;
-    case SR_OBJ_PLANE:       /* not a convex solid: returned above */
+    case SR_OBJ_CONE:        /* a closed cone: left to the rays */
+        break;
+    case SR_OBJ_PLANE:       /* not convex solids: returned above */
+    case SR_OBJ_DISC:
+    case SR_OBJ_TRIANGLE:
         break;
     }
     return -1;
@@ -267,7 +273,11 @@ static sr_cull_verdict sr_cull_quad_run(const sr_shadow_point *sp, const sr_cont
         switch ((sr_obj_type)c->type) {
         case SR_OBJ_SPHERE: drop = sr_cull_sphere(o, flen[in->idx[i]], qd->emax, nf, fn, fl, fq); break;
         case SR_OBJ_PLANE: drop = sr_cull_plane(c, o, qd->emax, qd->corner); break;
-        case SR_OBJ_BOX: break;
+        case SR_OBJ_BOX:
+        case SR_OBJ_DISC:
+        case SR_OBJ_CONE:
+        case SR_OBJ_TRIANGLE:
+            break;
         }
         if (!drop)
             out->idx[n++] = in->idx[i];
