@@ -77,12 +77,14 @@ static sr_status sr_prepare_objects(sr_context *ctx)
     int i, np = 0, nb = 0;
     for (i = 0; i < ctx->nobjects; i++) {
         sr_object *o = &ctx->objects[i];
-        switch ((sr_obj_type)o->type) {
+        sr_object *g = o->type == SR_OBJ_TRANSFORMED ? &o->g.xf->base : o;   /* the shape */
+        switch ((sr_obj_type)g->type) {
         case SR_OBJ_SPHERE:
-            o->g.sphere.inv_radius = sr_div(SR_R(1), o->g.sphere.radius);
+            g->g.sphere.inv_radius = sr_div(SR_R(1), g->g.sphere.radius);
             break;
         case SR_OBJ_PLANE:
         case SR_OBJ_BOX:
+        case SR_OBJ_TRANSFORMED:
             break;
         }
         if (!sr_object_bounded(o))
@@ -315,6 +317,18 @@ sr_status sr_compile(void *mem, size_t mem_size, const sr_config *cfg, const cha
                                 : "prev already holds this math's section", 0);
     }
     st = sr_parse_or_refuse(ctx, text ? text : "", len, file, err);
+    if (st == SR_OK) {
+        /* the compiled format has no transforms (yet): refused, not lost */
+        int i;
+        for (i = 0; i < ctx->nobjects && st == SR_OK; i++)
+            if (ctx->objects[i].type == SR_OBJ_TRANSFORMED) {
+                st = sr_set_error(err, SR_ERR_UNSUPPORTED, file,
+                                  "a compiled scene cannot hold a transformed object (rotate, scale <x,y,z>, "
+                                  "matrix, transform): render the scene's text", 0);
+                if (err)
+                    err->line = ctx->objects[i].line;
+            }
+    }
     if (st == SR_OK) {
         /* the scene as parsed, before sr_scene_prepare changes it */
         n = sr_blob_write_section(ctx, 0, 0);

@@ -1,5 +1,6 @@
 /* geom.c - ray against sphere, plane and box. */
 #include "geom.h"
+#include "transform.h"
 
 void sr_ray_init(sr_ray *r, sr_vec3 o, sr_vec3 d)
 {
@@ -120,17 +121,41 @@ static int sr_box_intersect(const sr_object *o, const sr_ray *r, sr_real tmin, s
     return 0;
 }
 
-int sr_object_intersect(const sr_object *o, const sr_ray *r, sr_real tmin, sr_real tmax, sr_hit *hit)
+/* A plain (untransformed) object; a transformed one's base is plain. */
+static int sr_plain_intersect(const sr_object *o, const sr_ray *r, sr_real tmin, sr_real tmax, sr_hit *hit)
 {
     switch ((sr_obj_type)o->type) {
     case SR_OBJ_SPHERE: return sr_sphere_intersect(o, r, tmin, tmax, hit);
     case SR_OBJ_PLANE: return sr_plane_intersect(o, r, tmin, tmax, hit);
     case SR_OBJ_BOX: return sr_box_intersect(o, r, tmin, tmax, hit);
+    case SR_OBJ_TRANSFORMED: break;      /* never a base (the parser composes) */
     }
     return 0;                /* not an object type: the parser makes none */
 }
 
-sr_vec3 sr_object_normal(const sr_object *o, const sr_hit *hit, sr_vec3 p)
+/* The base's test on the ray in object space (transform.c): its unit
+ * direction is the world one times inv over len, so an object-space
+ * distance is len times the world one. */
+static int sr_transformed_intersect(const sr_xform *xf, const sr_ray *r, sr_real tmin, sr_real tmax, sr_hit *hit)
+{
+    sr_ray or;
+    sr_real len = sr_xform_ray(xf, r, &or);
+    if (!(len > 0))
+        return 0;
+    if (!sr_plain_intersect(&xf->base, &or, sr_smul(tmin, len), sr_smul(tmax, len), hit))
+        return 0;
+    hit->t = sr_sdiv(hit->t, len);
+    return hit->t >= tmin && hit->t < tmax;
+}
+
+int sr_object_intersect(const sr_object *o, const sr_ray *r, sr_real tmin, sr_real tmax, sr_hit *hit)
+{
+    if (o->type == SR_OBJ_TRANSFORMED)
+        return sr_transformed_intersect(o->g.xf, r, tmin, tmax, hit);
+    return sr_plain_intersect(o, r, tmin, tmax, hit);
+}
+
+static sr_vec3 sr_plain_normal(const sr_object *o, const sr_hit *hit, sr_vec3 p)
 {
     switch ((sr_obj_type)o->type) {
     case SR_OBJ_SPHERE:
@@ -151,11 +176,25 @@ sr_vec3 sr_object_normal(const sr_object *o, const sr_hit *hit, sr_vec3 p)
         else n.z = s;
         return n;
     }
+    case SR_OBJ_TRANSFORMED:  /* never a base */
+        break;
     }
     return sr_v3(0, 0, 0);   /* not an object type: the parser makes none */
 }
 
-void sr_object_bounds(const sr_object *o, sr_vec3 *lo, sr_vec3 *hi)
+/* A normal turns with the inverse transpose: n_world ~ inv^T n_object
+ * (unit length again; inv's scale does not matter). */
+sr_vec3 sr_object_normal(const sr_object *o, const sr_hit *hit, sr_vec3 p)
+{
+    if (o->type == SR_OBJ_TRANSFORMED) {
+        const sr_xform *xf = o->g.xf;
+        sr_vec3 n = sr_plain_normal(&xf->base, hit, sr_xform_point(xf, p));
+        return sr_v3_norm(sr_xform_normal(xf, n));
+    }
+    return sr_plain_normal(o, hit, p);
+}
+
+static void sr_plain_bounds(const sr_object *o, sr_vec3 *lo, sr_vec3 *hi)
 {
     switch ((sr_obj_type)o->type) {
     case SR_OBJ_SPHERE: {
@@ -170,8 +209,21 @@ void sr_object_bounds(const sr_object *o, sr_vec3 *lo, sr_vec3 *hi)
         *hi = o->g.box.hi;
         return;
     case SR_OBJ_PLANE:       /* unbounded: never in the BVH (context.c) */
+    case SR_OBJ_TRANSFORMED: /* never a base */
         break;
     }
     *lo = sr_v3(-SR_REAL_MAX, -SR_REAL_MAX, -SR_REAL_MAX);
     *hi = sr_v3(SR_REAL_MAX, SR_REAL_MAX, SR_REAL_MAX);
+}
+
+/* A transformed object: its base's box, transformed (transform.c). */
+void sr_object_bounds(const sr_object *o, sr_vec3 *lo, sr_vec3 *hi)
+{
+    if (o->type == SR_OBJ_TRANSFORMED) {
+        sr_vec3 blo, bhi;
+        sr_plain_bounds(&o->g.xf->base, &blo, &bhi);
+        sr_xform_box(o->g.xf, blo, bhi, lo, hi);
+        return;
+    }
+    sr_plain_bounds(o, lo, hi);
 }

@@ -66,12 +66,19 @@ void sr_ray_init(sr_ray *r, sr_vec3 o, sr_vec3 d);
 
 /* Finite: it has bounds (sr_object_bounds), goes into the BVH and sets the
  * scene's scale; unbounded objects (planes) are always tested. */
+/* The type whose shape o has: a transformed object's base type. */
+static inline sr_obj_type sr_object_shape(const sr_object *o)
+{
+    return (sr_obj_type)(o->type == SR_OBJ_TRANSFORMED ? o->g.xf->base.type : o->type);
+}
+
 static inline int sr_object_bounded(const sr_object *o)
 {
-    switch ((sr_obj_type)o->type) {
+    switch (sr_object_shape(o)) {
     case SR_OBJ_SPHERE: return 1;
     case SR_OBJ_BOX: return 1;
     case SR_OBJ_PLANE: return 0;
+    case SR_OBJ_TRANSFORMED: return 0;   /* never a shape */
     }
     return 0;
 }
@@ -80,10 +87,11 @@ static inline int sr_object_bounded(const sr_object *o)
  * and a point on it can be seen from its inside (shade.c, shadow.c). */
 static inline int sr_object_convex_solid(const sr_object *o)
 {
-    switch ((sr_obj_type)o->type) {
+    switch (sr_object_shape(o)) {
     case SR_OBJ_SPHERE: return 1;
     case SR_OBJ_BOX: return 1;
     case SR_OBJ_PLANE: return 0;
+    case SR_OBJ_TRANSFORMED: return 0;   /* never a shape (an affine image of a convex solid is one) */
     }
     return 0;
 }
@@ -95,6 +103,7 @@ static inline int sr_object_needs_inv_d(const sr_object *o)
     case SR_OBJ_BOX: return 1;
     case SR_OBJ_SPHERE: return 0;
     case SR_OBJ_PLANE: return 0;
+    case SR_OBJ_TRANSFORMED: return 0;   /* its object-space ray has its own */
     }
     return 0;
 }

@@ -48,7 +48,8 @@ static int sr_far_surface(const sr_object *o)
     switch ((sr_obj_type)o->type) {
     case SR_OBJ_PLANE: return 1;
     case SR_OBJ_SPHERE:
-    case SR_OBJ_BOX: return 0;
+    case SR_OBJ_BOX:
+    case SR_OBJ_TRANSFORMED: return 0;
     }
     return 0;
 }
@@ -60,6 +61,11 @@ static int64_t sr_object_reach(const sr_object *o)
     case SR_OBJ_SPHERE: return sr_absmax3(o->g.sphere.centre) + o->g.sphere.radius;
     case SR_OBJ_PLANE: return sr_abs(o->g.plane.dist);
     case SR_OBJ_BOX: return sr_max64(sr_absmax3(o->g.box.lo), sr_absmax3(o->g.box.hi));
+    case SR_OBJ_TRANSFORMED: {   /* its world box (transform.c) */
+        sr_vec3 lo, hi;
+        sr_object_bounds(o, &lo, &hi);
+        return sr_max64(sr_absmax3(lo), sr_absmax3(hi));
+    }
     }
     return 0;
 }
@@ -130,6 +136,83 @@ static sr_status (sr_normalize_error)(sr_error *err, int line, int col, const ch
 }
 #define sr_normalize_error(err, line, col, msg) (sr_normalize_error)(err, line, col, SR_MSG(msg))
 
+/* A plain object's geometry times 2^k. */
+static sr_status sr_shift_shape(sr_object *o, int k, sr_error *err)
+{
+    switch ((sr_obj_type)o->type) {
+    case SR_OBJ_SPHERE:
+        o->g.sphere.centre = sr_shift3(o->g.sphere.centre, k);
+        o->g.sphere.radius = sr_shift(o->g.sphere.radius, k);
+        if (o->g.sphere.radius <= 0)
+            return sr_normalize_error(err, o->line, 1,
+                                      "sphere radius too small to represent at this scene's size (fixed point)");
+        break;
+    case SR_OBJ_PLANE:
+        o->g.plane.dist = sr_shift(o->g.plane.dist, k);
+        break;
+    case SR_OBJ_BOX:
+        o->g.box.lo = sr_shift3(o->g.box.lo, k);
+        o->g.box.hi = sr_shift3(o->g.box.hi, k);
+        break;
+    case SR_OBJ_TRANSFORMED: /* sr_normalize_xform */
+        break;
+    }
+    return SR_OK;
+}
+
+/* A transformed object (transform.c's range argument): inv times 2^-j so
+ * that no row of it sums above 1 in absolute value, fwd times 2^j, the base
+ * times 2^(k-j) (the world object stays where it was, then scales by 2^k
+ * with the scene), t times 2^k. Refused: |det inv| below 2^-10 after that
+ * (a transform too flat to keep the ray's direction), or t past
+ * SR_ORIGIN_MAX (object-space values would leave geom.h's range). */
+static sr_status sr_normalize_xform(sr_object *o, int k, sr_error *err)
+{
+    sr_xform *xf = o->g.xf;
+    int64_t rowmax = 0, det;
+    int a, b, j = 0;
+    for (a = 0; a < 3; a++) {
+        int64_t s = 0;
+        for (b = 0; b < 3; b++)
+            s += sr_abs(xf->inv[a][b]);
+        rowmax = sr_max64(rowmax, s);
+    }
+    if (rowmax <= 0)
+        return sr_normalize_error(err, o->line, 1, "transform is degenerate (fixed point)");
+    while (rowmax > SR_R(1) && j < 24) {
+        rowmax = (rowmax + 1) / 2;
+        j++;
+    }
+    while (rowmax * 2 <= SR_R(1) && j > -24) {
+        rowmax *= 2;
+        j--;
+    }
+    for (a = 0; a < 3; a++)
+        for (b = 0; b < 3; b++) {
+            int64_t f = j >= 0 ? (int64_t)xf->fwd[a][b] * ((int64_t)1 << j) : sr_shift(xf->fwd[a][b], j);
+            xf->inv[a][b] = sr_shift(xf->inv[a][b], -j);
+            if (f > SR_REAL_MAX || f < -SR_REAL_MAX)
+                return sr_normalize_error(err, o->line, 1,
+                                          "transform too flat for fixed point (a scale ratio above ~1000): use float");
+            xf->fwd[a][b] = (sr_real)f;
+        }
+    {
+        /* in raw steps: each minor below 2^34, det below 2^52, in 2^-48 units */
+        sr_real (*m)[3] = xf->inv;
+        det = (int64_t)m[0][0] * ((int64_t)m[1][1] * m[2][2] - (int64_t)m[1][2] * m[2][1]) -
+              (int64_t)m[0][1] * ((int64_t)m[1][0] * m[2][2] - (int64_t)m[1][2] * m[2][0]) +
+              (int64_t)m[0][2] * ((int64_t)m[1][0] * m[2][1] - (int64_t)m[1][1] * m[2][0]);
+        if (det < ((int64_t)1 << 38) && det > -((int64_t)1 << 38))
+            return sr_normalize_error(err, o->line, 1,
+                                      "transform too flat for fixed point (a scale ratio above ~1000): use float");
+    }
+    xf->t = sr_shift3(xf->t, k);
+    if (sr_absmax3(xf->t) > SR_ORIGIN_MAX)
+        return sr_normalize_error(err, o->line, 1,
+                                  "transformed object's origin too far from the scene for fixed point: use float");
+    return sr_shift_shape(&xf->base, k - j, err);
+}
+
 #define SR_LIGHT_REACH ((int64_t)(SR_FX_SCENE_MAX + 1) << SR_FX_FRAC_BITS)   /* 16384 */
 #define SR_FAR_REACH ((int64_t)SR_ORIGIN_MAX)
 
@@ -197,30 +280,24 @@ sr_status sr_scene_normalize(sr_context *ctx, sr_error *err)
         sr_light *l = &ctx->lights[i];
         l->fade_w = (sr_wide)l->fade_distance << (SR_FX_FRAC_BITS + k);
     }
-    if (k == 0)
+    if (k == 0) {                /* transformed objects are normalized even so */
+        for (i = 0; i < ctx->nobjects; i++) {
+            sr_object *o = &ctx->objects[i];
+            sr_status st = o->type == SR_OBJ_TRANSFORMED ? sr_normalize_xform(o, 0, err) : SR_OK;
+            if (st != SR_OK)
+                return st;
+        }
         return SR_OK;
+    }
     ctx->cam.location = sr_shift3(ctx->cam.location, k);
     ctx->cam.focal_distance = sr_shift(ctx->cam.focal_distance, k);
     ctx->cam.aperture = sr_shift(ctx->cam.aperture, k);
     ctx->cam.lens_radius = sr_shift(ctx->cam.lens_radius, k);
     for (i = 0; i < ctx->nobjects; i++) {
         sr_object *o = &ctx->objects[i];
-        switch ((sr_obj_type)o->type) {
-        case SR_OBJ_SPHERE:
-            o->g.sphere.centre = sr_shift3(o->g.sphere.centre, k);
-            o->g.sphere.radius = sr_shift(o->g.sphere.radius, k);
-            if (o->g.sphere.radius <= 0)
-                return sr_normalize_error(err, o->line, 1,
-                                          "sphere radius too small to represent at this scene's size (fixed point)");
-            break;
-        case SR_OBJ_PLANE:
-            o->g.plane.dist = sr_shift(o->g.plane.dist, k);
-            break;
-        case SR_OBJ_BOX:
-            o->g.box.lo = sr_shift3(o->g.box.lo, k);
-            o->g.box.hi = sr_shift3(o->g.box.hi, k);
-            break;
-        }
+        sr_status st = o->type == SR_OBJ_TRANSFORMED ? sr_normalize_xform(o, k, err) : sr_shift_shape(o, k, err);
+        if (st != SR_OK)
+            return st;
     }
     for (i = 0; i < ctx->nlights; i++) {
         sr_light *l = &ctx->lights[i];

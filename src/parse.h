@@ -36,8 +36,16 @@ typedef enum sr_value_kind {
     SR_V_COLOUR,     /* 5 components: r g b filter transmit */
     SR_V_PIGMENT,
     SR_V_FINISH,
-    SR_V_TEXTURE
+    SR_V_TEXTURE,
+    SR_V_TRANSFORM   /* #declare T = transform { }: the decl's xf */
 } sr_value_kind;
+
+/* A transform while it is parsed, both ways: p' = m p + t, p = mi p' + ti
+ * (parse_transform.c). */
+typedef struct sr_xf {
+    sr_real m[3][3], mi[3][3];
+    sr_vec3 t, ti;
+} sr_xf;
 
 /* Small on purpose: the expression parser's recursion keeps one or two in
  * every frame, so a finish is referred to, not carried. */
@@ -61,6 +69,7 @@ typedef struct sr_decl {
     struct sr_macro *macro;       /* a #macro's name: its body (parse_flow.c) */
     int scope;                    /* 0: global; n: a local of the n-th open macro call */
     struct sr_decl *scope_next;   /* the other locals of that call */
+    sr_xf *xf;                    /* SR_V_TRANSFORM: its transform, NULL until it holds one */
 } sr_decl;
 
 #if SR_ENABLE_DIRECTIVES
@@ -93,6 +102,8 @@ typedef struct sr_obj_node {
     struct sr_obj_node *next;
     sr_object obj;
     sr_material mat;
+    int has_xf;              /* obj is transformed by xf (parse_transform.c) */
+    sr_xf xf;
 } sr_obj_node;
 
 #if SR_ENABLE_DIRECTIVES
@@ -272,5 +283,16 @@ void sr_version_finish(sr_parser *p);            /* end of file: gamma, warnings
 int sr_declare_semicolon(sr_parser *p);
 
 /* parse_scene.c (statements) uses all of the above */
+
+/* parse_transform.c: translate, scale, rotate, matrix, transform */
+void sr_xf_identity(sr_xf *x);
+int sr_xf_compose(sr_parser *p, sr_xf *x, const sr_xf *a, int line, int col);   /* x = a after x */
+int sr_is_transform_word(const sr_parser *p);
+int sr_parse_declared_transform(sr_parser *p, sr_xf *x);      /* { ... } of #declare T = transform */
+int sr_parse_object_transform(sr_parser *p, sr_obj_node *n);  /* one modifier item */
+int sr_finish_object_transform(sr_parser *p, sr_obj_node *n); /* at the object's '}' */
+/* parse_scene.c: an object's own translate and uniform scale */
+int sr_apply_translate(sr_parser *p, sr_object *o, sr_vec3 t);
+int sr_apply_scale(sr_parser *p, sr_object *o, sr_real s);
 
 #endif

@@ -36,6 +36,7 @@ static int sr_parse_declare(sr_parser *p)
     char name[SR_MAX_IDENT + 1];
     sr_value v;
     sr_finish f;                 /* a finish or texture's, until it is stored */
+    sr_xf xf;                    /* a transform's, until it is stored */
     sr_decl *d;
     const char *ntext;
     size_t nlen;
@@ -76,6 +77,18 @@ static int sr_parse_declare(sr_parser *p)
         v.finish = &f;
         sr_default_finish(&f);
         SR_TRY(sr_parse_texture_block(p, v.v, &f));
+    } else if (sr_is_word(p, "transform")) {
+        sr_next(p);
+        v.kind = SR_V_TRANSFORM;
+        if (p->tok.kind == SR_TOK_WORD) {      /* a copy of a declared one */
+            const sr_decl *src = sr_lookup(p, p->tok.text, p->tok.len);
+            if (!src || src->value.kind != SR_V_TRANSFORM || !src->xf)
+                return sr_fail_token(p, "'{' or a declared transform after transform");
+            xf = *src->xf;
+            sr_next(p);
+        } else {
+            SR_TRY(sr_parse_declared_transform(p, &xf));
+        }
     } else if (p->tok.kind == SR_TOK_WORD && sr_is_unsupported_keyword(p->tok.text, p->tok.len) &&
                !sr_is_builtin_word(p->tok.text, p->tok.len)) {
         return sr_unsupported_word(p, "a value");
@@ -95,6 +108,13 @@ static int sr_parse_declare(sr_parser *p)
     d = local ? sr_decl_define_local(p, ntext, nlen, name, &v) : sr_decl_define(p, ntext, nlen, name, &v);
     if (!d)
         return sr_fail_at(p, SR_ERR_NOMEM, line, col, "memory block too small for the scene", "", "");
+    if (v.kind == SR_V_TRANSFORM) {
+        if (!d->xf)
+            d->xf = (sr_xf *)sr_arena_alloc_temp(&p->ctx->arena, sizeof *d->xf);
+        if (!d->xf)
+            return sr_fail_at(p, SR_ERR_NOMEM, line, col, "memory block too small for the scene", "", "");
+        *d->xf = xf;
+    }
     if (v.kind == SR_V_FLOAT || v.kind == SR_V_VECTOR || v.kind == SR_V_COLOUR)
         SR_TRY(sr_declare_semicolon(p));
     else
@@ -385,23 +405,6 @@ static int sr_parse_camera(sr_parser *p)
 
 /* ---- transforms shared by objects and lights -------------------------- */
 
-static int sr_parse_uniform_scale(sr_parser *p, sr_real *s)
-{
-    sr_value v;
-    int line = p->tok.line, col = p->tok.col;
-    SR_TRY(sr_parse_expression(p, &v));
-    if (v.kind == SR_V_FLOAT) {
-        *s = v.v[0];
-    } else if (v.kind == SR_V_VECTOR && v.v[0] == v.v[1] && v.v[1] == v.v[2]) {
-        *s = v.v[0];
-    } else {
-        return sr_fail_at(p, SR_ERR_UNSUPPORTED, line, col, "non-uniform scale is not supported", "", "");
-    }
-    if (*s == 0)
-        return sr_fail_at(p, SR_ERR_RANGE, line, col, "scale by zero", "", "");
-    return 0;
-}
-
 /* x = x op y within the parse range, or an error at the object's line */
 static int sr_xop(sr_parser *p, sr_real *x, char op, sr_real y)
 {
@@ -590,7 +593,7 @@ static void sr_sort2(sr_real *a, sr_real *b)
     }
 }
 
-static int sr_apply_translate(sr_parser *p, sr_object *o, sr_vec3 t)
+int sr_apply_translate(sr_parser *p, sr_object *o, sr_vec3 t)
 {
     switch ((sr_obj_type)o->type) {
     case SR_OBJ_SPHERE:
@@ -604,6 +607,8 @@ static int sr_apply_translate(sr_parser *p, sr_object *o, sr_vec3 t)
         SR_TRY(sr_xop(p, &d, '+', n.z));
         return sr_xop(p, &o->g.plane.dist, '+', d);
     }
+    case SR_OBJ_TRANSFORMED: /* made at the object's end (parse_transform.c) */
+        break;
     case SR_OBJ_BOX:
         SR_TRY(sr_v3_op(p, &o->g.box.lo, '+', t));
         return sr_v3_op(p, &o->g.box.hi, '+', t);
@@ -611,7 +616,7 @@ static int sr_apply_translate(sr_parser *p, sr_object *o, sr_vec3 t)
     return 0;
 }
 
-static int sr_apply_scale(sr_parser *p, sr_object *o, sr_real s)
+int sr_apply_scale(sr_parser *p, sr_object *o, sr_real s)
 {
     sr_vec3 sv = sr_v3(s, s, s);
     switch ((sr_obj_type)o->type) {
@@ -631,6 +636,8 @@ static int sr_apply_scale(sr_parser *p, sr_object *o, sr_real s)
         sr_sort2(&o->g.box.lo.y, &o->g.box.hi.y);
         sr_sort2(&o->g.box.lo.z, &o->g.box.hi.z);
         return 0;
+    case SR_OBJ_TRANSFORMED: /* made at the object's end (parse_transform.c) */
+        break;
     }
     return 0;
 }
@@ -676,16 +683,8 @@ static int sr_parse_object_modifiers(sr_parser *p, sr_obj_node *n)
             sr_real pig[5] = { 0, 0, 0, 0, 0 };
             sr_default_finish(&n->mat.finish);
             SR_TRY(sr_parse_object_colour(p, n, pig, 1));
-        } else if (sr_is_word(p, "translate")) {
-            sr_vec3 t;
-            sr_next(p);
-            SR_TRY(sr_parse_vector(p, &t));
-            SR_TRY(sr_apply_translate(p, &n->obj, t));
-        } else if (sr_is_word(p, "scale")) {
-            sr_real s = SR_R(1);
-            sr_next(p);
-            SR_TRY(sr_parse_uniform_scale(p, &s));
-            SR_TRY(sr_apply_scale(p, &n->obj, s));
+        } else if (sr_is_transform_word(p)) {
+            SR_TRY(sr_parse_object_transform(p, n));
         } else if (sr_is_word(p, "no_shadow")) {
             sr_next(p);
             n->obj.no_shadow = 1;
@@ -735,6 +734,8 @@ static int sr_parse_object(sr_parser *p, sr_obj_type type)
         n->obj.g.plane.dist = d;
         break;
     }
+    case SR_OBJ_TRANSFORMED:     /* not a keyword */
+        break;
     case SR_OBJ_BOX: {
         sr_vec3 a, b;
         SR_TRY(sr_parse_vector(p, &a));
@@ -749,6 +750,7 @@ static int sr_parse_object(sr_parser *p, sr_obj_type type)
     }
     }
     SR_TRY(sr_parse_object_modifiers(p, n));
+    SR_TRY(sr_finish_object_transform(p, n));
     sr_next(p);
     sr_leave(p);
     if (p->obj_tail)

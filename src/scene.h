@@ -26,7 +26,11 @@ typedef struct sr_material {
     int reflective;          /* max(reflection) > 0 */
 } sr_material;
 
-typedef enum sr_obj_type { SR_OBJ_SPHERE, SR_OBJ_PLANE, SR_OBJ_BOX } sr_obj_type;
+/* SR_OBJ_TRANSFORMED: another type's object under an affine transform
+ * (rotate, non-uniform scale, matrix): g.xf holds it (transform.c). */
+typedef enum sr_obj_type { SR_OBJ_SPHERE, SR_OBJ_PLANE, SR_OBJ_BOX, SR_OBJ_TRANSFORMED } sr_obj_type;
+
+struct sr_xform;
 
 typedef struct sr_object {
     uint8_t type;            /* sr_obj_type */
@@ -36,9 +40,21 @@ typedef struct sr_object {
         struct { sr_vec3 centre; sr_real radius, inv_radius; } sphere;
         struct { sr_vec3 normal; sr_real dist; } plane;    /* normal . p = dist */
         struct { sr_vec3 lo, hi; } box;                    /* corners sorted per axis */
+        struct sr_xform *xf;                               /* SR_OBJ_TRANSFORMED */
     } g;
     int line;                /* where it was declared, for range errors */
 } sr_object;
+
+/* An object of a plain type (never SR_OBJ_TRANSFORMED) in its own space,
+ * and where that space is: world p = fwd q + t, object q = inv (p - t).
+ * Fixed point: normalize.c scales inv so that no row's absolute sum
+ * exceeds 1 (object coordinates are then at most the world offsets). */
+typedef struct sr_xform {
+    sr_real inv[3][3];       /* world -> object, rows */
+    sr_real fwd[3][3];       /* object -> world */
+    sr_vec3 t;
+    struct sr_object base;
+} sr_xform;
 
 /* The parse warnings POV-Ray gives about a light (its exact texts are in
  * parse_scene.c, sr_light_check); the parser records which ones it gave. */

@@ -303,6 +303,8 @@ static void sr_read_geometry(sr_blob_reader *r, sr_object *o, size_t at)
               o->g.box.lo.z <= o->g.box.hi.z))
             sr_rd_fail(r, SR_ERR_RANGE, at, "box corners not sorted", o->line);
         break;
+    case SR_OBJ_TRANSFORMED: /* refused by the type bound in sr_read_object */
+        break;
     }
 }
 

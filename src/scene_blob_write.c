@@ -115,6 +115,8 @@ static void sr_write_object(sr_blob_writer *w, const sr_object *o, const sr_mate
         sr_wvec(w, o->g.box.lo);
         sr_wvec(w, o->g.box.hi);
         break;
+    case SR_OBJ_TRANSFORMED: /* sr_compile refuses it */
+        break;
     }
     sr_wrgb(w, m->pigment);
     sr_wrgb(w, f->ambient);

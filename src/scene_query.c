@@ -37,6 +37,7 @@ static SR_HOT_INLINE int sr_blocks(const sr_context *ctx, int oi, const sr_ray *
         return sr_sphere_blocks(o, r, tmax);
     case SR_OBJ_PLANE:
     case SR_OBJ_BOX:
+    case SR_OBJ_TRANSFORMED:
         break;
     }
     return sr_object_intersect(o, r, SR_SHADOW_TMIN, tmax, &h);

@@ -220,6 +220,7 @@ sr_rgb sr_trace(const sr_context *ctx, sr_worker *w, const sr_ray *primary, cons
         }
         case SR_OBJ_SPHERE:
         case SR_OBJ_PLANE:
+        case SR_OBJ_TRANSFORMED:
             break;
         }
         n = sr_object_normal(o, &hit, p);

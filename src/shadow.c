@@ -48,6 +48,7 @@
  */
 #include "shadow.h"
 #include "scene_query.h"
+#include "transform.h"
 
 /* |f|^2 below this times r^2: b^2 - c loses at most ~1e-7 * 1e4 = 1e-3 of
  * the discriminant's magnitude, far below a pixel's worth. In fixed point
@@ -93,6 +94,7 @@ void sr_shadow_point_init(sr_shadow_point *sp, const sr_context *ctx, sr_vec3 p,
             c->num = o->g.plane.dist - sr_v3_dot(o->g.plane.normal, p);
             break;
         case SR_OBJ_BOX:     /* no per-point constants: sr_object_intersect */
+        case SR_OBJ_TRANSFORMED:
             break;
         }
     }
@@ -112,6 +114,7 @@ static SR_HOT_INLINE int sr_caster_blocks(const sr_caster *c, const sr_context *
         return c->num > sr_smul(SR_SHADOW_TMIN, den) && c->num < sr_smul(tmax, den);
     }
     case SR_OBJ_BOX:
+    case SR_OBJ_TRANSFORMED:
         break;
     }
     {
@@ -137,7 +140,12 @@ static SR_HOT_INLINE int sr_self_blocks(const sr_shadow_point *sp, const sr_cont
     /* heading into O: it blocks unless the sample lies on or inside O (on
      * O's surface it is where the ray leaves, which POV-Ray's dist - 1e-3
      * bound does not count). No squares of a far sample's offsets: they
-     * could overflow fixed point. */
+     * could overflow fixed point. A transformed object: the same test of
+     * its base on the sample in object space. */
+    if (o->type == SR_OBJ_TRANSFORMED) {
+        s = sr_xform_point(o->g.xf, s);
+        o = &o->g.xf->base;
+    }
     switch ((sr_obj_type)o->type) {
     case SR_OBJ_SPHERE: {
         sr_vec3 f = sr_v3_sub(s, o->g.sphere.centre);
@@ -150,6 +158,7 @@ static SR_HOT_INLINE int sr_self_blocks(const sr_shadow_point *sp, const sr_cont
         return s.x < o->g.box.lo.x || s.x > o->g.box.hi.x || s.y < o->g.box.lo.y || s.y > o->g.box.hi.y ||
                s.z < o->g.box.lo.z || s.z > o->g.box.hi.z;
     case SR_OBJ_PLANE:       /* not a convex solid: returned above */
+    case SR_OBJ_TRANSFORMED: /* never a base */
         break;
     }
     return 0;

@@ -19,6 +19,7 @@ static int sr_caster_has_lanes(const sr_caster *c)
     case SR_OBJ_SPHERE: return 1;
     case SR_OBJ_PLANE: return 1;
     case SR_OBJ_BOX: return 0;
+    case SR_OBJ_TRANSFORMED: return 0;
     }
     return 0;
 }
@@ -26,9 +27,10 @@ static int sr_caster_has_lanes(const sr_caster *c)
 int sr_shadow_lanes_ok(const sr_shadow_point *sp, const sr_context *ctx)
 {
     int i;
-    (void)ctx;
     if (!sp->flat)
         return 0;
+    if (sp->self.obj >= 0 && ctx->objects[sp->self.obj].type == SR_OBJ_TRANSFORMED)
+        return 0;                /* sr_self_lanes has no transformed path */
     for (i = 0; i < sp->n; i++)
         if (!sr_caster_has_lanes(&sp->casters[i]))
             return 0;
@@ -91,6 +93,7 @@ static SR_HOT_INLINE unsigned sr_caster_lanes(const sr_caster *c, const sr_conte
     case SR_OBJ_SPHERE: return sr_sphere_lanes(c, d, tmax, open);
     case SR_OBJ_PLANE: return sr_plane_lanes(c, ctx, d, tmax, open);
     case SR_OBJ_BOX: break;                   /* sr_shadow_lanes_ok refused it */
+    case SR_OBJ_TRANSFORMED: break;           /* and this */
     }
     return 0;
 }
@@ -128,6 +131,7 @@ static SR_HOT_INLINE unsigned sr_self_lanes(const sr_shadow_point *sp, const sr_
         break;
     }
     case SR_OBJ_PLANE:       /* not a convex solid: returned above */
+    case SR_OBJ_TRANSFORMED: /* sr_shadow_lanes_ok refused it */
         break;
     }
     return sr_m4_bits(heading & out);
@@ -215,6 +219,7 @@ void sr_shadow_lanes_casters(const sr_shadow_point *sp, const sr_context *ctx, c
             break;
         }
         case SR_OBJ_BOX:
+        case SR_OBJ_TRANSFORMED:
             break;
         }
         if (!drop)

@@ -43,6 +43,10 @@
 #define SR_ENABLE_COLORS_INC 1    /* #include "colors.inc" (its 130 named colours built in);
                                      off, the #include fails at its line:col */
 #endif
+#ifndef SR_ENABLE_TRANSFORMS
+#define SR_ENABLE_TRANSFORMS 1    /* rotate, scale <x,y,z>, matrix, transform { } on objects;
+                                     off, each is refused at its line:col as compiled out */
+#endif
 #ifndef SR_ENABLE_UNSUPPORTED_KEYWORDS
 #define SR_ENABLE_UNSUPPORTED_KEYWORDS 1  /* the names of POV-Ray's 331 keywords outside the
                                      subset, so 'torus' is "unsupported keyword 'torus'";

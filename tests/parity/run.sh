@@ -266,5 +266,15 @@ for scene in "$here"/directives/*.pov; do
     check "$name" "$scene" "$scene" $MIN_DIRECTIVES
 done
 
+# ---- xform: rotate, scale <x,y,z>, matrix, transform { } and #declare'd
+# transforms, inverse, one scene per feature in tests/parity/xform, each
+# >= 60 dB (issue 14's bar). Names are xform_<file>.
+MIN_XFORM=60
+for scene in "$here"/xform/*.pov; do
+    name=xform_$(basename "$scene" .pov)
+    wanted "$name" || continue
+    check "$name" "$scene" "$scene" $MIN_XFORM
+done
+
 echo "$passed passed, $failed failed"
 (( failed == 0 ))
