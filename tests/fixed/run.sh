@@ -273,5 +273,38 @@ fi
 render range-light-too-far.float float "$here/scenes/light_too_far.pov" -W 40 -H 30 && ok "range-light-too-far-float-renders" \
     || bad "range-light-too-far-float-renders" "$(cat "$out/range-light-too-far.float.err")"
 
+# ---- xform: transformed objects (issue 14) ---------------------------------
+# fixed vs float on the transform parity scenes (>= 40 dB); a scene of
+# transformed objects at x1, x100, x0.01 (>= 35 dB: the inverse matrix is
+# normalized at load, the base geometry shifted with the scene); a transform
+# too flat for Q16.16 is refused at load naming its object's line
+for scene in "$top"/tests/parity/xform/*.pov; do
+    name=xform.$(basename "$scene" .pov)
+    if render "$name.float" float "$scene" && render "$name.fixed" fixed "$scene"; then
+        psnr_at_least "scene-$name" "$out/$name.fixed.ppm" "$out/$name.float.ppm" 40
+    else
+        bad "scene-$name" "render failed: $(cat "$out/$name.fixed.err" "$out/$name.float.err")"
+    fi
+done
+for s in 1 100 0.01; do
+    sed "s/^#declare S = 1;/#declare S = $s;/" "$here/scenes/xform_scaled.pov" > "$out/xform_x$s.pov"
+    if render "xform_x$s.float" float "$out/xform_x$s.pov" && render "xform_x$s.fixed" fixed "$out/xform_x$s.pov"; then
+        psnr_at_least "xform-range-x$s" "$out/xform_x$s.fixed.ppm" "$out/xform_x$s.float.ppm" 35
+    else
+        bad "xform-range-x$s" "render failed: $(cat "$out/xform_x$s.fixed.err" "$out/xform_x$s.float.err")"
+    fi
+done
+rm -f "$out/xform-flat.fixed.ppm"
+render xform-flat.fixed fixed "$here/scenes/xform_flat.pov" -W 40 -H 30
+rc=$?
+if [ $rc -eq 2 ] && [ ! -e "$out/xform-flat.fixed.ppm" ] &&
+    grep -q "xform_flat.pov:8:1: transform too flat for fixed point" "$out/xform-flat.fixed.err"; then
+    ok "xform-flat-refused" "$(grep flat "$out/xform-flat.fixed.err")"
+else
+    bad "xform-flat-refused" "exit $rc: $(cat "$out/xform-flat.fixed.err")"
+fi
+render xform-flat.float float "$here/scenes/xform_flat.pov" -W 40 -H 30 && ok "xform-flat-float-renders" \
+    || bad "xform-flat-float-renders" "$(cat "$out/xform-flat.float.err")"
+
 echo "$pass passed, $fail failed"
 [ "$fail" -eq 0 ]
