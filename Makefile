@@ -231,6 +231,14 @@ $(BUILD)/tests/test_func_fx: tests/unit/test_func.c $(BUILD)/core-fx/scanray_fx.
 	$(Q)$(CC) $(CFLAGS) $(SR_HOST_CFLAGS) -DSR_FIXED=1 -DSR_FIXED_TRAP=$(FIXED_TRAP) -Isrc -o $@ $< \
 	    $(BUILD)/core-fx/scanray_fx.o.raw $(UNIT_LIBS) -lm
 
+# the transforms test once more against the fixed core (Q16.16 tolerances)
+UNIT_BINS += $(BUILD)/tests/test_transform_fx
+$(BUILD)/tests/test_transform_fx: tests/unit/test_transform.c $(BUILD)/core-fx/scanray_fx.o $(wildcard tests/unit/*.h)
+	@mkdir -p $(dir $@)
+	@$(if $(Q),echo "  TEST    $@")
+	$(Q)$(CC) $(CFLAGS) $(SR_HOST_CFLAGS) -DSR_FIXED=1 -DSR_FIXED_TRAP=$(FIXED_TRAP) -Isrc -o $@ $< \
+	    $(BUILD)/core-fx/scanray_fx.o.raw $(UNIT_LIBS) -lm
+
 # the sr_worker contract: worker_app.c built with other -D flags than the
 # core (as a careless application would be), against the public archive
 UNIT_SRCS := $(filter-out tests/unit/test_worker_layout.c,$(UNIT_SRCS))

@@ -216,6 +216,8 @@ static int sr_parse_transform_item(sr_parser *p, sr_xf *x, int *kind, sr_vec3 *a
     if (sr_is_word(p, "scale")) {
         sr_value v;
         sr_next(p);
+        line = p->tok.line;          /* its errors point at the value */
+        col = p->tok.col;
         SR_TRY(sr_parse_expression(p, &v));
         if (v.kind == SR_V_FLOAT)
             v.v[1] = v.v[2] = v.v[0];

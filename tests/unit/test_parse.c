@@ -723,7 +723,7 @@ static void test_object_and_finish_keywords(void **state)
     expect_err("sphere { 0, 1 finish { reflection { 0.5 metallic } } }", SR_ERR_UNSUPPORTED, 1, 41, "metallic");
     expect_err("sphere { 0, 1 pigment { checker } }", SR_ERR_UNSUPPORTED, 1, 25, "unsupported keyword 'checker'");
     expect_err("sphere { 0, 1 texture { normal { bumps } } }", SR_ERR_UNSUPPORTED, 1, 25, "unsupported keyword 'normal'");
-    expect_err("sphere { 0, 1 rotate <0,45,0> }", SR_ERR_UNSUPPORTED, 1, 15, "unsupported keyword 'rotate'");
+    expect_err("sphere { 0, 1 inverse }", SR_ERR_UNSUPPORTED, 1, 15, "unsupported keyword 'inverse'");
     expect_err("sphere { 0, 1 look_at 0 }", SR_ERR_SYNTAX, 1, 15, "keyword 'look_at' is not allowed here");
     expect_err("sphere { 0, 1 scale 0 }", SR_ERR_RANGE, 1, 21, "scale by zero");
     expect_err("sphere { 0, 1e14 scale 1e14 }", SR_ERR_RANGE, 0, 0, "out of range");
@@ -739,10 +739,10 @@ static void test_every_keyword_is_known(void **state)
         "circular", "color", "colour", "confidence", "cos", "diffuse", "direction", "fade_distance",
         "fade_power", "false", "filter", "finish", "focal_point", "global_settings", "gray", "green", "grey",
         "image_height", "image_width", "jitter", "light_source", "location", "look_at", "max",
-        "max_trace_level", "min", "no", "no_shadow", "off", "on", "orient", "perspective", "phong",
+        "matrix", "max_trace_level", "min", "no", "no_shadow", "off", "on", "orient", "perspective", "phong",
         "phong_size", "pi", "pigment", "plane", "pow", "radians", "red", "reflection", "rgb", "rgbf", "rgbft",
-        "rgbt", "right", "roughness", "scale", "shadowless", "sin", "sky", "specular", "sphere", "sqrt",
-        "texture", "translate", "transmit", "true", "up", "variance", "x", "y", "yes", "z",
+        "rgbt", "right", "rotate", "roughness", "scale", "shadowless", "sin", "sky", "specular", "sphere", "sqrt",
+        "texture", "transform", "translate", "transmit", "true", "up", "variance", "x", "y", "yes", "z",
     };
     static const char *const not_kw[] = { "torus", "Red", "foo", "spheres", "sphere_", "Sphere", "rgbx", "" };
     size_t i;
@@ -756,7 +756,7 @@ static void test_every_keyword_is_known(void **state)
     /* POV-Ray keywords outside the subset are recognised as such */
     assert_true(sr_is_unsupported_keyword("torus", 5));
     assert_true(sr_is_unsupported_keyword("union", 5));
-    assert_true(sr_is_unsupported_keyword("rotate", 6));
+    assert_true(sr_is_unsupported_keyword("inverse", 7));
     assert_true(sr_is_unsupported_keyword("spotlight", 9));
     assert_false(sr_is_unsupported_keyword("tor", 3));
     /* and one scene that uses all of them */
@@ -893,8 +893,9 @@ static void test_include_and_directives(void **state)
 static void test_scale_and_transparency(void **state)
 {
     (void)state;
-    expect_err("sphere { 0, 1 scale <1,2,1> }", SR_ERR_UNSUPPORTED, 1, 21, "non-uniform scale");
-    expect_err("box { 0, 1 scale x }", SR_ERR_UNSUPPORTED, 1, 18, "non-uniform scale");
+    ok("sphere { 0, 1 scale <1,2,1> }");   /* transformed (test_transform.c) */
+    assert_int_equal(ctx->objects[0].type, SR_OBJ_TRANSFORMED);
+    expect_err("box { 0, 1 scale x }", SR_ERR_RANGE, 1, 18, "scale by zero");
     ok("sphere { 0, 1 scale <2,2,2> }");
     SR_ASSERT_NEAR(ctx->objects[0].g.sphere.radius, 2, 0);
     expect_err("sphere { 0, 1 pigment { color rgbf <1,0,0,0.5> } }", SR_ERR_UNSUPPORTED, 0, 0, "transparent");
