@@ -77,7 +77,7 @@ static sr_status sr_prepare_objects(sr_context *ctx)
     int i, np = 0, nb = 0;
     for (i = 0; i < ctx->nobjects; i++) {
         sr_object *o = &ctx->objects[i];
-        sr_object *g = o->type == SR_OBJ_TRANSFORMED ? &o->g.xf->base : o;   /* the shape */
+        sr_object *g = sr_is_transformed(o) ? &o->g.xf->base : o;   /* the shape */
         switch ((sr_obj_type)g->type) {
         case SR_OBJ_SPHERE:
             g->g.sphere.inv_radius = sr_div(SR_R(1), g->g.sphere.radius);
@@ -321,7 +321,7 @@ sr_status sr_compile(void *mem, size_t mem_size, const sr_config *cfg, const cha
         /* the compiled format has no transforms (yet): refused, not lost */
         int i;
         for (i = 0; i < ctx->nobjects && st == SR_OK; i++)
-            if (ctx->objects[i].type == SR_OBJ_TRANSFORMED) {
+            if (sr_is_transformed(&ctx->objects[i])) {
                 st = sr_set_error(err, SR_ERR_UNSUPPORTED, file,
                                   "a compiled scene cannot hold a transformed object (rotate, scale <x,y,z>, "
                                   "matrix, transform): render the scene's text", 0);

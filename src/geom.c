@@ -2,6 +2,14 @@
 #include "geom.h"
 #include "transform.h"
 
+/* the transformed paths stay out of line: the plain types' code is as
+ * small as without them (no spills for a path they never take) */
+#if defined(__GNUC__)
+#define SR_NOINLINE __attribute__((noinline))
+#else
+#define SR_NOINLINE
+#endif
+
 void sr_ray_init(sr_ray *r, sr_vec3 o, sr_vec3 d)
 {
     /* 1/d with |d| < 1e-20 replaced by 1e20: keeps slab arithmetic finite
@@ -121,28 +129,19 @@ static int sr_box_intersect(const sr_object *o, const sr_ray *r, sr_real tmin, s
     return 0;
 }
 
-/* A plain (untransformed) object; a transformed one's base is plain. */
-static int sr_plain_intersect(const sr_object *o, const sr_ray *r, sr_real tmin, sr_real tmax, sr_hit *hit)
-{
-    switch ((sr_obj_type)o->type) {
-    case SR_OBJ_SPHERE: return sr_sphere_intersect(o, r, tmin, tmax, hit);
-    case SR_OBJ_PLANE: return sr_plane_intersect(o, r, tmin, tmax, hit);
-    case SR_OBJ_BOX: return sr_box_intersect(o, r, tmin, tmax, hit);
-    case SR_OBJ_TRANSFORMED: break;      /* never a base (the parser composes) */
-    }
-    return 0;                /* not an object type: the parser makes none */
-}
-
-/* The base's test on the ray in object space (transform.c): its unit
- * direction is the world one times inv over len, so an object-space
- * distance is len times the world one. */
-static int sr_transformed_intersect(const sr_xform *xf, const sr_ray *r, sr_real tmin, sr_real tmax, sr_hit *hit)
+/* A transformed object: its base's test on the ray in object space
+ * (transform.c), whose unit direction is the world one times inv over len,
+ * so an object-space distance is len times the world one. The base is never
+ * transformed (the parser composes): the call below goes one level deep.
+ * Kept out of line: sr_object_intersect stays as small as before for the
+ * plain types. */
+static SR_NOINLINE int sr_transformed_intersect(const sr_xform *xf, const sr_ray *r, sr_real tmin, sr_real tmax, sr_hit *hit)
 {
     sr_ray or;
     sr_real len = sr_xform_ray(xf, r, &or);
     if (!(len > 0))
         return 0;
-    if (!sr_plain_intersect(&xf->base, &or, sr_smul(tmin, len), sr_smul(tmax, len), hit))
+    if (!sr_object_intersect(&xf->base, &or, sr_smul(tmin, len), sr_smul(tmax, len), hit))
         return 0;
     hit->t = sr_sdiv(hit->t, len);
     return hit->t >= tmin && hit->t < tmax;
@@ -150,12 +149,26 @@ static int sr_transformed_intersect(const sr_xform *xf, const sr_ray *r, sr_real
 
 int sr_object_intersect(const sr_object *o, const sr_ray *r, sr_real tmin, sr_real tmax, sr_hit *hit)
 {
-    if (o->type == SR_OBJ_TRANSFORMED)
-        return sr_transformed_intersect(o->g.xf, r, tmin, tmax, hit);
-    return sr_plain_intersect(o, r, tmin, tmax, hit);
+    switch ((sr_obj_type)o->type) {
+    case SR_OBJ_SPHERE: return sr_sphere_intersect(o, r, tmin, tmax, hit);
+    case SR_OBJ_PLANE: return sr_plane_intersect(o, r, tmin, tmax, hit);
+    case SR_OBJ_BOX: return sr_box_intersect(o, r, tmin, tmax, hit);
+    case SR_OBJ_TRANSFORMED:
+        return SR_ENABLE_TRANSFORMS && sr_transformed_intersect(o->g.xf, r, tmin, tmax, hit);
+    }
+    return 0;                /* not an object type: the parser makes none */
 }
 
-static sr_vec3 sr_plain_normal(const sr_object *o, const sr_hit *hit, sr_vec3 p)
+/* A normal turns with the inverse transpose: n_world ~ inv^T n_object
+ * (unit length again; inv's scale does not matter). One level deep, as
+ * sr_transformed_intersect. */
+static SR_NOINLINE sr_vec3 sr_transformed_normal(const sr_xform *xf, const sr_hit *hit, sr_vec3 p)
+{
+    sr_vec3 n = sr_object_normal(&xf->base, hit, sr_xform_point(xf, p));
+    return sr_v3_norm(sr_xform_normal(xf, n));
+}
+
+sr_vec3 sr_object_normal(const sr_object *o, const sr_hit *hit, sr_vec3 p)
 {
     switch ((sr_obj_type)o->type) {
     case SR_OBJ_SPHERE:
@@ -176,25 +189,23 @@ static sr_vec3 sr_plain_normal(const sr_object *o, const sr_hit *hit, sr_vec3 p)
         else n.z = s;
         return n;
     }
-    case SR_OBJ_TRANSFORMED:  /* never a base */
+    case SR_OBJ_TRANSFORMED:
+        if (SR_ENABLE_TRANSFORMS)
+            return sr_transformed_normal(o->g.xf, hit, p);
         break;
     }
     return sr_v3(0, 0, 0);   /* not an object type: the parser makes none */
 }
 
-/* A normal turns with the inverse transpose: n_world ~ inv^T n_object
- * (unit length again; inv's scale does not matter). */
-sr_vec3 sr_object_normal(const sr_object *o, const sr_hit *hit, sr_vec3 p)
+/* A transformed object: its base's box, transformed (transform.c). */
+static SR_NOINLINE void sr_transformed_bounds(const sr_xform *xf, sr_vec3 *lo, sr_vec3 *hi)
 {
-    if (o->type == SR_OBJ_TRANSFORMED) {
-        const sr_xform *xf = o->g.xf;
-        sr_vec3 n = sr_plain_normal(&xf->base, hit, sr_xform_point(xf, p));
-        return sr_v3_norm(sr_xform_normal(xf, n));
-    }
-    return sr_plain_normal(o, hit, p);
+    sr_vec3 blo, bhi;
+    sr_object_bounds(&xf->base, &blo, &bhi);
+    sr_xform_box(xf, blo, bhi, lo, hi);
 }
 
-static void sr_plain_bounds(const sr_object *o, sr_vec3 *lo, sr_vec3 *hi)
+void sr_object_bounds(const sr_object *o, sr_vec3 *lo, sr_vec3 *hi)
 {
     switch ((sr_obj_type)o->type) {
     case SR_OBJ_SPHERE: {
@@ -208,22 +219,15 @@ static void sr_plain_bounds(const sr_object *o, sr_vec3 *lo, sr_vec3 *hi)
         *lo = o->g.box.lo;
         *hi = o->g.box.hi;
         return;
+    case SR_OBJ_TRANSFORMED:
+        if (SR_ENABLE_TRANSFORMS) {
+            sr_transformed_bounds(o->g.xf, lo, hi);
+            return;
+        }
+        break;
     case SR_OBJ_PLANE:       /* unbounded: never in the BVH (context.c) */
-    case SR_OBJ_TRANSFORMED: /* never a base */
         break;
     }
     *lo = sr_v3(-SR_REAL_MAX, -SR_REAL_MAX, -SR_REAL_MAX);
     *hi = sr_v3(SR_REAL_MAX, SR_REAL_MAX, SR_REAL_MAX);
-}
-
-/* A transformed object: its base's box, transformed (transform.c). */
-void sr_object_bounds(const sr_object *o, sr_vec3 *lo, sr_vec3 *hi)
-{
-    if (o->type == SR_OBJ_TRANSFORMED) {
-        sr_vec3 blo, bhi;
-        sr_plain_bounds(&o->g.xf->base, &blo, &bhi);
-        sr_xform_box(o->g.xf, blo, bhi, lo, hi);
-        return;
-    }
-    sr_plain_bounds(o, lo, hi);
 }

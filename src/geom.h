@@ -66,10 +66,14 @@ void sr_ray_init(sr_ray *r, sr_vec3 o, sr_vec3 d);
 
 /* Finite: it has bounds (sr_object_bounds), goes into the BVH and sets the
  * scene's scale; unbounded objects (planes) are always tested. */
+/* o is SR_OBJ_TRANSFORMED (never with SR_ENABLE_TRANSFORMS=0: the
+ * compiler then drops every transformed path) */
+#define sr_is_transformed(o) (SR_ENABLE_TRANSFORMS && (o)->type == SR_OBJ_TRANSFORMED)
+
 /* The type whose shape o has: a transformed object's base type. */
 static inline sr_obj_type sr_object_shape(const sr_object *o)
 {
-    return (sr_obj_type)(o->type == SR_OBJ_TRANSFORMED ? o->g.xf->base.type : o->type);
+    return (sr_obj_type)(sr_is_transformed(o) ? o->g.xf->base.type : o->type);
 }
 
 static inline int sr_object_bounded(const sr_object *o)

@@ -283,7 +283,7 @@ sr_status sr_scene_normalize(sr_context *ctx, sr_error *err)
     if (k == 0) {                /* transformed objects are normalized even so */
         for (i = 0; i < ctx->nobjects; i++) {
             sr_object *o = &ctx->objects[i];
-            sr_status st = o->type == SR_OBJ_TRANSFORMED ? sr_normalize_xform(o, 0, err) : SR_OK;
+            sr_status st = sr_is_transformed(o) ? sr_normalize_xform(o, 0, err) : SR_OK;
             if (st != SR_OK)
                 return st;
         }
@@ -295,7 +295,7 @@ sr_status sr_scene_normalize(sr_context *ctx, sr_error *err)
     ctx->cam.lens_radius = sr_shift(ctx->cam.lens_radius, k);
     for (i = 0; i < ctx->nobjects; i++) {
         sr_object *o = &ctx->objects[i];
-        sr_status st = o->type == SR_OBJ_TRANSFORMED ? sr_normalize_xform(o, k, err) : sr_shift_shape(o, k, err);
+        sr_status st = sr_is_transformed(o) ? sr_normalize_xform(o, k, err) : sr_shift_shape(o, k, err);
         if (st != SR_OK)
             return st;
     }

@@ -102,8 +102,7 @@ typedef struct sr_obj_node {
     struct sr_obj_node *next;
     sr_object obj;
     sr_material mat;
-    int has_xf;              /* obj is transformed by xf (parse_transform.c) */
-    sr_xf xf;
+    sr_xf *xf;               /* NULL, or obj is transformed by *xf (parse_transform.c) */
 } sr_obj_node;
 
 #if SR_ENABLE_DIRECTIVES

@@ -90,6 +90,7 @@ int sr_xf_compose(sr_parser *p, sr_xf *x, const sr_xf *after, int line, int col)
     return sr_m3_mul(p, x->mi, a.mi, x->mi, line, col);
 }
 
+#if SR_ENABLE_TRANSFORMS
 static void sr_xf_invert(sr_xf *x)
 {
     sr_xf c = *x;
@@ -171,6 +172,8 @@ static int sr_xf_matrix(sr_parser *p, sr_xf *x, const sr_real v[12], int line, i
     SR_TRY(sr_m3_apply(p, mi, sr_v3(-x->t.x, -x->t.y, -x->t.z), sr_v3(0, 0, 0), &x->ti, line, col));
     return 0;
 }
+
+#endif
 
 static int sr_xf_scale(sr_parser *p, sr_xf *x, sr_vec3 s, int line, int col)
 {
@@ -355,8 +358,8 @@ int sr_parse_object_transform(sr_parser *p, sr_obj_node *n)
     sr_xf a;
     sr_object *o = &n->obj;
     SR_TRY(sr_parse_transform_item(p, &a, &kind, &arg));
-    if (n->has_xf)
-        return sr_xf_compose(p, &n->xf, &a, line, col);
+    if (n->xf)
+        return sr_xf_compose(p, n->xf, &a, line, col);
     if (kind == SR_XI_TRANSLATE)
         return sr_apply_translate(p, o, arg);
     if (kind == SR_XI_SCALE && arg.x == arg.y && arg.y == arg.z)
@@ -381,8 +384,10 @@ int sr_parse_object_transform(sr_parser *p, sr_obj_node *n)
     case SR_OBJ_TRANSFORMED:       /* made only below, at the object's end */
         break;
     }
-    n->has_xf = 1;
-    n->xf = a;
+    n->xf = (sr_xf *)sr_arena_alloc_temp(&p->ctx->arena, sizeof *n->xf);
+    if (!n->xf)
+        return sr_fail(p, SR_ERR_NOMEM, "memory block too small for the scene", "", "");
+    *n->xf = a;
     return 0;
 }
 
@@ -391,17 +396,17 @@ int sr_finish_object_transform(sr_parser *p, sr_obj_node *n)
 {
     sr_xform *xf;
     int i, j;
-    if (!n->has_xf)
+    if (!n->xf)
         return 0;
     xf = (sr_xform *)sr_arena_alloc(&p->ctx->arena, sizeof *xf);
     if (!xf)
         return sr_fail(p, SR_ERR_NOMEM, "memory block too small for the scene", "", "");
     for (i = 0; i < 3; i++)
         for (j = 0; j < 3; j++) {
-            xf->inv[i][j] = n->xf.mi[i][j];
-            xf->fwd[i][j] = n->xf.m[i][j];
+            xf->inv[i][j] = n->xf->mi[i][j];
+            xf->fwd[i][j] = n->xf->m[i][j];
         }
-    xf->t = n->xf.t;
+    xf->t = n->xf->t;
     xf->base = n->obj;
     n->obj.type = SR_OBJ_TRANSFORMED;
     n->obj.g.xf = xf;

@@ -142,7 +142,7 @@ static SR_HOT_INLINE int sr_self_blocks(const sr_shadow_point *sp, const sr_cont
      * bound does not count). No squares of a far sample's offsets: they
      * could overflow fixed point. A transformed object: the same test of
      * its base on the sample in object space. */
-    if (o->type == SR_OBJ_TRANSFORMED) {
+    if (sr_is_transformed(o)) {
         s = sr_xform_point(o->g.xf, s);
         o = &o->g.xf->base;
     }

@@ -29,7 +29,7 @@ int sr_shadow_lanes_ok(const sr_shadow_point *sp, const sr_context *ctx)
     int i;
     if (!sp->flat)
         return 0;
-    if (sp->self.obj >= 0 && ctx->objects[sp->self.obj].type == SR_OBJ_TRANSFORMED)
+    if (sp->self.obj >= 0 && sr_is_transformed(&ctx->objects[sp->self.obj]))
         return 0;                /* sr_self_lanes has no transformed path */
     for (i = 0; i < sp->n; i++)
         if (!sr_caster_has_lanes(&sp->casters[i]))
