@@ -326,7 +326,7 @@ sr_status sr_compile(void *mem, size_t mem_size, const sr_config *cfg, const cha
                                   "a compiled scene cannot hold a transformed object (rotate, scale <x,y,z>, "
                                   "matrix, transform): render the scene's text", 0);
                 if (err)
-                    err->line = ctx->objects[i].line;
+                    err->line = ctx->objects[i].line, err->col = 1;
             }
     }
     if (st == SR_OK) {

@@ -1684,6 +1684,49 @@ c_many_spheres_loop_is_literal() {
     [[ $(stat_of "$d/keep40.err" objects) == 41 ]] || { fail_ "Keep = 40: objects=$(stat_of "$d/keep40.err" objects), expected 41"; return 1; }
 }
 
+# ---- xform: transforms (issue 14): hostile nesting and counts end in a clear
+# error, fast; a singular matrix names its line:col; --compile refuses a
+# transformed object and writes nothing
+xform_scene() {   # FILE BODY: a scene around BODY
+    printf '%s\n' '#version 3.7;' 'global_settings { assumed_gamma 1.0 }' \
+        'camera { location <0, 1, -4> look_at 0 }' 'light_source { <2, 4, -3> rgb 1 }' "$2" > "$1"
+}
+c_xform_nested_transform_blocks() {
+    local d=$1 body
+    body="box { 0, 1 $(printf 'transform { %.0s' $(seq 1 5000))$(printf '} %.0s' $(seq 1 5000)) }"
+    xform_scene "$d/deep.pov" "$body"
+    sr "$d/out" "$d/err" -q -W 32 -H 24 "$d/deep.pov"
+    expect_clean_failure "$d/err" || return 1
+    expect_empty "$d/out" stdout || return 1
+    grep -qE "deep.pov:5:[0-9]+: .*nested too deeply" "$d/err" || { fail_ "$(first_line "$d/err")"; return 1; }
+    why=$(first_line "$d/err" | sed "s#$d/##")
+}
+c_xform_100000_rotates() {   # one object, 100000 items: composed in one pass
+    local d=$1
+    xform_scene "$d/many.pov" "box { -0.5, 0.5 $(printf 'rotate <0, 3.6, 0> %.0s' $(seq 1 100000)) pigment { rgb 1 } }"
+    sr "$d/out.ppm" "$d/err" -q -W 32 -H 24 -o "$d/out.ppm" "$d/many.pov"
+    expect_rc 0 "$d/err" || return 1
+    expect_ppm "$d/out.ppm" 32 24 || return 1
+}
+c_xform_singular_matrix() {
+    local d=$1
+    xform_scene "$d/singular.pov" "sphere { 0, 1 matrix <1,0,0, 2,0,0, 0,0,1, 0,0,0> }"
+    sr "$d/out" "$d/err" -q -W 32 -H 24 "$d/singular.pov"
+    expect_rc 2 "$d/err" || return 1
+    grep -qF "singular.pov:5:15: singular matrix" "$d/err" || { fail_ "$(first_line "$d/err")"; return 1; }
+    why=$(first_line "$d/err" | sed "s#$d/##")
+}
+c_xform_compile_refused() {
+    local d=$1
+    xform_scene "$d/turned.pov" "plane { y, 0 } box { 0, 1 rotate y * 30 }"
+    sr "$d/out" "$d/err" --compile -o "$d/turned.srb" "$d/turned.pov"
+    expect_rc 2 "$d/err" || return 1
+    [[ ! -e "$d/turned.srb" ]] || { fail_ "wrote turned.srb"; return 1; }
+    grep -qF "turned.pov:5:" "$d/err" && grep -qF "cannot hold a transformed object" "$d/err" ||
+        { fail_ "$(first_line "$d/err")"; return 1; }
+    why=$(first_line "$d/err" | sed "s#$d/##")
+}
+
 # ---- run ----------------------------------------------------------------------------
 
 pass=0
