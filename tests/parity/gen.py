@@ -302,7 +302,7 @@ def variants():
                 ball_extra="scale 0.7", box_extra="scale 1.2"))
     add(Variant("obj_scale_translate", "scale then translate",
                 ball_extra="scale 0.5 translate <0, -0.3, -1>", box_extra="translate <0.2, 0, 0> scale <1.1, 1.1, 1.1>"))
-    add(Variant("obj_scale_nonuniform", "non-uniform scale: refused", expect="refuse", ball_extra="scale <1, 2, 1>"))
+    add(Variant("obj_scale_nonuniform", "non-uniform scale: an ellipsoid (a transformed sphere)", ball_extra="scale <1, 2, 1>"))
     add(Variant("obj_many_bvh", "12 more spheres: the BVH", objects=MANY))
     add(Variant("obj_intersecting", "a sphere cutting into the box",
                 objects="sphere { <0.6, 1.1, -0.4>, 0.5 pigment { color rgb <0.9, 0.9, 0.3> } finish { phong 0.7 } }"))
@@ -412,7 +412,7 @@ def variants():
     # ---- outside the subset: refused on purpose ------------------------------
     add(Variant("ref_torus", "torus: unsupported keyword", expect="refuse",
                 objects="torus { 1, 0.25 pigment { color rgb 1 } }"))
-    add(Variant("ref_rotate", "rotate: unsupported keyword", expect="refuse", box_extra="rotate 30*y"))
+    add(Variant("ref_rotate", "rotate: a turned box (a transformed box)", box_extra="rotate 30*y"))
     add(Variant("ref_checker", "a checker pigment: unsupported keyword", expect="refuse",
                 floor="plane { y, 0 pigment { checker color rgb 1 color rgb 0 } }"))
     add(Variant("ref_undeclared", "an undeclared identifier", expect="refuse", pov_error=True, ball_pigment="pigment { color Nope }"))
