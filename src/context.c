@@ -79,17 +79,19 @@ static sr_status sr_prepare_objects(sr_context *ctx, sr_error *err)
     for (i = 0; i < ctx->nobjects; i++) {
         sr_object *o = &ctx->objects[i];
         int bad = 0;
-        switch ((sr_obj_type)o->type) {
+        sr_object *g = sr_is_transformed(o) ? &o->g.xf->base : o;   /* the shape */
+        switch ((sr_obj_type)g->type) {
         case SR_OBJ_SPHERE:
-            o->g.sphere.inv_radius = sr_div(SR_R(1), o->g.sphere.radius);
+            g->g.sphere.inv_radius = sr_div(SR_R(1), g->g.sphere.radius);
             break;
         case SR_OBJ_PLANE:
         case SR_OBJ_BOX:
+        case SR_OBJ_TRANSFORMED:
             break;
         case SR_OBJ_DISC:
         case SR_OBJ_CONE:
         case SR_OBJ_TRIANGLE:
-            bad = sr_shape_prepare(o);
+            bad = sr_shape_prepare(g);
             break;
         }
         if (bad) {
@@ -335,20 +337,23 @@ sr_status sr_compile(void *mem, size_t mem_size, const sr_config *cfg, const cha
     }
     st = sr_parse_or_refuse(ctx, text ? text : "", len, file, err);
     if (st == SR_OK) {
-        /* the blob format holds sphere, plane and box: a shape past them is
-         * refused where it was written (its parameters live outside
-         * sr_object, shape.h) */
+        /* the blob format holds sphere, plane and box, untransformed: a
+         * shape past them (its parameters live outside sr_object, shape.h)
+         * or a transformed object is refused where it was written, not lost */
         int i;
-        for (i = 0; i < ctx->nobjects; i++)
-            if (ctx->objects[i].type > SR_OBJ_BOX) {
-                (sr_set_error)(err, SR_ERR_UNSUPPORTED, file,
-                               SR_MSG("compiled scenes hold sphere, plane and box only: disc, cylinder, "
-                                      "cone, triangle and mesh load from scene text"), 0);
+        for (i = 0; i < ctx->nobjects && st == SR_OK; i++)
+            if (sr_is_transformed(&ctx->objects[i]) || ctx->objects[i].type > SR_OBJ_BOX) {
+                st = (sr_set_error)(err, SR_ERR_UNSUPPORTED, file,
+                                    sr_is_transformed(&ctx->objects[i])
+                                        ? SR_MSG("a compiled scene cannot hold a transformed object (rotate, "
+                                                 "scale <x,y,z>, matrix, transform): render the scene's text")
+                                        : SR_MSG("compiled scenes hold sphere, plane and box only: disc, "
+                                                 "cylinder, cone, triangle and mesh load from scene text"),
+                                    0);
                 if (err) {
                     err->line = ctx->objects[i].line;
                     err->col = 1;
                 }
-                return SR_ERR_UNSUPPORTED;
             }
     }
     if (st == SR_OK) {

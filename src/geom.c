@@ -1,6 +1,15 @@
 /* geom.c - ray against sphere, plane and box. */
 #include "geom.h"
 #include "shape.h"
+#include "transform.h"
+
+/* the transformed paths stay out of line: the plain types' code is as
+ * small as without them (no spills for a path they never take) */
+#if defined(__GNUC__)
+#define SR_NOINLINE __attribute__((noinline))
+#else
+#define SR_NOINLINE
+#endif
 
 void sr_ray_init(sr_ray *r, sr_vec3 o, sr_vec3 d)
 {
@@ -121,6 +130,24 @@ static int sr_box_intersect(const sr_object *o, const sr_ray *r, sr_real tmin, s
     return 0;
 }
 
+/* A transformed object: its base's test on the ray in object space
+ * (transform.c), whose unit direction is the world one times inv over len,
+ * so an object-space distance is len times the world one. The base is never
+ * transformed (the parser composes): the call below goes one level deep.
+ * Kept out of line: sr_object_intersect stays as small as before for the
+ * plain types. */
+static SR_NOINLINE int sr_transformed_intersect(const sr_xform *xf, const sr_ray *r, sr_real tmin, sr_real tmax, sr_hit *hit)
+{
+    sr_ray or;
+    sr_real len = sr_xform_ray(xf, r, &or);
+    if (!(len > 0))
+        return 0;
+    if (!sr_object_intersect(&xf->base, &or, sr_smul(tmin, len), sr_smul(tmax, len), hit))
+        return 0;
+    hit->t = sr_sdiv(hit->t, len);
+    return hit->t >= tmin && hit->t < tmax;
+}
+
 int sr_object_intersect(const sr_object *o, const sr_ray *r, sr_real tmin, sr_real tmax, sr_hit *hit)
 {
     switch ((sr_obj_type)o->type) {
@@ -130,8 +157,19 @@ int sr_object_intersect(const sr_object *o, const sr_ray *r, sr_real tmin, sr_re
     case SR_OBJ_DISC: return sr_disc_intersect(o, r, tmin, tmax, hit);
     case SR_OBJ_CONE: return sr_cone_intersect(o, r, tmin, tmax, hit);
     case SR_OBJ_TRIANGLE: return sr_tri_intersect(o, r, tmin, tmax, hit);
+    case SR_OBJ_TRANSFORMED:
+        return SR_ENABLE_TRANSFORMS && sr_transformed_intersect(o->g.xf, r, tmin, tmax, hit);
     }
     return 0;                /* not an object type: the parser makes none */
+}
+
+/* A normal turns with the inverse transpose: n_world ~ inv^T n_object
+ * (unit length again; inv's scale does not matter). One level deep, as
+ * sr_transformed_intersect. */
+static SR_NOINLINE sr_vec3 sr_transformed_normal(const sr_xform *xf, const sr_hit *hit, sr_vec3 p)
+{
+    sr_vec3 n = sr_object_normal(&xf->base, hit, sr_xform_point(xf, p));
+    return sr_v3_norm(sr_xform_normal(xf, n));
 }
 
 sr_vec3 sr_object_normal(const sr_object *o, const sr_hit *hit, sr_vec3 p)
@@ -161,8 +199,20 @@ sr_vec3 sr_object_normal(const sr_object *o, const sr_hit *hit, sr_vec3 p)
         return sr_cone_normal(o, hit, p);
     case SR_OBJ_TRIANGLE:
         return sr_tri_normal(o, p);
+    case SR_OBJ_TRANSFORMED:
+        if (SR_ENABLE_TRANSFORMS)
+            return sr_transformed_normal(o->g.xf, hit, p);
+        break;
     }
     return sr_v3(0, 0, 0);   /* not an object type: the parser makes none */
+}
+
+/* A transformed object: its base's box, transformed (transform.c). */
+static SR_NOINLINE void sr_transformed_bounds(const sr_xform *xf, sr_vec3 *lo, sr_vec3 *hi)
+{
+    sr_vec3 blo, bhi;
+    sr_object_bounds(&xf->base, &blo, &bhi);
+    sr_xform_box(xf, blo, bhi, lo, hi);
 }
 
 void sr_object_bounds(const sr_object *o, sr_vec3 *lo, sr_vec3 *hi)
@@ -189,6 +239,12 @@ void sr_object_bounds(const sr_object *o, sr_vec3 *lo, sr_vec3 *hi)
         *lo = o->g.tri->lo;
         *hi = o->g.tri->hi;
         return;
+    case SR_OBJ_TRANSFORMED:
+        if (SR_ENABLE_TRANSFORMS) {
+            sr_transformed_bounds(o->g.xf, lo, hi);
+            return;
+        }
+        break;
     case SR_OBJ_PLANE:       /* unbounded: never in the BVH (context.c) */
         break;
     }

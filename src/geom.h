@@ -66,15 +66,32 @@ void sr_ray_init(sr_ray *r, sr_vec3 o, sr_vec3 d);
 
 /* Finite: it has bounds (sr_object_bounds), goes into the BVH and sets the
  * scene's scale; unbounded objects (planes) are always tested. */
+/* o is SR_OBJ_TRANSFORMED (never with SR_ENABLE_TRANSFORMS=0: the
+ * compiler then drops every transformed path) */
+#define sr_is_transformed(o) (SR_ENABLE_TRANSFORMS && (o)->type == SR_OBJ_TRANSFORMED)
+
+/* The type whose shape o has: a transformed object's base type. */
+static inline sr_obj_type sr_object_shape(const sr_object *o)
+{
+    return (sr_obj_type)(sr_is_transformed(o) ? o->g.xf->base.type : o->type);
+}
+
+/* The object whose shape o has: a transformed object's base, else o. */
+static inline const sr_object *sr_object_plain(const sr_object *o)
+{
+    return sr_is_transformed(o) ? &o->g.xf->base : o;
+}
+
 static inline int sr_object_bounded(const sr_object *o)
 {
-    switch ((sr_obj_type)o->type) {
+    switch (sr_object_shape(o)) {
     case SR_OBJ_SPHERE: return 1;
     case SR_OBJ_BOX: return 1;
     case SR_OBJ_PLANE: return 0;
     case SR_OBJ_DISC: return 1;
     case SR_OBJ_CONE: return 1;
     case SR_OBJ_TRIANGLE: return 1;
+    case SR_OBJ_TRANSFORMED: return 0;   /* never a shape */
     }
     return 0;
 }
@@ -86,13 +103,14 @@ int sr_object_cone_open(const sr_object *o);
  * and a point on it can be seen from its inside (shade.c, shadow.c). */
 static inline int sr_object_convex_solid(const sr_object *o)
 {
-    switch ((sr_obj_type)o->type) {
+    switch (sr_object_shape(o)) {
     case SR_OBJ_SPHERE: return 1;
     case SR_OBJ_BOX: return 1;
     case SR_OBJ_PLANE: return 0;
     case SR_OBJ_DISC: return 0;       /* flat: like a plane */
-    case SR_OBJ_CONE: return !sr_object_cone_open(o);   /* closed: a convex solid */
+    case SR_OBJ_CONE: return !sr_object_cone_open(sr_object_plain(o));   /* closed: a convex solid */
     case SR_OBJ_TRIANGLE: return 0;
+    case SR_OBJ_TRANSFORMED: return 0;   /* never a shape (an affine image of a convex solid is one) */
     }
     return 0;
 }
@@ -107,6 +125,7 @@ static inline int sr_object_needs_inv_d(const sr_object *o)
     case SR_OBJ_DISC: return 0;
     case SR_OBJ_CONE: return 0;
     case SR_OBJ_TRIANGLE: return 0;
+    case SR_OBJ_TRANSFORMED: return 0;   /* its object-space ray has its own */
     }
     return 0;
 }

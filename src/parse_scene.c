@@ -36,6 +36,7 @@ static int sr_parse_declare(sr_parser *p)
     char name[SR_MAX_IDENT + 1];
     sr_value v;
     sr_finish f;                 /* a finish or texture's, until it is stored */
+    sr_xf xf;                    /* a transform's, until it is stored */
     sr_decl *d;
     const char *ntext;
     size_t nlen;
@@ -76,6 +77,18 @@ static int sr_parse_declare(sr_parser *p)
         v.finish = &f;
         sr_default_finish(&f);
         SR_TRY(sr_parse_texture_block(p, v.v, &f));
+    } else if (sr_is_word(p, "transform")) {
+        sr_next(p);
+        v.kind = SR_V_TRANSFORM;
+        if (p->tok.kind == SR_TOK_WORD) {      /* a copy of a declared one */
+            const sr_decl *src = sr_lookup(p, p->tok.text, p->tok.len);
+            if (!src || src->value.kind != SR_V_TRANSFORM || !src->xf)
+                return sr_fail_token(p, "'{' or a declared transform after transform");
+            xf = *src->xf;
+            sr_next(p);
+        } else {
+            SR_TRY(sr_parse_declared_transform(p, &xf));
+        }
     } else if (p->tok.kind == SR_TOK_WORD && sr_is_unsupported_keyword(p->tok.text, p->tok.len) &&
                !sr_is_builtin_word(p->tok.text, p->tok.len)) {
         return sr_unsupported_word(p, "a value");
@@ -95,6 +108,13 @@ static int sr_parse_declare(sr_parser *p)
     d = local ? sr_decl_define_local(p, ntext, nlen, name, &v) : sr_decl_define(p, ntext, nlen, name, &v);
     if (!d)
         return sr_fail_at(p, SR_ERR_NOMEM, line, col, "memory block too small for the scene", "", "");
+    if (v.kind == SR_V_TRANSFORM) {
+        if (!d->xf)
+            d->xf = (sr_xf *)sr_arena_alloc_temp(&p->ctx->arena, sizeof *d->xf);
+        if (!d->xf)
+            return sr_fail_at(p, SR_ERR_NOMEM, line, col, "memory block too small for the scene", "", "");
+        *d->xf = xf;
+    }
     if (v.kind == SR_V_FLOAT || v.kind == SR_V_VECTOR || v.kind == SR_V_COLOUR)
         SR_TRY(sr_declare_semicolon(p));
     else
@@ -604,6 +624,8 @@ int sr_apply_translate(sr_parser *p, sr_object *o, sr_vec3 t)
         SR_TRY(sr_xop(p, &d, '+', n.z));
         return sr_xop(p, &o->g.plane.dist, '+', d);
     }
+    case SR_OBJ_TRANSFORMED: /* made at the object's end (parse_transform.c) */
+        break;
     case SR_OBJ_BOX:
         SR_TRY(sr_v3_op(p, &o->g.box.lo, '+', t));
         return sr_v3_op(p, &o->g.box.hi, '+', t);
@@ -639,6 +661,8 @@ int sr_apply_scale(sr_parser *p, sr_object *o, sr_real s)
     case SR_OBJ_CONE:
     case SR_OBJ_TRIANGLE:
         return sr_shape_scale(p, o, s);
+    case SR_OBJ_TRANSFORMED: /* made at the object's end (parse_transform.c) */
+        break;
     }
     return 0;
 }
@@ -685,16 +709,8 @@ int sr_parse_object_modifier(sr_parser *p, sr_obj_node *n)
             sr_real pig[5] = { 0, 0, 0, 0, 0 };
             sr_default_finish(&n->mat.finish);
             SR_TRY(sr_parse_object_colour(p, n, pig, 1));
-        } else if (sr_is_word(p, "translate")) {
-            sr_vec3 t;
-            sr_next(p);
-            SR_TRY(sr_parse_vector(p, &t));
-            SR_TRY(sr_apply_translate(p, &n->obj, t));
-        } else if (sr_is_word(p, "scale")) {
-            sr_real s = SR_R(1);
-            sr_next(p);
-            SR_TRY(sr_parse_uniform_scale(p, &s));
-            SR_TRY(sr_apply_scale(p, &n->obj, s));
+        } else if (sr_is_transform_word(p)) {
+            SR_TRY(sr_parse_object_transform(p, n));
         } else if (sr_is_word(p, "no_shadow")) {
             sr_next(p);
             n->obj.no_shadow = 1;
@@ -751,6 +767,8 @@ static int sr_parse_object(sr_parser *p, sr_obj_type type)
         n->obj.g.plane.dist = d;
         break;
     }
+    case SR_OBJ_TRANSFORMED:     /* not a keyword */
+        break;
     case SR_OBJ_BOX: {
         sr_vec3 a, b;
         SR_TRY(sr_parse_vector(p, &a));
@@ -769,6 +787,7 @@ static int sr_parse_object(sr_parser *p, sr_obj_type type)
         break;
     }
     SR_TRY(sr_parse_object_modifiers(p, n));
+    SR_TRY(sr_finish_object_transform(p, n));
     sr_next(p);
     sr_leave(p);
     sr_append_object(p, n);

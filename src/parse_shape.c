@@ -187,6 +187,7 @@ static int sr_finish_shape(sr_parser *p, sr_obj_node *n, int line, int col)
         sr_warn(p->ctx, line, col, "degenerate triangle (its corners are on a line): removed");
         return 0;
     }
+    SR_TRY(sr_finish_object_transform(p, n));   /* rotate, matrix ...: SR_OBJ_TRANSFORMED */
     sr_append_object(p, n);
     return 0;
 }
@@ -255,6 +256,10 @@ static int sr_parse_mesh(sr_parser *p, int line, int col)
                 SR_TRY(sr_parse_vector(p, &t));
             for (n = first, i = 0; i < count; n = n->next, i++)
                 SR_TRY(scale ? sr_shape_scale(p, &n->obj, s) : sr_shape_translate(p, &n->obj, t));
+        } else if (sr_is_word(p, "rotate") || sr_is_word(p, "matrix") || sr_is_word(p, "transform")) {
+            /* each triangle is its own object: a mesh moves by its vertices */
+            return sr_fail(p, SR_ERR_UNSUPPORTED, "a mesh takes translate and uniform scale only (rotate, matrix "
+                           "and transform: give them to its triangles' coordinates)", "", "");
         } else {
             SR_TRY(sr_parse_object_modifier(p, &tmpl));
         }
@@ -329,6 +334,7 @@ int sr_shape_translate(sr_parser *p, sr_object *o, sr_vec3 t)
     case SR_OBJ_SPHERE:      /* parse_scene.c's own */
     case SR_OBJ_PLANE:
     case SR_OBJ_BOX:
+    case SR_OBJ_TRANSFORMED: /* parse_transform.c's */
         break;
     }
     return 0;
@@ -370,6 +376,7 @@ int sr_shape_scale(sr_parser *p, sr_object *o, sr_real s)
     case SR_OBJ_SPHERE:
     case SR_OBJ_PLANE:
     case SR_OBJ_BOX:
+    case SR_OBJ_TRANSFORMED:
         break;
     }
     return 0;

@@ -26,12 +26,16 @@ typedef struct sr_material {
     int reflective;          /* max(reflection) > 0 */
 } sr_material;
 
-/* disc, cone (and cylinder), triangle (and smooth_triangle, mesh): shape.h */
-typedef enum sr_obj_type { SR_OBJ_SPHERE, SR_OBJ_PLANE, SR_OBJ_BOX, SR_OBJ_DISC, SR_OBJ_CONE, SR_OBJ_TRIANGLE } sr_obj_type;
+/* disc, cone (and cylinder), triangle (and smooth_triangle, mesh): shape.h.
+ * SR_OBJ_TRANSFORMED: another type's object under an affine transform
+ * (rotate, non-uniform scale, matrix): g.xf holds it (transform.c). */
+typedef enum sr_obj_type { SR_OBJ_SPHERE, SR_OBJ_PLANE, SR_OBJ_BOX, SR_OBJ_DISC, SR_OBJ_CONE, SR_OBJ_TRIANGLE,
+                           SR_OBJ_TRANSFORMED } sr_obj_type;
 
 struct sr_disc;
 struct sr_cone;
 struct sr_tri;
+struct sr_xform;
 
 typedef struct sr_object {
     uint8_t type;            /* sr_obj_type */
@@ -46,8 +50,20 @@ typedef struct sr_object {
         struct sr_disc *disc;                              /* in the block (shape.h) */
         struct sr_cone *cone;
         struct sr_tri *tri;
+        struct sr_xform *xf;                               /* SR_OBJ_TRANSFORMED */
     } g;
 } sr_object;
+
+/* An object of a plain type (never SR_OBJ_TRANSFORMED) in its own space,
+ * and where that space is: world p = fwd q + t, object q = inv (p - t).
+ * Fixed point: normalize.c scales inv so that no row's absolute sum
+ * exceeds 1 (object coordinates are then at most the world offsets). */
+typedef struct sr_xform {
+    sr_real inv[3][3];       /* world -> object, rows */
+    sr_real fwd[3][3];       /* object -> world */
+    sr_vec3 t;
+    struct sr_object base;
+} sr_xform;
 
 /* The parse warnings POV-Ray gives about a light (its exact texts are in
  * parse_scene.c, sr_light_check); the parser records which ones it gave. */

@@ -306,6 +306,7 @@ static void sr_read_geometry(sr_blob_reader *r, sr_object *o, size_t at)
     case SR_OBJ_DISC:        /* not in the format: sr_read_object refuses the type */
     case SR_OBJ_CONE:
     case SR_OBJ_TRIANGLE:
+    case SR_OBJ_TRANSFORMED: /* refused by the type bound in sr_read_object */
         break;
     }
 }

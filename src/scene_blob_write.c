@@ -118,6 +118,7 @@ static void sr_write_object(sr_blob_writer *w, const sr_object *o, const sr_mate
     case SR_OBJ_DISC:        /* sr_compile refuses these first */
     case SR_OBJ_CONE:
     case SR_OBJ_TRIANGLE:
+    case SR_OBJ_TRANSFORMED: /* sr_compile refuses it */
         break;
     }
     sr_wrgb(w, m->pigment);

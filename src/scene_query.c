@@ -40,6 +40,7 @@ static SR_HOT_INLINE int sr_blocks(const sr_context *ctx, int oi, const sr_ray *
     case SR_OBJ_DISC:
     case SR_OBJ_CONE:
     case SR_OBJ_TRIANGLE:
+    case SR_OBJ_TRANSFORMED:
         break;
     }
     return sr_object_intersect(o, r, SR_SHADOW_TMIN, tmax, &h);

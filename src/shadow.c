@@ -49,6 +49,7 @@
 #include "shadow.h"
 #include "scene_query.h"
 #include "shape.h"
+#include "transform.h"
 
 /* |f|^2 below this times r^2: b^2 - c loses at most ~1e-7 * 1e4 = 1e-3 of
  * the discriminant's magnitude, far below a pixel's worth. In fixed point
@@ -97,6 +98,7 @@ void sr_shadow_point_init(sr_shadow_point *sp, const sr_context *ctx, sr_vec3 p,
         case SR_OBJ_DISC:
         case SR_OBJ_CONE:
         case SR_OBJ_TRIANGLE:
+        case SR_OBJ_TRANSFORMED:
             break;
         }
     }
@@ -119,6 +121,7 @@ static SR_HOT_INLINE int sr_caster_blocks(const sr_caster *c, const sr_context *
     case SR_OBJ_DISC:
     case SR_OBJ_CONE:
     case SR_OBJ_TRIANGLE:
+    case SR_OBJ_TRANSFORMED:
         break;
     }
     {
@@ -145,7 +148,12 @@ static SR_HOT_INLINE int sr_self_blocks(const sr_shadow_point *sp, const sr_cont
     /* heading into O: it blocks unless the sample lies on or inside O (on
      * O's surface it is where the ray leaves, which POV-Ray's dist - 1e-3
      * bound does not count). No squares of a far sample's offsets: they
-     * could overflow fixed point. */
+     * could overflow fixed point. A transformed object: the same test of
+     * its base on the sample in object space. */
+    if (sr_is_transformed(o)) {
+        s = sr_xform_point(o->g.xf, s);
+        o = &o->g.xf->base;
+    }
     switch ((sr_obj_type)o->type) {
     case SR_OBJ_SPHERE: {
         sr_vec3 f = sr_v3_sub(s, o->g.sphere.centre);
@@ -162,6 +170,7 @@ static SR_HOT_INLINE int sr_self_blocks(const sr_shadow_point *sp, const sr_cont
     case SR_OBJ_PLANE:       /* not convex solids: returned above */
     case SR_OBJ_DISC:
     case SR_OBJ_TRIANGLE:
+    case SR_OBJ_TRANSFORMED: /* never a base */
         break;
     }
     return 0;

@@ -213,6 +213,7 @@ static int sr_cull_self(const sr_shadow_point *sp, const sr_context *ctx, const 
         }
         return -1;
     case SR_OBJ_CONE:        /* a closed cone: left to the rays */
+    case SR_OBJ_TRANSFORMED: /* left to the rays (sr_self_blocks moves them to its space) */
         break;
     case SR_OBJ_PLANE:       /* not convex solids: returned above */
     case SR_OBJ_DISC:
@@ -277,6 +278,7 @@ static sr_cull_verdict sr_cull_quad_run(const sr_shadow_point *sp, const sr_cont
         case SR_OBJ_DISC:
         case SR_OBJ_CONE:
         case SR_OBJ_TRIANGLE:
+        case SR_OBJ_TRANSFORMED:
             break;
         }
         if (!drop)

@@ -22,6 +22,7 @@ static int sr_caster_has_lanes(const sr_caster *c)
     case SR_OBJ_DISC: return 0;
     case SR_OBJ_CONE: return 0;
     case SR_OBJ_TRIANGLE: return 0;
+    case SR_OBJ_TRANSFORMED: return 0;
     }
     return 0;
 }
@@ -100,6 +101,7 @@ static SR_HOT_INLINE unsigned sr_caster_lanes(const sr_caster *c, const sr_conte
     case SR_OBJ_DISC:
     case SR_OBJ_CONE:
     case SR_OBJ_TRIANGLE:
+    case SR_OBJ_TRANSFORMED:
         break;
     }
     return 0;
@@ -141,6 +143,7 @@ static SR_HOT_INLINE unsigned sr_self_lanes(const sr_shadow_point *sp, const sr_
     case SR_OBJ_DISC:        /* sr_shadow_lanes_ok refused these */
     case SR_OBJ_CONE:
     case SR_OBJ_TRIANGLE:
+    case SR_OBJ_TRANSFORMED: /* sr_shadow_lanes_ok refused it */
         break;
     }
     return sr_m4_bits(heading & out);
@@ -271,6 +274,7 @@ void sr_shadow_lanes_casters(const sr_shadow_point *sp, const sr_context *ctx, c
         case SR_OBJ_DISC:
         case SR_OBJ_CONE:
         case SR_OBJ_TRIANGLE:
+        case SR_OBJ_TRANSFORMED:
             break;
         }
         if (!drop)

@@ -92,6 +92,7 @@ int sr_shape_prepare(sr_object *o)
     case SR_OBJ_SPHERE:
     case SR_OBJ_PLANE:
     case SR_OBJ_BOX:
+    case SR_OBJ_TRANSFORMED:
         break;
     }
     return 0;
@@ -124,6 +125,7 @@ int sr_shape_inside(const sr_object *o, sr_vec3 s)
     case SR_OBJ_SPHERE:
     case SR_OBJ_PLANE:
     case SR_OBJ_BOX:
+    case SR_OBJ_TRANSFORMED:
         break;
     }
     return 0;
