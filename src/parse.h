@@ -46,6 +46,8 @@ typedef struct sr_value {
     sr_real v[5];            /* FLOAT: v[0]; VECTOR: v[0..2]; COLOUR, PIGMENT: v[0..4] */
     const sr_finish *finish; /* FINISH, TEXTURE: in the declaration it was read
                                 from, or the #declare's own while it is parsed */
+    const struct sr_pattern *pattern;   /* PIGMENT, TEXTURE: a pattern pigment (pattern.h,
+                                in the block: never changed once read), or NULL */
 } sr_value;
 
 struct sr_macro;
@@ -93,6 +95,7 @@ typedef struct sr_obj_node {
     struct sr_obj_node *next;
     sr_object obj;
     sr_material mat;
+    int own_pattern;         /* mat.pattern is this object's copy (its transforms move it) */
 } sr_obj_node;
 
 #if SR_ENABLE_DIRECTIVES
@@ -164,6 +167,11 @@ typedef struct sr_parser {
     int name_next;           /* the next word is a name (#declare X, #ifdef (X)): no call */
 #endif
     sr_light_node *light_head, *light_tail;
+    /* #default { }: what a new pigment, finish and texture start from */
+    int has_default;
+    sr_real default_pigment[5];
+    const struct sr_pattern *default_pattern;
+    sr_finish default_finish;
 } sr_parser;
 
 /* Error reporting: the first error wins; every parse function returns -1
@@ -256,9 +264,27 @@ int sr_fail_keyword(sr_parser *p, const char *unsupported_tail, const char *keyw
 
 /* parse_material.c */
 void sr_default_finish(sr_finish *f);
-int sr_parse_pigment_block(sr_parser *p, sr_real pigment[5]);
+/* pigment[5] and *pattern (NULL: a plain colour) are what the block starts
+ * from and what it leaves */
+int sr_parse_pigment_block(sr_parser *p, sr_real pigment[5], const struct sr_pattern **pattern);
 int sr_parse_finish_block(sr_parser *p, sr_finish *f);
-int sr_parse_texture_block(sr_parser *p, sr_real pigment[5], sr_finish *f);
+int sr_parse_texture_block(sr_parser *p, sr_real pigment[5], const struct sr_pattern **pattern,
+                           sr_finish *f);
+/* what a new pigment, finish or texture starts from: #default's, else
+ * POV-Ray's (black, no pattern; sr_default_finish) */
+void sr_start_pigment(const sr_parser *p, sr_real pigment[5], const struct sr_pattern **pattern);
+void sr_start_finish(const sr_parser *p, sr_finish *f);
+int sr_parse_default(sr_parser *p);   /* after '#default' */
+
+/* parse_pattern.c (SR_ENABLE_PATTERNS) */
+struct sr_pattern;
+int sr_pattern_keyword(const sr_parser *p);          /* its sr_pattern_kind, or -1 */
+int sr_parse_pattern_pigment(sr_parser *p, const struct sr_pattern **out);
+int sr_parse_pattern_modifiers(sr_parser *p, struct sr_pattern *pt);
+int sr_parse_pattern_transform(sr_parser *p, struct sr_pattern *pt);  /* 1: one was read */
+struct sr_pattern *sr_pattern_copy(sr_parser *p, const struct sr_pattern *src);
+int sr_pattern_ready(sr_parser *p, const struct sr_pattern *pt);
+int sr_parse_sky_sphere(sr_parser *p);
 
 /* parse_version.c: #version and the rules that depend on it */
 #define SR_POV_VERSION 370        /* the language version POV-Ray 3.7 reads by default */

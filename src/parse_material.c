@@ -1,6 +1,9 @@
-/* parse_material.c - pigment { }, finish { }, texture { } blocks. */
+/* parse_material.c - pigment { }, finish { }, texture { } blocks, #default. */
 #include "parse.h"
 #include "util.h"
+#if SR_ENABLE_PATTERNS
+#include "pattern.h"
+#endif
 
 #if SR_ENABLE_PARSER   /* sr_config.h: 0 leaves the parser out */
 
@@ -59,28 +62,74 @@ static int sr_unsupported_here(sr_parser *p, const char *block)
     }
 }
 
-int sr_parse_pigment_block(sr_parser *p, sr_real pigment[5])
+void sr_start_pigment(const sr_parser *p, sr_real pigment[5], const struct sr_pattern **pattern)
+{
+    int i;
+    for (i = 0; i < 5; i++)
+        pigment[i] = p->has_default ? p->default_pigment[i] : 0;
+    *pattern = p->has_default ? p->default_pattern : 0;
+}
+
+void sr_start_finish(const sr_parser *p, sr_finish *f)
+{
+    if (p->has_default)
+        *f = p->default_finish;
+    else
+        sr_default_finish(f);
+}
+
+static int sr_is_pattern_word(const sr_parser *p)
+{
+    return sr_is_word(p, "checker") || sr_is_word(p, "gradient") || sr_is_word(p, "hexagon") ||
+           sr_is_word(p, "brick");
+}
+
+int sr_parse_pigment_block(sr_parser *p, sr_real pigment[5], const struct sr_pattern **pattern)
 {
     sr_value base;
     int i;
     SR_TRY(sr_expect_punct(p, '{'));
     SR_TRY(sr_enter(p));
-    if (sr_block_base(p, SR_V_PIGMENT, &base))
+    if (sr_block_base(p, SR_V_PIGMENT, &base)) {
         for (i = 0; i < 5; i++)
             pigment[i] = base.v[i];
+        *pattern = base.pattern;
+    }
     while (!sr_is_punct(p, '}')) {
         sr_value c;
+        if (sr_is_pattern_word(p)) {
+#if SR_ENABLE_PATTERNS
+            SR_TRY(sr_parse_pattern_pigment(p, pattern));
+            break;               /* the pattern read the block up to its '}' */
+#else
+            return sr_fail(p, SR_ERR_UNSUPPORTED, "pattern pigments were compiled out (SR_ENABLE_PATTERNS=0)",
+                           "", "");
+#endif
+        }
+#if SR_ENABLE_PATTERNS
+        if (*pattern) {
+            /* a declared pattern's modifiers: on this block's own copy */
+            struct sr_pattern *own = sr_pattern_copy(p, *pattern);
+            if (!own)
+                return -1;
+            SR_TRY(sr_parse_pattern_modifiers(p, own));
+            *pattern = own;
+            break;
+        }
+#endif
         if (p->tok.kind == SR_TOK_WORD && !sr_is_word(p, "color") && !sr_is_word(p, "colour") &&
             !sr_is_word(p, "rgb") && !sr_is_word(p, "rgbf") && !sr_is_word(p, "rgbt") &&
             !sr_is_word(p, "rgbft") && !sr_is_word(p, "red") && !sr_is_word(p, "green") &&
             !sr_is_word(p, "blue") && !sr_is_word(p, "filter") && !sr_is_word(p, "transmit") &&
             sr_is_keyword(p->tok.text, p->tok.len))
-            return sr_unsupported_here(p, "' in a pigment (only plain colours are supported)");
+            return sr_unsupported_here(p, "' in a pigment (plain colours and checker, gradient, "
+                                       "hexagon, brick are supported)");
         if (sr_is_word(p, "color") || sr_is_word(p, "colour"))
             sr_next(p);
         SR_TRY(sr_parse_colour(p, &c));
         for (i = 0; i < 5; i++)
             pigment[i] = c.v[i];
+        *pattern = 0;            /* a colour: a plain pigment again */
     }
     sr_next(p);
     sr_leave(p);
@@ -167,7 +216,7 @@ int sr_parse_finish_block(sr_parser *p, sr_finish *f)
     return 0;
 }
 
-int sr_parse_texture_block(sr_parser *p, sr_real pigment[5], sr_finish *f)
+int sr_parse_texture_block(sr_parser *p, sr_real pigment[5], const struct sr_pattern **pattern, sr_finish *f)
 {
     sr_value base;
     int i;
@@ -176,12 +225,13 @@ int sr_parse_texture_block(sr_parser *p, sr_real pigment[5], sr_finish *f)
     if (sr_block_base(p, SR_V_TEXTURE, &base)) {
         for (i = 0; i < 5; i++)
             pigment[i] = base.v[i];
+        *pattern = base.pattern;
         *f = *base.finish;
     }
     while (!sr_is_punct(p, '}')) {
         if (sr_is_word(p, "pigment")) {
             sr_next(p);
-            SR_TRY(sr_parse_pigment_block(p, pigment));
+            SR_TRY(sr_parse_pigment_block(p, pigment, pattern));
         } else if (sr_is_word(p, "finish")) {
             sr_next(p);
             SR_TRY(sr_parse_finish_block(p, f));
@@ -191,6 +241,45 @@ int sr_parse_texture_block(sr_parser *p, sr_real pigment[5], sr_finish *f)
     }
     sr_next(p);
     sr_leave(p);
+    return 0;
+}
+
+/* #default { pigment { } finish { } texture { } } (after '#default'): what
+ * every later pigment, finish and texture starts from (POV-Ray's meaning:
+ * an object, a #declare or a block of its own). */
+int sr_parse_default(sr_parser *p)
+{
+    sr_real pig[5];
+    const struct sr_pattern *pat;
+    sr_finish f;
+    sr_start_pigment(p, pig, &pat);
+    sr_start_finish(p, &f);
+    SR_TRY(sr_expect_punct(p, '{'));
+    SR_TRY(sr_enter(p));
+    while (!sr_is_punct(p, '}')) {
+        if (sr_is_word(p, "pigment")) {
+            sr_next(p);
+            SR_TRY(sr_parse_pigment_block(p, pig, &pat));
+        } else if (sr_is_word(p, "finish")) {
+            sr_next(p);
+            SR_TRY(sr_parse_finish_block(p, &f));
+        } else if (sr_is_word(p, "texture")) {
+            sr_next(p);
+            SR_TRY(sr_parse_texture_block(p, pig, &pat, &f));
+        } else {
+            return sr_unsupported_here(p, "' in #default (pigment, finish and texture are supported)");
+        }
+    }
+    sr_next(p);
+    sr_leave(p);
+    {
+        int i;
+        for (i = 0; i < 5; i++)
+            p->default_pigment[i] = pig[i];
+    }
+    p->default_pattern = pat;
+    p->default_finish = f;
+    p->has_default = 1;
     return 0;
 }
 

@@ -2,6 +2,9 @@
 #include "parse.h"
 #include "util.h"
 #include "warn.h"
+#if SR_ENABLE_PATTERNS
+#include "pattern.h"
+#endif
 
 #if SR_ENABLE_PARSER   /* sr_config.h: 0 leaves the parser out */
 
@@ -62,20 +65,21 @@ static int sr_parse_declare(sr_parser *p)
     if (sr_is_word(p, "pigment")) {
         sr_next(p);
         v.kind = SR_V_PIGMENT;
-        v.v[0] = v.v[1] = v.v[2] = 0;
-        SR_TRY(sr_parse_pigment_block(p, v.v));
+        sr_start_pigment(p, v.v, &v.pattern);
+        SR_TRY(sr_parse_pigment_block(p, v.v, &v.pattern));
     } else if (sr_is_word(p, "finish")) {
         sr_next(p);
         v.kind = SR_V_FINISH;
         v.finish = &f;
-        sr_default_finish(&f);
+        sr_start_finish(p, &f);
         SR_TRY(sr_parse_finish_block(p, &f));
     } else if (sr_is_word(p, "texture")) {
         sr_next(p);
         v.kind = SR_V_TEXTURE;
         v.finish = &f;
-        sr_default_finish(&f);
-        SR_TRY(sr_parse_texture_block(p, v.v, &f));
+        sr_start_pigment(p, v.v, &v.pattern);
+        sr_start_finish(p, &f);
+        SR_TRY(sr_parse_texture_block(p, v.v, &v.pattern, &f));
     } else if (p->tok.kind == SR_TOK_WORD && sr_is_unsupported_keyword(p->tok.text, p->tok.len) &&
                !sr_is_builtin_word(p->tok.text, p->tok.len)) {
         return sr_unsupported_word(p, "a value");
@@ -179,6 +183,15 @@ static int sr_parse_directive(sr_parser *p)
     }
     sr_sb_init(&sb, name, sizeof name);
     sr_sb_putn(&sb, p->tok.text, p->tok.len > SR_MAX_IDENT ? SR_MAX_IDENT : p->tok.len);
+    if (sr_streq_n(p->tok.text, p->tok.len, "default")) {
+#if SR_ENABLE_DEFAULT
+        sr_version_before_statement(p);
+        sr_next(p);
+        return sr_parse_default(p);
+#else
+        return sr_fail(p, SR_ERR_UNSUPPORTED, "directive '#default' was compiled out (SR_ENABLE_DEFAULT=0)", "", "");
+#endif
+    }
 #if !SR_ENABLE_DIRECTIVES
     {
         static const char *const flow[] = { "if", "ifdef", "ifndef", "else", "elseif", "end", "while", "for",
@@ -641,15 +654,39 @@ static int sr_parse_object_colour(sr_parser *p, sr_obj_node *n, sr_real pig[5], 
 {
     sr_next(p);
     if (texture)
-        SR_TRY(sr_parse_texture_block(p, pig, &n->mat.finish));
+        SR_TRY(sr_parse_texture_block(p, pig, &n->mat.pattern, &n->mat.finish));
     else
-        SR_TRY(sr_parse_pigment_block(p, pig));
+        SR_TRY(sr_parse_pigment_block(p, pig, &n->mat.pattern));
+    n->own_pattern = 0;      /* shared with its declaration until a transform moves it */
     n->mat.pigment = sr_rgb3(pig[0], pig[1], pig[2]);
     if (pig[3] != 0 || pig[4] != 0)
         return sr_fail_at(p, SR_ERR_UNSUPPORTED, p->item_line, p->item_col,
                           "transparent pigments (filter, transmit) are not supported", "", "");
     return 0;
 }
+
+#if SR_ENABLE_PATTERNS
+/* An object's translate or scale moves the pattern it already has (POV-Ray
+ * transforms an object's texture with it): on the object's own copy. */
+static int sr_move_pattern(sr_parser *p, sr_obj_node *n, sr_vec3 v, int scale)
+{
+    sr_pattern *own;
+    if (!n->mat.pattern)
+        return 0;
+    if (!n->own_pattern) {
+        own = sr_pattern_copy(p, n->mat.pattern);
+        if (!own)
+            return -1;
+        n->mat.pattern = own;
+        n->own_pattern = 1;
+    }
+    own = (sr_pattern *)(uintptr_t)n->mat.pattern;
+    if ((scale ? sr_pattern_scale(own, v) : sr_pattern_translate(own, v)) < 0)
+        return sr_fail_at(p, SR_ERR_RANGE, p->item_line, p->item_col, "pattern transform out of range",
+                          SR_PARSE_RANGE_TEXT, "");
+    return 0;
+}
+#endif
 
 static int sr_parse_object_modifiers(sr_parser *p, sr_obj_node *n)
 {
@@ -673,19 +710,26 @@ static int sr_parse_object_modifiers(sr_parser *p, sr_obj_node *n)
              * top layer. Every layer is opaque (transparent pigments are
              * refused), so the top layer hides the ones under it: the
              * object shows the last texture alone. */
-            sr_real pig[5] = { 0, 0, 0, 0, 0 };
-            sr_default_finish(&n->mat.finish);
+            sr_real pig[5];
+            sr_start_pigment(p, pig, &n->mat.pattern);
+            sr_start_finish(p, &n->mat.finish);
             SR_TRY(sr_parse_object_colour(p, n, pig, 1));
         } else if (sr_is_word(p, "translate")) {
             sr_vec3 t;
             sr_next(p);
             SR_TRY(sr_parse_vector(p, &t));
             SR_TRY(sr_apply_translate(p, &n->obj, t));
+#if SR_ENABLE_PATTERNS
+            SR_TRY(sr_move_pattern(p, n, t, 0));
+#endif
         } else if (sr_is_word(p, "scale")) {
             sr_real s = SR_R(1);
             sr_next(p);
             SR_TRY(sr_parse_uniform_scale(p, &s));
             SR_TRY(sr_apply_scale(p, &n->obj, s));
+#if SR_ENABLE_PATTERNS
+            SR_TRY(sr_move_pattern(p, n, sr_v3(s, s, s), 1));
+#endif
         } else if (sr_is_word(p, "no_shadow")) {
             sr_next(p);
             n->obj.no_shadow = 1;
@@ -707,8 +751,13 @@ static int sr_parse_object(sr_parser *p, sr_obj_type type)
         return sr_fail(p, SR_ERR_LIMIT, "more than 65535 objects", "", "");
     n->obj.type = (uint8_t)type;
     n->obj.line = line;
-    n->mat.pigment = sr_rgb3(0, 0, 0);   /* POV-Ray's default pigment is black */
-    sr_default_finish(&n->mat.finish);
+    {
+        /* POV-Ray's default pigment is black, or #default's */
+        sr_real pig[5];
+        sr_start_pigment(p, pig, &n->mat.pattern);
+        n->mat.pigment = sr_rgb3(pig[0], pig[1], pig[2]);
+    }
+    sr_start_finish(p, &n->mat.finish);
     sr_next(p);
     SR_TRY(sr_expect_punct(p, '{'));
     SR_TRY(sr_enter(p));
@@ -781,6 +830,13 @@ static int sr_parse_statement(sr_parser *p)
         return sr_parse_global_settings(p);
     if (sr_is_word(p, "background"))
         return sr_parse_background(p);
+    if (sr_is_word(p, "sky_sphere")) {
+#if SR_ENABLE_PATTERNS
+        return sr_parse_sky_sphere(p);
+#else
+        return sr_fail(p, SR_ERR_UNSUPPORTED, "sky_sphere was compiled out (SR_ENABLE_PATTERNS=0)", "", "");
+#endif
+    }
     return sr_unsupported_word(p, "a statement");
 }
 
@@ -817,6 +873,14 @@ static int sr_collect_objects(sr_parser *p)
         ctx->objects[i] = n->obj;
         ctx->objects[i].material = (uint16_t)i;
         ctx->materials[i] = n->mat;
+#if SR_ENABLE_PATTERNS
+        if (n->mat.pattern) {
+            /* folded for the render; the colour bounds what it can give (fixed_range.c) */
+            if (sr_pattern_ready(p, n->mat.pattern) < 0)
+                return -1;
+            ctx->materials[i].pigment = sr_pattern_bound(n->mat.pattern);
+        }
+#endif
     }
     return 0;
 }

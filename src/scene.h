@@ -24,6 +24,7 @@ typedef struct sr_material {
     /* precomputed at init */
     sr_real specular_exp;    /* 1/roughness */
     int reflective;          /* max(reflection) > 0 */
+    const struct sr_pattern *pattern;   /* a pattern pigment (pattern.h), or NULL: pigment */
 } sr_material;
 
 typedef enum sr_obj_type { SR_OBJ_SPHERE, SR_OBJ_PLANE, SR_OBJ_BOX } sr_obj_type;
@@ -143,6 +144,8 @@ struct sr_context {
     size_t worker_bytes;
     size_t memo_bytes;               /* ceil(n1 n2 / 8) of the largest adaptive light */
     int nworkers;
+    const struct sr_pattern *sky;    /* sky_sphere's pigment: rays that miss take it in
+                                        their direction (pattern.h); NULL: background */
 };
 
 /* The worker area of w (w->slot < ctx->nworkers, ctx->worker_bytes > 0). */

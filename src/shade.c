@@ -17,6 +17,9 @@
  */
 #include "shade.h"
 #include "scene_query.h"
+#if SR_ENABLE_PATTERNS
+#include "pattern.h"
+#endif
 
 #define SR_NDOTL_MIN SR_R(1e-10)
 
@@ -31,15 +34,32 @@ static sr_real sr_far_t(sr_vec3 o)
 }
 #endif
 
+#if SR_ENABLE_PATTERNS
+/* A pattern's colour at a hit point. On a plane the point is first put on
+ * the plane exactly (along its normal: exact for an axis-aligned one), so
+ * a pattern boundary that lies in the plane -- checker's and brick's at
+ * y = 0 on the floor y = 0 -- is decided as POV-Ray's doubles decide it,
+ * not by the hit point's rounding. Boxes are exact on their faces already
+ * (sr_trace). Only patterned materials come here. */
+static sr_rgb sr_pattern_at(const sr_context *ctx, const sr_object *o, const struct sr_pattern *pt, sr_vec3 p)
+{
+    if ((sr_obj_type)o->type == SR_OBJ_PLANE) {
+        sr_vec3 nv = o->g.plane.normal;
+        p = sr_v3_madd(p, nv, o->g.plane.dist - sr_v3_dot(nv, p));
+    }
+    return sr_pattern_colour(pt, p, ctx->scale_log2);
+}
+#endif
+
 /* The light's contribution at a point, before visibility. */
-static sr_rgb sr_light_terms(const sr_material *m, const sr_light *l, sr_vec3 n, sr_vec3 view_d,
-                             sr_vec3 refl_d, sr_vec3 ldir, sr_real ndotl)
+static sr_rgb sr_light_terms(const sr_material *m, sr_rgb pigment, const sr_light *l, sr_vec3 n,
+                             sr_vec3 view_d, sr_vec3 refl_d, sr_vec3 ldir, sr_real ndotl)
 {
     const sr_finish *f = &m->finish;
     sr_rgb c = sr_rgb3(0, 0, 0);
     if (f->diffuse != 0) {
         sr_real k = f->brilliance == SR_R(1) ? ndotl : sr_pow(ndotl, f->brilliance);
-        c = sr_rgb_scale(m->pigment, sr_mul(f->diffuse, k));
+        c = sr_rgb_scale(pigment, sr_mul(f->diffuse, k));
     }
     if (l->shadowless)
         return c;
@@ -89,6 +109,7 @@ static sr_real sr_fade(const sr_light *l, sr_real dist)
 typedef struct sr_sample_shading {
     const sr_material *m;
     const sr_light *l;
+    sr_rgb pigment;
     sr_vec3 p, n, view_d, refl_d;
 } sr_sample_shading;
 
@@ -106,7 +127,7 @@ static sr_rgb sr_shade_sample(void *user, sr_vec3 s)
     if (ndotl < SR_NDOTL_MIN)
         return sr_rgb3(0, 0, 0);
     lc = ss->l->fades ? sr_rgb_scale(ss->l->colour, sr_fade(ss->l, dist)) : ss->l->colour;
-    return sr_rgb_mul(lc, sr_light_terms(ss->m, ss->l, ss->n, ss->view_d, ss->refl_d, ldir, ndotl));
+    return sr_rgb_mul(lc, sr_light_terms(ss->m, ss->pigment, ss->l, ss->n, ss->view_d, ss->refl_d, ldir, ndotl));
 }
 #endif
 
@@ -114,7 +135,13 @@ static sr_rgb sr_shade_point(const sr_context *ctx, sr_worker *w, const sr_ray *
                              sr_vec3 p, sr_vec3 n, const sr_shadow_self *self, const sr_sample_key *key)
 {
     const sr_material *m = &ctx->materials[ctx->objects[hit->obj].material];
-    sr_rgb c = sr_rgb_mul(sr_rgb_mul(m->finish.ambient, m->pigment), ctx->ambient_light);
+#if SR_ENABLE_PATTERNS
+    /* a pattern pigment is a function of the point (pattern.c) */
+    const sr_rgb pigment = m->pattern ? sr_pattern_at(ctx, &ctx->objects[hit->obj], m->pattern, p) : m->pigment;
+#else
+    const sr_rgb pigment = m->pigment;
+#endif
+    sr_rgb c = sr_rgb_mul(sr_rgb_mul(m->finish.ambient, pigment), ctx->ambient_light);
     /* the view ray mirrored about n, for phong */
     sr_vec3 refl_d = sr_v3_madd(r->d, n, -2 * sr_v3_dot(r->d, n));
     int li;
@@ -129,6 +156,7 @@ static sr_rgb sr_shade_point(const sr_context *ctx, sr_worker *w, const sr_ray *
         if (l->area && l->area_illumination) {
             sr_sample_shading ss;
             ss.m = m;
+            ss.pigment = pigment;
             ss.l = l;
             ss.p = p;
             ss.n = n;
@@ -150,9 +178,22 @@ static sr_rgb sr_shade_point(const sr_context *ctx, sr_worker *w, const sr_ray *
         lc = sr_rgb_scale(l->colour, vis);
         if (l->fades)
             lc = sr_rgb_scale(lc, sr_fade(l, dist));
-        c = sr_rgb_add(c, sr_rgb_mul(lc, sr_light_terms(m, l, n, r->d, refl_d, ldir, ndotl)));
+        c = sr_rgb_add(c, sr_rgb_mul(lc, sr_light_terms(m, pigment, l, n, r->d, refl_d, ldir, ndotl)));
     }
     return c;
+}
+
+/* What a ray that hits nothing sees: the sky_sphere in its direction d
+ * (a unit vector), else the background. */
+static sr_rgb sr_miss_colour(const sr_context *ctx, sr_vec3 d)
+{
+#if SR_ENABLE_PATTERNS
+    if (ctx->sky)
+        return sr_pattern_colour(ctx->sky, d, 0);
+#else
+    (void)d;
+#endif
+    return ctx->background;
 }
 
 sr_rgb sr_trace(const sr_context *ctx, sr_worker *w, const sr_ray *primary, const sr_sample_key *key)
@@ -183,7 +224,7 @@ sr_rgb sr_trace(const sr_context *ctx, sr_worker *w, const sr_ray *primary, cons
         int far;
 #endif
         if (!sr_scene_nearest(ctx, &r, skip, &hit)) {
-            total = sr_rgb_add(total, sr_rgb_mul(weight, ctx->background));
+            total = sr_rgb_add(total, sr_rgb_mul(weight, sr_miss_colour(ctx, r.d)));
             break;
         }
         o = &ctx->objects[hit.obj];
@@ -246,7 +287,8 @@ sr_rgb sr_trace(const sr_context *ctx, sr_worker *w, const sr_ray *primary, cons
         weight = sr_rgb_mul(weight, m->finish.reflection);
 #if SR_FIXED
         if (far) {
-            total = sr_rgb_add(total, sr_rgb_mul(weight, ctx->background));
+            total = sr_rgb_add(total, sr_rgb_mul(weight,
+                               sr_miss_colour(ctx, sr_v3_norm(sr_v3_madd(r.d, n, -2 * sr_v3_dot(r.d, n))))));
             break;
         }
 #endif

@@ -30,6 +30,13 @@
 #define SR_ENABLE_DIRECTIVES 1    /* #if #while #for #switch #undef #debug ..., and
                                      comparisons and & | ! ?: in expressions */
 #endif
+#ifndef SR_ENABLE_PATTERNS
+#define SR_ENABLE_PATTERNS 1      /* pattern pigments (checker, gradient, hexagon, brick),
+                                     color_map, their scale/rotate/translate, sky_sphere */
+#endif
+#ifndef SR_ENABLE_DEFAULT
+#define SR_ENABLE_DEFAULT 1       /* #default { pigment finish texture } */
+#endif
 
 /* The scene-text parser (POV-Ray's language). 0 leaves it out: the core
  * then loads only compiled scenes (sr_create_from_blob, made by

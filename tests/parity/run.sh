@@ -266,5 +266,16 @@ for scene in "$here"/directives/*.pov; do
     check "$name" "$scene" "$scene" $MIN_DIRECTIVES
 done
 
+# ---- patterns: checker, gradient + color_map, hexagon, brick, the pattern
+# modifiers, sky_sphere, #default -- one scene per feature in
+# tests/parity/patterns, each >= 60 dB (issue 14's bar). Names are
+# patterns_<file>.
+MIN_PATTERNS=60
+for scene in "$here"/patterns/*.pov; do
+    name=patterns_$(basename "$scene" .pov)
+    wanted "$name" || continue
+    check "$name" "$scene" "$scene" $MIN_PATTERNS
+done
+
 echo "$passed passed, $failed failed"
 (( failed == 0 ))
