@@ -84,6 +84,19 @@ static int sr_is_pattern_word(const sr_parser *p)
            sr_is_word(p, "brick");
 }
 
+#if SR_ENABLE_PATTERNS
+static int sr_is_pattern_modifier(const sr_parser *p)
+{
+    static const char *const words[] = { "scale", "rotate", "translate", "color_map", "colour_map",
+                                         "frequency", "phase", "brick_size", "mortar" };
+    size_t i;
+    for (i = 0; i < sizeof words / sizeof words[0]; i++)
+        if (sr_is_word(p, words[i]))
+            return 1;
+    return 0;
+}
+#endif
+
 int sr_parse_pigment_block(sr_parser *p, sr_real pigment[5], const struct sr_pattern **pattern)
 {
     sr_value base;
@@ -107,8 +120,9 @@ int sr_parse_pigment_block(sr_parser *p, sr_real pigment[5], const struct sr_pat
 #endif
         }
 #if SR_ENABLE_PATTERNS
-        if (*pattern) {
-            /* a declared pattern's modifiers: on this block's own copy */
+        if (*pattern && sr_is_pattern_modifier(p)) {
+            /* the pattern it starts from (declared, #default's, the
+             * object's own) modified: on this block's own copy */
             struct sr_pattern *own = sr_pattern_copy(p, *pattern);
             if (!own)
                 return -1;
