@@ -160,16 +160,16 @@ static int sr_fold_row(sr_pattern *pt, int i, sr_real k, sr_real add, int divide
     return 0;
 }
 
-/* checker's floor(x + tol): POV-Ray's 3.7 tolerance, measured (0.001, its
- * older SMALL_TOLERANCE, gives 41 dB on tests/parity/patterns/checker.pov,
- * 1e-6 gives 62 dB): it keeps a floor at y = 0 on one side. Fixed point:
- * 4 steps, a hit point's rounding on such a plane. */
+/* checker's floor(x + tol) and brick's (p + tol + mortar): POV-Ray 3.7's
+ * tolerance, measured (0.001, its older SMALL_TOLERANCE, gives 41 dB on
+ * tests/parity/patterns/checker.pov and 43 on brick.pov; 1e-6 gives 62 and
+ * 102): it keeps a face at a pattern boundary (a floor at y = 0) on one
+ * side. Fixed point: 4 steps, more than a hit point's rounding on it. */
 #if SR_FIXED
 #define SR_PAT_TOL ((sr_real)4)
 #else
 #define SR_PAT_TOL SR_R(1e-6)
 #endif
-#define SR_BRICK_TOL SR_R(0.000001)
 #define SR_HEX_ZSTEP SR_R(0.866025404)       /* sqrt(3)/2, as POV-Ray writes it */
 #define SR_TRY_PAT(e) do { if ((e) < 0) return -1; } while (0)
 
@@ -206,7 +206,7 @@ int sr_pattern_finish(sr_pattern *pt)
         break;
     case SR_PAT_BRICK: {
         const sr_real *size = &pt->brick_size.x;
-        sr_real fudge = SR_BRICK_TOL + pt->mortar;
+        sr_real fudge = SR_PAT_TOL + pt->mortar;
         for (i = 0; i < 3; i++) {
             SR_TRY_PAT(sr_fold_row(pt, i, size[i], fudge, 1));
             if (sr_real_op_within('/', pt->mortar, size[i], SR_PAT_T_MAX, &(&pt->mortar_frac.x)[i]) < 0)
