@@ -27,9 +27,15 @@ sr_pattern *sr_pattern_copy(sr_parser *p, const sr_pattern *src)
     return pt;
 }
 
+#if SR_FIXED
+#define SR_PATTERN_RANGE_TEXT " (fixed point: a pattern scaled down by at most 1/256, moved by at most 16383)"
+#else
+#define SR_PATTERN_RANGE_TEXT ""
+#endif
+
 static int sr_pattern_range(sr_parser *p, int line, int col)
 {
-    return sr_fail_at(p, SR_ERR_RANGE, line, col, "pattern transform out of range", SR_PARSE_RANGE_TEXT, "");
+    return sr_fail_at(p, SR_ERR_RANGE, line, col, "pattern transform out of range", SR_PATTERN_RANGE_TEXT, "");
 }
 
 /* scale, rotate, translate: 1 if the current word was one (and applied) */
@@ -268,7 +274,7 @@ int sr_pattern_ready(sr_parser *p, const sr_pattern *pt)
 {
     if (sr_pattern_finish((sr_pattern *)(uintptr_t)pt) < 0)
         return sr_fail_at(p, SR_ERR_RANGE, pt->line, pt->col,
-                          "pattern out of range after its transforms", SR_PARSE_RANGE_TEXT, "");
+                          "pattern out of range after its transforms", SR_PATTERN_RANGE_TEXT, "");
     return 0;
 }
 

@@ -683,7 +683,7 @@ static int sr_move_pattern(sr_parser *p, sr_obj_node *n, sr_vec3 v, int scale)
     own = (sr_pattern *)(uintptr_t)n->mat.pattern;
     if ((scale ? sr_pattern_scale(own, v) : sr_pattern_translate(own, v)) < 0)
         return sr_fail_at(p, SR_ERR_RANGE, p->item_line, p->item_col, "pattern transform out of range",
-                          SR_PARSE_RANGE_TEXT, "");
+                          SR_FIXED ? " (fixed point: a pattern scaled down by at most 1/256)" : "", "");
     return 0;
 }
 #endif

@@ -4,6 +4,8 @@
 #   - fixed vs float on every bundled scene (>= 40 dB, >= 38 dB with focal blur)
 #   - fixed vs float on the area-light parity scenes, tests/parity/area (>= 40 dB)
 #   - fixed vs float on tests/parity/directives/functions.pov (>= 40 dB)
+#   - fixed vs float on tests/parity/patterns (>= 45 dB, 33 with a far plane);
+#     a pattern fixed point cannot evaluate is refused at load
 #   - range: the balls scene scaled x100 and x0.01 (fixed within 35 dB of float)
 #   - a scene fixed point cannot represent fails at load, naming value and line
 #   - shadow acne at grazing light on a sphere, a plane and a box, both maths
@@ -76,6 +78,49 @@ for scene in "$top"/tests/parity/directives/functions.pov; do
         bad "scene-$name" "render failed: $(cat "$out/$name.fixed.err" "$out/$name.float.err")"
     fi
 done
+# ---- patterns (tests/parity/patterns): fixed vs float. The scenes whose
+# floor is a bounded box: >= 45 dB. Those with an infinite patterned plane
+# (checker, hexagon, modifiers): >= 33 dB -- at the horizon a pixel covers
+# many squares and which one its centre lands on depends on the hit point's
+# last bits (Q16.16 there is 2^-16 of ~10^3 units), so those pixels differ
+# by a whole colour; everything nearer agrees.
+for scene in "$top"/tests/parity/patterns/*.pov; do
+    name=patterns.$(basename "$scene" .pov)
+    min=45
+    grep -q '^plane' "$scene" && min=33
+    if render "$name.float" float "$scene" -W 320 -H 240 && render "$name.fixed" fixed "$scene" -W 320 -H 240; then
+        psnr_at_least "scene-$name" "$out/$name.fixed.ppm" "$out/$name.float.ppm" $min
+    else
+        bad "scene-$name" "render failed: $(cat "$out/$name.fixed.err" "$out/$name.float.err")"
+    fi
+done
+# a pattern whose folded transform leaves what fixed point evaluates (a
+# scale under 1/256: |M| > 256) is refused at load at the scale's
+# line:col; float renders it. A pattern of scale 0.01 on a plane seen to the
+# horizon (q up to ~10^6: only 64 bits hold it) renders in both maths.
+pat_small=$out/pattern_small.pov
+printf '%s\n' 'camera { location <0, 1, -3> look_at 0 }' 'light_source { <2, 5, -3> rgb 1 }' \
+    'plane { y, 0 pigment { checker rgb 1, rgb 0 scale 0.001 } }' > "$pat_small"
+if render pattern_small.fixed fixed "$pat_small" -W 32 -H 24; then
+    bad "pattern-range-refused" "fixed point rendered a pattern scaled by 0.001"
+elif grep -q 'pattern_small.pov:3:45: pattern transform out of range' "$out/pattern_small.fixed.err"; then
+    ok "pattern-range-refused" "$(cat "$out/pattern_small.fixed.err")"
+else
+    bad "pattern-range-refused" "$(cat "$out/pattern_small.fixed.err")"
+fi
+if render pattern_small.float float "$pat_small" -W 32 -H 24; then
+    ok "pattern-range-float"
+else
+    bad "pattern-range-float" "$(cat "$out/pattern_small.float.err")"
+fi
+pat_far=$out/pattern_far.pov
+printf '%s\n' 'camera { location <0, 1, -3> look_at <0, 0.9, 0> }' 'light_source { <2, 5, -3> rgb 1 }' \
+    'plane { y, 0 pigment { gradient x color_map { [0 rgb 1] [1 rgb 0] } scale 0.01 } }' > "$pat_far"
+if render pattern_far.fixed fixed "$pat_far" -W 64 -H 48 && render pattern_far.float float "$pat_far" -W 64 -H 48; then
+    ok "pattern-far-plane"
+else
+    bad "pattern-far-plane" "$(cat "$out/pattern_far.fixed.err" "$out/pattern_far.float.err")"
+fi
 
 # ---- range: the same picture at x1, x100, x0.01 ----------------------------
 for s in 1 100 0.01; do
