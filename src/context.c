@@ -9,6 +9,9 @@
 #include "scene_blob.h"
 #include "plan.h"
 #include "util.h"
+#if SR_ENABLE_PATTERNS
+#include "pattern.h"
+#endif
 
 static sr_status (sr_set_error)(sr_error *err, sr_status st, const char *file, const char *a, const char *b)
 {
@@ -289,6 +292,27 @@ int sr_blob_probe(const void *data, size_t len)
     return b && len >= 4 && b[0] == 'S' && b[1] == 'R' && b[2] == 'B' && b[3] == 'L';
 }
 
+#if SR_ENABLE_PATTERNS
+/* Compiled scenes do not hold pattern pigments or a sky_sphere (the blob
+ * format has no room for them): refused at the first one's line:col. */
+static sr_status sr_refuse_patterns(const sr_context *ctx, const char *file, sr_error *err)
+{
+    const struct sr_pattern *pt = ctx->sky;
+    int i;
+    for (i = 0; !pt && i < ctx->nmaterials; i++)
+        pt = ctx->materials[i].pattern;
+    if (!pt)
+        return SR_OK;
+    sr_set_error(err, SR_ERR_UNSUPPORTED, file,
+                 "compiled scenes cannot hold pattern pigments or a sky_sphere: load the scene text", 0);
+    if (err) {
+        err->line = pt->line;
+        err->col = pt->col;
+    }
+    return SR_ERR_UNSUPPORTED;
+}
+#endif
+
 sr_status sr_compile(void *mem, size_t mem_size, const sr_config *cfg, const char *text, size_t len,
                      const char *file, const void *prev, size_t prev_len,
                      const unsigned char **blob, size_t *blob_len, sr_error *err)
@@ -315,6 +339,10 @@ sr_status sr_compile(void *mem, size_t mem_size, const sr_config *cfg, const cha
                                 : "prev already holds this math's section", 0);
     }
     st = sr_parse_or_refuse(ctx, text ? text : "", len, file, err);
+#if SR_ENABLE_PATTERNS
+    if (st == SR_OK)
+        st = sr_refuse_patterns(ctx, file, err);
+#endif
     if (st == SR_OK) {
         /* the scene as parsed, before sr_scene_prepare changes it */
         n = sr_blob_write_section(ctx, 0, 0);
