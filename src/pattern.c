@@ -22,10 +22,11 @@
 
 #if SR_FIXED
 #define SR_PAT_M_MAX SR_R(256)      /* |folded matrix entry|: 2^24 steps, so 3 products stay < 2^57 */
+#define SR_PAT_T_MAX SR_R(16383)    /* |translation| in pattern space */
 #else
 #define SR_PAT_M_MAX SR_R(1.0e15)
+#define SR_PAT_T_MAX SR_R(1.0e15)
 #endif
-#define SR_PAT_T_MAX SR_R(16383)    /* |translation| in pattern space */
 
 void sr_pattern_init(sr_pattern *pt, sr_pattern_kind kind)
 {

@@ -1684,6 +1684,95 @@ c_many_spheres_loop_is_literal() {
     [[ $(stat_of "$d/keep40.err" objects) == 41 ]] || { fail_ "Keep = 40: objects=$(stat_of "$d/keep40.err" objects), expected 41"; return 1; }
 }
 
+# ---- patterns (checker, gradient, hexagon, brick, color_map, sky_sphere):
+# bad and hostile input ends in one clear error at its line:col, fast
+
+# SCENE-BODY EXPECTED-REGEX: the scene (after a camera and a light on lines
+# 1-2) must fail with exit 2 and a message matching the regex
+pattern_error_case() {
+    local d=$1 body=$2 want=$3
+    printf 'camera { location <0, 1, -4> look_at 0 }\nlight_source { <2, 4, -3> rgb 1 }\n%s\n' "$body" > "$d/p.pov"
+    sr "$d/out" "$d/err" -q -W 32 -H 24 -o "$d/out.ppm" "$d/p.pov"
+    expect_rc 2 "$d/err" || return 1
+    [[ ! -e "$d/out.ppm" ]] || { fail_ "a failed load wrote $d/out.ppm"; return 1; }
+    grep -qE "^scanray: $d/p.pov:$want" "$d/err" || { fail_ "expected 'p.pov:$want', got: $(first_line "$d/err")"; return 1; }
+    why=$(first_line "$d/err" | sed "s#$d/##")
+}
+c_patterns_map_too_long() {
+    local d=$1 map="" i
+    for ((i = 0; i < 257; i++)); do map+="[0.5 rgb 1] "; done
+    pattern_error_case "$d" "plane { y, 0 pigment { gradient x color_map { $map } } }" \
+        "3:[0-9]+: more than 256 color_map entries"
+}
+c_patterns_map_decreasing() {
+    pattern_error_case "$1" $'plane { y, 0 pigment { gradient x color_map {\n [0.6 rgb 1] [0.2 rgb 0] } } }' \
+        "4:14: color_map values must not decrease"
+}
+c_patterns_map_old_syntax() {   # [v1 v2 color c1 color c2] (POV-Ray 2) is refused
+    pattern_error_case "$1" "plane { y, 0 pigment { gradient x color_map { [0 0.5 rgb 1 rgb 0] } } }" \
+        "3:[0-9]+: expected a colour in a color_map entry"
+}
+c_patterns_map_on_checker() {
+    pattern_error_case "$1" "plane { y, 0 pigment { checker color_map { [0 rgb 1] } } }" \
+        "3:[0-9]+: a color_map is for gradient"
+}
+c_patterns_scale_zero() {
+    pattern_error_case "$1" "plane { y, 0 pigment { checker scale <1, 0, 1> } }" "3:32: scale by zero"
+}
+c_patterns_gradient_zero() {
+    pattern_error_case "$1" "plane { y, 0 pigment { gradient <0, 0, 0> } }" "3:24: gradient vector must not be zero"
+}
+c_patterns_turbulence() {   # turbulence is not implemented: refused, not ignored
+    pattern_error_case "$1" "plane { y, 0 pigment { checker turbulence 0.5 } }" \
+        "3:32: unsupported keyword 'turbulence'"
+}
+c_patterns_too_many_colours() {
+    pattern_error_case "$1" "plane { y, 0 pigment { checker rgb 1, rgb 0, rgb 0.5 } }" \
+        "3:[0-9]+: a colour after the pattern's own list"
+}
+c_patterns_transparent() {
+    pattern_error_case "$1" "plane { y, 0 pigment { checker rgbt <1, 1, 1, 0.5> } }" \
+        "3:[0-9]+: transparent pigments"
+}
+c_patterns_sky_without_pigment() {
+    pattern_error_case "$1" "sky_sphere { }" "3:1: a sky_sphere needs a pigment"
+}
+c_patterns_brick_size_negative() {
+    pattern_error_case "$1" "plane { y, 0 pigment { brick brick_size <1, -1, 1> } }" "3:30: brick_size must be positive"
+}
+c_patterns_nested_map_entries() {   # '[' nested past the parser's depth limit
+    local d=$1 deep=""
+    deep=$(printf '[%.0s' $(seq 1 200))
+    pattern_error_case "$d" "plane { y, 0 pigment { gradient x color_map { $deep } } }" "3:[0-9]+: "
+}
+c_patterns_compile_refused() {   # compiled scenes have no room for patterns
+    local d=$1
+    printf 'camera { location <0, 1, -4> look_at 0 }\nlight_source { <2, 4, -3> rgb 1 }\nplane { y, 0 pigment { hexagon } }\n' > "$d/p.pov"
+    sr "$d/out" "$d/err" -q --compile -o "$d/p.blob" "$d/p.pov"
+    expect_rc 2 "$d/err" || return 1
+    [[ ! -e "$d/p.blob" ]] || { fail_ "--compile wrote $d/p.blob"; return 1; }
+    grep -qE "^scanray: $d/p.pov:3:24: compiled scenes cannot hold pattern pigments" "$d/err" ||
+        { fail_ "got: $(first_line "$d/err")"; return 1; }
+    why=$(first_line "$d/err" | sed "s#$d/##")
+}
+c_patterns_many_objects() {   # 5000 patterned spheres from a #while: a declared
+    # pattern is shared, not copied, so it loads in the default block and renders
+    local d=$1
+    cat > "$d/p.pov" <<'POV'
+camera { location <0, 1, -40> look_at 0 }
+light_source { <2, 40, -30> rgb 1 }
+#declare P = pigment { checker rgb 1, rgb 0 scale 0.2 }
+#declare I = 0;
+#while (I < 5000)
+  sphere { <mod(I, 100) - 50, div(I, 100) - 25, 0>, 0.4 pigment { P } }
+  #declare I = I + 1;
+#end
+POV
+    sr "$d/out.ppm" "$d/err" -q -W 32 -H 24 "$d/p.pov"
+    expect_rc 0 "$d/err" || return 1
+    expect_ppm "$d/out.ppm" 32 24 || return 1
+}
+
 # ---- run ----------------------------------------------------------------------------
 
 pass=0

@@ -13,7 +13,8 @@ mkdir -p "$work/corpus" "$work/crashes"
 if [ -n "${SR_FUZZ_SEEDS:-}" ]; then   # another target's seeds (compiled scenes)
     cp "$SR_FUZZ_SEEDS"/* "$here"/regressions-blob/* "$work/corpus/" 2>/dev/null
 else
-    cp "$here"/../../scenes/*.pov "$here"/../parity/directives/*.pov "$here"/regressions/* "$work/corpus/" 2>/dev/null
+    cp "$here"/../../scenes/*.pov "$here"/../parity/directives/*.pov "$here"/../parity/patterns/*.pov \
+       "$here"/regressions/* "$work/corpus/" 2>/dev/null
 fi
 "$fuzzer" -max_total_time="$seconds" -max_len=8192 -timeout=10 -rss_limit_mb=2048 \
     -artifact_prefix="$work/crashes/" -print_final_stats=1 "$work/corpus" >"$work/fuzz.log" 2>&1
