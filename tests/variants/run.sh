@@ -1,8 +1,9 @@
 #!/usr/bin/env bash
 # tests/variants/run.sh - every combination of the core's feature switches
 # (SR_ENABLE_AREA_LIGHTS, SR_ENABLE_DOF, SR_ENABLE_REFLECTION; and
-# SR_ENABLE_DIRECTIVES=0 on its own and SR_ENABLE_PARSER=0 with compiled
-# scenes, at the end), built with
+# SR_ENABLE_DIRECTIVES=0 on its own, SR_ENABLE_PATTERNS=0 with
+# SR_ENABLE_DEFAULT=0, and SR_ENABLE_PARSER=0 with compiled scenes, at the
+# end), built with
 # -Werror like libfixmath's variant builds, each checked against the full
 # build on every bundled scene, in float and in fixed point:
 #   - a scene that needs a compiled-out feature is refused with exit 2 and
@@ -129,6 +130,45 @@ else
             else bad "$tag $name: expected exit 2 'compiled out', got exit $rc: $(head -c 300 "$out/err.txt")"; fi
             continue
         fi
+        for math in float fixed; do
+            img="$out/$tag.$name.$math.ppm"
+            "$cli" -q --math $math -W $W -H $H -o "$img" "$scene" 2> "$out/err.txt"
+            rc=$?
+            if (( rc == 0 )) && cmp -s "$img" "$out/$name.full.$math.ppm"; then
+                ok
+            else
+                bad "$tag $name $math: exit $rc or an image unlike the full build's: $(head -c 300 "$out/err.txt")"
+            fi
+        done
+    done
+fi
+# SR_ENABLE_PATTERNS=0 and SR_ENABLE_DEFAULT=0 (one build): every scene of
+# tests/parity/patterns is refused at a line:col with "compiled out"; every
+# bundled scene renders byte for byte as the full build renders it.
+tag=patterns0-default0
+if [[ "${VARIANTS_PARSER_ONLY:-0}" == 1 ]]; then :
+elif ! make -s -C "$root" O="$out/$tag" WERROR=1 SR_CONFIG_FLAGS="-DSR_ENABLE_PATTERNS=0 -DSR_ENABLE_DEFAULT=0" \
+        "$out/$tag/host/scanray" > "$out/$tag.build.log" 2>&1; then
+    bad "$tag: does not build with -Werror (see $out/$tag.build.log)"
+    sed -n '1,20p' "$out/$tag.build.log"
+else
+    ok
+    cli=$out/$tag/host/scanray
+    for scene in "$root"/tests/parity/patterns/*.pov; do
+        name=$(basename "$scene" .pov)
+        rm -f "$out/$tag.$name.ppm"
+        "$cli" -q -W $W -H $H -o "$out/$tag.$name.ppm" "$scene" 2> "$out/err.txt"
+        rc=$?
+        if (( rc == 2 )) && grep -qE "$name\.pov:[1-9][0-9]*:[1-9][0-9]*: .*compiled out \(SR_ENABLE_(PATTERNS|DEFAULT)=0\)" \
+                "$out/err.txt" && [[ ! -e "$out/$tag.$name.ppm" ]]; then
+            ok
+        else
+            bad "$tag $name: expected exit 2 with FILE:LINE:COL 'compiled out', got exit $rc: $(head -c 300 "$out/err.txt")"
+        fi
+    done
+    for scene in "$root"/scenes/*.pov; do
+        name=$(basename "$scene" .pov)
+        [[ -e "$out/$name.full.float.ppm" ]] || continue
         for math in float fixed; do
             img="$out/$tag.$name.$math.ppm"
             "$cli" -q --math $math -W $W -H $H -o "$img" "$scene" 2> "$out/err.txt"
