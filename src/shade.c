@@ -52,14 +52,14 @@ static sr_rgb sr_pattern_at(const sr_context *ctx, const sr_object *o, const str
 #endif
 
 /* The light's contribution at a point, before visibility. */
-static sr_rgb sr_light_terms(const sr_material *m, sr_rgb pigment, const sr_light *l, sr_vec3 n,
+static sr_rgb sr_light_terms(const sr_material *m, const sr_rgb *pigment, const sr_light *l, sr_vec3 n,
                              sr_vec3 view_d, sr_vec3 refl_d, sr_vec3 ldir, sr_real ndotl)
 {
     const sr_finish *f = &m->finish;
     sr_rgb c = sr_rgb3(0, 0, 0);
     if (f->diffuse != 0) {
         sr_real k = f->brilliance == SR_R(1) ? ndotl : sr_pow(ndotl, f->brilliance);
-        c = sr_rgb_scale(pigment, sr_mul(f->diffuse, k));
+        c = sr_rgb_scale(*pigment, sr_mul(f->diffuse, k));
     }
     if (l->shadowless)
         return c;
@@ -109,7 +109,7 @@ static sr_real sr_fade(const sr_light *l, sr_real dist)
 typedef struct sr_sample_shading {
     const sr_material *m;
     const sr_light *l;
-    sr_rgb pigment;
+    const sr_rgb *pigment;
     sr_vec3 p, n, view_d, refl_d;
 } sr_sample_shading;
 
@@ -135,13 +135,17 @@ static sr_rgb sr_shade_point(const sr_context *ctx, sr_worker *w, const sr_ray *
                              sr_vec3 p, sr_vec3 n, const sr_shadow_self *self, const sr_sample_key *key)
 {
     const sr_material *m = &ctx->materials[ctx->objects[hit->obj].material];
+    /* the material's colour, read in place; a pattern pigment is a
+     * function of the point (pattern.c), computed into pattern_colour */
+    const sr_rgb *pigment = &m->pigment;
 #if SR_ENABLE_PATTERNS
-    /* a pattern pigment is a function of the point (pattern.c) */
-    const sr_rgb pigment = m->pattern ? sr_pattern_at(ctx, &ctx->objects[hit->obj], m->pattern, p) : m->pigment;
-#else
-    const sr_rgb pigment = m->pigment;
+    sr_rgb pattern_colour;
+    if (m->pattern) {
+        pattern_colour = sr_pattern_at(ctx, &ctx->objects[hit->obj], m->pattern, p);
+        pigment = &pattern_colour;
+    }
 #endif
-    sr_rgb c = sr_rgb_mul(sr_rgb_mul(m->finish.ambient, pigment), ctx->ambient_light);
+    sr_rgb c = sr_rgb_mul(sr_rgb_mul(m->finish.ambient, *pigment), ctx->ambient_light);
     /* the view ray mirrored about n, for phong */
     sr_vec3 refl_d = sr_v3_madd(r->d, n, -2 * sr_v3_dot(r->d, n));
     int li;
