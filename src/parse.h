@@ -36,7 +36,8 @@ typedef enum sr_value_kind {
     SR_V_COLOUR,     /* 5 components: r g b filter transmit */
     SR_V_PIGMENT,
     SR_V_FINISH,
-    SR_V_TEXTURE
+    SR_V_TEXTURE,
+    SR_V_COLOR_MAP   /* pattern: a holder whose map and nmap are the declared color_map */
 } sr_value_kind;
 
 /* Small on purpose: the expression parser's recursion keeps one or two in
@@ -285,6 +286,7 @@ int sr_parse_pattern_transform(sr_parser *p, struct sr_pattern *pt);  /* 1: one 
 struct sr_pattern *sr_pattern_copy(sr_parser *p, const struct sr_pattern *src);
 int sr_pattern_ready(sr_parser *p, const struct sr_pattern *pt);
 int sr_parse_sky_sphere(sr_parser *p);
+int sr_parse_declared_color_map(sr_parser *p, sr_value *v);   /* #declare M = color_map { } */
 
 /* parse_version.c: #version and the rules that depend on it */
 #define SR_POV_VERSION 370        /* the language version POV-Ray 3.7 reads by default */

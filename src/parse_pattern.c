@@ -134,6 +134,20 @@ static int sr_parse_color_map(sr_parser *p, sr_pattern *pt)
     sr_next(p);
     SR_TRY(sr_expect_punct(p, '{'));
     SR_TRY(sr_enter(p));
+    if (p->tok.kind == SR_TOK_WORD) {
+        /* color_map { M }: a declared map, shared */
+        const sr_decl *d = sr_lookup(p, p->tok.text, p->tok.len);
+        if (d && d->value.kind == SR_V_COLOR_MAP) {
+            pt->map = d->value.pattern->map;
+            pt->nmap = d->value.pattern->nmap;
+            sr_next(p);
+            if (!sr_is_punct(p, '}'))
+                return sr_fail_token(p, "'}' after a declared color_map (entries cannot be added to it)");
+            sr_next(p);
+            sr_leave(p);
+            return 0;
+        }
+    }
     while (!sr_is_punct(p, '}')) {
         int eline = p->tok.line, ecol = p->tok.col;
         if (!sr_is_punct(p, '['))
@@ -176,6 +190,19 @@ static int sr_parse_color_map(sr_parser *p, sr_pattern *pt)
         map[i++] = n->e;
     pt->map = map;
     pt->nmap = (uint16_t)count;
+    return 0;
+}
+
+/* #declare M = color_map { ... } (the word is current): *v holds it */
+int sr_parse_declared_color_map(sr_parser *p, sr_value *v)
+{
+    sr_pattern *holder = (sr_pattern *)sr_arena_alloc(&p->ctx->arena, sizeof *holder);
+    if (!holder)
+        return sr_fail(p, SR_ERR_NOMEM, "memory block too small for the scene", "", "");
+    sr_pattern_init(holder, SR_PAT_GRADIENT);
+    SR_TRY(sr_parse_color_map(p, holder));
+    v->kind = SR_V_COLOR_MAP;
+    v->pattern = holder;
     return 0;
 }
 

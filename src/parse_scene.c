@@ -80,6 +80,12 @@ static int sr_parse_declare(sr_parser *p)
         sr_start_pigment(p, v.v, &v.pattern);
         sr_start_finish(p, &f);
         SR_TRY(sr_parse_texture_block(p, v.v, &v.pattern, &f));
+    } else if (sr_is_word(p, "color_map") || sr_is_word(p, "colour_map")) {
+#if SR_ENABLE_PATTERNS
+        SR_TRY(sr_parse_declared_color_map(p, &v));
+#else
+        return sr_fail(p, SR_ERR_UNSUPPORTED, "color_map was compiled out (SR_ENABLE_PATTERNS=0)", "", "");
+#endif
     } else if (p->tok.kind == SR_TOK_WORD && sr_is_unsupported_keyword(p->tok.text, p->tok.len) &&
                !sr_is_builtin_word(p->tok.text, p->tok.len)) {
         return sr_unsupported_word(p, "a value");

@@ -179,12 +179,15 @@ $(eval $(call SR_CM_IMAGE,m0,$(SR_CM_ELF_M0),$(SR_CM_CPU_M0),$(SR_CM_M3_MATH) $(
 # The M3 image with each feature compiled out, then all of them: link only
 # (soft_2x2.pov needs area lights and colors.inc, so those variants would
 # not render). Then the image with each table the board leaves out put back.
-SR_CM_FEATURES := dof area_lights reflection colors_inc
+SR_CM_FEATURES := dof area_lights reflection colors_inc patterns default
 SR_CM_FEAT_DEF_dof := -DSR_ENABLE_DOF=0
 SR_CM_FEAT_DEF_area_lights := -DSR_ENABLE_AREA_LIGHTS=0
 SR_CM_FEAT_DEF_reflection := -DSR_ENABLE_REFLECTION=0
 SR_CM_FEAT_DEF_colors_inc := -DSR_ENABLE_COLORS_INC=0
-SR_CM_FEAT_DEF_all := -DSR_ENABLE_DOF=0 -DSR_ENABLE_AREA_LIGHTS=0 -DSR_ENABLE_REFLECTION=0 -DSR_ENABLE_COLORS_INC=0
+SR_CM_FEAT_DEF_patterns := -DSR_ENABLE_PATTERNS=0
+SR_CM_FEAT_DEF_default := -DSR_ENABLE_DEFAULT=0
+SR_CM_FEAT_DEF_all := -DSR_ENABLE_DOF=0 -DSR_ENABLE_AREA_LIGHTS=0 -DSR_ENABLE_REFLECTION=0 -DSR_ENABLE_COLORS_INC=0 \
+                      -DSR_ENABLE_PATTERNS=0 -DSR_ENABLE_DEFAULT=0
 SR_CM_FEAT_ELFS := $(foreach f,$(SR_CM_FEATURES) all,$(BUILD)/features/scanray-no-$(f).elf) \
                    $(BUILD)/features/scanray-with-unsupported_keywords.elf \
                    $(BUILD)/features/scanray-with-messages.elf
