@@ -51,7 +51,7 @@
                                      off, the #include fails at its line:col */
 #endif
 #ifndef SR_ENABLE_UNSUPPORTED_KEYWORDS
-#define SR_ENABLE_UNSUPPORTED_KEYWORDS 1  /* the names of POV-Ray's 331 keywords outside the
+#define SR_ENABLE_UNSUPPORTED_KEYWORDS 1  /* the names of POV-Ray's 319 keywords outside the
                                      subset, so 'torus' is "unsupported keyword 'torus'";
                                      off, such a word reads as an identifier: "unknown
                                      keyword" or "undeclared identifier" at the same
