@@ -163,21 +163,47 @@ static int sr_parse_color_map(sr_parser *p, sr_pattern *pt)
         n->next = 0;
         SR_TRY(sr_parse_float(p, &n->e.value));
         sr_accept_punct(p, ',');
-        if (!sr_colour_starts(p))
-            return sr_fail_token(p, "a colour in a color_map entry (one value and one colour)");
-        SR_TRY(sr_parse_pattern_colour(p, &n->e.colour));
+        if (!sr_colour_starts(p)) {
+            /* POV-Ray's older form [v1 v2 colour1 colour2]: two entries */
+            sr_map_node *n2 = (sr_map_node *)sr_arena_alloc_temp(&p->ctx->arena, sizeof *n2);
+            if (!n2)
+                return sr_fail(p, SR_ERR_NOMEM, "memory block too small for the scene", "", "");
+            if (p->tok.kind != SR_TOK_NUMBER && !sr_is_punct(p, '-') && !sr_is_punct(p, '('))
+                return sr_fail_token(p, "a colour in a color_map entry");
+            SR_TRY(sr_parse_float(p, &n2->e.value));
+            sr_accept_punct(p, ',');
+            /* POV-Ray wants the word color (colour) before each of them */
+            if (!sr_is_word(p, "color") && !sr_is_word(p, "colour"))
+                return sr_fail_token(p, "'color' in a color_map entry [v1 v2 color C1 color C2]");
+            SR_TRY(sr_parse_pattern_colour(p, &n->e.colour));
+            sr_accept_punct(p, ',');
+            if (!sr_is_word(p, "color") && !sr_is_word(p, "colour"))
+                return sr_fail_token(p, "'color' in a color_map entry [v1 v2 color C1 color C2]");
+            SR_TRY(sr_parse_pattern_colour(p, &n2->e.colour));
+            n->next = n2;
+            n2->next = 0;
+        } else {
+            SR_TRY(sr_parse_pattern_colour(p, &n->e.colour));
+        }
         if (!sr_is_punct(p, ']'))
-            return sr_fail_token(p, "']' (a color_map entry is one value and one colour)");
+            return sr_fail_token(p, "']' after a color_map entry");
         sr_next(p);
         sr_leave(p);
-        if (tail && n->e.value < tail->e.value)
-            return sr_fail_at(p, SR_ERR_RANGE, eline, ecol, "color_map values must not decrease", "", "");
-        if (tail)
-            tail->next = n;
-        else
-            head = n;
-        tail = n;
-        count++;
+        for (; n; n = n->next) {
+            if (count >= SR_MAX_COLOR_MAP)
+                return sr_fail_at(p, SR_ERR_LIMIT, eline, ecol,
+                                  "more than " SR_PARSE_STR(SR_MAX_COLOR_MAP) " color_map entries", "", "");
+            if (tail && n->e.value < tail->e.value)
+                return sr_fail_at(p, SR_ERR_RANGE, eline, ecol, "color_map values must not decrease", "", "");
+            if (tail)
+                tail->next = n;
+            else
+                head = n;
+            tail = n;
+            count++;
+            if (n->next == 0)
+                break;
+        }
     }
     sr_next(p);
     sr_leave(p);

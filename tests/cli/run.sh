@@ -1708,8 +1708,8 @@ c_patterns_map_decreasing() {
     pattern_error_case "$1" $'plane { y, 0 pigment { gradient x color_map {\n [0.6 rgb 1] [0.2 rgb 0] } } }' \
         "4:14: color_map values must not decrease"
 }
-c_patterns_map_old_syntax() {   # [v1 v2 color c1 color c2] (POV-Ray 2) is refused
-    pattern_error_case "$1" "plane { y, 0 pigment { gradient x color_map { [0 0.5 rgb 1 rgb 0] } } }" \
+c_patterns_map_three_values() {   # [v1 v2 c1 c2] is read; a third value is not
+    pattern_error_case "$1" "plane { y, 0 pigment { gradient x color_map { [0 0.5 0.7 rgb 1 rgb 0] } } }" \
         "3:[0-9]+: expected a colour in a color_map entry"
 }
 c_patterns_map_on_checker() {
