@@ -1710,7 +1710,7 @@ c_patterns_map_decreasing() {
 }
 c_patterns_map_three_values() {   # [v1 v2 c1 c2] is read; a third value is not
     pattern_error_case "$1" "plane { y, 0 pigment { gradient x color_map { [0 0.5 0.7 rgb 1 rgb 0] } } }" \
-        "3:[0-9]+: expected a colour in a color_map entry"
+        "3:54: expected 'color' in a color_map entry \\[v1 v2 color C1 color C2\\], found '0.7'"
 }
 c_patterns_map_on_checker() {
     pattern_error_case "$1" "plane { y, 0 pigment { checker color_map { [0 rgb 1] } } }" \
