@@ -409,12 +409,16 @@ def variants():
     add(Variant("tex_pigment_twice", "pigment given twice: the last wins",
                 ball_pigment="pigment { color rgb <0.9, 0.1, 0.1> } pigment { color rgb <0.1, 0.9, 0.1> }"))
 
+    # ---- pattern pigments (tests/parity/patterns has one scene per pattern) ----
+    add(Variant("pat_checker_ball", "a checker pigment on the ball",
+                ball_pigment="pigment { checker color rgb <0.9, 0.2, 0.1> color rgb 1 scale 0.3 }"))
+
     # ---- outside the subset: refused on purpose ------------------------------
     add(Variant("ref_torus", "torus: unsupported keyword", expect="refuse",
                 objects="torus { 1, 0.25 pigment { color rgb 1 } }"))
     add(Variant("ref_rotate", "rotate: unsupported keyword", expect="refuse", box_extra="rotate 30*y"))
-    add(Variant("ref_checker", "a checker pigment: unsupported keyword", expect="refuse",
-                floor="plane { y, 0 pigment { checker color rgb 1 color rgb 0 } }"))
+    add(Variant("ref_turbulence", "turbulence in a pattern pigment: unsupported keyword", expect="refuse",
+                floor="plane { y, 0 pigment { checker color rgb 1 color rgb 0 turbulence 0.3 } }"))
     add(Variant("ref_undeclared", "an undeclared identifier", expect="refuse", pov_error=True, ball_pigment="pigment { color Nope }"))
     add(Variant("ref_spotlight", "a spotlight: unsupported", expect="refuse", light=light("spotlight point_at <0, 0, 0>")))
     add(Variant("ref_orthographic", "an orthographic camera: unsupported", expect="refuse",
