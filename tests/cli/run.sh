@@ -1519,7 +1519,13 @@ c_compiled_gen_sample() {
         n=$(basename "$f" .pov)
         for m in float fixed; do
             sr "$d/t.out" "$d/t.err" -q --math "$m" -W 40 -H 30 -o "$d/$n-$m-text.ppm" "$f"
-            if (( rc == 0 )); then
+            if (( rc == 0 )) && grep -qE '\b(checker|gradient|hexagon|brick|sky_sphere)\b' "$f"; then
+                # a pattern renders from text; --compile refuses it by design
+                sr "$d/c.out" "$d/c.err" --compile --math "$m" -o "$d/$n-$m-pattern.srb" "$f"
+                (( rc == 2 )) && grep -q "compiled scenes cannot hold pattern pigments" "$d/c.err" ||
+                    { fail_ "$n: --compile of a pattern: exit $rc, $(first_line "$d/c.err")"; return 1; }
+                refused=$((refused + 1))
+            elif (( rc == 0 )); then
                 compiled_same "$d" "$f" 40 30 "$m" "$m" || return 1
                 k=$((k + 1))
             else
