@@ -231,7 +231,8 @@ static void test_bad_characters(void **state)
 {
     sr_lexer lx;
     sr_token t;
-    static const char *bad[] = { "@", "$", "`", "~", "[", "]", "\\", "%", "^",
+    /* '[' and ']' are punctuation now (color_map entries) */
+    static const char *bad[] = { "@", "$", "`", "~", "\\", "%", "^",
                                  "'", "\x01", "\x7f", "\xc3\xa9", "\xff" };
     size_t i;
     (void)state;
