@@ -11,7 +11,7 @@ typedef enum sr_tok_kind {
     SR_TOK_WORD,        /* keyword or identifier */
     SR_TOK_DIRECTIVE,   /* #declare, #include, ... (text without '#') */
     SR_TOK_STRING,      /* "colors.inc" (text without quotes) */
-    SR_TOK_PUNCT,       /* one of { } < > ( ) , ; + - * / = ! & | ? : . ('.' not before a digit) */
+    SR_TOK_PUNCT,       /* one of { } < > ( ) [ ] , ; + - * / = ! & | ? : . ('.' not before a digit) */
     SR_TOK_ERROR        /* a character the language does not have */
 } sr_tok_kind;
 
