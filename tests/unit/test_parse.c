@@ -721,9 +721,10 @@ static void test_object_and_finish_keywords(void **state)
     expect_err("sphere { 0, 1 finish { phong_size -1 } }", SR_ERR_RANGE, 1, 24, "phong_size");
     expect_err("sphere { 0, 1 finish { metallic } }", SR_ERR_UNSUPPORTED, 1, 24, "unsupported keyword 'metallic'");
     expect_err("sphere { 0, 1 finish { reflection { 0.5 metallic } } }", SR_ERR_UNSUPPORTED, 1, 41, "metallic");
-    expect_err("sphere { 0, 1 pigment { checker } }", SR_ERR_UNSUPPORTED, 1, 25, "unsupported keyword 'checker'");
+    expect_err("sphere { 0, 1 pigment { checker turbulence 1 } }", SR_ERR_UNSUPPORTED, 1, 33,
+               "unsupported keyword 'turbulence'");
     expect_err("sphere { 0, 1 texture { normal { bumps } } }", SR_ERR_UNSUPPORTED, 1, 25, "unsupported keyword 'normal'");
-    expect_err("sphere { 0, 1 rotate <0,45,0> }", SR_ERR_UNSUPPORTED, 1, 15, "unsupported keyword 'rotate'");
+    expect_err("sphere { 0, 1 rotate <0,45,0> }", SR_ERR_SYNTAX, 1, 15, "keyword 'rotate'");   /* a pattern modifier */
     expect_err("sphere { 0, 1 look_at 0 }", SR_ERR_SYNTAX, 1, 15, "keyword 'look_at' is not allowed here");
     expect_err("sphere { 0, 1 scale 0 }", SR_ERR_RANGE, 1, 21, "scale by zero");
     expect_err("sphere { 0, 1e14 scale 1e14 }", SR_ERR_RANGE, 0, 0, "out of range");
@@ -756,7 +757,7 @@ static void test_every_keyword_is_known(void **state)
     /* POV-Ray keywords outside the subset are recognised as such */
     assert_true(sr_is_unsupported_keyword("torus", 5));
     assert_true(sr_is_unsupported_keyword("union", 5));
-    assert_true(sr_is_unsupported_keyword("rotate", 6));
+    assert_true(sr_is_unsupported_keyword("turbulence", 10));
     assert_true(sr_is_unsupported_keyword("spotlight", 9));
     assert_false(sr_is_unsupported_keyword("tor", 3));
     /* and one scene that uses all of them */
@@ -884,7 +885,7 @@ static void test_include_and_directives(void **state)
     expect_err("#if (1) #end", SR_ERR_UNSUPPORTED, 1, 1, "'#if' was compiled out (SR_ENABLE_DIRECTIVES=0)");
     expect_err("#while (0) #end", SR_ERR_UNSUPPORTED, 1, 1, "'#while' was compiled out");
 #endif
-    expect_err("#default { finish { ambient 0 } }", SR_ERR_UNSUPPORTED, 1, 1, "unsupported directive '#default'");
+    expect_err("#default { normal { } }", SR_ERR_UNSUPPORTED, 1, 12, "unsupported keyword 'normal'");
     expect_err("#{", SR_ERR_UNSUPPORTED, 1, 1, "unsupported directive '#'");
     expect_err("# 42", SR_ERR_UNSUPPORTED, 1, 1, "unsupported directive '#42'");
     expect_err("#version", SR_ERR_SYNTAX, 1, 9, "found end of file");
