@@ -37,7 +37,8 @@ typedef enum sr_value_kind {
     SR_V_PIGMENT,
     SR_V_FINISH,
     SR_V_TEXTURE,
-    SR_V_TRANSFORM   /* #declare T = transform { }: the decl's xf */
+    SR_V_TRANSFORM,  /* #declare T = transform { }: the decl's xf */
+    SR_V_COLOR_MAP   /* pattern: a holder whose map and nmap are the declared color_map */
 } sr_value_kind;
 
 /* A transform while it is parsed, both ways: p' = m p + t, p = mi p' + ti
@@ -54,6 +55,8 @@ typedef struct sr_value {
     sr_real v[5];            /* FLOAT: v[0]; VECTOR: v[0..2]; COLOUR, PIGMENT: v[0..4] */
     const sr_finish *finish; /* FINISH, TEXTURE: in the declaration it was read
                                 from, or the #declare's own while it is parsed */
+    const struct sr_pattern *pattern;   /* PIGMENT, TEXTURE: a pattern pigment (pattern.h,
+                                in the block: never changed once read), or NULL */
 } sr_value;
 
 struct sr_macro;
@@ -103,6 +106,7 @@ typedef struct sr_obj_node {
     sr_object obj;
     sr_material mat;
     sr_xf *xf;               /* NULL, or obj is transformed by *xf (parse_transform.c) */
+    int own_pattern;         /* mat.pattern is this object's copy (its transforms move it) */
 } sr_obj_node;
 
 #if SR_ENABLE_DIRECTIVES
@@ -174,6 +178,11 @@ typedef struct sr_parser {
     int name_next;           /* the next word is a name (#declare X, #ifdef (X)): no call */
 #endif
     sr_light_node *light_head, *light_tail;
+    /* #default { }: what a new pigment, finish and texture start from */
+    int has_default;
+    sr_real default_pigment[5];
+    const struct sr_pattern *default_pattern;
+    sr_finish default_finish;
 } sr_parser;
 
 /* Error reporting: the first error wins; every parse function returns -1
@@ -266,9 +275,28 @@ int sr_fail_keyword(sr_parser *p, const char *unsupported_tail, const char *keyw
 
 /* parse_material.c */
 void sr_default_finish(sr_finish *f);
-int sr_parse_pigment_block(sr_parser *p, sr_real pigment[5]);
+/* pigment[5] and *pattern (NULL: a plain colour) are what the block starts
+ * from and what it leaves */
+int sr_parse_pigment_block(sr_parser *p, sr_real pigment[5], const struct sr_pattern **pattern);
 int sr_parse_finish_block(sr_parser *p, sr_finish *f);
-int sr_parse_texture_block(sr_parser *p, sr_real pigment[5], sr_finish *f);
+int sr_parse_texture_block(sr_parser *p, sr_real pigment[5], const struct sr_pattern **pattern,
+                           sr_finish *f);
+/* what a new pigment, finish or texture starts from: #default's, else
+ * POV-Ray's (black, no pattern; sr_default_finish) */
+void sr_start_pigment(const sr_parser *p, sr_real pigment[5], const struct sr_pattern **pattern);
+void sr_start_finish(const sr_parser *p, sr_finish *f);
+int sr_parse_default(sr_parser *p);   /* after '#default' */
+
+/* parse_pattern.c (SR_ENABLE_PATTERNS) */
+struct sr_pattern;
+int sr_pattern_keyword(const sr_parser *p);          /* its sr_pattern_kind, or -1 */
+int sr_parse_pattern_pigment(sr_parser *p, const struct sr_pattern **out);
+int sr_parse_pattern_modifiers(sr_parser *p, struct sr_pattern *pt);
+int sr_parse_pattern_transform(sr_parser *p, struct sr_pattern *pt);  /* 1: one was read */
+struct sr_pattern *sr_pattern_copy(sr_parser *p, const struct sr_pattern *src);
+int sr_pattern_ready(sr_parser *p, const struct sr_pattern *pt);
+int sr_parse_sky_sphere(sr_parser *p);
+int sr_parse_declared_color_map(sr_parser *p, sr_value *v);   /* #declare M = color_map { } */
 
 /* parse_version.c: #version and the rules that depend on it */
 #define SR_POV_VERSION 370        /* the language version POV-Ray 3.7 reads by default */
@@ -305,7 +333,10 @@ void sr_xf_identity(sr_xf *x);
 int sr_xf_compose(sr_parser *p, sr_xf *x, const sr_xf *a, int line, int col);   /* x = a after x */
 int sr_is_transform_word(const sr_parser *p);
 int sr_parse_declared_transform(sr_parser *p, sr_xf *x);      /* { ... } of #declare T = transform */
-int sr_parse_object_transform(sr_parser *p, sr_obj_node *n);  /* one modifier item */
+/* one modifier item; what it was (SR_XI_*) and, for translate, scale and
+ * rotate, its vector */
+enum { SR_XI_TRANSLATE, SR_XI_SCALE, SR_XI_ROTATE, SR_XI_OTHER };
+int sr_parse_object_transform(sr_parser *p, sr_obj_node *n, int *kind, sr_vec3 *arg);
 int sr_finish_object_transform(sr_parser *p, sr_obj_node *n); /* at the object's '}' */
 /* parse_scene.c: an object's own translate and uniform scale */
 int sr_apply_translate(sr_parser *p, sr_object *o, sr_vec3 t);

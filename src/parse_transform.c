@@ -198,8 +198,7 @@ int sr_is_transform_word(const sr_parser *p)
 
 static int sr_parse_transform_block(sr_parser *p, sr_xf *x);
 
-/* One item (its word is current) into x, with what it is: */
-enum { SR_XI_TRANSLATE, SR_XI_SCALE, SR_XI_ROTATE, SR_XI_OTHER };
+/* One item (its word is current) into x, with what it is (SR_XI_*, parse.h) */
 
 static int sr_parse_transform_item(sr_parser *p, sr_xf *x, int *kind, sr_vec3 *arg)
 {
@@ -351,13 +350,15 @@ static int sr_plane_transform(sr_parser *p, sr_object *o, const sr_xf *x, int li
 }
 
 /* The modifier item at the current word, applied to n's object. */
-int sr_parse_object_transform(sr_parser *p, sr_obj_node *n)
+int sr_parse_object_transform(sr_parser *p, sr_obj_node *n, int *item_kind, sr_vec3 *item_arg)
 {
     int line = p->tok.line, col = p->tok.col, kind;
     sr_vec3 arg;
     sr_xf a;
     sr_object *o = &n->obj;
     SR_TRY(sr_parse_transform_item(p, &a, &kind, &arg));
+    *item_kind = kind;
+    *item_arg = arg;
     if (n->xf)
         return sr_xf_compose(p, n->xf, &a, line, col);
     if (kind == SR_XI_TRANSLATE)

@@ -36,6 +36,13 @@
 #ifndef SR_ENABLE_TRIANGLES
 #define SR_ENABLE_TRIANGLES 1     /* triangle, smooth_triangle, mesh */
 #endif
+#ifndef SR_ENABLE_PATTERNS
+#define SR_ENABLE_PATTERNS 1      /* pattern pigments (checker, gradient, hexagon, brick),
+                                     color_map, their scale/rotate/translate, sky_sphere */
+#endif
+#ifndef SR_ENABLE_DEFAULT
+#define SR_ENABLE_DEFAULT 1       /* #default { pigment finish texture } */
+#endif
 
 /* The scene-text parser (POV-Ray's language). 0 leaves it out: the core
  * then loads only compiled scenes (sr_create_from_blob, made by
@@ -54,7 +61,7 @@
                                      off, each is refused at its line:col as compiled out */
 #endif
 #ifndef SR_ENABLE_UNSUPPORTED_KEYWORDS
-#define SR_ENABLE_UNSUPPORTED_KEYWORDS 1  /* the names of POV-Ray's 331 keywords outside the
+#define SR_ENABLE_UNSUPPORTED_KEYWORDS 1  /* the names of POV-Ray's 309 keywords outside the
                                      subset, so 'torus' is "unsupported keyword 'torus'";
                                      off, such a word reads as an identifier: "unknown
                                      keyword" or "undeclared identifier" at the same

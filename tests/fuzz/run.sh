@@ -14,6 +14,7 @@ if [ -n "${SR_FUZZ_SEEDS:-}" ]; then   # another target's seeds (compiled scenes
     cp "$SR_FUZZ_SEEDS"/* "$here"/regressions-blob/* "$work/corpus/" 2>/dev/null
 else
     cp "$here"/../../scenes/*.pov "$here"/../parity/directives/*.pov "$here"/../parity/shapes/*.pov \
+        "$here"/../parity/patterns/*.pov \
        "$here"/regressions/* "$work/corpus/" 2>/dev/null
 fi
 "$fuzzer" -max_total_time="$seconds" -max_len=8192 -timeout=10 -rss_limit_mb=2048 \
