@@ -1,6 +1,8 @@
 #!/bin/sh
 # port/cortex-m/cycles.sh FIXED_ELF SOFTFLOAT_ELF [M4F_ELF [M0_ELF]] - instructions
-# per pixel of sr_render, under QEMU with -icount shift=0.
+# per pixel of sr_render, under QEMU with -icount shift=0; with SR_CM_COMPILED
+# set (the image without the parser, loading the compiled scene), that image
+# too, as "compiled:". Each line names its image (image=ELF).
 #
 # QEMU models no DWT cycle counter (its registers read as zero), so the
 # images time sr_render with SysTick on the processor clock. With -icount
@@ -33,7 +35,8 @@ per_pixel() {
               'BEGIN { printf "%.0f", t * ci / ct / px }')
     echo "$1: timer=$(sr_cm_kv "$r" timer) render_ticks=$(sr_cm_kv "$r" render_ticks)" \
          "insns_per_tick=$(awk -v ci="$(sr_cm_kv "$r" calib_insns)" -v ct="$(sr_cm_kv "$r" calib_ticks)" 'BEGIN { printf "%g", ci / ct }')" \
-         "pixels=$(sr_cm_kv "$r" pixels) math_fixed=$(sr_cm_kv "$r" math_fixed) instructions_per_pixel=$cpp"
+         "pixels=$(sr_cm_kv "$r" pixels) math_fixed=$(sr_cm_kv "$r" math_fixed) instructions_per_pixel=$cpp" \
+         "image=$2"
     if [ "$1" = fixed ] && [ "$(sr_cm_kv "$r" math_fixed)" != 1 ]; then
         echo "$2 is not the fixed-point build (src/real_fixed.c missing?)" >&2
         cpp=n/a
@@ -46,5 +49,9 @@ if [ $# -ge 2 ]; then per_pixel softfloat "$2"; out="$out cycles_per_pixel_softf
 if [ $# -ge 3 ]; then per_pixel m4f "$3"; out="$out cycles_per_pixel_m4f=$cpp"; fi
 # the Cortex-M0 (ARMv6-M) build of the fixed core, on the M3 model
 if [ $# -ge 4 ]; then per_pixel m0 "$4"; out="$out cycles_per_pixel_m0_fixed=$cpp"; fi
+# the M3 fixed image without the parser: the same render code as FIXED_ELF
+if [ -n "${SR_CM_COMPILED:-}" ]; then
+    per_pixel compiled "$SR_CM_COMPILED"; out="$out cycles_per_pixel_compiled=$cpp"
+fi
 echo "$out"
 exit $status

@@ -88,7 +88,9 @@ def parse(port, size_text, cycles_text):
         want = [image_name(kv["image"])] if "image" in kv else []
         want += [name, CYCLES_NAMES.get(name, ""), "scanray-" + name]
         hit = next((r for w in want for r in rows if r["image"] == w and "_cycles" not in r), None)
-        if hit is None and len(lines) == len(rows):
+        # by order only for a port whose lines do not name their image (a line
+        # naming an image without a size row, e.g. cortex-m's m0, is not a row)
+        if hit is None and len(lines) == len(rows) and "image" not in kv:
             hit = rows[i]
         if hit is None:
             continue

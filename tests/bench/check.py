@@ -149,8 +149,9 @@ def cortex_m(out):
 
 def boards_conventions():
     """boards.py's parse on the output shapes other ports print: cortex-m's
-    cycles names, an image that reports its clock, a compiled-scene image,
-    a port whose cycles lines match its size rows only by order."""
+    cycles names, an image that reports its clock, a compiled-scene image
+    (not given the count of the M0 image, which has no size row), a port
+    whose cycles lines match its size rows only by order."""
     sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
     import boards as bd
     row = "%-42s 1000 4 900 500 600 1404 800 700 100\n"
@@ -158,7 +159,10 @@ def boards_conventions():
                                       ("scanray", "scanray-m4f", "scanray-compiled")),
                   "fixed: timer=systick pixels=76800 math_fixed=1 instructions_per_pixel=6000\n"
                   "m4f: timer=systick pixels=76800 math_fixed=0 instructions_per_pixel=2000\n"
-                  "compiled: timer=systick pixels=76800 math_fixed=1 instructions_per_pixel=5900\n")
+                  "m0: timer=systick pixels=76800 math_fixed=1 instructions_per_pixel=17000"
+                  " image=build/cortex-m/scanray-m0.elf\n"
+                  "compiled: timer=systick pixels=76800 math_fixed=1 instructions_per_pixel=5900"
+                  " image=build/cortex-m/scanray-compiled.elf\n")
     by = {r["image"]: r for r in cm}
     check("boards: cortex-m output parsed (names, clocks, parser)",
           len(cm) == 3 and by["scanray"]["instructions_per_pixel"] == 6000 and by["scanray"]["clock_hz"] == 72e6
@@ -166,6 +170,19 @@ def boards_conventions():
           and by["scanray-compiled"]["parser"].startswith("no") and by["scanray"]["parser"] == "yes"
           and by["scanray-compiled"]["instructions_per_pixel"] == 5900
           and abs(by["scanray"]["frame_s_320x240"] - 6000 * 76800 / 72e6) < 0.001, repr(cm)[:300])
+    # as many cycles lines as size rows, one of them the M0 image's (no size row): the compiled
+    # image's row must not take its count by order (the bench once showed the M0's 16,883 there)
+    sizes3 = "".join(row % ("build/cortex-m/%s.elf" % n) for n in ("scanray", "scanray-m4f", "scanray-compiled"))
+    m0 = bd.parse("cortex-m", sizes3,
+                  "fixed: timer=systick pixels=76800 math_fixed=1 instructions_per_pixel=6000"
+                  " image=build/cortex-m/scanray.elf\n"
+                  "m4f: timer=systick pixels=76800 math_fixed=0 instructions_per_pixel=2000"
+                  " image=build/cortex-m/scanray-m4f.elf\n"
+                  "m0: timer=systick pixels=76800 math_fixed=1 instructions_per_pixel=17000"
+                  " image=build/cortex-m/scanray-m0.elf\n")
+    check("boards: a cycles line naming an image without a size row gives no row its count",
+          len(m0) == 3 and "instructions_per_pixel" not in {r["image"]: r for r in m0}["scanray-compiled"],
+          repr(m0)[:300])
     st = bd.parse("stm32vldiscovery", row % "build/stm32vldiscovery/scanray-f100.elf",
                   "fixed: timer=systick pixels=76800 math_fixed=1 instructions_per_pixel=6500\n")
     mb = bd.parse("microbit", row % "build/microbit/scanray.elf",

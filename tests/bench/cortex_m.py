@@ -21,7 +21,8 @@ ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__)
 # image -> (name in `make cycles`, CPU, core)
 IMAGES = {"scanray": ("fixed", "Cortex-M3 (mps2-an385)", "fixed point"),
           "scanray-m3-softfloat": ("softfloat", "Cortex-M3 (mps2-an385)", "float, soft-float"),
-          "scanray-m4f": ("m4f", "Cortex-M4F (mps2-an386)", "float, FPv4-SP")}
+          "scanray-m4f": ("m4f", "Cortex-M4F (mps2-an386)", "float, FPv4-SP"),
+          "scanray-compiled": ("compiled", "Cortex-M3 (mps2-an385)", "fixed point, no parser (compiled scene)")}
 SIZE_COLS = ["flash", "data", "bss", "stack_hw", "stack", "ram", "block", "used", "worker"]
 FIELDS = ["kind", "image", "cpu", "core", "compiled_out", "flash", "text", "data", "bss",
           "flash_delta", "stack_hw", "stack", "ram", "block", "used", "worker",
