@@ -55,7 +55,7 @@ typedef struct sr_worst {
     const char *what;
 } sr_worst;
 
-static sr_bound sr_note(sr_worst *w, sr_bound v, int line, int col, const char *what)
+static sr_bound (sr_note)(sr_worst *w, sr_bound v, int line, int col, const char *what)
 {
     if (v > w->value) {
         w->value = v;
@@ -65,6 +65,8 @@ static sr_bound sr_note(sr_worst *w, sr_bound v, int line, int col, const char *
     }
     return v;
 }
+/* the part's name is in the image only with the messages */
+#define sr_note(w, v, line, col, what) (sr_note)(w, v, line, col, SR_MSG(what))
 
 #define SR_K ((sr_bound)2 << SR_FX_FRAC_BITS)
 
@@ -118,7 +120,7 @@ sr_status sr_check_colour_range(const sr_context *ctx, sr_error *err)
                 break;
             }
         w.value = chain;
-        w.what = "the reflection chain (reflection x max_trace_level)";
+        w.what = SR_MSG("the reflection chain (reflection x max_trace_level)");
     }
     if (w.value < SR_COLOUR_LIMIT)
         return SR_OK;
@@ -128,12 +130,16 @@ sr_status sr_check_colour_range(const sr_context *ctx, sr_error *err)
         err->line = w.line;
         err->col = w.col;
         sr_sb_init(&sb, err->msg, sizeof err->msg);
+#if SR_ENABLE_MESSAGES
         sr_sb_puts(&sb, "colours too bright for fixed point: ");
         sr_sb_puts(&sb, w.what);
         sr_sb_puts(&sb, " can reach ");
         sr_sb_putint(&sb, w.value >= SR_BOUND_CAP ? 16777216L : (long)(w.value >> SR_FX_FRAC_BITS));
         sr_sb_puts(&sb, w.value >= SR_BOUND_CAP ? "+" : "");
         sr_sb_puts(&sb, " (fixed point holds < 16384; the float build renders it)");
+#else
+        sr_sb_message(&sb, SR_ERR_RANGE, 0);
+#endif
     }
     return SR_ERR_RANGE;
 }
@@ -169,8 +175,9 @@ sr_status sr_check_camera_range(const sr_context *ctx, sr_error *err)
         err->line = c->line;
         err->col = c->col;
         sr_sb_init(&sb, err->msg, sizeof err->msg);
-        sr_sb_puts(&sb, "focal blur with this camera leaves fixed point's range (right or up too wide "
-                        "for direction and the focal distance): narrow them or use float");
+        sr_sb_message(&sb, SR_ERR_RANGE, SR_MSG("focal blur with this camera leaves fixed point's range (right "
+                                                "or up too wide for direction and the focal distance): "
+                                                "narrow them or use float"));
     }
     return SR_ERR_RANGE;
 }

@@ -207,6 +207,21 @@ static void sr_plan_frame(const sr_context *ctx, uint64_t *rays, uint64_t *cycle
 
 /* ---- messages ---------------------------------------------------------- */
 
+/* The light with the largest grid, or NULL: where a refusal points. */
+static const sr_light *sr_plan_biggest(const sr_context *ctx)
+{
+    const sr_light *big = 0;
+    int i;
+    for (i = 0; i < ctx->nlights; i++) {
+        const sr_light *l = &ctx->lights[i];
+        if (!l->shadowless && sr_plan_is_area(l) && (!big || l->n1 * l->n2 > big->n1 * big->n2))
+            big = l;
+    }
+    return big;
+}
+
+#if SR_ENABLE_MESSAGES
+
 /* v as "2.9e12" (integers below 10^5 in full): two significant digits,
  * rounded half up, by subtraction (no 64-bit division). */
 static void sr_sb_put_sci(sr_strbuf *sb, uint64_t v)
@@ -265,11 +280,10 @@ static void sr_sb_put_grid(sr_strbuf *sb, const sr_light *l)
 }
 
 /* The knobs behind the worst case, e.g. "320x240 pixels, 16 area lights of
- * 257x257, blur_samples 16383"; *where gets the light with the largest grid
- * (or NULL). */
-static void sr_sb_put_knobs(sr_strbuf *sb, const sr_context *ctx, const sr_light **where)
+ * 257x257, blur_samples 16383". */
+static void sr_sb_put_knobs(sr_strbuf *sb, const sr_context *ctx)
 {
-    const sr_light *big = 0;
+    const sr_light *big = sr_plan_biggest(ctx);
     int i, areas = 0, points = 0, same = 1, d = sr_plan_segments(ctx, ctx->max_trace_level, 0);
     for (i = 0; i < ctx->nlights; i++) {
         const sr_light *l = &ctx->lights[i];
@@ -279,10 +293,8 @@ static void sr_sb_put_knobs(sr_strbuf *sb, const sr_context *ctx, const sr_light
             points++;
             continue;
         }
-        if (big && (l->n1 != big->n1 || l->n2 != big->n2))
+        if (l->n1 != big->n1 || l->n2 != big->n2)
             same = 0;
-        if (!big || l->n1 * l->n2 > big->n1 * big->n2)
-            big = l;
         areas++;
     }
     sr_sb_putint(sb, ctx->cfg.width);
@@ -312,30 +324,39 @@ static void sr_sb_put_knobs(sr_strbuf *sb, const sr_context *ctx, const sr_light
         sr_sb_putint(sb, ctx->max_trace_level);
         sr_sb_puts(sb, ")");
     }
-    *where = big;
 }
+#endif
 
-/* SR_ERR_LIMIT at the largest area light, else at the camera. */
-static sr_status sr_plan_refuse(const sr_context *ctx, sr_error *err, const char *head, uint64_t need,
-                                const char *mid, uint64_t limit, const char *tail)
+/* SR_ERR_LIMIT at the largest area light, else at the camera; with
+ * SR_ENABLE_MESSAGES=0 the status's text only (sr_sb_message). */
+static sr_status (sr_plan_refuse)(const sr_context *ctx, sr_error *err, const char *head, uint64_t need,
+                                  const char *mid, uint64_t limit, const char *tail)
 {
     sr_strbuf sb;
-    const sr_light *where = 0;
+    const sr_light *where = sr_plan_biggest(ctx);
     if (!err)
         return SR_ERR_LIMIT;
     err->status = SR_ERR_LIMIT;
     sr_sb_init(&sb, err->msg, sizeof err->msg);
+#if SR_ENABLE_MESSAGES
     sr_sb_puts(&sb, head);
     sr_sb_put_sci(&sb, need);
     sr_sb_puts(&sb, " rays (");
-    sr_sb_put_knobs(&sb, ctx, &where);
+    sr_sb_put_knobs(&sb, ctx);
     sr_sb_puts(&sb, mid);
     sr_sb_put_sci(&sb, limit);
     sr_sb_puts(&sb, tail);
+#else
+    (void)head, (void)need, (void)mid, (void)limit, (void)tail;
+    sr_sb_message(&sb, SR_ERR_LIMIT, 0);
+#endif
     err->line = where ? where->line : ctx->cam.line;
     err->col = where ? where->col : ctx->cam.col;
     return SR_ERR_LIMIT;
 }
+
+#define sr_plan_refuse(ctx, err, head, need, mid, limit, tail) \
+    (sr_plan_refuse)(ctx, err, SR_MSG(head), need, SR_MSG(mid), limit, SR_MSG(tail))
 
 /* ---- the budget -------------------------------------------------------- */
 

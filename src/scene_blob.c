@@ -81,8 +81,8 @@ size_t sr_blob_join(const unsigned char *prev, size_t prev_len, const unsigned c
     return len;
 }
 
-/* "offset N: a b" in err */
-sr_status sr_blob_error(sr_error *err, sr_status st, size_t offset, const char *a, const char *b)
+/* "offset N: a b" in err (a null a: the status's text, sr_sb_message) */
+sr_status (sr_blob_error)(sr_error *err, sr_status st, size_t offset, const char *a, const char *b)
 {
     if (err) {
         sr_strbuf sb;
@@ -92,7 +92,7 @@ sr_status sr_blob_error(sr_error *err, sr_status st, size_t offset, const char *
         sr_sb_puts(&sb, "compiled scene, offset ");
         sr_sb_putint(&sb, (long)offset);
         sr_sb_puts(&sb, ": ");
-        sr_sb_puts(&sb, a);
+        sr_sb_message(&sb, st, a);
         if (b)
             sr_sb_puts(&sb, b);
     }

@@ -49,7 +49,9 @@ sr_status sr_blob_check(const unsigned char *blob, size_t len, size_t *sec_off, 
 sr_status sr_blob_read(sr_context *ctx, const unsigned char *blob, size_t sec_off, size_t sec_len,
                        int math, sr_error *err);
 
-/* "compiled scene, offset N: a b" in err; returns st */
+/* "compiled scene, offset N: a b" in err; returns st. The words are in the
+ * image only with SR_ENABLE_MESSAGES (util.h's SR_MSG). */
 sr_status sr_blob_error(sr_error *err, sr_status st, size_t offset, const char *a, const char *b);
+#define sr_blob_error(err, st, offset, a, b) (sr_blob_error)(err, st, offset, SR_MSG(a), SR_MSG(b))
 
 #endif

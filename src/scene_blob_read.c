@@ -22,7 +22,7 @@ typedef struct sr_blob_reader {
     sr_status st;           /* of the first error */
 } sr_blob_reader;
 
-static void sr_rd_fail(sr_blob_reader *r, sr_status st, size_t off, const char *msg, int line)
+static void (sr_rd_fail)(sr_blob_reader *r, sr_status st, size_t off, const char *msg, int line)
 {
     if (r->st != SR_OK)
         return;
@@ -37,6 +37,7 @@ static void sr_rd_fail(sr_blob_reader *r, sr_status st, size_t off, const char *
         sr_sb_puts(&sb, ")");
     }
 }
+#define sr_rd_fail(r, st, off, msg, line) (sr_rd_fail)(r, st, off, SR_MSG(msg), line)
 
 static uint32_t sr_r8(sr_blob_reader *r)
 {

@@ -253,6 +253,23 @@ for table in colors_inc unsupported_keywords messages; do
     else
         bad "$tag torus_kw: expected exit 2 at $torus_at and no image, got exit $rc: $(head -c 300 "$out/err.txt")"
     fi
+    # the core's own refusals after the parse (the plan's ray limit): without
+    # messages, the same exit status and line:col as the full build, the
+    # status's text for the words
+    if [[ $table == messages ]]; then
+        "$full" -q -W $W -H $H --max-rays 100 -o "$out/limit.full.ppm" "$plain" 2> "$out/limit.full.err"
+        frc=$?
+        "$cli" -q -W $W -H $H --max-rays 100 -o "$out/$tag.limit.ppm" "$plain" 2> "$out/err.txt"
+        rc=$?
+        at=$(grep -oE 'plain_rgb\.pov:[0-9]+:[0-9]+:' "$out/limit.full.err")
+        if (( frc != 0 && rc == frc )) && [[ -n $at ]] && grep -q "the frame needs up to" "$out/limit.full.err" &&
+                grep -qF "$at " "$out/err.txt" && grep -q "(message compiled out" "$out/err.txt" &&
+                ! grep -q "the frame needs" "$out/err.txt" && [[ ! -e "$out/$tag.limit.ppm" ]]; then
+            ok
+        else
+            bad "$tag --max-rays 100: expected exit $frc at '$at' with the words compiled out, got exit $rc: $(head -c 300 "$out/err.txt") (full build: $(head -c 200 "$out/limit.full.err"))"
+        fi
+    fi
 done
 fi
 
