@@ -14,7 +14,10 @@
 # knob (SR_<BOARD>_W=..., a new CFLAGS) rebuilds what it affects.
 # The caller provides SR_BM_SCENE (the .pov file), SR_BM_STACK (bytes).
 
-SR_BM_CFLAGS := -ffunction-sections -fdata-sections -MMD -MP
+# size-optimised like port/cortex-m (its README, "Flash"); after CFLAGS, so
+# it wins over the top Makefile's -O2. SR_BM_OPT=-O2 builds as before.
+SR_BM_OPT ?= -Os
+SR_BM_CFLAGS := $(SR_BM_OPT) -ffunction-sections -fdata-sections -MMD -MP
 
 # $(call SR_BM_STAMP,file,variable): write the variable's value to file
 # unless it holds it already

@@ -50,7 +50,9 @@ SR_LM_TIMEOUT ?= 600
 
 SR_LM_CPU := -mcpu=cortex-m3 -mthumb -mfloat-abi=soft
 SR_LM_MATH := $(SR_FIXED_CFLAGS)
-SR_LM_CFLAGS := $(CFLAGS) $(SR_CORE_CFLAGS) $(SR_LM_CPU) $(SR_LM_MATH) -ffunction-sections -fdata-sections \
+# size-optimised like port/cortex-m (after CFLAGS: it wins); SR_LM_OPT=-O2 as before
+SR_LM_OPT ?= -Os
+SR_LM_CFLAGS := $(CFLAGS) $(SR_LM_OPT) $(SR_CORE_CFLAGS) $(SR_LM_CPU) $(SR_LM_MATH) -ffunction-sections -fdata-sections \
                 -MMD -MP $(SR_LM_CONFIG)
 SR_LM_DEFS = -DSR_LM_WIDTH=$(SR_LM_W) -DSR_LM_HEIGHT=$(SR_LM_H) -DSR_LM_BLOCK_SIZE=$(SR_LM_BLOCK) \
              -DSR_LM_LED_EVERY=$(SR_LM_LED_EVERY) -DSR_LM_SEMIHOST=$(SR_LM_SEMIHOST)

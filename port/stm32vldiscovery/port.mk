@@ -54,7 +54,9 @@ SR_VL_PORT_SRCS := $(SR_VL_CM)/startup.c $(SR_VL_CM)/main.c $(SR_VL_CM)/sr_cycle
 SR_VL_LDS := $(SR_VL)/stm32f100.ld
 SR_VL_DEFS = -DSR_CM_WIDTH=$(SR_VL_W) -DSR_CM_HEIGHT=$(SR_VL_H) -DSR_CM_BLOCK_SIZE=$(SR_VL_BLOCK) \
              -DSR_CM_BLOCK_KNOB='"SR_VL_BLOCK"' -DSR_CM_SCENE_NAME='"$(notdir $(SR_VL_SCENE))"' $(SR_VL_CONFIG)
-SR_VL_CFLAGS := -ffunction-sections -fdata-sections -MMD -MP
+# size-optimised like port/cortex-m (after CFLAGS: it wins); SR_VL_OPT=-O2 as before
+SR_VL_OPT ?= -Os
+SR_VL_CFLAGS := $(SR_VL_OPT) -ffunction-sections -fdata-sections -MMD -MP
 SR_VL_LDFLAGS = -nostdlib -Wl,--gc-sections -Wl,--defsym,__stack_size=$(SR_VL_STACK) -Wl,-T,$(SR_VL_LDS)
 
 SR_VL_CORE_OBJS := $(patsubst %.c,$(BUILD)/%.o,$(SR_VL_CORE_SRCS))
