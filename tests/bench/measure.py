@@ -347,8 +347,10 @@ class Bench:
         self.measure("sweep", [dict(knob="math", value=m, scene=self.grid(16), w=w, h=h, pov=False,
                                     extra=("--math", m), note="POV-Ray has no fixed-point mode")
                                for m in ("float", "fixed")], ref_soft, "soft g%d" % g)
-        self.measure("sweep", [dict(knob="threads", value=v, scene=self.grid(16), w=w, h=h, threads=j)
-                               for v, j in (("1", 1), ("default", None))], ref_soft, "soft g%d" % g)
+        # explicit -j 1 and -j 2 at the largest size (a small frame is start-up bound)
+        self.measure("sweep", [dict(knob="threads", value=v, scene=self.grid(16), w=tw, h=th, threads=j, pov=False,
+                                    note="PPM output")
+                               for v, j in (("1", 1), ("2", 2))])
         sw, sh = c["bvh_size"]
         self.measure("bvh", [dict(knob="spheres", value=n, scene=self.spheres(n), w=sw, h=sh,
                                   note="%d of the 528 spheres" % n) for n in c["bvh"]])

@@ -105,6 +105,19 @@ def headlines(rows, meta, cm):
                         "%.2f" % div(v(r, "primary_rays"), px) if px else "n/a",
                         "%.2f" % div(v(r, "pov_rays"), px) if px and v(r, "pov_rays") else "n/a",
                         db(v(r, "sr_vs_pov_psnr")))))
+    th = {r["value"]: r for r in pick("sweep", "threads")}
+    if "1" in th and "2" in th:
+        out.append(("threads: soft_16x16_g16 %sx%s, -j 1 ÷ -j 2 (goal ≥ 1.9× on 2 free cores): whole-process "
+                    "wall; render `seconds=`; other cores busy" % (th["2"]["width"], th["2"]["height"]),
+                    "**%s**; %s; %.2f of %s" % (times(div(v(th["1"], "sr_wall_med"), v(th["2"], "sr_wall_med"))),
+                                               times(div(v(th["1"], "sr_render_med"), v(th["2"], "sr_render_med"))),
+                                               v(th["2"], "other_cores"), meta["nproc"])))
+    mt = {r["value"]: r for r in pick("sweep", "math")}
+    if "float" in mt and "fixed" in mt:
+        out.append(("fixed point on x86-64: soft_16x16_g16 %sx%s, fixed ÷ float, -j 1 (goal ≤ 2×): whole-process "
+                    "wall; render `seconds=`" % (mt["fixed"]["width"], mt["fixed"]["height"]),
+                    "**%s**; %s" % (times(div(v(mt["fixed"], "sr_wall_med"), v(mt["float"], "sr_wall_med"))),
+                                    times(div(v(mt["fixed"], "sr_render_med"), v(mt["float"], "sr_render_med"))))))
     bvh = pick("bvh", "spheres")
     if len(bvh) > 1:
         out.append(("BVH: many_spheres %s → %s spheres: wall time ratio (goal: far slower than the objects)"
