@@ -45,6 +45,10 @@ SR_HF_DEFS := -Iport/cortex-m -DSR_CM_WIDTH=$(SR_HF_W) -DSR_CM_HEIGHT=$(SR_HF_H)
               -DSR_CM_BLOCK_SIZE=$(SR_HF_BLOCK) -DSR_CM_SCENE_NAME='"$(notdir $(SR_HF_SCENE))"'
 SR_BM_SCENE := $(SR_HF_SCENE)
 SR_BM_STACK := $(SR_HF_STACK)
+# -O2, not bare.mk's -Os: on RV32 -Os nearly doubles the instructions per
+# pixel (8,629 vs ~4,800 on soft_2x2, bench of 2026-12-15) and the HiFive1's
+# flash is a 16 MB SPI part, so size buys nothing here
+SR_BM_OPT ?= -O2
 include port/common/bare.mk
 
 SR_HF_ELF := $(BUILD)/scanray.elf

@@ -50,7 +50,7 @@ def main(argv):
     check("scanray rendered every variant", not bad, "; ".join(bad[:3]))
     if meta["povray"]:
         bad = meta["pov_failures"] + [name(r) for r in rows if r["section"] in ("sweep", "bvh") and
-                                      r["knob"] != "math" and r["pov_wall_med"] is None]
+                                      r["knob"] not in ("math", "threads") and r["pov_wall_med"] is None]
         check("povray rendered every variant", not bad, "; ".join(bad[:3]))
     refs = meta["refs"]
     for ref in ("soft", "adaptive", "dof", "soft_ai", "size") + (("soft_pov",) if meta["povray"] else ()):

@@ -38,7 +38,9 @@ mkdir -p "$2" || exit 2
 out=$(cd "$2" && pwd)
 scenes=$root/scenes
 small=$scenes/soft_2x2.pov
-slow=$scenes/soft_16x16.pov
+# seconds of work whatever the speed (soft_16x16 at 640x480 now ends within
+# the 0.15 s the signal cases wait): focal blur, 1280x960 where it is killed
+slow=$scenes/dof_near.pov
 srun=("${run_target[@]}" "$scanray")
 
 # ---- helpers -------------------------------------------------------------------
@@ -339,7 +341,7 @@ c_os_closed_all() {            # 0, 1 and 2 closed, with --stats and --leds sim:
 sig_case() {
     local d=$1 sig=$2 r want
     old_content "$d/out.ppm"
-    r=$("$python" "$helper" signal "$sig" "$d/out.ppm" - "${srun[@]}" -q -j 1 -W 640 -H 480 \
+    r=$("$python" "$helper" signal "$sig" "$d/out.ppm" - "${srun[@]}" -q -j 1 -W 1280 -H 960 \
         -o "$d/out.ppm" "$slow" 2>"$d/err")
     want=$("$python" -c "import signal,sys; n=sys.argv[1]; print(-(signal.SIGRTMIN+int(n[6:])) if n.startswith('RTMIN+') else -getattr(signal,'SIG'+n))" "$sig")
     [[ "$r" == "$want" ]] || { fail_ "SIG$sig: ended with '$r', expected $want (killed by it): $(first_line "$d/err")"; return 1; }
@@ -362,7 +364,7 @@ c_os_signal_through_link() {   # the temporary is beside the real file in anothe
     mkdir -p "$d/real" "$d/links"
     old_content "$d/real/out.ppm"
     ln -s ../real/out.ppm "$d/links/out.ppm"
-    r=$("$python" "$helper" signal USR1 "$d/real/out.ppm" - "${srun[@]}" -q -j 1 -W 640 -H 480 \
+    r=$("$python" "$helper" signal USR1 "$d/real/out.ppm" - "${srun[@]}" -q -j 1 -W 1280 -H 960 \
         -o "$d/links/out.ppm" "$slow" 2>"$d/err")
     [[ "$r" == -10 ]] || { fail_ "ended with '$r', expected -10 (SIGUSR1): $(first_line "$d/err")"; return 1; }
     expect_same "$d/real/out.ppm.orig" "$d/real/out.ppm" "SIGUSR1 changed the file behind the link" || return 1
