@@ -91,7 +91,10 @@ static sr_vec3 shading_point(sr_test_rng *g, const sr_context *ctx, int k, sr_sh
         p = sr_v3(fu(g, -1, 1), o->g.box.hi.y, fu(g, -1, 1));
         self->n = sr_v3(0, SR_R(1), 0);
         return p;
-    case SR_OBJ_TRANSFORMED:     /* the scenes here have none */
+    case SR_OBJ_DISC:            /* the scenes here have none */
+    case SR_OBJ_CONE:
+    case SR_OBJ_TRIANGLE:
+    case SR_OBJ_TRANSFORMED:
         break;
     }
     return sr_v3(0, 0, 0);
