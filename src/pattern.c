@@ -226,7 +226,7 @@ sr_rgb sr_pattern_bound(const sr_pattern *pt)
     if ((sr_pattern_kind)pt->kind == SR_PAT_GRADIENT) {
         if (!pt->nmap)
             return sr_rgb3(SR_R(1), SR_R(1), SR_R(1));
-        for (i = 0; i < pt->nmap; i++) {
+        for (i = 0; i < (int)pt->nmap; i++) {
             b.r = sr_max(b.r, sr_abs(pt->map[i].colour.r));
             b.g = sr_max(b.g, sr_abs(pt->map[i].colour.g));
             b.b = sr_max(b.b, sr_abs(pt->map[i].colour.b));

@@ -74,7 +74,11 @@ static inline sr_vec3 sr_v3_norm(sr_vec3 a)
     sr_real m = sr_max(sr_abs(a.x), sr_max(sr_abs(a.y), sr_abs(a.z)));
     if (m > 0 && m < ((sr_real)1 << 29)) {
         /* the doubling in one step: 2^s with m 2^s in [2^29, 2^30) */
+#if __SIZEOF_INT__ >= 4
         sr_real k = (sr_real)1 << (__builtin_clz((uint32_t)m) - 2);
+#else   /* AVR: __builtin_clz takes a 16-bit unsigned int */
+        sr_real k = (sr_real)1 << (__builtin_clzl((uint32_t)m) - 2);
+#endif
         a = sr_v3(a.x * k, a.y * k, a.z * k);
     }
 #endif
