@@ -83,7 +83,7 @@ static sr_vec3 sr_cull_normal(sr_vec3 a, sr_vec3 b)
         return sr_v3(0, 0, 0);
     while ((m >> sh) >= ((uint64_t)1 << 24))
         sh++;
-    while (sh > -8 && (m << -(sh - 1)) < ((uint64_t)1 << 24) && (m >> 40) == 0)
+    while (sh <= 0 && sh > -8 && (m << (1 - sh)) < ((uint64_t)1 << 24))
         sh--;                             /* m < 2^24 here: scale up, exactly */
     for (i = 0; i < 3; i++)
         c[i] = sh >= 0 ? c[i] / ((int64_t)1 << sh) : c[i] * ((int64_t)1 << -sh);
