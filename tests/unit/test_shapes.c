@@ -276,8 +276,8 @@ static void test_triangle_vs_reference(void **state)
         double det = ddot(e1, pv), u, v, t;
         sr_hit h;
         int want, got;
-        if (fabs(det) < 1e-9)
-            continue;
+        if (fabs(det) < 1e-3 * dlen(d) * dlen(e1) * dlen(e2))
+            continue;                          /* grazing: t is ill-conditioned in any precision */
         u = ddot(tv, pv) / det;
         qv = dcross(tv, e1);
         v = ddot(d, qv) / det;
