@@ -35,6 +35,15 @@ static int sr_cone_prepare(sr_cone *c)
     if (!(c->len > 0))
         return -2;
     c->axis = sr_v3_norm(ax);
+#if SR_FIXED
+    /* sr_cone_in_range refuses a slope above 64: refused before the
+     * division and the square could overflow Q16.16 */
+    {
+        int64_t dr = (int64_t)c->r2 - c->r1;
+        if (!c->cylinder && (dr < 0 ? -dr : dr) > 64 * (int64_t)c->len)
+            return -1;
+    }
+#endif
     c->slope = c->cylinder ? 0 : sr_div(c->r2 - c->r1, c->len);
     c->inv_norm = sr_div(SR_R(1), sr_sqrt(SR_R(1) + sr_mul(c->slope, c->slope)));
     c->centre = sr_v3_add(c->base, sr_v3_scale(ax, SR_R(0.5)));
