@@ -92,8 +92,15 @@ sr_status sr_check_colour_range(const sr_context *ctx, sr_error *err)
         sr_note(&w, t, o->line, 1, "the finish's light terms");
         s = sr_note(&w, sr_b_mul(sr_b_rgb(f->ambient), pig), o->line, 1, "ambient x pigment");
         s = sr_b_mul(s, sr_b_rgb(ctx->ambient_light));
-        for (li = 0; li < ctx->nlights; li++)
+        for (li = 0; li < ctx->nlights; li++) {
+            const sr_light *l = &ctx->lights[li];
             s = sr_b_add(s, sr_b_mul(lights[li], t));
+            /* area_illumination sums a row of n2 samples, each shaded with
+             * the full colour, before it takes their mean (light.c) */
+            if (l->area && l->area_illumination)
+                sr_note(&w, sr_b_mul(sr_b_mul(lights[li], t), (sr_bound)l->n2 << SR_FX_FRAC_BITS), l->line,
+                        l->col, "area_illumination: a row of samples x finish");
+        }
         sr_note(&w, s, o->line, 1, "the sum of the lights x finish on this surface");
         if (s > s_max)
             s_max = s;

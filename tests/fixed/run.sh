@@ -204,6 +204,18 @@ fi
 render flat_cone.float float "$out/flat_cone.pov" && ok "cone-too-flat-float-renders" \
     || bad "cone-too-flat-float-renders" "$(cat "$out/flat_cone.float.err")"
 
+# area_illumination sums a row of n2 samples at the light's full colour
+# before their mean: a bright 16x16 light must be refused, not overflow
+printf '#version 3.7;\nglobal_settings { assumed_gamma 1 }\ncamera { location <0, 2, -5> look_at 0 }\nlight_source { <0, 5, 0> rgb 900 area_light x, z, 16, 16 area_illumination }\nsphere { 0, 1 pigment { rgb 1 } }\n' \
+    > "$out/ai_bright.pov"
+if render ai_bright.fixed fixed "$out/ai_bright.pov"; then
+    bad "area-illumination-row-range" "fixed point rendered a row sum past Q16.16"
+elif grep -q "ai_bright.pov:4:1: colours too bright for fixed point: area_illumination" "$out/ai_bright.fixed.err"; then
+    ok "area-illumination-row-range" "$(grep -v warning "$out/ai_bright.fixed.err" | head -1)"
+else
+    bad "area-illumination-row-range" "message: $(cat "$out/ai_bright.fixed.err")"
+fi
+
 # ---- degenerate input -----------------------------------------------------
 # expect_error NAME SCENE-TEXT PATTERN: both maths fail with exit 2 and the message
 expect_error() {
