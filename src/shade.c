@@ -51,6 +51,18 @@ static sr_rgb sr_pattern_at(const sr_context *ctx, const sr_object *o, const str
 }
 #endif
 
+/* A cosine for a power: in fixed point at most 1. Its vectors are unit only
+ * to their rounding (a sphere's normal (p - c) / r is not renormalised: on a
+ * sphere of radius 0.01 it is 1.0015 long, a compiled plane's normal may be
+ * 1.001), and brilliance or phong_size in the thousands would raise that
+ * excess past fixed_range.c's bound of 2 on the powers, up to saturation.
+ * Float's cosines exceed 1 by 1e-16 at most: it keeps POV-Ray's formula. */
+#if SR_FIXED
+#define sr_cos_for_pow(c) sr_min(c, SR_R(1))
+#else
+#define sr_cos_for_pow(c) (c)
+#endif
+
 /* The light's contribution at a point, before visibility. */
 static sr_rgb sr_light_terms(const sr_material *m, const sr_rgb *pigment, const sr_light *l, sr_vec3 n,
                              sr_vec3 view_d, sr_vec3 refl_d, sr_vec3 ldir, sr_real ndotl)
@@ -58,7 +70,7 @@ static sr_rgb sr_light_terms(const sr_material *m, const sr_rgb *pigment, const 
     const sr_finish *f = &m->finish;
     sr_rgb c = sr_rgb3(0, 0, 0);
     if (f->diffuse != 0) {
-        sr_real k = f->brilliance == SR_R(1) ? ndotl : sr_pow(ndotl, f->brilliance);
+        sr_real k = f->brilliance == SR_R(1) ? ndotl : sr_pow(sr_cos_for_pow(ndotl), f->brilliance);
         c = sr_rgb_scale(*pigment, sr_mul(f->diffuse, k));
     }
     if (l->shadowless)
@@ -66,7 +78,7 @@ static sr_rgb sr_light_terms(const sr_material *m, const sr_rgb *pigment, const 
     if (f->phong > 0) {
         sr_real cr = sr_v3_dot(refl_d, ldir);
         if (cr > 0) {
-            sr_real k = sr_mul(f->phong, sr_pow(cr, f->phong_size));
+            sr_real k = sr_mul(f->phong, sr_pow(sr_cos_for_pow(cr), f->phong_size));
             c.r = c.r + k;
             c.g = c.g + k;
             c.b = c.b + k;
@@ -78,7 +90,7 @@ static sr_rgb sr_light_terms(const sr_material *m, const sr_rgb *pigment, const 
         if (hl > 0) {
             sr_real cs = sr_div(sr_v3_dot(h, n), hl);
             if (cs > 0) {
-                sr_real k = sr_mul(f->specular, sr_pow(cs, m->specular_exp));
+                sr_real k = sr_mul(f->specular, sr_pow(sr_cos_for_pow(cs), m->specular_exp));
                 c.r = c.r + k;
                 c.g = c.g + k;
                 c.b = c.b + k;
