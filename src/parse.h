@@ -161,6 +161,8 @@ typedef struct sr_parser {
     int first_version_line, first_version_col;
     int statements_before_version;   /* a statement preceded the first #version */
     int has_assumed_gamma;
+    const uint16_t *noise_hash;      /* the noise patterns' hash, built at the first one */
+    int noise_generator;             /* global_settings' noise_generator; 0: POV-Ray's 2 */
     sr_obj_node *obj_head, *obj_tail;
     int nobjects;
     sr_include_frame *inc;   /* SR_MAX_INCLUDE_DEPTH frames, from the block at the first

@@ -84,11 +84,26 @@ static int sr_is_pattern_word(const sr_parser *p)
            sr_is_word(p, "brick");
 }
 
+/* bozo, spotted, granite, marble, wood, agate, leopard, onion */
+static int sr_is_noise_pattern_word(const sr_parser *p)
+{
+    static const char *const words[] = { "bozo", "spotted", "granite", "marble", "wood", "agate",
+                                         "leopard", "onion" };
+    size_t i;
+    for (i = 0; i < sizeof words / sizeof words[0]; i++)
+        if (sr_is_word(p, words[i]))
+            return 1;
+    return 0;
+}
+
 #if SR_ENABLE_PATTERNS
 static int sr_is_pattern_modifier(const sr_parser *p)
 {
     static const char *const words[] = { "scale", "rotate", "translate", "color_map", "colour_map",
-                                         "frequency", "phase", "brick_size", "mortar" };
+                                         "frequency", "phase", "brick_size", "mortar",
+                                         "turbulence", "octaves", "omega", "lambda", "noise_generator",
+                                         "agate_turb", "ramp_wave", "triangle_wave", "sine_wave",
+                                         "scallop_wave", "cubic_wave" };
     size_t i;
     for (i = 0; i < sizeof words / sizeof words[0]; i++)
         if (sr_is_word(p, words[i]))
@@ -110,6 +125,15 @@ int sr_parse_pigment_block(sr_parser *p, sr_real pigment[5], const struct sr_pat
     }
     while (!sr_is_punct(p, '}')) {
         sr_value c;
+        if (sr_is_noise_pattern_word(p)) {
+#if SR_ENABLE_NOISE
+            SR_TRY(sr_parse_pattern_pigment(p, pattern));
+            break;               /* the pattern read the block up to its '}' */
+#else
+            return sr_fail(p, SR_ERR_UNSUPPORTED, "the noise patterns were compiled out (SR_ENABLE_NOISE=0)",
+                           "", "");
+#endif
+        }
         if (sr_is_pattern_word(p)) {
 #if SR_ENABLE_PATTERNS
             SR_TRY(sr_parse_pattern_pigment(p, pattern));

@@ -4,6 +4,7 @@
 #include "parse.h"
 #include "pattern.h"
 #include "util.h"
+#include "warn.h"
 
 #if SR_ENABLE_PARSER && SR_ENABLE_PATTERNS
 
@@ -13,8 +14,35 @@ int sr_pattern_keyword(const sr_parser *p)
     if (sr_is_word(p, "gradient")) return SR_PAT_GRADIENT;
     if (sr_is_word(p, "hexagon")) return SR_PAT_HEXAGON;
     if (sr_is_word(p, "brick")) return SR_PAT_BRICK;
+#if SR_ENABLE_NOISE
+    if (sr_is_word(p, "bozo")) return SR_PAT_BOZO;
+    if (sr_is_word(p, "spotted")) return SR_PAT_SPOTTED;
+    if (sr_is_word(p, "granite")) return SR_PAT_GRANITE;
+    if (sr_is_word(p, "marble")) return SR_PAT_MARBLE;
+    if (sr_is_word(p, "wood")) return SR_PAT_WOOD;
+    if (sr_is_word(p, "agate")) return SR_PAT_AGATE;
+    if (sr_is_word(p, "leopard")) return SR_PAT_LEOPARD;
+    if (sr_is_word(p, "onion")) return SR_PAT_ONION;
+#endif
     return -1;
 }
+
+#if SR_ENABLE_NOISE
+/* The scene's noise hash, built in the caller's block at the first noise
+ * pattern (8 KB; a scene without one never pays for it). */
+static int sr_noise_hash(sr_parser *p, const uint16_t **out)
+{
+    if (!p->noise_hash) {
+        uint16_t *h = (uint16_t *)sr_arena_alloc(&p->ctx->arena, sizeof *h * SR_NOISE_HASH_SIZE);
+        if (!h)
+            return sr_fail(p, SR_ERR_NOMEM, "memory block too small for the scene", "", "");
+        sr_noise_hash_build(h);
+        p->noise_hash = h;
+    }
+    *out = p->noise_hash;
+    return 0;
+}
+#endif
 
 sr_pattern *sr_pattern_copy(sr_parser *p, const sr_pattern *src)
 {
@@ -242,6 +270,10 @@ static int sr_parse_pattern_head(sr_parser *p, sr_pattern *pt, sr_pattern_kind k
     pt->line = line;
     pt->col = col;
     sr_next(p);
+#if SR_ENABLE_NOISE
+    if (SR_PAT_IS_NOISE(kind))
+        return sr_noise_hash(p, &pt->u.noise.hash);   /* no colour list: a color_map */
+#endif
     if (kind == SR_PAT_GRADIENT) {
         SR_TRY(sr_parse_vector(p, &pt->gradient));
         if (!(sr_v3_len(pt->gradient) > 0))
@@ -272,6 +304,91 @@ int sr_parse_pattern_pigment(sr_parser *p, const sr_pattern **out)
     return 0;
 }
 
+#if SR_ENABLE_NOISE
+static int sr_noise_only(sr_parser *p, const sr_pattern *pt, int line, int col)
+{
+    if (SR_PAT_IS_NOISE(pt->kind))
+        return 0;
+    return sr_fail_at(p, SR_ERR_UNSUPPORTED, line, col, "turbulence, octaves, omega, lambda, noise_generator "
+                      "and the wave types are supported on the noise patterns only (bozo, spotted, granite, "
+                      "marble, wood, agate, leopard, onion)", "", "");
+}
+
+/* turbulence, octaves, omega, lambda, noise_generator, agate_turb and the
+ * wave types: 1 if the current word was one */
+static int sr_parse_noise_modifier(sr_parser *p, sr_pattern *pt)
+{
+    static const char *const waves[] = { "ramp_wave", "triangle_wave", "sine_wave", "scallop_wave",
+                                         "cubic_wave" };
+    sr_noise_params *np = &pt->u.noise;
+    int line = p->tok.line, col = p->tok.col, i;
+    for (i = 0; i < (int)(sizeof waves / sizeof waves[0]); i++)
+        if (sr_is_word(p, waves[i])) {
+            SR_TRY(sr_noise_only(p, pt, line, col));
+            np->wave_type = (uint8_t)i;
+            sr_next(p);
+            return 1;
+        }
+    if (sr_is_word(p, "turbulence")) {
+        sr_value v;
+        SR_TRY(sr_noise_only(p, pt, line, col));
+        sr_next(p);
+        SR_TRY(sr_parse_expression(p, &v));
+        if (v.kind == SR_V_FLOAT)
+            np->turb.amount = sr_v3(v.v[0], v.v[0], v.v[0]);
+        else if (v.kind == SR_V_VECTOR)
+            np->turb.amount = sr_v3(v.v[0], v.v[1], v.v[2]);
+        else
+            return sr_fail_at(p, SR_ERR_SYNTAX, line, col, "turbulence takes a number or a vector", "", "");
+        np->has_turb = 1;
+        return 1;
+    }
+    if (sr_is_word(p, "octaves")) {
+        sr_real n;
+        SR_TRY(sr_noise_only(p, pt, line, col));
+        sr_next(p);
+        SR_TRY(sr_parse_float(p, &n));
+        /* POV-Ray: (int) of the value, then 1..10 */
+        if (n < SR_R(1)) {
+            sr_warn(p->ctx, line, col, "octaves below 1: using 1, as POV-Ray");
+            np->turb.octaves = 1;
+        } else if (n >= SR_R(SR_NOISE_MAX_OCTAVES + 1)) {
+            sr_warn(p->ctx, line, col, "octaves above 10: using 10, as POV-Ray");
+            np->turb.octaves = SR_NOISE_MAX_OCTAVES;
+        } else {
+            np->turb.octaves = (uint8_t)sr_floor_int(n);
+        }
+        np->has_turb = 1;
+        return 1;
+    }
+    if (sr_is_word(p, "omega") || sr_is_word(p, "lambda")) {
+        int omega = sr_is_word(p, "omega");
+        SR_TRY(sr_noise_only(p, pt, line, col));
+        sr_next(p);
+        SR_TRY(sr_parse_float(p, omega ? &np->turb.omega : &np->turb.lambda));
+        np->has_turb = 1;
+        return 1;
+    }
+    if (sr_is_word(p, "noise_generator")) {
+        int g;
+        SR_TRY(sr_noise_only(p, pt, line, col));
+        sr_next(p);
+        SR_TRY(sr_parse_int(p, 1, 3, "noise_generator", &g));
+        if (g == 3)
+            return sr_fail_at(p, SR_ERR_UNSUPPORTED, line, col, "noise_generator 3 (Perlin's, with its own "
+                              "gradient tables) is not supported; 1 and 2 are", "", "");
+        np->gen = (uint8_t)g;
+        return 1;
+    }
+    if (sr_is_word(p, "agate_turb") && pt->kind == SR_PAT_AGATE) {
+        sr_next(p);
+        SR_TRY(sr_parse_float(p, &np->agate_turb));
+        return 1;
+    }
+    return 0;
+}
+#endif
+
 /* The modifiers of a pattern, up to the pigment's '}' (not read). */
 int sr_parse_pattern_modifiers(sr_parser *p, sr_pattern *pt)
 {
@@ -281,8 +398,14 @@ int sr_parse_pattern_modifiers(sr_parser *p, sr_pattern *pt)
         SR_TRY(r);
         if (r)
             continue;
+#if SR_ENABLE_NOISE
+        r = sr_parse_noise_modifier(p, pt);
+        SR_TRY(r);
+        if (r)
+            continue;
+#endif
         if (sr_is_word(p, "color_map") || sr_is_word(p, "colour_map")) {
-            if ((sr_pattern_kind)pt->kind != SR_PAT_GRADIENT)
+            if ((sr_pattern_kind)pt->kind != SR_PAT_GRADIENT && !SR_PAT_IS_NOISE(pt->kind))
                 return sr_fail(p, SR_ERR_SYNTAX, "a color_map is for gradient (checker, hexagon and brick "
                                "take a list of colours)", "", "");
             SR_TRY(sr_parse_color_map(p, pt));
@@ -291,23 +414,24 @@ int sr_parse_pattern_modifiers(sr_parser *p, sr_pattern *pt)
             sr_next(p);
             SR_TRY(sr_parse_float(p, freq ? &pt->frequency : &pt->phase));
             if ((sr_pattern_kind)pt->kind == SR_PAT_GRADIENT)
-                pt->wave = 1;     /* discrete patterns ignore it, as in POV-Ray */
+                pt->wave = 1;     /* discrete patterns ignore it, as in POV-Ray; the noise
+                                     patterns always apply it (pattern_noise.c) */
         } else if (sr_is_word(p, "brick_size") && (sr_pattern_kind)pt->kind == SR_PAT_BRICK) {
             sr_value v;
             sr_next(p);
             SR_TRY(sr_parse_expression(p, &v));
             if (v.kind == SR_V_FLOAT)
-                pt->brick_size = sr_v3(v.v[0], v.v[0], v.v[0]);
+                pt->u.brick.size = sr_v3(v.v[0], v.v[0], v.v[0]);
             else if (v.kind == SR_V_VECTOR)
-                pt->brick_size = sr_v3(v.v[0], v.v[1], v.v[2]);
+                pt->u.brick.size = sr_v3(v.v[0], v.v[1], v.v[2]);
             else
                 return sr_fail_at(p, SR_ERR_SYNTAX, line, col, "brick_size takes a vector", "", "");
-            if (!(pt->brick_size.x > 0 && pt->brick_size.y > 0 && pt->brick_size.z > 0))
+            if (!(pt->u.brick.size.x > 0 && pt->u.brick.size.y > 0 && pt->u.brick.size.z > 0))
                 return sr_fail_at(p, SR_ERR_RANGE, line, col, "brick_size must be positive", "", "");
         } else if (sr_is_word(p, "mortar") && (sr_pattern_kind)pt->kind == SR_PAT_BRICK) {
             sr_next(p);
-            SR_TRY(sr_parse_float(p, &pt->mortar));
-            if (pt->mortar < 0)
+            SR_TRY(sr_parse_float(p, &pt->u.brick.mortar));
+            if (pt->u.brick.mortar < 0)
                 return sr_fail_at(p, SR_ERR_RANGE, line, col, "mortar must not be negative", "", "");
         } else if (sr_colour_starts(p)) {
             return sr_fail(p, SR_ERR_SYNTAX, "a colour after the pattern's own list (checker takes 2, "
@@ -323,8 +447,51 @@ int sr_parse_pattern_modifiers(sr_parser *p, sr_pattern *pt)
 }
 
 /* Fold the pattern for the render; its line:col if out of range. */
+#if SR_ENABLE_NOISE
+#if SR_FIXED
+/* |a|^n <= lim, stepwise (n <= 9) */
+static int sr_power_within(sr_real a, int n, sr_real lim)
+{
+    sr_real v = SR_R(1);
+    int i;
+    a = sr_abs(a);
+    for (i = 0; i < n; i++)
+        if (sr_real_op_within('*', v, a, lim, &v) < 0)
+            return 0;
+    return 1;
+}
+#endif
+
+/* The scene's noise_generator for a pattern that gave none; fixed point:
+ * the items' range, so the sums stay inside Q16.16 and the 64-bit point */
+static int sr_noise_ready(sr_parser *p, sr_pattern *pt)
+{
+    sr_noise_params *np = &pt->u.noise;
+    if (!np->gen)
+        np->gen = (uint8_t)(p->noise_generator ? p->noise_generator : 2);
+#if SR_FIXED
+    {
+        const sr_real lim = SR_R(256);
+        int n = (int)np->turb.octaves - 1;
+        if (!(sr_abs(np->turb.amount.x) <= lim && sr_abs(np->turb.amount.y) <= lim &&
+              sr_abs(np->turb.amount.z) <= lim && sr_abs(np->agate_turb) <= lim &&
+              sr_abs(pt->frequency) <= lim && sr_abs(pt->phase) <= lim &&
+              sr_power_within(np->turb.lambda, n, SR_R(16384)) && sr_power_within(np->turb.omega, n, lim)))
+            return sr_fail_at(p, SR_ERR_RANGE, pt->line, pt->col, "noise pattern out of range in fixed point",
+                              " (turbulence, agate_turb, frequency and phase at most 256, lambda^(octaves-1) "
+                              "at most 16384, |omega|^(octaves-1) at most 256)", "");
+    }
+#endif
+    return 0;
+}
+#endif
+
 int sr_pattern_ready(sr_parser *p, const sr_pattern *pt)
 {
+#if SR_ENABLE_NOISE
+    if (SR_PAT_IS_NOISE(pt->kind))
+        SR_TRY(sr_noise_ready(p, (sr_pattern *)(uintptr_t)pt));
+#endif
     if (sr_pattern_finish((sr_pattern *)(uintptr_t)pt) < 0)
         return sr_fail_at(p, SR_ERR_RANGE, pt->line, pt->col,
                           "pattern out of range after its transforms", SR_PATTERN_RANGE_TEXT, "");

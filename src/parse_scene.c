@@ -273,6 +273,14 @@ static int sr_parse_global_settings(sr_parser *p)
                 return sr_fail_at(p, SR_ERR_LIMIT, line, col,
                                   "max_trace_level above SR_MAX_TRACE_LEVEL (sr_config.h)", "", "");
             ctx->max_trace_level = n;
+        } else if (sr_is_word(p, "noise_generator")) {
+            int g;
+            sr_next(p);
+            SR_TRY(sr_parse_int(p, 1, 3, "noise_generator", &g));
+            if (g == 3)
+                return sr_fail_at(p, SR_ERR_UNSUPPORTED, line, col, "noise_generator 3 (Perlin's, with its own "
+                                  "gradient tables) is not supported; 1 and 2 are", "", "");
+            p->noise_generator = g;
         } else if (sr_is_word(p, "adc_bailout")) {
             sr_next(p);
             SR_TRY(sr_parse_float(p, &ctx->adc_bailout));

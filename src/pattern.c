@@ -28,6 +28,50 @@
 #define SR_PAT_T_MAX SR_R(1.0e15)
 #endif
 
+#if SR_ENABLE_NOISE
+/* POV-Ray 3.7's default colour maps (pattern.cpp); the other noise
+ * patterns use its gray map, black at 0 to white at 1 (nmap 0) */
+static const sr_map_entry sr_map_bozo[6] = {
+    { SR_R(0.4), { SR_R(1), SR_R(1), SR_R(1) } }, { SR_R(0.4), { 0, SR_R(1), 0 } },
+    { SR_R(0.6), { 0, SR_R(1), 0 } }, { SR_R(0.6), { 0, 0, SR_R(1) } },
+    { SR_R(0.8), { 0, 0, SR_R(1) } }, { SR_R(0.8), { SR_R(1), 0, 0 } },
+};
+static const sr_map_entry sr_map_marble[3] = {
+    { 0, { SR_R(0.9), SR_R(0.8), SR_R(0.8) } }, { SR_R(0.9), { SR_R(0.9), SR_R(0.08), SR_R(0.08) } },
+    { SR_R(0.9), { 0, 0, 0 } },
+};
+static const sr_map_entry sr_map_wood[2] = {
+    { SR_R(0.6), { SR_R(0.666), SR_R(0.312), SR_R(0.2) } },
+    { SR_R(0.6), { SR_R(0.4), SR_R(0.1333), SR_R(0.066) } },
+};
+static const sr_map_entry sr_map_agate[6] = {
+    { 0, { SR_R(1), SR_R(1), SR_R(1) } }, { SR_R(0.5), { SR_R(0.95), SR_R(0.75), SR_R(0.5) } },
+    { SR_R(0.5), { SR_R(0.9), SR_R(0.7), SR_R(0.5) } }, { SR_R(0.6), { SR_R(0.9), SR_R(0.7), SR_R(0.4) } },
+    { SR_R(0.6), { SR_R(1), SR_R(0.7), SR_R(0.4) } }, { SR_R(1), { SR_R(0.6), SR_R(0.3), 0 } },
+};
+
+static void sr_noise_pattern_init(sr_pattern *pt)
+{
+    sr_noise_params *np = &pt->u.noise;
+    np->hash = 0;
+    np->turb.amount = sr_v3(0, 0, 0);
+    np->turb.octaves = 6;
+    np->turb.omega = SR_R(0.5);
+    np->turb.lambda = SR_R(2);
+    np->agate_turb = SR_R(1);
+    np->gen = 0;
+    np->has_turb = 0;
+    np->wave_type = SR_WAVE_RAMP;
+    switch (pt->kind) {
+    case SR_PAT_BOZO: pt->map = sr_map_bozo; pt->nmap = 6; break;
+    case SR_PAT_MARBLE: pt->map = sr_map_marble; pt->nmap = 3; np->wave_type = SR_WAVE_TRIANGLE; break;
+    case SR_PAT_WOOD: pt->map = sr_map_wood; pt->nmap = 2; np->wave_type = SR_WAVE_TRIANGLE; break;
+    case SR_PAT_AGATE: pt->map = sr_map_agate; pt->nmap = 6; break;
+    default: break;
+    }
+}
+#endif
+
 void sr_pattern_init(sr_pattern *pt, sr_pattern_kind kind)
 {
     int i, j;
@@ -41,25 +85,27 @@ void sr_pattern_init(sr_pattern *pt, sr_pattern_kind kind)
     pt->map = 0;
     pt->frequency = SR_R(1);
     pt->phase = 0;
-    pt->mortar = SR_R(0.5);
-    pt->brick_size = sr_v3(SR_R(8), SR_R(3), SR_R(4.5));
+    pt->u.brick.mortar = SR_R(0.5);
+    pt->u.brick.size = sr_v3(SR_R(8), SR_R(3), SR_R(4.5));
     pt->gradient = sr_v3(0, 0, 0);
     /* POV-Ray's default colours: checker blue, green; hexagon blue,
      * green, red; brick: mortar gray 0.5, brick <0.6, 0.15, 0.15> */
-    switch (kind) {
+    switch ((int)kind) {
     case SR_PAT_BRICK:
         pt->colour[0] = sr_rgb3(SR_R(0.5), SR_R(0.5), SR_R(0.5));
         pt->colour[1] = sr_rgb3(SR_R(0.6), SR_R(0.15), SR_R(0.15));
         pt->colour[2] = sr_rgb3(0, 0, 0);
         break;
-    case SR_PAT_CHECKER:
-    case SR_PAT_GRADIENT:
-    case SR_PAT_HEXAGON:
+    default:
         pt->colour[0] = sr_rgb3(0, 0, SR_R(1));
         pt->colour[1] = sr_rgb3(0, SR_R(1), 0);
         pt->colour[2] = sr_rgb3(SR_R(1), 0, 0);
         break;
     }
+#if SR_ENABLE_NOISE
+    if (SR_PAT_IS_NOISE(kind))
+        sr_noise_pattern_init(pt);
+#endif
 }
 
 /* out = a * b + c, range-checked */
@@ -181,8 +227,9 @@ int sr_pattern_finish(sr_pattern *pt)
         for (j = 0; j < 3; j++)
             pt->e[i][j] = 0;
     pt->et = sr_v3(0, 0, 0);
-    switch ((sr_pattern_kind)pt->kind) {
+    switch (pt->kind) {
     case SR_PAT_CHECKER:
+    default:                         /* the noise patterns: the point itself */
         for (i = 0; i < 3; i++)
             SR_TRY_PAT(sr_fold_row(pt, i, SR_R(1), 0, 0));
         break;
@@ -206,11 +253,11 @@ int sr_pattern_finish(sr_pattern *pt)
         SR_TRY_PAT(sr_fold_row(pt, 2, SR_HEX_ZSTEP, 0, 1));
         break;
     case SR_PAT_BRICK: {
-        const sr_real *size = &pt->brick_size.x;
-        sr_real fudge = SR_PAT_TOL + pt->mortar;
+        const sr_real *size = &pt->u.brick.size.x;
+        sr_real fudge = SR_PAT_TOL + pt->u.brick.mortar;
         for (i = 0; i < 3; i++) {
             SR_TRY_PAT(sr_fold_row(pt, i, size[i], fudge, 1));
-            if (sr_real_op_within('/', pt->mortar, size[i], SR_PAT_T_MAX, &(&pt->mortar_frac.x)[i]) < 0)
+            if (sr_real_op_within('/', pt->u.brick.mortar, size[i], SR_PAT_T_MAX, &(&pt->u.brick.mortar_frac.x)[i]) < 0)
                 return -1;
         }
         break;
@@ -223,7 +270,7 @@ sr_rgb sr_pattern_bound(const sr_pattern *pt)
 {
     sr_rgb b = sr_rgb3(0, 0, 0);
     int i, n;
-    if ((sr_pattern_kind)pt->kind == SR_PAT_GRADIENT) {
+    if ((sr_pattern_kind)pt->kind == SR_PAT_GRADIENT || SR_PAT_IS_NOISE(pt->kind)) {
         if (!pt->nmap)
             return sr_rgb3(SR_R(1), SR_R(1), SR_R(1));
         for (i = 0; i < (int)pt->nmap; i++) {
@@ -245,8 +292,6 @@ sr_rgb sr_pattern_bound(const sr_pattern *pt)
 /* ---- the coordinates q, and exact floors and fractions of them ---------- */
 
 #if SR_FIXED
-typedef int64_t sr_pq;   /* Q16.16 in 64 bits */
-
 static sr_pq sr_pq_row(const sr_real e[3], sr_real et, sr_vec3 p, int k)
 {
     /* |e| <= 2^24 and |p| < 2^31: each product < 2^55, the sum < 2^57.
@@ -268,8 +313,6 @@ static sr_real sr_pq_mod(sr_pq q, int n)
 }
 static sr_pq sr_pq_abs(sr_pq q) { return q < 0 ? -q : q; }
 #else
-typedef float sr_pq;
-
 static sr_pq sr_pq_row(const sr_real e[3], sr_real et, sr_vec3 p, int k)
 {
     (void)k;
@@ -344,16 +387,16 @@ static int sr_brick(const sr_pattern *pt, sr_vec3 p, int k)
     sr_pq qy = sr_pq_row(pt->e[1], pt->et.y, p, k), qx, qz;
     sr_real by = sr_pq_frac(qy), half;
     int upper;
-    if (by <= pt->mortar_frac.y)
+    if (by <= pt->u.brick.mortar_frac.y)
         return 0;
     /* which course: (y / height) / 2's fraction above or below 1/2 */
     half = sr_pq_mod(qy, 2);
     upper = half > SR_R(1);
     qx = sr_pq_row(pt->e[0], pt->et.x, p, k);
-    if (sr_pq_frac(upper ? qx + sr_pq_of(SR_R(0.5)) : qx) <= pt->mortar_frac.x)
+    if (sr_pq_frac(upper ? qx + sr_pq_of(SR_R(0.5)) : qx) <= pt->u.brick.mortar_frac.x)
         return 0;
     qz = sr_pq_row(pt->e[2], pt->et.z, p, k);
-    if (sr_pq_frac(upper ? qz : qz + sr_pq_of(SR_R(0.5))) <= pt->mortar_frac.z)
+    if (sr_pq_frac(upper ? qz : qz + sr_pq_of(SR_R(0.5))) <= pt->u.brick.mortar_frac.z)
         return 0;
     return 1;
 }
@@ -402,13 +445,31 @@ static sr_rgb sr_map_lookup(const sr_pattern *pt, sr_real v)
                    m[i - 1].colour.b + sr_mul(f, m[i].colour.b - m[i - 1].colour.b));
 }
 
+#if SR_ENABLE_NOISE
+/* the noise patterns' value (pattern_noise.c) at the point in their space */
+static sr_real sr_noise_pattern_value(const sr_pattern *pt, sr_vec3 p, int k)
+{
+    sr_pq3 q;
+    q.x = sr_pq_row(pt->e[0], pt->et.x, p, k);
+    q.y = sr_pq_row(pt->e[1], pt->et.y, p, k);
+    q.z = sr_pq_row(pt->e[2], pt->et.z, p, k);
+    return sr_noise_pattern_eval(pt, &q);
+}
+#endif
+
 sr_rgb sr_pattern_colour(const sr_pattern *pt, sr_vec3 p, int scale_log2)
 {
-    switch ((sr_pattern_kind)pt->kind) {
+    switch (pt->kind) {
     case SR_PAT_CHECKER: return pt->colour[sr_checker(pt, p, scale_log2)];
     case SR_PAT_HEXAGON: return pt->colour[sr_hexagon(pt, p, scale_log2)];
     case SR_PAT_BRICK: return pt->colour[sr_brick(pt, p, scale_log2)];
     case SR_PAT_GRADIENT: return sr_map_lookup(pt, sr_gradient_value(pt, p, scale_log2));
+    default:
+#if SR_ENABLE_NOISE
+        return sr_map_lookup(pt, sr_noise_pattern_value(pt, p, scale_log2));
+#else
+        break;
+#endif
     }
     return pt->colour[0];
 }

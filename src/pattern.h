@@ -1,4 +1,5 @@
-/* pattern.h - pattern pigments (checker, gradient, hexagon, brick) with
+/* pattern.h - pattern pigments (checker, gradient, hexagon, brick, and the
+ * noise patterns bozo, spotted, granite, marble, wood, agate, leopard, onion) with
  * their colour lists and color_map, and the sky_sphere's pigment.
  *
  * A pattern is a function of the point in its own space, q = M p + t, where
@@ -14,10 +15,31 @@
 
 #include "scanray/scanray.h"
 #include "vec.h"
+#include "noise.h"
 
 typedef enum sr_pattern_kind {
-    SR_PAT_CHECKER, SR_PAT_GRADIENT, SR_PAT_HEXAGON, SR_PAT_BRICK
+    SR_PAT_CHECKER, SR_PAT_GRADIENT, SR_PAT_HEXAGON, SR_PAT_BRICK,
+    /* the noise patterns (SR_ENABLE_NOISE): continuous, through a color_map */
+    SR_PAT_BOZO, SR_PAT_SPOTTED, SR_PAT_GRANITE, SR_PAT_MARBLE, SR_PAT_WOOD, SR_PAT_AGATE,
+    SR_PAT_LEOPARD, SR_PAT_ONION
 } sr_pattern_kind;
+#define SR_PAT_IS_NOISE(kind) ((kind) >= SR_PAT_BOZO)
+
+/* POV-Ray's wave types for the noise patterns' value (marble and wood
+ * default to the triangle wave, the others to the ramp) */
+typedef enum sr_wave_type {
+    SR_WAVE_RAMP, SR_WAVE_TRIANGLE, SR_WAVE_SINE, SR_WAVE_SCALLOP, SR_WAVE_CUBIC
+} sr_wave_type;
+
+/* A noise pattern's own items. */
+typedef struct sr_noise_params {
+    const uint16_t *hash;     /* the scene's noise hash (noise.h), in the caller's block */
+    sr_turb turb;             /* turbulence <v>, octaves, omega, lambda */
+    sr_real agate_turb;       /* agate_turb (1) */
+    uint8_t gen;              /* noise_generator: 0 = the scene's (global_settings, 2), 1 or 2 */
+    uint8_t has_turb;         /* turbulence, octaves, omega or lambda given: POV-Ray's turbulence warp */
+    uint8_t wave_type;        /* sr_wave_type */
+} sr_noise_params;
 
 #define SR_MAX_COLOR_MAP 256      /* entries of a color_map (POV-Ray's own limit) */
 
@@ -33,15 +55,20 @@ typedef struct sr_pattern {
     sr_real m[3][3];          /* world -> pattern space */
     sr_vec3 t;
     sr_rgb colour[3];         /* checker, brick: 2; hexagon: 3 */
-    sr_vec3 brick_size;       /* brick_size (<8, 3, 4.5>) */
-    sr_real mortar;           /* mortar (0.5) */
+    union {
+        struct {
+            sr_vec3 size;     /* brick_size (<8, 3, 4.5>) */
+            sr_real mortar;   /* mortar (0.5) */
+            sr_vec3 mortar_frac;   /* sr_pattern_finish: mortar / brick_size per axis */
+        } brick;
+        sr_noise_params noise;
+    } u;
     sr_vec3 gradient;         /* gradient <v> */
     sr_real frequency, phase; /* 1, 0 */
     const sr_map_entry *map;  /* nmap entries, values non-decreasing */
     /* sr_pattern_finish: (M, t) with the pattern's constants folded in */
     sr_real e[3][3];
     sr_vec3 et;
-    sr_vec3 mortar_frac;      /* brick: mortar / brick_size per axis */
     int line, col;            /* of the pattern keyword, for range errors */
 } sr_pattern;
 
@@ -66,5 +93,11 @@ sr_rgb sr_pattern_bound(const sr_pattern *pt);
  * scale_log2 the scene's scale (normalize.c: p is 2^scale_log2 times the
  * point as written); float: scale_log2 is 0. */
 sr_rgb sr_pattern_colour(const sr_pattern *pt, sr_vec3 p, int scale_log2);
+
+#if SR_ENABLE_NOISE
+/* A noise pattern's value at q in its own space: the pattern's function,
+ * POV-Ray's frequency, phase and wave (pattern_noise.c). */
+sr_real sr_noise_pattern_eval(const sr_pattern *pt, const sr_pq3 *q);
+#endif
 
 #endif

@@ -40,6 +40,11 @@
 #define SR_ENABLE_PATTERNS 1      /* pattern pigments (checker, gradient, hexagon, brick),
                                      color_map, their scale/rotate/translate, sky_sphere */
 #endif
+#ifndef SR_ENABLE_NOISE
+#define SR_ENABLE_NOISE 1         /* the noise patterns (bozo, spotted, granite, marble, wood,
+                                     agate, leopard, onion) with turbulence, octaves, omega,
+                                     lambda, noise_generator; needs SR_ENABLE_PATTERNS */
+#endif
 #ifndef SR_ENABLE_DEFAULT
 #define SR_ENABLE_DEFAULT 1       /* #default { pigment finish texture } */
 #endif
@@ -138,6 +143,10 @@
 
 #if SR_FIXED != 0 && SR_FIXED != 1
 #error "SR_FIXED must be 0 (float) or 1 (fixed point)"
+#endif
+#if SR_ENABLE_NOISE && !SR_ENABLE_PATTERNS
+#undef SR_ENABLE_NOISE
+#define SR_ENABLE_NOISE 0         /* the noise patterns are pattern pigments */
 #endif
 #if SR_ENABLE_PARSER != 0 && SR_ENABLE_PARSER != 1
 #error "SR_ENABLE_PARSER must be 0 or 1"

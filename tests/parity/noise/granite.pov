@@ -1,0 +1,7 @@
+// granite.pov - granite with the gray map and a color_map (noise parity).
+#version 3.7;
+global_settings { assumed_gamma 1.0 }
+camera { location <0, 2, -7> look_at <0, 1, 0> }
+light_source { <-4, 8, -5> rgb 1 }
+box { <-6, -1, -3>, <6, 0, 6> pigment { granite scale 2 } }
+sphere { <0, 1.2, 0.5>, 1.2 pigment { granite color_map { [0 rgb <0.1, 0.1, 0.1>] [0.4 rgb <0.8, 0.7, 0.6>] [1 rgb 1] } } }
