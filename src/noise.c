@@ -214,24 +214,20 @@ sr_vec3 sr_dturbulence(const uint16_t *hash, const sr_pq3 *p, const sr_turb *t)
     return d;
 }
 
-/* sin(2 pi i / 1000) for i = floor(1000 frac|v|), negated for v < 0 */
+/* sin(2 pi v), from v's fraction (exact in fixed point for any v): POV-Ray
+ * 3.7 computes it with sin (a 1000-step table instead: 60 dB on agate) */
 sr_real sr_cycloidal(sr_pq v)
 {
     sr_pq a = v < 0 ? -v : v;
-    int32_t i;
     sr_real s;
 #if SR_FIXED
-    i = (int32_t)(((a & (SR_FX_ONE - 1)) * 1000) >> SR_FX_FRAC_BITS);
-    s = sr_sin((sr_real)((int64_t)SR_R(6.283185307179586) * i / 1000));
+    s = sr_sin((sr_real)(((a & (SR_FX_ONE - 1)) * (int64_t)SR_R(6.283185307179586)) >> SR_FX_FRAC_BITS));
 #else
     sr_real f;
     if (!(a < 8388608.0f))
         a = 0;                               /* every float there is whole */
     f = a - (sr_pq)(int64_t)a;
-    i = (int32_t)(f * 1000.0f);
-    if (i > 999)
-        i = 999;
-    s = sr_sin(SR_R(0.0062831853071795866) * (sr_real)i);
+    s = sr_sin(SR_R(6.283185307179586) * f);
 #endif
     return v < 0 ? -s : s;
 }

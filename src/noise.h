@@ -54,7 +54,7 @@ sr_vec3 sr_dnoise(const uint16_t *hash, const sr_pq3 *p);
 sr_real sr_turbulence(const uint16_t *hash, const sr_pq3 *p, const sr_turb *t, int gen);
 sr_vec3 sr_dturbulence(const uint16_t *hash, const sr_pq3 *p, const sr_turb *t);
 
-/* POV-Ray's cycloidal(v): sin(2 pi v) read from a 1000-step table, odd in v */
+/* POV-Ray's cycloidal(v): sin(2 pi v) */
 sr_real sr_cycloidal(sr_pq v);
 
 #endif

@@ -297,5 +297,16 @@ for scene in "$here"/patterns/*.pov; do
     check "$name" "$scene" "$scene" $MIN_PATTERNS
 done
 
+# ---- noise: bozo, spotted, granite, marble, wood, agate, leopard, onion,
+# turbulence (octaves, omega, lambda), noise_generator, the wave types,
+# and the orthographic camera -- one scene each in tests/parity/noise,
+# each >= 60 dB (issue 14's bar). Names are noise_<file>.
+MIN_NOISE=60
+for scene in "$here"/noise/*.pov; do
+    name=noise_$(basename "$scene" .pov)
+    wanted "$name" || continue
+    check "$name" "$scene" "$scene" $MIN_NOISE
+done
+
 echo "$passed passed, $failed failed"
 (( failed == 0 ))
