@@ -107,6 +107,7 @@ static int sr_skewed(sr_vec3 a, sr_vec3 b)
 void sr_camera_items_begin(sr_camera_items *c, int legacy, int line, int col)
 {
     c->legacy = legacy;
+    c->orthographic = 0;
     c->line = line;
     c->col = col;
     sr_camera_defaults(&c->legacy_basis);
@@ -164,6 +165,13 @@ sr_status sr_camera_build(sr_context *ctx, const sr_camera_items *c, sr_error *e
             SR_CAM_TRY(sr_camera_look_at(ctx, err, &b, c->look_at, c->line, c->col));
     }
     SR_CAM_TRY(sr_camera_nonzero(ctx, err, &b, c->line, c->col));
+    if (c->orthographic && c->has_angle)
+        return sr_camera_fail(ctx, err, SR_ERR_UNSUPPORTED, c->line, c->col,
+                              "angle with an orthographic camera is not supported (give its size with "
+                              "right and up)");
+    if (c->orthographic && c->aperture > 0 && c->blur_samples > 1)
+        return sr_camera_fail(ctx, err, SR_ERR_UNSUPPORTED, c->line, c->col,
+                              "focal blur with an orthographic camera is not supported");
     if (sr_skewed(b.right, b.up) || sr_skewed(b.right, b.direction) || sr_skewed(b.up, b.direction))
         sr_warn(ctx, c->line, c->col,
                 "camera vectors are not perpendicular (making look_at the last statement may help)");
@@ -173,6 +181,7 @@ sr_status sr_camera_build(sr_context *ctx, const sr_camera_items *c, sr_error *e
     cam->right = b.right;
     cam->up = b.up;
     cam->aperture = c->aperture;
+    cam->orthographic = c->orthographic;
     cam->line = c->line;
     cam->col = c->col;
     sr_camera_derive(cam);
@@ -237,6 +246,15 @@ static sr_vec3 sr_pinhole_dir(const sr_camera *cam, const sr_config *cfg, sr_rea
 
 void sr_camera_ray_row(const sr_camera *cam, const sr_config *cfg, sr_vec3 row, sr_real px, sr_ray *r)
 {
+    if (cam->orthographic) {
+        /* POV-Ray's orthographic camera: every ray along the direction,
+         * from the image-plane point location + x0 right + y0 up, so the
+         * image is |right| by |up| scene units */
+        sr_real x0 = sr_div_by_size(px, cfg->width) - SR_R(0.5);
+        r->o = sr_v3_add(cam->location, sr_v3_add(sr_v3_scale(cam->right, x0), row));
+        r->d = cam->dir_unit;
+        return;
+    }
     r->o = cam->location;        /* 1/d: sr_trace, where the scene needs it */
     r->d = sr_v3_norm(sr_pinhole_dir_row(cam, cfg, row, px));
 }

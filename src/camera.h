@@ -29,6 +29,7 @@ typedef struct sr_camera_items {
     int blur_samples, blur_min;   /* blur_samples [min,] max */
     int line, col;           /* of the camera keyword; 0, 0 without a camera */
     int legacy;
+    int orthographic;        /* the camera type given first: orthographic */
     sr_cam_basis legacy_basis;
     sr_real legacy_focal_distance;   /* -1: none given */
 } sr_camera_items;

@@ -364,6 +364,15 @@ sr_status sr_compile(void *mem, size_t mem_size, const sr_config *cfg, const cha
     if (st == SR_OK)
         st = sr_refuse_patterns(ctx, file, err);
 #endif
+    if (st == SR_OK && ctx->cam.orthographic) {
+        /* the blob's camera has no type yet */
+        st = (sr_set_error)(err, SR_ERR_UNSUPPORTED, file,
+                            SR_MSG("a compiled scene cannot hold an orthographic camera: render the scene's text"), 0);
+        if (err) {
+            err->line = ctx->cam.line;
+            err->col = ctx->cam.col;
+        }
+    }
     if (st == SR_OK) {
         /* the blob format holds sphere, plane and box, untransformed: a
          * shape past them (its parameters live outside sr_object, shape.h)

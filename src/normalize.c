@@ -315,6 +315,10 @@ sr_status sr_scene_normalize(sr_context *ctx, sr_error *err)
         return SR_OK;
     }
     ctx->cam.location = sr_shift3(ctx->cam.location, k);
+    if (ctx->cam.orthographic) {         /* its right and up are lengths in the scene */
+        ctx->cam.right = sr_shift3(ctx->cam.right, k);
+        ctx->cam.up = sr_shift3(ctx->cam.up, k);
+    }
     ctx->cam.focal_distance = sr_shift(ctx->cam.focal_distance, k);
     ctx->cam.aperture = sr_shift(ctx->cam.aperture, k);
     ctx->cam.lens_radius = sr_shift(ctx->cam.lens_radius, k);

@@ -382,10 +382,13 @@ static int sr_parse_camera(sr_parser *p)
             sr_next(p);
             SR_TRY(sr_parse_vector(p, &v));
             SR_TRY(sr_camera_vector_item(p, (sr_cam_item)vi, v, line, col));
-        } else if (sr_is_word(p, "perspective")) {
+        } else if (sr_is_word(p, "perspective") || sr_is_word(p, "orthographic")) {
             /* from 3.5 on the camera type comes before every other item */
             if (items && !c->legacy)
-                return sr_fail(p, SR_ERR_SYNTAX, "'perspective' must be the first item of the camera", "", "");
+                return sr_fail(p, SR_ERR_SYNTAX, sr_is_word(p, "perspective")
+                               ? "'perspective' must be the first item of the camera"
+                               : "'orthographic' must be the first item of the camera", "", "");
+            c->orthographic = sr_is_word(p, "orthographic");
             sr_next(p);
             continue;
         } else if (sr_is_word(p, "angle")) {

@@ -111,6 +111,7 @@ typedef struct sr_camera {
     sr_real blur_z, blur_chi_last;  /* its chi-square constants (sr_blur_prepare) */
     sr_real lens_radius;     /* aperture / 4: POV-Ray's lens diameter is aperture/2 */
     int line, col;           /* of the camera keyword, for range errors; 0 if none */
+    int orthographic;        /* camera { orthographic }: parallel rays from the image plane */
 } sr_camera;
 
 /* Bounding volume hierarchy over the bounded objects (spheres, boxes);
