@@ -278,6 +278,14 @@ $(BUILD)/tests/test_pattern_fx: tests/unit/test_pattern.c $(BUILD)/core-fx/scanr
 	$(Q)$(CC) $(CFLAGS) $(SR_HOST_CFLAGS) -DSR_FIXED=1 -DSR_FIXED_TRAP=$(FIXED_TRAP) -Isrc -o $@ $< \
 	    $(BUILD)/core-fx/scanray_fx.o.raw $(UNIT_LIBS) -lm
 
+# the noise (src/noise.c) once more against the fixed core
+UNIT_BINS += $(BUILD)/tests/test_noise_fx
+$(BUILD)/tests/test_noise_fx: tests/unit/test_noise.c $(BUILD)/core-fx/scanray_fx.o
+	@mkdir -p $(dir $@)
+	@$(if $(Q),echo "  TEST    $@")
+	$(Q)$(CC) $(CFLAGS) $(SR_HOST_CFLAGS) -DSR_FIXED=1 -DSR_FIXED_TRAP=$(FIXED_TRAP) -Isrc -o $@ $< \
+	    $(BUILD)/core-fx/scanray_fx.o.raw $(UNIT_LIBS) -lm
+
 # compiled scenes (sr_compile, sr_create_from_blob) once more against the fixed core
 UNIT_BINS += $(BUILD)/tests/test_blob_fx
 $(BUILD)/tests/test_blob_fx: tests/unit/test_blob.c $(BUILD)/core-fx/scanray_fx.o $(wildcard tests/unit/*.h)

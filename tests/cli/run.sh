@@ -1839,9 +1839,9 @@ c_patterns_scale_zero() {
 c_patterns_gradient_zero() {
     pattern_error_case "$1" "plane { y, 0 pigment { gradient <0, 0, 0> } }" "3:24: gradient vector must not be zero"
 }
-c_patterns_turbulence() {   # turbulence is not implemented: refused, not ignored
+c_patterns_turbulence() {   # turbulence is for the noise patterns: refused on checker, not ignored
     pattern_error_case "$1" "plane { y, 0 pigment { checker turbulence 0.5 } }" \
-        "3:32: unsupported keyword 'turbulence'"
+        "3:32: turbulence, octaves, omega, lambda, noise_generator and the wave types are supported on the noise patterns only"
 }
 c_patterns_too_many_colours() {
     pattern_error_case "$1" "plane { y, 0 pigment { checker rgb 1, rgb 0, rgb 0.5 } }" \
@@ -1888,6 +1888,66 @@ POV
     sr "$d/out.ppm" "$d/err" -q -W 32 -H 24 "$d/p.pov"
     expect_rc 0 "$d/err" || return 1
     expect_ppm "$d/out.ppm" 32 24 || return 1
+}
+# ---- noise patterns (bozo, granite, marble, ..., turbulence) and the
+# orthographic camera: hostile input ends in bounded work or one clear error
+c_noise_octaves_huge() {   # octaves are POV-Ray's 1..10: a huge count warns and renders 10, fast
+    local d=$1
+    printf 'camera { location <0, 1, -4> look_at 0 }\nlight_source { <2, 4, -3> rgb 1 }\nplane { y, 0 pigment { bozo turbulence 1e6 octaves 1e9 omega 0.9 lambda 3 } }\n' > "$d/p.pov"
+    sr "$d/out" "$d/err" -q -W 32 -H 24 -o "$d/out.ppm" "$d/p.pov"
+    expect_rc 0 "$d/err" || return 1
+    grep -qE "p.pov:3:[0-9]+: .*octaves above 10: using 10" "$d/err" || { fail_ "no octaves warning: $(first_line "$d/err")"; return 1; }
+    [[ -s "$d/out.ppm" ]] || { fail_ "no image"; return 1; }
+    why="octaves 1e9 -> 10 with a warning, turbulence 1e6 renders"
+}
+c_noise_generator_3() {   # Perlin's generator has other tables: refused, not approximated
+    pattern_error_case "$1" "plane { y, 0 pigment { bozo noise_generator 3 } }" \
+        "3:29: noise_generator 3 \\(Perlin's"
+}
+c_noise_generator_range() {
+    pattern_error_case "$1" "global_settings { noise_generator 7 }" "3:[0-9]+: noise_generator"
+}
+c_noise_turbulence_word() {   # turbulence takes a number or a vector
+    pattern_error_case "$1" "plane { y, 0 pigment { marble turbulence \"a\" } }" "3:[0-9]+: "
+}
+c_noise_fixed_range() {   # fixed point: lambda^(octaves-1) past 16384 is refused at the pattern
+    local d=$1
+    printf 'camera { location <0, 1, -4> look_at 0 }\nlight_source { <2, 4, -3> rgb 1 }\nplane { y, 0 pigment { granite lambda 9 octaves 10 } }\n' > "$d/p.pov"
+    sr "$d/out" "$d/err" -q --math fixed -W 32 -H 24 -o "$d/out.ppm" "$d/p.pov"
+    expect_rc 2 "$d/err" || return 1
+    grep -qE "p.pov:3:24: noise pattern out of range in fixed point" "$d/err" || { fail_ "got: $(first_line "$d/err")"; return 1; }
+    sr "$d/out" "$d/err2" -q -W 32 -H 24 -o "$d/out.ppm" "$d/p.pov"
+    expect_rc 0 "$d/err2" || return 1
+    why=$(grep -m1 "out of range" "$d/err" | sed "s#$d/##")"; float renders it"
+}
+c_noise_compile_refused() {   # compiled scenes hold no pattern: a noise pattern is refused at its line:col
+    local d=$1
+    printf 'camera { location <0, 1, -4> look_at 0 }\nlight_source { <2, 4, -3> rgb 1 }\nplane { y, 0 pigment { marble turbulence 0.5 } }\n' > "$d/p.pov"
+    sr "$d/out" "$d/err" -q --compile -o "$d/p.blob" "$d/p.pov"
+    expect_rc 2 "$d/err" || return 1
+    [[ ! -e "$d/p.blob" ]] || { fail_ "--compile wrote $d/p.blob"; return 1; }
+    grep -qE "^scanray: $d/p.pov:3:24: compiled scenes cannot hold pattern pigments" "$d/err" ||
+        { fail_ "got: $(first_line "$d/err")"; return 1; }
+    why=$(first_line "$d/err" | sed "s#$d/##")
+}
+c_noise_ortho_compile_refused() {
+    local d=$1
+    printf 'camera { orthographic location <0, 1, -4> look_at 0 }\nlight_source { <2, 4, -3> rgb 1 }\nsphere { 0, 1 pigment { rgb 1 } }\n' > "$d/p.pov"
+    sr "$d/out" "$d/err" -q --compile -o "$d/p.blob" "$d/p.pov"
+    expect_rc 2 "$d/err" || return 1
+    [[ ! -e "$d/p.blob" ]] || { fail_ "--compile wrote $d/p.blob"; return 1; }
+    grep -qE "^scanray: $d/p.pov:1:1: a compiled scene cannot hold an orthographic camera" "$d/err" ||
+        { fail_ "got: $(first_line "$d/err")"; return 1; }
+    why=$(first_line "$d/err" | sed "s#$d/##")
+}
+c_noise_ortho_angle() {   # POV-Ray sizes it from angle and the distance; not done here: refused
+    local d=$1
+    printf 'light_source { <2, 4, -3> rgb 1 }\ncamera { orthographic location <0, 1, -4> angle 30 }\n' > "$d/p.pov"
+    sr "$d/out" "$d/err" -q -W 32 -H 24 -o "$d/out.ppm" "$d/p.pov"
+    expect_rc 2 "$d/err" || return 1
+    grep -qE "^scanray: $d/p.pov:2:1: angle with an orthographic camera is not supported" "$d/err" ||
+        { fail_ "got: $(first_line "$d/err")"; return 1; }
+    why=$(first_line "$d/err" | sed "s#$d/##")
 }
 
 # ---- run ----------------------------------------------------------------------------

@@ -94,6 +94,20 @@ for scene in "$top"/tests/parity/patterns/*.pov; do
         bad "scene-$name" "render failed: $(cat "$out/$name.fixed.err" "$out/$name.float.err")"
     fi
 done
+# ---- noise (tests/parity/noise): fixed vs float, >= 38 dB. The noise is
+# Q16.16 inside (its lattice cell and fraction exact from the 64-bit point);
+# the default bozo map's hard steps turn its last-bit differences into whole
+# colours on a few hundred pixels (measured 39.9 dB on turbulence.pov, 40.9 on
+# generator.pov, 45-50 on the others, 71.6 on orthographic.pov).
+for scene in "$top"/tests/parity/noise/*.pov; do
+    name=noise.$(basename "$scene" .pov)
+    if render "$name.float" float "$scene" -W 320 -H 240 && render "$name.fixed" fixed "$scene" -W 320 -H 240; then
+        psnr_at_least "scene-$name" "$out/$name.fixed.ppm" "$out/$name.float.ppm" 38
+    else
+        bad "scene-$name" "render failed: $(cat "$out/$name.fixed.err" "$out/$name.float.err")"
+    fi
+done
+
 # a pattern whose folded transform leaves what fixed point evaluates (a
 # scale under 1/256: |M| > 256) is refused at load at the scale's
 # line:col; float renders it. A pattern of scale 0.01 on a plane seen to the

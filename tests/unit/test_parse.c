@@ -535,7 +535,13 @@ static void test_camera_keywords(void **state)
     expect_err("camera { location <0,0,-1> perspective }", SR_ERR_SYNTAX, 1, 28, "'perspective' must be the first");
     expect_err("camera { right <0,0,0> }", SR_ERR_RANGE, 1, 1, "must not be zero");
     expect_err("camera { }\ncamera { }", SR_ERR_UNSUPPORTED, 2, 1, "more than one camera");
-    expect_err("camera { orthographic }", SR_ERR_UNSUPPORTED, 1, 10, "unsupported keyword 'orthographic'");
+    expect_err("camera { fisheye }", SR_ERR_UNSUPPORTED, 1, 10, "unsupported keyword 'fisheye'");
+    /* orthographic: a camera type, so first; angle and focal blur with it refused */
+    ok("camera { orthographic location <0,0,-1> right 4*x up 3*y }");
+    expect_err("camera { location <0,0,-1> orthographic }", SR_ERR_SYNTAX, 1, 28, "'orthographic' must be the first");
+    expect_err("camera { orthographic angle 40 }", SR_ERR_UNSUPPORTED, 1, 1, "angle with an orthographic camera");
+    expect_err("camera { orthographic aperture 1 blur_samples 4 }", SR_ERR_UNSUPPORTED, 1, 1,
+               "focal blur with an orthographic camera");
     expect_err("camera { location <0,0,0> aperture 1 blur_samples 4 focal_point <0,0,0> }", SR_ERR_RANGE, 1, 1,
                "focal_point");
     expect_err("camera { phong 1 }", SR_ERR_SYNTAX, 1, 10, "keyword 'phong' is not allowed here");
