@@ -197,7 +197,12 @@ static sr_real sr_apply_wave(int type, sr_real v)
     }
     case SR_WAVE_SINE: return (SR_R(1) + sr_cycloidal(sr_pq_of(v))) / 2;
     case SR_WAVE_SCALLOP: return sr_abs(sr_cycloidal(sr_pq_of(v / 2)));
-    case SR_WAVE_CUBIC: return sr_mul(sr_mul(v, v), SR_R(3) - 2 * v);
+    case SR_WAVE_CUBIC:
+        /* without a frequency v is the raw value (an onion's radius): fixed
+         * point keeps its cube in range, where POV-Ray's is far off anyway */
+        if (v > SR_R(16))
+            v = SR_R(16);
+        return sr_mul(sr_mul(v, v), SR_R(3) - 2 * v);
     case SR_WAVE_RAMP:
     default: return v;
     }

@@ -116,8 +116,8 @@ static void test_brick(void **state)
     int k;
     (void)state;
     discrete(&pt, SR_PAT_BRICK);
-    pt.brick_size = pt3(2, 1, 1);
-    pt.mortar = SR_R(0.1);
+    pt.u.brick.size = pt3(2, 1, 1);
+    pt.u.brick.mortar = SR_R(0.1);
     assert_int_equal(sr_pattern_finish(&pt), 0);
     for (k = -1; k <= 1; k++) {
         assert_int_equal(idx(&pt, pt3(1.0, 0.5, 0.5), k), 1);     /* inside a brick */

@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # tests/variants/run.sh - every combination of the core's feature switches
 # (SR_ENABLE_AREA_LIGHTS, SR_ENABLE_DOF, SR_ENABLE_REFLECTION; and
-# SR_ENABLE_DIRECTIVES=0 on its own, SR_ENABLE_PATTERNS=0 with
+# SR_ENABLE_DIRECTIVES=0 on its own, SR_ENABLE_NOISE=0 on its own, SR_ENABLE_PATTERNS=0 with
 # SR_ENABLE_DEFAULT=0, and SR_ENABLE_PARSER=0 with compiled scenes, at the
 # end), built with
 # -Werror like libfixmath's variant builds, each checked against the full
@@ -200,6 +200,45 @@ else
         "$cli" -q -W $W -H $H -o "$out/$tag.$name.ppm" "$scene" 2> "$out/err.txt"
         rc=$?
         if (( rc == 2 )) && grep -qE "$name\.pov:[1-9][0-9]*:[1-9][0-9]*: .*compiled out \(SR_ENABLE_(PATTERNS|DEFAULT)=0\)" \
+                "$out/err.txt" && [[ ! -e "$out/$tag.$name.ppm" ]]; then
+            ok
+        else
+            bad "$tag $name: expected exit 2 with FILE:LINE:COL 'compiled out', got exit $rc: $(head -c 300 "$out/err.txt")"
+        fi
+    done
+    for scene in "$root"/scenes/*.pov; do
+        name=$(basename "$scene" .pov)
+        [[ -e "$out/$name.full.float.ppm" ]] || continue
+        for math in float fixed; do
+            img="$out/$tag.$name.$math.ppm"
+            "$cli" -q --math $math -W $W -H $H -o "$img" "$scene" 2> "$out/err.txt"
+            rc=$?
+            if (( rc == 0 )) && cmp -s "$img" "$out/$name.full.$math.ppm"; then
+                ok
+            else
+                bad "$tag $name $math: exit $rc or an image unlike the full build's: $(head -c 300 "$out/err.txt")"
+            fi
+        done
+    done
+fi
+# SR_ENABLE_NOISE=0: every scene of tests/parity/noise (each has a noise
+# pattern) is refused at a line:col with "compiled out"; every bundled scene
+# renders byte for byte as the full build renders it.
+tag=noise0
+if [[ "${VARIANTS_PARSER_ONLY:-0}" == 1 ]]; then :
+elif ! make -s -C "$root" O="$out/$tag" WERROR=1 SR_CONFIG_FLAGS="-DSR_ENABLE_NOISE=0" \
+        "$out/$tag/host/scanray" > "$out/$tag.build.log" 2>&1; then
+    bad "$tag: does not build with -Werror (see $out/$tag.build.log)"
+    sed -n '1,20p' "$out/$tag.build.log"
+else
+    ok
+    cli=$out/$tag/host/scanray
+    for scene in "$root"/tests/parity/noise/*.pov; do
+        name=$(basename "$scene" .pov)
+        rm -f "$out/$tag.$name.ppm"
+        "$cli" -q -W $W -H $H -o "$out/$tag.$name.ppm" "$scene" 2> "$out/err.txt"
+        rc=$?
+        if (( rc == 2 )) && grep -qE "$name\.pov:[1-9][0-9]*:[1-9][0-9]*: .*compiled out \(SR_ENABLE_NOISE=0\)" \
                 "$out/err.txt" && [[ ! -e "$out/$tag.$name.ppm" ]]; then
             ok
         else
