@@ -421,8 +421,10 @@ def variants():
                 floor="plane { y, 0 pigment { checker color rgb 1 color rgb 0 turbulence 0.3 } }"))
     add(Variant("ref_undeclared", "an undeclared identifier", expect="refuse", pov_error=True, ball_pigment="pigment { color Nope }"))
     add(Variant("ref_spotlight", "a spotlight: unsupported", expect="refuse", light=light("spotlight point_at <0, 0, 0>")))
-    add(Variant("ref_orthographic", "an orthographic camera: unsupported", expect="refuse",
-                camera="camera { orthographic location <0, 2, -6> look_at <0, 0.8, 0> }"))
+    # (the name is kept from when it was refused: the CLI's sample of every
+    # fifth variant stays the same)
+    add(Variant("ref_orthographic", "an orthographic camera: POV-Ray 3.7's parallel rays, |right| x |up| units",
+                camera="camera { orthographic location <0, 2, -6> right 8*x up 6*y look_at <0, 0.8, 0> }"))
     # flags that take no value in POV-Ray 3.7 ("No matching } in 'light_source',
     # float function 'off' found instead"); only area_illumination takes one
     for flag in ("jitter on", "circular off", "orient off", "shadowless off"):
