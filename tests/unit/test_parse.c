@@ -728,7 +728,7 @@ static void test_object_and_finish_keywords(void **state)
     expect_err("sphere { 0, 1 finish { metallic } }", SR_ERR_UNSUPPORTED, 1, 24, "unsupported keyword 'metallic'");
     expect_err("sphere { 0, 1 finish { reflection { 0.5 metallic } } }", SR_ERR_UNSUPPORTED, 1, 41, "metallic");
     expect_err("sphere { 0, 1 pigment { checker turbulence 1 } }", SR_ERR_UNSUPPORTED, 1, 33,
-               "unsupported keyword 'turbulence'");
+               "supported on the noise patterns only");
     expect_err("sphere { 0, 1 texture { normal { bumps } } }", SR_ERR_UNSUPPORTED, 1, 25, "unsupported keyword 'normal'");
     expect_err("sphere { 0, 1 inverse }", SR_ERR_UNSUPPORTED, 1, 15, "unsupported keyword 'inverse'");
     expect_err("sphere { 0, 1 look_at 0 }", SR_ERR_SYNTAX, 1, 15, "keyword 'look_at' is not allowed here");
@@ -766,7 +766,8 @@ static void test_every_keyword_is_known(void **state)
     assert_true(sr_is_unsupported_keyword("torus", 5));
     assert_true(sr_is_unsupported_keyword("union", 5));
     assert_true(sr_is_unsupported_keyword("inverse", 7));
-    assert_true(sr_is_unsupported_keyword("turbulence", 10));
+    assert_true(sr_is_unsupported_keyword("crackle", 7));
+    assert_true(sr_is_known_keyword("turbulence", 10));   /* the noise patterns' */
     assert_true(sr_is_unsupported_keyword("spotlight", 9));
     assert_false(sr_is_unsupported_keyword("tor", 3));
     /* and one scene that uses all of them */
