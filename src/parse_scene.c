@@ -273,6 +273,14 @@ static int sr_parse_global_settings(sr_parser *p)
                 return sr_fail_at(p, SR_ERR_LIMIT, line, col,
                                   "max_trace_level above SR_MAX_TRACE_LEVEL (sr_config.h)", "", "");
             ctx->max_trace_level = n;
+        } else if (sr_is_word(p, "noise_generator")) {
+            int g;
+            sr_next(p);
+            SR_TRY(sr_parse_int(p, 1, 3, "noise_generator", &g));
+            if (g == 3)
+                return sr_fail_at(p, SR_ERR_UNSUPPORTED, line, col, "noise_generator 3 (Perlin's, with its own "
+                                  "gradient tables) is not supported; 1 and 2 are", "", "");
+            p->noise_generator = g;
         } else if (sr_is_word(p, "adc_bailout")) {
             sr_next(p);
             SR_TRY(sr_parse_float(p, &ctx->adc_bailout));
@@ -374,10 +382,13 @@ static int sr_parse_camera(sr_parser *p)
             sr_next(p);
             SR_TRY(sr_parse_vector(p, &v));
             SR_TRY(sr_camera_vector_item(p, (sr_cam_item)vi, v, line, col));
-        } else if (sr_is_word(p, "perspective")) {
+        } else if (sr_is_word(p, "perspective") || sr_is_word(p, "orthographic")) {
             /* from 3.5 on the camera type comes before every other item */
             if (items && !c->legacy)
-                return sr_fail(p, SR_ERR_SYNTAX, "'perspective' must be the first item of the camera", "", "");
+                return sr_fail(p, SR_ERR_SYNTAX, sr_is_word(p, "perspective")
+                               ? "'perspective' must be the first item of the camera"
+                               : "'orthographic' must be the first item of the camera", "", "");
+            c->orthographic = sr_is_word(p, "orthographic");
             sr_next(p);
             continue;
         } else if (sr_is_word(p, "angle")) {

@@ -535,7 +535,13 @@ static void test_camera_keywords(void **state)
     expect_err("camera { location <0,0,-1> perspective }", SR_ERR_SYNTAX, 1, 28, "'perspective' must be the first");
     expect_err("camera { right <0,0,0> }", SR_ERR_RANGE, 1, 1, "must not be zero");
     expect_err("camera { }\ncamera { }", SR_ERR_UNSUPPORTED, 2, 1, "more than one camera");
-    expect_err("camera { orthographic }", SR_ERR_UNSUPPORTED, 1, 10, "unsupported keyword 'orthographic'");
+    expect_err("camera { fisheye }", SR_ERR_UNSUPPORTED, 1, 10, "unsupported keyword 'fisheye'");
+    /* orthographic: a camera type, so first; angle and focal blur with it refused */
+    ok("camera { orthographic location <0,0,-1> right 4*x up 3*y }");
+    expect_err("camera { location <0,0,-1> orthographic }", SR_ERR_SYNTAX, 1, 28, "'orthographic' must be the first");
+    expect_err("camera { orthographic angle 40 }", SR_ERR_UNSUPPORTED, 1, 1, "angle with an orthographic camera");
+    expect_err("camera { orthographic aperture 1 blur_samples 4 }", SR_ERR_UNSUPPORTED, 1, 1,
+               "focal blur with an orthographic camera");
     expect_err("camera { location <0,0,0> aperture 1 blur_samples 4 focal_point <0,0,0> }", SR_ERR_RANGE, 1, 1,
                "focal_point");
     expect_err("camera { phong 1 }", SR_ERR_SYNTAX, 1, 10, "keyword 'phong' is not allowed here");
@@ -722,7 +728,7 @@ static void test_object_and_finish_keywords(void **state)
     expect_err("sphere { 0, 1 finish { metallic } }", SR_ERR_UNSUPPORTED, 1, 24, "unsupported keyword 'metallic'");
     expect_err("sphere { 0, 1 finish { reflection { 0.5 metallic } } }", SR_ERR_UNSUPPORTED, 1, 41, "metallic");
     expect_err("sphere { 0, 1 pigment { checker turbulence 1 } }", SR_ERR_UNSUPPORTED, 1, 33,
-               "unsupported keyword 'turbulence'");
+               "supported on the noise patterns only");
     expect_err("sphere { 0, 1 texture { normal { bumps } } }", SR_ERR_UNSUPPORTED, 1, 25, "unsupported keyword 'normal'");
     expect_err("sphere { 0, 1 inverse }", SR_ERR_UNSUPPORTED, 1, 15, "unsupported keyword 'inverse'");
     expect_err("sphere { 0, 1 look_at 0 }", SR_ERR_SYNTAX, 1, 15, "keyword 'look_at' is not allowed here");
@@ -760,7 +766,8 @@ static void test_every_keyword_is_known(void **state)
     assert_true(sr_is_unsupported_keyword("torus", 5));
     assert_true(sr_is_unsupported_keyword("union", 5));
     assert_true(sr_is_unsupported_keyword("inverse", 7));
-    assert_true(sr_is_unsupported_keyword("turbulence", 10));
+    assert_true(sr_is_unsupported_keyword("crackle", 7));
+    assert_true(sr_is_known_keyword("turbulence", 10));   /* the noise patterns' */
     assert_true(sr_is_unsupported_keyword("spotlight", 9));
     assert_false(sr_is_unsupported_keyword("tor", 3));
     /* and one scene that uses all of them */
