@@ -38,7 +38,8 @@ typedef enum sr_value_kind {
     SR_V_FINISH,
     SR_V_TEXTURE,
     SR_V_TRANSFORM,  /* #declare T = transform { }: the decl's xf */
-    SR_V_COLOR_MAP   /* pattern: a holder whose map and nmap are the declared color_map */
+    SR_V_COLOR_MAP,  /* pattern: a holder whose map and nmap are the declared color_map */
+    SR_V_OBJECT      /* #declare O = sphere { } / union { } ...: the decl's objs (parse_csg.c) */
 } sr_value_kind;
 
 /* A transform while it is parsed, both ways: p' = m p + t, p = mi p' + ti
@@ -73,6 +74,9 @@ typedef struct sr_decl {
     int scope;                    /* 0: global; n: a local of the n-th open macro call */
     struct sr_decl *scope_next;   /* the other locals of that call */
     sr_xf *xf;                    /* SR_V_TRANSFORM: its transform, NULL until it holds one */
+    struct sr_obj_node *objs;     /* SR_V_OBJECT: its objects (a union's children), a list */
+    int nobjs;
+    int group;                    /* SR_V_OBJECT: the group id of a union (parse_csg.c), 0: one object */
 } sr_decl;
 
 #if SR_ENABLE_DIRECTIVES
@@ -107,6 +111,9 @@ typedef struct sr_obj_node {
     sr_material mat;
     sr_xf *xf;               /* NULL, or obj is transformed by *xf (parse_transform.c) */
     int own_pattern;         /* mat.pattern is this object's copy (its transforms move it) */
+    int tex_owner;           /* whose texture it has: -1 its own, 0 none yet (a group's
+                                texture goes to it), n > 0 that of group n (parse_csg.c) */
+    int inverse;             /* inverse: inside out (matters inside intersection, difference) */
 } sr_obj_node;
 
 #if SR_ENABLE_DIRECTIVES
@@ -183,6 +190,8 @@ typedef struct sr_parser {
     sr_real default_pigment[5];
     const struct sr_pattern *default_pattern;
     sr_finish default_finish;
+    int ngroups;             /* union/merge/object groups so far: their ids (parse_csg.c) */
+    int last_group;          /* the group id of the union or object { } just read, 0 if none */
 } sr_parser;
 
 /* Error reporting: the first error wins; every parse function returns -1
@@ -326,6 +335,16 @@ int sr_parse_shape(sr_parser *p);                 /* at its keyword */
 int sr_shape_translate(sr_parser *p, sr_object *o, sr_vec3 t);
 int sr_shape_scale(sr_parser *p, sr_object *o, sr_real s);
 
+/* parse_csg.c: union, merge, intersection, difference, object { } and
+ * declared objects */
+int sr_is_csg_word(const sr_parser *p);
+int sr_parse_csg_statement(sr_parser *p);          /* at its keyword: the objects join the scene */
+int sr_parse_declared_object(sr_parser *p, sr_decl *d);   /* #declare N = <object>: into d */
+int sr_is_object_start(const sr_parser *p);        /* the word starts an object */
+/* parse_scene.c: an object's pattern moved by a transform item (SR_XI_*) */
+int sr_node_move_pattern(sr_parser *p, sr_obj_node *n, int kind, sr_vec3 arg);
+int sr_parse_object_at(sr_parser *p);              /* sphere, plane, box, a shape, CSG: appended */
+
 /* parse_scene.c (statements) uses all of the above */
 
 /* parse_transform.c: translate, scale, rotate, matrix, transform */
@@ -338,6 +357,10 @@ int sr_parse_declared_transform(sr_parser *p, sr_xf *x);      /* { ... } of #dec
 enum { SR_XI_TRANSLATE, SR_XI_SCALE, SR_XI_ROTATE, SR_XI_OTHER };
 int sr_parse_object_transform(sr_parser *p, sr_obj_node *n, int *kind, sr_vec3 *arg);
 int sr_finish_object_transform(sr_parser *p, sr_obj_node *n); /* at the object's '}' */
+/* the transform item a (SR_XI_* kind, arg) on an object already finished */
+int sr_parse_transform_item_xf(sr_parser *p, sr_xf *x, int *kind, sr_vec3 *arg);
+int sr_node_transform(sr_parser *p, sr_obj_node *n, const sr_xf *a, int kind, sr_vec3 arg, int line, int col);
+int sr_apply_object_xf(sr_parser *p, sr_obj_node *n, const sr_xf *a, int kind, sr_vec3 arg, int line, int col);
 /* parse_scene.c: an object's own translate and uniform scale */
 int sr_apply_translate(sr_parser *p, sr_object *o, sr_vec3 t);
 int sr_apply_scale(sr_parser *p, sr_object *o, sr_real s);

@@ -40,6 +40,7 @@ static int sr_parse_declare(sr_parser *p)
     sr_value v;
     sr_finish f;                 /* a finish or texture's, until it is stored */
     sr_xf xf;                    /* a transform's, until it is stored */
+    sr_decl objs;                /* an object's, until it is stored */
     sr_decl *d;
     const char *ntext;
     size_t nlen;
@@ -102,9 +103,13 @@ static int sr_parse_declare(sr_parser *p)
     } else if (p->tok.kind == SR_TOK_WORD && sr_is_unsupported_keyword(p->tok.text, p->tok.len) &&
                !sr_is_builtin_word(p->tok.text, p->tok.len)) {
         return sr_unsupported_word(p, "a value");
-    } else if (sr_is_word(p, "sphere") || sr_is_word(p, "plane") || sr_is_word(p, "box") ||
-               sr_is_word(p, "camera") || sr_is_word(p, "light_source") || sr_is_shape_word(p)) {
-        return sr_fail(p, SR_ERR_UNSUPPORTED, "declaring objects is not supported (write the object out)", "", "");
+    } else if (sr_is_word(p, "camera") || sr_is_word(p, "light_source")) {
+        return sr_fail(p, SR_ERR_UNSUPPORTED, "declaring a camera or light_source is not supported (write it out)",
+                       "", "");
+    } else if (sr_is_object_start(p)) {
+        v.kind = SR_V_OBJECT;    /* read before the name is defined: it may use the old one */
+        objs.objs = 0;
+        SR_TRY(sr_parse_declared_object(p, &objs));
     } else {
         SR_TRY(sr_parse_expression(p, &v));
     }
@@ -124,6 +129,11 @@ static int sr_parse_declare(sr_parser *p)
         if (!d->xf)
             return sr_fail_at(p, SR_ERR_NOMEM, line, col, "memory block too small for the scene", "", "");
         *d->xf = xf;
+    }
+    if (v.kind == SR_V_OBJECT) {
+        d->objs = objs.objs;
+        d->nobjs = objs.nobjs;
+        d->group = objs.group;
     }
     if (v.kind == SR_V_FLOAT || v.kind == SR_V_VECTOR || v.kind == SR_V_COLOUR)
         SR_TRY(sr_declare_semicolon(p));
@@ -743,12 +753,33 @@ static int sr_turn_pattern(sr_parser *p, sr_obj_node *n, sr_vec3 degrees)
 }
 #endif
 
+/* A transform item (SR_XI_*) moves the pattern the object has. */
+int sr_node_move_pattern(sr_parser *p, sr_obj_node *n, int kind, sr_vec3 arg)
+{
+#if SR_ENABLE_PATTERNS
+    if (!n->mat.pattern)
+        return 0;
+    if (kind == SR_XI_TRANSLATE || kind == SR_XI_SCALE)
+        return sr_move_pattern(p, n, arg, kind == SR_XI_SCALE);
+    if (kind == SR_XI_ROTATE)
+        return sr_turn_pattern(p, n, arg);
+    return sr_fail_at(p, SR_ERR_UNSUPPORTED, p->item_line, p->item_col,
+                      "matrix and transform on an object with a pattern pigment are not "
+                      "supported (rotate, scale and translate are)", "", "");
+#else
+    (void)p, (void)n, (void)kind, (void)arg;
+    return 0;
+#endif
+}
+
 /* One modifier of an object (the current token starts it). */
 int sr_parse_object_modifier(sr_parser *p, sr_obj_node *n)
 {
     p->item_line = p->tok.line;
     p->item_col = p->tok.col;
     {
+        if (sr_is_word(p, "pigment") || sr_is_word(p, "finish") || sr_is_word(p, "texture"))
+            n->tex_owner = -1;       /* its own texture: a group's does not replace it */
         if (sr_is_word(p, "pigment")) {
             sr_real pig[5];
             pig[0] = n->mat.pigment.r;
@@ -774,22 +805,20 @@ int sr_parse_object_modifier(sr_parser *p, sr_obj_node *n)
             int kind;
             sr_vec3 arg;
             SR_TRY(sr_parse_object_transform(p, n, &kind, &arg));
-#if SR_ENABLE_PATTERNS
             /* POV-Ray transforms an object's texture with it */
-            if (n->mat.pattern) {
-                if (kind == SR_XI_TRANSLATE || kind == SR_XI_SCALE)
-                    SR_TRY(sr_move_pattern(p, n, arg, kind == SR_XI_SCALE));
-                else if (kind == SR_XI_ROTATE)
-                    SR_TRY(sr_turn_pattern(p, n, arg));
-                else
-                    return sr_fail_at(p, SR_ERR_UNSUPPORTED, p->item_line, p->item_col,
-                                      "matrix and transform on an object with a pattern pigment are not "
-                                      "supported (rotate, scale and translate are)", "", "");
-            }
-#endif
+            SR_TRY(sr_node_move_pattern(p, n, kind, arg));
         } else if (sr_is_word(p, "no_shadow")) {
             sr_next(p);
             n->obj.no_shadow = 1;
+        } else if (sr_is_word(p, "hollow")) {
+            /* POV-Ray: hollow lets media and fog inside the object; the
+             * subset renders neither, so it changes no pixel */
+            int on = 1;
+            sr_next(p);
+            SR_TRY(sr_parse_bool_opt(p, &on));
+        } else if (sr_is_word(p, "inverse")) {
+            sr_next(p);
+            n->inverse = !n->inverse;
         } else {
             return sr_unsupported_word(p, "an object modifier or '}'");
         }
@@ -887,6 +916,21 @@ void sr_append_object(sr_parser *p, sr_obj_node *n)
 
 /* ---- the file ---------------------------------------------------------- */
 
+int sr_parse_object_at(sr_parser *p)
+{
+    if (sr_is_word(p, "sphere"))
+        return sr_parse_object(p, SR_OBJ_SPHERE);
+    if (sr_is_word(p, "plane"))
+        return sr_parse_object(p, SR_OBJ_PLANE);
+    if (sr_is_word(p, "box"))
+        return sr_parse_object(p, SR_OBJ_BOX);
+    if (sr_is_shape_word(p))
+        return sr_parse_shape(p);
+    if (sr_is_csg_word(p))
+        return sr_parse_csg_statement(p);
+    return sr_fail_token(p, "an object");
+}
+
 static int sr_parse_statement(sr_parser *p)
 {
     if (p->tok.kind == SR_TOK_DIRECTIVE)
@@ -904,6 +948,8 @@ static int sr_parse_statement(sr_parser *p)
         return sr_parse_object(p, SR_OBJ_BOX);
     if (sr_is_shape_word(p))
         return sr_parse_shape(p);
+    if (sr_is_csg_word(p))
+        return sr_parse_csg_statement(p);
     if (sr_is_word(p, "global_settings"))
         return sr_parse_global_settings(p);
     if (sr_is_word(p, "background"))

@@ -267,6 +267,7 @@ static int sr_parse_mesh(sr_parser *p, int line, int col)
     for (n = first, i = 0; i < count; n = n->next, i++) {
         n->mat = tmpl.mat;
         n->obj.no_shadow = tmpl.obj.no_shadow;
+        n->tex_owner = tmpl.tex_owner;
     }
     (void)last;
     sr_next(p);

@@ -352,13 +352,74 @@ static int sr_plane_transform(sr_parser *p, sr_object *o, const sr_xf *x, int li
 /* The modifier item at the current word, applied to n's object. */
 int sr_parse_object_transform(sr_parser *p, sr_obj_node *n, int *item_kind, sr_vec3 *item_arg)
 {
-    int line = p->tok.line, col = p->tok.col, kind;
-    sr_vec3 arg;
+    int line = p->tok.line, col = p->tok.col;
     sr_xf a;
+    SR_TRY(sr_parse_transform_item(p, &a, item_kind, item_arg));
+    return sr_apply_object_xf(p, n, &a, *item_kind, *item_arg, line, col);
+}
+
+int sr_parse_transform_item_xf(sr_parser *p, sr_xf *x, int *kind, sr_vec3 *arg)
+{
+    return sr_parse_transform_item(p, x, kind, arg);
+}
+
+/* An object finished earlier (a union's child, a declared object's copy)
+ * under one more item: a transformed one is opened again (its base and
+ * the pending transform, as while it was parsed), takes the item, and is
+ * closed into the same sr_xform. */
+int sr_node_transform(sr_parser *p, sr_obj_node *n, const sr_xf *a, int kind, sr_vec3 arg, int line, int col)
+{
+    sr_xform *keep = 0;
+    if (n->obj.type == SR_OBJ_TRANSFORMED) {
+        int i, j;
+        keep = n->obj.g.xf;
+        n->xf = (sr_xf *)sr_arena_alloc_temp(&p->ctx->arena, sizeof *n->xf);
+        if (!n->xf)
+            return sr_fail(p, SR_ERR_NOMEM, "memory block too small for the scene", "", "");
+        for (i = 0; i < 3; i++)
+            for (j = 0; j < 3; j++) {
+                n->xf->mi[i][j] = keep->inv[i][j];
+                n->xf->m[i][j] = keep->fwd[i][j];
+            }
+        n->xf->t = keep->t;
+        SR_TRY(sr_m3_apply(p, n->xf->mi, sr_v3(-keep->t.x, -keep->t.y, -keep->t.z), sr_v3(0, 0, 0), &n->xf->ti,
+                           line, col));
+        {
+            int ln = n->obj.line;
+            uint8_t ns = n->obj.no_shadow;
+            n->obj = keep->base;
+            n->obj.line = ln;
+            n->obj.no_shadow = ns;
+        }
+    }
+    SR_TRY(sr_apply_object_xf(p, n, a, kind, arg, line, col));
+    if (!n->xf)
+        return 0;
+    if (keep) {
+        int i, j;
+        for (i = 0; i < 3; i++)
+            for (j = 0; j < 3; j++) {
+                keep->inv[i][j] = n->xf->mi[i][j];
+                keep->fwd[i][j] = n->xf->m[i][j];
+            }
+        keep->t = n->xf->t;
+        keep->base = n->obj;
+        n->obj.type = SR_OBJ_TRANSFORMED;
+        n->obj.g.xf = keep;
+        n->xf = 0;
+        return 0;
+    }
+    SR_TRY(sr_finish_object_transform(p, n));
+    n->xf = 0;
+    return 0;
+}
+
+/* The item a, applied to n's object (being parsed: n->xf is its pending
+ * transform, or NULL while it keeps its own form). */
+int sr_apply_object_xf(sr_parser *p, sr_obj_node *n, const sr_xf *ap, int kind, sr_vec3 arg, int line, int col)
+{
+    sr_xf a = *ap;
     sr_object *o = &n->obj;
-    SR_TRY(sr_parse_transform_item(p, &a, &kind, &arg));
-    *item_kind = kind;
-    *item_arg = arg;
     if (n->xf)
         return sr_xf_compose(p, n->xf, &a, line, col);
     if (kind == SR_XI_TRANSLATE)

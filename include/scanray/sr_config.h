@@ -43,6 +43,12 @@
 #ifndef SR_ENABLE_DEFAULT
 #define SR_ENABLE_DEFAULT 1       /* #default { pigment finish texture } */
 #endif
+#ifndef SR_ENABLE_CSG
+#define SR_ENABLE_CSG 1           /* union, merge (intersection, difference: not yet) */
+#endif
+#ifndef SR_ENABLE_OBJECTS
+#define SR_ENABLE_OBJECTS 1       /* #declare N = <object>; object { N modifiers } */
+#endif
 
 /* The scene-text parser (POV-Ray's language). 0 leaves it out: the core
  * then loads only compiled scenes (sr_create_from_blob, made by
