@@ -146,7 +146,7 @@ static int sr_group_modifiers(sr_parser *p, sr_obj_list *l, int id, int old)
             return sr_fail(p, SR_ERR_SYNTAX, "an object after the modifiers (POV-Ray reads the objects first)",
                            "", "");
         } else {
-            SR_TRY(sr_fail_keyword(p, "' is not supported on a union or object", "' is not allowed here"));
+            SR_TRY(sr_fail_keyword(p, "'", "' is not allowed in a union or object"));
             return sr_fail_token(p, "an object, an object modifier or '}'");
         }
     }
@@ -296,11 +296,14 @@ static int sr_parse_object_statement(sr_parser *p)
         int line = p->tok.line, col = p->tok.col;
         if (!d || d->value.kind != SR_V_OBJECT)
             return sr_fail(p, SR_ERR_SYNTAX, d ? "not a declared object" : "undeclared identifier", "", "");
+        if (d->nobjs < 0)
+            return sr_fail(p, SR_ERR_UNSUPPORTED, "unsupported keyword 'quadric' (this declared object is one)",
+                           "", "");
         SR_TRY(sr_clone_decl(p, d, &l, line, col));
         old = d->group;
         sr_next(p);
     } else {
-        SR_TRY(sr_fail_keyword(p, "' is not supported", "' is not an object"));
+        SR_TRY(sr_fail_keyword(p, "'", "' is not an object"));
         return sr_fail_token(p, "a declared object or an object in object { }");
     }
     id = ++p->ngroups;
@@ -312,10 +315,38 @@ static int sr_parse_object_statement(sr_parser *p)
     return 0;
 }
 
+/* #declare N = quadric { ... }: shapes.inc (through shapes_old.inc)
+ * declares a dozen quadrics that most scenes never use. The declaration
+ * alone changes no pixel, so it is read (its braces matched) and kept as a
+ * refusal: object { N } fails there, naming the quadric. */
+static int sr_skip_quadric(sr_parser *p, sr_decl *d)
+{
+    int depth = 0;
+    d->nobjs = -1;               /* not an object scanray renders */
+    d->group = p->tok.line;      /* where it was declared, for the refusal */
+    sr_next(p);
+    if (!sr_is_punct(p, '{'))
+        return sr_fail_token(p, "'{' after quadric");
+    do {
+        if (p->tok.kind == SR_TOK_EOF)
+            return sr_fail(p, SR_ERR_SYNTAX, "no matching '}' for quadric", "", "");
+        if (p->tok.kind == SR_TOK_ERROR)
+            return sr_fail_lex(p);
+        if (sr_is_punct(p, '{'))
+            depth++;
+        else if (sr_is_punct(p, '}'))
+            depth--;
+        sr_next(p);
+    } while (depth > 0);
+    return 0;
+}
+
 int sr_parse_declared_object(sr_parser *p, sr_decl *d)
 {
     sr_obj_list l;
     int group;
+    if (sr_is_word(p, "quadric"))
+        return sr_skip_quadric(p, d);
     SR_TRY(sr_parse_into(p, &l, &group));
     p->nobjects -= l.n;          /* not in the scene until an object { } copies it */
     d->objs = l.head;

@@ -100,13 +100,13 @@ static int sr_parse_declare(sr_parser *p)
 #else
         return sr_fail(p, SR_ERR_UNSUPPORTED, "color_map was compiled out (SR_ENABLE_PATTERNS=0)", "", "");
 #endif
-    } else if (p->tok.kind == SR_TOK_WORD && sr_is_unsupported_keyword(p->tok.text, p->tok.len) &&
+    } else if (p->tok.kind == SR_TOK_WORD && sr_is_unsupported_keyword(p->tok.text, p->tok.len) && !sr_is_word(p, "quadric") &&
                !sr_is_builtin_word(p->tok.text, p->tok.len)) {
         return sr_unsupported_word(p, "a value");
     } else if (sr_is_word(p, "camera") || sr_is_word(p, "light_source")) {
         return sr_fail(p, SR_ERR_UNSUPPORTED, "declaring a camera or light_source is not supported (write it out)",
                        "", "");
-    } else if (sr_is_object_start(p)) {
+    } else if (sr_is_object_start(p) || sr_is_word(p, "quadric")) {
         v.kind = SR_V_OBJECT;    /* read before the name is defined: it may use the old one */
         objs.objs = 0;
         SR_TRY(sr_parse_declared_object(p, &objs));
