@@ -78,6 +78,40 @@ for scene in "$top"/tests/parity/directives/functions.pov; do
         bad "scene-$name" "render failed: $(cat "$out/$name.fixed.err" "$out/$name.float.err")"
     fi
 done
+# ---- csg (tests/parity/csg): fixed vs float >= 40 dB; and a union is its
+# children: the union scene gives the same bytes as its objects written
+# out one by one, in each math
+for scene in "$top"/tests/parity/csg/*.pov; do
+    name=csg.$(basename "$scene" .pov)
+    if render "$name.float" float "$scene" -W 320 -H 240 && render "$name.fixed" fixed "$scene" -W 320 -H 240; then
+        psnr_at_least "scene-$name" "$out/$name.fixed.ppm" "$out/$name.float.ppm" 40
+    else
+        bad "scene-$name" "render failed: $(cat "$out/$name.fixed.err" "$out/$name.float.err")"
+    fi
+done
+csg_u=$out/csg_union.pov
+csg_f=$out/csg_flat.pov
+printf '%s\n' 'camera { location <0, 2, -6> look_at <0, 0.5, 0> }' 'light_source { <5, 8, -6> rgb 1 }' \
+    'plane { y, 0 pigment { rgb 0.8 } }' '#declare B = sphere { 0, 0.5 finish { phong 0.6 } }' \
+    'union { object { B translate -x } object { B pigment { rgb <0,0,1> } translate x }' \
+    '  box { -0.3, 0.3 pigment { rgb <0, 1, 0> } rotate 30*y } pigment { rgb <1, 0, 0> }' \
+    '  rotate y*20 translate <0, 0.5, 0.5> }' > "$csg_u"
+printf '%s\n' 'camera { location <0, 2, -6> look_at <0, 0.5, 0> }' 'light_source { <5, 8, -6> rgb 1 }' \
+    'plane { y, 0 pigment { rgb 0.8 } }' \
+    'sphere { 0, 0.5 finish { phong 0.6 } translate -x rotate y*20 translate <0, 0.5, 0.5> }' \
+    'sphere { 0, 0.5 finish { phong 0.6 } pigment { rgb <0,0,1> } translate x rotate y*20 translate <0, 0.5, 0.5> }' \
+    'box { -0.3, 0.3 pigment { rgb <0, 1, 0> } rotate 30*y rotate y*20 translate <0, 0.5, 0.5> }' > "$csg_f"
+for math in float fixed; do
+    if render "csg_union.$math" $math "$csg_u" -W 160 -H 120 && render "csg_flat.$math" $math "$csg_f" -W 160 -H 120; then
+        if cmp -s "$out/csg_union.$math.ppm" "$out/csg_flat.$math.ppm"; then
+            ok "csg-union-is-its-children-$math"
+        else
+            bad "csg-union-is-its-children-$math" "the union and its objects written out differ"
+        fi
+    else
+        bad "csg-union-is-its-children-$math" "render failed: $(cat "$out/csg_union.$math.err" "$out/csg_flat.$math.err")"
+    fi
+done
 # ---- patterns (tests/parity/patterns): fixed vs float. The scenes whose
 # floor is a bounded box: >= 45 dB. Those with an infinite patterned plane
 # (checker, hexagon, modifiers): >= 33 dB -- at the horizon a pixel covers

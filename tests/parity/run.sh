@@ -297,5 +297,15 @@ for scene in "$here"/patterns/*.pov; do
     check "$name" "$scene" "$scene" $MIN_PATTERNS
 done
 
+# ---- csg: union, merge, nested unions, declared objects and object { }
+# with modifiers, one scene each in tests/parity/csg, each >= 60 dB (issue
+# 14's bar). Names are csg_<file>.
+MIN_CSG=60
+for scene in "$here"/csg/*.pov; do
+    name=csg_$(basename "$scene" .pov)
+    wanted "$name" || continue
+    check "$name" "$scene" "$scene" $MIN_CSG
+done
+
 echo "$passed passed, $failed failed"
 (( failed == 0 ))
