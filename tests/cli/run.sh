@@ -1890,6 +1890,100 @@ POV
     expect_ppm "$d/out.ppm" 32 24 || return 1
 }
 
+# ---- csg: union, merge, object { }, declared objects (issue 14): hostile
+# nesting and counts end in a clear error at their line:col, fast; misuse
+# names its line:col; a union of plain objects compiles to a blob
+csg_refused() {   # NAME BODY LINE:COL WANT: BODY (after a camera and a light) refused there, both maths
+    local d=$1 body=$2 at=$3 want=$4 m
+    printf 'camera { location <0, 1, -5> look_at 0 }\nlight_source { <2, 4, -3> rgb 1 }\n%s\n' "$body" > "$d/s.pov"
+    for m in float fixed; do
+        sr "$d/out" "$d/err" -q --math $m -W 32 -H 24 -o "$d/s.ppm" "$d/s.pov"
+        expect_clean_failure "$d/err" || return 1
+        expect_rc 2 "$d/err" || return 1
+        [[ ! -e "$d/s.ppm" ]] || { fail_ "$m: a refused scene wrote its image"; return 1; }
+        grep -qE "^scanray: $d/s.pov:$at: " "$d/err" && grep -qF "$want" "$d/err" ||
+            { fail_ "$m: expected s.pov:$at: ...$want..., got: $(first_line "$d/err")"; return 1; }
+    done
+    why=$(first_line "$d/err" | sed "s#$d/##")
+}
+c_csg_object_undeclared()     { csg_refused "$1" 'object { Nothing }' 3:10 "undeclared identifier"; }
+c_csg_object_not_an_object()  { csg_refused "$1" $'#declare C = 1;\nobject { C }' 4:10 "not a declared object"; }
+c_csg_object_empty()          { csg_refused "$1" 'object { }' 3:10 "expected a declared object or an object"; }
+c_csg_quadric_used()          { csg_refused "$1" $'#declare Q = quadric { <1, 1, 1>, 0, 0, -1 }\nobject { Q }' 4:10 "unsupported keyword 'quadric'"; }
+c_csg_object_after_modifier() { csg_refused "$1" 'union { sphere { 0, 1 } pigment { rgb 1 } sphere { x, 1 } }' 3:43 "an object after the modifiers"; }
+c_csg_light_in_union()        { csg_refused "$1" 'union { sphere { 0, 1 } light_source { 0, rgb 1 } }' 3:25 "light_source inside a union"; }
+c_csg_unclosed_union()        { csg_refused "$1" 'union { sphere { 0, 1 }' 4:1 "found end of file"; }
+c_csg_bad_modifier()          { csg_refused "$1" 'union { sphere { 0, 1 } frobnicate 2 }' 3:25 "frobnicate"; }
+c_csg_intersection_refused()  { csg_refused "$1" 'intersection { sphere { 0, 1 } box { 0, 1 } }' 3:1 "intersection"; }
+c_csg_difference_refused()    { csg_refused "$1" 'difference { sphere { 0, 1 } box { 0, 1 } }' 3:1 "difference"; }
+c_csg_nested_unions() {   # 5000 unions deep: the nesting limit, at its line:col, fast
+    local d=$1 body
+    body="$(printf 'union { %.0s' $(seq 1 5000))sphere { 0, 1 }$(printf ' }%.0s' $(seq 1 5000))"
+    xform_scene "$d/deep.pov" "$body"
+    sr "$d/out" "$d/err" -q -W 32 -H 24 "$d/deep.pov"
+    expect_clean_failure "$d/err" || return 1
+    expect_rc 2 "$d/err" || return 1
+    expect_empty "$d/out" stdout || return 1
+    grep -qE "deep.pov:5:[0-9]+: .*nested too deeply" "$d/err" || { fail_ "$(first_line "$d/err")"; return 1; }
+    why=$(first_line "$d/err" | sed "s#$d/##")
+}
+c_csg_nested_objects() {   # object { object { ... } } 5000 deep, likewise
+    local d=$1 body
+    body="$(printf 'object { %.0s' $(seq 1 5000))sphere { 0, 1 }$(printf ' }%.0s' $(seq 1 5000))"
+    xform_scene "$d/deep.pov" "$body"
+    sr "$d/out" "$d/err" -q -W 32 -H 24 "$d/deep.pov"
+    expect_clean_failure "$d/err" || return 1
+    expect_rc 2 "$d/err" || return 1
+    grep -qE "deep.pov:5:[0-9]+: .*nested too deeply" "$d/err" || { fail_ "$(first_line "$d/err")"; return 1; }
+    why=$(first_line "$d/err" | sed "s#$d/##")
+}
+c_csg_million_copies() {   # 10^6 copies of a declared object in a union, by #while: the object cap
+    local d=$1
+    printf '%s\n' 'camera { location <0, 2, -5> look_at 0 }' 'light_source { <3, 5, -4> rgb 1 }' \
+        '#declare B = sphere { 0, 0.1 }' 'union {' '#declare I = 0;' '#while (I < 1000000)' \
+        '  object { B translate <I, 0, 0> }' '  #declare I = I + 1;' '#end' '}' > "$d/m.pov"
+    printf 'keep me' > "$d/m.ppm"
+    sr "$d/out" "$d/err" -q --mem 64000000 -W 32 -H 24 -o "$d/m.ppm" "$d/m.pov"
+    expect_clean_failure "$d/err" || return 1
+    expect_rc 2 "$d/err" || return 1
+    grep -qE "m.pov:7:12: more than 65535 objects" "$d/err" || { fail_ "$(first_line "$d/err")"; return 1; }
+    [[ "$(cat "$d/m.ppm")" == "keep me" ]] || { fail_ "the old image was clobbered"; return 1; }
+    why=$(first_line "$d/err" | sed "s#$d/##")
+}
+c_csg_declared_union_copies() {   # a declared union of 100 spheres copied 700 times: the cap counts every copy
+    local d=$1
+    printf '%s\n' 'camera { location <0, 2, -5> look_at 0 }' 'light_source { <3, 5, -4> rgb 1 }' \
+        '#declare U = union {' '#declare I = 0;' '#while (I < 100) sphere { <I, 0, 0>, 0.1 } #declare I = I + 1; #end' '}' \
+        '#declare J = 0;' '#while (J < 700) object { U translate J * y } #declare J = J + 1; #end' > "$d/m.pov"
+    sr "$d/out" "$d/err" -q --mem 64000000 -W 32 -H 24 -o "$d/m.ppm" "$d/m.pov"
+    expect_clean_failure "$d/err" || return 1
+    expect_rc 2 "$d/err" || return 1
+    grep -qE "m.pov:8:27: more than 65535 objects" "$d/err" || { fail_ "$(first_line "$d/err")"; return 1; }
+    why=$(first_line "$d/err" | sed "s#$d/##")
+}
+c_csg_counts() {   # a union's children are scene objects; a declaration alone adds none
+    local d=$1
+    printf '%s\n' 'camera { location <0, 1, -5> look_at 0 }' 'light_source { <2, 4, -3> rgb 1 }' \
+        '#declare U = union { sphere { 0, 1 } box { 0, 1 } cylinder { 0, y, 1 } }' \
+        'object { U } object { U translate x } union { object { U } sphere { y, 1 } }' > "$d/s.pov"
+    sr "$d/out" "$d/err" --stats -q -W 32 -H 24 -o "$d/s.ppm" "$d/s.pov"
+    expect_rc 0 "$d/err" || return 1
+    [[ $(stat_of "$d/err" objects) == 10 ]] || { fail_ "objects=$(stat_of "$d/err" objects), expected 10"; return 1; }
+}
+c_csg_compile_union() {   # a union of spheres and boxes compiles; the blob renders the text's bytes
+    local d=$1
+    printf '%s\n' 'camera { location <0, 1, -5> look_at 0 }' 'light_source { <2, 4, -3> rgb 1 }' \
+        '#declare B = sphere { 0, 0.5 pigment { rgb <1, 0, 0> } }' \
+        'union { object { B translate -x } box { 0, 0.5 } object { B } pigment { rgb 1 } translate y }' > "$d/s.pov"
+    sr "$d/out" "$d/err" --compile -o "$d/s.srb" "$d/s.pov"
+    expect_rc 0 "$d/err" || return 1
+    sr "$d/a.ppm" "$d/err" -q -W 48 -H 32 -o "$d/a.ppm" "$d/s.pov"
+    expect_rc 0 "$d/err" || return 1
+    sr "$d/b.ppm" "$d/err" -q -W 48 -H 32 -o "$d/b.ppm" "$d/s.srb"
+    expect_rc 0 "$d/err" || return 1
+    expect_same "$d/a.ppm" "$d/b.ppm" "blob and text renders" || return 1
+}
+
 # ---- run ----------------------------------------------------------------------------
 
 pass=0
