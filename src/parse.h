@@ -58,7 +58,16 @@ typedef struct sr_value {
                                 from, or the #declare's own while it is parsed */
     const struct sr_pattern *pattern;   /* PIGMENT, TEXTURE: a pattern pigment (pattern.h,
                                 in the block: never changed once read), or NULL */
+    const struct sr_objset *objs;       /* OBJECT: the declared objects (parse_csg.c) */
 } sr_value;
+
+/* A declared object: its objects (a union's children) as a list, never
+ * changed once read (object { } copies them). */
+typedef struct sr_objset {
+    struct sr_obj_node *head;
+    int n;                   /* -1: a quadric (read, refused where it is used) */
+    int group;               /* the group id of its objects' texture (parse_csg.c) */
+} sr_objset;
 
 struct sr_macro;
 
@@ -74,9 +83,6 @@ typedef struct sr_decl {
     int scope;                    /* 0: global; n: a local of the n-th open macro call */
     struct sr_decl *scope_next;   /* the other locals of that call */
     sr_xf *xf;                    /* SR_V_TRANSFORM: its transform, NULL until it holds one */
-    struct sr_obj_node *objs;     /* SR_V_OBJECT: its objects (a union's children), a list */
-    int nobjs;
-    int group;                    /* SR_V_OBJECT: the group id of a union (parse_csg.c), 0: one object */
 } sr_decl;
 
 #if SR_ENABLE_DIRECTIVES
@@ -339,7 +345,7 @@ int sr_shape_scale(sr_parser *p, sr_object *o, sr_real s);
  * declared objects */
 int sr_is_csg_word(const sr_parser *p);
 int sr_parse_csg_statement(sr_parser *p);          /* at its keyword: the objects join the scene */
-int sr_parse_declared_object(sr_parser *p, sr_decl *d);   /* #declare N = <object>: into d */
+int sr_parse_declared_object(sr_parser *p, sr_value *v);  /* #declare N = <object>: into v */
 int sr_is_object_start(const sr_parser *p);        /* the word starts an object */
 /* parse_scene.c: an object's pattern moved by a transform item (SR_XI_*) */
 int sr_node_move_pattern(sr_parser *p, sr_obj_node *n, int kind, sr_vec3 arg);

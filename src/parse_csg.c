@@ -86,11 +86,6 @@ static void sr_splice(sr_parser *p, const sr_obj_list *l)
     p->obj_tail = l->tail;
 }
 
-static int sr_no_memory(sr_parser *p)
-{
-    return sr_fail(p, SR_ERR_NOMEM, "memory block too small for the scene", "", "");
-}
-
 /* Modifiers of a group (a union, an object { }) over its objects l: the
  * group is id, old its objects' group before (a declared one's), 0 none. */
 static int sr_group_modifiers(sr_parser *p, sr_obj_list *l, int id, int old)
@@ -206,6 +201,11 @@ static int sr_parse_union(sr_parser *p)
 #endif
 
 #if SR_ENABLE_OBJECTS
+static int sr_no_memory(sr_parser *p)
+{
+    return sr_fail(p, SR_ERR_NOMEM, "memory block too small for the scene", "", "");
+}
+
 /* A copy of an object's own data (what its modifiers change in place). */
 static int sr_clone_object(sr_parser *p, sr_object *o)
 {
@@ -251,15 +251,15 @@ static int sr_clone_object(sr_parser *p, sr_object *o)
 }
 
 /* Copies of d's objects, as new scene objects (counted). */
-static int sr_clone_decl(sr_parser *p, const sr_decl *d, sr_obj_list *l, int line, int col)
+static int sr_clone_decl(sr_parser *p, const sr_objset *d, sr_obj_list *l, int line, int col)
 {
     const sr_obj_node *s;
     l->head = l->tail = 0;
     l->n = 0;
-    if (p->nobjects + d->nobjs > 65535)
+    if (p->nobjects + d->n > 65535)
         return sr_fail_at(p, SR_ERR_LIMIT, line, col, "more than 65535 objects (each copy of a declared object "
                           "counts its objects)", "", "");
-    for (s = d->objs; s; s = s->next) {
+    for (s = d->head; s; s = s->next) {
         sr_obj_node *n = (sr_obj_node *)sr_arena_alloc_temp(&p->ctx->arena, sizeof *n);
         if (!n)
             return sr_no_memory(p);
@@ -294,13 +294,13 @@ static int sr_parse_object_statement(sr_parser *p)
     } else if (p->tok.kind == SR_TOK_WORD && !sr_is_keyword(p->tok.text, p->tok.len)) {
         const sr_decl *d = sr_lookup(p, p->tok.text, p->tok.len);
         int line = p->tok.line, col = p->tok.col;
-        if (!d || d->value.kind != SR_V_OBJECT)
+        if (!d || d->value.kind != SR_V_OBJECT || !d->value.objs)
             return sr_fail(p, SR_ERR_SYNTAX, d ? "not a declared object" : "undeclared identifier", "", "");
-        if (d->nobjs < 0)
+        if (d->value.objs->n < 0)
             return sr_fail(p, SR_ERR_UNSUPPORTED, "unsupported keyword 'quadric' (this declared object is one)",
                            "", "");
-        SR_TRY(sr_clone_decl(p, d, &l, line, col));
-        old = d->group;
+        SR_TRY(sr_clone_decl(p, d->value.objs, &l, line, col));
+        old = d->value.objs->group;
         sr_next(p);
     } else {
         SR_TRY(sr_fail_keyword(p, "'", "' is not an object"));
@@ -319,11 +319,10 @@ static int sr_parse_object_statement(sr_parser *p)
  * declares a dozen quadrics that most scenes never use. The declaration
  * alone changes no pixel, so it is read (its braces matched) and kept as a
  * refusal: object { N } fails there, naming the quadric. */
-static int sr_skip_quadric(sr_parser *p, sr_decl *d)
+static int sr_skip_quadric(sr_parser *p, sr_objset *d)
 {
     int depth = 0;
-    d->nobjs = -1;               /* not an object scanray renders */
-    d->group = p->tok.line;      /* where it was declared, for the refusal */
+    d->n = -1;                   /* not an object scanray renders */
     sr_next(p);
     if (!sr_is_punct(p, '{'))
         return sr_fail_token(p, "'{' after quadric");
@@ -341,23 +340,28 @@ static int sr_skip_quadric(sr_parser *p, sr_decl *d)
     return 0;
 }
 
-int sr_parse_declared_object(sr_parser *p, sr_decl *d)
+int sr_parse_declared_object(sr_parser *p, sr_value *v)
 {
     sr_obj_list l;
     int group;
+    sr_objset *d = (sr_objset *)sr_arena_alloc_temp(&p->ctx->arena, sizeof *d);
+    if (!d)
+        return sr_no_memory(p);
+    v->kind = SR_V_OBJECT;
+    v->objs = d;
     if (sr_is_word(p, "quadric"))
         return sr_skip_quadric(p, d);
     SR_TRY(sr_parse_into(p, &l, &group));
     p->nobjects -= l.n;          /* not in the scene until an object { } copies it */
-    d->objs = l.head;
-    d->nobjs = l.n;
+    d->head = l.head;
+    d->n = l.n;
     d->group = group;
     return 0;
 }
 #else
-int sr_parse_declared_object(sr_parser *p, sr_decl *d)
+int sr_parse_declared_object(sr_parser *p, sr_value *v)
 {
-    (void)d;
+    (void)v;
     return sr_fail(p, SR_ERR_UNSUPPORTED, "declared objects were compiled out (SR_ENABLE_OBJECTS=0)", "", "");
 }
 #endif

@@ -40,7 +40,6 @@ static int sr_parse_declare(sr_parser *p)
     sr_value v;
     sr_finish f;                 /* a finish or texture's, until it is stored */
     sr_xf xf;                    /* a transform's, until it is stored */
-    sr_decl objs;                /* an object's, until it is stored */
     sr_decl *d;
     const char *ntext;
     size_t nlen;
@@ -107,9 +106,8 @@ static int sr_parse_declare(sr_parser *p)
         return sr_fail(p, SR_ERR_UNSUPPORTED, "declaring a camera or light_source is not supported (write it out)",
                        "", "");
     } else if (sr_is_object_start(p) || sr_is_word(p, "quadric")) {
-        v.kind = SR_V_OBJECT;    /* read before the name is defined: it may use the old one */
-        objs.objs = 0;
-        SR_TRY(sr_parse_declared_object(p, &objs));
+        /* read before the name is defined: it may use the old one */
+        SR_TRY(sr_parse_declared_object(p, &v));
     } else {
         SR_TRY(sr_parse_expression(p, &v));
     }
@@ -129,11 +127,6 @@ static int sr_parse_declare(sr_parser *p)
         if (!d->xf)
             return sr_fail_at(p, SR_ERR_NOMEM, line, col, "memory block too small for the scene", "", "");
         *d->xf = xf;
-    }
-    if (v.kind == SR_V_OBJECT) {
-        d->objs = objs.objs;
-        d->nobjs = objs.nobjs;
-        d->group = objs.group;
     }
     if (v.kind == SR_V_FLOAT || v.kind == SR_V_VECTOR || v.kind == SR_V_COLOUR)
         SR_TRY(sr_declare_semicolon(p));

@@ -221,6 +221,45 @@ else
         done
     done
 fi
+# SR_ENABLE_CSG=0 and SR_ENABLE_OBJECTS=0 (one build): every scene of
+# tests/parity/csg is refused at a line:col with "compiled out"; every
+# bundled scene renders byte for byte as the full build renders it.
+tag=csg0-objects0
+if [[ "${VARIANTS_PARSER_ONLY:-0}" == 1 ]]; then :
+elif ! make -s -C "$root" O="$out/$tag" WERROR=1 SR_CONFIG_FLAGS="-DSR_ENABLE_CSG=0 -DSR_ENABLE_OBJECTS=0" \
+        "$out/$tag/host/scanray" > "$out/$tag.build.log" 2>&1; then
+    bad "$tag: does not build with -Werror (see $out/$tag.build.log)"
+    sed -n '1,20p' "$out/$tag.build.log"
+else
+    ok
+    cli=$out/$tag/host/scanray
+    for scene in "$root"/tests/parity/csg/*.pov; do
+        name=$(basename "$scene" .pov)
+        rm -f "$out/$tag.$name.ppm"
+        "$cli" -q -W $W -H $H -o "$out/$tag.$name.ppm" "$scene" 2> "$out/err.txt"
+        rc=$?
+        if (( rc == 2 )) && grep -qE "$name\.pov:[1-9][0-9]*:[1-9][0-9]*: .*compiled out \(SR_ENABLE_(CSG|OBJECTS)=0\)" \
+                "$out/err.txt" && [[ ! -e "$out/$tag.$name.ppm" ]]; then
+            ok
+        else
+            bad "$tag $name: expected exit 2 with FILE:LINE:COL 'compiled out', got exit $rc: $(head -c 300 "$out/err.txt")"
+        fi
+    done
+    for scene in "$root"/scenes/*.pov; do
+        name=$(basename "$scene" .pov)
+        [[ -e "$out/$name.full.float.ppm" ]] || continue
+        for math in float fixed; do
+            img="$out/$tag.$name.$math.ppm"
+            "$cli" -q --math $math -W $W -H $H -o "$img" "$scene" 2> "$out/err.txt"
+            rc=$?
+            if (( rc == 0 )) && cmp -s "$img" "$out/$name.full.$math.ppm"; then
+                ok
+            else
+                bad "$tag $name $math: exit $rc or an image unlike the full build's: $(head -c 300 "$out/err.txt")"
+            fi
+        done
+    done
+fi
 # SR_ENABLE_PARSER=0: the core loads only compiled scenes. Text is refused
 # (exit 2, "parser was compiled out"); every bundled scene compiled by the
 # full build renders in it byte for byte as the full build renders the text,
