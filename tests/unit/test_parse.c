@@ -454,7 +454,7 @@ static void test_declare_errors(void **state)
     (void)state;
     expect_err("#declare sphere = 1;", SR_ERR_SYNTAX, 1, 10, "cannot #declare the keyword 'sphere'");
     expect_err("#declare torus = 1;", SR_ERR_SYNTAX, 1, 10, "cannot #declare the keyword 'torus'");
-    expect_err("#declare S = sphere { 0, 1 }", SR_ERR_UNSUPPORTED, 1, 14, "declaring objects");
+    expect_err("#declare S = camera { }", SR_ERR_UNSUPPORTED, 1, 14, "declaring a camera");
     expect_err("#declare A2345678901234567890123456789012345678901 = 3;", SR_ERR_LIMIT, 1, 10, "longer than 40");
     expect_err("#declare = 3;", SR_ERR_SYNTAX, 1, 10, "an identifier after #declare");
     expect_err("#declare X 3;", SR_ERR_SYNTAX, 1, 12, "expected '='");
@@ -724,7 +724,7 @@ static void test_object_and_finish_keywords(void **state)
     expect_err("sphere { 0, 1 pigment { checker turbulence 1 } }", SR_ERR_UNSUPPORTED, 1, 33,
                "unsupported keyword 'turbulence'");
     expect_err("sphere { 0, 1 texture { normal { bumps } } }", SR_ERR_UNSUPPORTED, 1, 25, "unsupported keyword 'normal'");
-    expect_err("sphere { 0, 1 inverse }", SR_ERR_UNSUPPORTED, 1, 15, "unsupported keyword 'inverse'");
+    expect_err("sphere { 0, 1 inverse 2 }", SR_ERR_SYNTAX, 1, 23, "");   /* inverse takes no value */
     expect_err("sphere { 0, 1 look_at 0 }", SR_ERR_SYNTAX, 1, 15, "keyword 'look_at' is not allowed here");
     expect_err("sphere { 0, 1 scale 0 }", SR_ERR_RANGE, 1, 21, "scale by zero");
     expect_err("sphere { 0, 1e14 scale 1e14 }", SR_ERR_RANGE, 0, 0, "out of range");
@@ -746,6 +746,8 @@ static void test_every_keyword_is_known(void **state)
         "texture", "transform", "translate", "transmit", "true", "up", "variance", "x", "y", "yes", "z",
         /* shapes (parse_shape.c) */
         "cone", "cylinder", "disc", "inside_vector", "mesh", "open", "smooth_triangle", "triangle",
+        /* CSG and objects (parse_csg.c) */
+        "union", "merge", "intersection", "difference", "object", "hollow", "inverse",
     };
     static const char *const not_kw[] = { "torus", "Red", "foo", "spheres", "sphere_", "Sphere", "rgbx", "" };
     size_t i;
@@ -758,8 +760,8 @@ static void test_every_keyword_is_known(void **state)
         assert_false(sr_is_known_keyword(not_kw[i], strlen(not_kw[i])));
     /* POV-Ray keywords outside the subset are recognised as such */
     assert_true(sr_is_unsupported_keyword("torus", 5));
-    assert_true(sr_is_unsupported_keyword("union", 5));
-    assert_true(sr_is_unsupported_keyword("inverse", 7));
+    assert_true(sr_is_unsupported_keyword("quadric", 7));
+    assert_true(sr_is_unsupported_keyword("clipped_by", 10));
     assert_true(sr_is_unsupported_keyword("turbulence", 10));
     assert_true(sr_is_unsupported_keyword("spotlight", 9));
     assert_false(sr_is_unsupported_keyword("tor", 3));
@@ -820,7 +822,7 @@ static void test_unsupported_keyword_position(void **state)
                "// a comment\n"
                "torus { 1, 0.25 }\n",
                SR_ERR_UNSUPPORTED, 6, 1, "unsupported keyword 'torus'");
-    expect_err("union { sphere { 0, 1 } }", SR_ERR_UNSUPPORTED, 1, 1, "unsupported keyword 'union'");
+    expect_err("intersection { sphere { 0, 1 } }", SR_ERR_UNSUPPORTED, 1, 1, "unsupported keyword 'intersection'");
     expect_err("   \n\n\t  lathe { 2, <0, 0>, <1, 1> }", SR_ERR_UNSUPPORTED, 3, 4, "unsupported keyword 'lathe'");   /* cylinder is in the subset now */
     expect_err("sphere { 0, 1 }\nfoo", SR_ERR_SYNTAX, 2, 1, "unknown keyword 'foo'");
     expect_err("phong 1", SR_ERR_SYNTAX, 1, 1, "keyword 'phong' is not allowed here");
