@@ -57,8 +57,9 @@ typedef struct sr_value {
     const sr_finish *finish; /* FINISH, TEXTURE: in the declaration it was read
                                 from, or the #declare's own while it is parsed */
     const struct sr_pattern *pattern;   /* PIGMENT, TEXTURE: a pattern pigment (pattern.h,
-                                in the block: never changed once read), or NULL */
-    const struct sr_objset *objs;       /* OBJECT: the declared objects (parse_csg.c) */
+                                in the block: never changed once read), or NULL;
+                                OBJECT: the sr_objset (sr_value_objs), so a value
+                                stays its size for scenes without objects */
 } sr_value;
 
 /* A declared object: its objects (a union's children) as a list, never
@@ -68,6 +69,18 @@ typedef struct sr_objset {
     int n;                   /* -1: a quadric (read, refused where it is used) */
     int group;               /* the group id of its objects' texture (parse_csg.c) */
 } sr_objset;
+
+/* An OBJECT value's objects: kept in its pattern pointer (both are 8-aligned
+ * block memory: the conversion through void * gives the pointer back). */
+static inline const sr_objset *sr_value_objs(const sr_value *v)
+{
+    return v->kind == SR_V_OBJECT ? (const sr_objset *)(const void *)v->pattern : 0;
+}
+static inline void sr_value_set_objs(sr_value *v, const sr_objset *o)
+{
+    v->kind = SR_V_OBJECT;
+    v->pattern = (const struct sr_pattern *)(const void *)o;
+}
 
 struct sr_macro;
 
@@ -116,10 +129,12 @@ typedef struct sr_obj_node {
     sr_object obj;
     sr_material mat;
     sr_xf *xf;               /* NULL, or obj is transformed by *xf (parse_transform.c) */
-    int own_pattern;         /* mat.pattern is this object's copy (its transforms move it) */
+    uint8_t own_pattern;     /* mat.pattern is this object's copy (its transforms move it) */
+    uint8_t inverse;         /* inverse: inside out (only CSG's intersection would ask) */
     int tex_owner;           /* whose texture it has: -1 its own, 0 none yet (a group's
-                                texture goes to it), n > 0 that of group n (parse_csg.c) */
-    int inverse;             /* inverse: inside out (matters inside intersection, difference) */
+                                texture goes to it), n > 0 that of group n (parse_csg.c);
+                                the three fill what was own_pattern's int and padding:
+                                a scene without CSG keeps its memory_used */
 } sr_obj_node;
 
 #if SR_ENABLE_DIRECTIVES
@@ -176,9 +191,12 @@ typedef struct sr_parser {
     int has_assumed_gamma;
     sr_obj_node *obj_head, *obj_tail;
     int nobjects;
+    int ngroups;             /* union/merge/object groups so far: their ids (parse_csg.c;
+                                here and below in what was padding) */
     sr_include_frame *inc;   /* SR_MAX_INCLUDE_DEPTH frames, from the block at the first
                                 #include: a scene without one pays nothing */
     int ninc;
+    int last_group;          /* the group id of the union or object { } just read, 0 if none */
 #if SR_ENABLE_DIRECTIVES
     sr_flow_frame *flow;     /* SR_MAX_FLOW_DEPTH frames, from the block at the first
                                 directive that opens one (parse_flow.c) */
@@ -196,8 +214,6 @@ typedef struct sr_parser {
     sr_real default_pigment[5];
     const struct sr_pattern *default_pattern;
     sr_finish default_finish;
-    int ngroups;             /* union/merge/object groups so far: their ids (parse_csg.c) */
-    int last_group;          /* the group id of the union or object { } just read, 0 if none */
 } sr_parser;
 
 /* Error reporting: the first error wins; every parse function returns -1

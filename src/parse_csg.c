@@ -294,13 +294,13 @@ static int sr_parse_object_statement(sr_parser *p)
     } else if (p->tok.kind == SR_TOK_WORD && !sr_is_keyword(p->tok.text, p->tok.len)) {
         const sr_decl *d = sr_lookup(p, p->tok.text, p->tok.len);
         int line = p->tok.line, col = p->tok.col;
-        if (!d || d->value.kind != SR_V_OBJECT || !d->value.objs)
+        if (!d || !sr_value_objs(&d->value))
             return sr_fail(p, SR_ERR_SYNTAX, d ? "not a declared object" : "undeclared identifier", "", "");
-        if (d->value.objs->n < 0)
+        if (sr_value_objs(&d->value)->n < 0)
             return sr_fail(p, SR_ERR_UNSUPPORTED, "unsupported keyword 'quadric' (this declared object is one)",
                            "", "");
-        SR_TRY(sr_clone_decl(p, d->value.objs, &l, line, col));
-        old = d->value.objs->group;
+        SR_TRY(sr_clone_decl(p, sr_value_objs(&d->value), &l, line, col));
+        old = sr_value_objs(&d->value)->group;
         sr_next(p);
     } else {
         SR_TRY(sr_fail_keyword(p, "'", "' is not an object"));
@@ -347,8 +347,7 @@ int sr_parse_declared_object(sr_parser *p, sr_value *v)
     sr_objset *d = (sr_objset *)sr_arena_alloc_temp(&p->ctx->arena, sizeof *d);
     if (!d)
         return sr_no_memory(p);
-    v->kind = SR_V_OBJECT;
-    v->objs = d;
+    sr_value_set_objs(v, d);
     if (sr_is_word(p, "quadric"))
         return sr_skip_quadric(p, d);
     SR_TRY(sr_parse_into(p, &l, &group));
