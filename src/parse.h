@@ -38,7 +38,8 @@ typedef enum sr_value_kind {
     SR_V_FINISH,
     SR_V_TEXTURE,
     SR_V_TRANSFORM,  /* #declare T = transform { }: the decl's xf */
-    SR_V_COLOR_MAP   /* pattern: a holder whose map and nmap are the declared color_map */
+    SR_V_COLOR_MAP,  /* pattern: a holder whose map and nmap are the declared color_map */
+    SR_V_OBJECT      /* #declare O = sphere { } / union { } ...: the decl's objs (parse_csg.c) */
 } sr_value_kind;
 
 /* A transform while it is parsed, both ways: p' = m p + t, p = mi p' + ti
@@ -56,8 +57,30 @@ typedef struct sr_value {
     const sr_finish *finish; /* FINISH, TEXTURE: in the declaration it was read
                                 from, or the #declare's own while it is parsed */
     const struct sr_pattern *pattern;   /* PIGMENT, TEXTURE: a pattern pigment (pattern.h,
-                                in the block: never changed once read), or NULL */
+                                in the block: never changed once read), or NULL;
+                                OBJECT: the sr_objset (sr_value_objs), so a value
+                                stays its size for scenes without objects */
 } sr_value;
+
+/* A declared object: its objects (a union's children) as a list, never
+ * changed once read (object { } copies them). */
+typedef struct sr_objset {
+    struct sr_obj_node *head;
+    int n;                   /* -1: a quadric (read, refused where it is used) */
+    int group;               /* the group id of its objects' texture (parse_csg.c) */
+} sr_objset;
+
+/* An OBJECT value's objects: kept in its pattern pointer (both are 8-aligned
+ * block memory: the conversion through void * gives the pointer back). */
+static inline const sr_objset *sr_value_objs(const sr_value *v)
+{
+    return v->kind == SR_V_OBJECT ? (const sr_objset *)(const void *)v->pattern : 0;
+}
+static inline void sr_value_set_objs(sr_value *v, const sr_objset *o)
+{
+    v->kind = SR_V_OBJECT;
+    v->pattern = (const struct sr_pattern *)(const void *)o;
+}
 
 struct sr_macro;
 
@@ -106,7 +129,12 @@ typedef struct sr_obj_node {
     sr_object obj;
     sr_material mat;
     sr_xf *xf;               /* NULL, or obj is transformed by *xf (parse_transform.c) */
-    int own_pattern;         /* mat.pattern is this object's copy (its transforms move it) */
+    uint8_t own_pattern;     /* mat.pattern is this object's copy (its transforms move it) */
+    uint8_t inverse;         /* inverse: inside out (only CSG's intersection would ask) */
+    int tex_owner;           /* whose texture it has: -1 its own, 0 none yet (a group's
+                                texture goes to it), n > 0 that of group n (parse_csg.c);
+                                the three fill what was own_pattern's int and padding:
+                                a scene without CSG keeps its memory_used */
 } sr_obj_node;
 
 #if SR_ENABLE_DIRECTIVES
@@ -165,9 +193,12 @@ typedef struct sr_parser {
     int noise_generator;             /* global_settings' noise_generator; 0: POV-Ray's 2 */
     sr_obj_node *obj_head, *obj_tail;
     int nobjects;
+    int ngroups;             /* union/merge/object groups so far: their ids (parse_csg.c;
+                                here and below in what was padding) */
     sr_include_frame *inc;   /* SR_MAX_INCLUDE_DEPTH frames, from the block at the first
                                 #include: a scene without one pays nothing */
     int ninc;
+    int last_group;          /* the group id of the union or object { } just read, 0 if none */
 #if SR_ENABLE_DIRECTIVES
     sr_flow_frame *flow;     /* SR_MAX_FLOW_DEPTH frames, from the block at the first
                                 directive that opens one (parse_flow.c) */
@@ -328,6 +359,16 @@ int sr_parse_shape(sr_parser *p);                 /* at its keyword */
 int sr_shape_translate(sr_parser *p, sr_object *o, sr_vec3 t);
 int sr_shape_scale(sr_parser *p, sr_object *o, sr_real s);
 
+/* parse_csg.c: union, merge, intersection, difference, object { } and
+ * declared objects */
+int sr_is_csg_word(const sr_parser *p);
+int sr_parse_csg_statement(sr_parser *p);          /* at its keyword: the objects join the scene */
+int sr_parse_declared_object(sr_parser *p, sr_value *v);  /* #declare N = <object>: into v */
+int sr_is_object_start(const sr_parser *p);        /* the word starts an object */
+/* parse_scene.c: an object's pattern moved by a transform item (SR_XI_*) */
+int sr_node_move_pattern(sr_parser *p, sr_obj_node *n, int kind, sr_vec3 arg);
+int sr_parse_object_at(sr_parser *p);              /* sphere, plane, box, a shape, CSG: appended */
+
 /* parse_scene.c (statements) uses all of the above */
 
 /* parse_transform.c: translate, scale, rotate, matrix, transform */
@@ -340,6 +381,10 @@ int sr_parse_declared_transform(sr_parser *p, sr_xf *x);      /* { ... } of #dec
 enum { SR_XI_TRANSLATE, SR_XI_SCALE, SR_XI_ROTATE, SR_XI_OTHER };
 int sr_parse_object_transform(sr_parser *p, sr_obj_node *n, int *kind, sr_vec3 *arg);
 int sr_finish_object_transform(sr_parser *p, sr_obj_node *n); /* at the object's '}' */
+/* the transform item a (SR_XI_* kind, arg) on an object already finished */
+int sr_parse_transform_item_xf(sr_parser *p, sr_xf *x, int *kind, sr_vec3 *arg);
+int sr_node_transform(sr_parser *p, sr_obj_node *n, const sr_xf *a, int kind, sr_vec3 arg, int line, int col);
+int sr_apply_object_xf(sr_parser *p, sr_obj_node *n, const sr_xf *a, int kind, sr_vec3 arg, int line, int col);
 /* parse_scene.c: an object's own translate and uniform scale */
 int sr_apply_translate(sr_parser *p, sr_object *o, sr_vec3 t);
 int sr_apply_scale(sr_parser *p, sr_object *o, sr_real s);
