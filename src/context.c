@@ -313,27 +313,6 @@ int sr_blob_probe(const void *data, size_t len)
     return b && len >= 4 && b[0] == 'S' && b[1] == 'R' && b[2] == 'B' && b[3] == 'L';
 }
 
-#if SR_ENABLE_PATTERNS
-/* Compiled scenes do not hold pattern pigments or a sky_sphere (the blob
- * format has no room for them): refused at the first one's line:col. */
-static sr_status sr_refuse_patterns(const sr_context *ctx, const char *file, sr_error *err)
-{
-    const struct sr_pattern *pt = ctx->sky;
-    int i;
-    for (i = 0; !pt && i < ctx->nmaterials; i++)
-        pt = ctx->materials[i].pattern;
-    if (!pt)
-        return SR_OK;
-    sr_set_error(err, SR_ERR_UNSUPPORTED, file,
-                 "compiled scenes cannot hold pattern pigments or a sky_sphere: load the scene text", 0);
-    if (err) {
-        err->line = pt->line;
-        err->col = pt->col;
-    }
-    return SR_ERR_UNSUPPORTED;
-}
-#endif
-
 sr_status sr_compile(void *mem, size_t mem_size, const sr_config *cfg, const char *text, size_t len,
                      const char *file, const void *prev, size_t prev_len,
                      const unsigned char **blob, size_t *blob_len, sr_error *err)
@@ -360,39 +339,34 @@ sr_status sr_compile(void *mem, size_t mem_size, const sr_config *cfg, const cha
                                 : "prev already holds this math's section", 0);
     }
     st = sr_parse_or_refuse(ctx, text ? text : "", len, file, err);
-#if SR_ENABLE_PATTERNS
-    if (st == SR_OK)
-        st = sr_refuse_patterns(ctx, file, err);
-#endif
     if (st == SR_OK) {
-        /* the blob format holds sphere, plane and box, untransformed: a
-         * shape past them (its parameters live outside sr_object, shape.h)
-         * or a transformed object is refused where it was written, not lost */
-        int i;
-        for (i = 0; i < ctx->nobjects && st == SR_OK; i++)
-            if (sr_is_transformed(&ctx->objects[i]) || ctx->objects[i].type > SR_OBJ_BOX) {
-                st = (sr_set_error)(err, SR_ERR_UNSUPPORTED, file,
-                                    sr_is_transformed(&ctx->objects[i])
-                                        ? SR_MSG("a compiled scene cannot hold a transformed object (rotate, "
-                                                 "scale <x,y,z>, matrix, transform): render the scene's text")
-                                        : SR_MSG("compiled scenes hold sphere, plane and box only: disc, "
-                                                 "cylinder, cone, triangle and mesh load from scene text"),
-                                    0);
-                if (err) {
-                    err->line = ctx->objects[i].line;
-                    err->col = 1;
-                }
+        /* a feature the format cannot hold is refused where it was
+         * written, not lost */
+        int line, col;
+        const char *what;
+        if (sr_blob_unsupported(ctx, &line, &col, &what)) {
+            char msg[80];
+            sr_strbuf sb;
+            sr_sb_init(&sb, msg, sizeof msg);
+            sr_sb_puts(&sb, what);
+            sr_sb_puts(&sb, " cannot be held by a compiled scene: render the scene's text");
+            st = (sr_set_error)(err, SR_ERR_UNSUPPORTED, file, SR_MSG(msg), 0);
+            if (err) {
+                err->line = line;
+                err->col = col;
             }
+        }
     }
     if (st == SR_OK) {
         /* the scene as parsed, before sr_scene_prepare changes it */
-        n = sr_blob_write_section(ctx, 0, 0);
-        section = (unsigned char *)sr_arena_alloc(&ctx->arena, n);
-        joined = (unsigned char *)sr_arena_alloc(&ctx->arena, SR_BLOB_HEADER_BYTES + prev_len + n);
+        uint32_t *scratch = (uint32_t *)sr_arena_alloc(&ctx->arena, sizeof(uint32_t) * (3u * (size_t)ctx->nobjects + 1u));
+        n = scratch ? sr_blob_write_section(ctx, 0, 0, scratch) : 0;
+        section = scratch ? (unsigned char *)sr_arena_alloc(&ctx->arena, n) : 0;
+        joined = section ? (unsigned char *)sr_arena_alloc(&ctx->arena, SR_BLOB_HEADER_BYTES + prev_len + n) : 0;
         if (!section || !joined)
             st = SR_ERR_NOMEM;
         else {
-            sr_blob_write_section(ctx, section, n);
+            sr_blob_write_section(ctx, section, n, scratch);
             *blob_len = sr_blob_join((const unsigned char *)prev, prev_len, section, n, joined);
             *blob = joined;
         }

@@ -109,8 +109,13 @@ sr_status sr_blob_check(const unsigned char *blob, size_t len, size_t *sec_off, 
         return sr_blob_error(err, SR_ERR_BLOB, 0, "bad magic (not a scene compiled by scanray --compile)", 0);
     if (len < SR_BLOB_HEADER_BYTES)
         return sr_blob_error(err, SR_ERR_BLOB, len, "truncated header", 0);
+    /* an older version is refused, not read: keeping its reader would cost
+     * every board image flash for blobs the host recompiles in a second */
     if ((blob[4] | blob[5] << 8) != SR_BLOB_VERSION)
-        return sr_blob_error(err, SR_ERR_BLOB, 4, "unknown format version (compile the scene again with this scanray)", 0);
+        return sr_blob_error(err, SR_ERR_BLOB, 4,
+                             (blob[4] | blob[5] << 8) < SR_BLOB_VERSION
+                                 ? "older format version (recompile the scene: scanray --compile)"
+                                 : "unknown format version (compile the scene again with this scanray)", 0);
     total = sr_le32(blob + 8);
     if (total != len)
         return sr_blob_error(err, SR_ERR_BLOB, total < len ? total : len,

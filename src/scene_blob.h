@@ -5,7 +5,7 @@
 
 #include "scene.h"
 
-#define SR_BLOB_VERSION 1
+#define SR_BLOB_VERSION 2       /* 1: sphere, plane and box only (refused: recompile) */
 #define SR_BLOB_HEADER_BYTES 16
 #define SR_BLOB_SECTION_HEADER_BYTES 8
 #define SR_BLOB_MATH_FLOAT 0
@@ -14,9 +14,13 @@
 /* the payload's fixed-size parts (scene_blob_write.c lists their fields) */
 #define SR_BLOB_SCENE_BYTES 44
 #define SR_BLOB_CAMERA_BYTES 68
-#define SR_BLOB_COUNTS_BYTES 4
+#define SR_BLOB_COUNTS_BYTES 12
 #define SR_BLOB_LIGHT_BYTES 72
-#define SR_BLOB_OBJECT_BYTES 92
+#define SR_BLOB_PATTERN_BYTES 132   /* then 16 bytes per color_map entry */
+#define SR_BLOB_MAP_ENTRY_BYTES 16
+#define SR_BLOB_MATERIAL_BYTES 64
+#define SR_BLOB_OBJECT_HEADER_BYTES 8   /* then the type's geometry */
+#define SR_BLOB_OBJECT_MIN_BYTES 24     /* the smallest: a sphere or a plane */
 
 /* a light's flags byte */
 #define SR_BLOB_L_SHADOWLESS 0x01u
@@ -27,10 +31,15 @@
 #define SR_BLOB_L_AREA_ILLUMINATION 0x20u
 #define SR_BLOB_L_ALL 0x3Fu
 
+/* A part of ctx the format cannot hold (a feature added to the scene model
+ * after it): 1, with its line:col and what it is; else 0. */
+int sr_blob_unsupported(const sr_context *ctx, int *line, int *col, const char **what);
+
 /* The section of this build's math for ctx as the parser left it (before
  * sr_scene_prepare), header included, into out[0..cap); its length, also
- * when out is NULL (a measuring pass). */
-size_t sr_blob_write_section(const sr_context *ctx, unsigned char *out, size_t cap);
+ * when out is NULL (a measuring pass). scratch holds 3 * nobjects entries
+ * (the material and pattern tables' indices). */
+size_t sr_blob_write_section(const sr_context *ctx, unsigned char *out, size_t cap, uint32_t *scratch);
 
 /* The whole blob: prev[0..prev_len) (a valid blob without this math's
  * section, or prev_len 0) with section[0..section_len) appended, into out
