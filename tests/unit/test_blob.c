@@ -33,6 +33,34 @@ static const char *const sr_scene_all =
     "      finish { specular 0.5 roughness 0.02 brilliance 2 } no_shadow }\n"
     "plane { <0, 1, 0>, 0 pigment { color rgb 0.8 } }\n";
 
+/* every shape, a mesh, transformed objects, each pattern with its
+ * modifiers and a sky_sphere: the version 2 fields */
+static const char *const sr_scene_shapes =
+    "camera { location <0, 2, -6> look_at <0, 0.8, 0> }\n"
+    "light_source { <4, 6, -3> color rgb 1 }\n"
+    "sky_sphere { pigment { gradient y color_map { [0 rgb <0.2,0.3,0.9>] [1 rgb 1] } } rotate <10, 0, 0> }\n"
+    "disc { <0, 0.01, 0>, y, 3, 0.5 pigment { hexagon rgb 1, rgb <1,0,0>, rgb <0,0,1> scale 0.3 } }\n"
+    "cylinder { <-2, 0, 0>, <-2, 1, 0>, 0.3 open pigment { brick rgb 0.5, rgb <0.6,0.2,0.1> brick_size 0.4\n"
+    "           mortar 0.05 } }\n"
+    "cone { <2, 0, 0>, 0.5, <2, 1.2, 0>, 0.1 pigment { gradient x frequency 2 phase 0.3 } }\n"
+    "triangle { <-1, 0, 1>, <1, 0, 1>, <0, 1.5, 1.5> pigment { color rgb <1, 0.5, 0> } }\n"
+    "smooth_triangle { <-1, 0, -1>, <0, 1, -1>, <1, 0, -1>, <0, 1, -1>, <0, 1.5, -1>, <0, 1, -1>\n"
+    "                  pigment { color rgb 0.7 } }\n"
+    "mesh { triangle { <0, 0, 0>, <1, 0, 0>, <0, 1, 0> } triangle { <1, 0, 0>, <1, 1, 0>, <0, 1, 0> }\n"
+    "       pigment { checker rgb 1, rgb 0 scale 0.25 } translate <-0.5, 1.5, 2> }\n"
+    "box { <-0.3, 0, -0.3>, <0.3, 0.6, 0.3> rotate <0, 30, 0> translate <1, 0, -1.5>\n"
+    "      pigment { checker rgb <0,1,0>, rgb <1,1,0> scale 0.2 rotate <0, 30, 0> } }\n"
+    "sphere { <-1, 0.5, -1.5>, 0.3 scale <1, 1.5, 1> pigment { color rgb <0.2, 0.9, 0.4> } }\n"
+    "sphere { 0, 0.3 matrix <1, 0, 0, 0.3, 1, 0, 0, 0, 1, 0, 0, 0> translate <0, 2.2, 0> }\n"
+    "plane { y, 0 pigment { checker rgb 0.9, rgb 0.3 } }\n";
+
+/* one transformed object with a two-entry color_map (test_v2_field_errors) */
+static const char *const sr_scene_turned =
+    "camera { location <0, 1, -4> look_at <0, 0.5, 0> }\n"
+    "light_source { <2, 4, -2> color rgb 1 }\n"
+    "box { <-1, 0, -1>, <1, 1, 1> rotate <0, 30, 0>\n"
+    "      pigment { gradient y color_map { [0 rgb <1, 0, 0>] [1 rgb <0, 0, 1>] } } }\n";
+
 static const char *const sr_scene_small =
     "camera { location <0, 1, -4> look_at <0, 0.5, 0> }\n"
     "light_source { <2, 4, -2> color rgb 1 area_light <1, 0, 0>, <0, 0, 1>, 2, 2 }\n"
@@ -109,6 +137,12 @@ static void test_round_trip_all_fields(void **state)
 {
     (void)state;
     sr_check_round_trip(sr_scene_all);
+}
+
+static void test_round_trip_shapes(void **state)
+{
+    (void)state;
+    sr_check_round_trip(sr_scene_shapes);
 }
 
 static void test_round_trip_small(void **state)
@@ -196,12 +230,19 @@ static void test_header_errors(void **state)
     sr_expect(b, len + 1, SR_ERR_BLOB, "offset", "after the end");
 }
 
-/* The offset of object i's first byte (lights, then objects, after the
- * fixed parts); the scene has nlights lights. */
-static size_t sr_object_at(int nlights, int i)
+/* The offset of material i's first byte (lights, patterns without a
+ * color_map, then materials, after the fixed parts), and of object i's
+ * when the objects before it are spheres and planes. */
+static size_t sr_material_at(int nlights, int npatterns, int i)
 {
     return SR_BLOB_HEADER_BYTES + SR_BLOB_SECTION_HEADER_BYTES + SR_BLOB_SCENE_BYTES + SR_BLOB_CAMERA_BYTES +
-           SR_BLOB_COUNTS_BYTES + (size_t)nlights * SR_BLOB_LIGHT_BYTES + (size_t)i * SR_BLOB_OBJECT_BYTES;
+           SR_BLOB_COUNTS_BYTES + (size_t)nlights * SR_BLOB_LIGHT_BYTES + (size_t)npatterns * SR_BLOB_PATTERN_BYTES +
+           (size_t)i * SR_BLOB_MATERIAL_BYTES;
+}
+
+static size_t sr_object_at(int nlights, int nmaterials, int i)
+{
+    return sr_material_at(nlights, 0, nmaterials) + (size_t)i * SR_BLOB_OBJECT_MIN_BYTES;
 }
 
 static void sr_put_real(unsigned char *p, sr_real x)
@@ -219,7 +260,7 @@ static void test_field_errors(void **state)
     (void)state;
     len = sr_compile_text(sr_scene_small);
     /* the sphere's radius: object 0, after type/flags/line and its centre */
-    o = sr_object_at(1, 0);
+    o = sr_object_at(1, 2, 0);
     memcpy(b, sr_blob_copy, len);
     assert_int_equal(b[o], SR_OBJ_SPHERE);
     sr_put_real(b + o + 8 + 12, SR_R(-0.5));
@@ -250,24 +291,99 @@ static void test_field_errors(void **state)
     /* an object count the section's length does not hold: refused before
      * anything is allocated */
     memcpy(b, sr_blob_copy, len);
-    b[counts + 2] = 0xFF;
-    b[counts + 3] = 0xFF;
+    b[counts + 6] = 0xFF;
+    b[counts + 7] = 0xFF;
     sr_fix_crc(b, len);
     sr_expect(b, len, SR_ERR_BLOB, off, "counts do not match");
     /* roughness at 0 (the parser refuses it: 1/roughness is the exponent) */
     memcpy(b, sr_blob_copy, len);
-    sr_put_real(b + o + 8 + 24 + 12 + 12 + 5 * 4, 0);
+    o = sr_material_at(1, 0, 0);
+    sr_put_real(b + o + 4 + 12 + 12 + 5 * 4, 0);
     sr_fix_crc(b, len);
     snprintf(off, sizeof off, "offset %zu:", o);
     sr_expect(b, len, SR_ERR_RANGE, off, "roughness");
 }
 
+/* the tables' indices, the color_map's order, the transform's matrices,
+ * the base's type and an older version: each refused at its byte */
+static void test_v2_field_errors(void **state)
+{
+    static unsigned char b[8192];
+    char off[32];
+    size_t len, pat, mat, obj;
+    (void)state;
+    len = sr_compile_text(sr_scene_turned);
+    pat = sr_material_at(1, 0, 0);
+    mat = pat + SR_BLOB_PATTERN_BYTES + 2 * SR_BLOB_MAP_ENTRY_BYTES;
+    obj = mat + SR_BLOB_MATERIAL_BYTES;
+    assert_int_equal(sr_blob_copy[pat], 1);                 /* SR_PAT_GRADIENT */
+    assert_int_equal(sr_blob_copy[pat + 2], 2);             /* its entries */
+    assert_int_equal(sr_blob_copy[mat], 1);                 /* pattern 0, + 1 */
+    assert_int_equal(sr_blob_copy[obj], SR_OBJ_TRANSFORMED);
+    assert_int_equal(sr_blob_copy[obj + 92], SR_OBJ_BOX);
+    assert_int_equal(len, obj + 8 + 88 + 24);
+    /* the second color_map entry below the first */
+    memcpy(b, sr_blob_copy, len);
+    sr_put_real(b + pat + SR_BLOB_PATTERN_BYTES + SR_BLOB_MAP_ENTRY_BYTES, SR_R(-1));
+    sr_fix_crc(b, len);
+    snprintf(off, sizeof off, "offset %zu:", pat + SR_BLOB_PATTERN_BYTES + SR_BLOB_MAP_ENTRY_BYTES);
+    sr_expect(b, len, SR_ERR_RANGE, off, "color_map values must not decrease");
+    /* a color_map on a checker */
+    memcpy(b, sr_blob_copy, len);
+    b[pat] = 0;
+    sr_fix_crc(b, len);
+    snprintf(off, sizeof off, "offset %zu:", pat);
+    sr_expect(b, len, SR_ERR_BLOB, off, "color_map count");
+    /* a pattern past the table */
+    memcpy(b, sr_blob_copy, len);
+    b[mat] = 2;
+    sr_fix_crc(b, len);
+    snprintf(off, sizeof off, "offset %zu:", mat);
+    sr_expect(b, len, SR_ERR_BLOB, off, "bad pattern index");
+    /* a material past the table */
+    memcpy(b, sr_blob_copy, len);
+    b[obj + 2] = 1;
+    sr_fix_crc(b, len);
+    snprintf(off, sizeof off, "offset %zu:", obj + 2);
+    sr_expect(b, len, SR_ERR_BLOB, off, "bad material index");
+    /* fwd no longer inv's inverse; then a singular inverse */
+    memcpy(b, sr_blob_copy, len);
+    sr_put_real(b + obj + 8 + 36, SR_R(4));
+    sr_fix_crc(b, len);
+    snprintf(off, sizeof off, "offset %zu:", obj);
+    sr_expect(b, len, SR_ERR_RANGE, off, "transform is singular");
+    memcpy(b, sr_blob_copy, len);
+    memset(b + obj + 8, 0, 36);
+    sr_fix_crc(b, len);
+    sr_expect(b, len, SR_ERR_RANGE, off, "transform is singular");
+    /* a transformed base */
+    memcpy(b, sr_blob_copy, len);
+    b[obj + 92] = SR_OBJ_TRANSFORMED;
+    sr_fix_crc(b, len);
+    snprintf(off, sizeof off, "offset %zu:", obj + 92);
+    sr_expect(b, len, SR_ERR_BLOB, off, "bad object type");
+    /* bytes after the last object (the counts made good for them) */
+    memcpy(b, sr_blob_copy, len);
+    b[len] = 0;
+    b[8] = (unsigned char)(len + 1);
+    b[9] = (unsigned char)((len + 1) >> 8);
+    b[16 + 4] = (unsigned char)(len + 1 - 24);
+    b[16 + 5] = (unsigned char)((len + 1 - 24) >> 8);
+    sr_fix_crc(b, len + 1);
+    snprintf(off, sizeof off, "offset %zu:", len);
+    sr_expect(b, len + 1, SR_ERR_BLOB, off, "bytes after the last object");
+    /* version 1 (sphere, plane and box only): recompile */
+    memcpy(b, sr_blob_copy, len);
+    b[4] = 1;
+    sr_fix_crc(b, len);
+    sr_expect(b, len, SR_ERR_BLOB, "offset 4:", "recompile the scene");
+}
+
 /* every prefix of a blob is refused, cleanly */
-static void test_every_truncation(void **state)
+static void sr_check_every_truncation(const char *text)
 {
     size_t len, n;
-    (void)state;
-    len = sr_compile_text(sr_scene_all);
+    len = sr_compile_text(text);
     for (n = 0; n < len; n++) {
         sr_context *ctx = (sr_context *)1;
         sr_error err;
@@ -278,17 +394,23 @@ static void test_every_truncation(void **state)
     }
 }
 
+static void test_every_truncation(void **state)
+{
+    (void)state;
+    sr_check_every_truncation(sr_scene_all);
+    sr_check_every_truncation(sr_scene_shapes);
+}
+
 /* every single-bit flip: the checksum refuses it; with the checksum made
  * good again, the field checks refuse it or it renders */
-static void test_every_bit_flip(void **state)
+static void sr_check_every_bit_flip(const char *text)
 {
     static unsigned char b[8192];
     static uint8_t row[SR_W * 3];
     static sr_worker w;
     size_t len, i;
     int bit, refused = 0, rendered = 0;
-    (void)state;
-    len = sr_compile_text(sr_scene_all);
+    len = sr_compile_text(text);
     for (i = 0; i < len; i++) {
         for (bit = 0; bit < 8; bit++) {
             sr_context *ctx = NULL;
@@ -318,6 +440,13 @@ static void test_every_bit_flip(void **state)
      * flags and reserved bytes are refused */
     assert_true(refused > 100);
     assert_true(rendered > 100);
+}
+
+static void test_every_bit_flip(void **state)
+{
+    (void)state;
+    sr_check_every_bit_flip(sr_scene_all);
+    sr_check_every_bit_flip(sr_scene_shapes);
 }
 
 /* a block too small at every size: NOMEM, never a crash or a half context */
@@ -362,6 +491,8 @@ int main(void)
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_round_trip_all_fields),
         cmocka_unit_test(test_round_trip_small),
+        cmocka_unit_test(test_round_trip_shapes),
+        cmocka_unit_test(test_v2_field_errors),
         cmocka_unit_test(test_header_matches_crc32),
         cmocka_unit_test(test_header_errors),
         cmocka_unit_test(test_field_errors),
