@@ -311,6 +311,8 @@ int sr_declare_semicolon(sr_parser *p);
 
 /* parse_scene.c: what parse_shape.c shares with sphere, plane and box */
 int sr_parse_object_modifier(sr_parser *p, sr_obj_node *n);   /* one of them */
+/* n's pattern (if any) follows the object's transform item just parsed */
+int sr_pattern_follow(sr_parser *p, sr_obj_node *n, int kind, sr_vec3 arg);
 int sr_parse_directive(sr_parser *p);   /* #declare, #local, #include, #version at the current token */
 void sr_append_object(sr_parser *p, sr_obj_node *n);
 int sr_apply_translate(sr_parser *p, sr_object *o, sr_vec3 t);
@@ -337,6 +339,10 @@ int sr_parse_declared_transform(sr_parser *p, sr_xf *x);      /* { ... } of #dec
  * rotate, its vector */
 enum { SR_XI_TRANSLATE, SR_XI_SCALE, SR_XI_ROTATE, SR_XI_OTHER };
 int sr_parse_object_transform(sr_parser *p, sr_obj_node *n, int *kind, sr_vec3 *arg);
+int sr_parse_transform_item(sr_parser *p, sr_xf *x, int *kind, sr_vec3 *arg);   /* the item alone */
+/* x applied to a point (m v + t), to a normal (mi^T n, not made unit), checked */
+int sr_xf_point(sr_parser *p, const sr_xf *x, sr_vec3 v, sr_vec3 *out, int line, int col);
+int sr_xf_normal(sr_parser *p, const sr_xf *x, sr_vec3 n, sr_vec3 *out, int line, int col);
 int sr_finish_object_transform(sr_parser *p, sr_obj_node *n); /* at the object's '}' */
 /* parse_scene.c: an object's own translate and uniform scale */
 int sr_apply_translate(sr_parser *p, sr_object *o, sr_vec3 t);

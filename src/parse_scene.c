@@ -743,6 +743,24 @@ static int sr_turn_pattern(sr_parser *p, sr_obj_node *n, sr_vec3 degrees)
 }
 #endif
 
+int sr_pattern_follow(sr_parser *p, sr_obj_node *n, int kind, sr_vec3 arg)
+{
+    (void)p, (void)n, (void)kind, (void)arg;
+#if SR_ENABLE_PATTERNS
+    /* POV-Ray transforms an object's texture with it */
+    if (n->mat.pattern) {
+        if (kind == SR_XI_TRANSLATE || kind == SR_XI_SCALE)
+            return sr_move_pattern(p, n, arg, kind == SR_XI_SCALE);
+        if (kind == SR_XI_ROTATE)
+            return sr_turn_pattern(p, n, arg);
+        return sr_fail_at(p, SR_ERR_UNSUPPORTED, p->item_line, p->item_col,
+                          "matrix and transform on an object with a pattern pigment are not "
+                          "supported (rotate, scale and translate are)", "", "");
+    }
+#endif
+    return 0;
+}
+
 /* One modifier of an object (the current token starts it). */
 int sr_parse_object_modifier(sr_parser *p, sr_obj_node *n)
 {
@@ -774,19 +792,7 @@ int sr_parse_object_modifier(sr_parser *p, sr_obj_node *n)
             int kind;
             sr_vec3 arg;
             SR_TRY(sr_parse_object_transform(p, n, &kind, &arg));
-#if SR_ENABLE_PATTERNS
-            /* POV-Ray transforms an object's texture with it */
-            if (n->mat.pattern) {
-                if (kind == SR_XI_TRANSLATE || kind == SR_XI_SCALE)
-                    SR_TRY(sr_move_pattern(p, n, arg, kind == SR_XI_SCALE));
-                else if (kind == SR_XI_ROTATE)
-                    SR_TRY(sr_turn_pattern(p, n, arg));
-                else
-                    return sr_fail_at(p, SR_ERR_UNSUPPORTED, p->item_line, p->item_col,
-                                      "matrix and transform on an object with a pattern pigment are not "
-                                      "supported (rotate, scale and translate are)", "", "");
-            }
-#endif
+            SR_TRY(sr_pattern_follow(p, n, kind, arg));
         } else if (sr_is_word(p, "no_shadow")) {
             sr_next(p);
             n->obj.no_shadow = 1;

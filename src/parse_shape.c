@@ -193,10 +193,49 @@ static int sr_finish_shape(sr_parser *p, sr_obj_node *n, int line, int col)
 }
 
 #if SR_ENABLE_TRIANGLES
+/* One transform of a mesh (its word is current), as POV-Ray's: to every
+ * triangle's vertices and vertex normals (the triangles stay triangles,
+ * one object each), and to the mesh's pattern. translate and a uniform
+ * scale take the path of the other shapes (the same bytes as before). */
+static int sr_mesh_transform(sr_parser *p, sr_obj_node *first, int count, sr_obj_node *tmpl)
+{
+    int line = p->tok.line, col = p->tok.col, kind, i, k;
+    sr_vec3 arg;
+    sr_xf x;
+    sr_obj_node *n;
+    p->item_line = line;
+    p->item_col = col;
+    SR_TRY(sr_parse_transform_item(p, &x, &kind, &arg));
+    for (n = first, i = 0; i < count; n = n->next, i++) {
+        sr_tri *tr = n->obj.g.tri;
+        if (kind == SR_XI_TRANSLATE) {
+            SR_TRY(sr_shape_translate(p, &n->obj, arg));
+        } else if (kind == SR_XI_SCALE && arg.x == arg.y && arg.y == arg.z) {
+            SR_TRY(sr_shape_scale(p, &n->obj, arg.x));
+        } else {
+            sr_real longest = 0;
+            for (k = 0; k < 3; k++) {
+                SR_TRY(sr_xf_point(p, &x, tr->v[k], &tr->v[k], line, col));
+                if (tr->smooth) {
+                    SR_TRY(sr_xf_normal(p, &x, tr->vn[k], &tr->vn[k], line, col));
+                    longest = sr_max(longest, sr_v3_len(tr->vn[k]));
+                }
+            }
+            /* POV-Ray interpolates the object-space normals and turns the
+             * sum: the turned normals keep their relative lengths (one
+             * common factor brings the longest to 1) */
+            for (k = 0; tr->smooth && k < 3; k++)
+                tr->vn[k] = sr_v3_div(tr->vn[k], longest);
+        }
+    }
+    return sr_pattern_follow(p, tmpl, kind, arg);
+}
+
 /* mesh { triangle { } smooth_triangle { } ... [inside_vector v] modifiers }:
  * each triangle an object of the mesh's texture (the BVH goes over them all,
  * with the scene's other objects). inside_vector is read: it decides only
- * the inside of a mesh, which nothing in the subset (no CSG) asks. */
+ * the inside of a mesh, which nothing in the subset (no CSG) asks. Its
+ * transforms move the triangles (sr_mesh_transform). */
 static int sr_parse_mesh(sr_parser *p, int line, int col)
 {
     sr_obj_node tmpl;
@@ -243,23 +282,8 @@ static int sr_parse_mesh(sr_parser *p, int line, int col)
             sr_vec3 v;
             sr_next(p);
             SR_TRY(sr_parse_vector(p, &v));
-        } else if (sr_is_word(p, "translate") || sr_is_word(p, "scale")) {
-            int scale = sr_is_word(p, "scale");
-            sr_vec3 t;
-            sr_real s = SR_R(1);
-            p->item_line = p->tok.line;
-            p->item_col = p->tok.col;
-            sr_next(p);
-            if (scale)
-                SR_TRY(sr_parse_uniform_scale(p, &s));
-            else
-                SR_TRY(sr_parse_vector(p, &t));
-            for (n = first, i = 0; i < count; n = n->next, i++)
-                SR_TRY(scale ? sr_shape_scale(p, &n->obj, s) : sr_shape_translate(p, &n->obj, t));
-        } else if (sr_is_word(p, "rotate") || sr_is_word(p, "matrix") || sr_is_word(p, "transform")) {
-            /* each triangle is its own object: a mesh moves by its vertices */
-            return sr_fail(p, SR_ERR_UNSUPPORTED, "a mesh takes translate and uniform scale only (rotate, matrix "
-                           "and transform: give them to its triangles' coordinates)", "", "");
+        } else if (sr_is_transform_word(p)) {
+            SR_TRY(sr_mesh_transform(p, first, count, &tmpl));
         } else {
             SR_TRY(sr_parse_object_modifier(p, &tmpl));
         }

@@ -200,7 +200,7 @@ static int sr_parse_transform_block(sr_parser *p, sr_xf *x);
 
 /* One item (its word is current) into x, with what it is (SR_XI_*, parse.h) */
 
-static int sr_parse_transform_item(sr_parser *p, sr_xf *x, int *kind, sr_vec3 *arg)
+int sr_parse_transform_item(sr_parser *p, sr_xf *x, int *kind, sr_vec3 *arg)
 {
     int line = p->tok.line, col = p->tok.col;
     sr_xf_identity(x);
@@ -326,6 +326,29 @@ int sr_parse_declared_transform(sr_parser *p, sr_xf *x)
     return sr_parse_transform_block(p, x);
 }
 #endif
+
+int sr_xf_point(sr_parser *p, const sr_xf *x, sr_vec3 v, sr_vec3 *out, int line, int col)
+{
+    sr_real m[3][3];
+    int i, j;
+    for (i = 0; i < 3; i++)
+        for (j = 0; j < 3; j++)
+            m[i][j] = x->m[i][j];
+    return sr_m3_apply(p, m, v, x->t, out, line, col);
+}
+
+int sr_xf_normal(sr_parser *p, const sr_xf *x, sr_vec3 n, sr_vec3 *out, int line, int col)
+{
+    sr_real mt[3][3];
+    int i, j;
+    for (i = 0; i < 3; i++)
+        for (j = 0; j < 3; j++)
+            mt[i][j] = x->mi[j][i];
+    SR_TRY(sr_m3_apply(p, mt, n, sr_v3(0, 0, 0), out, line, col));
+    if (!(sr_v3_len(*out) > 0))
+        return sr_range(p, line, col);
+    return 0;
+}
 
 /* A plane under x: n.p = d becomes (mi^T n).p' = d + (mi^T n).t, made unit. */
 static int sr_plane_transform(sr_parser *p, sr_object *o, const sr_xf *x, int line, int col)

@@ -455,8 +455,16 @@ static void sr_read_geometry(sr_blob_reader *r, sr_context *ctx, sr_object *o, s
         tr->smooth = (uint8_t)(smooth & 1u);
         for (i = 0; i < 3; i++)
             tr->v[i] = sr_rvec(r);
-        for (i = 0; tr->smooth && i < 3; i++)
-            tr->vn[i] = sr_runit(r, SR_MSG("smooth_triangle normal must be a unit vector"), o->line);
+        for (i = 0; tr->smooth && i < 3; i++) {
+            /* unit, or (a mesh's non-uniform transform) the longest of the
+             * three unit and none zero */
+            size_t at_n = r->off;
+            sr_real len;
+            tr->vn[i] = sr_rvec(r);
+            len = sr_v3_len(tr->vn[i]);
+            if (!(len > 0 && len < SR_R(1.001)))
+                sr_rd_fail(r, SR_ERR_RANGE, at_n, "smooth_triangle normal must be a unit vector", o->line);
+        }
         /* the parser drops a flat triangle (exactly flat: so is its rounded
          * cross product, the parser's test) */
         if (r->st == SR_OK && sr_rd_flat(tr))

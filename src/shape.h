@@ -42,7 +42,8 @@ typedef struct sr_cone {
  * v = (p - v0).w2 >= 0, u + v <= 1. */
 typedef struct sr_tri {
     sr_vec3 v[3];
-    sr_vec3 vn[3];           /* smooth: the vertex normals, unit */
+    sr_vec3 vn[3];           /* smooth: the vertex normals, unit (a mesh's non-uniform
+                                transform: their turned lengths, the longest 1) */
     uint8_t smooth;
     /* sr_shape_prepare */
     sr_vec3 n;               /* unit geometric normal, (v1 - v0) x (v2 - v0) */
