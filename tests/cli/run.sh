@@ -1511,9 +1511,44 @@ c_compiled_bundled_scenes() {
     why="$k scenes, blob == text in float and fixed"
 }
 
+# every scene of scenes/, tests/parity/*/ and tests/fixed/scenes: compiled
+# (both maths, or the one whose text loads), each math's blob renders its
+# text's bytes; a math whose text is refused is refused by --compile alike
+c_compiled_every_scene() {
+    local d=$1 f n k=0 refused=0 m ok
+    for f in "$scenes"/*.pov "$root"/tests/parity/*/*.pov "$root"/tests/fixed/scenes/*.pov; do
+        n=$(basename "$(dirname "$f")")-$(basename "$f" .pov)
+        ok=()
+        for m in float fixed; do
+            sr "$d/t.out" "$d/t.err" -q --math "$m" -W 32 -H 24 -o "$d/$n-$m-text.ppm" "$f"
+            if (( rc == 0 )); then
+                ok+=("$m")
+                continue
+            fi
+            sr "$d/c.out" "$d/c.err" --compile --math "$m" -o "$d/$n-$m-refused.srb" "$f"
+            (( rc == 2 )) || { fail_ "$n --math $m: the text is refused but --compile exits $rc"; return 1; }
+            [[ -e "$d/$n-$m-refused.srb" ]] && { fail_ "$n: a refused compile wrote its output"; return 1; }
+            refused=$((refused + 1))
+        done
+        (( ${#ok[@]} )) || continue
+        if (( ${#ok[@]} == 2 )); then compiled_same "$d" "$f" 32 24 both float fixed || return 1
+        else compiled_same "$d" "$f" 32 24 "${ok[0]}" "${ok[0]}" || return 1; fi
+        k=$((k + ${#ok[@]}))
+    done
+    (( k > 100 )) || { fail_ "only $k scene/math pairs rendered"; return 1; }
+    why="$k scene/math pairs blob == text, $refused refused alike"
+}
+
+# a mesh under rotate, matrix and a non-uniform scale, with a pattern, and
+# a smooth mesh's normals: blob == text
+c_compiled_mesh_transform() {
+    compiled_same "$1" "$root/tests/parity/shapes/mesh_transform.pov" 48 36 both float fixed
+}
+
 # a sample of tests/parity/gen.py's single-feature scenes (every 5th): each
-# math's blob renders its text's bytes; a scene the text path refuses is
-# refused by --compile too (exit 2, nothing written)
+# math's blob renders its text's bytes (patterns and sky_sphere too); a
+# scene the text path refuses is refused by --compile too (exit 2, nothing
+# written)
 c_compiled_gen_sample() {
     local d=$1 f n k=0 refused=0 i=0 m
     "$python" "$root/tests/parity/gen.py" --write "$d/gen" >/dev/null || { fail_ "gen.py --write"; return 1; }
@@ -1523,12 +1558,8 @@ c_compiled_gen_sample() {
         n=$(basename "$f" .pov)
         for m in float fixed; do
             sr "$d/t.out" "$d/t.err" -q --math "$m" -W 40 -H 30 -o "$d/$n-$m-text.ppm" "$f"
-            if (( rc == 0 )) && grep -qE '\b(checker|gradient|hexagon|brick|sky_sphere)\b' "$f"; then
-                # a pattern renders from text; --compile refuses it by design
-                sr "$d/c.out" "$d/c.err" --compile --math "$m" -o "$d/$n-$m-pattern.srb" "$f"
-                (( rc == 2 )) && grep -q "compiled scenes cannot hold pattern pigments" "$d/c.err" ||
-                    { fail_ "$n: --compile of a pattern: exit $rc, $(first_line "$d/c.err")"; return 1; }
-                refused=$((refused + 1))
+            if false; then
+                :
             elif (( rc == 0 )); then
                 compiled_same "$d" "$f" 40 30 "$m" "$m" || return 1
                 k=$((k + 1))
@@ -1555,7 +1586,7 @@ c_compiled_format() {
     r=$("$python" - "$d/s.srb" <<'PY'
 import struct, sys, zlib
 b = open(sys.argv[1], 'rb').read()
-ok = b[:4] == b'SRBL' and struct.unpack('<H', b[4:6])[0] == 1 and b[6] == 2
+ok = b[:4] == b'SRBL' and struct.unpack('<H', b[4:6])[0] == 2 and b[6] == 2
 ok = ok and struct.unpack('<I', b[8:12])[0] == len(b)
 ok = ok and struct.unpack('<I', b[12:16])[0] == zlib.crc32(b[:12] + b[16:])
 print("ok" if ok else "bad header %r" % b[:16])
@@ -1748,16 +1779,11 @@ c_shape_mesh_ten_million() {
     expect_clean_failure "$d/err" || return 1
     why=$(first_line "$d/err" | sed "s#$d/##")
 }
-# --compile refuses the shapes at their line (compiled scenes hold sphere, plane, box)
-c_shape_compile_refused() {
+# --compile holds the shapes: the blob renders the text's bytes in both maths
+c_shape_compiled() {
     local d=$1
     printf 'camera { location <0, 1, -5> look_at 0 }\nlight_source { <2, 4, -3> rgb 1 }\nsphere { 0, 1 }\ncone { 0, 1, y, 0 }\n' > "$d/s.pov"
-    sr "$d/out" "$d/err" --compile -o "$d/s.srb" "$d/s.pov"
-    expect_clean_failure "$d/err" || return 1
-    expect_rc 2 "$d/err" || return 1
-    grep -qF "s.pov:4:1: compiled scenes hold sphere, plane and box only" "$d/err" || { fail_ "$(first_line "$d/err")"; return 1; }
-    [[ ! -e "$d/s.srb" ]] || { fail_ "a refused compile wrote its blob"; return 1; }
-    why=$(first_line "$d/err" | sed "s#$d/##")
+    compiled_same "$d" "$d/s.pov" 32 24 both float fixed
 }
 # ---- xform: transforms (issue 14): hostile nesting and counts end in a clear
 # error, fast; a singular matrix names its line:col; --compile refuses a
@@ -1791,15 +1817,10 @@ c_xform_singular_matrix() {
     grep -qF "singular.pov:5:15: singular matrix" "$d/err" || { fail_ "$(first_line "$d/err")"; return 1; }
     why=$(first_line "$d/err" | sed "s#$d/##")
 }
-c_xform_compile_refused() {
+c_xform_compiled() {   # a transformed object in the blob: the text's bytes
     local d=$1
-    xform_scene "$d/turned.pov" "plane { y, 0 } box { 0, 1 rotate y * 30 }"
-    sr "$d/out" "$d/err" --compile -o "$d/turned.srb" "$d/turned.pov"
-    expect_rc 2 "$d/err" || return 1
-    [[ ! -e "$d/turned.srb" ]] || { fail_ "wrote turned.srb"; return 1; }
-    grep -qF "turned.pov:5:" "$d/err" && grep -qF "cannot hold a transformed object" "$d/err" ||
-        { fail_ "$(first_line "$d/err")"; return 1; }
-    why=$(first_line "$d/err" | sed "s#$d/##")
+    xform_scene "$d/turned.pov" "plane { y, 0 } box { 0, 1 rotate y * 30 } sphere { x, 0.5 scale <1, 2, 1> }"
+    compiled_same "$d" "$d/turned.pov" 32 24 both float fixed
 }
 # ---- patterns (checker, gradient, hexagon, brick, color_map, sky_sphere):
 # bad and hostile input ends in one clear error at its line:col, fast
@@ -1862,15 +1883,10 @@ c_patterns_nested_map_entries() {   # '[' nested past the parser's depth limit
     deep=$(printf '[%.0s' $(seq 1 200))
     pattern_error_case "$d" "plane { y, 0 pigment { gradient x color_map { $deep } } }" "3:[0-9]+: "
 }
-c_patterns_compile_refused() {   # compiled scenes have no room for patterns
+c_patterns_compiled() {   # patterns in the blob: the text's bytes
     local d=$1
-    printf 'camera { location <0, 1, -4> look_at 0 }\nlight_source { <2, 4, -3> rgb 1 }\nplane { y, 0 pigment { hexagon } }\n' > "$d/p.pov"
-    sr "$d/out" "$d/err" -q --compile -o "$d/p.blob" "$d/p.pov"
-    expect_rc 2 "$d/err" || return 1
-    [[ ! -e "$d/p.blob" ]] || { fail_ "--compile wrote $d/p.blob"; return 1; }
-    grep -qE "^scanray: $d/p.pov:3:24: compiled scenes cannot hold pattern pigments" "$d/err" ||
-        { fail_ "got: $(first_line "$d/err")"; return 1; }
-    why=$(first_line "$d/err" | sed "s#$d/##")
+    printf 'camera { location <0, 1, -4> look_at 0 }\nlight_source { <2, 4, -3> rgb 1 }\nplane { y, 0 pigment { hexagon } }\nsky_sphere { pigment { gradient y color_map { [0 rgb 1] [1 rgb <0,0,1>] } } }\n' > "$d/p.pov"
+    compiled_same "$d" "$d/p.pov" 32 24 both float fixed
 }
 c_patterns_many_objects() {   # 5000 patterned spheres from a #while: a declared
     # pattern is shared, not copied, so it loads in the default block and renders
