@@ -397,6 +397,10 @@ static void sr_read_geometry(sr_blob_reader *r, sr_context *ctx, sr_object *o, s
             sr_rd_fail(r, SR_ERR_RANGE, at, "box corners not sorted", o->line);
         break;
     case SR_OBJ_DISC: {
+#if !SR_ENABLE_SHAPES   /* refused: the rest is never reached (and not in the image) */
+        sr_rd_fail(r, SR_ERR_UNSUPPORTED, at, "'disc' was compiled out (SR_ENABLE_SHAPES=0)", o->line);
+        return;
+#endif
         sr_disc *dc = (sr_disc *)sr_rd_alloc(r, ctx, sizeof *dc);
         o->g.disc = dc;
         if (!dc)
@@ -407,12 +411,13 @@ static void sr_read_geometry(sr_blob_reader *r, sr_context *ctx, sr_object *o, s
         dc->hole = sr_rreal(r);
         if (dc->radius < 0 || dc->hole < 0)     /* the parser keeps |radius|, |hole| */
             sr_rd_fail(r, SR_ERR_RANGE, at, "disc radius and hole must not be negative", o->line);
-#if !SR_ENABLE_SHAPES
-        sr_rd_fail(r, SR_ERR_UNSUPPORTED, at, "'disc' was compiled out (SR_ENABLE_SHAPES=0)", o->line);
-#endif
         break;
     }
     case SR_OBJ_CONE: {
+#if !SR_ENABLE_SHAPES   /* refused: the rest is never reached (and not in the image) */
+        sr_rd_fail(r, SR_ERR_UNSUPPORTED, at, "'cone' was compiled out (SR_ENABLE_SHAPES=0)", o->line);
+        return;
+#endif
         sr_cone *c = (sr_cone *)sr_rd_alloc(r, ctx, sizeof *c);
         size_t at_flags;
         uint32_t open, cyl;
@@ -435,12 +440,13 @@ static void sr_read_geometry(sr_blob_reader *r, sr_context *ctx, sr_object *o, s
             sr_rd_fail(r, SR_ERR_RANGE, at, "cone radii must be >= 0 and not both 0", o->line);
         if (c->base.x == c->cap.x && c->base.y == c->cap.y && c->base.z == c->cap.z)
             sr_rd_fail(r, SR_ERR_RANGE, at, "degenerate cone: the base point is the cap point", o->line);
-#if !SR_ENABLE_SHAPES
-        sr_rd_fail(r, SR_ERR_UNSUPPORTED, at, "'cone' was compiled out (SR_ENABLE_SHAPES=0)", o->line);
-#endif
         break;
     }
     case SR_OBJ_TRIANGLE: {
+#if !SR_ENABLE_TRIANGLES   /* refused: the rest is never reached (and not in the image) */
+        sr_rd_fail(r, SR_ERR_UNSUPPORTED, at, "'triangle' was compiled out (SR_ENABLE_TRIANGLES=0)", o->line);
+        return;
+#endif
         sr_tri *tr = (sr_tri *)sr_rd_alloc(r, ctx, sizeof *tr);
         size_t at_flags = r->off;
         uint32_t smooth;
@@ -469,9 +475,6 @@ static void sr_read_geometry(sr_blob_reader *r, sr_context *ctx, sr_object *o, s
          * cross product, the parser's test) */
         if (r->st == SR_OK && sr_rd_flat(tr))
             sr_rd_fail(r, SR_ERR_RANGE, at, "degenerate triangle (its corners are on a line)", o->line);
-#if !SR_ENABLE_TRIANGLES
-        sr_rd_fail(r, SR_ERR_UNSUPPORTED, at, "'triangle' was compiled out (SR_ENABLE_TRIANGLES=0)", o->line);
-#endif
         break;
     }
     case SR_OBJ_TRANSFORMED: {
@@ -692,7 +695,7 @@ sr_status sr_blob_read(sr_context *ctx, const unsigned char *blob, size_t sec_of
 #if SR_ENABLE_PATTERNS
     for (i = 0; i < np && r.st == SR_OK; i++)
         sr_read_pattern(&r, ctx, &patterns[i]);
-    if (sky)
+    if (sky && patterns && r.st == SR_OK)   /* none: a light's error came first */
         ctx->sky = &patterns[sky - 1];
 #endif
     if (nm && r.st == SR_OK) {   /* the table, while the objects are read */
