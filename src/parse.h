@@ -161,6 +161,8 @@ typedef struct sr_parser {
     int first_version_line, first_version_col;
     int statements_before_version;   /* a statement preceded the first #version */
     int has_assumed_gamma;
+    sr_real clock;           /* cfg.clock's value (0 without one), and whether */
+    int clock_on;            /* it was given: POV-Ray's clock and clock_on */
     sr_obj_node *obj_head, *obj_tail;
     int nobjects;
     sr_include_frame *inc;   /* SR_MAX_INCLUDE_DEPTH frames, from the block at the first

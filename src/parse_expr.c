@@ -293,8 +293,13 @@ static int sr_parse_primary_inner(sr_parser *p, sr_value *out);
  * value, the function, the rgb form's channels). */
 typedef enum sr_builtin {
     SR_BI_NONE, SR_BI_AXIS, SR_BI_VERSION, SR_BI_PI, SR_BI_IMAGE_SIZE, SR_BI_BOOL,
-    SR_BI_FUNC1, SR_BI_FUNC2, SR_BI_RGB, SR_BI_COLOUR, SR_BI_FUNC
+    SR_BI_FUNC1, SR_BI_FUNC2, SR_BI_RGB, SR_BI_COLOUR, SR_BI_FUNC, SR_BI_CLOCK
 } sr_builtin;
+
+/* clock and its kin for one frame, as POV-Ray 3.7 gives them without an
+ * animation: clock is +K's value (0 by default), clock_on is true when +K
+ * was given, the rest are 0 */
+enum { SR_CLOCK_VALUE, SR_CLOCK_ON, SR_CLOCK_ZERO };
 
 enum { SR_F_SQRT, SR_F_ABS, SR_F_SIN, SR_F_COS, SR_F_RADIANS, SR_F_POW, SR_F_MIN, SR_F_MAX };
 
@@ -326,6 +331,10 @@ static sr_builtin sr_find_builtin(const char *text, size_t len, int *arg)
         { "vrotate", SR_BI_FUNC, SR_FN_VROTATE },
         { "rgb", SR_BI_RGB, 0 }, { "rgbf", SR_BI_RGB, 1 }, { "rgbt", SR_BI_RGB, 2 },
         { "rgbft", SR_BI_RGB, 3 }, { "color", SR_BI_COLOUR, 0 }, { "colour", SR_BI_COLOUR, 0 },
+        { "clock", SR_BI_CLOCK, SR_CLOCK_VALUE }, { "clock_on", SR_BI_CLOCK, SR_CLOCK_ON },
+        { "clock_delta", SR_BI_CLOCK, SR_CLOCK_ZERO }, { "initial_clock", SR_BI_CLOCK, SR_CLOCK_ZERO },
+        { "final_clock", SR_BI_CLOCK, SR_CLOCK_ZERO }, { "initial_frame", SR_BI_CLOCK, SR_CLOCK_ZERO },
+        { "final_frame", SR_BI_CLOCK, SR_CLOCK_ZERO }, { "frame_number", SR_BI_CLOCK, SR_CLOCK_ZERO },
     };
     size_t i;
     for (i = 0; i < sizeof table / sizeof table[0]; i++)
@@ -449,6 +458,10 @@ static int sr_parse_primary_inner(sr_parser *p, sr_value *out)
         return 0;
     case SR_BI_BOOL:
         sr_value_float(out, sr_from_int(arg));
+        sr_next(p);
+        return 0;
+    case SR_BI_CLOCK:
+        sr_value_float(out, arg == SR_CLOCK_VALUE ? p->clock : arg == SR_CLOCK_ON ? sr_from_int(p->clock_on) : 0);
         sr_next(p);
         return 0;
     case SR_BI_FUNC1: {

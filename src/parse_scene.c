@@ -963,6 +963,30 @@ static int sr_collect_objects(sr_parser *p)
     return 0;
 }
 
+/* cfg.clock, POV-Ray's +K: an optional '-', then one decimal number, read
+ * as a literal in the scene would be (the same value in either maths). */
+static int sr_parse_clock_value(sr_parser *p, const char *text)
+{
+    sr_lexer lx;
+    sr_token t;
+    int neg = 0;
+    sr_real v;
+    sr_lex_init(&lx, text, sr_strlen(text));
+    sr_lex_next(&lx, &t);
+    if (t.kind == SR_TOK_PUNCT && t.len == 1 && (t.text[0] == '-' || t.text[0] == '+')) {
+        neg = t.text[0] == '-';
+        sr_lex_next(&lx, &t);
+    }
+    if (t.kind != SR_TOK_NUMBER || t.overflow || sr_real_from_decimal(t.mant, t.exp10, &v) < 0)
+        return -1;
+    sr_lex_next(&lx, &t);
+    if (t.kind != SR_TOK_EOF)
+        return -1;
+    p->clock = neg ? -v : v;
+    p->clock_on = 1;
+    return 0;
+}
+
 sr_status sr_parse_scene(sr_context *ctx, const char *text, size_t len, const char *file, sr_error *err)
 {
     /* the parser's state is large (declaration table): keep it off the
@@ -985,6 +1009,15 @@ sr_status sr_parse_scene(sr_context *ctx, const char *text, size_t len, const ch
     p->file = file;
     if (sr_decl_table_init(p, len) < 0) {
         sr_fail_at(p, SR_ERR_NOMEM, 0, 0, "memory block too small for the parser", "", "");
+        st = p->status;
+        sr_arena_release_temp(&ctx->arena);
+        return st;
+    }
+    p->clock = 0;
+    p->clock_on = 0;
+    if (ctx->cfg.clock && sr_parse_clock_value(p, ctx->cfg.clock) < 0) {
+        sr_fail_at(p, SR_ERR_ARG, 0, 0, "the clock value (+K) is not a number in range: ", ctx->cfg.clock,
+                   SR_FIXED ? " (fixed point: -32767..32767)" : "");
         st = p->status;
         sr_arena_release_temp(&ctx->arena);
         return st;

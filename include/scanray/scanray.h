@@ -77,9 +77,13 @@ typedef struct sr_config {
     int workers;           /* workers rendering this context at the same time
                               (threads), 0 = 1: sr_create carves a worker area
                               sized to the scene for each (see sr_worker) */
+    const char *clock;     /* POV-Ray's +K: the value of `clock` as a decimal
+                              number ("0.75", "-2.5e-1"); NULL: clock is 0 and
+                              clock_on false. Given, clock_on is true (as +K
+                              makes it in POV-Ray 3.7) */
 } sr_config;
 
-#define SR_CONFIG_DEFAULT { 320, 240, 0u, 0, 0, 0, 0, 0, 0, 0, { 0, 0, 0 }, 0 }
+#define SR_CONFIG_DEFAULT { 320, 240, 0u, 0, 0, 0, 0, 0, 0, 0, { 0, 0, 0 }, 0, 0 }
 
 /* The kinds of ray, indices of sr_config.cycles_per_ray. */
 enum { SR_RAY_PRIMARY, SR_RAY_SHADOW, SR_RAY_REFLECTION };

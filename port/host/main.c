@@ -483,6 +483,7 @@ int main(int argc, char **argv)
     cfg.width = run.opt.width;
     cfg.height = run.opt.height;
     cfg.gamma_milli = run.opt.gamma_milli;
+    cfg.clock = run.opt.clock;
     cfg.warn = sr_print_warning;
     cfg.warn_user = NULL;
     threads = sr_thread_count(&run.opt);

@@ -26,6 +26,8 @@ static void sr_usage(FILE *f)
           "                      gray4, fb)\n"
           "  --gamma G           output gamma; default: sRGB as POV-Ray 3.7 writes;\n"
           "                      1.0 = linear\n"
+          "  --clock F           the scene's clock value (POV-Ray's +K; default 0,\n"
+          "                      given: clock_on is true)\n"
           "  -j N                threads (default: all cores); same bytes for any N\n"
           "  --lines Y0:Y1       render rows Y0..Y1-1 only; bands concatenate to\n"
           "                      the full image (the first band carries the header)\n"
@@ -74,6 +76,36 @@ static int sr_parse_long(const char *s, long lo, long hi, long *out)
         return -1;
     *out = v;
     return 0;
+}
+
+/* A decimal number as a scene literal writes it: [+-]digits[.digits][e[+-]digits]
+ * (or .digits), nothing after it; its range is the core's to judge. */
+static int sr_check_clock(const char *s)
+{
+    const char *p = s;
+    int digits = 0;
+    if (*p == '-' || *p == '+')
+        p++;
+    while (*p >= '0' && *p <= '9') {
+        p++;
+        digits++;
+    }
+    if (*p == '.')
+        for (p++; *p >= '0' && *p <= '9'; p++)
+            digits++;
+    if (!digits)
+        return -1;
+    if (*p == 'e' || *p == 'E') {
+        int exp_digits = 0;
+        p++;
+        if (*p == '-' || *p == '+')
+            p++;
+        for (; *p >= '0' && *p <= '9'; p++)
+            exp_digits++;
+        if (!exp_digits)
+            return -1;
+    }
+    return *p ? -1 : 0;
 }
 
 /* G as a decimal -> G * 1000, in 100..10000 (0.1 to 10). Digits past the
@@ -238,6 +270,14 @@ int sr_cli_parse_args(int argc, char **argv, sr_options *opt)
                 return sr_bad("missing value after", a);
             if (sr_parse_gamma(v, &opt->gamma_milli))
                 return sr_bad("gamma must be a number from 0.1 to 10, not", v);
+        } else if (!strcmp(a, "--clock")) {
+            /* the core reads the number as a scene literal; this only
+             * makes sure it is one */
+            if (!(v = sr_need(argc, argv, &i)))
+                return sr_bad("missing value after", a);
+            if (sr_check_clock(v))
+                return sr_bad("clock must be a decimal number (like 0.5 or -2e-1), not", v);
+            opt->clock = v;
         } else if (!strcmp(a, "-j")) {
             if (!(v = sr_need(argc, argv, &i)))
                 return sr_bad("missing thread count after", a);

@@ -33,6 +33,7 @@ typedef struct sr_options {
     int width, height;
     int y0, y1;               /* --lines: rows y0..y1-1 (y1 = -1: to the end) */
     unsigned gamma_milli;
+    const char *clock;        /* --clock F (NULL: none): the core's cfg.clock */
     int threads;              /* -j; 0 = all cores */
     int stats, quiet;
     int fixed;                /* --math fixed */

@@ -122,6 +122,7 @@ int sr_compile_scene(const sr_options *opt, sr_output *out, const char *text, si
     cfg.width = opt->width;
     cfg.height = opt->height;
     cfg.gamma_milli = opt->gamma_milli;
+    cfg.clock = opt->clock;
     /* float first, then fixed (or the one --math names) */
     for (m = 0; m < 2; m++) {
         sr_error err;
