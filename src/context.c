@@ -4,6 +4,7 @@
 #include "bvh.h"
 #include "fixed_range.h"
 #include "light.h"
+#include "transparency.h"
 #include "normalize.h"
 #include "parse.h"
 #include "scene_blob.h"
@@ -121,6 +122,10 @@ static sr_status sr_prepare_objects(sr_context *ctx, sr_error *err)
         if (m->reflective)
             ctx->plan.reflective_objects++;
     }
+#if SR_ENABLE_TRANSPARENCY
+    if (sr_transparency_prepare(ctx) < 0)
+        return SR_ERR_NOMEM;
+#endif
     ctx->planes = (uint32_t *)sr_arena_alloc(&ctx->arena, sizeof(uint32_t) * (size_t)(np + 1));
     ctx->bounded = (uint32_t *)sr_arena_alloc(&ctx->arena, sizeof(uint32_t) * (size_t)(nb + 1));
     if (!ctx->planes || !ctx->bounded)

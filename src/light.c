@@ -23,6 +23,7 @@
 #include "shadow.h"
 #include "shadow_cull.h"
 #include "shadow_lanes.h"
+#include "transparency.h"
 #include "util.h"
 
 #if SR_ENABLE_AREA_LIGHTS
@@ -251,8 +252,19 @@ sr_rgb sr_light_area_illuminate(const sr_context *ctx, sr_worker *w, int li, sr_
     const sr_light *l = &ctx->lights[li];
     sr_area_ctx ac;
     sr_rgb sum = sr_rgb3(0, 0, 0);
-    sr_real vis = l->shadowless ? SR_R(1) : sr_light_visibility(ctx, w, li, p, self, key);
+    sr_real vis;
     int u, v;
+#if SR_ENABLE_TRANSPARENCY
+    /* through transparent objects the grid's fraction is a colour */
+    sr_rgb tint = sr_rgb3(SR_R(1), SR_R(1), SR_R(1));
+    if (ctx->nfilters && !l->shadowless) {
+        tint = sr_light_filter(ctx, w, li, p, self, key);
+        if (tint.r == 0 && tint.g == 0 && tint.b == 0)
+            return sum;
+        vis = SR_R(1);
+    } else
+#endif
+    vis = l->shadowless ? SR_R(1) : sr_light_visibility(ctx, w, li, p, self, key);
     if (vis == 0)
         return sum;
     sr_area_ctx_init(&ac, ctx, w, li, p, self, key);
@@ -266,6 +278,10 @@ sr_rgb sr_light_area_illuminate(const sr_context *ctx, sr_worker *w, int li, sr_
             row = sr_rgb_add(row, shade(user, sr_sample_pos(&ac, u, v)));
         sum = sr_rgb_add(sum, sr_rgb_scale(row, sr_div(SR_R(1), sr_from_int(l->n2))));
     }
+#if SR_ENABLE_TRANSPARENCY
+    if (ctx->nfilters && !l->shadowless)
+        return sr_rgb_mul(sr_rgb_scale(sum, sr_div(SR_R(1), sr_from_int(l->n1))), tint);
+#endif
     return sr_rgb_scale(sum, sr_div(vis, sr_from_int(l->n1)));
 }
 #endif
@@ -318,3 +334,61 @@ sr_real sr_light_visibility(const sr_context *ctx, sr_worker *w, int li, sr_vec3
     return 0;   /* unreachable: the parser refuses area_light */
 #endif
 }
+
+#if SR_ENABLE_TRANSPARENCY
+/* The shadow ray toward s through transparent objects: black if an opaque
+ * one blocks it, else what the transparent ones let through. */
+static sr_rgb sr_filter_to(const sr_area_ctx *ac, sr_vec3 s)
+{
+    sr_vec3 d = sr_v3_sub(s, ac->p);
+    sr_real dist = sr_v3_len(d);
+    sr_ray r;
+    int hit;
+    ac->w->stats.shadow_rays++;
+    if (!(dist > SR_SHADOW_TMIN * 2))
+        return sr_rgb3(SR_R(1), SR_R(1), SR_R(1));
+    r.o = ac->p;
+    r.d = sr_v3_div(d, dist);
+    if (ac->ctx->needs_inv_d)
+        sr_ray_init(&r, r.o, r.d);
+    hit = sr_shadow_blocked(&ac->sp, ac->ctx, &r, s, dist, ac->last_occluder);
+    if (hit == 2)
+        ac->w->stats.occluder_cache_hits++;
+    if (hit)
+        return sr_rgb3(0, 0, 0);
+    return sr_shadow_filter(&ac->sp, ac->ctx, &r, dist);
+}
+
+sr_rgb sr_light_filter(const sr_context *ctx, sr_worker *w, int li, sr_vec3 p, const sr_shadow_self *self,
+                       const sr_sample_key *key)
+{
+    const sr_light *l = &ctx->lights[li];
+    sr_area_ctx ac;
+    sr_area_ctx_init(&ac, ctx, w, li, p, self, key);
+    if (!l->area)
+        return sr_filter_to(&ac, l->pos);
+#if SR_ENABLE_AREA_LIGHTS
+    if (l->orient)
+        sr_orient_axes(l, p, &ac.a1, &ac.a2);
+    {
+        /* the full grid with POV-Ray's quadrant weights (the parser refuses
+         * adaptive lights in a scene with transparent objects): per row a
+         * weighted sum of at most n2 samples of 2^-15 weights, then the
+         * rows' (the same two-step sum as the opaque grid, in colour) */
+        sr_rgb sum = sr_rgb3(0, 0, 0);
+        int u, v;
+        for (u = 0; u < l->n1; u++) {
+            sr_rgb row = sr_rgb3(0, 0, 0);
+            for (v = 0; v < l->n2; v++) {
+                sr_rgb c = sr_filter_to(&ac, sr_sample_pos(&ac, u, v));
+                row = sr_rgb_add(row, sr_rgb_scale(c, sr_from_q30((uint32_t)l->wv[v] << 15)));
+            }
+            sum = sr_rgb_add(sum, sr_rgb_scale(row, sr_from_q30((uint32_t)l->wu[u] << 15)));
+        }
+        return sum;
+    }
+#else
+    return sr_rgb3(0, 0, 0);   /* unreachable: the parser refuses area_light */
+#endif
+}
+#endif

@@ -15,6 +15,13 @@ typedef struct sr_sample_key {
 sr_real sr_light_visibility(const sr_context *ctx, sr_worker *w, int li, sr_vec3 p,
                             const sr_shadow_self *self, const sr_sample_key *key);
 
+#if SR_ENABLE_TRANSPARENCY
+/* In a scene with transparent objects: the colour of light li that reaches
+ * p (0..1 per channel), through the transparent objects (transparency.c). */
+sr_rgb sr_light_filter(const sr_context *ctx, sr_worker *w, int li, sr_vec3 p, const sr_shadow_self *self,
+                       const sr_sample_key *key);
+#endif
+
 /* area_illumination: the grid's shadow fraction at p times the mean over all
  * grid samples of shade(user, sample position). */
 typedef sr_rgb (*sr_sample_shader)(void *user, sr_vec3 sample_pos);

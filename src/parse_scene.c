@@ -697,10 +697,21 @@ static int sr_parse_object_colour(sr_parser *p, sr_obj_node *n, sr_real pig[5], 
         SR_TRY(sr_parse_pigment_block(p, pig, &n->mat.pattern));
     n->own_pattern = 0;      /* shared with its declaration until a transform moves it */
     n->mat.pigment = sr_rgb3(pig[0], pig[1], pig[2]);
-    if (pig[3] != 0 || pig[4] != 0)
-        return sr_fail_at(p, SR_ERR_UNSUPPORTED, p->item_line, p->item_col,
-                          "transparent pigments (filter, transmit) are not supported", "", "");
+    n->mat.filter = n->mat.transmit = 0;
+    if (n->mat.pattern || (pig[3] == 0 && pig[4] == 0))
+        return 0;
+#if SR_ENABLE_TRANSPARENCY
+    /* a plain pigment's filter and transmit (transparency.c); a later
+     * texture { } is a layer over this one, which an opaque layer hides
+     * and a transparent one would not */
+    n->mat.filter = pig[3];
+    n->mat.transmit = pig[4];
     return 0;
+#else
+    return sr_fail_at(p, SR_ERR_UNSUPPORTED, p->item_line, p->item_col,
+                      "transparent pigments (filter, transmit) were compiled out (SR_ENABLE_TRANSPARENCY=0)",
+                      "", "");
+#endif
 }
 
 #if SR_ENABLE_PATTERNS
@@ -754,7 +765,8 @@ int sr_parse_object_modifier(sr_parser *p, sr_obj_node *n)
             pig[0] = n->mat.pigment.r;
             pig[1] = n->mat.pigment.g;
             pig[2] = n->mat.pigment.b;
-            pig[3] = pig[4] = 0;
+            pig[3] = n->mat.filter;
+            pig[4] = n->mat.transmit;
             SR_TRY(sr_parse_object_colour(p, n, pig, 0));
         } else if (sr_is_word(p, "finish")) {
             sr_next(p);
@@ -820,6 +832,8 @@ static int sr_parse_object(sr_parser *p, sr_obj_type type)
         sr_real pig[5];
         sr_start_pigment(p, pig, &n->mat.pattern);
         n->mat.pigment = sr_rgb3(pig[0], pig[1], pig[2]);
+        n->mat.filter = n->mat.pattern ? 0 : pig[3];
+        n->mat.transmit = n->mat.pattern ? 0 : pig[4];
     }
     sr_start_finish(p, &n->mat.finish);
     sr_next(p);
@@ -963,6 +977,30 @@ static int sr_collect_objects(sr_parser *p)
     return 0;
 }
 
+#if SR_ENABLE_TRANSPARENCY
+/* A scene with transparent objects traces every area-light sample in
+ * colour (light.c, sr_light_filter): POV-Ray's adaptive subdivision of a
+ * coloured grid is not implemented, so it is refused at the light. */
+static void sr_check_transparency(sr_parser *p)
+{
+    const sr_context *ctx = p->ctx;
+    int i, any = 0;
+    for (i = 0; i < ctx->nmaterials && !any; i++)
+        any = !ctx->materials[i].pattern && (ctx->materials[i].filter != 0 || ctx->materials[i].transmit != 0);
+    if (!any)
+        return;
+    for (i = 0; i < ctx->nlights; i++) {
+        const sr_light *l = &ctx->lights[i];
+        if (l->area && l->adaptive >= 0 && !l->shadowless) {
+            sr_fail_at(p, SR_ERR_UNSUPPORTED, l->line, l->col,
+                       "an adaptive area light in a scene with transparent objects is not supported "
+                       "(leave out adaptive: the full grid is traced)", "", "");
+            return;
+        }
+    }
+}
+#endif
+
 /* cfg.clock, POV-Ray's +K: an optional '-', then one decimal number, read
  * as a literal in the scene would be (the same value in either maths). */
 static int sr_parse_clock_value(sr_parser *p, const char *text)
@@ -1042,6 +1080,10 @@ sr_status sr_parse_scene(sr_context *ctx, const char *text, size_t len, const ch
         sr_collect_lights(p);
     if (!p->failed)
         sr_collect_objects(p);
+#if SR_ENABLE_TRANSPARENCY
+    if (!p->failed)
+        sr_check_transparency(p);
+#endif
     st = p->failed ? p->status : SR_OK;
     sr_arena_release_temp(&ctx->arena);   /* p is gone from here on */
     return st;

@@ -25,6 +25,11 @@ typedef struct sr_material {
     sr_real specular_exp;    /* 1/roughness */
     int reflective;          /* max(reflection) > 0 */
     const struct sr_pattern *pattern;   /* a pattern pigment (pattern.h), or NULL: pigment */
+    sr_real filter, transmit;   /* the plain pigment's (0: opaque) */
+    /* precomputed at init (transparency.c) */
+    int transparent;         /* filter or transmit is not 0 */
+    sr_real opacity;         /* 1 - filter - transmit: scales ambient and diffuse */
+    sr_rgb pass;             /* pigment * filter + transmit: what passes through */
 } sr_material;
 
 /* disc, cone (and cylinder), triangle (and smooth_triangle, mesh): shape.h.
@@ -38,9 +43,15 @@ struct sr_cone;
 struct sr_tri;
 struct sr_xform;
 
+/* sr_object.no_shadow's bits: the scene's no_shadow, and (set at init) a
+ * transparent material: the opaque shadow tests skip both; transparency.c
+ * filters the light through the second. */
+#define SR_NO_SHADOW 1u
+#define SR_SHADOW_FILTERS 2u
+
 typedef struct sr_object {
     uint8_t type;            /* sr_obj_type */
-    uint8_t no_shadow;
+    uint8_t no_shadow;       /* SR_NO_SHADOW | SR_SHADOW_FILTERS */
     uint16_t material;       /* index into materials */
     int line;                /* where it was declared, for range errors; before the
                                 union, whose pointers align it to 8 on 64-bit hosts */
@@ -171,6 +182,12 @@ struct sr_context {
     int nworkers;
     const struct sr_pattern *sky;    /* sky_sphere's pigment: rays that miss take it in
                                         their direction (pattern.h); NULL: background */
+    /* transparency.c: 0 / NULL in a scene without transparent materials */
+    int transparent_materials;       /* materials with filter or transmit */
+    int both_materials;              /* ... that also reflect: the trace branches */
+    uint32_t *filters;               /* indices of the objects that filter shadow rays */
+    int nfilters;
+    sr_real pass_max;                /* the largest max(pass) of any material */
 };
 
 /* The worker area of w (w->slot < ctx->nworkers, ctx->worker_bytes > 0). */

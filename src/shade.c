@@ -17,6 +17,7 @@
  */
 #include "shade.h"
 #include "scene_query.h"
+#include "transparency.h"
 #if SR_ENABLE_PATTERNS
 #include "pattern.h"
 #endif
@@ -59,6 +60,10 @@ static sr_rgb sr_light_terms(const sr_material *m, const sr_rgb *pigment, const 
     sr_rgb c = sr_rgb3(0, 0, 0);
     if (f->diffuse != 0) {
         sr_real k = f->brilliance == SR_R(1) ? ndotl : sr_pow(ndotl, f->brilliance);
+#if SR_ENABLE_TRANSPARENCY
+        if (m->transparent)      /* the opacity scales diffuse, not the highlights */
+            k = sr_mul(k, m->opacity);
+#endif
         c = sr_rgb_scale(*pigment, sr_mul(f->diffuse, k));
     }
     if (l->shadowless)
@@ -146,6 +151,10 @@ static sr_rgb sr_shade_point(const sr_context *ctx, sr_worker *w, const sr_ray *
     }
 #endif
     sr_rgb c = sr_rgb_mul(sr_rgb_mul(m->finish.ambient, *pigment), ctx->ambient_light);
+#if SR_ENABLE_TRANSPARENCY
+    if (m->transparent)
+        c = sr_rgb_scale(c, m->opacity);
+#endif
     /* the view ray mirrored about n, for phong */
     sr_vec3 refl_d = sr_v3_madd(r->d, n, -2 * sr_v3_dot(r->d, n));
     int li;
@@ -176,6 +185,19 @@ static sr_rgb sr_shade_point(const sr_context *ctx, sr_worker *w, const sr_ray *
         ndotl = sr_v3_dot(n, ldir);
         if (!(ndotl > 0) || ndotl < SR_NDOTL_MIN)   /* fixed point: 1e-10 rounds to 0 */
             continue;
+#if SR_ENABLE_TRANSPARENCY
+        if (ctx->nfilters && !l->shadowless) {
+            /* coloured shadows: the light through the transparent objects */
+            sr_rgb tint = sr_light_filter(ctx, w, li, p, self, key);
+            if (tint.r == 0 && tint.g == 0 && tint.b == 0)
+                continue;
+            lc = sr_rgb_mul(l->colour, tint);
+            if (l->fades)
+                lc = sr_rgb_scale(lc, sr_fade(l, dist));
+            c = sr_rgb_add(c, sr_rgb_mul(lc, sr_light_terms(m, pigment, l, n, r->d, refl_d, ldir, ndotl)));
+            continue;
+        }
+#endif
         vis = l->shadowless ? SR_R(1) : sr_light_visibility(ctx, w, li, p, self, key);
         if (vis == 0)
             continue;
@@ -200,24 +222,40 @@ static sr_rgb sr_miss_colour(const sr_context *ctx, sr_vec3 d)
     return ctx->background;
 }
 
-sr_rgb sr_trace(const sr_context *ctx, sr_worker *w, const sr_ray *primary, const sr_sample_key *key)
+#if SR_ENABLE_TRANSPARENCY
+/* Where a ray continued through o at p (seen from outside or not) may meet
+ * o again: a convex solid entered, or any other non-flat shape; never a
+ * convex solid left or a flat surface (skip it). */
+static int sr_transmit_skip(const sr_object *o, int obj, int outside)
+{
+    sr_obj_type t = sr_object_shape(o);
+    if (sr_object_convex_solid(o))
+        return outside ? -1 : obj;
+    return (t == SR_OBJ_PLANE || t == SR_OBJ_DISC || t == SR_OBJ_TRIANGLE) ? obj : -1;
+}
+#endif
+
+/* One ray path: the chain of reflections (a surface's level + 1) and of
+ * rays continued through transparent surfaces (the same level, t_left of
+ * them left), walked as a loop. Only a surface that both reflects and
+ * passes light branches: its continued ray recurses, at most t_left deep. */
+static sr_rgb sr_trace_path(const sr_context *ctx, sr_worker *w, const sr_ray *start, const sr_sample_key *key,
+                            int level, int t_left, sr_real path_weight, int skip)
 {
     sr_rgb total = sr_rgb3(0, 0, 0);
     sr_rgb weight = sr_rgb3(SR_R(1), SR_R(1), SR_R(1));
-#if SR_ENABLE_REFLECTION
-    sr_real ray_weight = SR_R(1);
+#if SR_ENABLE_REFLECTION || SR_ENABLE_TRANSPARENCY
+    sr_real ray_weight = path_weight;
+#else
+    (void)path_weight;
 #endif
-    sr_ray r = *primary;
+    sr_ray r = *start;
     sr_sample_key k = *key;
-    int skip = -1;
-    int level;
-    /* 1/d per axis (three divisions) only where a box or the BVH reads it */
-    if (ctx->needs_inv_d)
-        sr_ray_init(&r, r.o, r.d);
+    (void)t_left;
     /* Reflection without refraction is a chain, not a tree: walk it with a
      * running weight instead of recursing. The primary ray is level 1; a
      * ray whose parent is at max_trace_level is not traced (black). */
-    for (level = 1; level <= ctx->max_trace_level; level++) {
+    while (level <= ctx->max_trace_level) {
         sr_hit hit;
         sr_vec3 p, n;
         const sr_object *o;
@@ -286,6 +324,39 @@ sr_rgb sr_trace(const sr_context *ctx, sr_worker *w, const sr_ray *primary, cons
         self.inside = !outside && sr_object_convex_solid(o);
         self.n = n;
         total = sr_rgb_add(total, sr_rgb_mul(weight, sr_shade_point(ctx, w, &r, &hit, p, n, &self, &k)));
+#if SR_ENABLE_TRANSPARENCY
+        /* the ray continued through the surface (POV-Ray: traced while this
+         * level is below max_trace_level, taking no level itself) */
+        if (m->transparent && level < ctx->max_trace_level && t_left > 0 &&
+            sr_abs(sr_rgb_grey(m->pass)) > ctx->adc_bailout &&
+            sr_mul(ray_weight, sr_rgb_maxc(m->pass)) >= ctx->adc_bailout) {
+            sr_ray tr;
+            int tskip = sr_transmit_skip(o, hit.obj, outside);
+            tr.o = p;
+            tr.d = r.d;
+            if (ctx->needs_inv_d)
+                sr_ray_init(&tr, tr.o, tr.d);
+            w->stats.transmitted_rays++;
+#if SR_FIXED
+            if (far) {       /* too far to go on: what lies beyond is the sky */
+                total = sr_rgb_add(total, sr_rgb_mul(sr_rgb_mul(weight, m->pass), sr_miss_colour(ctx, r.d)));
+            } else
+#endif
+            if (m->reflective) {
+                /* both: the continued ray is a branch of its own */
+                total = sr_rgb_add(total, sr_rgb_mul(sr_rgb_mul(weight, m->pass),
+                                   sr_trace_path(ctx, w, &tr, &k, level, t_left - 1,
+                                                 sr_mul(ray_weight, sr_rgb_maxc(m->pass)), tskip)));
+            } else {
+                weight = sr_rgb_mul(weight, m->pass);
+                ray_weight = sr_mul(ray_weight, sr_rgb_maxc(m->pass));
+                t_left--;
+                r = tr;
+                skip = tskip;
+                continue;
+            }
+        }
+#endif
 #if SR_ENABLE_REFLECTION
         if (!m->reflective || level == ctx->max_trace_level)
             break;
@@ -308,6 +379,7 @@ sr_rgb sr_trace(const sr_context *ctx, sr_worker *w, const sr_ray *primary, cons
                 sr_ray_init(&r, r.o, r.d);
         }
         w->stats.reflection_rays++;
+        level++;
 #else
         (void)m;
 #if SR_FIXED
@@ -317,4 +389,13 @@ sr_rgb sr_trace(const sr_context *ctx, sr_worker *w, const sr_ray *primary, cons
 #endif
     }
     return total;
+}
+
+sr_rgb sr_trace(const sr_context *ctx, sr_worker *w, const sr_ray *primary, const sr_sample_key *key)
+{
+    sr_ray r = *primary;
+    /* 1/d per axis (three divisions) only where a box or the BVH reads it */
+    if (ctx->needs_inv_d)
+        sr_ray_init(&r, r.o, r.d);
+    return sr_trace_path(ctx, w, &r, key, 1, SR_MAX_TRANSMIT, SR_R(1), -1);
 }

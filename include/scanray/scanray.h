@@ -95,6 +95,7 @@ typedef struct sr_stats {
     uint64_t shadow_rays;       /* rays traced toward a light (or a light sample) */
     uint64_t reflection_rays;
     uint64_t occluder_cache_hits; /* shadow rays answered by the last occluder */
+    uint64_t transmitted_rays;  /* rays continued through a transparent surface */
 } sr_stats;
 
 /* Per-thread render state: counters, and which of the context's worker
@@ -253,6 +254,9 @@ typedef struct sr_plan {
     int budget_lights_reduced;           /* area lights whose grid was reduced */
     int budget_blur;                     /* blur_samples (1: no focal blur) */
     int budget_depth;                    /* max_trace_level */
+    uint64_t worst_transmitted_per_pixel; /* rays through transparent surfaces (0 in a
+                                             scene without any); in worst_rays, and
+                                             weighed as reflection rays in worst_cycles */
 } sr_plan;
 void sr_get_plan(const sr_context *ctx, sr_plan *plan);
 

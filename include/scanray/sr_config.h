@@ -40,6 +40,11 @@
 #define SR_ENABLE_PATTERNS 1      /* pattern pigments (checker, gradient, hexagon, brick),
                                      color_map, their scale/rotate/translate, sky_sphere */
 #endif
+#ifndef SR_ENABLE_TRANSPARENCY
+#define SR_ENABLE_TRANSPARENCY 1  /* filter and transmit in plain pigments (rgbf, rgbt,
+                                     rgbft, colors.inc's Clear): rays and shadow rays
+                                     pass through, without refraction */
+#endif
 #ifndef SR_ENABLE_DEFAULT
 #define SR_ENABLE_DEFAULT 1       /* #default { pigment finish texture } */
 #endif
@@ -94,6 +99,13 @@
 #ifndef SR_MAX_TRACE_LEVEL
 #define SR_MAX_TRACE_LEVEL 256    /* cap on max_trace_level: POV-Ray's own (the trace
                                      is a loop, so a deep limit costs no stack) */
+#endif
+#ifndef SR_MAX_TRANSMIT
+#define SR_MAX_TRANSMIT 16        /* transparent surfaces one ray path passes through.
+                                     POV-Ray's transmitted rays take no trace level
+                                     (only adc_bailout ends them); this bounds them, and
+                                     the stack: a surface that both reflects and passes
+                                     light recurses once per transmission */
 #endif
 #ifndef SR_MAX_BLUR_SAMPLES
 #define SR_MAX_BLUR_SAMPLES 16383 /* cap on camera blur_samples: the largest integer
@@ -150,6 +162,9 @@
 #endif
 #if SR_MAX_ADAPTIVE_SIZE < 2 || SR_MAX_ADAPTIVE_SIZE > SR_MAX_AREA_SIZE
 #error "SR_MAX_ADAPTIVE_SIZE must be in 2..SR_MAX_AREA_SIZE"
+#endif
+#if SR_MAX_TRANSMIT < 1 || SR_MAX_TRANSMIT > 64
+#error "SR_MAX_TRANSMIT must be in 1..64"
 #endif
 #if SR_MAX_TRACE_LEVEL < 1 || SR_MAX_TRACE_LEVEL > 256
 #error "SR_MAX_TRACE_LEVEL must be in 1..256"

@@ -1,0 +1,24 @@
+/* transparency.h - filter and transmit (POV-Ray 3.7's meaning, without
+ * refraction): the materials' constants, and the colour a shadow ray keeps
+ * through the transparent objects it crosses. */
+#ifndef SR_TRANSPARENCY_H
+#define SR_TRANSPARENCY_H
+
+#include "geom.h"
+#include "shadow.h"
+
+/* Init-time: each material's opacity and pass colour, the objects that
+ * filter shadow rays (marked SR_SHADOW_FILTERS: the opaque tests skip
+ * them), ctx->filters. -1: no memory. */
+int sr_transparency_prepare(sr_context *ctx);
+
+/* POV-Ray's greyscale (0.297 r + 0.589 g + 0.114 b). */
+sr_real sr_rgb_grey(sr_rgb c);
+
+/* The light that passes the transparent objects between sp->p and the light
+ * sample s (r: unit direction, dist: |s - p|): the product of the pass
+ * colours of every surface crossed, as POV-Ray's shadow ray multiplies by
+ * each one it meets. Opaque objects are not looked at (sr_shadow_blocked). */
+sr_rgb sr_shadow_filter(const sr_shadow_point *sp, const sr_context *ctx, const sr_ray *r, sr_real dist);
+
+#endif
