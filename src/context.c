@@ -389,6 +389,25 @@ sr_status sr_compile(void *mem, size_t mem_size, const sr_config *cfg, const cha
                 }
             }
     }
+#if SR_ENABLE_TRANSPARENCY
+    if (st == SR_OK) {
+        /* the blob format has no filter or transmit: refused, not made opaque */
+        int i;
+        for (i = 0; i < ctx->nobjects; i++) {
+            const sr_material *m = &ctx->materials[ctx->objects[i].material];
+            if (!m->pattern && (m->filter != 0 || m->transmit != 0)) {
+                st = (sr_set_error)(err, SR_ERR_UNSUPPORTED, file,
+                                    SR_MSG("compiled scenes cannot hold transparent pigments (filter, "
+                                           "transmit): render the scene's text"), 0);
+                if (err) {
+                    err->line = ctx->objects[i].line;
+                    err->col = 1;
+                }
+                break;
+            }
+        }
+    }
+#endif
     if (st == SR_OK) {
         /* the scene as parsed, before sr_scene_prepare changes it */
         n = sr_blob_write_section(ctx, 0, 0);

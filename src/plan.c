@@ -9,7 +9,13 @@
  * never above this one's). Each segment's shading point casts at most S
  * shadow rays: 1 per shadowed point light, n1 x n2 per shadowed area light
  * (an adaptive one traces each grid point at most once). So a pixel takes
- * at most P primary, P (D - 1) reflection and P D S shadow rays. Every
+ * at most P primary, P (D - 1) reflection and P D S shadow rays. With
+ * transparent materials a path also continues through up to T surfaces (T:
+ * SR_MAX_TRANSMIT, or fewer before the largest pass colour's weight falls
+ * below adc_bailout), which take no level: a chain of D - 1 reflections and T
+ * transmissions, or -- when a material both reflects and passes light, and
+ * the path branches -- a tree whose node (i reflections, j transmissions) is
+ * reached C(i + j, i) ways; every node is one more shading point. Every
  * product saturates at UINT64_MAX: 64-bit multiplies by 32-bit factors,
  * no 64-bit division (Cortex-M0 has none).
  *
@@ -97,6 +103,7 @@ static uint32_t sr_log2_q16(uint64_t v)
 
 typedef struct sr_work {
     uint64_t primary, shadow, reflection;   /* per pixel */
+    uint64_t transmitted;
 } sr_work;
 
 /* An area light as sr_prepare_lights will keep it (1x1 or zero-size: a
@@ -159,17 +166,69 @@ static int sr_plan_segments(const sr_context *ctx, int levels, sr_real *last)
     return d;
 }
 
+#if SR_ENABLE_TRANSPARENCY
+/* Transmissions before the largest pass colour's weight falls below
+ * adc_bailout (as sr_trace_path tests it), at most SR_MAX_TRANSMIT. */
+static int sr_plan_transmissions(const sr_context *ctx)
+{
+    int t = 0;
+    sr_real w = SR_R(1);
+    while (t < SR_MAX_TRANSMIT) {
+        sr_real next = sr_mul(w, ctx->pass_max);
+        if (next < ctx->adc_bailout)
+            break;
+        w = next;
+        t++;
+    }
+    return t;
+}
+
+/* Secondary rays of one primary ray's path with up to d - 1 reflections and
+ * t transmissions (see the top): a chain, or the tree's node counts summed
+ * by Pascal's rule, row by row (at most 256 x 65 saturating adds). */
+static void sr_plan_path(const sr_context *ctx, int d, int t, uint64_t *refl, uint64_t *trans)
+{
+    uint64_t row[SR_MAX_TRANSMIT + 1], r = 0, tr = 0;
+    int i, j;
+    if (!ctx->both_materials) {
+        *refl = (uint64_t)(d - 1);
+        *trans = (uint64_t)t;
+        return;
+    }
+    for (i = 0; i < d; i++)
+        for (j = 0; j <= t; j++) {
+            /* before the update, row[j] is the count at (i - 1, j); row[j - 1]
+             * is already the count at (i, j - 1) */
+            uint64_t above = i ? row[j] : 0, left = j ? row[j - 1] : 0;
+            row[j] = (i == 0 && j == 0) ? 1u : sr_sat_add(above, left);
+            r = sr_sat_add(r, above);       /* reached by a reflection */
+            tr = sr_sat_add(tr, left);      /* reached by a transmission */
+        }
+    *refl = r;
+    *trans = tr;
+}
+#endif
+
 static sr_work sr_plan_work(const sr_context *ctx)
 {
     sr_work k;
     uint32_t s = 0;
-    uint64_t p = (uint64_t)sr_plan_blur(ctx);
+    uint64_t p = (uint64_t)sr_plan_blur(ctx), refl, tr = 0, segments;
     int i, d = sr_plan_segments(ctx, ctx->max_trace_level, 0);
     for (i = 0; i < ctx->nlights; i++)
         s += sr_plan_light_rays(&ctx->lights[i]);   /* <= 255 x 1025^2 < 2^32 */
+    refl = (uint64_t)(d - 1);
+    k.transmitted = 0;
+#if SR_ENABLE_TRANSPARENCY
+    if (ctx->transparent_materials) {
+        sr_plan_path(ctx, d, sr_plan_transmissions(ctx), &refl, &tr);
+        k.transmitted = sr_sat_mul64(p, tr);
+    }
+#endif
+    segments = sr_sat_add(sr_sat_add(1u, refl), tr);
     k.primary = p;
-    k.reflection = p * (uint64_t)(d - 1);
-    k.shadow = sr_sat_mul(p * (uint64_t)d, s);
+    k.reflection = sr_sat_mul64(p, refl);
+    k.shadow = sr_sat_mul(sr_sat_mul64(p, segments), s);
     return k;
 }
 
@@ -180,7 +239,7 @@ static uint64_t sr_plan_pixels(const sr_context *ctx)
 
 static uint64_t sr_work_rays(const sr_work *k)
 {
-    return sr_sat_add(sr_sat_add(k->primary, k->shadow), k->reflection);
+    return sr_sat_add(sr_sat_add(sr_sat_add(k->primary, k->shadow), k->reflection), k->transmitted);
 }
 
 static uint32_t sr_kind_cycles(const sr_context *ctx, int kind)
@@ -193,6 +252,7 @@ static uint64_t sr_work_cycles(const sr_context *ctx, const sr_work *k)
 {
     uint64_t c = sr_sat_mul(k->primary, sr_kind_cycles(ctx, SR_RAY_PRIMARY));
     c = sr_sat_add(c, sr_sat_mul(k->shadow, sr_kind_cycles(ctx, SR_RAY_SHADOW)));
+    c = sr_sat_add(c, sr_sat_mul(k->transmitted, sr_kind_cycles(ctx, SR_RAY_REFLECTION)));
     return sr_sat_add(c, sr_sat_mul(k->reflection, sr_kind_cycles(ctx, SR_RAY_REFLECTION)));
 }
 
@@ -550,6 +610,7 @@ sr_status sr_plan_worst_case(sr_context *ctx, sr_error *err)
     pl->worst_primary_per_pixel = k.primary;
     pl->worst_shadow_per_pixel = k.shadow;
     pl->worst_reflection_per_pixel = k.reflection;
+    pl->worst_transmitted_per_pixel = k.transmitted;
     pl->worst_rays_per_pixel = sr_work_rays(&k);
     pl->worst_rays = sr_sat_mul64(pl->worst_rays_per_pixel, px);
     pl->worst_cycles = sr_sat_mul64(sr_work_cycles(ctx, &k), px);

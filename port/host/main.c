@@ -199,25 +199,26 @@ static void sr_print_stats(const sr_context *ctx, const sr_stats *st, const sr_c
             "pixels=%llu\nprimary_rays=%llu\nshadow_rays=%llu\nreflection_rays=%llu\n"
             "occluder_cache_hits=%llu\nlights=%d\narea_lights=%d\nshadow_lights=%d\n"
             "blur_samples=%d\nreflective_objects=%d\nobjects=%d\nmemory_used=%zu\nmemory_block=%zu\n"
-            "math=%s\nthreads=%d\nseconds=%.3f\n",
+            "math=%s\nthreads=%d\nseconds=%.3f\ntransmitted_rays=%llu\n",
             (unsigned long long)st->pixels, (unsigned long long)st->primary_rays,
             (unsigned long long)st->shadow_rays, (unsigned long long)st->reflection_rays,
             (unsigned long long)st->occluder_cache_hits, plan.lights, plan.area_lights,
             plan.shadow_lights, plan.blur_samples, plan.reflective_objects, plan.objects,
-            core->memory_used(ctx), block_size, core->name, threads, seconds);
+            core->memory_used(ctx), block_size, core->name, threads, seconds,
+            (unsigned long long)st->transmitted_rays);
     /* the worst case the plan promised (whole image, every row) and what
      * the budget chose */
     fprintf(stderr,
             "worst_rays=%llu\nworst_rays_per_pixel=%llu\nworst_primary_per_pixel=%llu\n"
             "worst_shadow_per_pixel=%llu\nworst_reflection_per_pixel=%llu\nleast_rays=%llu\n"
             "max_rays=%llu\nbudget_rays=%llu\nbudget_reduced=%d\nbudget_grid=%dx%d\n"
-            "budget_lights_reduced=%d\nbudget_blur=%d\nbudget_depth=%d\n",
+            "budget_lights_reduced=%d\nbudget_blur=%d\nbudget_depth=%d\nworst_transmitted_per_pixel=%llu\n",
             (unsigned long long)plan.worst_rays, (unsigned long long)plan.worst_rays_per_pixel,
             (unsigned long long)plan.worst_primary_per_pixel, (unsigned long long)plan.worst_shadow_per_pixel,
             (unsigned long long)plan.worst_reflection_per_pixel, (unsigned long long)plan.least_rays,
             (unsigned long long)cfg->max_rays, (unsigned long long)cfg->budget_rays, plan.budget_reduced,
             plan.budget_grid_n1, plan.budget_grid_n2, plan.budget_lights_reduced, plan.budget_blur,
-            plan.budget_depth);
+            plan.budget_depth, (unsigned long long)plan.worst_transmitted_per_pixel);
 }
 
 static int sr_discard_row(void *user, int y, int span, const uint8_t *rgb, uint64_t rays)

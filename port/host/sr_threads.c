@@ -48,7 +48,7 @@ static void *sr_worker_main(void *arg)
         int i, y, slot;
         sr_status st;
         uint64_t before = ta->worker.stats.primary_rays + ta->worker.stats.shadow_rays +
-                          ta->worker.stats.reflection_rays;
+                          ta->worker.stats.reflection_rays + ta->worker.stats.transmitted_rays;
         pthread_mutex_lock(&p->mu);
         while (!p->stop && p->next_index < p->y1 - p->y0 && p->next_index >= p->written + p->ring)
             pthread_cond_wait(&p->cv, &p->mu);
@@ -68,7 +68,7 @@ static void *sr_worker_main(void *arg)
         }
         p->ready[slot] = i;
         p->rays += ta->worker.stats.primary_rays + ta->worker.stats.shadow_rays +
-                   ta->worker.stats.reflection_rays - before;
+                   ta->worker.stats.reflection_rays + ta->worker.stats.transmitted_rays - before;
         pthread_cond_broadcast(&p->cv);
         pthread_mutex_unlock(&p->mu);
     }
@@ -81,6 +81,7 @@ static void sr_add_stats(sr_stats *a, const sr_stats *b)
     a->shadow_rays += b->shadow_rays;
     a->reflection_rays += b->reflection_rays;
     a->occluder_cache_hits += b->occluder_cache_hits;
+    a->transmitted_rays += b->transmitted_rays;
 }
 
 sr_status sr_render_threads(const sr_core *core, const sr_context *ctx, int width, int threads, int y0, int y1,
