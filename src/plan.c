@@ -185,10 +185,15 @@ static int sr_plan_transmissions(const sr_context *ctx)
 
 /* Secondary rays of one primary ray's path with up to d - 1 reflections and
  * t transmissions (see the top): a chain, or the tree's node counts summed
- * by Pascal's rule, row by row (at most 256 x 65 saturating adds). */
+ * by Pascal's rule, row by row (at most 256 x 65 saturating adds). A node
+ * whose weight (the largest reflection to the i, the largest pass colour to
+ * the j) is below half the adc_bailout is not traced: half, so that the
+ * rounding of the trace's own products, taken in another order, never
+ * reaches a node left out here. */
 static void sr_plan_path(const sr_context *ctx, int d, int t, uint64_t *refl, uint64_t *trans)
 {
     uint64_t row[SR_MAX_TRANSMIT + 1], r = 0, tr = 0;
+    sr_real wrow[SR_MAX_TRANSMIT + 1], floor = ctx->adc_bailout / 2;
     int i, j;
     if (!ctx->both_materials) {
         *refl = (uint64_t)(d - 1);
@@ -200,6 +205,13 @@ static void sr_plan_path(const sr_context *ctx, int d, int t, uint64_t *refl, ui
             /* before the update, row[j] is the count at (i - 1, j); row[j - 1]
              * is already the count at (i, j - 1) */
             uint64_t above = i ? row[j] : 0, left = j ? row[j - 1] : 0;
+            sr_real wt = i == 0 ? (j == 0 ? SR_R(1) : sr_mul(wrow[j - 1], ctx->pass_max))
+                                : sr_mul(wrow[j], ctx->reflect_max);
+            wrow[j] = wt;
+            if (i + j > 0 && wt < floor) {
+                row[j] = 0;                 /* not traced, nor anything below it */
+                continue;
+            }
             row[j] = (i == 0 && j == 0) ? 1u : sr_sat_add(above, left);
             r = sr_sat_add(r, above);       /* reached by a reflection */
             tr = sr_sat_add(tr, left);      /* reached by a transmission */

@@ -1890,6 +1890,119 @@ POV
     expect_ppm "$d/out.ppm" 32 24 || return 1
 }
 
+# ---- optics: clock, transparency (issue 14) ------------------------------------
+
+optics_scene() {   # FILE: a clock scene (clock moves and colours the ball)
+    cat > "$1" <<'POV'
+#version 3.7;
+global_settings { assumed_gamma 1.0 }
+camera { location <0, 2, -6> look_at <0, 0.5, 0> }
+light_source { <3, 6, -4> color rgb 1 }
+plane { y, -1 pigment { rgb <0.8, 0.8, 0.7> } }
+sphere { <clock * 2 - 1, 0.5, 0>, 1 pigment { rgb <clock_on, 0.4 + clock_delta, 0.9> } }
+POV
+}
+c_clock_default_and_value() {   # no --clock: clock 0, clock_on false; --clock 0.5: 0.5 and true
+    local d=$1
+    optics_scene "$d/c.pov"
+    sed 's/clock_on/0/; s/clock_delta/0/; s/clock/0/' "$d/c.pov" > "$d/c0.pov"
+    sed 's/clock_on/1/; s/clock_delta/0/; s/clock/0.5/' "$d/c.pov" > "$d/c5.pov"
+    sr "$d/a.ppm" "$d/err" -q -W 48 -H 36 "$d/c.pov"; expect_rc 0 "$d/err" || return 1
+    sr "$d/b.ppm" "$d/err" -q -W 48 -H 36 "$d/c0.pov"; expect_rc 0 "$d/err" || return 1
+    expect_same "$d/a.ppm" "$d/b.ppm" "default clock vs clock written as 0" || return 1
+    sr "$d/c.ppm" "$d/err" -q -W 48 -H 36 --clock 0.5 "$d/c.pov"; expect_rc 0 "$d/err" || return 1
+    sr "$d/e.ppm" "$d/err" -q -W 48 -H 36 "$d/c5.pov"; expect_rc 0 "$d/err" || return 1
+    expect_same "$d/c.ppm" "$d/e.ppm" "--clock 0.5 vs clock written as 0.5" || return 1
+    ! cmp -s "$d/a.ppm" "$d/c.ppm" || { fail_ "--clock 0.5 changed nothing"; return 1; }
+}
+c_clock_bad_value() {   # not a number: a usage error; out of range: refused by the core
+    local d=$1
+    optics_scene "$d/c.pov"
+    sr "$d/out" "$d/err" -q --clock 0.5x "$d/c.pov"
+    expect_rc 2 "$d/err" || return 1
+    grep -q "clock must be a decimal number" "$d/err" || { fail_ "got: $(first_line "$d/err")"; return 1; }
+    sr "$d/out" "$d/err" -q --clock "" "$d/c.pov"
+    expect_rc 2 "$d/err" || return 1
+    sr "$d/out" "$d/err" -q --clock 1e999 -o "$d/x.ppm" "$d/c.pov"
+    expect_clean_failure "$d/err" || return 1
+    grep -q "clock value" "$d/err" || { fail_ "got: $(first_line "$d/err")"; return 1; }
+    [[ ! -e "$d/x.ppm" ]] || { fail_ "a refused clock wrote $d/x.ppm"; return 1; }
+}
+glass_scene() {   # FILE [FINISH]: a filter ball over a floor, reflective if FINISH says so
+    cat > "$1" <<POV
+#version 3.7;
+global_settings { assumed_gamma 1.0 }
+camera { location <0, 3, -5> look_at 0 }
+light_source { <2, 6, -3> color rgb 1 area_light <1, 0, 0>, <0, 0, 1>, 3, 3 }
+plane { y, -1 pigment { rgb <0.9, 0.9, 0.8> } }
+sphere { 0, 1 pigment { rgbf <0.3, 0.9, 0.4, 0.8> } ${2:-} }
+POV
+}
+c_optics_rays_within_plan() {   # transmitted rays counted, within the plan's worst case
+    local d=$1 t w sh ws px
+    glass_scene "$d/g.pov" "finish { reflection 0.3 }"
+    sr "$d/out.ppm" "$d/err" -q -W 64 -H 48 --stats "$d/g.pov"
+    expect_rc 0 "$d/err" || return 1
+    t=$(stat_of "$d/err" transmitted_rays); w=$(stat_of "$d/err" worst_transmitted_per_pixel)
+    sh=$(stat_of "$d/err" shadow_rays); ws=$(stat_of "$d/err" worst_shadow_per_pixel)
+    px=$((64 * 48))
+    (( t > 0 )) || { fail_ "a glass ball gave transmitted_rays=$t"; return 1; }
+    (( t <= w * px )) || { fail_ "transmitted_rays=$t > worst $w x $px"; return 1; }
+    (( sh <= ws * px )) || { fail_ "shadow_rays=$sh > worst $ws x $px"; return 1; }
+    why="transmitted $t <= $((w * px)), shadow $sh <= $((ws * px))"
+}
+c_optics_opaque_pays_nothing() {   # no transparent pigment: no transmitted ray, none planned
+    local d=$1
+    sr "$d/out.ppm" "$d/err" -q -W 64 -H 48 --stats "$scenes/reflect.pov"
+    expect_rc 0 "$d/err" || return 1
+    [[ "$(stat_of "$d/err" transmitted_rays)" == 0 ]] || { fail_ "transmitted_rays=$(stat_of "$d/err" transmitted_rays)"; return 1; }
+    [[ "$(stat_of "$d/err" worst_transmitted_per_pixel)" == 0 ]] ||
+        { fail_ "worst_transmitted_per_pixel=$(stat_of "$d/err" worst_transmitted_per_pixel)"; return 1; }
+}
+c_hostile_nested_transparent() {   # 1000 nested clear spheres: SR_MAX_TRANSMIT ends each path
+    local d=$1 t w
+    cat > "$d/n.pov" <<'POV'
+camera { location <0, 0, -30> look_at 0 }
+light_source { <5, 10, -20> color rgb 1 }
+#declare I = 0;
+#while (I < 1000)
+  sphere { 0, 1 + I * 0.02 pigment { rgbf <1, 1, 1, 1> } }
+  #declare I = I + 1;
+#end
+POV
+    sr "$d/out.ppm" "$d/err" -q -W 32 -H 24 --stats "$d/n.pov"
+    expect_rc 0 "$d/err" || return 1
+    t=$(stat_of "$d/err" transmitted_rays); w=$(stat_of "$d/err" worst_transmitted_per_pixel)
+    (( w <= 64 )) || { fail_ "worst_transmitted_per_pixel=$w"; return 1; }
+    (( t <= w * 32 * 24 )) || { fail_ "transmitted_rays=$t > $w per pixel"; return 1; }
+    why="transmitted_rays=$t, at most $w a pixel"
+}
+c_optics_compile_refused() {   # the blob has no filter or transmit: refused at the object
+    local d=$1
+    glass_scene "$d/g.pov"
+    sr "$d/out" "$d/err" -q --compile -o "$d/g.blob" "$d/g.pov"
+    expect_clean_failure "$d/err" || return 1
+    [[ ! -e "$d/g.blob" ]] || { fail_ "--compile wrote $d/g.blob"; return 1; }
+    grep -qE "^scanray: $d/g.pov:6:1: compiled scenes cannot hold transparent pigments" "$d/err" ||
+        { fail_ "got: $(first_line "$d/err")"; return 1; }
+}
+c_optics_ior_refused() {   # refraction is outside the subset: interior is refused at its line:col
+    local d=$1
+    glass_scene "$d/g.pov" "interior { ior 1.5 }"
+    sr "$d/out" "$d/err" -q "$d/g.pov"
+    expect_clean_failure "$d/err" || return 1
+    grep -qE "^scanray: $d/g.pov:6:[0-9]+: .*interior" "$d/err" || { fail_ "got: $(first_line "$d/err")"; return 1; }
+}
+c_optics_adaptive_refused() {   # adaptive area light + transparency: refused at the light
+    local d=$1
+    glass_scene "$d/g.pov"
+    sed -i 's/3, 3 }/3, 3 adaptive 1 }/' "$d/g.pov"
+    sr "$d/out" "$d/err" -q "$d/g.pov"
+    expect_clean_failure "$d/err" || return 1
+    grep -qE "^scanray: $d/g.pov:4:1: an adaptive area light in a scene with transparent objects" "$d/err" ||
+        { fail_ "got: $(first_line "$d/err")"; return 1; }
+}
+
 # ---- run ----------------------------------------------------------------------------
 
 pass=0

@@ -4,6 +4,7 @@
 #   - fixed vs float on every bundled scene (>= 40 dB, >= 38 dB with focal blur)
 #   - fixed vs float on the area-light parity scenes, tests/parity/area (>= 40 dB)
 #   - fixed vs float on tests/parity/directives/functions.pov (>= 40 dB)
+#   - fixed vs float on tests/parity/optics (transparency, clock; >= 40 dB)
 #   - fixed vs float on tests/parity/patterns (>= 45 dB, 33 with a far plane);
 #     a pattern fixed point cannot evaluate is refused at load
 #   - range: the balls scene scaled x100 and x0.01 (fixed within 35 dB of float)
@@ -60,6 +61,16 @@ done
 # ---- fixed vs float on the area-light parity scenes (issue 8 points 2-4) ---
 for scene in "$top"/tests/parity/area/*.pov; do
     name=area.$(basename "$scene" .pov)
+    if render "$name.float" float "$scene" && render "$name.fixed" fixed "$scene"; then
+        psnr_at_least "scene-$name" "$out/$name.fixed.ppm" "$out/$name.float.ppm" 40
+    else
+        bad "scene-$name" "render failed: $(cat "$out/$name.fixed.err" "$out/$name.float.err")"
+    fi
+done
+
+# ---- fixed vs float on the optics parity scenes (transparency, clock) ------
+for scene in "$top"/tests/parity/optics/*.pov; do
+    name=optics.$(basename "$scene" .pov)
     if render "$name.float" float "$scene" && render "$name.fixed" fixed "$scene"; then
         psnr_at_least "scene-$name" "$out/$name.fixed.ppm" "$out/$name.float.ppm" 40
     else

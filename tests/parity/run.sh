@@ -297,5 +297,16 @@ for scene in "$here"/patterns/*.pov; do
     check "$name" "$scene" "$scene" $MIN_PATTERNS
 done
 
+# ---- optics: filter, transmit (and colors.inc's Clear), a coloured soft
+# shadow under an area light, nested transparency past max_trace_level, the
+# clock's single-frame values -- tests/parity/optics, each >= 60 dB (issue
+# 14's bar). Names are optics_<file>.
+MIN_OPTICS=60
+for scene in "$here"/optics/*.pov; do
+    name=optics_$(basename "$scene" .pov)
+    wanted "$name" || continue
+    check "$name" "$scene" "$scene" $MIN_OPTICS
+done
+
 echo "$passed passed, $failed failed"
 (( failed == 0 ))
