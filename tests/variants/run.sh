@@ -182,6 +182,32 @@ else
     done
 fi
 fi
+# SR_ENABLE_TRANSPARENCY=0: every transparent scene of tests/parity/optics is
+# refused at a line:col with "compiled out"; the clock scene still renders.
+tag=transparency0
+if [[ "${VARIANTS_PARSER_ONLY:-0}" == 1 ]]; then :
+elif ! make -s -C "$root" O="$out/$tag" WERROR=1 SR_CONFIG_FLAGS="-DSR_ENABLE_TRANSPARENCY=0" \
+        "$out/$tag/host/scanray" > "$out/$tag.build.log" 2>&1; then
+    bad "$tag: does not build with -Werror (see $out/$tag.build.log)"
+    sed -n '1,20p' "$out/$tag.build.log"
+else
+    ok
+    cli=$out/$tag/host/scanray
+    for scene in "$root"/tests/parity/optics/*.pov; do
+        name=$(basename "$scene" .pov)
+        rm -f "$out/$tag.$name.ppm"
+        "$cli" -q -W $W -H $H -o "$out/$tag.$name.ppm" "$scene" 2> "$out/err.txt"
+        rc=$?
+        if [[ $name == clock ]]; then
+            if (( rc == 0 )); then ok; else bad "$tag $name: exit $rc: $(head -c 300 "$out/err.txt")"; fi
+        elif (( rc == 2 )) && grep -qE "$name\.pov:[1-9][0-9]*:[1-9][0-9]*: .*compiled out \(SR_ENABLE_TRANSPARENCY=0\)" \
+                "$out/err.txt" && [[ ! -e "$out/$tag.$name.ppm" ]]; then
+            ok
+        else
+            bad "$tag $name: expected exit 2 with FILE:LINE:COL 'compiled out', got exit $rc: $(head -c 300 "$out/err.txt")"
+        fi
+    done
+fi
 # SR_ENABLE_PATTERNS=0 and SR_ENABLE_DEFAULT=0 (one build): every scene of
 # tests/parity/patterns is refused at a line:col with "compiled out"; every
 # bundled scene renders byte for byte as the full build renders it.
