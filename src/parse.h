@@ -107,6 +107,7 @@ typedef struct sr_obj_node {
     sr_material mat;
     sr_xf *xf;               /* NULL, or obj is transformed by *xf (parse_transform.c) */
     int own_pattern;         /* mat.pattern is this object's copy (its transforms move it) */
+    int textures;            /* texture { } blocks so far: a transparent one over another is refused */
 } sr_obj_node;
 
 #if SR_ENABLE_DIRECTIVES

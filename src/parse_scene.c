@@ -782,6 +782,10 @@ int sr_parse_object_modifier(sr_parser *p, sr_obj_node *n)
             sr_start_pigment(p, pig, &n->mat.pattern);
             sr_start_finish(p, &n->mat.finish);
             SR_TRY(sr_parse_object_colour(p, n, pig, 1));
+            if (n->textures++ && (n->mat.filter != 0 || n->mat.transmit != 0))
+                return sr_fail_at(p, SR_ERR_UNSUPPORTED, p->item_line, p->item_col,
+                                  "a transparent texture layered over another is not supported "
+                                  "(only the top layer is shown)", "", "");
         } else if (sr_is_transform_word(p)) {
             int kind;
             sr_vec3 arg;
