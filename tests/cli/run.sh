@@ -1529,6 +1529,12 @@ c_compiled_gen_sample() {
                 (( rc == 2 )) && grep -q "compiled scenes cannot hold pattern pigments" "$d/c.err" ||
                     { fail_ "$n: --compile of a pattern: exit $rc, $(first_line "$d/c.err")"; return 1; }
                 refused=$((refused + 1))
+            elif (( rc == 0 )) && grep -qE '\b(rgbf|rgbt|rgbft|filter|transmit)\b' "$f" &&
+                 sr "$d/c.out" "$d/c.err" --compile --math "$m" -o "$d/$n-$m-transparent.srb" "$f" &&
+                 (( rc == 2 )) && grep -q "compiled scenes cannot hold transparent pigments" "$d/c.err"; then
+                # a transparent pigment renders from text; --compile refuses it by design
+                [[ -e "$d/$n-$m-transparent.srb" ]] && { fail_ "$n: a refused compile wrote its output"; return 1; }
+                refused=$((refused + 1))
             elif (( rc == 0 )); then
                 compiled_same "$d" "$f" 40 30 "$m" "$m" || return 1
                 k=$((k + 1))

@@ -329,7 +329,7 @@ def variants():
     add(Variant("col_rgb_plus_scalar", "rgb <...> + 0.1 is opaque in POV-Ray (issue 8.7)", **col("color rgb <0.5, 0.2, 0.1> + 0.1")))
     add(Variant("col_gray_keyword", "color gray 0.7 is a POV-Ray parse error (issue 8.7)", expect="refuse", pov_error=True,
                 **col("color gray 0.7")))
-    add(Variant("col_rgbf_filter", "a transparent pigment (filter 0.5): refused", expect="refuse",
+    add(Variant("col_rgbf_filter", "a transparent pigment (filter 0.5)",
                 **col("color rgbf <0.7, 0.4, 0.9, 0.5>")))
     add(Variant("col_light_color_named", "a light colour named from colors.inc", decl='#include "colors.inc"\n',
                 light="light_source { <-4, 8, -5> color White * 0.9 }"))
