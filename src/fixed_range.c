@@ -17,6 +17,12 @@
  *   chain     sum over levels i < max_trace_level of W^i max(S, |background|)
  *             (W: the largest reflection component; 0 levels past the first
  *             without a reflective material)
+ *   transparency  a transparent material's pass colour and opacity must be
+ *             at most 1 (so the light through any number of them, and each
+ *             surface's share, stay within the opaque bounds); the chain then
+ *             has up to SR_MAX_TRANSMIT more steps, of weight max(W, P), or
+ *             W + P when a material both reflects and passes light (the two
+ *             branches of each node summed; P: the largest pass component)
  *   blur      the mean of the samples, within the largest sample (sr_acc)
  *
  * Each product's bound is rounded up by one step (sr_mul rounds to
@@ -108,7 +114,21 @@ sr_status sr_check_colour_range(const sr_context *ctx, sr_error *err)
             refl = sr_b_max(refl, sr_b_rgb(f->reflection));
             levels = ctx->max_trace_level;
         }
+#if SR_ENABLE_TRANSPARENCY
+        if (m->transparent && (sr_b_rgb(m->pass) > ((sr_bound)1 << SR_FX_FRAC_BITS) ||
+                               sr_b(m->opacity) > ((sr_bound)1 << SR_FX_FRAC_BITS)))
+            sr_note(&w, SR_BOUND_CAP, o->line, 1,
+                    "a transparent pigment whose pigment x filter + transmit or 1 - filter - transmit "
+                    "is outside -1..1");
+#endif
     }
+#if SR_ENABLE_TRANSPARENCY
+    if (ctx->transparent_materials) {
+        sr_bound pass = sr_b(ctx->pass_max);
+        refl = ctx->both_materials ? sr_b_add(refl, pass) : sr_b_max(refl, pass);
+        levels += SR_MAX_TRANSMIT;
+    }
+#endif
     s_max = sr_b_max(s_max, sr_b_rgb(ctx->background));
     for (level = 0; level < levels; level++) {
         chain = sr_b_add(chain, sr_b_mul(weight, s_max));

@@ -369,6 +369,18 @@ else
 fi
 render range-light-too-far.float float "$here/scenes/light_too_far.pov" -W 40 -H 30 && ok "range-light-too-far-float-renders" \
     || bad "range-light-too-far-float-renders" "$(cat "$out/range-light-too-far.float.err")"
+# a transparent pigment brighter than 1: refused at load in fixed point, at its object
+rm -f "$out/range-bright-filter.fixed.ppm"
+render range-bright-filter.fixed fixed "$here/scenes/bright_filter.pov" -W 40 -H 30
+rc=$?
+if [ $rc -eq 2 ] && [ ! -e "$out/range-bright-filter.fixed.ppm" ] &&
+    grep -q "bright_filter.pov:8:1: colours too bright for fixed point: a transparent pigment" "$out/range-bright-filter.fixed.err"; then
+    ok "range-bright-filter-refused"
+else
+    bad "range-bright-filter-refused" "exit $rc: $(cat "$out/range-bright-filter.fixed.err")"
+fi
+render range-bright-filter.float float "$here/scenes/bright_filter.pov" -W 40 -H 30 && ok "range-bright-filter-float-renders" \
+    || bad "range-bright-filter-float-renders" "$(cat "$out/range-bright-filter.float.err")"
 
 # ---- xform: transformed objects (issue 14) ---------------------------------
 # fixed vs float on the transform parity scenes (>= 40 dB); a scene of
