@@ -23,6 +23,8 @@
  *             has up to SR_MAX_TRANSMIT more steps, of weight max(W, P), or
  *             W + P when a material both reflects and passes light (the two
  *             branches of each node summed; P: the largest pass component)
+ *   fog       its colour, filter and transmit within 0..1: the fog then
+ *             blends a colour with its own, never above the larger
  *   blur      the mean of the samples, within the largest sample (sr_acc)
  *
  * Each product's bound is rounded up by one step (sr_mul rounds to
@@ -130,6 +132,15 @@ sr_status sr_check_colour_range(const sr_context *ctx, sr_error *err)
     }
 #endif
     s_max = sr_b_max(s_max, sr_b_rgb(ctx->background));
+#if SR_ENABLE_FOG
+    if (ctx->fog.on) {
+        const sr_fog *fg = &ctx->fog;
+        if (fg->filter < 0 || fg->filter > SR_R(1) || fg->transmit < 0 || fg->transmit > SR_R(1) ||
+            fg->colour.r < 0 || fg->colour.g < 0 || fg->colour.b < 0 || sr_b_rgb(fg->colour) > ((sr_bound)1 << SR_FX_FRAC_BITS))
+            sr_note(&w, SR_BOUND_CAP, fg->line, fg->col, "a fog whose colour, filter or transmit is outside 0..1");
+        s_max = sr_b_max(s_max, sr_b_rgb(fg->colour));
+    }
+#endif
     for (level = 0; level < levels; level++) {
         chain = sr_b_add(chain, sr_b_mul(weight, s_max));
         if (level + 1 < levels)

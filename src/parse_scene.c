@@ -302,6 +302,63 @@ static int sr_parse_background(sr_parser *p)
     return 0;
 }
 
+#if SR_ENABLE_FOG
+/* fog { distance D color C [fog_type 1] } (the word is current): POV-Ray's
+ * constant fog; one per scene. */
+static int sr_parse_fog(sr_parser *p)
+{
+    sr_fog *f = &p->ctx->fog;
+    int line = p->tok.line, col = p->tok.col, have_distance = 0;
+    if (f->on)
+        return sr_fail(p, SR_ERR_UNSUPPORTED, "only one fog is supported", "", "");
+    sr_next(p);
+    SR_TRY(sr_expect_punct(p, '{'));
+    SR_TRY(sr_enter(p));
+    f->colour = sr_rgb3(0, 0, 0);
+    f->filter = f->transmit = 0;
+    while (!sr_is_punct(p, '}')) {
+        if (sr_is_word(p, "distance")) {
+            int dl = p->tok.line, dc = p->tok.col;
+            sr_next(p);
+            SR_TRY(sr_parse_float(p, &f->distance));
+            if (!(f->distance > 0))
+                return sr_fail_at(p, SR_ERR_RANGE, dl, dc, "fog distance must be positive", "", "");
+            have_distance = 1;
+        } else if (sr_is_word(p, "fog_type")) {
+            sr_real t;
+            int tl = p->tok.line, tc = p->tok.col;
+            sr_next(p);
+            SR_TRY(sr_parse_float(p, &t));
+            if (t != SR_R(1))
+                return sr_fail_at(p, SR_ERR_UNSUPPORTED, tl, tc,
+                                  "only fog_type 1 (constant fog) is supported", "", "");
+        } else if (sr_is_word(p, "fog_offset") || sr_is_word(p, "fog_alt") || sr_is_word(p, "turbulence") ||
+                   sr_is_word(p, "up") || sr_is_word(p, "omega") || sr_is_word(p, "lambda") ||
+                   sr_is_word(p, "octaves") || sr_is_word(p, "turb_depth") || sr_is_transform_word(p)) {
+            return sr_fail(p, SR_ERR_UNSUPPORTED,
+                           "ground fog, turbulence and transforms of a fog are not supported "
+                           "(distance, color and fog_type 1 are)", "", "");
+        } else {
+            sr_value c;
+            if (sr_is_word(p, "color") || sr_is_word(p, "colour"))
+                sr_next(p);
+            SR_TRY(sr_parse_colour(p, &c));
+            f->colour = sr_rgb3(c.v[0], c.v[1], c.v[2]);
+            f->filter = c.v[3];
+            f->transmit = c.v[4];
+        }
+    }
+    sr_next(p);
+    sr_leave(p);
+    if (!have_distance)
+        return sr_fail_at(p, SR_ERR_SYNTAX, line, col, "a fog needs a distance", "", "");
+    f->on = 1;
+    f->line = line;
+    f->col = col;
+    return 0;
+}
+#endif
+
 /* ---- camera ------------------------------------------------------------ */
 
 /* camera.c's verdict on an item: its error (already in p->err) fails the parse */
@@ -926,6 +983,13 @@ static int sr_parse_statement(sr_parser *p)
         return sr_parse_global_settings(p);
     if (sr_is_word(p, "background"))
         return sr_parse_background(p);
+    if (sr_is_word(p, "fog")) {
+#if SR_ENABLE_FOG
+        return sr_parse_fog(p);
+#else
+        return sr_fail(p, SR_ERR_UNSUPPORTED, "fog was compiled out (SR_ENABLE_FOG=0)", "", "");
+#endif
+    }
     if (sr_is_word(p, "sky_sphere")) {
 #if SR_ENABLE_PATTERNS
         return sr_parse_sky_sphere(p);

@@ -112,6 +112,18 @@ typedef struct sr_light {
     int line, col;           /* of the light_source keyword, for errors */
 } sr_light;
 
+/* fog { distance D color C } (POV-Ray's constant fog, fog_type 1), on every
+ * ray segment outside a transparent solid: with a = max(e^(-t/D), transmit),
+ * colour = (1 - a) C + a ((1 - filter) + filter C) colour (shade.c). */
+typedef struct sr_fog {
+    int on;
+    sr_real distance;        /* D as written */
+    sr_wide distance_w;      /* D in scene units, wide (normalize.c, like fade_w) */
+    sr_rgb colour;
+    sr_real filter, transmit;
+    int line, col;
+} sr_fog;
+
 typedef struct sr_camera {
     sr_vec3 location, direction, right, up;
     sr_vec3 right_unit, up_unit, dir_unit;
@@ -188,6 +200,7 @@ struct sr_context {
     uint32_t *filters;               /* indices of the objects that filter shadow rays */
     int nfilters;
     sr_real pass_max;                /* the largest max(pass) of any material */
+    sr_fog fog;                      /* fog.on = 0: none */
 };
 
 /* The worker area of w (w->slot < ctx->nworkers, ctx->worker_bytes > 0). */

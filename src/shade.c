@@ -222,6 +222,35 @@ static sr_rgb sr_miss_colour(const sr_context *ctx, sr_vec3 d)
     return ctx->background;
 }
 
+#if SR_ENABLE_FOG
+/* POV-Ray's constant fog over a segment of length t (miss: infinitely
+ * long): what it adds, *add = (1 - a) C, and what it leaves of the colour
+ * behind it, *keep = a ((1 - filter) + filter C), with a = e^(-t/D) but at
+ * least the fog's transmit. Fixed point: t/D is formed only up to 12 (as a
+ * ratio of at most 1, times 12: no overflow however far the hit), past
+ * which e^-x is below Q16.16's step. */
+static void sr_fog_segment(const sr_fog *f, int miss, sr_real t, sr_rgb *add, sr_rgb *keep)
+{
+    sr_real a = 0;
+    if (!miss) {
+#if SR_FIXED
+        sr_wide d = sr_wfrom(t), lim = f->distance_w * 12;
+        if (d < lim)
+            a = sr_pow(SR_R(2.718281828459045), -sr_mul(SR_R(12), sr_wratio(d, lim)));
+#else
+        sr_real x = t / f->distance_w;
+        a = x < SR_R(700) ? sr_pow(SR_R(2.718281828459045), -x) : 0;
+#endif
+    }
+    if (a < f->transmit)
+        a = f->transmit;
+    *add = sr_rgb_scale(f->colour, SR_R(1) - a);
+    *keep = sr_rgb3(sr_mul(a, SR_R(1) - f->filter + sr_mul(f->filter, f->colour.r)),
+                    sr_mul(a, SR_R(1) - f->filter + sr_mul(f->filter, f->colour.g)),
+                    sr_mul(a, SR_R(1) - f->filter + sr_mul(f->filter, f->colour.b)));
+}
+#endif
+
 #if SR_ENABLE_TRANSPARENCY
 /* Where a ray continued through o at p (seen from outside or not) may meet
  * o again: a convex solid entered, or any other non-flat shape; never a
@@ -240,7 +269,7 @@ static int sr_transmit_skip(const sr_object *o, int obj, int outside)
  * them left), walked as a loop. Only a surface that both reflects and
  * passes light branches: its continued ray recurses, at most t_left deep. */
 static sr_rgb sr_trace_path(const sr_context *ctx, sr_worker *w, const sr_ray *start, const sr_sample_key *key,
-                            int level, int t_left, sr_real path_weight, int skip)
+                            int level, int t_left, sr_real path_weight, int skip, int inside)
 {
     sr_rgb total = sr_rgb3(0, 0, 0);
     sr_rgb weight = sr_rgb3(SR_R(1), SR_R(1), SR_R(1));
@@ -252,6 +281,7 @@ static sr_rgb sr_trace_path(const sr_context *ctx, sr_worker *w, const sr_ray *s
     sr_ray r = *start;
     sr_sample_key k = *key;
     (void)t_left;
+    (void)inside;
     /* Reflection without refraction is a chain, not a tree: walk it with a
      * running weight instead of recursing. The primary ray is level 1; a
      * ray whose parent is at max_trace_level is not traced (black). */
@@ -265,7 +295,18 @@ static sr_rgb sr_trace_path(const sr_context *ctx, sr_worker *w, const sr_ray *s
 #if SR_FIXED
         int far;
 #endif
-        if (!sr_scene_nearest(ctx, &r, skip, &hit)) {
+        int found = sr_scene_nearest(ctx, &r, skip, &hit);
+#if SR_ENABLE_FOG
+        /* fog on this segment, except inside a transparent solid (POV-Ray:
+         * only "hollow" rays see fog, and objects are not hollow) */
+        if (ctx->fog.on && !inside) {
+            sr_rgb add, keep;
+            sr_fog_segment(&ctx->fog, !found, found ? hit.t : 0, &add, &keep);
+            total = sr_rgb_add(total, sr_rgb_mul(weight, add));
+            weight = sr_rgb_mul(weight, keep);
+        }
+#endif
+        if (!found) {
             total = sr_rgb_add(total, sr_rgb_mul(weight, sr_miss_colour(ctx, r.d)));
             break;
         }
@@ -332,6 +373,8 @@ static sr_rgb sr_trace_path(const sr_context *ctx, sr_worker *w, const sr_ray *s
             sr_mul(ray_weight, sr_rgb_maxc(m->pass)) >= ctx->adc_bailout) {
             sr_ray tr;
             int tskip = sr_transmit_skip(o, hit.obj, outside);
+            /* into a convex solid, or out of one (fog: none inside) */
+            int tinside = !sr_object_convex_solid(o) ? inside : outside ? inside + 1 : (inside ? inside - 1 : 0);
             tr.o = p;
             tr.d = r.d;
             if (ctx->needs_inv_d)
@@ -346,13 +389,14 @@ static sr_rgb sr_trace_path(const sr_context *ctx, sr_worker *w, const sr_ray *s
                 /* both: the continued ray is a branch of its own */
                 total = sr_rgb_add(total, sr_rgb_mul(sr_rgb_mul(weight, m->pass),
                                    sr_trace_path(ctx, w, &tr, &k, level, t_left - 1,
-                                                 sr_mul(ray_weight, sr_rgb_maxc(m->pass)), tskip)));
+                                                 sr_mul(ray_weight, sr_rgb_maxc(m->pass)), tskip, tinside)));
             } else {
                 weight = sr_rgb_mul(weight, m->pass);
                 ray_weight = sr_mul(ray_weight, sr_rgb_maxc(m->pass));
                 t_left--;
                 r = tr;
                 skip = tskip;
+                inside = tinside;
                 continue;
             }
         }
@@ -397,5 +441,5 @@ sr_rgb sr_trace(const sr_context *ctx, sr_worker *w, const sr_ray *primary, cons
     /* 1/d per axis (three divisions) only where a box or the BVH reads it */
     if (ctx->needs_inv_d)
         sr_ray_init(&r, r.o, r.d);
-    return sr_trace_path(ctx, w, &r, key, 1, SR_MAX_TRANSMIT, SR_R(1), -1);
+    return sr_trace_path(ctx, w, &r, key, 1, SR_MAX_TRANSMIT, SR_R(1), -1, 0);
 }

@@ -45,6 +45,9 @@
                                      rgbft, colors.inc's Clear): rays and shadow rays
                                      pass through, without refraction */
 #endif
+#ifndef SR_ENABLE_FOG
+#define SR_ENABLE_FOG 1           /* fog { distance color } (constant fog, fog_type 1) */
+#endif
 #ifndef SR_ENABLE_DEFAULT
 #define SR_ENABLE_DEFAULT 1       /* #default { pigment finish texture } */
 #endif

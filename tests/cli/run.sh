@@ -2009,6 +2009,37 @@ c_optics_adaptive_refused() {   # adaptive area light + transparency: refused at
         { fail_ "got: $(first_line "$d/err")"; return 1; }
 }
 
+fog_error_case() {   # DIR FOG WANT: the fog statement on line 3 is refused with WANT
+    local d=$1
+    printf 'camera { location <0, 1, -4> look_at 0 }\nlight_source { <2, 4, -3> rgb 1 }\n%s\nsphere { 0, 1 pigment { rgb 1 } }\n' "$2" > "$d/f.pov"
+    sr "$d/out" "$d/err" -q -o "$d/f.ppm" "$d/f.pov"
+    expect_clean_failure "$d/err" || return 1
+    [[ ! -e "$d/f.ppm" ]] || { fail_ "a refused fog wrote $d/f.ppm"; return 1; }
+    grep -qE "^scanray: $d/f.pov:$3" "$d/err" || { fail_ "got: $(first_line "$d/err")"; return 1; }
+}
+c_fog_without_distance() { fog_error_case "$1" "fog { color rgb 0.5 }" "3:1: a fog needs a distance"; }
+c_fog_distance_zero() { fog_error_case "$1" "fog { distance 0 color rgb 0.5 }" "3:7: fog distance must be positive"; }
+c_fog_ground_refused() { fog_error_case "$1" "fog { distance 5 fog_type 2 color rgb 0.5 }" "3:18: only fog_type 1"; }
+c_fog_twice_refused() { fog_error_case "$1" "fog { distance 5 } fog { distance 3 }" "3:20: only one fog"; }
+c_fog_compile_refused() {   # the blob has no fog: refused at it
+    local d=$1
+    printf 'camera { location <0, 1, -4> look_at 0 }\nlight_source { <2, 4, -3> rgb 1 }\nfog { distance 5 color rgb 0.5 }\nsphere { 0, 1 pigment { rgb 1 } }\n' > "$d/f.pov"
+    sr "$d/out" "$d/err" -q --compile -o "$d/f.blob" "$d/f.pov"
+    expect_clean_failure "$d/err" || return 1
+    [[ ! -e "$d/f.blob" ]] || { fail_ "--compile wrote $d/f.blob"; return 1; }
+    grep -qE "^scanray: $d/f.pov:3:1: compiled scenes cannot hold a fog" "$d/err" || { fail_ "got: $(first_line "$d/err")"; return 1; }
+}
+c_fog_changes_the_picture() {   # the same scene with and without fog: not the same bytes, no more rays
+    local d=$1 a b
+    printf 'camera { location <0, 1, -4> look_at 0 }\nlight_source { <2, 4, -3> rgb 1 }\nsphere { 0, 1 pigment { rgb 1 } }\n' > "$d/a.pov"
+    sed '2a fog { distance 3 color rgb <0.5, 0.6, 0.7> }' "$d/a.pov" > "$d/b.pov"
+    sr "$d/a.ppm" "$d/a.err" -q -W 32 -H 24 --stats "$d/a.pov"; expect_rc 0 "$d/a.err" || return 1
+    sr "$d/b.ppm" "$d/b.err" -q -W 32 -H 24 --stats "$d/b.pov"; expect_rc 0 "$d/b.err" || return 1
+    ! cmp -s "$d/a.ppm" "$d/b.ppm" || { fail_ "the fog changed nothing"; return 1; }
+    a=$(stat_of "$d/a.err" worst_rays); b=$(stat_of "$d/b.err" worst_rays)
+    [[ "$a" == "$b" ]] || { fail_ "worst_rays $a without fog, $b with it"; return 1; }
+}
+
 # ---- run ----------------------------------------------------------------------------
 
 pass=0

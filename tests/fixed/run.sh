@@ -4,7 +4,7 @@
 #   - fixed vs float on every bundled scene (>= 40 dB, >= 38 dB with focal blur)
 #   - fixed vs float on the area-light parity scenes, tests/parity/area (>= 40 dB)
 #   - fixed vs float on tests/parity/directives/functions.pov (>= 40 dB)
-#   - fixed vs float on tests/parity/optics (transparency, clock; >= 40 dB)
+#   - fixed vs float on tests/parity/optics (transparency, clock, fog; >= 40 dB)
 #   - fixed vs float on tests/parity/patterns (>= 45 dB, 33 with a far plane);
 #     a pattern fixed point cannot evaluate is refused at load
 #   - range: the balls scene scaled x100 and x0.01 (fixed within 35 dB of float)

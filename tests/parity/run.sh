@@ -299,7 +299,8 @@ done
 
 # ---- optics: filter, transmit (and colors.inc's Clear), a coloured soft
 # shadow under an area light, nested transparency past max_trace_level, the
-# clock's single-frame values -- tests/parity/optics, each >= 60 dB (issue
+# clock's single-frame values, constant fog (with filter and transmit) --
+# tests/parity/optics, each >= 60 dB (issue
 # 14's bar). Names are optics_<file>.
 MIN_OPTICS=60
 for scene in "$here"/optics/*.pov; do

@@ -182,11 +182,12 @@ else
     done
 fi
 fi
-# SR_ENABLE_TRANSPARENCY=0: every transparent scene of tests/parity/optics is
-# refused at a line:col with "compiled out"; the clock scene still renders.
-tag=transparency0
+# SR_ENABLE_TRANSPARENCY=0 and SR_ENABLE_FOG=0 (one build): every transparent
+# or foggy scene of tests/parity/optics is refused at a line:col with
+# "compiled out"; the clock scene still renders.
+tag=transparency0-fog0
 if [[ "${VARIANTS_PARSER_ONLY:-0}" == 1 ]]; then :
-elif ! make -s -C "$root" O="$out/$tag" WERROR=1 SR_CONFIG_FLAGS="-DSR_ENABLE_TRANSPARENCY=0" \
+elif ! make -s -C "$root" O="$out/$tag" WERROR=1 SR_CONFIG_FLAGS="-DSR_ENABLE_TRANSPARENCY=0 -DSR_ENABLE_FOG=0" \
         "$out/$tag/host/scanray" > "$out/$tag.build.log" 2>&1; then
     bad "$tag: does not build with -Werror (see $out/$tag.build.log)"
     sed -n '1,20p' "$out/$tag.build.log"
@@ -200,7 +201,7 @@ else
         rc=$?
         if [[ $name == clock ]]; then
             if (( rc == 0 )); then ok; else bad "$tag $name: exit $rc: $(head -c 300 "$out/err.txt")"; fi
-        elif (( rc == 2 )) && grep -qE "$name\.pov:[1-9][0-9]*:[1-9][0-9]*: .*compiled out \(SR_ENABLE_TRANSPARENCY=0\)" \
+        elif (( rc == 2 )) && grep -qE "$name\.pov:[1-9][0-9]*:[1-9][0-9]*: .*compiled out \(SR_ENABLE_(TRANSPARENCY|FOG)=0\)" \
                 "$out/err.txt" && [[ ! -e "$out/$tag.$name.ppm" ]]; then
             ok
         else
