@@ -232,7 +232,8 @@ static sr_work sr_plan_work(const sr_context *ctx)
     refl = (uint64_t)(d - 1);
     k.transmitted = 0;
 #if SR_ENABLE_TRANSPARENCY
-    if (ctx->transparent_materials) {
+    /* a surface at max_trace_level passes no ray on: with 1 level, none */
+    if (ctx->transparent_materials && ctx->max_trace_level > 1) {
         sr_plan_path(ctx, d, sr_plan_transmissions(ctx), &refl, &tr);
         k.transmitted = sr_sat_mul64(p, tr);
     }
@@ -637,6 +638,20 @@ sr_status sr_plan_worst_case(sr_context *ctx, sr_error *err)
         }
     }
     least = sr_sat_mul64(1u + (uint64_t)np, px);   /* 1 sample, 1 level, point lights */
+#if SR_ENABLE_TRANSPARENCY
+    if (ctx->transparent_materials) {
+        /* transmissions are no knob: at the least settings (the depth knob
+         * lowers max_trace_level only while a reflection chain is left) a
+         * path still passes the transparent surfaces its level allows */
+        int m = ctx->max_trace_level, d;
+        uint64_t r0, tr = 0;
+        while ((d = sr_plan_segments(ctx, m, 0)) > 1)
+            m = d - 1;
+        if (m > 1)
+            sr_plan_path(ctx, 1, sr_plan_transmissions(ctx), &r0, &tr);
+        least = sr_sat_mul64(sr_sat_mul64(1u + (uint64_t)np, sr_sat_add(1u, tr)), px);
+    }
+#endif
     pl->least_rays = least < pl->worst_rays ? least : pl->worst_rays;
     pl->budget_blur = sr_plan_blur(ctx);
     pl->budget_depth = ctx->max_trace_level;
