@@ -390,12 +390,12 @@ sr_status sr_compile(void *mem, size_t mem_size, const sr_config *cfg, const cha
             }
     }
 #if SR_ENABLE_FOG
-    if (st == SR_OK && ctx->fog.on) {
+    if (st == SR_OK && ctx->fog) {
         st = (sr_set_error)(err, SR_ERR_UNSUPPORTED, file,
                             SR_MSG("compiled scenes cannot hold a fog: render the scene's text"), 0);
         if (err) {
-            err->line = ctx->fog.line;
-            err->col = ctx->fog.col;
+            err->line = ctx->fog->line;
+            err->col = ctx->fog->col;
         }
     }
 #endif

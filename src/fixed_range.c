@@ -133,8 +133,8 @@ sr_status sr_check_colour_range(const sr_context *ctx, sr_error *err)
 #endif
     s_max = sr_b_max(s_max, sr_b_rgb(ctx->background));
 #if SR_ENABLE_FOG
-    if (ctx->fog.on) {
-        const sr_fog *fg = &ctx->fog;
+    if (ctx->fog) {
+        const sr_fog *fg = ctx->fog;
         if (fg->filter < 0 || fg->filter > SR_R(1) || fg->transmit < 0 || fg->transmit > SR_R(1) ||
             fg->colour.r < 0 || fg->colour.g < 0 || fg->colour.b < 0 || sr_b_rgb(fg->colour) > ((sr_bound)1 << SR_FX_FRAC_BITS))
             sr_note(&w, SR_BOUND_CAP, fg->line, fg->col, "a fog whose colour, filter or transmit is outside 0..1");

@@ -305,7 +305,8 @@ sr_status sr_scene_normalize(sr_context *ctx, sr_error *err)
         sr_light *l = &ctx->lights[i];
         l->fade_w = (sr_wide)l->fade_distance << (SR_FX_FRAC_BITS + k);
     }
-    ctx->fog.distance_w = (sr_wide)ctx->fog.distance << (SR_FX_FRAC_BITS + k);
+    if (ctx->fog)
+        ctx->fog->distance_w = (sr_wide)ctx->fog->distance << (SR_FX_FRAC_BITS + k);
     if (k == 0) {                /* transformed objects are normalized even so */
         for (i = 0; i < ctx->nobjects; i++) {
             sr_object *o = &ctx->objects[i];
@@ -342,7 +343,8 @@ sr_status sr_scene_normalize(sr_context *ctx, sr_error *err)
     ctx->scale_log2 = 0;
     for (i = 0; i < ctx->nlights; i++)
         ctx->lights[i].fade_w = ctx->lights[i].fade_distance;
-    ctx->fog.distance_w = ctx->fog.distance;
+    if (ctx->fog)
+        ctx->fog->distance_w = ctx->fog->distance;
     (void)err;
     return SR_OK;
 }

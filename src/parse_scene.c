@@ -307,10 +307,13 @@ static int sr_parse_background(sr_parser *p)
  * constant fog; one per scene. */
 static int sr_parse_fog(sr_parser *p)
 {
-    sr_fog *f = &p->ctx->fog;
+    sr_fog *f = p->ctx->fog;
     int line = p->tok.line, col = p->tok.col, have_distance = 0;
-    if (f->on)
+    if (f)
         return sr_fail(p, SR_ERR_UNSUPPORTED, "only one fog is supported", "", "");
+    f = (sr_fog *)sr_arena_alloc(&p->ctx->arena, sizeof *f);
+    if (!f)
+        return sr_fail(p, SR_ERR_NOMEM, "memory block too small for the scene", "", "");
     sr_next(p);
     SR_TRY(sr_expect_punct(p, '{'));
     SR_TRY(sr_enter(p));
@@ -355,6 +358,7 @@ static int sr_parse_fog(sr_parser *p)
     f->on = 1;
     f->line = line;
     f->col = col;
+    p->ctx->fog = f;
     return 0;
 }
 #endif

@@ -200,7 +200,8 @@ struct sr_context {
     uint32_t *filters;               /* indices of the objects that filter shadow rays */
     int nfilters;
     sr_real pass_max;                /* the largest max(pass) of any material */
-    sr_fog fog;                      /* fog.on = 0: none */
+    sr_fog *fog;                     /* NULL: none (in the block: a scene without
+                                        one pays a pointer) */
 };
 
 /* The worker area of w (w->slot < ctx->nworkers, ctx->worker_bytes > 0). */

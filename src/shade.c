@@ -299,9 +299,9 @@ static sr_rgb sr_trace_path(const sr_context *ctx, sr_worker *w, const sr_ray *s
 #if SR_ENABLE_FOG
         /* fog on this segment, except inside a transparent solid (POV-Ray:
          * only "hollow" rays see fog, and objects are not hollow) */
-        if (ctx->fog.on && !inside) {
+        if (ctx->fog && !inside) {
             sr_rgb add, keep;
-            sr_fog_segment(&ctx->fog, !found, found ? hit.t : 0, &add, &keep);
+            sr_fog_segment(ctx->fog, !found, found ? hit.t : 0, &add, &keep);
             total = sr_rgb_add(total, sr_rgb_mul(weight, add));
             weight = sr_rgb_mul(weight, keep);
         }

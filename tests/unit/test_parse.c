@@ -333,9 +333,9 @@ static void test_colors_inc(void **state)
     ASSERT_RGB(colour_of("#include \"colors.inc\"\n#declare Red = rgb <0,0.25,0>;", "Red"), 0, 0.25, 0, 0);
     /* without the #include the names are not defined */
     expect_err("background { color Red }", SR_ERR_SYNTAX, 1, 20, "undeclared identifier 'Red'");
-    /* Clear is rgbf 1: transparent, outside the subset in a pigment */
-    expect_err("#include \"colors.inc\"\nsphere { 0, 1 pigment { color Clear } }", SR_ERR_UNSUPPORTED, 0, 0,
-               "transparent");
+    /* Clear is rgbf 1: a clear pigment (transparency.c) */
+    ok("#include \"colors.inc\"\nsphere { 0, 1 pigment { color Clear } }");
+    SR_ASSERT_NEAR(ctx->materials[0].filter, 1, 0);
 }
 
 /* The built-in table (packed for small boards, src/colors_inc.c) holds, bit
@@ -904,12 +904,18 @@ static void test_scale_and_transparency(void **state)
     expect_err("box { 0, 1 scale x }", SR_ERR_RANGE, 1, 18, "scale by zero");
     ok("sphere { 0, 1 scale <2,2,2> }");
     SR_ASSERT_NEAR(ctx->objects[0].g.sphere.radius, 2, 0);
-    expect_err("sphere { 0, 1 pigment { color rgbf <1,0,0,0.5> } }", SR_ERR_UNSUPPORTED, 0, 0, "transparent");
-    expect_err("sphere { 0, 1 pigment { color rgbt <1,0,0,0.5> } }", SR_ERR_UNSUPPORTED, 0, 0, "transparent");
-    expect_err("sphere { 0, 1 pigment { color red 1 filter 0.5 } }", SR_ERR_UNSUPPORTED, 0, 0, "transparent");
-    expect_err("sphere { 0, 1 pigment { color red 1 transmit 0.2 } }", SR_ERR_UNSUPPORTED, 0, 0, "transparent");
-    expect_err("sphere { 0, 1 pigment { rgbf 0.5 } }", SR_ERR_UNSUPPORTED, 0, 0, "transparent");
-    expect_err("sphere { 0, 1 texture { pigment { rgbft <1,1,1,0,0.5> } } }", SR_ERR_UNSUPPORTED, 0, 0, "transparent");
+    /* transparency (transparency.c): the plain pigment keeps its filter and transmit */
+    ok("sphere { 0, 1 pigment { color rgbf <1,0,0,0.5> } }");
+    SR_ASSERT_NEAR(ctx->materials[0].filter, 0.5, 0);
+    SR_ASSERT_NEAR(ctx->materials[0].transmit, 0, 0);
+    assert_true(ctx->materials[0].transparent);
+    ok("sphere { 0, 1 pigment { color red 1 transmit 0.2 } }");
+    SR_ASSERT_NEAR(ctx->materials[0].transmit, 0.2, 1e-7);
+    SR_ASSERT_NEAR(ctx->materials[0].opacity, 0.8, 1e-6);
+    ok("sphere { 0, 1 texture { pigment { rgbft <1,1,1,0,0.5> } } }");
+    SR_ASSERT_NEAR(ctx->materials[0].transmit, 0.5, 0);
+    ok("sphere { 0, 1 pigment { rgb 1 } }");
+    assert_false(ctx->materials[0].transparent);
 }
 
 /* Errors found after a construct was read point into the construct, not at
@@ -921,9 +927,8 @@ static void test_scale_and_transparency(void **state)
 static void test_late_error_positions(void **state)
 {
     (void)state;
-    expect_err("sphere { 0, 1\n  pigment { color rgbf <1,0,0,0.5> }\n\n}", SR_ERR_UNSUPPORTED, 2, 0, "transparent");
-    expect_err("sphere { 0, 1\n  texture { pigment { rgbt <1,0,0,0.5> } }\n\n}", SR_ERR_UNSUPPORTED, 2, 0,
-               "transparent");
+    expect_err("sphere { 0, 1\n  texture { pigment { rgb 1 } }\n  texture { pigment { rgbt <1,0,0,0.5> } }\n\n}",
+               SR_ERR_UNSUPPORTED, 3, 0, "transparent texture layered");
     expect_err("sphere { 0, 1e14\n  scale 1e14\n\n}", SR_ERR_RANGE, 0, 0, "out of range");
     assert_true(err.line == 1 || err.line == 2);
     expect_err("\n\nlight_source { <0,10,0> color rgb 1 area_light x, z, 130, 2 adaptive 0 }", SR_ERR_LIMIT, 3, 0,
@@ -1356,7 +1361,7 @@ static void test_layered_textures(void **state)
     SR_ASSERT_NEAR(m->finish.phong, 1, 0);
     /* a transparent layer would show the one below: refused, never merged */
     expect_err("sphere { 0, 1 texture { pigment { rgb 1 } } texture { pigment { rgbt <0,1,0,0.5> } } }",
-               SR_ERR_UNSUPPORTED, 1, 45, "transparent pigments");
+               SR_ERR_UNSUPPORTED, 1, 45, "transparent texture layered over another");
 }
 
 /* Issue 9: the #declare table is sized from the scene, so a few hundred
