@@ -4,6 +4,7 @@
 #include "bvh.h"
 #include "fixed_range.h"
 #include "light.h"
+#include "transparency.h"
 #include "normalize.h"
 #include "parse.h"
 #include "scene_blob.h"
@@ -121,6 +122,10 @@ static sr_status sr_prepare_objects(sr_context *ctx, sr_error *err)
         if (m->reflective)
             ctx->plan.reflective_objects++;
     }
+#if SR_ENABLE_TRANSPARENCY
+    if (sr_transparency_prepare(ctx) < 0)
+        return SR_ERR_NOMEM;
+#endif
     ctx->planes = (uint32_t *)sr_arena_alloc(&ctx->arena, sizeof(uint32_t) * (size_t)(np + 1));
     ctx->bounded = (uint32_t *)sr_arena_alloc(&ctx->arena, sizeof(uint32_t) * (size_t)(nb + 1));
     if (!ctx->planes || !ctx->bounded)
@@ -357,6 +362,35 @@ sr_status sr_compile(void *mem, size_t mem_size, const sr_config *cfg, const cha
             }
         }
     }
+#if SR_ENABLE_FOG
+    if (st == SR_OK && ctx->fog) {
+        st = (sr_set_error)(err, SR_ERR_UNSUPPORTED, file,
+                            SR_MSG("compiled scenes cannot hold a fog: render the scene's text"), 0);
+        if (err) {
+            err->line = ctx->fog->line;
+            err->col = ctx->fog->col;
+        }
+    }
+#endif
+#if SR_ENABLE_TRANSPARENCY
+    if (st == SR_OK) {
+        /* the blob format has no filter or transmit: refused, not made opaque */
+        int i;
+        for (i = 0; i < ctx->nobjects; i++) {
+            const sr_material *m = &ctx->materials[ctx->objects[i].material];
+            if (!m->pattern && (m->filter != 0 || m->transmit != 0)) {
+                st = (sr_set_error)(err, SR_ERR_UNSUPPORTED, file,
+                                    SR_MSG("compiled scenes cannot hold transparent pigments (filter, "
+                                           "transmit): render the scene's text"), 0);
+                if (err) {
+                    err->line = ctx->objects[i].line;
+                    err->col = 1;
+                }
+                break;
+            }
+        }
+    }
+#endif
     if (st == SR_OK) {
         /* the scene as parsed, before sr_scene_prepare changes it */
         uint32_t *scratch = (uint32_t *)sr_arena_alloc(&ctx->arena, sizeof(uint32_t) * (3u * (size_t)ctx->nobjects + 1u));

@@ -17,6 +17,14 @@
  *   chain     sum over levels i < max_trace_level of W^i max(S, |background|)
  *             (W: the largest reflection component; 0 levels past the first
  *             without a reflective material)
+ *   transparency  a transparent material's pass colour and opacity must be
+ *             at most 1 (so the light through any number of them, and each
+ *             surface's share, stay within the opaque bounds); the chain then
+ *             has up to SR_MAX_TRANSMIT more steps, of weight max(W, P), or
+ *             W + P when a material both reflects and passes light (the two
+ *             branches of each node summed; P: the largest pass component)
+ *   fog       its colour, filter and transmit within 0..1: the fog then
+ *             blends a colour with its own, never above the larger
  *   blur      the mean of the samples, within the largest sample (sr_acc)
  *
  * Each product's bound is rounded up by one step (sr_mul rounds to
@@ -108,8 +116,31 @@ sr_status sr_check_colour_range(const sr_context *ctx, sr_error *err)
             refl = sr_b_max(refl, sr_b_rgb(f->reflection));
             levels = ctx->max_trace_level;
         }
+#if SR_ENABLE_TRANSPARENCY
+        if (m->transparent && (sr_b_rgb(m->pass) > ((sr_bound)1 << SR_FX_FRAC_BITS) ||
+                               sr_b(m->opacity) > ((sr_bound)1 << SR_FX_FRAC_BITS)))
+            sr_note(&w, SR_BOUND_CAP, o->line, 1,
+                    "a transparent pigment whose pigment x filter + transmit or 1 - filter - transmit "
+                    "is outside -1..1");
+#endif
     }
+#if SR_ENABLE_TRANSPARENCY
+    if (ctx->transparent_materials) {
+        sr_bound pass = sr_b(ctx->pass_max);
+        refl = ctx->both_materials ? sr_b_add(refl, pass) : sr_b_max(refl, pass);
+        levels += SR_MAX_TRANSMIT;
+    }
+#endif
     s_max = sr_b_max(s_max, sr_b_rgb(ctx->background));
+#if SR_ENABLE_FOG
+    if (ctx->fog) {
+        const sr_fog *fg = ctx->fog;
+        if (fg->filter < 0 || fg->filter > SR_R(1) || fg->transmit < 0 || fg->transmit > SR_R(1) ||
+            fg->colour.r < 0 || fg->colour.g < 0 || fg->colour.b < 0 || sr_b_rgb(fg->colour) > ((sr_bound)1 << SR_FX_FRAC_BITS))
+            sr_note(&w, SR_BOUND_CAP, fg->line, fg->col, "a fog whose colour, filter or transmit is outside 0..1");
+        s_max = sr_b_max(s_max, sr_b_rgb(fg->colour));
+    }
+#endif
     for (level = 0; level < levels; level++) {
         chain = sr_b_add(chain, sr_b_mul(weight, s_max));
         if (level + 1 < levels)

@@ -131,9 +131,10 @@ typedef struct sr_obj_node {
     sr_xf *xf;               /* NULL, or obj is transformed by *xf (parse_transform.c) */
     uint8_t own_pattern;     /* mat.pattern is this object's copy (its transforms move it) */
     uint8_t inverse;         /* inverse: inside out (only CSG's intersection would ask) */
+    uint8_t textured;        /* a texture { } block was read: a transparent one over it is refused */
     int tex_owner;           /* whose texture it has: -1 its own, 0 none yet (a group's
                                 texture goes to it), n > 0 that of group n (parse_csg.c);
-                                the three fill what was own_pattern's int and padding:
+                                the four fill what was own_pattern's int and padding:
                                 a scene without CSG keeps its memory_used */
 } sr_obj_node;
 
@@ -191,6 +192,8 @@ typedef struct sr_parser {
     int has_assumed_gamma;
     const uint16_t *noise_hash;      /* the noise patterns' hash, built at the first one */
     int noise_generator;             /* global_settings' noise_generator; 0: POV-Ray's 2 */
+    sr_real clock;           /* cfg.clock's value (0 without one), and whether */
+    int clock_on;            /* it was given: POV-Ray's clock and clock_on */
     sr_obj_node *obj_head, *obj_tail;
     int nobjects;
     int ngroups;             /* union/merge/object groups so far: their ids (parse_csg.c;

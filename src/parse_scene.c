@@ -313,6 +313,67 @@ static int sr_parse_background(sr_parser *p)
     return 0;
 }
 
+#if SR_ENABLE_FOG
+/* fog { distance D color C [fog_type 1] } (the word is current): POV-Ray's
+ * constant fog; one per scene. */
+static int sr_parse_fog(sr_parser *p)
+{
+    sr_fog *f = p->ctx->fog;
+    int line = p->tok.line, col = p->tok.col, have_distance = 0;
+    if (f)
+        return sr_fail(p, SR_ERR_UNSUPPORTED, "only one fog is supported", "", "");
+    f = (sr_fog *)sr_arena_alloc(&p->ctx->arena, sizeof *f);
+    if (!f)
+        return sr_fail(p, SR_ERR_NOMEM, "memory block too small for the scene", "", "");
+    sr_next(p);
+    SR_TRY(sr_expect_punct(p, '{'));
+    SR_TRY(sr_enter(p));
+    f->colour = sr_rgb3(0, 0, 0);
+    f->filter = f->transmit = 0;
+    while (!sr_is_punct(p, '}')) {
+        if (sr_is_word(p, "distance")) {
+            int dl = p->tok.line, dc = p->tok.col;
+            sr_next(p);
+            SR_TRY(sr_parse_float(p, &f->distance));
+            if (!(f->distance > 0))
+                return sr_fail_at(p, SR_ERR_RANGE, dl, dc, "fog distance must be positive", "", "");
+            have_distance = 1;
+        } else if (sr_is_word(p, "fog_type")) {
+            sr_real t;
+            int tl = p->tok.line, tc = p->tok.col;
+            sr_next(p);
+            SR_TRY(sr_parse_float(p, &t));
+            if (t != SR_R(1))
+                return sr_fail_at(p, SR_ERR_UNSUPPORTED, tl, tc,
+                                  "only fog_type 1 (constant fog) is supported", "", "");
+        } else if (sr_is_word(p, "fog_offset") || sr_is_word(p, "fog_alt") || sr_is_word(p, "turbulence") ||
+                   sr_is_word(p, "up") || sr_is_word(p, "omega") || sr_is_word(p, "lambda") ||
+                   sr_is_word(p, "octaves") || sr_is_word(p, "turb_depth") || sr_is_transform_word(p)) {
+            return sr_fail(p, SR_ERR_UNSUPPORTED,
+                           "ground fog, turbulence and transforms of a fog are not supported "
+                           "(distance, color and fog_type 1 are)", "", "");
+        } else {
+            sr_value c;
+            if (sr_is_word(p, "color") || sr_is_word(p, "colour"))
+                sr_next(p);
+            SR_TRY(sr_parse_colour(p, &c));
+            f->colour = sr_rgb3(c.v[0], c.v[1], c.v[2]);
+            f->filter = c.v[3];
+            f->transmit = c.v[4];
+        }
+    }
+    sr_next(p);
+    sr_leave(p);
+    if (!have_distance)
+        return sr_fail_at(p, SR_ERR_SYNTAX, line, col, "a fog needs a distance", "", "");
+    f->on = 1;
+    f->line = line;
+    f->col = col;
+    p->ctx->fog = f;
+    return 0;
+}
+#endif
+
 /* ---- camera ------------------------------------------------------------ */
 
 /* camera.c's verdict on an item: its error (already in p->err) fails the parse */
@@ -711,10 +772,21 @@ static int sr_parse_object_colour(sr_parser *p, sr_obj_node *n, sr_real pig[5], 
         SR_TRY(sr_parse_pigment_block(p, pig, &n->mat.pattern));
     n->own_pattern = 0;      /* shared with its declaration until a transform moves it */
     n->mat.pigment = sr_rgb3(pig[0], pig[1], pig[2]);
-    if (pig[3] != 0 || pig[4] != 0)
-        return sr_fail_at(p, SR_ERR_UNSUPPORTED, p->item_line, p->item_col,
-                          "transparent pigments (filter, transmit) are not supported", "", "");
+    n->mat.filter = n->mat.transmit = 0;
+    if (n->mat.pattern || (pig[3] == 0 && pig[4] == 0))
+        return 0;
+#if SR_ENABLE_TRANSPARENCY
+    /* a plain pigment's filter and transmit (transparency.c); a later
+     * texture { } is a layer over this one, which an opaque layer hides
+     * and a transparent one would not */
+    n->mat.filter = pig[3];
+    n->mat.transmit = pig[4];
     return 0;
+#else
+    return sr_fail_at(p, SR_ERR_UNSUPPORTED, p->item_line, p->item_col,
+                      "transparent pigments (filter, transmit) were compiled out (SR_ENABLE_TRANSPARENCY=0)",
+                      "", "");
+#endif
 }
 
 #if SR_ENABLE_PATTERNS
@@ -789,7 +861,8 @@ int sr_parse_object_modifier(sr_parser *p, sr_obj_node *n)
             pig[0] = n->mat.pigment.r;
             pig[1] = n->mat.pigment.g;
             pig[2] = n->mat.pigment.b;
-            pig[3] = pig[4] = 0;
+            pig[3] = n->mat.filter;
+            pig[4] = n->mat.transmit;
             SR_TRY(sr_parse_object_colour(p, n, pig, 0));
         } else if (sr_is_word(p, "finish")) {
             sr_next(p);
@@ -805,6 +878,11 @@ int sr_parse_object_modifier(sr_parser *p, sr_obj_node *n)
             sr_start_pigment(p, pig, &n->mat.pattern);
             sr_start_finish(p, &n->mat.finish);
             SR_TRY(sr_parse_object_colour(p, n, pig, 1));
+            if (n->textured && (n->mat.filter != 0 || n->mat.transmit != 0))
+                return sr_fail_at(p, SR_ERR_UNSUPPORTED, p->item_line, p->item_col,
+                                  "a transparent texture layered over another is not supported "
+                                  "(only the top layer is shown)", "", "");
+            n->textured = 1;
         } else if (sr_is_transform_word(p)) {
             int kind;
             sr_vec3 arg;
@@ -853,6 +931,8 @@ static int sr_parse_object(sr_parser *p, sr_obj_type type)
         sr_real pig[5];
         sr_start_pigment(p, pig, &n->mat.pattern);
         n->mat.pigment = sr_rgb3(pig[0], pig[1], pig[2]);
+        n->mat.filter = n->mat.pattern ? 0 : pig[3];
+        n->mat.transmit = n->mat.pattern ? 0 : pig[4];
     }
     sr_start_finish(p, &n->mat.finish);
     sr_next(p);
@@ -958,6 +1038,13 @@ static int sr_parse_statement(sr_parser *p)
         return sr_parse_global_settings(p);
     if (sr_is_word(p, "background"))
         return sr_parse_background(p);
+    if (sr_is_word(p, "fog")) {
+#if SR_ENABLE_FOG
+        return sr_parse_fog(p);
+#else
+        return sr_fail(p, SR_ERR_UNSUPPORTED, "fog was compiled out (SR_ENABLE_FOG=0)", "", "");
+#endif
+    }
     if (sr_is_word(p, "sky_sphere")) {
 #if SR_ENABLE_PATTERNS
         return sr_parse_sky_sphere(p);
@@ -1013,6 +1100,54 @@ static int sr_collect_objects(sr_parser *p)
     return 0;
 }
 
+#if SR_ENABLE_TRANSPARENCY
+/* A scene with transparent objects traces every area-light sample in
+ * colour (light.c, sr_light_filter): POV-Ray's adaptive subdivision of a
+ * coloured grid is not implemented, so it is refused at the light. */
+static void sr_check_transparency(sr_parser *p)
+{
+    const sr_context *ctx = p->ctx;
+    int i, any = 0;
+    for (i = 0; i < ctx->nmaterials && !any; i++)
+        any = !ctx->materials[i].pattern && (ctx->materials[i].filter != 0 || ctx->materials[i].transmit != 0);
+    if (!any)
+        return;
+    for (i = 0; i < ctx->nlights; i++) {
+        const sr_light *l = &ctx->lights[i];
+        if (l->area && l->adaptive >= 0 && !l->shadowless) {
+            sr_fail_at(p, SR_ERR_UNSUPPORTED, l->line, l->col,
+                       "an adaptive area light in a scene with transparent objects is not supported "
+                       "(leave out adaptive: the full grid is traced)", "", "");
+            return;
+        }
+    }
+}
+#endif
+
+/* cfg.clock, POV-Ray's +K: an optional '-', then one decimal number, read
+ * as a literal in the scene would be (the same value in either maths). */
+static int sr_parse_clock_value(sr_parser *p, const char *text)
+{
+    sr_lexer lx;
+    sr_token t;
+    int neg = 0;
+    sr_real v;
+    sr_lex_init(&lx, text, sr_strlen(text));
+    sr_lex_next(&lx, &t);
+    if (t.kind == SR_TOK_PUNCT && t.len == 1 && (t.text[0] == '-' || t.text[0] == '+')) {
+        neg = t.text[0] == '-';
+        sr_lex_next(&lx, &t);
+    }
+    if (t.kind != SR_TOK_NUMBER || t.overflow || sr_real_from_decimal(t.mant, t.exp10, &v) < 0)
+        return -1;
+    sr_lex_next(&lx, &t);
+    if (t.kind != SR_TOK_EOF)
+        return -1;
+    p->clock = neg ? -v : v;
+    p->clock_on = 1;
+    return 0;
+}
+
 sr_status sr_parse_scene(sr_context *ctx, const char *text, size_t len, const char *file, sr_error *err)
 {
     /* the parser's state is large (declaration table): keep it off the
@@ -1039,6 +1174,15 @@ sr_status sr_parse_scene(sr_context *ctx, const char *text, size_t len, const ch
         sr_arena_release_temp(&ctx->arena);
         return st;
     }
+    p->clock = 0;
+    p->clock_on = 0;
+    if (ctx->cfg.clock && sr_parse_clock_value(p, ctx->cfg.clock) < 0) {
+        sr_fail_at(p, SR_ERR_ARG, 0, 0, "the clock value (+K) is not a number in range: ", ctx->cfg.clock,
+                   SR_FIXED ? " (fixed point: -32767..32767)" : "");
+        st = p->status;
+        sr_arena_release_temp(&ctx->arena);
+        return st;
+    }
     sr_lex_init(&p->lx, text, len);
     sr_next(p);
     while (p->tok.kind != SR_TOK_EOF) {
@@ -1059,6 +1203,10 @@ sr_status sr_parse_scene(sr_context *ctx, const char *text, size_t len, const ch
         sr_collect_lights(p);
     if (!p->failed)
         sr_collect_objects(p);
+#if SR_ENABLE_TRANSPARENCY
+    if (!p->failed)
+        sr_check_transparency(p);
+#endif
     st = p->failed ? p->status : SR_OK;
     sr_arena_release_temp(&ctx->arena);   /* p is gone from here on */
     return st;

@@ -77,9 +77,13 @@ typedef struct sr_config {
     int workers;           /* workers rendering this context at the same time
                               (threads), 0 = 1: sr_create carves a worker area
                               sized to the scene for each (see sr_worker) */
+    const char *clock;     /* POV-Ray's +K: the value of `clock` as a decimal
+                              number ("0.75", "-2.5e-1"); NULL: clock is 0 and
+                              clock_on false. Given, clock_on is true (as +K
+                              makes it in POV-Ray 3.7) */
 } sr_config;
 
-#define SR_CONFIG_DEFAULT { 320, 240, 0u, 0, 0, 0, 0, 0, 0, 0, { 0, 0, 0 }, 0 }
+#define SR_CONFIG_DEFAULT { 320, 240, 0u, 0, 0, 0, 0, 0, 0, 0, { 0, 0, 0 }, 0, 0 }
 
 /* The kinds of ray, indices of sr_config.cycles_per_ray. */
 enum { SR_RAY_PRIMARY, SR_RAY_SHADOW, SR_RAY_REFLECTION };
@@ -91,6 +95,7 @@ typedef struct sr_stats {
     uint64_t shadow_rays;       /* rays traced toward a light (or a light sample) */
     uint64_t reflection_rays;
     uint64_t occluder_cache_hits; /* shadow rays answered by the last occluder */
+    uint64_t transmitted_rays;  /* rays continued through a transparent surface */
 } sr_stats;
 
 /* Per-thread render state: counters, and which of the context's worker
@@ -249,6 +254,9 @@ typedef struct sr_plan {
     int budget_lights_reduced;           /* area lights whose grid was reduced */
     int budget_blur;                     /* blur_samples (1: no focal blur) */
     int budget_depth;                    /* max_trace_level */
+    uint64_t worst_transmitted_per_pixel; /* rays through transparent surfaces (0 in a
+                                             scene without any); in worst_rays, and
+                                             weighed as reflection rays in worst_cycles */
 } sr_plan;
 void sr_get_plan(const sr_context *ctx, sr_plan *plan);
 

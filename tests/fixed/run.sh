@@ -4,6 +4,7 @@
 #   - fixed vs float on every bundled scene (>= 40 dB, >= 38 dB with focal blur)
 #   - fixed vs float on the area-light parity scenes, tests/parity/area (>= 40 dB)
 #   - fixed vs float on tests/parity/directives/functions.pov (>= 40 dB)
+#   - fixed vs float on tests/parity/optics (transparency, clock, fog; >= 40 dB)
 #   - fixed vs float on tests/parity/patterns (>= 45 dB, 33 with a far plane);
 #     a pattern fixed point cannot evaluate is refused at load
 #   - range: the balls scene scaled x100 and x0.01 (fixed within 35 dB of float)
@@ -60,6 +61,16 @@ done
 # ---- fixed vs float on the area-light parity scenes (issue 8 points 2-4) ---
 for scene in "$top"/tests/parity/area/*.pov; do
     name=area.$(basename "$scene" .pov)
+    if render "$name.float" float "$scene" && render "$name.fixed" fixed "$scene"; then
+        psnr_at_least "scene-$name" "$out/$name.fixed.ppm" "$out/$name.float.ppm" 40
+    else
+        bad "scene-$name" "render failed: $(cat "$out/$name.fixed.err" "$out/$name.float.err")"
+    fi
+done
+
+# ---- fixed vs float on the optics parity scenes (transparency, clock) ------
+for scene in "$top"/tests/parity/optics/*.pov; do
+    name=optics.$(basename "$scene" .pov)
     if render "$name.float" float "$scene" && render "$name.fixed" fixed "$scene"; then
         psnr_at_least "scene-$name" "$out/$name.fixed.ppm" "$out/$name.float.ppm" 40
     else
@@ -406,6 +417,18 @@ else
 fi
 render range-light-too-far.float float "$here/scenes/light_too_far.pov" -W 40 -H 30 && ok "range-light-too-far-float-renders" \
     || bad "range-light-too-far-float-renders" "$(cat "$out/range-light-too-far.float.err")"
+# a transparent pigment brighter than 1: refused at load in fixed point, at its object
+rm -f "$out/range-bright-filter.fixed.ppm"
+render range-bright-filter.fixed fixed "$here/scenes/bright_filter.pov" -W 40 -H 30
+rc=$?
+if [ $rc -eq 2 ] && [ ! -e "$out/range-bright-filter.fixed.ppm" ] &&
+    grep -q "bright_filter.pov:8:1: colours too bright for fixed point: a transparent pigment" "$out/range-bright-filter.fixed.err"; then
+    ok "range-bright-filter-refused"
+else
+    bad "range-bright-filter-refused" "exit $rc: $(cat "$out/range-bright-filter.fixed.err")"
+fi
+render range-bright-filter.float float "$here/scenes/bright_filter.pov" -W 40 -H 30 && ok "range-bright-filter-float-renders" \
+    || bad "range-bright-filter-float-renders" "$(cat "$out/range-bright-filter.float.err")"
 
 # ---- xform: transformed objects (issue 14) ---------------------------------
 # fixed vs float on the transform parity scenes (>= 40 dB); a scene of

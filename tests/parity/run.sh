@@ -318,5 +318,17 @@ for scene in "$here"/csg/*.pov; do
     check "$name" "$scene" "$scene" $MIN_CSG
 done
 
+# ---- optics: filter, transmit (and colors.inc's Clear), a coloured soft
+# shadow under an area light, nested transparency past max_trace_level, the
+# clock's single-frame values, constant fog (with filter and transmit) --
+# tests/parity/optics, each >= 60 dB (issue
+# 14's bar). Names are optics_<file>.
+MIN_OPTICS=60
+for scene in "$here"/optics/*.pov; do
+    name=optics_$(basename "$scene" .pov)
+    wanted "$name" || continue
+    check "$name" "$scene" "$scene" $MIN_OPTICS
+done
+
 echo "$passed passed, $failed failed"
 (( failed == 0 ))

@@ -377,9 +377,11 @@ static void test_lights_by_count(void **state)
     char *t0 = scene_with_lights(0, 0), *t1 = scene_with_lights(1, 0), *t9 = scene_with_lights(9, 0);
     size_t u0 = used_with(t0, 1), u1 = used_with(t1, 1), u9 = used_with(t9, 1);
     (void)state;
-    assert_true(u0 < sizeof(sr_light) * SR_MAX_LIGHTS);
-    assert_true(u1 > u0);
-    assert_true(u9 > u1);
+    /* each light costs at least its entry: none are reserved up front
+     * (the context alone has long outgrown 16 sr_light, so the absolute
+     * size of u0 says nothing) */
+    assert_true(u1 - u0 >= sizeof(sr_light));
+    assert_true(u9 - u1 >= 8 * sizeof(sr_light));
     /* 8 more lights: 8 nodes, 8 entries, 8 cache words, their text in the
      * declaration table's sizing: well under 3 sr_light each */
     assert_true(u9 - u1 <= 8 * 3 * sizeof(sr_light));
