@@ -102,6 +102,21 @@ static inline uint64_t sr_fxa_umul(uint32_t a, uint32_t b)
 #endif
 }
 
+/* V <= 2^63 / dn, within 2^-28 of it (relative), for dn in [2^31, 2^32):
+ * the reciprocal sr_fx_div3 estimates its quotients from (real_fixed.c).
+ * v0 = 2^47 / (the top 16 bits of dn, plus one), by one 32-bit division,
+ * lies below 2^63 / dn by at most 1.5 2^-15 of it; one Newton step
+ * v1 = v0 (2 - dn v0 / 2^63) = V (1 - e^2) for v0 = V (1 - e) stays
+ * below V, and its truncations (e's low word, the shift) lower it by at
+ * most 3 more: V - v1 < 3.75 2^-30 V. Only 32-bit divisions and products:
+ * on a Cortex-M3 one UDIV and two UMULLs, instead of a 64/32 division. */
+static inline uint32_t sr_fxa_recip63_div(uint32_t dn)
+{
+    uint32_t v0 = (0xFFFFFFFFu / ((dn >> 16) + 1u)) << 15;   /* < 2^32 */
+    uint64_t e = ((uint64_t)1 << 63) - sr_fxa_umul(dn, v0);   /* < 2^49 */
+    return v0 + (uint32_t)(sr_fxa_umul(v0, (uint32_t)(e >> 32)) >> 31);
+}
+
 /* Square-root seeds: sr_fxa_sqrt_seed[i] = round(sqrt((i + 64.5) 2^24)),
  * the root of the middle of the interval of h (in [2^30, 2^32)) whose top
  * 8 bits are i + 64: within 2^-8 of sqrt(h) over the interval. */

@@ -86,19 +86,68 @@ int64_t sr_fx_div_to32(int64_t num, int32_t den)
     return (num < 0) != (den < 0) ? -q : q;
 }
 
+/* |a| / d rounded half away from zero, saturated to the sign's int32 range
+ * (sr_fx_div's bits), from v = floor((2^64 - 1) / dn) - 2^32, dn = d 2^sh
+ * normalised (Moller and Granlund, "Improved division by invariant
+ * integers", 2011, algorithm 4): the quotient estimate from v u1 + (u1, u0)
+ * is at most one too small or too large and the two adjustments make it
+ * floor(N / dn) with the remainder exactly. */
+static sr_real sr_fx_div_by_recip(uint32_t m, int neg, uint32_t d, uint32_t dn, int sh, uint32_t v)
+{
+    uint32_t u1, u0, q1, q0, r, rb, lim;
+    int k = SR_FX_FRAC_BITS + sh;             /* 16 .. 47 */
+    uint64_t p;
+    /* |q| <= lim: the int32 range of the sign (-2^31 is exact) */
+    lim = neg ? 0x80000000u : 0x7FFFFFFFu;
+    if ((m >> (32 - SR_FX_FRAC_BITS)) >= d) {
+        q1 = 0xFFFFFFFFu;                     /* the quotient is 2^32 or more: */
+        rb = 1;                               /* saturates (or traps) below */
+    } else {
+        uint64_t nn = (uint64_t)m << k;       /* N = m 2^16 normalised: < dn 2^32 */
+        u1 = (uint32_t)(nn >> 32);
+        u0 = (uint32_t)nn;
+        p = sr_fxa_umul(v, u1) + nn;          /* mod 2^64 */
+        q1 = (uint32_t)(p >> 32) + 1u;
+        q0 = (uint32_t)p;
+        r = u0 - q1 * dn;
+        if (r > q0) {
+            q1--;
+            r += dn;
+        }
+        if (r >= dn) {
+            q1++;
+            r -= dn;
+        }
+        r >>= sh;
+        rb = r >= d - r;                      /* round half away from zero */
+    }
+    if (q1 > lim - rb) {                      /* |q| = q1 + rb beyond the range */
+#if SR_FIXED_TRAP
+        __builtin_trap();
+#endif
+        return neg ? INT32_MIN : INT32_MAX;
+    }
+    q1 += rb;
+    return neg ? (sr_real)(0u - q1) : (sr_real)q1;
+}
+
 /* q[i] = sr_fx_div(a[i], den) for three numerators over one den (a vector
- * over its length): one 64/32 division for a reciprocal of den, then each
- * quotient by two multiplies (Moller and Granlund, "Improved division by
- * invariant integers", 2011, algorithm 4). With dn = |den| 2^sh normalised
- * (top bit set) and v = floor((2^64 - 1) / dn) - 2^32, the quotient
- * estimate from v u1 + (u1, u0) is at most one too small or too large and
- * the two adjustments make it floor(N / dn) with the remainder exactly, so
- * the rounding is sr_fx_div's to the bit. */
+ * over its length). The common case, |a| <= 2 |den| < 2^32 (a unit vector
+ * and its rounding; every normalisation), takes the quotient
+ * Q = floor(|a| 2^16 / d), d = |den|, from V = sr_fxa_recip63_div(d 2^sh)
+ * (just below 2^63 / (d 2^sh), sh = clz(d) >= 1): with mm = |a| 2^(sh-1)
+ * (< 2^32), mm V / 2^46 is |a| 2^16 / d times (1 - 2^-28) at worst, less
+ * than Q's bound 2^17 times 2^-28 under it, so its floor is Q or Q - 1.
+ * The remainder |a| 2^16 - Q d is then below 2d < 2^32: exact in 32-bit
+ * words, one step corrects the estimate and the rounding follows, as
+ * sr_fx_div's. Q + 1 <= 2^17 + 1 never saturates. Other quotients (a long
+ * numerator, den = -2^31) go through the exact reciprocal of
+ * sr_fx_div_by_recip. */
 void sr_fx_div3(sr_real q[3], sr_real x, sr_real y, sr_real z, sr_real den)
 {
     const sr_real a[3] = { x, y, z };
-    uint32_t d, dn, v, r;
-    int sh, i;
+    uint32_t d, dn, v = 0, rr, vfast = 0;
+    int sh, i, have_v = 0;
     if (den == 0) {
         for (i = 0; i < 3; i++)
             q[i] = sr_fx_div(a[i], den);
@@ -107,45 +156,27 @@ void sr_fx_div3(sr_real q[3], sr_real x, sr_real y, sr_real z, sr_real den)
     d = den < 0 ? 0u - (uint32_t)den : (uint32_t)den;
     sh = SR_FXA_CLZ32(d);
     dn = d << sh;
-    v = sr_fxa_udiv64_32(((uint64_t)~dn << 32) | 0xFFFFFFFFu, dn, &r);
+    if (sh >= 1)
+        vfast = sr_fxa_recip63_div(dn);
     for (i = 0; i < 3; i++) {
-        /* N = m 2^16 (m = |a|), normalised: nn = N 2^sh = (u1, u0) */
-        uint32_t m = a[i] < 0 ? 0u - (uint32_t)a[i] : (uint32_t)a[i], u1, u0, q1, q0, rb, lim;
-        int neg = (a[i] < 0) != (den < 0), k = SR_FX_FRAC_BITS + sh;   /* 16 .. 47 */
-        uint64_t p;
-        /* |q| <= lim: the int32 range of the sign (-2^31 is exact) */
-        lim = neg ? 0x80000000u : 0x7FFFFFFFu;
-        if ((m >> (32 - SR_FX_FRAC_BITS)) >= d) {
-            q1 = 0xFFFFFFFFu;                 /* the quotient is 2^32 or more: */
-            rb = 1;                           /* saturates (or traps) below */
-        } else {
-            uint64_t nn = (uint64_t)m << k;   /* < dn 2^32 */
-            u1 = (uint32_t)(nn >> 32);
-            u0 = (uint32_t)nn;
-            p = sr_fxa_umul(v, u1) + nn;      /* mod 2^64 */
-            q1 = (uint32_t)(p >> 32) + 1u;
-            q0 = (uint32_t)p;
-            r = u0 - q1 * dn;
-            if (r > q0) {
-                q1--;
-                r += dn;
+        uint32_t m = a[i] < 0 ? 0u - (uint32_t)a[i] : (uint32_t)a[i];
+        int neg = (a[i] < 0) != (den < 0);
+        if (sh >= 1 && m <= 2u * d) {
+            uint32_t qe = (uint32_t)(sr_fxa_umul(m << (sh - 1), vfast) >> (62 - SR_FX_FRAC_BITS));
+            uint32_t r = (m << SR_FX_FRAC_BITS) - qe * d;   /* mod 2^32: < 2d */
+            if (r >= d) {
+                qe++;
+                r -= d;
             }
-            if (r >= dn) {
-                q1++;
-                r -= dn;
-            }
-            r >>= sh;
-            rb = r >= d - r;                  /* round half away from zero */
+            qe += r >= d - r;                 /* round half away from zero */
+            q[i] = neg ? (sr_real)(0u - qe) : (sr_real)qe;
+            continue;
         }
-        if (q1 > lim - rb) {                  /* |q| = q1 + rb beyond the range */
-#if SR_FIXED_TRAP
-            __builtin_trap();
-#endif
-            q[i] = neg ? INT32_MIN : INT32_MAX;
-        } else {
-            q1 += rb;
-            q[i] = neg ? (sr_real)(0u - q1) : (sr_real)q1;
+        if (!have_v) {
+            v = sr_fxa_udiv64_32(((uint64_t)~dn << 32) | 0xFFFFFFFFu, dn, &rr);
+            have_v = 1;
         }
+        q[i] = sr_fx_div_by_recip(m, neg, d, dn, sh, v);
     }
 }
 

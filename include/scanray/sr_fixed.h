@@ -74,7 +74,7 @@ static inline int64_t sr_fx_round16(int64_t p) { return (p + SR_FX_HALF) >> SR_F
  * GCC calls libgcc's 64x64 __aeabi_lmul there; four 16x16 products do it
  * inline (the signed high halves keep each partial product within 32
  * bits: |ah bh| <= 2^30, |ah bl| < 2^31). The same value on every target. */
-static inline int64_t sr_fx_lmul_h16(int32_t a, int32_t b)
+static SR_HOT_INLINE int64_t sr_fx_lmul_h16(int32_t a, int32_t b)
 {
     int32_t ah = a >> 16, bh = b >> 16;        /* arithmetic: a = ah 2^16 + al */
     uint32_t al = (uint32_t)a & 0xFFFFu, bl = (uint32_t)b & 0xFFFFu;
@@ -83,7 +83,7 @@ static inline int64_t sr_fx_lmul_h16(int32_t a, int32_t b)
 }
 #if defined(__ARM_ARCH_6M__) || defined(__ARM_ARCH_8M_BASE__)
 #define SR_FX_MUL_H16 1
-static inline int64_t sr_fx_lmul(int32_t a, int32_t b) { return sr_fx_lmul_h16(a, b); }
+static SR_HOT_INLINE int64_t sr_fx_lmul(int32_t a, int32_t b) { return sr_fx_lmul_h16(a, b); }
 #else
 #define SR_FX_MUL_H16 0
 static inline int64_t sr_fx_lmul(int32_t a, int32_t b) { return (int64_t)a * b; }
@@ -111,9 +111,36 @@ static SR_HOT_INLINE sr_real sr_fx_round16_sat_hot(int64_t p, int trap)
 /* the same, inlined or not as the compiler sees fit (most call sites) */
 static inline sr_real sr_fx_round16_sat(int64_t p, int trap) { return sr_fx_round16_sat_hot(p, trap); }
 
+/* sr_fx_round16_sat(sr_fx_lmul_h16(a, b), trap) to the bit, without the
+ * 64-bit product: with a = ah 2^16 + al (and b alike), floor((ab + 2^15) /
+ * 2^16) = ah bh 2^16 + ah bl + al bh + floor((al bl + 2^15) / 2^16) exactly
+ * (al bl + 2^15 < 2^32), a sum that fits in 48 bits; only its range is
+ * checked in 64. For ARMv6-M, where the product is four 16x16 multiplies. */
+static SR_HOT_INLINE sr_real sr_fx_mulr_h16(int32_t a, int32_t b, int trap)
+{
+    int32_t ah = a >> 16, bh = b >> 16;        /* arithmetic */
+    uint32_t al = (uint32_t)a & 0xFFFFu, bl = (uint32_t)b & 0xFFFFu;
+    int64_t r = (int64_t)(ah * (int32_t)bl) + (int32_t)al * bh + (int32_t)((al * bl + 0x8000u) >> 16) +
+                (int64_t)((uint64_t)(int64_t)(ah * bh) << 16);
+    if (r > INT32_MAX || r < INT32_MIN) {
+#if SR_FIXED_TRAP
+        if (trap)
+            __builtin_trap();
+#endif
+        return r < 0 ? INT32_MIN : INT32_MAX;
+    }
+    (void)trap;
+    return (sr_real)r;
+}
+#if SR_FX_MUL_H16
+#define SR_FX_MULR(a, b, trap) sr_fx_mulr_h16(a, b, trap)
+#else
+#define SR_FX_MULR(a, b, trap) sr_fx_round16_sat(sr_fx_lmul(a, b), trap)
+#endif
+
 /* ---- the Q16.16 operations, libfixmath style ---------------------------- */
-static inline sr_real sr_fx_mul(sr_real a, sr_real b) { return sr_fx_round16_sat(sr_fx_lmul(a, b), 1); }
-static inline sr_real sr_fx_smul(sr_real a, sr_real b) { return sr_fx_round16_sat(sr_fx_lmul(a, b), 0); }
+static inline sr_real sr_fx_mul(sr_real a, sr_real b) { return SR_FX_MULR(a, b, 1); }
+static inline sr_real sr_fx_smul(sr_real a, sr_real b) { return SR_FX_MULR(a, b, 0); }
 
 /* num / den rounded to nearest (ties away from zero); den = 0 saturates
  * by the sign of num. Out of line (real_fixed.c): a 64/32 division from
@@ -152,7 +179,11 @@ static inline sr_real sr_mul(sr_real a, sr_real b) { return sr_fx_mul(a, b); }
  * helpers of the per-ray path (src/vec.h): the same bits */
 static SR_HOT_INLINE sr_real sr_mul_hot(sr_real a, sr_real b)
 {
+#if SR_FX_MUL_H16
+    return sr_fx_mulr_h16(a, b, 1);
+#else
     return sr_fx_round16_sat_hot(sr_fx_lmul(a, b), 1);
+#endif
 }
 static inline sr_real sr_smul(sr_real a, sr_real b) { return sr_fx_smul(a, b); }
 static inline sr_real sr_div(sr_real a, sr_real b) { return sr_fx_div(a, b); }

@@ -14,6 +14,7 @@
 #include <cmocka.h>
 #include <stdint.h>
 #include <stdio.h>
+#include <stdlib.h>
 
 #include "scanray/sr_real.h"
 #include "fixed_arith.h"
@@ -382,6 +383,66 @@ static void test_div3_matches_three_divisions(void **state)
     }
 }
 
+/* Random cases of the tests below: SR_PRIMS_RANDOM in the environment
+ * sets their count (10^8 for the check by hand), else the default. */
+static long prims_random(long dflt)
+{
+    const char *e = getenv("SR_PRIMS_RANDOM");
+    long n = e ? atol(e) : 0;
+    return n > 0 ? n : dflt;
+}
+
+/* the reciprocal under div3's common case: below 2^63 / dn, by under 2^-28 */
+static void check_recip63(uint32_t dn)
+{
+    uint64_t want = (((uint64_t)1 << 63) - 1) / dn + 1;   /* ceil: 2^63 / dn itself <= want */
+    uint64_t v = sr_fxa_recip63_div(dn);
+    /* v <= 2^63 / dn  <=>  v dn <= 2^63;  V - v < 2^-28 V  <=>  v > want (1 - 2^-28) - 1 */
+    if (v * dn > ((uint64_t)1 << 63) || v + 1 + (want >> 28) < want)
+        fail_msg("recip63(%u) = %llu, 2^63 / dn = %llu", dn, (unsigned long long)v, (unsigned long long)want);
+}
+
+static void test_recip63_is_just_below(void **state)
+{
+    long i, n = prims_random(4000000);
+    uint32_t k;
+    (void)state;
+    for (k = 0; k < 65536; k++) {            /* each 16-bit head at both ends */
+        check_recip63(0x80000000u | (k << 15));
+        check_recip63(0x80000000u | (k << 15) | 0x7FFFu);
+    }
+    check_recip63(0x80000000u);
+    check_recip63(0xFFFFFFFFu);
+    for (i = 0; i < n; i++)
+        check_recip63(0x80000000u | (uint32_t)rnd64());
+}
+
+/* div3's common case at its edges: |a| up to 2 |den|, ties of the
+ * rounding (a 2^17 = (2k + 1) den) and their neighbours, den near 2^31 */
+static void test_div3_unit_vectors_and_ties(void **state)
+{
+    long i, n = prims_random(4000000);
+    (void)state;
+    for (i = 0; i < n; i++) {
+        uint32_t t = (uint32_t)rnd_bits(14), o = 2u * (uint32_t)(rnd64() % 65536u) + 1u;
+        sr_real den = (sr_real)(t << 17), a = (sr_real)(o * t);   /* a / den = (k + 1/2) 2^-16 */
+        sr_real sg = (rnd64() & 1) ? -1 : 1;
+        check_div3(a, a - 1, a + 1, den * sg);
+        check_div3(-a, 1 - a, -a - 1, den * sg);
+        {
+            sr_real d2 = (sr_real)rnd_bits(31), lim = d2 > INT32_MAX / 2 ? INT32_MAX : 2 * d2;
+            sr_real x = (sr_real)(rnd64() % ((uint64_t)lim + 1)), y = lim - (sr_real)(rnd64() % 4);
+            check_div3(x * sg, -y, lim, d2);
+            check_div3((sr_real)(INT32_MAX - (sr_real)(rnd64() % 1000)), x, -x,
+                       (sr_real)(INT32_MAX - (sr_real)(rnd64() % 1000)) * sg);
+        }
+    }
+    check_div3(INT32_MIN, INT32_MAX, 0, INT32_MAX);
+    check_div3(INT32_MIN, INT32_MAX, 1, INT32_MIN);
+    check_div3(INT32_MIN, INT32_MIN + 1, -1, INT32_MIN + 1);
+    printf("div3 unit vectors and ties: %ld x 4 cases\n", n);
+}
+
 /* ---- products that skip the rounding or the call ------------------------ */
 
 /* sr_mul(a, sr_from_int(i)) the straightforward way: a times i 2^16 in 64
@@ -459,6 +520,42 @@ static void test_mul_h16_matches_wide_multiply(void **state)
     }
 }
 
+/* ARMv6-M's rounded product without the 64-bit one: the same bits as
+ * rounding and saturating the exact product, inside and outside the range */
+static void check_mulr(int32_t a, int32_t b)
+{
+    sr_real want = sr_fx_saturate(sr_fx_round16((int64_t)a * b));
+    if (sr_fx_mulr_h16(a, b, 0) != want)
+        fail_msg("mulr_h16(%d, %d) = %d, want %d", a, b, sr_fx_mulr_h16(a, b, 0), want);
+#if SR_FIXED_TRAP
+    if (sr_fx_round16((int64_t)a * b) != want)
+        return;                              /* the trapping form traps here */
+#endif
+    if (sr_fx_mulr_h16(a, b, 1) != want)
+        fail_msg("mulr_h16(%d, %d, trap)", a, b);
+}
+
+static void test_mulr_h16_matches_rounded_product(void **state)
+{
+    static const int32_t edge[] = { 0, 1, -1, 2, -2, 0x7FFF, 0x8000, -0x8000, 65535, 65536, -65536, -65535,
+                                    46340 << 8, 46341 << 8, -(46341 << 8), INT32_MAX, INT32_MIN,
+                                    INT32_MIN + 1, 0x7FFF0000, -0x7FFF0000, 0x00010001, -0x00010001 };
+    size_t i, j;
+    long n, count = prims_random(10000000);
+    (void)state;
+    for (i = 0; i < sizeof edge / sizeof edge[0]; i++)
+        for (j = 0; j < sizeof edge / sizeof edge[0]; j++)
+            check_mulr(edge[i], edge[j]);
+    for (n = 0; n < count; n++) {
+        uint64_t r = rnd64();
+        /* any two values, then two of random lengths (most products in range) */
+        check_mulr((int32_t)r, (int32_t)(r >> 32));
+        uint32_t x = (uint32_t)rnd_bits(32);
+        check_mulr((int32_t)((r & 1) ? 0u - x : x), (int32_t)(rnd_bits(32) >> (r >> 59)));
+    }
+    printf("mulr_h16: %ld x 2 products checked\n", count);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -468,7 +565,10 @@ int main(void)
         cmocka_unit_test(test_div64_matches_signed_division),
         cmocka_unit_test(test_round16_sat_matches_saturate_round16),
         cmocka_unit_test(test_div3_matches_three_divisions),
+        cmocka_unit_test(test_recip63_is_just_below),
+        cmocka_unit_test(test_div3_unit_vectors_and_ties),
         cmocka_unit_test(test_mul_h16_matches_wide_multiply),
+        cmocka_unit_test(test_mulr_h16_matches_rounded_product),
         cmocka_unit_test(test_mul_int_and_mul_hot_match_rounded_product),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
