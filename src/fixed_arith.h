@@ -86,14 +86,14 @@ static inline uint32_t sr_fxa_udiv64_32(uint64_t n, uint32_t d, uint32_t *rem)
 
 /* a * b of two unsigned 32-bit values in 64 bits: sr_fx_lmul's unsigned
  * twin (sr_fixed.h), from 16-bit halves on ARMv6-M */
-static inline uint64_t sr_fxa_umul_h16(uint32_t a, uint32_t b)
+static SR_HOT_INLINE uint64_t sr_fxa_umul_h16(uint32_t a, uint32_t b)
 {
     uint32_t ah = a >> 16, bh = b >> 16, al = a & 0xFFFFu, bl = b & 0xFFFFu;
     uint64_t mid = (uint64_t)(ah * bl) + (al * bh);
     return ((uint64_t)(ah * bh) << 32) + (mid << 16) + al * bl;
 }
 
-static inline uint64_t sr_fxa_umul(uint32_t a, uint32_t b)
+static SR_HOT_INLINE uint64_t sr_fxa_umul(uint32_t a, uint32_t b)
 {
 #if SR_FX_MUL_H16
     return sr_fxa_umul_h16(a, b);

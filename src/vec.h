@@ -47,7 +47,7 @@ static inline sr_real sr_v3_len(sr_vec3 a) { return sr_wsqrt(sr_v3_dotw(a, a)); 
 
 /* a / s for s > 0. Float multiplies by the reciprocal; fixed point divides
  * each component (1/s of a long vector would keep too few bits). */
-static inline sr_vec3 sr_v3_div(sr_vec3 a, sr_real s)
+static SR_HOT_INLINE sr_vec3 sr_v3_div(sr_vec3 a, sr_real s)
 {
 #if SR_FIXED
     sr_real q[3];

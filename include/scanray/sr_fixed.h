@@ -202,7 +202,12 @@ static inline sr_real sr_from_q30(uint32_t q)
     return (sr_real)((q + (1u << (30 - SR_FX_FRAC_BITS - 1))) >> (30 - SR_FX_FRAC_BITS));
 }
 
+#if SR_FX_MUL_H16
+/* inlined on ARMv6-M: a call costs a third of its four multiplies */
+static SR_HOT_INLINE sr_wide sr_wmul(sr_real a, sr_real b) { return sr_fx_lmul(a, b); }
+#else
 static inline sr_wide sr_wmul(sr_real a, sr_real b) { return sr_fx_lmul(a, b); }
+#endif
 static inline sr_wide sr_wfrom(sr_real a) { return (int64_t)a * SR_FX_ONE; }
 static inline sr_real sr_wto(sr_wide w) { return sr_fx_round16_sat(w, 1); }
 static inline sr_real sr_wdiv(sr_wide num, sr_real den) { return sr_fx_saturate(sr_fx_div_to32(num, den)); }
