@@ -86,20 +86,35 @@ static inline uint32_t sr_fxa_udiv64_32(uint64_t n, uint32_t d, uint32_t *rem)
 
 /* a * b of two unsigned 32-bit values in 64 bits: sr_fx_lmul's unsigned
  * twin (sr_fixed.h), from 16-bit halves on ARMv6-M */
-static inline uint64_t sr_fxa_umul_h16(uint32_t a, uint32_t b)
+static SR_HOT_INLINE uint64_t sr_fxa_umul_h16(uint32_t a, uint32_t b)
 {
     uint32_t ah = a >> 16, bh = b >> 16, al = a & 0xFFFFu, bl = b & 0xFFFFu;
     uint64_t mid = (uint64_t)(ah * bl) + (al * bh);
     return ((uint64_t)(ah * bh) << 32) + (mid << 16) + al * bl;
 }
 
-static inline uint64_t sr_fxa_umul(uint32_t a, uint32_t b)
+static SR_HOT_INLINE uint64_t sr_fxa_umul(uint32_t a, uint32_t b)
 {
 #if SR_FX_MUL_H16
     return sr_fxa_umul_h16(a, b);
 #else
     return (uint64_t)a * b;
 #endif
+}
+
+/* V <= 2^63 / dn, within 2^-28 of it (relative), for dn in [2^31, 2^32):
+ * the reciprocal sr_fx_div3 estimates its quotients from (real_fixed.c).
+ * v0 = 2^47 / (the top 16 bits of dn, plus one), by one 32-bit division,
+ * lies below 2^63 / dn by at most 1.5 2^-15 of it; one Newton step
+ * v1 = v0 (2 - dn v0 / 2^63) = V (1 - e^2) for v0 = V (1 - e) stays
+ * below V, and its truncations (e's low word, the shift) lower it by at
+ * most 3 more: V - v1 < 3.75 2^-30 V. Only 32-bit divisions and products:
+ * on a Cortex-M3 one UDIV and two UMULLs, instead of a 64/32 division. */
+static inline uint32_t sr_fxa_recip63_div(uint32_t dn)
+{
+    uint32_t v0 = (0xFFFFFFFFu / ((dn >> 16) + 1u)) << 15;   /* < 2^32 */
+    uint64_t e = ((uint64_t)1 << 63) - sr_fxa_umul(dn, v0);   /* < 2^49 */
+    return v0 + (uint32_t)(sr_fxa_umul(v0, (uint32_t)(e >> 32)) >> 31);
 }
 
 /* Square-root seeds: sr_fxa_sqrt_seed[i] = round(sqrt((i + 64.5) 2^24)),
