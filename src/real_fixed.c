@@ -5,6 +5,7 @@
 #if SR_FIXED
 #include "real.h"
 #include "fixed_arith.h"
+#include "fixed_native.h"
 
 #define SR_FX_HALF_PI SR_R(1.5707963267948966)   /* 102944 in Q16.16 */
 
@@ -23,6 +24,10 @@ sr_real sr_fx_wsqrt(int64_t w)
         return 0;
     if (v >> 62)                          /* sqrt >= 2^31: beyond Q16.16 */
         return INT32_MAX;
+#if SR_FX_NATIVE
+    t = sr_fxn_sqrt_round(v);             /* x86-64, AArch64: the same root */
+    return t > (uint32_t)INT32_MAX ? INT32_MAX : (sr_real)t;
+#endif
     m = (__builtin_clzll(v) - 2) >> 1;
     t = sr_fxa_isqrt_norm(v << (2 * m));
     if (m == 0)
@@ -104,6 +109,10 @@ void sr_fx_div3(sr_real q[3], sr_real x, sr_real y, sr_real z, sr_real den)
             q[i] = sr_fx_div(a[i], den);
         return;
     }
+#if SR_FX_NATIVE
+    sr_fxn_div3(q, a, den);               /* x86-64, AArch64: the same bits */
+    return;
+#endif
     d = den < 0 ? 0u - (uint32_t)den : (uint32_t)den;
     sh = SR_FXA_CLZ32(d);
     dn = d << sh;

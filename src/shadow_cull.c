@@ -86,7 +86,9 @@ static sr_vec3 sr_cull_normal(sr_vec3 a, sr_vec3 b)
     while (sh <= 0 && sh > -8 && (m << (1 - sh)) < ((uint64_t)1 << 24))
         sh--;                             /* m < 2^24 here: scale up, exactly */
     for (i = 0; i < 3; i++)
-        c[i] = sh >= 0 ? c[i] / ((int64_t)1 << sh) : c[i] * ((int64_t)1 << -sh);
+        /* c / 2^sh truncated toward zero: a shift of |c|, not a division */
+        c[i] = sh >= 0 ? (c[i] < 0 ? -(int64_t)((0 - (uint64_t)c[i]) >> sh) : (int64_t)((uint64_t)c[i] >> sh))
+                       : c[i] * ((int64_t)1 << -sh);
     return sr_v3((sr_real)c[0], (sr_real)c[1], (sr_real)c[2]);
 #else
     /* float: good to 2^-24 |a| |b|, so a face thinner than 1e-4 is dropped */

@@ -17,6 +17,7 @@
 
 #include "scanray/sr_real.h"
 #include "fixed_arith.h"
+#include "fixed_native.h"
 
 #if !SR_FIXED
 #error "build with -DSR_FIXED=1"
@@ -459,6 +460,61 @@ static void test_mul_h16_matches_wide_multiply(void **state)
     }
 }
 
+/* ---- the FPU forms of 64-bit hosts (fixed_native.h) ---------------------- */
+
+#if SR_FX_NATIVE
+/* round(sqrt(x)) and the rounded n / d from the double square root and
+ * divide, against the bit-by-bit root and the integer division, over every
+ * magnitude and at the points where the estimate can be one off: whole
+ * roots and half-way points s^2 + s, s^2 + s + 1 (sqrt_round); exact
+ * multiples, ties 2r = d and n / d just under a whole number (udiv_round).
+ * sr_fx_wsqrt and sr_fx_div3 use them on this host: the tests above check
+ * those entry points too. */
+static void test_native_forms_match_integer_ones(void **state)
+{
+    long i;
+    (void)state;
+    for (i = 1; i < (1L << 22); i++)
+        if (sr_fxn_sqrt_round((uint64_t)i) != (uint32_t)ref_wsqrt(i))
+            fail_msg("sr_fxn_sqrt_round(%ld)", i);
+    for (i = 0; i < 4000000; i++) {
+        uint64_t s = rnd_bits(31), x;
+        int k;
+        for (k = 0; k < 5; k++) {
+            x = k == 0 ? s * s : k == 1 ? s * s - 1 : k == 2 ? s * s + s : k == 3 ? s * s + s + 1
+                                                                          : rnd_bits(62);
+            if (x == 0 || x >= ((uint64_t)1 << 62))
+                continue;
+            if (sr_fxn_sqrt_round(x) != (uint32_t)ref_wsqrt((int64_t)x))
+                fail_msg("sr_fxn_sqrt_round(%llu) = %u, want %d", (unsigned long long)x, sr_fxn_sqrt_round(x),
+                         ref_wsqrt((int64_t)x));
+        }
+    }
+    for (i = 0; i < 6000000; i++) {
+        uint32_t d = (uint32_t)rnd_bits(32);
+        uint64_t q = rnd_bits(53) / d, n, want;
+        int k;
+        for (k = 0; k < 5; k++) {
+            n = k == 0 ? q * d : k == 1 ? q * d + d / 2 : k == 2 ? q * d + (d - 1) / 2
+                : k == 3 ? q * d + d - 1 : rnd_bits(53);
+            if (n >= ((uint64_t)1 << 53))
+                continue;
+            want = n / d + (n % d >= d - n % d);
+            if (sr_fxn_udiv_round(n, d) != want)
+                fail_msg("sr_fxn_udiv_round(%llu, %u) = %llu, want %llu", (unsigned long long)n, d,
+                         (unsigned long long)sr_fxn_udiv_round(n, d), (unsigned long long)want);
+        }
+    }
+    printf("native: the FPU forms are in use on this host\n");
+}
+#else
+static void test_native_forms_match_integer_ones(void **state)
+{
+    (void)state;
+    printf("native: this target uses the integer forms only (tested above)\n");
+}
+#endif
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -470,6 +526,7 @@ int main(void)
         cmocka_unit_test(test_div3_matches_three_divisions),
         cmocka_unit_test(test_mul_h16_matches_wide_multiply),
         cmocka_unit_test(test_mul_int_and_mul_hot_match_rounded_product),
+        cmocka_unit_test(test_native_forms_match_integer_ones),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
