@@ -91,11 +91,15 @@ static SR_HOT_INLINE int sr_slab(sr_real lo, sr_real hi, sr_real o, sr_real d, s
     return *tmin <= *tmax;
 }
 
-static SR_HOT_INLINE int sr_node_hit(const sr_bvh_node *n, const sr_ray *r, sr_real tmin, sr_real tmax)
+static SR_HOT_INLINE int sr_node_hit(const sr_bvh_node *n, const sr_ray *r, sr_real tmin, sr_real tmax,
+                                     sr_real *entry)
 {
-    return sr_slab(n->lo.x, n->hi.x, r->o.x, r->d.x, r->inv_d.x, &tmin, &tmax) &&
-           sr_slab(n->lo.y, n->hi.y, r->o.y, r->d.y, r->inv_d.y, &tmin, &tmax) &&
-           sr_slab(n->lo.z, n->hi.z, r->o.z, r->d.z, r->inv_d.z, &tmin, &tmax);
+    if (!(sr_slab(n->lo.x, n->hi.x, r->o.x, r->d.x, r->inv_d.x, &tmin, &tmax) &&
+          sr_slab(n->lo.y, n->hi.y, r->o.y, r->d.y, r->inv_d.y, &tmin, &tmax) &&
+          sr_slab(n->lo.z, n->hi.z, r->o.z, r->d.z, r->inv_d.z, &tmin, &tmax)))
+        return 0;
+    *entry = tmin;
+    return 1;
 }
 
 #if SR_LANES
@@ -127,7 +131,8 @@ static void sr_node_ray_init(sr_node_ray *nr, const sr_ray *r)
  * (hi.x and the node's `first`) are replaced by the slab [-1, 1] before
  * any arithmetic (`first` read as a float is subnormal: a microcode assist
  * on x86 in every operation that touched it). */
-static SR_HOT_INLINE int sr_node_hit4(const sr_bvh_node *n, const sr_node_ray *nr, sr_real tmin, sr_real tmax)
+static SR_HOT_INLINE int sr_node_hit4(const sr_bvh_node *n, const sr_node_ray *nr, sr_real tmin, sr_real tmax,
+                                      sr_real *entry)
 {
     const sr_m4 xyz = { -1, -1, -1, 0 };
     const sr_f4 lo3 = { 0, 0, 0, SR_R(-1) }, hi3 = { 0, 0, 0, SR_R(1) };
@@ -151,54 +156,76 @@ static SR_HOT_INLINE int sr_node_hit4(const sr_bvh_node *n, const sr_node_ray *n
     }
     tmin = sr_max(sr_max(tmin, tn[0]), sr_max(tn[1], tn[2]));
     tmax = sr_min(sr_min(tmax, tf[0]), sr_min(tf[1], tf[2]));
+    *entry = tmin;
     return tmin <= tmax;
 }
 #endif
 
 #define SR_BVH_STACK (SR_BVH_MAX_DEPTH + 2)
 
+/* Does the ray meet node i's box within [tmin, tmax]? *entry: where it
+ * enters (tmin at the latest). */
+#if SR_LANES
+#define SR_NODE_HIT(i, entry) sr_node_hit4(&ctx->bvh[i], &nr, q->tmin, q->tmax, (entry))
+#else
+#define SR_NODE_HIT(i, entry) sr_node_hit(&ctx->bvh[i], q->r, q->tmin, q->tmax, (entry))
+#endif
+
 /* Depth first over the nodes whose box the ray meets within [tmin, tmax].
- * Nearest visits the child on the ray's near side first, so tmax shrinks
- * early; any-hit visits the left child first (any order gives the same
- * answer; this one keeps the last-occluder counts as they were). */
+ * Both children of an inner node are tested there, and the walk goes on
+ * into the one the ray enters first, the other kept with its entry
+ * distance: nearest skips it if a hit nearer than that was found
+ * meanwhile (tmax shrinks), any-hit meets the casters near its origin
+ * first. Either order gives the same nearest hit and the same verdict. */
 static SR_HOT_INLINE int sr_query_bvh(sr_query *q)
 {
     const sr_context *ctx = q->ctx;
     uint32_t stack[SR_BVH_STACK];
+    sr_real stack_t[SR_BVH_STACK];
+    uint32_t cur = 0;
+    sr_real t;
     int sp = 0;
 #if SR_LANES
     sr_node_ray nr;
     sr_node_ray_init(&nr, q->r);
 #endif
-    stack[sp++] = 0;
-    while (sp > 0) {
-        const sr_bvh_node *n = &ctx->bvh[stack[--sp]];
-        uint32_t left, right;
-#if SR_LANES
-        if (!sr_node_hit4(n, &nr, q->tmin, q->tmax))
-            continue;
-#else
-        if (!sr_node_hit(n, q->r, q->tmin, q->tmax))
-            continue;
-#endif
+    if (!SR_NODE_HIT(0, &t))
+        return 0;
+    for (;;) {
+        const sr_bvh_node *n = &ctx->bvh[cur];
         if (n->count) {
             if (sr_query_list(q, ctx->bvh_index + n->first, n->count))
                 return 1;
-            continue;
-        }
-        if (sp + 2 > SR_BVH_STACK)
-            continue;   /* cannot happen: depth is bounded at build */
-        left = (uint32_t)(n - ctx->bvh) + 1u;
-        right = n->first;
-        if (!q->any && (n->axis == 0 ? q->r->d.x : n->axis == 1 ? q->r->d.y : q->r->d.z) < 0) {
-            stack[sp++] = left;
-            stack[sp++] = right;
         } else {
-            stack[sp++] = right;
-            stack[sp++] = left;
+            uint32_t left = cur + 1u, right = n->first;
+            sr_real tl = 0, tr = 0;
+            int hl = SR_NODE_HIT(left, &tl), hr = SR_NODE_HIT(right, &tr);
+            if (hl && hr) {
+                if (sp >= SR_BVH_STACK)
+                    return 0;   /* cannot happen: depth is bounded at build */
+                if (tr < tl) {
+                    stack[sp] = left;
+                    stack_t[sp++] = tl;
+                    cur = right;
+                } else {
+                    stack[sp] = right;
+                    stack_t[sp++] = tr;
+                    cur = left;
+                }
+                continue;
+            }
+            if (hl || hr) {
+                cur = hl ? left : right;
+                continue;
+            }
         }
+        /* the next node kept, unless a nearer hit has been found since */
+        do {
+            if (sp == 0)
+                return 0;
+            cur = stack[--sp];
+        } while (stack_t[sp] > q->tmax);
     }
-    return 0;
 }
 
 static SR_HOT_INLINE void sr_query_scene(sr_query *q)
