@@ -332,24 +332,69 @@ static sr_vec3 sr_cull_sample(const sr_light *l, int u, int v)
                                                sr_v3_scale(l->step2, sr_from_int(v))));
 }
 
-/* light.c's sr_trace_to over the casters of `set`: 1 if the ray reaches s */
+/* light.c's sr_trace_to over the casters of `set`: 1 if the ray reaches s,
+ * from d = s - p, its length and (when dist > 2 SR_SHADOW_TMIN) its unit
+ * direction u = d / dist (sr_cull_trace_row forms them) */
 static int sr_cull_trace(const sr_shadow_point *sp, const sr_context *ctx, const sr_cull_set *set, sr_vec3 s,
-                         uint32_t *last, uint64_t *cache_hits)
+                         sr_vec3 u, sr_real dist, uint32_t *last, uint64_t *cache_hits)
 {
-    sr_vec3 d = sr_v3_sub(s, sp->p);
-    sr_real dist = sr_v3_len(d);
     sr_ray r;
     int hit;
     if (!(dist > SR_SHADOW_TMIN * 2))
         return 1;
     r.o = sp->p;
-    r.d = sr_v3_div(d, dist);
+    r.d = u;
     if (ctx->needs_inv_d)
         sr_ray_init(&r, r.o, r.d);
     hit = sr_shadow_blocked_some(sp, ctx, &r, s, dist, last, set->idx, set->n);
     if (hit == 2)
         (*cache_hits)++;
     return !hit;
+}
+
+/* The rays toward the samples [u0, u1] x [v0, v1], in rows of u: the
+ * square roots and divisions of up to SR_CULL_BATCH rays go first, then
+ * their tests in order. The roots and quotients of different rays do not
+ * depend on each other, so they overlap in the pipeline (in one ray's
+ * chain each waits for the last); the tests, and the last-occluder cache
+ * they update, run in the order of the scalar loop. The weights' sum of
+ * the rays that reach, as that loop sums it (row by row). */
+#define SR_CULL_BATCH 16
+static uint32_t sr_cull_trace_tile(const sr_shadow_point *sp, const sr_context *ctx, const sr_cull_set *set,
+                                   const sr_light *l, int u0, int u1, int v0, int v1, uint32_t *last,
+                                   uint64_t *cache_hits)
+{
+    uint32_t sum = 0, row = 0;
+    int u = u0, v = v0, k, n;
+    while (u <= u1) {
+        sr_vec3 s[SR_CULL_BATCH], d[SR_CULL_BATCH];
+        sr_real dist[SR_CULL_BATCH];
+        int bu = u, bv = v;               /* where this batch starts */
+        for (n = 0; n < SR_CULL_BATCH && u <= u1; n++) {
+            s[n] = sr_v3_add(l->grid_origin, sr_v3_add(sr_v3_scale(l->step1, sr_from_int(u)),
+                                                       sr_v3_scale(l->step2, sr_from_int(v))));
+            d[n] = sr_v3_sub(s[n], sp->p);
+            dist[n] = sr_v3_len(d[n]);
+            if (++v > v1) {
+                v = v0;
+                u++;
+            }
+        }
+        for (k = 0; k < n; k++)
+            if (dist[k] > SR_SHADOW_TMIN * 2)
+                d[k] = sr_v3_div(d[k], dist[k]);
+        for (k = 0; k < n; k++) {
+            if (sr_cull_trace(sp, ctx, set, s[k], d[k], dist[k], last, cache_hits))
+                row += l->wv[bv];
+            if (++bv > v1) {              /* a row of u done */
+                sum += row * l->wu[bu];
+                row = 0;
+                bv = v0;
+                bu++;
+            }
+        }
+    }
+    return sum;
 }
 
 /* The weights' sum over [u0, u1] x [v0, v1] for a decided verdict k (1:
@@ -411,7 +456,7 @@ uint32_t sr_shadow_cull_grid(const sr_shadow_point *sp, const sr_context *ctx, c
     sr_vec3 pos[SR_CULL_GRID][SR_CULL_GRID];
     sr_real len[SR_CULL_GRID][SR_CULL_GRID], flen[SR_SHADOW_FLAT_MAX];
     uint32_t sum = 0;
-    int au[SR_CULL_GRID], av[SR_CULL_GRID], nu, nv, i, j, u, v;
+    int au[SR_CULL_GRID], av[SR_CULL_GRID], nu, nv, i, j;
     *rays += (uint64_t)l->n1 * (uint64_t)l->n2;
     all.n = sp->flat ? sp->n : 0;
     for (i = 0; i < all.n; i++) {
@@ -464,16 +509,7 @@ uint32_t sr_shadow_cull_grid(const sr_shadow_point *sp, const sr_context *ctx, c
                 sum += part;
                 continue;
             }
-            for (u = u0; u <= u1; u++) {
-                sr_vec3 su = sr_v3_scale(l->step1, sr_from_int(u));
-                uint32_t row = 0;
-                for (v = v0; v <= v1; v++)
-                    if (sr_cull_trace(sp, ctx, &set,
-                                      sr_v3_add(l->grid_origin, sr_v3_add(su, sr_v3_scale(l->step2, sr_from_int(v)))),
-                                      last, cache_hits))
-                        row += l->wv[v];
-                sum += row * l->wu[u];
-            }
+            sum += sr_cull_trace_tile(sp, ctx, &set, l, u0, u1, v0, v1, last, cache_hits);
         }
     return sum;
 }
