@@ -359,7 +359,13 @@ static int sr_cull_trace(const sr_shadow_point *sp, const sr_context *ctx, const
  * chain each waits for the last); the tests, and the last-occluder cache
  * they update, run in the order of the scalar loop. The weights' sum of
  * the rays that reach, as that loop sums it (row by row). */
+/* 64-bit hosts (out-of-order cores) batch; small boards, in order and
+ * short of stack, trace one ray at a time as before */
+#if UINTPTR_MAX > 0xffffffffu
 #define SR_CULL_BATCH 16
+#else
+#define SR_CULL_BATCH 1
+#endif
 static uint32_t sr_cull_trace_tile(const sr_shadow_point *sp, const sr_context *ctx, const sr_cull_set *set,
                                    const sr_light *l, int u0, int u1, int v0, int v1, uint32_t *last,
                                    uint64_t *cache_hits)
