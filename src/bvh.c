@@ -10,7 +10,9 @@
  * depth first: the left child follows its parent. Deep in the tree (past
  * half of SR_BVH_MAX_DEPTH), or where the centroids coincide, the split is
  * at the median, which halves, so the depth stays bounded whatever the
- * scene. */
+ * scene. Small boards (32-bit targets), short of flash, split at the median
+ * throughout: the tree only changes which boxes a ray visits, never what
+ * it hits. */
 #include "geom.h"
 #include "bvh.h"
 #include "util.h"
@@ -56,6 +58,13 @@ static void sr_sort_by_axis(const sr_object *objs, uint32_t *idx, int n, int axi
     }
 }
 
+#if UINTPTR_MAX > 0xffffffffu
+#define SR_BVH_SAH 1
+#else
+#define SR_BVH_SAH 0
+#endif
+
+#if SR_BVH_SAH
 #define SR_BVH_BINS 16
 
 /* A box's surface area (half of it), as a cost that orders splits: float
@@ -174,6 +183,8 @@ static int sr_bvh_sah(const sr_object *objs, const uint32_t *idx, int count, sr_
     return best;
 }
 
+#endif
+
 /* Builds the subtree over idx[first..first+count) at node *next, split by
  * the SAH (near the root) or at the median (deep down). */
 static int sr_bvh_build_node(sr_context *ctx, uint32_t first, int count, int depth)
@@ -209,6 +220,7 @@ static int sr_bvh_build_node(sr_context *ctx, uint32_t first, int count, int dep
     ez = chi.z - clo.z;
     axis = (ex >= ey && ex >= ez) ? 0 : (ey >= ez ? 1 : 2);
     split = count / 2;
+#if SR_BVH_SAH
     bins = depth < SR_BVH_MAX_DEPTH / 2
                ? sr_bvh_sah(ctx->objects, ctx->bvh_index + first, count, clo, chi,
                             sr_max(hi.x - lo.x, sr_max(hi.y - lo.y, hi.z - lo.z)), &axis)
@@ -230,6 +242,11 @@ static int sr_bvh_build_node(sr_context *ctx, uint32_t first, int count, int dep
     } else {
         sr_sort_by_axis(ctx->objects, ctx->bvh_index + first, count, axis);
     }
+#else
+    bins = 0;
+    (void)bins;
+    sr_sort_by_axis(ctx->objects, ctx->bvh_index + first, count, axis);
+#endif
     node->count = 0;
     node->axis = (uint16_t)axis;
     sr_bvh_build_node(ctx, first, split, depth + 1);

@@ -171,6 +171,7 @@ static SR_HOT_INLINE int sr_node_hit4(const sr_bvh_node *n, const sr_node_ray *n
 #define SR_NODE_HIT(i, entry) sr_node_hit(&ctx->bvh[i], q->r, q->tmin, q->tmax, (entry))
 #endif
 
+#if UINTPTR_MAX > 0xffffffffu
 /* Depth first over the nodes whose box the ray meets within [tmin, tmax].
  * Both children of an inner node are tested there, and the walk goes on
  * into the one the ray enters first, the other kept with its entry
@@ -227,6 +228,47 @@ static SR_HOT_INLINE int sr_query_bvh(sr_query *q)
         } while (stack_t[sp] > q->tmax);
     }
 }
+#else
+/* Small boards (32-bit targets), short of flash and stack: the compact walk,
+ * each node tested when it is popped. Nearest visits the child on the
+ * ray's near side first, so tmax shrinks early; any-hit the left one first.
+ * The same nearest hit and the same verdict as the walk above. */
+static SR_HOT_INLINE int sr_query_bvh(sr_query *q)
+{
+    const sr_context *ctx = q->ctx;
+    uint32_t stack[SR_BVH_STACK];
+    sr_real t;
+    int sp = 0;
+#if SR_LANES
+    sr_node_ray nr;
+    sr_node_ray_init(&nr, q->r);
+#endif
+    stack[sp++] = 0;
+    while (sp > 0) {
+        uint32_t cur = stack[--sp], left, right;
+        const sr_bvh_node *n = &ctx->bvh[cur];
+        if (!SR_NODE_HIT(cur, &t))
+            continue;
+        if (n->count) {
+            if (sr_query_list(q, ctx->bvh_index + n->first, n->count))
+                return 1;
+            continue;
+        }
+        if (sp + 2 > SR_BVH_STACK)
+            continue;   /* cannot happen: depth is bounded at build */
+        left = cur + 1u;
+        right = n->first;
+        if (!q->any && (n->axis == 0 ? q->r->d.x : n->axis == 1 ? q->r->d.y : q->r->d.z) < 0) {
+            stack[sp++] = left;
+            stack[sp++] = right;
+        } else {
+            stack[sp++] = right;
+            stack[sp++] = left;
+        }
+    }
+    return 0;
+}
+#endif
 
 static SR_HOT_INLINE void sr_query_scene(sr_query *q)
 {
