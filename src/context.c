@@ -2,6 +2,7 @@
  * and the effect plan. Nothing is allocated after it returns. */
 #include "blur.h"
 #include "bvh.h"
+#include "features.h"
 #include "fixed_range.h"
 #include "light.h"
 #include "normalize.h"
@@ -158,7 +159,9 @@ static sr_status sr_prepare_workers(sr_context *ctx)
 
 sr_status sr_scene_prepare(sr_context *ctx, sr_error *err)
 {
-    sr_status st = sr_scene_normalize(ctx, err);
+    sr_status st;
+    ctx->plan.features = sr_scene_features(ctx);   /* the scene as loaded */
+    st = sr_scene_normalize(ctx, err);
     if (st != SR_OK)
         return st;
     /* a compiled-out reflection is refused by the parser, at its keyword */

@@ -249,7 +249,19 @@ typedef struct sr_plan {
     int budget_lights_reduced;           /* area lights whose grid was reduced */
     int budget_blur;                     /* blur_samples (1: no focal blur) */
     int budget_depth;                    /* max_trace_level */
+    /* The switches of sr_config.h the scene's rendering calls for
+     * (SR_FEATURE_* bits, read from the scene as loaded, before any budget):
+     * a core built with one of them 0 refuses the scene. scanray --compile
+     * --features FILE.h writes them as a header for a firmware build. */
+    unsigned features;
 } sr_plan;
+#define SR_FEATURE_AREA_LIGHTS 0x01u    /* SR_ENABLE_AREA_LIGHTS */
+#define SR_FEATURE_DOF 0x02u            /* SR_ENABLE_DOF */
+#define SR_FEATURE_REFLECTION 0x04u     /* SR_ENABLE_REFLECTION */
+#define SR_FEATURE_SHAPES 0x08u         /* SR_ENABLE_SHAPES */
+#define SR_FEATURE_TRIANGLES 0x10u      /* SR_ENABLE_TRIANGLES */
+#define SR_FEATURE_TRANSFORMS 0x20u     /* SR_ENABLE_TRANSFORMS */
+#define SR_FEATURE_PATTERNS 0x40u       /* SR_ENABLE_PATTERNS */
 void sr_get_plan(const sr_context *ctx, sr_plan *plan);
 
 #endif

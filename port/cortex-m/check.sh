@@ -1,6 +1,8 @@
 #!/bin/sh
 # port/cortex-m/check.sh M3 M3_SOFTFLOAT M4F HOST_CLI SR_PSNR [FAULT_ELF [M0_ELF]]
-# (and $SR_CM_COMPILED, the parser-less image loading the compiled scene)
+# (and $SR_CM_COMPILED, the parser-less image loading the compiled scene;
+# $SR_CM_COMPILED_TRIMMED, the same with only the scene's features;
+# $SR_CM_COMPILED_REFUSE, one without area lights, which must refuse it)
 #
 # Runs the images under QEMU (in a temporary directory) and compares each
 # scanray.ppm with the host CLI's render of the same scene:
@@ -105,6 +107,28 @@ if [ -n "$compiled" ]; then
         fi
     fi
 fi
+# the compiled image trimmed to the scene's features (scanray --compile
+# --features): the same bytes; and one built without a feature the scene
+# needs (area lights) refuses its blob with a clean error, exit 1
+trimmed=${SR_CM_COMPILED_TRIMMED:-}
+if [ -n "$trimmed" ] && run_image compiled-trimmed "$trimmed" && [ $have_fixed_ref -eq 1 ]; then
+    if cmp -s "$tmp/ref-fixed.ppm" "$tmp/compiled-trimmed/scanray.ppm"; then
+        ok "compiled-trimmed (the scene's features only) equals host --math fixed byte for byte"
+    else
+        bad "compiled-trimmed differs from host --math fixed: $("$psnr" "$tmp/ref-fixed.ppm" "$tmp/compiled-trimmed/scanray.ppm" 2>&1)"
+    fi
+fi
+refuse=${SR_CM_COMPILED_REFUSE:-}
+if [ -n "$refuse" ]; then
+    sr_cm_run mps2-an385 "$refuse" "$tmp/refuse"
+    st=$?
+    if [ $st -eq 1 ] && grep -q 'compiled scene, offset [0-9][0-9]*: unsupported feature' "$tmp/refuse/stderr.txt" \
+            && ! grep -q '^render_ticks=' "$tmp/refuse/stderr.txt"; then
+        ok "a core without area lights refuses the area-light scene's blob: $(grep 'compiled scene' "$tmp/refuse/stderr.txt" | head -n 1)"
+    else
+        bad "$refuse: status $st (want 1, 'compiled scene, offset N: unsupported feature'): $(grep -v = "$tmp/refuse/stderr.txt" | head -n 2)"
+    fi
+fi
 run_image m4f "$m4f" && within m4f "$tmp/ref-float.ppm"
 
 if [ -n "$fault" ]; then
@@ -118,10 +142,11 @@ if [ -n "$fault" ]; then
 fi
 
 # figures (not tests)
-for n in m3 m3-softfloat m4f compiled; do
+for n in m3 m3-softfloat m4f compiled compiled-trimmed; do
     r=$tmp/$n/stderr.txt
     [ -f "$r" ] || continue
-    case $n in m3) elf=$m3 ;; m3-softfloat) elf=$soft ;; compiled) elf=$compiled ;; *) elf=$m4f ;; esac
+    case $n in m3) elf=$m3 ;; m3-softfloat) elf=$soft ;; compiled) elf=$compiled ;; compiled-trimmed) elf=$trimmed ;;
+        *) elf=$m4f ;; esac
     set -- $(sr_cm_sections "$elf")
     hw=$(sr_cm_kv "$r" stack_high_water)
     hw=${hw:-0}                  # an image that failed reports none

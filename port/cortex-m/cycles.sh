@@ -53,5 +53,9 @@ if [ $# -ge 4 ]; then per_pixel m0 "$4"; out="$out cycles_per_pixel_m0_fixed=$cp
 if [ -n "${SR_CM_COMPILED:-}" ]; then
     per_pixel compiled "$SR_CM_COMPILED"; out="$out cycles_per_pixel_compiled=$cpp"
 fi
+# the same trimmed to the scene's features (scanray --compile --features)
+if [ -n "${SR_CM_COMPILED_TRIMMED:-}" ]; then
+    per_pixel compiled-trimmed "$SR_CM_COMPILED_TRIMMED"; out="$out cycles_per_pixel_compiled_trimmed=$cpp"
+fi
 echo "$out"
 exit $status

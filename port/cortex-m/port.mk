@@ -207,16 +207,32 @@ SR_CM_ELF_COMPILED := $(BUILD)/scanray-compiled.elf
 SR_CM_BLOB := $(BUILD)/compiled-scene/$(basename $(notdir $(SR_CM_SCENE))).srb
 SR_CM_COMPILED_DEFS := -DSR_ENABLE_PARSER=0 -DSR_CM_COMPILED=1 -Os
 $(eval $(call SR_CM_IMAGE,compiled,$(SR_CM_ELF_COMPILED),$(SR_CM_CPU_M3),$(SR_CM_M3_MATH) $(SR_CM_BOARD_CONFIG) $(SR_CM_COMPILED_DEFS),$(SR_CM_M3_SRCS),$(SR_CM_BLOB)))
-$(SR_CM_BLOB): $(SR_CM_SCENE) $(wildcard src/scene_blob*.c src/scene_blob.h) | host-tools
+$(SR_CM_BLOB): $(SR_CM_SCENE) $(wildcard src/scene_blob*.c src/scene_blob.h src/features.c) | host-tools
 	@mkdir -p $(dir $@)
 	@$(if $(Q),echo "  COMPILE $@")
-	$(Q)$(SR_CM_HOST_CLI) --compile --math $(SR_CM_M3_KIND) -o $@ $(SR_CM_SCENE)
+	$(Q)$(SR_CM_HOST_CLI) --compile --math $(SR_CM_M3_KIND) -o $@ --features $(SR_CM_FEATURES_H) $(SR_CM_SCENE)
+
+# The same image trimmed to the scene: the core built with the feature
+# switches the compiled scene calls for (scanray --compile --features, a
+# header given to every core and port file), every other feature compiled
+# out. SR_CM_ELF_COMPILED above keeps every feature (any compiled scene
+# loads in it). A firmware built for a scene without area lights (the same
+# header with -DSR_ENABLE_AREA_LIGHTS=0) must refuse this scene's blob:
+# check.sh runs that image too.
+SR_CM_FEATURES_H := $(SR_CM_BLOB:.srb=.features.h)
+$(SR_CM_FEATURES_H): $(SR_CM_BLOB)
+	@test -f $@ || { echo "$@ missing: remove $(SR_CM_BLOB) and rebuild"; exit 1; }
+SR_CM_ELF_TRIMMED := $(BUILD)/scanray-compiled-trimmed.elf
+SR_CM_ELF_REFUSE := $(BUILD)/test/scanray-compiled-noarea.elf
+$(eval $(call SR_CM_IMAGE,compiled-trimmed,$(SR_CM_ELF_TRIMMED),$(SR_CM_CPU_M3),$(SR_CM_M3_MATH) $(SR_CM_BOARD_CONFIG) $(SR_CM_COMPILED_DEFS) -include $(SR_CM_FEATURES_H),$(SR_CM_M3_SRCS),$(SR_CM_BLOB)))
+$(eval $(call SR_CM_IMAGE,compiled-noarea,$(SR_CM_ELF_REFUSE),$(SR_CM_CPU_M3),$(SR_CM_M3_MATH) $(SR_CM_BOARD_CONFIG) $(SR_CM_COMPILED_DEFS) -DSR_ENABLE_AREA_LIGHTS=0 -include $(SR_CM_FEATURES_H),$(SR_CM_M3_SRCS),$(SR_CM_BLOB)))
+$(SR_CM_OBJS_compiled-trimmed) $(SR_CM_OBJS_compiled-noarea): $(SR_CM_FEATURES_H)
 
 # an image that faults on purpose, to check the fault report
 SR_CM_ELF_FAULT := $(BUILD)/test/scanray-fault.elf
 $(eval $(call SR_CM_IMAGE,fault,$(SR_CM_ELF_FAULT),$(SR_CM_CPU_M3),-DSR_FIXED=0 $(SR_CM_BOARD_CONFIG) -DSR_CM_FAULT_TEST=1,))
 
-SR_CM_IMAGES := $(SR_CM_ELF) $(SR_CM_ELF_SOFT) $(SR_CM_ELF_M4F) $(SR_CM_ELF_COMPILED)
+SR_CM_IMAGES := $(SR_CM_ELF) $(SR_CM_ELF_SOFT) $(SR_CM_ELF_M4F) $(SR_CM_ELF_COMPILED) $(SR_CM_ELF_TRIMMED)
 
 # The host CLI and sr_psnr the images are compared with, built natively in
 # the same O (a sub-make: this Makefile pass only knows the cortex-m rules).
@@ -224,7 +240,8 @@ SR_CM_HOST_CLI := $(O)/host/scanray
 SR_CM_HOST_PSNR := $(O)/host/sr_psnr
 SR_CM_ENV = QEMU="$(QEMU_SYSTEM_ARM)" SR_CM_TIMEOUT=$(SR_CM_TIMEOUT) NM="$(SR_CM_NM)" SIZE="$(SR_CM_SIZE)" \
             SR_CM_W=$(SR_CM_W) SR_CM_H=$(SR_CM_H) SR_CM_SCENE=$(SR_CM_SCENE) SR_CM_M3_KIND=$(SR_CM_M3_KIND) \
-            SR_CM_COMPILED=$(SR_CM_ELF_COMPILED)
+            SR_CM_COMPILED=$(SR_CM_ELF_COMPILED) SR_CM_COMPILED_TRIMMED=$(SR_CM_ELF_TRIMMED) \
+            SR_CM_COMPILED_REFUSE=$(SR_CM_ELF_REFUSE)
 
 .PHONY: all check size size-features cycles run host-tools
 all: $(SR_CM_IMAGES)
@@ -233,12 +250,13 @@ host-tools:
 	$(Q)$(MAKE) --no-print-directory PORT=host O=$(O) CROSS_COMPILE= CC=$(HOSTCC) \
 	    $(SR_CM_HOST_CLI) $(SR_CM_HOST_PSNR)
 
-check: $(SR_CM_IMAGES) $(SR_CM_ELF_FAULT) $(SR_CM_ELF_M0) host-tools
+check: $(SR_CM_IMAGES) $(SR_CM_ELF_FAULT) $(SR_CM_ELF_M0) $(SR_CM_ELF_REFUSE) host-tools
 	$(Q)$(SR_CM_ENV) $(SR_CM)/check.sh $(SR_CM_ELF) $(SR_CM_ELF_SOFT) $(SR_CM_ELF_M4F) \
 	    $(SR_CM_HOST_CLI) $(SR_CM_HOST_PSNR) $(SR_CM_ELF_FAULT) $(SR_CM_ELF_M0)
 
 size: $(SR_CM_IMAGES)
-	$(Q)$(SR_CM_ENV) $(SR_CM)/size.sh $(SR_CM_ELF) $(SR_CM_ELF_SOFT) $(SR_CM_ELF_M4F) $(SR_CM_ELF_COMPILED)
+	$(Q)$(SR_CM_ENV) $(SR_CM)/size.sh $(SR_CM_ELF) $(SR_CM_ELF_SOFT) $(SR_CM_ELF_M4F) $(SR_CM_ELF_COMPILED) \
+	    $(SR_CM_ELF_TRIMMED)
 
 size-features: $(SR_CM_ELF) $(SR_CM_FEAT_ELFS)
 	$(Q)$(SR_CM_ENV) $(SR_CM)/size.sh --static $(SR_CM_ELF) $(SR_CM_FEAT_ELFS)

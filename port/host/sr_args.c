@@ -43,6 +43,9 @@ static void sr_usage(FILE *f)
           "                      maths unless --math names one; a blob renders\n"
           "                      like its text (scanray SCENE.srb)\n"
           "  --compile-format F  bin or h: the blob's form whatever -o is named\n"
+          "  --features FILE.h   with --compile: also write the feature switches the\n"
+          "                      scene needs (SR_ENABLE_*, sr_config.h) as a header\n"
+          "                      for a firmware that loads it (the core's -include)\n"
           "  --max-rays N        refuse a scene whose worst case needs more than N rays\n"
           "                      a frame (default 1e9, about a minute here; 0: no limit)\n"
           "  --budget-rays N     reduce area-light grids, blur samples and reflection\n"
@@ -297,6 +300,9 @@ int sr_cli_parse_args(int argc, char **argv, sr_options *opt)
             if (!strcmp(v, "bin")) opt->compile_format = SR_COMPILE_BIN;
             else if (!strcmp(v, "h")) opt->compile_format = SR_COMPILE_HEADER;
             else return sr_bad("--compile-format takes bin or h, not", v);
+        } else if (!strcmp(a, "--features")) {
+            if (!(opt->features_out = sr_need(argc, argv, &i)))
+                return sr_bad("missing header file name after", a);
         } else if (!strcmp(a, "--max-rays") || !strcmp(a, "--budget-rays") || !strcmp(a, "--budget-ms")) {
             uint64_t c;
             if (!(v = sr_need(argc, argv, &i)))
@@ -335,6 +341,10 @@ int sr_cli_parse_args(int argc, char **argv, sr_options *opt)
         opt->y1 = opt->height;
     if (opt->compile_format && !opt->compile)
         return sr_bad("--compile-format needs --compile", NULL);
+    if (opt->features_out && !opt->compile)
+        return sr_bad("--features needs --compile", NULL);
+    if (opt->features_out && opt->output && !strcmp(opt->features_out, opt->output))
+        return sr_bad("--features and -o name the same file:", opt->output);
     if (opt->compile) {
         /* a compiled scene holds no image: options about one do not apply */
         if (opt->format_given || opt->fb_dev || opt->leds_spec || opt->y0 != 0 || opt->y1 != opt->height)

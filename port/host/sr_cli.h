@@ -49,6 +49,7 @@ typedef struct sr_options {
     int math_given;           /* --math was on the command line */
     int compile;              /* --compile: write the compiled scene, no image */
     int compile_format;       /* SR_COMPILE_* */
+    const char *features_out; /* --features FILE.h: the scene's SR_ENABLE_* switches */
     uint64_t max_rays;        /* --max-rays: refuse a frame whose worst case is larger */
     uint64_t budget_rays;     /* --budget-rays (0: none) */
     uint64_t budget_ms;       /* --budget-ms (0: none) */

@@ -111,8 +111,63 @@ static int sr_write_header(sr_output *out, const char *scene, const unsigned cha
     return 0;
 }
 
+/* The switches of sr_config.h, each with its SR_FEATURE_* bit (scanray.h) */
+static const struct { const char *name; unsigned bit; } sr_feature_names[] = {
+    { "SR_ENABLE_AREA_LIGHTS", SR_FEATURE_AREA_LIGHTS }, { "SR_ENABLE_DOF", SR_FEATURE_DOF },
+    { "SR_ENABLE_REFLECTION", SR_FEATURE_REFLECTION }, { "SR_ENABLE_SHAPES", SR_FEATURE_SHAPES },
+    { "SR_ENABLE_TRIANGLES", SR_FEATURE_TRIANGLES }, { "SR_ENABLE_TRANSFORMS", SR_FEATURE_TRANSFORMS },
+    { "SR_ENABLE_PATTERNS", SR_FEATURE_PATTERNS },
+};
+
+/* The features the compiled scene calls for: the blob loaded by the core
+ * that wrote its last section, as a firmware will load it. */
+static sr_status sr_blob_features(const sr_core *core, const sr_config *cfg, const unsigned char *blob,
+                                  size_t blob_len, const char *file, unsigned *features, sr_error *err)
+{
+    sr_context *ctx;
+    void *block;
+    size_t size;
+    sr_plan plan;
+    sr_status st = sr_create_in_block(core, &ctx, &block, 0, cfg, (const char *)blob, blob_len, file, err,
+                                      &size);
+    if (st != SR_OK)
+        return st;
+    core->get_plan(ctx, &plan);
+    *features = plan.features;
+    free(block);
+    return SR_OK;
+}
+
+/* --features: a header of #define SR_ENABLE_* for a core that loads only
+ * this compiled scene; each #ifndef, so a -D on the compiler line wins */
+static void sr_write_features(sr_output *out, const char *scene, unsigned features)
+{
+    char name[64], line[512];
+    size_t i;
+    sr_blob_name(scene, name, sizeof name);
+    snprintf(line, sizeof line,
+             "/* %s's features, by scanray %s --compile --features: the switches (sr_config.h)\n"
+             " * of a core that loads only this compiled scene. Give it to every core file before\n"
+             " * sr_config.h (-include); a blob that needs a switch this sets to 0 is refused. */\n",
+             name, SR_VERSION_STRING);
+    sr_output_write(out, line, strlen(line));
+    snprintf(line, sizeof line, "#ifndef SR_FEATURES_%s\n#define SR_FEATURES_%s\n", name, name);
+    sr_output_write(out, line, strlen(line));
+    snprintf(line, sizeof line, "#ifndef SR_ENABLE_PARSER\n#define SR_ENABLE_PARSER 0\n#endif\n");
+    sr_output_write(out, line, strlen(line));
+    for (i = 0; i < sizeof sr_feature_names / sizeof sr_feature_names[0]; i++) {
+        snprintf(line, sizeof line, "#ifndef %s\n#define %s %d\n#endif\n", sr_feature_names[i].name,
+                 sr_feature_names[i].name, (features & sr_feature_names[i].bit) != 0);
+        sr_output_write(out, line, strlen(line));
+    }
+    sr_output_write(out, "#endif\n", 7);
+}
+
 int sr_compile_scene(const sr_options *opt, sr_output *out, const char *text, size_t len)
 {
+    sr_output fout;
+    unsigned features = 0;
+    int last_math = 0;
     sr_config cfg = SR_CONFIG_DEFAULT;
     unsigned char *blob = NULL;
     size_t blob_len = 0;
@@ -141,6 +196,28 @@ int sr_compile_scene(const sr_options *opt, sr_output *out, const char *text, si
             free(blob);
             return st == SR_ERR_NOMEM ? SR_EXIT_RENDER : SR_EXIT_USAGE;
         }
+        last_math = m;
+    }
+    memset(&fout, 0, sizeof fout);
+    fout.fd = -1;
+    if (opt->features_out) {
+        sr_error err;
+        sr_status st = sr_blob_features(sr_core_select(last_math), &cfg, blob, blob_len, opt->scene, &features,
+                                        &err);
+        if (st != SR_OK) {
+            fprintf(stderr, "scanray: %s: the compiled scene does not load: %s\n", opt->scene,
+                    err.msg[0] ? err.msg : sr_strerror(st));
+            free(blob);
+            return SR_EXIT_RENDER;
+        }
+        if ((rc = sr_output_plan(&fout, opt->features_out, opt->force, msg, sizeof msg)) != 0 ||
+            (rc = sr_output_open(&fout, msg, sizeof msg)) != 0) {
+            fprintf(stderr, "scanray: %s\n", msg);
+            sr_output_close(&fout, 0, msg, sizeof msg);
+            free(blob);
+            return rc;
+        }
+        sr_write_features(&fout, opt->scene, features);
     }
     maths = !opt->math_given ? "float and fixed-point sections" : opt->fixed ? "fixed-point section"
                                                                                : "float section";
@@ -148,6 +225,8 @@ int sr_compile_scene(const sr_options *opt, sr_output *out, const char *text, si
              (opt->compile_format == SR_COMPILE_AUTO && sr_is_header_name(opt->output));
     if ((rc = sr_output_open(out, msg, sizeof msg)) != 0) {
         fprintf(stderr, "scanray: %s\n", msg);
+        if (opt->features_out)
+            sr_output_close(&fout, 0, msg, sizeof msg);
         free(blob);
         return rc;
     }
@@ -156,6 +235,11 @@ int sr_compile_scene(const sr_options *opt, sr_output *out, const char *text, si
     else
         sr_output_write(out, blob, blob_len);
     free(blob);
+    if (opt->features_out && sr_output_close(&fout, 1, msg, sizeof msg) != 0) {
+        fprintf(stderr, "scanray: %s\n", msg);
+        sr_output_close(out, 0, msg, sizeof msg);
+        return SR_EXIT_RENDER;
+    }
     if (sr_output_close(out, 1, msg, sizeof msg) != 0) {
         fprintf(stderr, "scanray: %s\n", msg);
         return SR_EXIT_RENDER;

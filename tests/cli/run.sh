@@ -1584,6 +1584,36 @@ c_compiled_header() {
     why="$(wc -l <"$d/scene.h") lines, the array == the .srb"
 }
 
+# --compile --features FILE.h: the SR_ENABLE_* switches the scene needs, for a
+# firmware that loads only its blob. For every bundled scene the header's
+# area lights, focal blur and reflection are on exactly when the text has
+# area_light, aperture, reflection (grep is the independent oracle); it
+# turns the parser off; it passes sr_config.h's checks under cc; a failed
+# run writes neither file; --features needs --compile.
+c_compiled_features() {
+    local d=$1 f n want got k cc
+    for f in "$scenes"/*.pov; do
+        n=$(basename "$f" .pov)
+        sr "$d/out" "$d/err" --compile -o "$d/$n.srb" --features "$d/$n.h" "$f"
+        expect_rc 0 "$d/err" || return 1
+        for k in AREA_LIGHTS:area_light DOF:aperture REFLECTION:reflection; do
+            want=$(grep -q "${k#*:}" "$f" && echo 1 || echo 0)
+            got=$(sed -n "s/^#define SR_ENABLE_${k%%:*} \([01]\)$/\1/p" "$d/$n.h")
+            [[ $got == "$want" ]] || { fail_ "$n: SR_ENABLE_${k%%:*} is '$got', the text says $want"; return 1; }
+        done
+        grep -qx '#define SR_ENABLE_PARSER 0' "$d/$n.h" || { fail_ "$n: the header keeps the parser"; return 1; }
+    done
+    cc=$(command -v cc || command -v gcc) || { why="skipped the cc check: no C compiler (build-essential)"; [[ "${CI:-}" != true ]]; return; }
+    printf '#include "scanray/sr_config.h"\n#if SR_ENABLE_PARSER || !SR_ENABLE_AREA_LIGHTS || SR_ENABLE_DOF\n#error\n#endif\nint x;\n' > "$d/m.c"
+    "$cc" -std=c99 -Wall -Werror -I"$root/include" -include "$d/soft_2x2.h" -c -o "$d/m.o" "$d/m.c" 2>"$d/cc.err" ||
+        { fail_ "soft_2x2's features header: $(first_line "$d/cc.err")"; return 1; }
+    sr "$d/out" "$d/err" --compile -o "$d/x.srb" --features "$d/no/such/dir/x.h" "$balls"
+    (( rc != 0 )) && [[ ! -e "$d/x.srb" ]] || { fail_ "--features into a missing folder: exit $rc, or the blob written"; return 1; }
+    sr "$d/out" "$d/err" -o "$d/x.ppm" --features "$d/x.h" "$balls"
+    (( rc == 2 )) && [[ ! -e "$d/x.h" ]] || { fail_ "--features without --compile: exit $rc"; return 1; }
+    why="$(ls "$scenes"/*.pov | wc -l) scenes; soft_2x2: $(grep -c ' 1$' "$d/soft_2x2.h") switch on"
+}
+
 # a blob of one math renders in the other too (converted, close to the text)
 c_compiled_cross_math() {
     local d=$1 from to db
