@@ -132,8 +132,21 @@ static sr_status sr_prepare_objects(sr_context *ctx, sr_error *err)
         else
             ctx->bounded[ctx->nbounded++] = (uint32_t)i;
     }
+#if SR_ENABLE_BVH
     if (ctx->nbounded >= SR_BVH_MIN_OBJECTS && sr_bvh_build(ctx, ctx->bounded, ctx->nbounded) < 0)
         return SR_ERR_NOMEM;
+#else
+    if (ctx->nbounded >= SR_BVH_MIN_OBJECTS) {
+        /* at the object that made the count */
+        (sr_set_error)(err, SR_ERR_LIMIT, err ? err->file : 0,
+                       SR_MSG("this many bounded objects need the BVH, compiled out (SR_ENABLE_BVH=0)"), 0);
+        if (err) {
+            err->line = ctx->objects[ctx->bounded[SR_BVH_MIN_OBJECTS - 1]].line;
+            err->col = 1;
+        }
+        return SR_ERR_LIMIT;
+    }
+#endif
     ctx->plan.objects = ctx->nobjects;
     ctx->needs_inv_d = ctx->bvh != 0;
     for (i = 0; i < ctx->nobjects; i++)

@@ -6,7 +6,7 @@
 unsigned sr_scene_features(const sr_context *ctx)
 {
     unsigned f = 0;
-    int i;
+    int i, bounded = 0;
     /* as the blob loader refuses them (scene_blob_read.c): the light's
      * area flag as written, focal blur only with more than one sample */
     for (i = 0; i < ctx->nlights; i++)
@@ -24,6 +24,8 @@ unsigned sr_scene_features(const sr_context *ctx)
         f |= SR_FEATURE_PATTERNS;
     for (i = 0; i < ctx->nobjects; i++) {
         const sr_object *o = &ctx->objects[i];
+        if (sr_object_bounded(o))
+            bounded++;
         if (sr_is_transformed(o))
             f |= SR_FEATURE_TRANSFORMS;
         switch (sr_object_shape(o)) {
@@ -41,5 +43,7 @@ unsigned sr_scene_features(const sr_context *ctx)
             break;
         }
     }
+    if (bounded >= SR_BVH_MIN_OBJECTS)      /* as sr_scene_prepare builds one */
+        f |= SR_FEATURE_BVH;
     return f;
 }

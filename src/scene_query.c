@@ -205,7 +205,7 @@ static SR_HOT_INLINE void sr_query_scene(sr_query *q)
 {
     if (sr_query_list(q, q->ctx->planes, q->ctx->nplanes))
         return;
-    if (q->ctx->bvh)
+    if (SR_ENABLE_BVH && q->ctx->bvh)
         sr_query_bvh(q);
     else
         sr_query_list(q, q->ctx->bounded, q->ctx->nbounded);

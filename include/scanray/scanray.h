@@ -262,6 +262,7 @@ typedef struct sr_plan {
 #define SR_FEATURE_TRIANGLES 0x10u      /* SR_ENABLE_TRIANGLES */
 #define SR_FEATURE_TRANSFORMS 0x20u     /* SR_ENABLE_TRANSFORMS */
 #define SR_FEATURE_PATTERNS 0x40u       /* SR_ENABLE_PATTERNS */
+#define SR_FEATURE_BVH 0x80u            /* SR_ENABLE_BVH: 8 or more bounded objects */
 void sr_get_plan(const sr_context *ctx, sr_plan *plan);
 
 #endif

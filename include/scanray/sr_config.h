@@ -43,6 +43,12 @@
 #ifndef SR_ENABLE_DEFAULT
 #define SR_ENABLE_DEFAULT 1       /* #default { pigment finish texture } */
 #endif
+#ifndef SR_ENABLE_BVH
+#define SR_ENABLE_BVH 1           /* the bounding volume hierarchy of scenes with 8 or more
+                                     bounded objects (SR_BVH_MIN_OBJECTS); off, such a
+                                     scene is refused (SR_ERR_LIMIT), fewer objects
+                                     render the same bytes without it */
+#endif
 
 /* The scene-text parser (POV-Ray's language). 0 leaves it out: the core
  * then loads only compiled scenes (sr_create_from_blob, made by

@@ -60,11 +60,17 @@ SR_UNO_BIG_MCU := atmega1284p
 SR_UNO_MATH := -DSR_FIXED=1 -Wfloat-conversion
 # No parser (the scene is compiled on the host); the keyword list and the
 # parser's messages are the parser's (port/cortex-m leaves them out too)
-SR_UNO_CONFIG := -DSR_ENABLE_PARSER=0 -DSR_ENABLE_UNSUPPORTED_KEYWORDS=0 -DSR_ENABLE_MESSAGES=0
+# and, with SR_UNO_TRIM=1 (the default), every feature the scene does not
+# call for (scanray --compile --features: the image only ever loads this
+# scene; SR_UNO_TRIM=0 keeps them all)
+SR_UNO_TRIM ?= 1
+SR_UNO_CONFIG = -DSR_ENABLE_PARSER=0 -DSR_ENABLE_UNSUPPORTED_KEYWORDS=0 -DSR_ENABLE_MESSAGES=0 \
+                $(if $(filter 1,$(SR_UNO_TRIM)),-include $(SR_UNO_FEATURES_H))
 SR_UNO_CORE_SRCS := $(CORE_SRCS) src/real_fixed.c
 SR_UNO_PORT_SRCS := $(SR_UNO)/main.c port/common/sr_pixfmt.c
 SR_UNO_CFLAGS := -ffunction-sections -fdata-sections -MMD -MP
 SR_UNO_BLOB := $(BUILD)/compiled-scene/$(basename $(notdir $(SR_UNO_SCENE))).srb
+SR_UNO_FEATURES_H := $(SR_UNO_BLOB:.srb=.features.h)
 SR_UNO_DEFS = -DSR_UNO_WIDTH=$(SR_UNO_W) -DSR_UNO_HEIGHT=$(SR_UNO_H) \
               -DSR_UNO_SCENE_NAME='"$(basename $(notdir $(SR_UNO_SCENE))).srb"'
 
@@ -87,7 +93,7 @@ SR_UNO_OBJS_$(1) := $(patsubst %.c,$(BUILD)/$(1)/%.o,$(SR_UNO_CORE_SRCS) $(SR_UN
 SR_UNO_FLAGS_$(1) := $(SR_UNO_CC) -mmcu=$(3) $(CFLAGS) $(SR_UNO_OPT) $(SR_CORE_CFLAGS) $(SR_UNO_MATH) \
                      $(SR_UNO_CONFIG) $(SR_UNO_CFLAGS) $(SR_UNO_DEFS) -DSR_UNO_BLOCK_SIZE=$(4) $(SR_UNO_SCENE)
 $$(eval $$(call SR_UNO_STAMP,$(BUILD)/$(1)/flags,SR_UNO_FLAGS_$(1)))
-$$(SR_UNO_OBJS_$(1)): $(BUILD)/$(1)/flags $(SR_UNO)/port.mk
+$$(SR_UNO_OBJS_$(1)): $(BUILD)/$(1)/flags $(SR_UNO)/port.mk $(if $(filter 1,$(SR_UNO_TRIM)),$(SR_UNO_FEATURES_H))
 
 $(BUILD)/$(1)/src/%.o: src/%.c
 	@mkdir -p $$(dir $$@)
@@ -124,10 +130,12 @@ $(eval $(call SR_UNO_IMAGE,1284p,$(SR_UNO_ELF_BIG),$(SR_UNO_BIG_MCU),$(SR_UNO_BI
 
 # the scene, compiled by the host CLI (fixed-point section only)
 SR_UNO_HOST_CLI := $(O)/host/scanray
-$(SR_UNO_BLOB): $(SR_UNO_SCENE) $(wildcard src/scene_blob*.c src/scene_blob.h) | host-tools
+$(SR_UNO_BLOB): $(SR_UNO_SCENE) $(wildcard src/scene_blob*.c src/scene_blob.h src/features.c) | host-tools
 	@mkdir -p $(dir $@)
 	@$(if $(Q),echo "  COMPILE $@")
-	$(Q)$(SR_UNO_HOST_CLI) --compile --math fixed -o $@ $(SR_UNO_SCENE)
+	$(Q)$(SR_UNO_HOST_CLI) --compile --math fixed -o $@ --features $(SR_UNO_FEATURES_H) $(SR_UNO_SCENE)
+$(SR_UNO_FEATURES_H): $(SR_UNO_BLOB)
+	@test -f $@ || { echo "$@ missing: remove $(SR_UNO_BLOB) and rebuild"; exit 1; }
 
 SR_UNO_ENV = SIMAVR="$(SIMAVR)" SR_UNO_TIMEOUT=$(SR_UNO_TIMEOUT) SIZE="$(SR_UNO_SIZE)" NM="$(SR_UNO_NM)" \
              SR_UNO_W=$(SR_UNO_W) SR_UNO_H=$(SR_UNO_H) SR_UNO_SCENE=$(SR_UNO_SCENE)

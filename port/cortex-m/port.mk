@@ -190,9 +190,11 @@ SR_CM_FEAT_DEF_triangles := -DSR_ENABLE_TRIANGLES=0
 SR_CM_FEAT_DEF_transforms := -DSR_ENABLE_TRANSFORMS=0
 SR_CM_FEAT_DEF_patterns := -DSR_ENABLE_PATTERNS=0
 SR_CM_FEAT_DEF_default := -DSR_ENABLE_DEFAULT=0
+SR_CM_FEATURES += bvh
+SR_CM_FEAT_DEF_bvh := -DSR_ENABLE_BVH=0
 SR_CM_FEAT_DEF_all := -DSR_ENABLE_DOF=0 -DSR_ENABLE_AREA_LIGHTS=0 -DSR_ENABLE_REFLECTION=0 -DSR_ENABLE_COLORS_INC=0 \
                       -DSR_ENABLE_SHAPES=0 -DSR_ENABLE_TRIANGLES=0 -DSR_ENABLE_TRANSFORMS=0 \
-                      -DSR_ENABLE_PATTERNS=0 -DSR_ENABLE_DEFAULT=0
+                      -DSR_ENABLE_PATTERNS=0 -DSR_ENABLE_DEFAULT=0 -DSR_ENABLE_BVH=0
 SR_CM_FEAT_ELFS := $(foreach f,$(SR_CM_FEATURES) all,$(BUILD)/features/scanray-no-$(f).elf) \
                    $(BUILD)/features/scanray-with-unsupported_keywords.elf \
                    $(BUILD)/features/scanray-with-messages.elf

@@ -116,7 +116,7 @@ static const struct { const char *name; unsigned bit; } sr_feature_names[] = {
     { "SR_ENABLE_AREA_LIGHTS", SR_FEATURE_AREA_LIGHTS }, { "SR_ENABLE_DOF", SR_FEATURE_DOF },
     { "SR_ENABLE_REFLECTION", SR_FEATURE_REFLECTION }, { "SR_ENABLE_SHAPES", SR_FEATURE_SHAPES },
     { "SR_ENABLE_TRIANGLES", SR_FEATURE_TRIANGLES }, { "SR_ENABLE_TRANSFORMS", SR_FEATURE_TRANSFORMS },
-    { "SR_ENABLE_PATTERNS", SR_FEATURE_PATTERNS },
+    { "SR_ENABLE_PATTERNS", SR_FEATURE_PATTERNS }, { "SR_ENABLE_BVH", SR_FEATURE_BVH },
 };
 
 /* The features the compiled scene calls for: the blob loaded by the core

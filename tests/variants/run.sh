@@ -265,6 +265,48 @@ for tag in parser0 parser0-area0-dof0-refl0; do
     done
 done
 
+# SR_ENABLE_BVH=0: a scene whose compiled form's --features header says it
+# needs the BVH (8 or more bounded objects) is refused with exit 2,
+# "FILE:LINE:COL: ... (SR_ENABLE_BVH=0)", as text and as a blob; every other
+# bundled scene renders byte for byte as the full build renders it, in float
+# and in fixed point (what the header promises a firmware built from it).
+if [[ "${VARIANTS_PARSER_ONLY:-0}" != 1 ]]; then
+tag=bvh0
+if ! make -s -C "$root" O="$out/$tag" WERROR=1 SR_CONFIG_FLAGS="-DSR_ENABLE_BVH=0" \
+        "$out/$tag/host/scanray" > "$out/$tag.build.log" 2>&1; then
+    bad "$tag: does not build with -Werror (see $out/$tag.build.log)"
+    sed -n '1,20p' "$out/$tag.build.log"
+else
+    ok
+    cli=$out/$tag/host/scanray
+    for scene in "$root"/scenes/*.pov; do
+        name=$(basename "$scene" .pov)
+        [[ -e "$out/$name.full.float.ppm" ]] || continue
+        "$full" --compile -o "$out/$name.srb" --features "$out/$name.features.h" "$scene" ||
+            { bad "$name: the full build cannot compile it"; continue; }
+        want=$(sed -n 's/^#define SR_ENABLE_BVH \([01]\)$/\1/p' "$out/$name.features.h")
+        [[ $want == [01] ]] || { bad "$name: no SR_ENABLE_BVH in its --features header"; continue; }
+        for math in float fixed; do
+            for input in "$scene" "$out/$name.srb"; do
+                img="$out/$tag.$name.$math.ppm"
+                rm -f "$img"
+                "$cli" -q --math $math -W $W -H $H -o "$img" "$input" 2> "$out/err.txt"
+                rc=$?
+                if (( want == 1 )); then
+                    if (( rc == 2 )) && grep -qE "$(basename "$input")"':[1-9][0-9]*:[1-9][0-9]*: .*\(SR_ENABLE_BVH=0\)' \
+                            "$out/err.txt" && [[ ! -e "$img" ]]; then ok
+                    else bad "$tag $name $math $(basename "$input"): needs the BVH: expected exit 2 at FILE:LINE:COL, got exit $rc: $(head -c 300 "$out/err.txt")"; fi
+                elif (( rc == 0 )) && cmp -s "$img" "$out/$name.full.$math.ppm"; then
+                    ok
+                else
+                    bad "$tag $name $math $(basename "$input"): exit $rc or an image unlike the full build's: $(head -c 300 "$out/err.txt")"
+                fi
+            done
+        done
+    done
+fi
+fi
+
 if [[ "${VARIANTS_PARSER_ONLY:-0}" != 1 ]]; then
 # ---- the optional tables, one build each (the features above on):
 # SR_ENABLE_COLORS_INC=0: every bundled scene that includes colors.inc is
