@@ -2,7 +2,7 @@
  * and the effect plan. Nothing is allocated after it returns. */
 #include "blur.h"
 #include "bvh.h"
-#include "features.h"
+#include "scene_features.h"
 #include "fixed_range.h"
 #include "light.h"
 #include "normalize.h"

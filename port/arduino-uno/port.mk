@@ -130,7 +130,7 @@ $(eval $(call SR_UNO_IMAGE,1284p,$(SR_UNO_ELF_BIG),$(SR_UNO_BIG_MCU),$(SR_UNO_BI
 
 # the scene, compiled by the host CLI (fixed-point section only)
 SR_UNO_HOST_CLI := $(O)/host/scanray
-$(SR_UNO_BLOB): $(SR_UNO_SCENE) $(wildcard src/scene_blob*.c src/scene_blob.h src/features.c) | host-tools
+$(SR_UNO_BLOB): $(SR_UNO_SCENE) $(wildcard src/scene_blob*.c src/scene_blob.h src/scene_features.c) | host-tools
 	@mkdir -p $(dir $@)
 	@$(if $(Q),echo "  COMPILE $@")
 	$(Q)$(SR_UNO_HOST_CLI) --compile --math fixed -o $@ --features $(SR_UNO_FEATURES_H) $(SR_UNO_SCENE)

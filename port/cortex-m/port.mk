@@ -209,7 +209,7 @@ SR_CM_ELF_COMPILED := $(BUILD)/scanray-compiled.elf
 SR_CM_BLOB := $(BUILD)/compiled-scene/$(basename $(notdir $(SR_CM_SCENE))).srb
 SR_CM_COMPILED_DEFS := -DSR_ENABLE_PARSER=0 -DSR_CM_COMPILED=1 -Os
 $(eval $(call SR_CM_IMAGE,compiled,$(SR_CM_ELF_COMPILED),$(SR_CM_CPU_M3),$(SR_CM_M3_MATH) $(SR_CM_BOARD_CONFIG) $(SR_CM_COMPILED_DEFS),$(SR_CM_M3_SRCS),$(SR_CM_BLOB)))
-$(SR_CM_BLOB): $(SR_CM_SCENE) $(wildcard src/scene_blob*.c src/scene_blob.h src/features.c) | host-tools
+$(SR_CM_BLOB): $(SR_CM_SCENE) $(wildcard src/scene_blob*.c src/scene_blob.h src/scene_features.c) | host-tools
 	@mkdir -p $(dir $@)
 	@$(if $(Q),echo "  COMPILE $@")
 	$(Q)$(SR_CM_HOST_CLI) --compile --math $(SR_CM_M3_KIND) -o $@ --features $(SR_CM_FEATURES_H) $(SR_CM_SCENE)

@@ -1,6 +1,6 @@
-/* features.c - the feature switches a loaded scene calls for (sr_plan's
+/* scene_features.c - the feature switches a loaded scene calls for (sr_plan's
  * features): what a firmware that loads its compiled form must keep. */
-#include "features.h"
+#include "scene_features.h"
 #include "geom.h"
 
 unsigned sr_scene_features(const sr_context *ctx)

@@ -1,6 +1,6 @@
-/* features.h - which compile-time features (sr_config.h) a scene uses. */
-#ifndef SR_FEATURES_H
-#define SR_FEATURES_H
+/* scene_features.h - which compile-time features (sr_config.h) a scene uses. */
+#ifndef SR_SCENE_FEATURES_H
+#define SR_SCENE_FEATURES_H
 
 #include "scene.h"
 
