@@ -2,6 +2,7 @@
  * and the effect plan. Nothing is allocated after it returns. */
 #include "blur.h"
 #include "bvh.h"
+#include "scene_features.h"
 #include "fixed_range.h"
 #include "light.h"
 #include "transparency.h"
@@ -136,8 +137,21 @@ static sr_status sr_prepare_objects(sr_context *ctx, sr_error *err)
         else
             ctx->bounded[ctx->nbounded++] = (uint32_t)i;
     }
+#if SR_ENABLE_BVH
     if (ctx->nbounded >= SR_BVH_MIN_OBJECTS && sr_bvh_build(ctx, ctx->bounded, ctx->nbounded) < 0)
         return SR_ERR_NOMEM;
+#else
+    if (ctx->nbounded >= SR_BVH_MIN_OBJECTS) {
+        /* at the object that made the count */
+        (sr_set_error)(err, SR_ERR_LIMIT, err ? err->file : 0,
+                       SR_MSG("this many bounded objects need the BVH, compiled out (SR_ENABLE_BVH=0)"), 0);
+        if (err) {
+            err->line = ctx->objects[ctx->bounded[SR_BVH_MIN_OBJECTS - 1]].line;
+            err->col = 1;
+        }
+        return SR_ERR_LIMIT;
+    }
+#endif
     ctx->plan.objects = ctx->nobjects;
     ctx->needs_inv_d = ctx->bvh != 0;
     for (i = 0; i < ctx->nobjects; i++)
@@ -163,7 +177,9 @@ static sr_status sr_prepare_workers(sr_context *ctx)
 
 sr_status sr_scene_prepare(sr_context *ctx, sr_error *err)
 {
-    sr_status st = sr_scene_normalize(ctx, err);
+    sr_status st;
+    ctx->plan.features = sr_scene_features(ctx);   /* the scene as loaded */
+    st = sr_scene_normalize(ctx, err);
     if (st != SR_OK)
         return st;
     /* a compiled-out reflection is refused by the parser, at its keyword */

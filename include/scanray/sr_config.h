@@ -62,6 +62,12 @@
 #ifndef SR_ENABLE_OBJECTS
 #define SR_ENABLE_OBJECTS 1       /* #declare N = <object>; object { N modifiers } */
 #endif
+#ifndef SR_ENABLE_BVH
+#define SR_ENABLE_BVH 1           /* the bounding volume hierarchy of scenes with 8 or more
+                                     bounded objects (SR_BVH_MIN_OBJECTS); off, such a
+                                     scene is refused (SR_ERR_LIMIT), fewer objects
+                                     render the same bytes without it */
+#endif
 
 /* The scene-text parser (POV-Ray's language). 0 leaves it out: the core
  * then loads only compiled scenes (sr_create_from_blob, made by
