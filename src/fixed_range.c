@@ -36,6 +36,7 @@
  * are refused: the float build renders those.
  */
 #include "fixed_range.h"
+#include "transparency.h"
 #include "util.h"
 
 #if SR_FIXED
@@ -117,8 +118,8 @@ sr_status sr_check_colour_range(const sr_context *ctx, sr_error *err)
             levels = ctx->max_trace_level;
         }
 #if SR_ENABLE_TRANSPARENCY
-        if (m->transparent && (sr_b_rgb(m->pass) > ((sr_bound)1 << SR_FX_FRAC_BITS) ||
-                               sr_b(m->opacity) > ((sr_bound)1 << SR_FX_FRAC_BITS)))
+        if (m->transparent && (sr_b_rgb(sr_material_pass(m)) > ((sr_bound)1 << SR_FX_FRAC_BITS) ||
+                               sr_b(sr_material_opacity(m)) > ((sr_bound)1 << SR_FX_FRAC_BITS)))
             sr_note(&w, SR_BOUND_CAP, o->line, 1,
                     "a transparent pigment whose pigment x filter + transmit or 1 - filter - transmit "
                     "is outside -1..1");

@@ -23,13 +23,12 @@ typedef struct sr_material {
     sr_finish finish;
     /* precomputed at init */
     sr_real specular_exp;    /* 1/roughness */
-    int reflective;          /* max(reflection) > 0 */
+    uint8_t reflective;      /* max(reflection) > 0 */
+    uint8_t transparent;     /* filter or transmit is not 0 (transparency.c); its opacity
+                                and pass colour are computed where they are used
+                                (transparency.h), so opaque scenes' materials stay small */
     const struct sr_pattern *pattern;   /* a pattern pigment (pattern.h), or NULL: pigment */
     sr_real filter, transmit;   /* the plain pigment's (0: opaque) */
-    /* precomputed at init (transparency.c) */
-    int transparent;         /* filter or transmit is not 0 */
-    sr_real opacity;         /* 1 - filter - transmit: scales ambient and diffuse */
-    sr_rgb pass;             /* pigment * filter + transmit: what passes through */
 } sr_material;
 
 /* disc, cone (and cylinder), triangle (and smooth_triangle, mesh): shape.h.

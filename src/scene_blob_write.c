@@ -234,7 +234,7 @@ int sr_blob_unsupported(const sr_context *ctx, int *line, int *col, const char *
         if (pt && pt->kind > SR_PAT_BRICK) {
             *line = pt->line;
             *col = pt->col;
-            *what = "this pattern";
+            *what = "a noise pattern";
             return 1;
         }
     }
@@ -247,7 +247,7 @@ int sr_blob_unsupported(const sr_context *ctx, int *line, int *col, const char *
     if (ctx->sky && ctx->sky->kind > SR_PAT_BRICK) {
         *line = ctx->sky->line;
         *col = ctx->sky->col;
-        *what = "this pattern";
+        *what = "a noise pattern";
         return 1;
     }
     return 0;

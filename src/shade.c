@@ -74,7 +74,7 @@ static sr_rgb sr_light_terms(const sr_material *m, const sr_rgb *pigment, const 
         sr_real k = f->brilliance == SR_R(1) ? ndotl : sr_pow(sr_cos_for_pow(ndotl), f->brilliance);
 #if SR_ENABLE_TRANSPARENCY
         if (m->transparent)      /* the opacity scales diffuse, not the highlights */
-            k = sr_mul(k, m->opacity);
+            k = sr_mul(k, sr_material_opacity(m));
 #endif
         c = sr_rgb_scale(*pigment, sr_mul(f->diffuse, k));
     }
@@ -165,7 +165,7 @@ static sr_rgb sr_shade_point(const sr_context *ctx, sr_worker *w, const sr_ray *
     sr_rgb c = sr_rgb_mul(sr_rgb_mul(m->finish.ambient, *pigment), ctx->ambient_light);
 #if SR_ENABLE_TRANSPARENCY
     if (m->transparent)
-        c = sr_rgb_scale(c, m->opacity);
+        c = sr_rgb_scale(c, sr_material_opacity(m));
 #endif
     /* the view ray mirrored about n, for phong */
     sr_vec3 refl_d = sr_v3_madd(r->d, n, -2 * sr_v3_dot(r->d, n));
@@ -380,9 +380,10 @@ static sr_rgb sr_trace_path(const sr_context *ctx, sr_worker *w, const sr_ray *s
 #if SR_ENABLE_TRANSPARENCY
         /* the ray continued through the surface (POV-Ray: traced while this
          * level is below max_trace_level, taking no level itself) */
+        sr_rgb pass = m->transparent ? sr_material_pass(m) : sr_rgb3(0, 0, 0);
         if (m->transparent && level < ctx->max_trace_level && t_left > 0 &&
-            sr_abs(sr_rgb_grey(m->pass)) > ctx->adc_bailout &&
-            sr_mul(ray_weight, sr_rgb_maxc(m->pass)) >= ctx->adc_bailout) {
+            sr_abs(sr_rgb_grey(pass)) > ctx->adc_bailout &&
+            sr_mul(ray_weight, sr_rgb_maxc(pass)) >= ctx->adc_bailout) {
             sr_ray tr;
             int tskip = sr_transmit_skip(o, hit.obj, outside);
             /* into a convex solid, or out of one (fog: none inside) */
@@ -394,17 +395,17 @@ static sr_rgb sr_trace_path(const sr_context *ctx, sr_worker *w, const sr_ray *s
             w->stats.transmitted_rays++;
 #if SR_FIXED
             if (far) {       /* too far to go on: what lies beyond is the sky */
-                total = sr_rgb_add(total, sr_rgb_mul(sr_rgb_mul(weight, m->pass), sr_miss_colour(ctx, r.d)));
+                total = sr_rgb_add(total, sr_rgb_mul(sr_rgb_mul(weight, pass), sr_miss_colour(ctx, r.d)));
             } else
 #endif
             if (m->reflective) {
                 /* both: the continued ray is a branch of its own */
-                total = sr_rgb_add(total, sr_rgb_mul(sr_rgb_mul(weight, m->pass),
+                total = sr_rgb_add(total, sr_rgb_mul(sr_rgb_mul(weight, pass),
                                    sr_trace_path(ctx, w, &tr, &k, level, t_left - 1,
-                                                 sr_mul(ray_weight, sr_rgb_maxc(m->pass)), tskip, tinside)));
+                                                 sr_mul(ray_weight, sr_rgb_maxc(pass)), tskip, tinside)));
             } else {
-                weight = sr_rgb_mul(weight, m->pass);
-                ray_weight = sr_mul(ray_weight, sr_rgb_maxc(m->pass));
+                weight = sr_rgb_mul(weight, pass);
+                ray_weight = sr_mul(ray_weight, sr_rgb_maxc(pass));
                 t_left--;
                 r = tr;
                 skip = tskip;

@@ -40,20 +40,16 @@ int sr_transparency_prepare(sr_context *ctx)
     ctx->pass_max = 0;
     for (i = 0; i < ctx->nmaterials; i++) {
         sr_material *m = &ctx->materials[i];
+        sr_rgb pass;
         m->transparent = !m->pattern && (m->filter != 0 || m->transmit != 0);
-        m->opacity = SR_R(1);
-        m->pass = sr_rgb3(0, 0, 0);
         if (!m->transparent)
             continue;
-        m->opacity = SR_R(1) - m->filter - m->transmit;
-        m->pass = sr_rgb3(sr_mul(m->pigment.r, m->filter) + m->transmit,
-                          sr_mul(m->pigment.g, m->filter) + m->transmit,
-                          sr_mul(m->pigment.b, m->filter) + m->transmit);
+        pass = sr_material_pass(m);
         ctx->transparent_materials++;
         if (sr_rgb_maxc(m->finish.reflection) > 0)
             ctx->both_materials++;
-        if (sr_rgb_maxc(m->pass) > ctx->pass_max)
-            ctx->pass_max = sr_rgb_maxc(m->pass);
+        if (sr_rgb_maxc(pass) > ctx->pass_max)
+            ctx->pass_max = sr_rgb_maxc(pass);
     }
     if (!ctx->transparent_materials)
         return 0;
@@ -89,7 +85,7 @@ sr_rgb sr_shadow_filter(const sr_shadow_point *sp, const sr_context *ctx, const 
     int i;
     for (i = 0; i < ctx->nfilters; i++) {
         const sr_object *o = &ctx->objects[ctx->filters[i]];
-        const sr_rgb *pass = &ctx->materials[o->material].pass;
+        const sr_rgb pass_colour = sr_material_pass(&ctx->materials[o->material]), *pass = &pass_colour;
         sr_real t0 = SR_SHADOW_TMIN;
         int k;
         /* a flat surface meets the ray from a point on it only there */

@@ -12,6 +12,19 @@
  * them), ctx->filters. -1: no memory. */
 int sr_transparency_prepare(sr_context *ctx);
 
+/* A transparent material's opacity, 1 - filter - transmit (it scales
+ * ambient and diffuse), and its pass colour, pigment * filter + transmit
+ * (what comes through). */
+static inline sr_real sr_material_opacity(const sr_material *m)
+{
+    return SR_R(1) - m->filter - m->transmit;
+}
+static inline sr_rgb sr_material_pass(const sr_material *m)
+{
+    return sr_rgb3(sr_mul(m->pigment.r, m->filter) + m->transmit, sr_mul(m->pigment.g, m->filter) + m->transmit,
+                   sr_mul(m->pigment.b, m->filter) + m->transmit);
+}
+
 /* POV-Ray's greyscale (0.297 r + 0.589 g + 0.114 b). */
 sr_real sr_rgb_grey(sr_rgb c);
 

@@ -43,9 +43,10 @@ HOSTCC ?= cc
 SR_UNO_SCENE ?= scenes/soft_2x2.pov
 SR_UNO_W ?= 128
 SR_UNO_H ?= 64
-# soft_2x2's compiled scene needs 1452 bytes on the AVR (memory_used=)
-SR_UNO_BLOCK ?= 1536
-SR_UNO_BIG_BLOCK ?= 1536
+# soft_2x2's compiled scene needs 1778 bytes on the AVR (it was 1452
+# before the v2 blob's tables and the transparency fields of the context)
+SR_UNO_BLOCK ?= 2048
+SR_UNO_BIG_BLOCK ?= 2048
 SR_UNO_TIMEOUT ?= 1200
 # Smallest measured (soft_2x2, 328P .text): -Os 121.6 KB; + -mcall-prologues
 # 115.5 KB; + -fno-inline 105.3 KB; + -flto 93.2 KB. -fno-inline keeps

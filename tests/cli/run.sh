@@ -1531,6 +1531,18 @@ c_compiled_every_scene() {
             refused=$((refused + 1))
         done
         (( ${#ok[@]} )) || continue
+        # what the blob cannot hold (noise patterns, the orthographic camera,
+        # transparency, fog): --compile refuses it, naming it, and writes nothing
+        if grep -qE '\b(orthographic|bozo|spotted|granite|marble|wood|agate|leopard|onion|filter|transmit|rgbf|rgbt|rgbft|fog|Clear)\b' "$f"; then
+            sr "$d/c.out" "$d/c.err" --compile --math "${ok[0]}" -o "$d/$n-holds.srb" "$f"
+            if (( rc == 2 )); then
+                grep -qE "cannot be held by a compiled scene|compiled scenes? cannot hold" "$d/c.err" &&
+                    [[ ! -e "$d/$n-holds.srb" ]] ||
+                    { fail_ "$n: --compile refused without naming what: $(first_line "$d/c.err")"; return 1; }
+                refused=$((refused + 1))
+                continue
+            fi
+        fi
         if (( ${#ok[@]} == 2 )); then compiled_same "$d" "$f" 32 24 both float fixed || return 1
         else compiled_same "$d" "$f" 32 24 "${ok[0]}" "${ok[0]}" || return 1; fi
         k=$((k + ${#ok[@]}))
@@ -1982,7 +1994,7 @@ c_noise_compile_refused() {   # compiled scenes hold no pattern: a noise pattern
     sr "$d/out" "$d/err" -q --compile -o "$d/p.blob" "$d/p.pov"
     expect_rc 2 "$d/err" || return 1
     [[ ! -e "$d/p.blob" ]] || { fail_ "--compile wrote $d/p.blob"; return 1; }
-    grep -qE "^scanray: $d/p.pov:3:24: compiled scenes cannot hold pattern pigments" "$d/err" ||
+    grep -qE "^scanray: $d/p.pov:3:24: a noise pattern cannot be held by a compiled scene" "$d/err" ||
         { fail_ "got: $(first_line "$d/err")"; return 1; }
     why=$(first_line "$d/err" | sed "s#$d/##")
 }
@@ -1992,7 +2004,7 @@ c_noise_ortho_compile_refused() {
     sr "$d/out" "$d/err" -q --compile -o "$d/p.blob" "$d/p.pov"
     expect_rc 2 "$d/err" || return 1
     [[ ! -e "$d/p.blob" ]] || { fail_ "--compile wrote $d/p.blob"; return 1; }
-    grep -qE "^scanray: $d/p.pov:1:1: a compiled scene cannot hold an orthographic camera" "$d/err" ||
+    grep -qE "^scanray: $d/p.pov:1:1: an orthographic camera cannot be held by a compiled scene" "$d/err" ||
         { fail_ "got: $(first_line "$d/err")"; return 1; }
     why=$(first_line "$d/err" | sed "s#$d/##")
 }

@@ -22,6 +22,7 @@
 #include "sr_test.h"
 #include "parse.h"
 #include "warn.h"
+#include "transparency.h"
 
 #define W 64
 #define H 48
@@ -920,7 +921,7 @@ static void test_scale_and_transparency(void **state)
     assert_true(ctx->materials[0].transparent);
     ok("sphere { 0, 1 pigment { color red 1 transmit 0.2 } }");
     SR_ASSERT_NEAR(ctx->materials[0].transmit, 0.2, 1e-7);
-    SR_ASSERT_NEAR(ctx->materials[0].opacity, 0.8, 1e-6);
+    SR_ASSERT_NEAR(sr_material_opacity(&ctx->materials[0]), 0.8, 1e-6);
     ok("sphere { 0, 1 texture { pigment { rgbft <1,1,1,0,0.5> } } }");
     SR_ASSERT_NEAR(ctx->materials[0].transmit, 0.5, 0);
     ok("sphere { 0, 1 pigment { rgb 1 } }");
