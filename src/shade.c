@@ -276,12 +276,74 @@ static int sr_transmit_skip(const sr_object *o, int obj, int outside)
 }
 #endif
 
+#if SR_ENABLE_TRANSPARENCY
+#if defined(__GNUC__)
+#define SR_OUT_OF_LINE __attribute__((noinline))
+#else
+#define SR_OUT_OF_LINE
+#endif
+
+/* The state of one ray path that a transparent surface changes */
+typedef struct sr_trace_state {
+    sr_ray *r;
+    sr_rgb *total, *weight;
+    sr_real *ray_weight;
+    int *t_left, *skip, *inside;
+} sr_trace_state;
+
+static sr_rgb sr_trace_path(const sr_context *ctx, sr_worker *w, const sr_ray *start, const sr_sample_key *key,
+                            int level, int t_left, sr_real path_weight, int skip, int inside, int init_inv_d);
+
+/* The ray continued through transparent surface o at p: 1 when the path
+ * goes on with st->r (a surface that only passes light), 0 when it is done
+ * here (too weak to go on, or a surface that also reflects: its continued
+ * ray is a branch of its own, traced and added to st->total). Out of line,
+ * so an opaque scene's path keeps its small frame on the stack. */
+static SR_OUT_OF_LINE int sr_pass_through(const sr_context *ctx, sr_worker *w, const sr_object *o,
+                                       const sr_material *m, int obj, int outside, int far, sr_vec3 p,
+                                       const sr_sample_key *k, int level, sr_trace_state *st)
+{
+    sr_rgb pass = sr_material_pass(m);
+    sr_ray tr;
+    int tskip, tinside, inside = *st->inside;
+    if (!(sr_abs(sr_rgb_grey(pass)) > ctx->adc_bailout &&
+          sr_mul(*st->ray_weight, sr_rgb_maxc(pass)) >= ctx->adc_bailout))
+        return 0;
+    tskip = sr_transmit_skip(o, obj, outside);
+    /* into a convex solid, or out of one (fog: none inside) */
+    tinside = !sr_object_convex_solid(o) ? inside : outside ? inside + 1 : (inside ? inside - 1 : 0);
+    tr.o = p;
+    tr.d = st->r->d;
+    if (ctx->needs_inv_d)
+        sr_ray_init(&tr, tr.o, tr.d);
+    w->stats.transmitted_rays++;
+    if (far) {       /* fixed point: too far to go on, what lies beyond is the sky */
+        *st->total = sr_rgb_add(*st->total, sr_rgb_mul(sr_rgb_mul(*st->weight, pass), sr_miss_colour(ctx, st->r->d)));
+        return 0;
+    }
+    if (m->reflective) {
+        /* both: the continued ray is a branch of its own */
+        *st->total = sr_rgb_add(*st->total, sr_rgb_mul(sr_rgb_mul(*st->weight, pass),
+                                sr_trace_path(ctx, w, &tr, k, level, *st->t_left - 1,
+                                              sr_mul(*st->ray_weight, sr_rgb_maxc(pass)), tskip, tinside, 0)));
+        return 0;
+    }
+    *st->weight = sr_rgb_mul(*st->weight, pass);
+    *st->ray_weight = sr_mul(*st->ray_weight, sr_rgb_maxc(pass));
+    (*st->t_left)--;
+    *st->r = tr;
+    *st->skip = tskip;
+    *st->inside = tinside;
+    return 1;
+}
+#endif
+
 /* One ray path: the chain of reflections (a surface's level + 1) and of
  * rays continued through transparent surfaces (the same level, t_left of
  * them left), walked as a loop. Only a surface that both reflects and
  * passes light branches: its continued ray recurses, at most t_left deep. */
 static sr_rgb sr_trace_path(const sr_context *ctx, sr_worker *w, const sr_ray *start, const sr_sample_key *key,
-                            int level, int t_left, sr_real path_weight, int skip, int inside)
+                            int level, int t_left, sr_real path_weight, int skip, int inside, int init_inv_d)
 {
     sr_rgb total = sr_rgb3(0, 0, 0);
     sr_rgb weight = sr_rgb3(SR_R(1), SR_R(1), SR_R(1));
@@ -292,6 +354,9 @@ static sr_rgb sr_trace_path(const sr_context *ctx, sr_worker *w, const sr_ray *s
 #endif
     sr_ray r = *start;
     sr_sample_key k = *key;
+    /* 1/d per axis (three divisions) only where a box or the BVH reads it */
+    if (init_inv_d && ctx->needs_inv_d)
+        sr_ray_init(&r, r.o, r.d);
     (void)t_left;
     (void)inside;
     /* Reflection without refraction is a chain, not a tree: walk it with a
@@ -380,38 +445,21 @@ static sr_rgb sr_trace_path(const sr_context *ctx, sr_worker *w, const sr_ray *s
 #if SR_ENABLE_TRANSPARENCY
         /* the ray continued through the surface (POV-Ray: traced while this
          * level is below max_trace_level, taking no level itself) */
-        sr_rgb pass = m->transparent ? sr_material_pass(m) : sr_rgb3(0, 0, 0);
-        if (m->transparent && level < ctx->max_trace_level && t_left > 0 &&
-            sr_abs(sr_rgb_grey(pass)) > ctx->adc_bailout &&
-            sr_mul(ray_weight, sr_rgb_maxc(pass)) >= ctx->adc_bailout) {
-            sr_ray tr;
-            int tskip = sr_transmit_skip(o, hit.obj, outside);
-            /* into a convex solid, or out of one (fog: none inside) */
-            int tinside = !sr_object_convex_solid(o) ? inside : outside ? inside + 1 : (inside ? inside - 1 : 0);
-            tr.o = p;
-            tr.d = r.d;
-            if (ctx->needs_inv_d)
-                sr_ray_init(&tr, tr.o, tr.d);
-            w->stats.transmitted_rays++;
+        if (m->transparent && level < ctx->max_trace_level && t_left > 0) {
+            sr_trace_state st;
+            st.r = &r;
+            st.total = &total;
+            st.weight = &weight;
+            st.ray_weight = &ray_weight;
+            st.t_left = &t_left;
+            st.skip = &skip;
+            st.inside = &inside;
 #if SR_FIXED
-            if (far) {       /* too far to go on: what lies beyond is the sky */
-                total = sr_rgb_add(total, sr_rgb_mul(sr_rgb_mul(weight, pass), sr_miss_colour(ctx, r.d)));
-            } else
+            if (sr_pass_through(ctx, w, o, m, hit.obj, outside, far, p, &k, level, &st))
+#else
+            if (sr_pass_through(ctx, w, o, m, hit.obj, outside, 0, p, &k, level, &st))
 #endif
-            if (m->reflective) {
-                /* both: the continued ray is a branch of its own */
-                total = sr_rgb_add(total, sr_rgb_mul(sr_rgb_mul(weight, pass),
-                                   sr_trace_path(ctx, w, &tr, &k, level, t_left - 1,
-                                                 sr_mul(ray_weight, sr_rgb_maxc(pass)), tskip, tinside)));
-            } else {
-                weight = sr_rgb_mul(weight, pass);
-                ray_weight = sr_mul(ray_weight, sr_rgb_maxc(pass));
-                t_left--;
-                r = tr;
-                skip = tskip;
-                inside = tinside;
                 continue;
-            }
         }
 #endif
 #if SR_ENABLE_REFLECTION
@@ -450,9 +498,5 @@ static sr_rgb sr_trace_path(const sr_context *ctx, sr_worker *w, const sr_ray *s
 
 sr_rgb sr_trace(const sr_context *ctx, sr_worker *w, const sr_ray *primary, const sr_sample_key *key)
 {
-    sr_ray r = *primary;
-    /* 1/d per axis (three divisions) only where a box or the BVH reads it */
-    if (ctx->needs_inv_d)
-        sr_ray_init(&r, r.o, r.d);
-    return sr_trace_path(ctx, w, &r, key, 1, SR_MAX_TRANSMIT, SR_R(1), -1, 0);
+    return sr_trace_path(ctx, w, primary, key, 1, SR_MAX_TRANSMIT, SR_R(1), -1, 0, 1);
 }

@@ -43,12 +43,7 @@ SR_VL_H ?= 240
 # stack's high-water mark is about 2.6 KB (size, check)
 SR_VL_BLOCK ?= 4096
 SR_VL_STACK ?= 3072
-# Transparency and fog are compiled out on this 8 KB part: with them the
-# deepest shading path (shade point, light visibility, the shadow filter)
-# takes 3,148 bytes of stack for soft_2x2, an opaque scene, against 2,900
-# without, and stack + block no longer fit its 8 KB. SR_VL_CONFIG= puts
-# them back (then lower SR_VL_BLOCK or the image size).
-SR_VL_CONFIG ?= -DSR_ENABLE_TRANSPARENCY=0 -DSR_ENABLE_FOG=0
+SR_VL_CONFIG ?=
 SR_CM_TIMEOUT ?= 600
 
 SR_VL_CPU := -mcpu=cortex-m3 -mthumb -mfloat-abi=soft
