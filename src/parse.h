@@ -39,7 +39,9 @@ typedef enum sr_value_kind {
     SR_V_TEXTURE,
     SR_V_TRANSFORM,  /* #declare T = transform { }: the decl's xf */
     SR_V_COLOR_MAP,  /* pattern: a holder whose map and nmap are the declared color_map */
-    SR_V_OBJECT      /* #declare O = sphere { } / union { } ...: the decl's objs (parse_csg.c) */
+    SR_V_OBJECT,     /* #declare O = sphere { } / union { } ...: the decl's objs (parse_csg.c) */
+    SR_V_LAYERED     /* #declare T = texture { } texture { } whose top layer is transparent:
+                        read, refused where it is used (the lower layers would show) */
 } sr_value_kind;
 
 /* A transform while it is parsed, both ways: p' = m p + t, p = mi p' + ti

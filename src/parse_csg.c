@@ -39,6 +39,10 @@ int sr_is_csg_word(const sr_parser *p)
             sr_is_word(p, "difference") || sr_is_word(p, "object"));
 }
 
+/* sr_objset.n of a declared name that is not an object scanray renders */
+#define SR_DECL_QUADRIC (-1)
+#define SR_DECL_FUNCTION (-2)
+
 int sr_is_object_start(const sr_parser *p)
 {
     return sr_is_word(p, "sphere") || sr_is_word(p, "plane") || sr_is_word(p, "box") || sr_is_shape_word(p) ||
@@ -296,8 +300,11 @@ static int sr_parse_object_statement(sr_parser *p)
         int line = p->tok.line, col = p->tok.col;
         if (!d || !sr_value_objs(&d->value))
             return sr_fail(p, SR_ERR_SYNTAX, d ? "not a declared object" : "undeclared identifier", "", "");
-        if (sr_value_objs(&d->value)->n < 0)
+        if (sr_value_objs(&d->value)->n == SR_DECL_QUADRIC)
             return sr_fail(p, SR_ERR_UNSUPPORTED, "unsupported keyword 'quadric' (this declared object is one)",
+                           "", "");
+        if (sr_value_objs(&d->value)->n < 0)
+            return sr_fail(p, SR_ERR_UNSUPPORTED, "unsupported keyword 'function' (this declared name is one)",
                            "", "");
         SR_TRY(sr_clone_decl(p, sr_value_objs(&d->value), &l, line, col));
         old = sr_value_objs(&d->value)->group;
@@ -315,20 +322,33 @@ static int sr_parse_object_statement(sr_parser *p)
     return 0;
 }
 
-/* #declare N = quadric { ... }: shapes.inc (through shapes_old.inc)
- * declares a dozen quadrics that most scenes never use. The declaration
- * alone changes no pixel, so it is read (its braces matched) and kept as a
- * refusal: object { N } fails there, naming the quadric. */
-static int sr_skip_quadric(sr_parser *p, sr_objset *d)
+/* #declare N = quadric { ... } and #declare F = function [(x, y, z)]
+ * { ... }: shapes.inc (through shapes_old.inc) declares a dozen quadrics
+ * and includes functions.inc, which declares some 70 functions, that most
+ * scenes never use. The declaration alone changes no pixel, so it is read
+ * (its parentheses and braces matched) and kept as a refusal: object { N }
+ * fails there, naming what it is; F in an expression is not a number. */
+static int sr_skip_unrendered(sr_parser *p, sr_objset *d, int what)
 {
     int depth = 0;
-    d->n = -1;                   /* not an object scanray renders */
+    const char *name = what == SR_DECL_QUADRIC ? "quadric" : "function";
+    d->n = what;                 /* not an object scanray renders */
     sr_next(p);
+    if (what == SR_DECL_FUNCTION && sr_is_punct(p, '(')) {
+        do {                     /* the parameter list: names and commas */
+            if (p->tok.kind == SR_TOK_EOF)
+                return sr_fail(p, SR_ERR_SYNTAX, "no matching ')' for function", "", "");
+            if (p->tok.kind == SR_TOK_ERROR)
+                return sr_fail_lex(p);
+            depth += sr_is_punct(p, '(') - sr_is_punct(p, ')');
+            sr_next(p);
+        } while (depth > 0);
+    }
     if (!sr_is_punct(p, '{'))
-        return sr_fail_token(p, "'{' after quadric");
+        return sr_fail_token(p, what == SR_DECL_QUADRIC ? "'{' after quadric" : "'{' after function");
     do {
         if (p->tok.kind == SR_TOK_EOF)
-            return sr_fail(p, SR_ERR_SYNTAX, "no matching '}' for quadric", "", "");
+            return sr_fail(p, SR_ERR_SYNTAX, "no matching '}' for ", name, "");
         if (p->tok.kind == SR_TOK_ERROR)
             return sr_fail_lex(p);
         if (sr_is_punct(p, '{'))
@@ -349,7 +369,9 @@ int sr_parse_declared_object(sr_parser *p, sr_value *v)
         return sr_no_memory(p);
     sr_value_set_objs(v, d);
     if (sr_is_word(p, "quadric"))
-        return sr_skip_quadric(p, d);
+        return sr_skip_unrendered(p, d, SR_DECL_QUADRIC);
+    if (sr_is_word(p, "function"))
+        return sr_skip_unrendered(p, d, SR_DECL_FUNCTION);
     SR_TRY(sr_parse_into(p, &l, &group));
     p->nobjects -= l.n;          /* not in the scene until an object { } copies it */
     d->head = l.head;

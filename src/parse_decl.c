@@ -54,7 +54,7 @@ const sr_decl *sr_lookup(const sr_parser *p, const char *name, size_t len)
 
 static int sr_kind_has_finish(sr_value_kind k)
 {
-    return k == SR_V_FINISH || k == SR_V_TEXTURE;
+    return k == SR_V_FINISH || k == SR_V_TEXTURE || k == SR_V_LAYERED;
 }
 
 void sr_decl_value(const sr_decl *d, sr_value *out)

@@ -57,8 +57,7 @@ static void sr_promote(sr_value *a, sr_value_kind to)
 
 static int sr_check_numeric(sr_parser *p, const sr_value *v, int line, int col)
 {
-    if (v->kind == SR_V_PIGMENT || v->kind == SR_V_FINISH || v->kind == SR_V_TEXTURE ||
-        v->kind == SR_V_COLOR_MAP || v->kind == SR_V_OBJECT)
+    if (v->kind > SR_V_COLOUR)   /* a pigment, finish, texture, transform, color_map, object */
         return sr_fail_at(p, SR_ERR_SYNTAX, line, col,
                           "a pigment, finish, texture, color_map or object cannot be used in arithmetic", "", "");
     return 0;
@@ -370,8 +369,7 @@ static int sr_parse_member(sr_parser *p, sr_value *out)
         for (i = 0; i < sizeof members / sizeof members[0]; i++)
             if (sr_streq_n(p->tok.text, p->tok.len, members[i].name)) {
                 int k = members[i].index;
-                if (out->kind == SR_V_PIGMENT || out->kind == SR_V_FINISH || out->kind == SR_V_TEXTURE ||
-                    out->kind == SR_V_COLOR_MAP || out->kind == SR_V_OBJECT)
+                if (out->kind > SR_V_COLOUR)
                     return sr_fail_at(p, SR_ERR_SYNTAX, line, col, "'.' needs a vector or colour", "", "");
                 if (out->kind == SR_V_VECTOR && k > 2)
                     return sr_fail_at(p, SR_ERR_SYNTAX, line, col, "a vector has no such component", "", "");

@@ -47,7 +47,9 @@ static int sr_unsupported_here(sr_parser *p, const char *block)
         /* not a keyword: an identifier that is undeclared or of the wrong kind */
         const sr_decl *d = sr_lookup(p, p->tok.text, p->tok.len);
         static const char *const kinds[] = { "a number", "a vector", "a colour", "a pigment",
-                                             "a finish", "a texture", "a transform", "a color_map" };
+                                             "a finish", "a texture", "a transform", "a color_map",
+                                             "an object", "a layered texture whose top layer is transparent "
+                                             "(not supported: its lower layers would show through)" };
         if (!d)
             return sr_fail(p, SR_ERR_SYNTAX, "undeclared identifier '", name, "'");
         {

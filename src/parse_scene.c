@@ -81,6 +81,17 @@ static int sr_parse_declare(sr_parser *p)
         sr_start_pigment(p, v.v, &v.pattern);
         sr_start_finish(p, &f);
         SR_TRY(sr_parse_texture_block(p, v.v, &v.pattern, &f));
+        /* layered: texture { } texture { } ... (textures.inc declares such).
+         * An opaque top layer hides the ones below it, as in POV-Ray: the
+         * value is that layer. One with filter or transmit would show them:
+         * it is read and refused where it is used. */
+        while (sr_is_word(p, "texture")) {
+            sr_next(p);
+            sr_start_pigment(p, v.v, &v.pattern);
+            sr_start_finish(p, &f);
+            SR_TRY(sr_parse_texture_block(p, v.v, &v.pattern, &f));
+            v.kind = (v.v[3] != 0 || v.v[4] != 0) ? SR_V_LAYERED : SR_V_TEXTURE;
+        }
     } else if (sr_is_word(p, "transform")) {
         sr_next(p);
         v.kind = SR_V_TRANSFORM;
@@ -100,12 +111,13 @@ static int sr_parse_declare(sr_parser *p)
         return sr_fail(p, SR_ERR_UNSUPPORTED, "color_map was compiled out (SR_ENABLE_PATTERNS=0)", "", "");
 #endif
     } else if (p->tok.kind == SR_TOK_WORD && sr_is_unsupported_keyword(p->tok.text, p->tok.len) && !sr_is_word(p, "quadric") &&
+               !sr_is_word(p, "function") &&
                !sr_is_builtin_word(p->tok.text, p->tok.len)) {
         return sr_unsupported_word(p, "a value");
     } else if (sr_is_word(p, "camera") || sr_is_word(p, "light_source")) {
         return sr_fail(p, SR_ERR_UNSUPPORTED, "declaring a camera or light_source is not supported (write it out)",
                        "", "");
-    } else if (sr_is_object_start(p) || sr_is_word(p, "quadric")) {
+    } else if (sr_is_object_start(p) || sr_is_word(p, "quadric") || sr_is_word(p, "function")) {
         /* read before the name is defined: it may use the old one */
         SR_TRY(sr_parse_declared_object(p, &v));
     } else {

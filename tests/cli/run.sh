@@ -2038,6 +2038,36 @@ c_csg_object_undeclared()     { csg_refused "$1" 'object { Nothing }' 3:10 "unde
 c_csg_object_not_an_object()  { csg_refused "$1" $'#declare C = 1;\nobject { C }' 4:10 "not a declared object"; }
 c_csg_object_empty()          { csg_refused "$1" 'object { }' 3:10 "expected a declared object or an object"; }
 c_csg_quadric_used()          { csg_refused "$1" $'#declare Q = quadric { <1, 1, 1>, 0, 0, -1 }\nobject { Q }' 4:10 "unsupported keyword 'quadric'"; }
+# #declare F = function ... and layered declared textures (textures.inc,
+# functions.inc through shapes.inc): read, refused where they would matter
+c_decl_function_used()        { csg_refused "$1" $'#declare F = function(x, y) { x * (y + 1) }\nobject { F }' 4:10 "unsupported keyword 'function'"; }
+c_decl_function_unclosed()    { csg_refused "$1" '#declare F = function(x) { x * (1 + x)' 4:1 "no matching '}' for function"; }
+c_decl_function_params()      { csg_refused "$1" '#declare F = function(x { x }' 4:1 "no matching ')' for function"; }
+c_decl_object_in_texture()    { csg_refused "$1" $'#declare B = sphere { 0, 1 }\nsphere { 0, 1 texture { B } }' 4:25 "'B' is an object in a texture"; }
+c_layered_texture_top_transparent() {
+    csg_refused "$1" $'#declare T = texture { pigment { rgb 1 } } texture { pigment { rgbt <0, 0, 1, 0.5> } }\nsphere { 0, 1 texture { T } }' \
+        4:25 "layered texture whose top layer is transparent"
+}
+c_layered_texture_opaque_top() {   # an opaque top layer hides the lower ones: the bytes of the top layer alone
+    local d=$1 m
+    xform_scene "$d/l.pov" $'#declare T = texture { pigment { rgb <1, 0, 0> } } texture { pigment { rgb <0, 1, 0> } finish { phong 1 } }\nsphere { 0, 1 texture { T } }'
+    xform_scene "$d/t.pov" 'sphere { 0, 1 texture { pigment { rgb <0, 1, 0> } finish { phong 1 } } }'
+    for m in float fixed; do
+        sr "$d/o1" "$d/e1" -q --math $m -W 40 -H 30 -o "$d/l.ppm" "$d/l.pov"
+        (( rc == 0 )) || { fail_ "$m: layered: exit $rc: $(first_line "$d/e1")"; return 1; }
+        sr "$d/o2" "$d/e2" -q --math $m -W 40 -H 30 -o "$d/t.ppm" "$d/t.pov"
+        cmp -s "$d/l.ppm" "$d/t.ppm" || { fail_ "$m: the layered texture differs from its top layer"; return 1; }
+    done
+}
+c_functions_inc_loads() {   # functions.inc (povray-includes) declares ~70 functions: a scene including it renders
+    local d=$1
+    [[ -f /usr/share/povray-3.7/include/functions.inc ]] || {
+        [[ "${CI:-}" == true ]] && { fail_ "functions.inc missing (install povray-includes)"; return 1; }
+        why="skipped: install povray-includes for functions.inc"; return 0; }
+    xform_scene "$d/f.pov" $'#include "functions.inc"\nsphere { 0, 1 pigment { rgb 1 } }'
+    sr "$d/out" "$d/err" -q -W 32 -H 24 -o "$d/f.ppm" "$d/f.pov"
+    (( rc == 0 )) || { fail_ "exit $rc: $(first_line "$d/err")"; return 1; }
+}
 c_csg_object_after_modifier() { csg_refused "$1" 'union { sphere { 0, 1 } pigment { rgb 1 } sphere { x, 1 } }' 3:43 "an object after the modifiers"; }
 c_csg_light_in_union()        { csg_refused "$1" 'union { sphere { 0, 1 } light_source { 0, rgb 1 } }' 3:25 "light_source inside a union"; }
 c_csg_unclosed_union()        { csg_refused "$1" 'union { sphere { 0, 1 }' 4:1 "found end of file"; }
