@@ -101,9 +101,11 @@ static sr_status sr_prepare_objects(sr_context *ctx, sr_error *err)
         }
         if (bad) {
             (sr_set_error)(err, SR_ERR_RANGE, err ? err->file : 0,
-                           bad == -1 ? SR_MSG("cone or cylinder too flat for fixed point (its radii change by "
-                                              "far more than its length): use float")
-                                     : SR_MSG("shape too small to represent at this scene's size (fixed point)"),
+                           bad == -1   ? SR_MSG("cone or cylinder too flat for fixed point (its radii change by "
+                                                "far more than its length): use float")
+                           : bad == -3 ? SR_MSG("triangle too thin for fixed point (an edge 8192 times its "
+                                                "doubled area): use float")
+                                       : SR_MSG("shape too small to represent at this scene's size (fixed point)"),
                            0);
             if (err) {
                 err->line = o->line;

@@ -69,6 +69,12 @@ static int sr_tri_prepare(sr_tri *tr)
     int i;
     if (!(area2 > 0))
         return -2;
+#if SR_FIXED
+    /* w1 and w2 are up to |e| / area2 long: a sliver whose longer edge is
+     * 8192 times its doubled area (in units) would leave Q16.16 there */
+    if ((int64_t)sr_max(sr_v3_len(e1), sr_v3_len(e2)) >= (int64_t)area2 * 8192)
+        return -3;
+#endif
     tr->n = sr_v3_norm(c);
     tr->dist = sr_v3_dot(tr->n, tr->v[0]);
     tr->w1 = sr_v3_div(sr_v3_cross(e2, tr->n), area2);

@@ -2040,6 +2040,17 @@ c_csg_object_empty()          { csg_refused "$1" 'object { }' 3:10 "expected a d
 c_csg_quadric_used()          { csg_refused "$1" $'#declare Q = quadric { <1, 1, 1>, 0, 0, -1 }\nobject { Q }' 4:10 "unsupported keyword 'quadric'"; }
 # #declare F = function ... and layered declared textures (textures.inc,
 # functions.inc through shapes.inc): read, refused where they would matter
+c_triangle_too_thin_fixed() {   # a sliver's barycentric weights leave Q16.16: refused in fixed, rendered in float
+    local d=$1
+    xform_scene "$d/t.pov" 'triangle { <-3, 0, 0>, <3, 0, 0>, <0, 0.00004, 0> pigment { rgb 1 } }'
+    sr "$d/out" "$d/err" -q --math fixed -W 32 -H 24 -o "$d/t.ppm" "$d/t.pov"
+    expect_rc 2 "$d/err" || return 1
+    [[ ! -e "$d/t.ppm" ]] || { fail_ "a refused scene wrote its image"; return 1; }
+    grep -qE "^scanray: $d/t.pov:5:1: triangle too thin for fixed point" "$d/err" || { fail_ "$(first_line "$d/err")"; return 1; }
+    sr "$d/out" "$d/err" -q -W 32 -H 24 -o "$d/t.ppm" "$d/t.pov"
+    (( rc == 0 )) || { fail_ "float: exit $rc: $(first_line "$d/err")"; return 1; }
+    why=$(first_line "$d/err" | sed "s#$d/##")
+}
 c_decl_function_used()        { csg_refused "$1" $'#declare F = function(x, y) { x * (y + 1) }\nobject { F }' 4:10 "unsupported keyword 'function'"; }
 c_decl_function_unclosed()    { csg_refused "$1" '#declare F = function(x) { x * (1 + x)' 4:1 "no matching '}' for function"; }
 c_decl_function_params()      { csg_refused "$1" '#declare F = function(x { x }' 4:1 "no matching ')' for function"; }
