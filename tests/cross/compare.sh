@@ -14,36 +14,12 @@ mkdir -p "$out"
 pass=0
 fail=0
 arch=$(basename "$(dirname "$(dirname "$cross")")")
-for scene in "$here"/../../scenes/*.pov; do
+# the bundled scenes, and the noise patterns and the orthographic camera
+# (tests/parity/noise: the noise is integer arithmetic in fixed point, so
+# the same bytes here too)
+for scene in "$here"/../../scenes/*.pov "$here"/../parity/noise/{marble,turbulence,wood,agate,orthographic}.pov; do
     name=$(basename "$scene" .pov)
-    for math in fixed float; do
-        a="$out/$name.$math.host.ppm"
-        b="$out/$name.$math.cross.ppm"
-        # shellcheck disable=SC2086
-        if ! "$host" -q -W 160 -H 120 --math $math -o "$a" "$scene" ||
-           ! $run "$cross" -q -W 160 -H 120 --math $math -o "$b" "$scene"; then
-            echo "cross: $arch $name $math FAIL (render failed)"
-            fail=$((fail + 1))
-            continue
-        fi
-        res=$("$psnr" "$a" "$b")
-        maxdiff=$(sed -E 's/.*maxdiff=([0-9]+).*/\1/' <<<"$res")
-        if [ $math = fixed ] && cmp -s "$a" "$b"; then
-            echo "cross: $arch $name fixed PASS (byte-identical)"
-            pass=$((pass + 1))
-        elif [ $math = float ] && [ "$maxdiff" -le 8 ]; then
-            echo "cross: $arch $name float PASS ($res)"
-            pass=$((pass + 1))
-        else
-            echo "cross: $arch $name $math FAIL ($res)"
-            fail=$((fail + 1))
-        fi
-    done
-done
-# the noise patterns and the orthographic camera (tests/parity/noise): the
-# noise is integer arithmetic in fixed point, so the same bytes here too
-for scene in "$here"/../parity/noise/{marble,turbulence,wood,agate,orthographic}.pov; do
-    name=noise_$(basename "$scene" .pov)
+    [[ "$scene" == */parity/noise/* ]] && name=noise_$name
     for math in fixed float; do
         a="$out/$name.$math.host.ppm"
         b="$out/$name.$math.cross.ppm"
