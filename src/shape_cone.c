@@ -53,6 +53,12 @@ static int sr_cone_cap(const sr_cone_q *q, sr_real at, sr_real rad, sr_real *t)
     if (sr_abs(q->ds) < SR_PARALLEL_EPS)
         return 0;
     *t = sr_sdiv(at - q->fs, q->ds);
+#if SR_FIXED
+    /* a crossing past any hit point the maths holds (geom.h) is none: a
+     * ray almost parallel to the cap, where t dp would saturate */
+    if (sr_abs(*t) > SR_HIT_MAX)
+        return 0;
+#endif
     e = sr_v3(q->fp.x + sr_smul(*t, q->dp.x), q->fp.y + sr_smul(*t, q->dp.y), q->fp.z + sr_smul(*t, q->dp.z));
     if (sr_abs(e.x) > rad || sr_abs(e.y) > rad || sr_abs(e.z) > rad)
         return 0;
