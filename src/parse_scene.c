@@ -1036,16 +1036,8 @@ static int sr_parse_statement(sr_parser *p)
         return sr_parse_camera(p);
     if (sr_is_word(p, "light_source"))
         return sr_parse_light(p);
-    if (sr_is_word(p, "sphere"))
-        return sr_parse_object(p, SR_OBJ_SPHERE);
-    if (sr_is_word(p, "plane"))
-        return sr_parse_object(p, SR_OBJ_PLANE);
-    if (sr_is_word(p, "box"))
-        return sr_parse_object(p, SR_OBJ_BOX);
-    if (sr_is_shape_word(p))
-        return sr_parse_shape(p);
-    if (sr_is_csg_word(p))
-        return sr_parse_csg_statement(p);
+    if (sr_is_object_start(p))
+        return sr_parse_object_at(p);
     if (sr_is_word(p, "global_settings"))
         return sr_parse_global_settings(p);
     if (sr_is_word(p, "background"))
